@@ -1,0 +1,150 @@
+"""Results as frozen data: the verdict of one check, the verdict of one claim.
+
+A false claim is a result (``fails``, ``misprint``, ``gap``); being unable to decide is
+``undetermined`` with a reason; a crash is a bug and never becomes a result.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+
+class Status(str, enum.Enum):
+    """The verdict on a claim, or on one check of it."""
+
+    HOLDS = "holds"                  # verified as printed (within the check's stated scope)
+    MISPRINT = "misprint"            # false as printed; a corrected statement was verified
+    GAP = "gap"                      # a proof step needs a hypothesis the paper does not state
+    FAILS = "fails"                  # false, with a counterexample
+    UNDETERMINED = "undetermined"    # no check could decide; the reason is recorded
+
+
+class Method(str, enum.Enum):
+    """How a check decides."""
+
+    SYMBOLIC = "symbolic"
+    NUMERIC = "numeric"
+    PROPERTY = "property"
+    CERTIFIED = "certified"
+
+
+class Kind(str, enum.Enum):
+    """What a claim of the paper is."""
+
+    HYPOTHESIS = "hypothesis"
+    DEFINITION = "definition"
+    EQUATION = "equation"
+    THEOREM = "theorem"
+    LEMMA = "lemma"
+    COROLLARY = "corollary"
+    PROPOSITION = "proposition"
+    EXAMPLE = "example"
+    REMARK = "remark"
+    STATEMENT = "statement"
+
+
+#: precedence when a claim's checks disagree: a refutation outranks a confirmation
+_SEVERITY = {Status.FAILS: 4, Status.MISPRINT: 3, Status.GAP: 2, Status.HOLDS: 1, Status.UNDETERMINED: 0}
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """What one check found.
+
+    ``printed`` and ``corrected`` are LaTeX produced by ``sympy.latex`` of the expressions that were
+    checked (or short text where the statement is not a formula); ``details`` holds JSON numbers.
+    """
+
+    name: str
+    method: Method
+    status: Status
+    scope: str
+    evidence: str
+    tolerance: str = ""
+    printed: str = ""
+    corrected: str = ""
+    consequences: str = ""
+    details: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        assert isinstance(self.method, Method) and isinstance(self.status, Status)
+        assert self.scope and self.evidence, "a check must state its scope and its evidence"
+        if self.status is Status.MISPRINT:
+            assert self.corrected, "a misprint must carry the corrected statement"
+
+    @property
+    def passed(self) -> bool:
+        """True when the statement as printed passed this check."""
+        return self.status is Status.HOLDS
+
+    def to_dict(self) -> dict[str, Any]:
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["method"] = self.method.value
+        out["status"] = self.status.value
+        out["passed"] = self.passed
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "CheckResult":
+        kwargs = {f.name: data[f.name] for f in fields(cls) if f.name in data}
+        kwargs["method"] = Method(kwargs["method"])
+        kwargs["status"] = Status(kwargs["status"])
+        return cls(**kwargs)
+
+
+@dataclass(frozen=True)
+class ClaimResult:
+    """A claim of the paper and the verdict of all its checks."""
+
+    id: str
+    kind: Kind
+    section: str
+    title: str
+    printed: str
+    checks: tuple[CheckResult, ...]
+    status: Status
+    reason: str = ""
+    corrected: str = ""
+    uses: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "kind": self.kind.value,
+            "section": self.section,
+            "title": self.title,
+            "status": self.status.value,
+            "printed": self.printed,
+            "corrected": self.corrected,
+            "reason": self.reason,
+            "uses": list(self.uses),
+            "checks": [c.to_dict() for c in self.checks],
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> "ClaimResult":
+        return cls(
+            id=data["id"], kind=Kind(data["kind"]), section=data["section"], title=data["title"],
+            printed=data["printed"], status=Status(data["status"]), reason=data.get("reason", ""),
+            corrected=data.get("corrected", ""), uses=tuple(data.get("uses", ())),
+            checks=tuple(CheckResult.from_dict(c) for c in data["checks"]),
+        )
+
+
+def combine(checks: tuple[CheckResult, ...]) -> tuple[Status, str, str]:
+    """The claim's status from its checks: (status, reason, corrected statement).
+
+    A refutation (fails > misprint > gap) outranks a confirmation; a claim with only undetermined
+    checks, or none, is undetermined with the reasons joined.
+    """
+    if not checks:
+        return Status.UNDETERMINED, "no check implemented", ""
+    worst = max(checks, key=lambda c: _SEVERITY[c.status])
+    if worst.status is Status.UNDETERMINED:
+        reason = "; ".join(dict.fromkeys(c.evidence for c in checks))
+        return Status.UNDETERMINED, reason, ""
+    corrected = next((c.corrected for c in checks if c.status is worst.status and c.corrected), "")
+    reason = worst.evidence if worst.status is not Status.HOLDS else ""
+    return worst.status, reason, corrected

@@ -1,0 +1,82 @@
+"""The claims registry covers the paper: every label, in the paper's order, with valid references."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from proofs_check import claims as registry
+from proofs_check.claims.registry import Check, Claim, RunConfig, Verdict
+from proofs_check.errors import UnknownClaimError
+from proofs_check.results import Kind, Method, Status
+
+PAPER = Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex"
+#: labels that name no claim: sections and figures
+NOT_CLAIMS = ("sec:", "fig:", "subfig:")
+#: ids the project gives to the paper's unlabelled claims (the foundation issue's list)
+UNLABELLED = ("stmt:norm-M", "stmt:eig-PPT", "stmt:lambda-min-B", "stmt:psi-bound", "stmt:res-green",
+              "stmt:res-integral", "stmt:res-alpha", "stmt:res-th", "stmt:nonresonant",
+              "stmt:ex-linear-half-period", "stmt:ex-linear-competent", "stmt:stiff-beta")
+
+
+def paper_labels() -> list[str]:
+    text = PAPER.read_text(encoding="utf-8")
+    return [m for m in re.findall(r"\\label\{([^}]*)\}", text) if not m.startswith(NOT_CLAIMS)]
+
+
+def test_paper_is_present():
+    assert PAPER.is_file(), f"the paper's source must lie at {PAPER} (beside every checkout and in CI)"
+
+
+def test_every_label_has_a_claim():
+    missing = [label for label in paper_labels() if label not in registry.ids()]
+    assert not missing, f"labels of the paper without a claim: {missing}"
+
+
+def test_labelled_claims_follow_the_papers_order():
+    labels = paper_labels()
+    ours = [i for i in registry.ids() if i in labels]
+    assert ours == labels
+
+
+def test_unlabelled_claims_are_registered():
+    for claim_id in UNLABELLED:
+        assert registry.get(claim_id).id == claim_id
+
+
+def test_uses_refer_to_registered_claims():
+    known = set(registry.ids())
+    for claim in registry.REGISTRY:
+        unknown = set(claim.uses) - known
+        assert not unknown, f"{claim.id} uses unknown ids {unknown}"
+
+
+def test_claims_quote_the_printed_statement():
+    for claim in registry.REGISTRY:
+        assert isinstance(claim.kind, Kind)
+        assert claim.printed.strip(), claim.id
+        assert claim.title.strip(), claim.id
+
+
+def test_unknown_id_suggests_close_matches():
+    with pytest.raises(UnknownClaimError) as info:
+        registry.get("th:contrazion")
+    assert "th:contrazione" in info.value.one_line()
+
+
+def test_claim_status_comes_from_its_checks():
+    def refuted(cfg: RunConfig) -> Verdict:
+        return Verdict(Status.MISPRINT, "n = 2", "printed 4, true 2", corrected="2")
+
+    def confirmed(cfg: RunConfig) -> Verdict:
+        return Verdict(Status.HOLDS, "n = 2", "equal")
+
+    claim = Claim("x:test", Kind.STATEMENT, "s", "t", "p",
+                  checks=(Check("a", Method.SYMBOLIC, confirmed), Check("b", Method.NUMERIC, refuted)))
+    result = claim.run(RunConfig())
+    assert result.status is Status.MISPRINT and result.corrected == "2"
+    assert [c.passed for c in result.checks] == [True, False]
+    empty = Claim("x:none", Kind.STATEMENT, "s", "t", "p").run(RunConfig())
+    assert empty.status is Status.UNDETERMINED and empty.reason == "no check implemented"

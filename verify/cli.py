@@ -1,0 +1,306 @@
+"""The ``verify`` command line: run the paper's claims, inspect and simulate models, write reports.
+
+Results go to stdout, diagnostics (progress, errors) to stderr. User errors print one line,
+``verify: error: <what>. <fix>``, and exit 2; a crash inside a check is a bug: its traceback is
+printed and the exit code is 3.
+"""
+
+from __future__ import annotations
+
+import argparse
+import enum
+import json
+import sys
+import time
+import traceback
+from pathlib import Path
+from typing import Any, NoReturn
+
+from proofs_check.claims.registry import DEFAULT_SEED, Claim, RunConfig
+from proofs_check.errors import MasseraCheckError
+from proofs_check.results import ClaimResult, Status
+
+EPILOG = """examples:
+  verify                                  run every claim, print the table, write reports/
+  verify claims eq:dotE stmt:eig-PPT      run two claims
+  verify claims --list                    list the claim ids in the paper's order
+  verify claims th:contrazione --json     machine-readable result
+  verify model paper:ex-linear            a built-in model: data and reduced system
+  verify model models/three-block-cubic.toml --json
+  verify simulate paper:ex-resonance --periods 10 --csv
+"""
+
+
+class ExitCode(enum.IntEnum):
+    """Exit status of ``verify``."""
+
+    OK = 0            # every check ran (findings such as a misprint are results, not errors)
+    NOT_HOLDS = 1     # --strict and some claim is not `holds`
+    USAGE = 2         # bad usage or bad input (one line on stderr)
+    CRASH = 3         # a check crashed: a bug; the traceback is printed
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors in the project's format."""
+
+    def error(self, message: str) -> NoReturn:
+        sys.stderr.write(f"verify: error: {message}. Run '{self.prog} --help' for usage.\n")
+        raise SystemExit(ExitCode.USAGE)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``verify`` (exposed for tests and docs)."""
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--seed", type=int, default=DEFAULT_SEED, help=f"seed of every random draw (default {DEFAULT_SEED})")
+    common.add_argument("--thorough", action="store_true", help="larger budgets for property checks")
+    common.add_argument("--quiet", action="store_true", help="no progress display on stderr")
+
+    parser = _Parser(prog="verify", description="Verify, by running code, the claims of Gidoni & Margheri's "
+                     "Massera-type theorem for a second-order crawler model.", epilog=EPILOG,
+                     formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common])
+    parser.add_argument("--out", type=Path, default=Path("reports"), help="report directory (default: reports)")
+    parser.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
+    parser.add_argument("--pdf", action="store_true", help="also compile reports/report.pdf with pdflatex")
+    parser.add_argument("--no-figures", action="store_true", help="do not draw the figures")
+    sub = parser.add_subparsers(dest="command", parser_class=_Parser)
+
+    p = sub.add_parser("claims", parents=[common], help="run selected claims", epilog=EPILOG,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("ids", nargs="*", help="claim ids (the paper's labels); none: all")
+    p.add_argument("--json", action="store_true", help="print JSON instead of the table")
+    p.add_argument("--list", action="store_true", help="list the claim ids and exit")
+    p.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
+
+    p = sub.add_parser("model", parents=[common], help="load, validate and describe a model")
+    p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+    p = sub.add_parser("simulate", parents=[common], help="integrate a model and print the trajectory")
+    p.add_argument("model", help="a model file (TOML) or a built-in name")
+    p.add_argument("--periods", type=_positive_float, required=True, help="how many periods T to integrate")
+    p.add_argument("--samples", type=_positive_int, default=20, help="output samples per period (default 20)")
+    fmt = p.add_mutually_exclusive_group()
+    fmt.add_argument("--json", action="store_true", help="print JSON")
+    fmt.add_argument("--csv", action="store_true", help="print CSV")
+    return parser
+
+
+def _positive_float(text: str) -> float:
+    try:
+        val = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number") from None
+    if not val > 0 or val != val or val == float("inf"):
+        raise argparse.ArgumentTypeError(f"'{text}' must be a finite number > 0")
+    return val
+
+
+def _positive_int(text: str) -> int:
+    try:
+        val = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if val <= 0:
+        raise argparse.ArgumentTypeError(f"'{text}' must be > 0")
+    return val
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; returns the exit code (see :class:`ExitCode`)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser().parse_args(argv)
+    cfg = RunConfig(seed=args.seed, thorough=args.thorough)
+    try:
+        if args.command is None:
+            return _cmd_all(args, cfg, argv)
+        if args.command == "claims":
+            return _cmd_claims(args, cfg)
+        if args.command == "model":
+            return _cmd_model(args)
+        if args.command == "simulate":
+            return _cmd_simulate(args)
+        raise AssertionError(args.command)  # argparse admits only the commands above
+    except MasseraCheckError as exc:
+        sys.stderr.write(f"verify: error: {exc.one_line()}\n")
+        return ExitCode.USAGE
+    except _CheckCrash as crash:
+        sys.stderr.write(crash.text)
+        sys.stderr.write(f"verify: a check crashed in claim {crash.claim_id}: this is a bug in massera-check\n")
+        return ExitCode.CRASH
+
+
+def entry_point() -> None:
+    """The console script ``verify``."""
+    sys.exit(main())
+
+
+# ---------------------------------------------------------------------------- claims
+class _CheckCrash(Exception):
+    def __init__(self, claim_id: str, text: str) -> None:
+        super().__init__(claim_id)
+        self.claim_id = claim_id
+        self.text = text
+
+
+def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[ClaimResult]:
+    from verify.run import run
+
+    start = time.monotonic()
+    width = max(len(c.id) for c in selected)
+
+    def progress(i: int, total: int, claim: Claim) -> None:
+        if not quiet:
+            sys.stderr.write(f"\r[{i + 1:>3}/{total}] {claim.id:<{width}}  {time.monotonic() - start:6.1f}s")
+            sys.stderr.flush()
+
+    results: list[ClaimResult] = []
+    for claim in selected:
+        progress(len(results), len(selected), claim)
+        try:
+            results.extend(run([claim], cfg))
+        except MasseraCheckError:
+            raise
+        except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
+            raise _CheckCrash(claim.id, traceback.format_exc()) from None
+    if not quiet:
+        sys.stderr.write(f"\r{len(results)} claims checked in {time.monotonic() - start:.1f}s" + " " * width + "\n")
+    return results
+
+
+def _select(ids: list[str]) -> list[Claim]:
+    from proofs_check import claims as registry
+
+    if not ids:
+        return list(registry.REGISTRY)
+    wanted = {registry.get(i).id for i in ids}  # raises with close matches on an unknown id
+    return [c for c in registry.REGISTRY if c.id in wanted]  # the paper's order
+
+
+def _strict_code(results: list[ClaimResult], strict: bool) -> int:
+    if strict and any(r.status is not Status.HOLDS for r in results):
+        return ExitCode.NOT_HOLDS
+    return ExitCode.OK
+
+
+def format_table(results: list[ClaimResult]) -> str:
+    """The stdout table: id, status, methods, one-line evidence."""
+    rows = [("claim", "status", "methods", "evidence")]
+    for r in results:
+        methods = ",".join(dict.fromkeys(c.method.value for c in r.checks)) or "-"
+        evidence = r.reason if r.status is not Status.HOLDS else (r.checks[0].evidence if r.checks else "")
+        rows.append((r.id, r.status.value, methods, _one_line(evidence, 90)))
+    widths = [max(len(row[i]) for row in rows) for i in range(3)]
+    lines = [f"{a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip() for a, b, c, d in rows]
+    lines.insert(1, "-" * min(120, sum(widths) + 6 + 20))
+    counts: dict[str, int] = {}
+    for r in results:
+        counts[r.status.value] = counts.get(r.status.value, 0) + 1
+    lines.append("")
+    lines.append(", ".join(f"{n} {s}" for s, n in sorted(counts.items())))
+    return "\n".join(lines)
+
+
+def _one_line(text: str, limit: int) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
+    from proofs_check import claims as registry
+
+    if args.list:
+        for c in registry.REGISTRY:
+            print(f"{c.id:<28} {c.kind.value:<12} {c.title}")
+        return ExitCode.OK
+    selected = _select(args.ids)
+    results = _run_selected(selected, cfg, args.quiet)
+    if args.json:
+        print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
+    else:
+        print(format_table(results))
+    return _strict_code(results, args.strict)
+
+
+def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
+    from verify import output
+
+    results = _run_selected(_select([]), cfg, args.quiet)
+    print(format_table(results))
+    written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=args.pdf)
+    for path in written:
+        sys.stderr.write(f"wrote {path}\n")
+    return _strict_code(results, args.strict)
+
+
+# ---------------------------------------------------------------------------- models
+def describe_model(model: Any) -> dict[str, Any]:
+    """A JSON-ready description of a model: its data and its reduced system (eq:reduced)."""
+    import sympy as sp
+
+    out: dict[str, Any] = {
+        "name": model.name,
+        "description": model.description,
+        "n": model.n,
+        "period": str(model.period),
+        "masses": [str(m) for m in model.masses],
+        "stiffness": str(model.stiffness) if model.scalar_stiffness else [[str(e) for e in row]
+                                                                           for row in model.stiffness.tolist()],
+        "rest_lengths": ([str(L) for L in model.rest_lengths] if model.rest_length_template is None
+                         else {"template": str(model.rest_length_template)}),
+        "friction": [str(law.expr) for law in model.friction],
+    }
+    if model.initial is not None:
+        out["initial"] = {"x": list(model.initial.x), "v": list(model.initial.v)}
+    if model.n <= 12:
+        state, rhs = model.reduced_system()
+        out["reduced_system"] = {str(s): str(sp.simplify(e)) for s, e in zip(state, rhs)}
+        out["reduced_system_latex"] = [sp.latex(sp.Eq(sp.Symbol(f"\\dot{{{sp.latex(s)}}}"), sp.simplify(e)))
+                                       for s, e in zip(state, rhs)]
+    return out
+
+
+def _cmd_model(args: argparse.Namespace) -> int:
+    from proofs_check.modelfile import load_model
+
+    model = load_model(args.model)
+    info = describe_model(model)
+    if args.json:
+        print(json.dumps(info, indent=2, sort_keys=True))
+        return ExitCode.OK
+    print(f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}")
+    if info["description"]:
+        print(f"  {info['description']}")
+    print(f"  masses        {info['masses']}")
+    print(f"  stiffness     {info['stiffness']}")
+    print(f"  rest lengths  {info['rest_lengths']}")
+    print(f"  friction      {info['friction']}")
+    if "reduced_system" in info:
+        print("reduced system (eq:reduced):")
+        for s, e in info["reduced_system"].items():
+            print(f"  d{s}/dt = {e}")
+    return ExitCode.OK
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from proofs_check.modelfile import load_model
+    from proofs_check.simulate import integrate
+
+    model = load_model(args.model)
+    horizon = args.periods * model.T
+    count = int(round(args.periods * args.samples)) + 1
+    t_eval = np.linspace(0.0, horizon, count)
+    n = model.n
+    y0 = np.concatenate([np.array(model.initial.x), np.array(model.initial.v)]) if model.initial else np.zeros(2 * n)
+    traj = integrate(model, y0, (0.0, horizon), system="full", t_eval=t_eval)
+    names = [f"x{i + 1}" for i in range(n)] + [f"v{i + 1}" for i in range(n)]
+    if args.json:
+        print(json.dumps({"model": model.name, "t": traj.t.tolist(),
+                          **{name: traj.y[i].tolist() for i, name in enumerate(names)}}, indent=1))
+    else:
+        sep = "," if args.csv else " "
+        print(sep.join(["t", *names]))
+        for j in range(traj.t.size):
+            print(sep.join(f"{v:.10g}" for v in [traj.t[j], *traj.y[:, j]]))
+    return ExitCode.OK

@@ -1,0 +1,37 @@
+"""The data a report is rendered from: claim results, figures, metadata. Renderers are pure functions
+of a :class:`Report`; only the CLI writes files."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from proofs_check.results import ClaimResult
+
+
+@dataclass(frozen=True)
+class FigureRef:
+    """A figure written by the CLI: paths relative to the report's directory, without extension.
+
+    ``stem`` e.g. ``"figures/fig-linear"``: the PNG is ``stem + ".png"``, the PDF ``stem + ".pdf"``.
+    ``label`` is the paper's label the figure reproduces (``fig:linear``) or a new id.
+    """
+
+    label: str
+    stem: str
+    title: str
+    caption: str
+
+
+@dataclass(frozen=True)
+class Report:
+    """Everything one report shows.
+
+    ``metadata``: package versions, seeds, tolerances, platform, command; rendered in its own block,
+    the only part allowed to differ between two runs of the same commit.
+    """
+
+    title: str
+    results: tuple[ClaimResult, ...]
+    figures: tuple[FigureRef, ...] = ()
+    metadata: dict[str, Any] = field(default_factory=dict)

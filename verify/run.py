@@ -1,0 +1,46 @@
+"""Orchestration: run the registry's claims and gather the metadata every report records."""
+
+from __future__ import annotations
+
+import platform
+import sys
+from collections.abc import Callable
+from importlib import metadata as importlib_metadata
+
+from proofs_check import claims as registry
+from proofs_check.claims.registry import Claim, RunConfig
+from proofs_check.results import ClaimResult
+
+#: the packages whose versions every report records
+RECORDED_PACKAGES = ("massera-check", "sympy", "numpy", "scipy", "mpmath", "hypothesis", "matplotlib", "python-flint")
+
+
+def package_versions() -> dict[str, str]:
+    """Installed versions of the recorded packages (``"not installed"`` where absent)."""
+    out = {"python": platform.python_version()}
+    for name in RECORDED_PACKAGES:
+        try:
+            out[name] = importlib_metadata.version(name)
+        except importlib_metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def run_metadata(cfg: RunConfig, command: list[str]) -> dict[str, object]:
+    """The metadata block: versions, seed, budgets, platform and the command line."""
+    return {
+        "versions": package_versions(),
+        "seed": cfg.seed,
+        "thorough": cfg.thorough,
+        "symbolic_n_max": cfg.n_max,
+        "property_examples": cfg.examples or "per-check default",
+        "platform": f"{platform.system()} {platform.machine()}",
+        "command": " ".join(["verify", *command]),
+        "python_executable_version": sys.version.split()[0],
+    }
+
+
+def run(selected: list[Claim], cfg: RunConfig,
+        progress: Callable[[int, int, Claim], None] | None = None) -> list[ClaimResult]:
+    """Run the selected claims in the order given."""
+    return registry.run_claims(selected, cfg, progress)
