@@ -9,6 +9,7 @@ Paper: hyp:A1-hyp:A4, hyp:Dfric, eq:viscous; Example ex:resonance for the smooth
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -36,7 +37,19 @@ def _ae_derivative(expr: sp.Expr) -> sp.Expr:
     d/dv sign(v) = 2 DiracDelta(v), which numpy cannot evaluate; the a.e. derivative (the one the
     variational equations use off the kinks) is 0 there.
     """
-    return sp.diff(expr, V).replace(sp.DiracDelta, lambda *args: sp.S.Zero)
+    d = sp.diff(expr, V)
+    return d.replace(sp.DiracDelta, lambda *args: sp.S.Zero) if d.has(sp.DiracDelta) else d
+
+
+#: compiled numeric twins kept per expression: lambdify costs milliseconds, and sweeps, drawn
+#: models and chains of identical blocks build the same law many times
+NUMERIC_CACHE_SIZE = 4096
+
+
+@functools.lru_cache(maxsize=NUMERIC_CACHE_SIZE)
+def _numeric_pair(expr: sp.Expr) -> tuple[NumericLaw, NumericLaw]:
+    """(F, dF/dv) lambdified; pure functions of the expression, so safe to share between laws."""
+    return _lambdify(expr), _lambdify(_ae_derivative(expr))
 
 
 @dataclass(frozen=True)
@@ -51,30 +64,42 @@ class FrictionLaw:
 
     expr: sp.Expr
     name: str = ""
-    _f: NumericLaw = field(init=False, repr=False, compare=False)
-    _df: NumericLaw = field(init=False, repr=False, compare=False)
+    # the numeric twins, compiled on first numeric use: a law used only symbolically (most claim
+    # checks, drawn models in symbolic properties) never pays for lambdify
+    _f: NumericLaw | None = field(init=False, repr=False, compare=False, default=None)
+    _df: NumericLaw | None = field(init=False, repr=False, compare=False, default=None)
 
     def __post_init__(self) -> None:
         expr = sp.sympify(self.expr)  # a sympy object already; sympify only wraps Python numbers
         assert expr.free_symbols <= {T, V}, expr.free_symbols
         object.__setattr__(self, "expr", expr)
-        object.__setattr__(self, "_f", _lambdify(expr))
-        object.__setattr__(self, "_df", _lambdify(_ae_derivative(expr)))
         if not self.name:
             object.__setattr__(self, "name", str(expr))
 
+    def _compile(self) -> tuple[NumericLaw, NumericLaw]:
+        f, df = _numeric_pair(self.expr)
+        object.__setattr__(self, "_f", f)
+        object.__setattr__(self, "_df", df)
+        return f, df
+
     def __call__(self, t: float, v: np.ndarray) -> np.ndarray:
         """F(t, v), elementwise in v."""
-        return self._f(t, v)
+        f = self._f if self._f is not None else self._compile()[0]
+        return f(t, v)
 
     def dv(self, t: float, v: np.ndarray) -> np.ndarray:
         """dF/dv(t, v), elementwise in v (sympy's derivative; Abs and sign differentiate a.e.)."""
-        return self._df(t, v)
+        df = self._df if self._df is not None else self._compile()[1]
+        return df(t, v)
 
     @property
     def is_viscous(self) -> bool:
         """True when F(t, v) = mu(t) v (eq:viscous)."""
-        return sp.simplify(sp.diff(self.expr, V, 2)) == 0 and sp.simplify(self.expr.subs(V, 0)) == 0
+        # exact zeros first: simplify costs milliseconds and is needed only for disguised zeros
+        def is_zero(e: sp.Expr) -> bool:
+            return e == 0 or sp.simplify(e) == 0
+
+        return is_zero(sp.diff(self.expr, V, 2)) and is_zero(self.expr.subs(V, 0))
 
     def viscous_coefficient(self) -> sp.Expr:
         """mu(t) for a viscous law (eq:viscous)."""

@@ -10,15 +10,21 @@ from __future__ import annotations
 import argparse
 import enum
 import json
+import os
 import sys
 import time
 import traceback
 from pathlib import Path
 from typing import Any, NoReturn
 
-from proofs_check.claims.registry import DEFAULT_SEED, Claim, RunConfig
-from proofs_check.errors import MasseraCheckError
-from proofs_check.results import ClaimResult, Status
+# The matrices here are small (dimension ~2n); BLAS threads only contend on the 2 cores the checks
+# run on (measured: a 3e4-long dot product took ~5 ms threaded under load). Set before numpy loads.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+from proofs_check.claims.registry import DEFAULT_SEED, Claim, RunConfig  # noqa: E402 - after the settings
+from proofs_check.errors import MasseraCheckError  # noqa: E402
+from proofs_check.results import ClaimResult, Status  # noqa: E402
 
 EPILOG = """examples:
   verify                                  run every claim, print the table, write reports/
@@ -75,6 +81,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
     p.add_argument("--json", action="store_true", help="print JSON")
 
+    p = sub.add_parser("cycle", parents=[common], help="the limit cycle: state, multipliers, geometric phase")
+    p.add_argument("model", help="a model file (TOML) or a built-in name")
+    p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the fixed point (default 1e-10)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+    p = sub.add_parser("certify", parents=[common], help="certified enclosures (viscous models, ball arithmetic)")
+    p.add_argument("model", help="a model file (TOML) or a built-in name")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
     p = sub.add_parser("simulate", parents=[common], help="integrate a model and print the trajectory")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
     p.add_argument("--periods", type=_positive_float, required=True, help="how many periods T to integrate")
@@ -119,6 +134,10 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_model(args)
         if args.command == "simulate":
             return _cmd_simulate(args)
+        if args.command == "cycle":
+            return _cmd_cycle(args)
+        if args.command == "certify":
+            return _cmd_certify(args)
         raise AssertionError(args.command)  # argparse admits only the commands above
     except MasseraCheckError as exc:
         sys.stderr.write(f"verify: error: {exc.one_line()}\n")
@@ -154,10 +173,11 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[Cl
             sys.stderr.flush()
 
     results: list[ClaimResult] = []
+    cache: dict = {}
     for claim in selected:
         progress(len(results), len(selected), claim)
         try:
-            results.extend(run([claim], cfg))
+            results.extend(run([claim], cfg, cache=cache))
         except MasseraCheckError:
             raise
         except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
@@ -285,7 +305,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     import numpy as np
 
     from proofs_check.modelfile import load_model
-    from proofs_check.simulate import integrate
+    from proofs_check.simulate import simulate
 
     model = load_model(args.model)
     horizon = args.periods * model.T
@@ -293,7 +313,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     t_eval = np.linspace(0.0, horizon, count)
     n = model.n
     y0 = np.concatenate([np.array(model.initial.x), np.array(model.initial.v)]) if model.initial else np.zeros(2 * n)
-    traj = integrate(model, y0, (0.0, horizon), system="full", t_eval=t_eval)
+    traj = simulate(model, y0, (0.0, horizon), coords="full", t_eval=t_eval)
     names = [f"x{i + 1}" for i in range(n)] + [f"v{i + 1}" for i in range(n)]
     if args.json:
         print(json.dumps({"model": model.name, "t": traj.t.tolist(),
@@ -303,4 +323,59 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         print(sep.join(["t", *names]))
         for j in range(traj.t.size):
             print(sep.join(f"{v:.10g}" for v in [traj.t[j], *traj.y[:, j]]))
+    return ExitCode.OK
+
+
+def _fmt(x: float | None) -> str:
+    return "-" if x is None else f"{x:.12g}"
+
+
+def _cmd_cycle(args: argparse.Namespace) -> int:
+    from proofs_check.gait import cycle_summary
+    from proofs_check.modelfile import load_model
+
+    model = load_model(args.model)
+    info = cycle_summary(model, tol=args.tol)
+    if args.json:
+        print(json.dumps({"model": model.name, "cycle": info}, indent=2, sort_keys=True))
+        return ExitCode.OK
+    print(format_cycle(info))
+    return ExitCode.OK
+
+
+def format_cycle(info: dict[str, Any]) -> str:
+    """Human-readable lines of a cycle summary (proofs_check.gait.cycle_summary)."""
+    if not info.get("found"):
+        return f"no limit cycle found: {info.get('reason', 'unknown reason')}"
+    lines = [f"limit cycle ({info['method']}, {info['iterations']} iterations, residual {_fmt(info.get('residual'))}, "
+             f"error estimate {_fmt(info.get('error_estimate'))})",
+             f"  z*(0)            {[round(x, 10) for x in info['state0']['z']]}",
+             f"  v*(0)            {[round(x, 10) for x in info['state0']['v']]}",
+             f"  spectral radius  {_fmt(info.get('spectral_radius'))}",
+             f"  geometric phase  {_fmt(info.get('geometric_phase'))} per period",
+             f"  mean velocity    {_fmt(info.get('mean_velocity'))}"]
+    mult = info.get("floquet_multipliers")
+    if mult:
+        shown = ", ".join(f"{complex(re, im):.6g}" for re, im in mult[:8])
+        lines.append(f"  multipliers      {shown}{' ...' if len(mult) > 8 else ''}")
+    if info.get("floquet_note"):
+        lines.append(f"  note             {info['floquet_note']}")
+    return "\n".join(lines)
+
+
+def _cmd_certify(args: argparse.Namespace) -> int:
+    from proofs_check.certified import certify
+    from proofs_check.modelfile import load_model
+
+    model = load_model(args.model)
+    cert = certify(model).to_dict()
+    if args.json:
+        print(json.dumps(cert, indent=2, sort_keys=True))
+        return ExitCode.OK
+    ball = lambda b: f"{b['mid']:.15g} +- {b['rad']:.2e}"  # noqa: E731
+    print(f"certified gait of {model.name} (ball arithmetic, python-flint/Arb)")
+    print(f"  spectral radius <= {ball(cert['spectral_radius'])}")
+    print(f"  geometric phase    {ball(cert['geometric_phase'])}")
+    print(f"  mean velocity      {ball(cert['mean_velocity'])}")
+    print(f"  det Phi(T)         {ball(cert['det_monodromy'])}")
     return ExitCode.OK

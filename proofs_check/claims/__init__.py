@@ -2,47 +2,72 @@
 
 ``REGISTRY`` is the ordered tuple of every claim; ``get`` finds one by id (with close matches in the
 error); ``run_claims`` runs a selection.
+
+The section modules import the concept modules (symbolic, numeric, ...), which import this package's
+``registry`` for ``Verdict`` and ``RunConfig``; so the sections are imported on first use of
+``REGISTRY`` (PEP 562 module ``__getattr__``), not when the package is, which keeps the graph acyclic.
 """
 
 from __future__ import annotations
 
 import difflib
+import importlib
 from collections.abc import Callable, Iterable
+from functools import cache
 
-from proofs_check.claims import appendix, bound, massera, model, relative, stiff, viscous
 from proofs_check.claims.registry import Claim, RunConfig
 from proofs_check.errors import UnknownClaimError
 from proofs_check.results import ClaimResult
 
-#: every claim, in the paper's order (sections 2-7, then the appendix)
-REGISTRY: tuple[Claim, ...] = (model.CLAIMS + relative.CLAIMS + massera.CLAIMS + bound.CLAIMS
-                               + viscous.CLAIMS + stiff.CLAIMS + appendix.CLAIMS)
-_BY_ID = {c.id: c for c in REGISTRY}
-assert len(_BY_ID) == len(REGISTRY), "duplicate claim id"
+#: the section modules, in the paper's order (sections 2-7, then the appendix)
+SECTIONS = ("model", "relative", "massera", "bound", "viscous", "stiff", "appendix")
+
+
+@cache
+def _registry() -> tuple[tuple[Claim, ...], dict[str, Claim]]:
+    claims: tuple[Claim, ...] = ()
+    for name in SECTIONS:
+        claims += importlib.import_module(f"proofs_check.claims.{name}").CLAIMS
+    by_id = {c.id: c for c in claims}
+    assert len(by_id) == len(claims), "duplicate claim id"
+    return claims, by_id
+
+
+def __getattr__(name: str) -> object:
+    if name == "REGISTRY":
+        return _registry()[0]
+    raise AttributeError(name)
 
 
 def ids() -> list[str]:
     """All claim ids in the paper's order."""
-    return [c.id for c in REGISTRY]
+    return [c.id for c in _registry()[0]]
 
 
 def get(claim_id: str) -> Claim:
     """The claim with this id, or UnknownClaimError with close matches."""
+    by_id = _registry()[1]
     try:
-        return _BY_ID[claim_id]
+        return by_id[claim_id]
     except KeyError:
-        close = difflib.get_close_matches(claim_id, _BY_ID, n=3, cutoff=0.5)
+        close = difflib.get_close_matches(claim_id, by_id, n=3, cutoff=0.5)
         hint = f"did you mean {', '.join(close)}?" if close else "run 'verify claims --list' for the ids"
         raise UnknownClaimError(f"unknown claim id '{claim_id}'", fix=hint) from None
 
 
 def run_claims(selected: Iterable[Claim], cfg: RunConfig,
-               progress: Callable[[int, int, Claim], None] | None = None) -> list[ClaimResult]:
-    """Run the checks of each selected claim, in order; ``progress(i, total, claim)`` before each."""
+               progress: Callable[[int, int, Claim], None] | None = None,
+               cache: dict | None = None) -> list[ClaimResult]:
+    """Run the checks of each selected claim, in order; ``progress(i, total, claim)`` before each.
+
+    A check shared by several claims runs once per call (``cache``, fresh unless given): nothing is
+    kept between calls, so no result outlives the run that computed it.
+    """
     claims = list(selected)
+    cache = {} if cache is None else cache
     out = []
     for i, claim in enumerate(claims):
         if progress is not None:
             progress(i, len(claims), claim)
-        out.append(claim.run(cfg))
+        out.append(claim.run(cfg, cache))
     return out

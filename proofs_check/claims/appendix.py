@@ -1,6 +1,8 @@
 """Claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence)."""
 
-from proofs_check.claims.registry import Claim
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
+from proofs_check import properties
+from proofs_check.symbolic import existence
 from proofs_check.results import Kind
 
 SECTION = "A. Proof of Theorem th:glob_existence"
@@ -11,6 +13,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
                  r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
         uses=("eqcrawl", "eq:Aenergy"),
+        checks=(symbolic(existence.check_energy_identity), prop(properties.check_prop_energy),),
     ),
     Claim(
         id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",
@@ -18,5 +21,6 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\int_{t_0}^t \frac{1}{2}\norm{\dot x(s)}^2_{\mathbb{M}}\dd s,\quad \frac{1}{2}\norm{\dot x(t)}^2_{"
                  r"\mathbb{M}}\leq \alpha(\omega) e^{\widehat{C}(t-t_0)}\leq \alpha(\omega)e^{\widehat{C}(\omega-t_0)}"),
         uses=("stmt:app-energy-identity", "hyp:Dfric"),
+        checks=(symbolic(existence.check_young_gronwall),),
     ),
 )

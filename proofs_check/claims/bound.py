@@ -1,6 +1,10 @@
 """Claims of Section 5, "Existence of a limit relative-periodic behaviour" (sec:bound)."""
 
-from proofs_check.claims.registry import Claim
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
+from proofs_check import properties
+from proofs_check import numeric_checks
+from proofs_check.certified import checks as cert
+from proofs_check.symbolic import definitions, spectra, stiff, weakest
 from proofs_check.results import Kind
 
 SECTION = "5. Existence of a limit relative-periodic behaviour"
@@ -12,6 +16,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"$T$-periodic. Then \eqref{eqcrawl} admits a unique, globally asymptotically stable, relative-periodic "
                  r"behaviour and the convergences \eqref{eq:conv_shape}--\eqref{eq:conv_vel} are exponential."),
         uses=("hyp:A4", "hyp:A5", "eq:viscous", "cor:contrazione_lip", "cor:Massera_loc", "eq:linear_homogeneous"),
+        checks=(certified(cert.check_attractor_viscous_certified), numeric(numeric_checks.check_attractor_viscous), prop(properties.check_prop_viscous),),
     ),
     Claim(
         id="eq:viscous", kind=Kind.HYPOTHESIS, section=SECTION, title="Time-dependent viscous friction",
@@ -22,12 +27,14 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
+        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed),),
     ),
     Claim(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",
         printed=(r"Under the assumptions of Section~\ref{sec:model} and \ref{hyp:stiffbody}, \eqref{eqcrawl} admits a "
                  r"unique, globally asymptotically stable, relative-periodic behaviour."),
         uses=("lemma:stiff_dissip", "cor:Massera_loc", "hyp:stiffbody"),
+        checks=(numeric(numeric_checks.check_attractor_stiff), prop(properties.check_prop_stiff_dissipative),),
     ),
     Claim(
         id="lemma:stiff_dissip", kind=Kind.LEMMA, section=SECTION, title="Point dissipativity for a stiff body",
@@ -37,9 +44,11 @@ CLAIMS: tuple[Claim, ...] = (
         uses=("hyp:stiffbody", "eq:z_second_order", "eq:delta_cond", "stmt:eig-PPT", "stmt:lambda-min-B",
               "eq:Vcoerc", "eq:dotV", "eq:Vsteep", "eq:1card_bis", "eq:baric_dissip", "stmt:stiff-beta",
               "eq:baric_bound"),
+        checks=(symbolic(spectra.check_B_symmetry), symbolic(stiff.check_vsteep), prop(properties.check_prop_stiff_dotV), prop(properties.check_prop_stiff_dissipative),),
     ),
     Claim(
         id="eq:initialvalue", kind=Kind.DEFINITION, section=SECTION, title="The initial value",
         printed=r"(z(0),v(0))=(z_0,v_0)\in \R^{2n-1}",
+        checks=(symbolic(definitions.check_initialvalue),),
     ),
 )

@@ -68,12 +68,18 @@ class Check:
     method: Method
     fn: CheckFn
 
-    def run(self, cfg: RunConfig) -> CheckResult:
+    def run(self, cfg: RunConfig, cache: dict[CheckFn, CheckResult] | None = None) -> CheckResult:
+        """Run the check; ``cache`` (one per run) lets claims that share a check run it once."""
+        if cache is not None and self.fn in cache:
+            return cache[self.fn]
         v = self.fn(cfg)
         assert isinstance(v, Verdict), f"check {self.name} returned {type(v).__name__}, not a Verdict"
-        return CheckResult(name=self.name, method=self.method, status=v.status, scope=v.scope,
-                           evidence=v.evidence, tolerance=v.tolerance, printed=v.printed,
-                           corrected=v.corrected, consequences=v.consequences, details=dict(v.details))
+        result = CheckResult(name=self.name, method=self.method, status=v.status, scope=v.scope,
+                             evidence=v.evidence, tolerance=v.tolerance, printed=v.printed,
+                             corrected=v.corrected, consequences=v.consequences, details=dict(v.details))
+        if cache is not None:
+            cache[self.fn] = result
+        return result
 
 
 def symbolic(fn: CheckFn) -> Check:
@@ -112,8 +118,9 @@ class Claim:
     checks: tuple[Check, ...] = ()
     uses: tuple[str, ...] = ()
 
-    def run(self, cfg: RunConfig) -> ClaimResult:
-        results = tuple(c.run(cfg) for c in self.checks)
+    def run(self, cfg: RunConfig, cache: dict[CheckFn, CheckResult] | None = None) -> ClaimResult:
+        """Run every check of the claim and combine their verdicts (results.combine)."""
+        results = tuple(c.run(cfg, cache) for c in self.checks)
         status, reason, corrected = combine(results)
         return ClaimResult(id=self.id, kind=self.kind, section=self.section, title=self.title,
                            printed=self.printed, checks=results, status=status, reason=reason,

@@ -1,0 +1,178 @@
+"""Floquet analysis of the limit cycle: multipliers, spectral radius, exponential rate, Liouville's check.
+
+Every monodromy is checked against Liouville's formula det Phi(T) = exp(int_0^T tr A~(t) dt), with
+tr A~ = -sum_i F_i,v(t, v_i)/m_i integrated alongside the variational equations; a mismatch beyond
+LIOUVILLE_ATOL (in log|det|) raises IntegrationError, so no multiplier from an inaccurate monodromy
+is ever reported. For long chains the dense monodromy is out of reach: the spectral radius is then
+estimated by Arnoldi iteration (ARPACK) on the matrix-free action w -> Phi(T) w, one period of the
+variational equations per product, and reported as an estimate with its residual.
+
+Paper: th:attractor_viscous (multipliers inside the unit circle, exponential convergence), eq:linear_homogeneous,
+eq:symmetryaction (the multiplier 1 of the full system).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import numpy as np
+
+from proofs_check.errors import IntegrationError
+from proofs_check.model import CrawlerModel
+from proofs_check.periodic import PeriodicOrbit
+from proofs_check.simulate import LIOUVILLE_ATOL, integrate_variational
+
+#: Arnoldi steps (monodromy products) of the matrix-free spectral radius estimate for long chains
+ARNOLDI_STEPS = 12
+
+
+@dataclass(frozen=True)
+class Liouville:
+    """log|det Phi(T)| against int_0^T tr A~ (Liouville's formula), and whether they agree."""
+
+    log_det: float
+    trace_integral: float
+    discrepancy: float
+    ok: bool
+
+    def to_dict(self) -> dict:
+        return {"log_abs_det": self.log_det, "trace_integral": self.trace_integral,
+                "discrepancy": self.discrepancy, "tolerance": LIOUVILLE_ATOL, "ok": self.ok}
+
+
+@dataclass(frozen=True)
+class FloquetResult:
+    """Characteristic multipliers (sorted by decreasing modulus), spectral radius rho, rate -log(rho)/T."""
+
+    multipliers: np.ndarray
+    spectral_radius: float
+    rate: float
+    liouville: Liouville | None
+    exact: bool  # True: all multipliers from a dense monodromy; False: Arnoldi estimate of rho only
+    note: str = ""
+
+
+def liouville_check(monodromy: np.ndarray, trace_integral: float, *, what: str = "monodromy") -> Liouville:
+    """Compare log|det Phi| with int tr A~; raise IntegrationError when they disagree."""
+    sign, logdet = np.linalg.slogdet(monodromy)
+    disc = abs(float(logdet) - trace_integral)
+    ok = bool(sign != 0 and disc <= LIOUVILLE_ATOL)
+    if not ok:
+        raise IntegrationError(f"{what}: Liouville's formula fails, log|det Phi(T)| = {logdet:.12g} but "
+                               f"int_0^T tr A~ = {trace_integral:.12g} (difference {disc:.3g} > {LIOUVILLE_ATOL:g})",
+                               fix="the monodromy is inaccurate: tighten the integration tolerance")
+    return Liouville(float(logdet), trace_integral, disc, ok)
+
+
+def _from_monodromy(Phi: np.ndarray, trace_integral: float, T: float, what: str) -> FloquetResult:
+    lv = liouville_check(Phi, trace_integral, what=what)
+    mult = np.linalg.eigvals(Phi)
+    mult = mult[np.argsort(-np.abs(mult), kind="stable")]
+    rho = float(np.abs(mult[0]))
+    rate = -np.log(rho) / T if rho > 0 else np.inf
+    return FloquetResult(mult, rho, float(rate), lv, True)
+
+
+def floquet(model: CrawlerModel, orbit: PeriodicOrbit) -> FloquetResult:
+    """Multipliers of eq:reduced linearised at the cycle (dense; Arnoldi estimate for long chains).
+
+    Paper: th:attractor_viscous, eq:linear_homogeneous.
+    """
+    if orbit.monodromy is not None and orbit.trace_integral is not None:
+        Phi, tr = orbit.monodromy, orbit.trace_integral
+        # the shooting's monodromy is taken at the last Newton iterate, within error_estimate of the
+        # cycle; recompute at the returned state only if that distance could matter
+        if orbit.error_estimate > 1e-8:
+            var = integrate_variational(model, orbit.state0, model.T)
+            Phi, tr = var.monodromy, var.trace_integral
+        return _from_monodromy(Phi, tr, model.T, f"reduced monodromy of {model.name}")
+    if 2 * model.n - 1 <= 2 * 60:
+        var = integrate_variational(model, orbit.state0, model.T)
+        return _from_monodromy(var.monodromy, var.trace_integral, model.T, f"reduced monodromy of {model.name}")
+    return spectral_radius_estimate(model, orbit)
+
+
+def full_floquet(model: CrawlerModel, orbit: PeriodicOrbit) -> FloquetResult:
+    """Multipliers of the full system eq:2n_system along the reconstructed cycle (contains 1).
+
+    The translation symmetry eq:symmetryaction makes 1_n (in x) an invariant direction with
+    multiplier exactly 1; the reduced system has it quotiented out.
+    """
+    n = model.n
+    z0, v0 = orbit.z0(n), orbit.v0(n)
+    x0 = np.concatenate([[0.0], np.cumsum(z0)])
+    var = integrate_variational(model, np.concatenate([x0, v0]), model.T, coords="full")
+    return _from_monodromy(var.monodromy, var.trace_integral, model.T, f"full monodromy of {model.name}")
+
+
+def _slow_mode(model: CrawlerModel) -> np.ndarray:
+    """Start vector for Arnoldi: the slowest shape mode of the averaged chain, z_i = sin(pi i / n), v = 0.
+
+    For equal masses and scalar stiffness it is the eigenvector of P P^T for the smallest eigenvalue
+    2 - 2 cos(pi/n), the mode whose multiplier 1 - O(k/n^2) is the spectral radius of long chains; for
+    other models a fixed pseudo-random vector.
+    """
+    n = model.n
+    if model.scalar_stiffness and np.allclose(model.m, model.m[0]):
+        z = np.sin(np.pi * np.arange(1, n) / n)
+        return np.concatenate([z, np.zeros(n)])
+    return np.random.default_rng(0).standard_normal(2 * n - 1)
+
+
+def spectral_radius_estimate(model: CrawlerModel, orbit: PeriodicOrbit, *, krylov: int = ARNOLDI_STEPS) -> FloquetResult:
+    """rho(Phi(T)) by a short Arnoldi iteration on the matrix-free action w -> Phi(T) w (long chains).
+
+    Each product integrates the cycle and one direction over a period (O(n) per step). Long chains
+    have their slow multipliers clustered at 1 - O(k/n^2), where restarted Arnoldi from a random vector
+    does not converge in any reasonable budget (measured: ARPACK, 800 products at n = 1000, no Ritz
+    value); started from the averaged chain's slowest mode, ``krylov`` steps suffice. The Ritz value of
+    largest modulus is returned with its residual |Phi y - theta y| / |y| in ``note``: an estimate of
+    rho, not a bound (Phi is not normal), and only rho: the other multipliers are not computed. Valid
+    in the regime it is made for, long chains whose slowest mode is the smooth overdamped one (checked
+    against the dense rho at n = 30 in the tests); for short stiff chains with complex dominant
+    multipliers the start vector misses them and the value is a lower estimate.
+    """
+    d = 2 * model.n - 1
+
+    def matvec(w: np.ndarray) -> np.ndarray:
+        return integrate_variational(model, orbit.state0, model.T, directions=w.reshape(d, 1)).monodromy[:, 0]
+
+    Q = np.zeros((d, krylov + 1))
+    H = np.zeros((krylov + 1, krylov))
+    q = _slow_mode(model)
+    Q[:, 0] = q / np.linalg.norm(q)
+    m = krylov
+    for j in range(krylov):
+        w = matvec(Q[:, j])
+        for _ in range(2):  # modified Gram-Schmidt, repeated once for orthogonality to rounding
+            for i in range(j + 1):
+                c = float(np.add.reduce(Q[:, i] * w))  # no BLAS: see periodic._dot
+                H[i, j] += c
+                w = w - c * Q[:, i]
+        H[j + 1, j] = float(np.sqrt(np.add.reduce(w * w)))
+        if H[j + 1, j] < 1e-14:
+            m = j + 1
+            break
+        Q[:, j + 1] = w / H[j + 1, j]
+    vals, vecs = np.linalg.eig(H[:m, :m])
+    top = int(np.argmax(np.abs(vals)))
+    theta = vals[top]
+    resid = float(abs(H[m, m - 1] * vecs[m - 1, top]) / np.linalg.norm(vecs[:, top])) if m < krylov + 1 else 0.0
+    rho = float(abs(theta))
+    note = (f"Arnoldi estimate of rho only ({m} monodromy products from the averaged chain's slowest mode, "
+            f"Ritz residual {resid:.2g}); the {d} multipliers are not all computed")
+    return FloquetResult(np.array([theta]), rho, float(-np.log(rho) / model.T), None, False, note)
+
+
+def averaged_chain_radius(model: CrawlerModel, mu_bar: float) -> float:
+    """rho of the constant-coefficient chain m q'' + mu_bar q' + A q = 0 (equal masses, scalar k).
+
+    The slowest shape mode has stiffness k (2 - 2 cos(pi/n)) (the smallest eigenvalue of P P^T); an
+    overdamped mode decays with exponent -mu/(2m) + sqrt(mu^2/(4 m^2) - lambda/m). A reference for
+    long chains where the dense multipliers cannot be computed.
+    """
+    assert model.scalar_stiffness
+    m = float(model.m[0])
+    lam = model.k_scalar * (2.0 - 2.0 * np.cos(np.pi / model.n))
+    disc = complex(mu_bar**2 / (4 * m * m) - lam / m)
+    expo = -mu_bar / (2 * m) + np.sqrt(disc)
+    return float(np.exp(expo.real * model.T))

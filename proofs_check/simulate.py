@@ -1,0 +1,292 @@
+"""Forward integration of the crawler: a thin, checked wrapper around ``scipy.integrate.solve_ivp``.
+
+Every integration goes through :func:`integrate`, which never ignores ``success``: a failed run raises
+:class:`~proofs_check.errors.IntegrationError` with scipy's message, the parameters and a hint. The
+variational equations (the monodromy integrated alongside the state) are written with the chain's
+structure: ``J Phi`` is computed with ``apply_P``/``apply_PT`` in O(n) per column, never with a dense
+(2n-1) x (2n-1) Jacobian, and the trace integral of Liouville's formula rides along as one more state.
+
+Paper: eq:2n_system, eq:reduced, eq:linear (the variational system of eq:reduced), lemma:reconst.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import TYPE_CHECKING, Literal
+
+import numpy as np
+
+if TYPE_CHECKING:  # scipy.integrate costs ~0.5 s to import; the harmonic-balance path never needs it
+    from scipy.integrate import OdeSolution
+
+from proofs_check.errors import IntegrationError
+from proofs_check.model import CrawlerModel, apply_P, apply_PT
+
+#: DOP853 (8th order explicit RK): the systems are non-stiff for the paper's parameters and the
+#: period map is needed to ~1e-12, where a high order pays off
+DEFAULT_METHOD = "DOP853"
+#: relative/absolute tolerance of every integration unless told: two orders of magnitude above
+#: double rounding of one period's ~1e3 steps, so the period map is accurate to ~1e-12
+DEFAULT_RTOL = 1e-12
+DEFAULT_ATOL = 1e-12
+
+#: tolerance of the monodromy columns in the variational equations: Newton converges quadratically with
+#: a Jacobian accurate to ~1e-10, multipliers are needed to ~1e-8 and Liouville's check to 1e-6, while
+#: the state itself keeps DEFAULT_RTOL; tightening the columns to 1e-12 costs ~5x more steps
+VARIATIONAL_RTOL = 1e-10
+
+Method = Literal["DOP853", "RK45", "Radau", "BDF", "LSODA"]
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A computed solution: times ``t`` shape (K,), states ``y`` shape (d, K).
+
+    ``coords`` says which system: "reduced" (y = (z, v), d = 2n-1) or "full" (y = (x, v), d = 2n).
+    ``sol`` is scipy's dense output when requested (else None); ``nfev`` counts rhs evaluations.
+    """
+
+    t: np.ndarray
+    y: np.ndarray
+    n: int
+    coords: Literal["reduced", "full"]
+    nfev: int
+    sol: "OdeSolution | None" = None
+
+    @property
+    def z(self) -> np.ndarray:
+        """Shape z = P x, shape (n-1, K)."""
+        if self.coords == "reduced":
+            return self.y[: self.n - 1]
+        return apply_P(self.y[: self.n])
+
+    @property
+    def v(self) -> np.ndarray:
+        """Velocities, shape (n, K)."""
+        return self.y[-self.n:]
+
+    @property
+    def x(self) -> np.ndarray:
+        """Positions, shape (n, K) (full coordinates only)."""
+        assert self.coords == "full", "positions need the full system or lemma:reconst"
+        return self.y[: self.n]
+
+    @property
+    def final(self) -> np.ndarray:
+        """The state at the last time, shape (d,)."""
+        return self.y[:, -1]
+
+
+def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_span: tuple[float, float], *,
+              what: str, method: Method = DEFAULT_METHOD, rtol: float | np.ndarray = DEFAULT_RTOL,
+              atol: float | np.ndarray = DEFAULT_ATOL,
+              t_eval: np.ndarray | None = None, dense_output: bool = False, max_step: float = np.inf):
+    """``solve_ivp`` that raises on failure; ``what`` names the computation in the error message."""
+    from scipy.integrate import solve_ivp  # deferred: see the TYPE_CHECKING import above
+
+    y0 = np.asarray(y0, dtype=float)
+    if not np.all(np.isfinite(y0)):
+        raise IntegrationError(f"{what}: initial state is not finite ({y0[:6]}...)",
+                               fix="start from a finite state")
+    with np.errstate(over="raise", invalid="raise"):
+        try:
+            res = solve_ivp(fun, t_span, y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
+                            dense_output=dense_output, max_step=max_step)
+        except FloatingPointError as exc:
+            raise IntegrationError(f"{what}: overflow or invalid value on t in {t_span} ({exc}); method {method}, "
+                                   f"rtol {np.min(rtol):g}, atol {np.min(atol):g}") from exc
+    if not res.success:
+        t_fail = res.t[-1] if res.t.size else t_span[0]
+        raise IntegrationError(f"{what}: solve_ivp failed at t = {t_fail:.6g} of {t_span}: {res.message} "
+                               f"(method {method}, rtol {np.min(rtol):g}, atol {np.min(atol):g}, {res.nfev} evaluations)")
+    if not np.all(np.isfinite(res.y)):
+        raise IntegrationError(f"{what}: the solution became non-finite on {t_span} (method {method})")
+    return res
+
+
+def simulate(model: CrawlerModel, y0: np.ndarray, t_span: tuple[float, float], *,
+             coords: Literal["reduced", "full"] = "reduced", method: Method = DEFAULT_METHOD,
+             rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL, t_eval: np.ndarray | None = None,
+             dense_output: bool = False) -> Trajectory:
+    """Integrate eq:reduced (``coords="reduced"``, y0 = (z, v)) or eq:2n_system (y0 = (x, v)).
+
+    Paper: eq:reduced, eq:2n_system.
+    """
+    rhs = fast_reduced_rhs(model) if coords == "reduced" else model.full_rhs
+    expect = 2 * model.n - (1 if coords == "reduced" else 0)
+    y0 = np.asarray(y0, dtype=float)
+    if y0.shape != (expect,):
+        raise IntegrationError(f"initial state has shape {y0.shape}; the {coords} system of {model.name} needs "
+                               f"({expect},)", fix="give (z, v) for reduced, (x, v) for full coordinates")
+    res = integrate(rhs, y0, t_span, what=f"{coords} system of {model.name}", method=method, rtol=rtol,
+                    atol=atol, t_eval=t_eval, dense_output=dense_output)
+    return Trajectory(t=res.t, y=res.y, n=model.n, coords=coords, nfev=res.nfev, sol=res.sol)
+
+
+# ---------------------------------------------------------------------------------------------------
+# variational equations
+
+
+#: largest n for which the viscous coefficients are lambdified as one vector (one call per time
+#: instead of one per friction group); beyond it the per-group path of the model is as fast
+VISCOUS_VECTOR_MAX_N = 64
+
+
+@lru_cache(maxsize=128)
+def viscous_coefficients(model: CrawlerModel) -> Callable[[float], np.ndarray]:
+    """t -> (mu_1(t), ..., mu_n(t)) for a viscous model (eq:viscous), as one lambdified function.
+
+    The hot path of the linear case: F(t, v) = mu(t) v and F_v = mu(t), so one evaluation of mu gives
+    both; pinned to ``model.dF`` by tests/test_simulate.py.
+    """
+    assert is_linear(model)
+    if model.n > VISCOUS_VECTOR_MAX_N:
+        zero = np.zeros(model.n)
+        return lambda t: model.dF(t, zero)
+    import sympy as sp  # sympy is loaded with the model anyway
+
+    from proofs_check.symbols import T as T_SYM
+    fn = sp.lambdify(T_SYM, [law.viscous_coefficient() for law in model.friction], modules="numpy")
+    return lambda t: np.array(fn(t), dtype=float)
+
+
+def fast_reduced_rhs(model: CrawlerModel) -> Callable[[float, np.ndarray], np.ndarray]:
+    """eq:reduced's right-hand side, with the viscous shortcut F = mu(t) v where it applies."""
+    if not is_linear(model):
+        return model.reduced_rhs
+    mu = viscous_coefficients(model)
+    n = model.n
+    inv_m = 1.0 / model.m
+
+    def rhs(t: float, y: np.ndarray) -> np.ndarray:
+        v = y[n - 1:]
+        out = np.empty(2 * n - 1)
+        out[: n - 1] = v[1:] - v[:-1]
+        out[n - 1:] = -(mu(t) * v + model.elastic_force(y[: n - 1], t)) * inv_m
+        return out
+
+    return rhs
+
+
+@lru_cache(maxsize=128)
+def is_linear(model: CrawlerModel) -> bool:
+    """True when every friction law is viscous (eq:viscous), so eq:reduced is affine (eq:linear).
+
+    Cached per model: the test is a sympy simplification (milliseconds), the callers are hot loops.
+    """
+    return all(law.is_viscous for law in model.friction)
+
+
+def apply_reduced_jacobian(model: CrawlerModel, t: float, v: np.ndarray, W: np.ndarray,
+                           d: np.ndarray | None = None) -> np.ndarray:
+    """J(t) W for the Jacobian of eq:reduced at velocities v, W shape (2n-1, c): O(n c) for scalar k.
+
+    J = [[0, P], [-M^{-1} P^T A_sh, -M^{-1} diag F_v(t, v)]] (eq:linear for viscous laws); ``d`` is
+    F_v(t, v) when the caller has it already.
+    """
+    n = model.n
+    Wz, Wv = W[: n - 1], W[n - 1:]
+    d = model.dF(t, v) if d is None else d
+    dv = -(apply_PT(model.apply_Ash(Wz)) + d[:, None] * Wv) / model.m[:, None]
+    return np.concatenate([apply_P(Wv), dv])
+
+
+def apply_full_jacobian(model: CrawlerModel, t: float, v: np.ndarray, W: np.ndarray,
+                        d: np.ndarray | None = None) -> np.ndarray:
+    """J(t) W for the Jacobian of eq:2n_system, W shape (2n, c)."""
+    n = model.n
+    Wx, Wv = W[:n], W[n:]
+    d = model.dF(t, v) if d is None else d
+    dv = -(apply_PT(model.apply_Ash(apply_P(Wx))) + d[:, None] * Wv) / model.m[:, None]
+    return np.concatenate([Wv, dv])
+
+
+#: tolerance of Liouville's check |log|det Phi(T)| - int_0^T tr A~| (see floquet.liouville_check): the
+#: monodromy's columns carry ~1e-10 relative integration error, which moves log|det| by ~d * 1e-10 *
+#: cond; 1e-6 leaves orders of margin for the models here, while a wrong Jacobian moves it by O(1)
+LIOUVILLE_ATOL = 1e-6
+
+
+@dataclass(frozen=True)
+class VariationalResult:
+    """The state at t0 + T and the monodromy Phi(T) (d x c), with int_0^T tr J dt (Liouville)."""
+
+    final: np.ndarray
+    monodromy: np.ndarray
+    trace_integral: float
+    nfev: int
+
+    def liouville_discrepancy(self) -> float:
+        """|log|det Phi(T)| - int_0^T tr A~| for a full (square) monodromy; inf if det Phi = 0."""
+        assert self.monodromy.shape[0] == self.monodromy.shape[1], "Liouville needs the full monodromy"
+        sign, logdet = np.linalg.slogdet(self.monodromy)
+        return float(abs(logdet - self.trace_integral)) if sign != 0 else float("inf")
+
+    def require_liouville(self, what: str) -> float:
+        """The discrepancy, or IntegrationError when it exceeds LIOUVILLE_ATOL (every computed monodromy)."""
+        disc = self.liouville_discrepancy()
+        if not disc <= LIOUVILLE_ATOL:
+            raise IntegrationError(f"{what}: Liouville's formula fails, |log|det Phi(T)| - int_0^T tr A~| = {disc:.3g} "
+                                   f"> {LIOUVILLE_ATOL:g}", fix="the monodromy is inaccurate: tighten the integration tolerance")
+        return disc
+
+
+def integrate_variational(model: CrawlerModel, y0: np.ndarray, T: float, *,
+                          coords: Literal["reduced", "full"] = "reduced", directions: np.ndarray | None = None,
+                          method: Method = DEFAULT_METHOD, rtol: float = DEFAULT_RTOL,
+                          atol: float = DEFAULT_ATOL, var_rtol: float = VARIATIONAL_RTOL) -> VariationalResult:
+    """Integrate the state with the variational equations dW/dt = J(t, y(t)) W over [0, T].
+
+    ``directions`` (shape (d, c), default the identity) are the initial columns of W; the trace of J,
+    -sum_i F_i,v(t, v_i)/m_i (the same in both coordinates), is integrated as one extra component so
+    that Liouville's formula det Phi(T) = exp(int_0^T tr J) can be checked on every monodromy.
+
+    Paper: eq:linear, eq:linear_homogeneous.
+    """
+    n = model.n
+    d = 2 * n - (1 if coords == "reduced" else 0)
+    W0 = np.eye(d) if directions is None else np.asarray(directions, dtype=float).reshape(d, -1)
+    c = W0.shape[1]
+    m = model.m
+    inv_m = 1.0 / m
+    out = np.empty(d + d * c + 1)
+    nz = n - 1 if coords == "reduced" else n
+    # viscous laws (eq:viscous): F = F_v v, which saves the friction evaluations on the hot path
+    linear = is_linear(model)
+    mu = viscous_coefficients(model) if linear else None
+
+    def fun(t: float, Y: np.ndarray) -> np.ndarray:
+        # written out (not rhs + jac) because for short chains numpy's per-call overhead is the cost
+        v = Y[d - n: d]
+        W = Y[d: d + d * c].reshape(d, c)
+        dF = mu(t) if linear else model.dF(t, v)
+        if coords == "reduced":
+            zdot = v[1:] - v[:-1]
+            Wz = W[:nz]
+        else:
+            zdot = v
+            Wz = apply_P(W[:nz])
+        shape = Y[: n - 1] if coords == "reduced" else Y[1:n] - Y[: n - 1]
+        out[:nz] = zdot
+        F = dF * v if linear else model.F(t, v)
+        out[nz:d] = -(F + model.elastic_force(shape, t)) * inv_m
+        Wv = W[nz:]
+        dW = np.empty_like(W)
+        dW[:nz] = apply_P(Wv) if coords == "reduced" else Wv
+        dW[nz:] = -(apply_PT(model.apply_Ash(Wz)) + dF[:, None] * Wv) * inv_m[:, None]
+        out[d: d + d * c] = dW.ravel()
+        out[-1] = -float(np.sum(dF * inv_m))
+        return out.copy()
+
+    Y0 = np.concatenate([np.asarray(y0, float), W0.ravel(), [0.0]])
+    # per-component tolerances: the state at rtol/atol, the monodromy columns at var_rtol
+    tol_vec = np.concatenate([np.full(d, 1.0), np.full(d * c, 0.0), [1.0]])
+    rt = np.where(tol_vec > 0, rtol, max(var_rtol, rtol))
+    at = np.where(tol_vec > 0, atol, max(var_rtol, atol))
+    res = integrate(fun, Y0, (0.0, T), what=f"variational equations of {model.name}", method=method,
+                    rtol=rt, atol=at)
+    YT = res.y[:, -1]
+    return VariationalResult(final=YT[:d], monodromy=YT[d: d + d * c].reshape(d, c),
+                             trace_integral=float(YT[-1]), nfev=res.nfev)

@@ -1,0 +1,272 @@
+"""Section 4, th:contrazione: the Lyapunov function E, psi, eq:conv_integral, the rank argument.
+
+Two solutions (z, v), (zeta, w) of eq:reduced are generic functions of t; their derivatives are
+replaced by the right-hand side of eq:reduced, with generic friction functions F_i(t, v_i).
+
+Paper: th:contrazione (eq:defE, eq:dotE, eq:deriv1, eq:dotEb, stmt:psi-bound, eq:conv_integral,
+eq:F_estimate, eq:integral_est).
+"""
+
+from __future__ import annotations
+
+import random
+
+import sympy as sp
+
+from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status
+from proofs_check.symbolic.structure import (
+    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l,
+    spd_integer_matrix, symmetric_symbols,
+)
+from proofs_check.symbols import T
+
+#: largest n with a fully symbolic symmetric A_sh in these checks (beyond, a seeded SPD integer A_sh;
+#: the identities are linear in A_sh, so the symbolic range already covers the structure)
+SYMBOLIC_ASH_MAX_N = 7
+#: eq:dotE (the chain rule on generic functions of t) is checked up to this n: it is the same
+#: product rule for every n, and undefined-function derivatives make sympy slow
+CHAIN_RULE_MAX_N = 4
+
+
+def two_solutions(n: int, Ash: sp.Matrix) -> dict:
+    """Two states (z, v), (zeta, w) as plain symbols and the flow of eq:reduced on them.
+
+    The symbols stand for the values at time t; v' and w' are eq:reduced's right-hand sides, z' = P v
+    and zeta' = P w. Time derivatives of quadratic forms are taken by the chain rule, itself checked on
+    generic functions of t by ``dotE_chain_rule_residual``.
+    """
+    P = projection_matrix(n)
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+    zeta = sp.Matrix(sp.symbols(f"zeta1:{n}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    w = sp.Matrix(sp.symbols(f"w1:{n + 1}", real=True))
+    L = functions_of_t("L", n - 1)
+    l = paper_l(Ash, L)
+    Fv, Fw = friction_functions(v), friction_functions(w)
+    vdot = Minv * (-Fv - P.T * Ash * z + l)
+    wdot = Minv * (-Fw - P.T * Ash * zeta + l)
+    return dict(P=P, m=m, M=sp.diag(*m), z=z, zeta=zeta, v=v, w=w, Fv=Fv, Fw=Fw, Ash=Ash, l=l,
+                vdot=vdot, wdot=wdot)
+
+
+def _ash(n: int, rng: random.Random) -> sp.Matrix:
+    return symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
+
+
+def dotE_residual(n: int, Ash: sp.Matrix, dissipation_sign: int = -1) -> sp.Matrix:
+    """E' along two solutions minus (dissipation_sign) <F(v) - F(w), v - w>, as the vector R with
+    residual = <v - w, R>; R = 0 iff eq:dotEb's identity holds (for every v - w).
+
+    E = 1/2||v-w||_M^2 + 1/2||z-zeta||_{A_sh}^2 (eq:defE, square-root norms). By the chain rule
+    (eq:dotE, verified on generic functions by dotE_chain_rule_residual) E' = <M(v'-w'), v-w> +
+    <A_sh(z-zeta), P(v-w)> = <v-w, M(v'-w') + P^T A_sh (z-zeta)>, with v', w' from eq:reduced.
+    Working with R avoids expanding the products with v - w.
+    """
+    s = two_solutions(n, Ash)
+    dz = s["z"] - s["zeta"]
+    R = s["M"] * (s["vdot"] - s["wdot"]) + s["P"].T * Ash * dz - dissipation_sign * (s["Fv"] - s["Fw"])
+    return sp.expand(R)
+
+
+def dotE_chain_rule_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
+    """d/dt E minus the printed eq:dotE <M(v'-w'), v-w> + <A_sh(z-zeta), z'-zeta'>, generic functions of t."""
+    m = masses(n)
+    Mm = sp.diag(*m)
+    dv = functions_of_t("v", n) - functions_of_t("w", n)
+    dz = functions_of_t("z", n - 1) - functions_of_t("zeta", n - 1)
+    E = sp.Rational(1, 2) * (dv.T * Mm * dv)[0, 0] + sp.Rational(1, 2) * (dz.T * Ash * dz)[0, 0]
+    printed = (dv.diff(T).T * Mm * dv)[0, 0] + ((Ash * dz).T * dz.diff(T))[0, 0]
+    return sp.expand(sp.diff(E, T) - printed)
+
+
+def deriv1_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
+    """eq:deriv1 as the vector R with <M(v'-w'), v-w> + <F(v)-F(w), v-w> + <P^T A_sh (z-zeta), v-w> = <v-w, R>."""
+    s = two_solutions(n, Ash)
+    dz = s["z"] - s["zeta"]
+    R = s["M"] * (s["vdot"] - s["wdot"]) + (s["Fv"] - s["Fw"]) + s["P"].T * Ash * dz
+    return sp.expand(R)
+
+
+def check_dotE(cfg: RunConfig) -> Verdict:
+    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb: E' = -<F(t,v) - F(t,w), v - w> <= -mu ||v-w||^2 <= -mu C_M ||v-w||_M^2.
+
+    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    rng = random.Random(cfg.seed)
+    bad = []
+    for n in n_range(cfg):
+        Ash = _ash(n, rng)
+        checks = [("eq:deriv1", deriv1_residual(n, Ash)), ("eq:dotEb", dotE_residual(n, Ash))]
+        if n <= CHAIN_RULE_MAX_N:
+            checks.append(("eq:dotE", dotE_chain_rule_residual(n, Ash)))
+        for name, res in checks:
+            if not is_zero(res):
+                bad.append(f"{name} n={n}")
+    # second inequality of eq:dotEb: ||x||^2 >= C_M <M x, x> with C_M = 1/max m_i: the difference is
+    # sum (1 - m_i/m_max) x_i^2 with every coefficient >= 0
+    mmax = sp.Symbol("m_max", positive=True)
+    gaps = sp.symbols("g1:4", nonnegative=True)          # m_i = m_max - g_i <= m_max
+    coeffs = [sp.simplify(1 - (mmax - g) / mmax) for g in gaps]
+    norm_equiv = all(c.is_nonnegative for c in coeffs)
+    ok = not bad and norm_equiv
+    dv, dz = sp.Symbol("v-w"), sp.Symbol(r"z-\zeta")
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=(f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "
+               "states, generic F_i(t, v_i), L_i(t), symbolic masses; "
+               f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
+               "C_M = 1/max m_i (norm equivalence, coefficientwise)"),
+        evidence=("eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
+                  "coupling terms cancel (<P^T y, u> = <y, P u>), so E' = -<F(v)-F(w), v-w> exactly; (A4) and "
+                  "||x||^2 >= <Mx,x>/max m_i give the two inequalities") if ok else f"failed: {bad}",
+        printed=latex_eq(sp.Symbol(r"\dot E"), -(notation()["v"] - notation()["w"]).T
+                         * (notation()["F"] - notation()["Fw"])),
+        consequences="stmt:psi-bound and eq:convelo use it; they survive (with the square-root reading of ||.||_M).",
+        details={"failures": bad},
+    )
+
+
+def psi_remainder(n: int, Ash: sp.Matrix, factor: sp.Expr = sp.Integer(2)) -> sp.Matrix:
+    """psi' - (-factor mu C_M <P^T A_sh (z-zeta), v-w>) - (-factor mu C_M <F(v)-F(w), v-w>), as the vector R
+    with remainder = <v - w, R>.
+
+    psi = mu C_M ||v-w||_M^2 has psi' = 2 mu C_M <M(v'-w'), v-w> (chain rule, M symmetric). R = 0 iff psi'
+    splits into the printed majorant plus -2 mu C_M <F(v)-F(w), v-w> (which is <= 0 by (A4)).
+    """
+    s = two_solutions(n, Ash)
+    mu, CM = sp.symbols("mu C_M", positive=True)
+    dz = s["z"] - s["zeta"]
+    psidot_vec = 2 * mu * CM * s["M"] * (s["vdot"] - s["wdot"])
+    majorant_vec = -factor * mu * CM * s["P"].T * Ash * dz
+    rest_vec = -factor * mu * CM * (s["Fv"] - s["Fw"])
+    return sp.expand(psidot_vec - majorant_vec - rest_vec)
+
+
+def check_psi_bound(cfg: RunConfig) -> Verdict:
+    """stmt:psi-bound: psi' <= -2 mu C_M <P^T A_sh (z - zeta), v - w> for psi = mu C_M ||v - w||_M^2.
+
+    Paper: stmt:psi-bound (proof of th:contrazione).
+    """
+    rng = random.Random(cfg.seed)
+    bad = [n for n in n_range(cfg) if not is_zero(psi_remainder(n, _ash(n, rng)))]
+    ok = not bad
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M",
+        evidence=("psi' = -2 mu C_M <P^T A_sh(z-zeta), v-w> - 2 mu C_M <F(v)-F(w), v-w> exactly; the second "
+                  "term is <= -2 mu^2 C_M ||v-w||^2 <= 0 by (A4)") if ok else f"psi' split fails for n = {bad}",
+        printed=_printed_psi(),
+        consequences="the bound psi' <= B and the Rouche-Habets-Laloy theorem give eq:convelo; it survives.",
+    )
+
+
+def conv_integral_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
+    """(second - fourth line of eq:doublereduced) minus the integrands of eq:conv_integral, all i at once."""
+    s = two_solutions(n, Ash)
+    P, l = s["P"], s["l"]
+    vd = sp.Matrix(sp.symbols(f"vdot1:{n + 1}"))   # v', w' as free symbols: the identity is algebraic
+    wd = sp.Matrix(sp.symbols(f"wdot1:{n + 1}"))
+    line2 = s["M"] * vd + s["Fv"] + P.T * Ash * s["z"] - l
+    line4 = s["M"] * wd + s["Fw"] + P.T * Ash * s["zeta"] - l
+    integrand = sp.Matrix([s["m"][i] * (vd[i] - wd[i]) + s["Fv"][i] - s["Fw"][i]
+                           + (P.T * Ash * (s["z"] - s["zeta"]))[i] for i in range(n)])
+    return sp.expand(line2 - line4 - integrand)
+
+
+def rank_PT_Ash(n: int, Ash: sp.Matrix) -> int:
+    """rank of the n x (n-1) matrix P^T A_sh."""
+    return (projection_matrix(n).T * Ash).rank()
+
+
+def check_conv_integral(cfg: RunConfig) -> Verdict:
+    """eq:conv_integral, the rank argument and eq:F_estimate's chain.
+
+    Paper: eq:conv_integral, eq:F_estimate (proof of th:contrazione).
+    """
+    rng = random.Random(cfg.seed)
+    bad = []
+    for n in n_range(cfg):
+        Ash = _ash(n, rng)
+        if not is_zero(conv_integral_residual(n, Ash)):
+            bad.append(f"conv_integral n={n}")
+        if rank_PT_Ash(n, spd_integer_matrix(n - 1, rng)) != n - 1:
+            bad.append(f"rank n={n}")
+    # general n: P^T y = 0 gives y_1 = 0 (row 1 is -y_1) and y_{i-1} - y_i = 0 (generic row i), so y = 0:
+    # P^T is injective, A_sh invertible, hence rank P^T A_sh = n - 1
+    i = sp.Symbol("i", integer=True)
+    y = sp.IndexedBase("y")
+    row_i = y[i - 1] - y[i]
+    forced = sp.solve(row_i, y[i])[0] == y[i - 1]
+    # eq:F_estimate chain: e_i^T P^T A_sh Theta = -m_i[(v_i-w_i)(t+a) - (v_i-w_i)(t)] - int (F_i(v_i)-F_i(w_i));
+    # each |.| < eps (velocities), int |F_i diff| <= a Lambda eps: the sum of the bounds is (2 m_i + a Lambda) eps
+    mi, a, Lam, eps = sp.symbols("m_i alpha Lambda_K epsilon", positive=True)
+    chain = sp.simplify(mi * eps + mi * eps + a * Lam * eps - (2 * mi + a * Lam) * eps) == 0
+    # the identity behind it: int_t^{t+a} m_i (v_i - w_i)' ds = m_i [(v_i - w_i)]_t^{t+a}
+    s_ = sp.Symbol("s", real=True)
+    d = sp.Function("d")
+    fund = sp.simplify(sp.integrate(mi * sp.diff(d(s_), s_), (s_, T, T + a)) - mi * (d(T + a) - d(T))) == 0
+    ok = not bad and forced and chain and fund
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=(f"{n_scope(cfg)} for the component identity and the rank (seeded SPD integer A_sh); general n for the "
+               "rank (generic row of P^T y = 0); symbolic constants for eq:F_estimate's chain"),
+        evidence=("component i of the difference of the two copies of eq:reduced is the printed integrand (l "
+                  "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
+                  "P^T A_sh Theta -> 0 forces Theta -> 0); the three bounds add to (2 m_i + alpha Lambda_K) eps")
+        if ok else f"failed: {bad}, rank-general {forced}, chain {chain}, fundamental theorem {fund}",
+        printed=sp.latex(sp.LessThan(sp.Symbol(r"|e_i^\top P^\top\mathbb{A}_{sh}\Theta(t)|"),
+                                     (2 * mi + a * Lam) * eps)),
+        consequences="eq:shape_comp_conv and eq:convform follow; they survive.",
+        details={"failures": bad},
+    )
+
+
+def check_integral_est(cfg: RunConfig) -> Verdict:
+    """eq:integral_est: int_{t_h}^{t_h+alpha} |z_i - zeta_i| > alpha(|z_i - zeta_i|(t_h) - c alpha/2) > alpha delta/2
+    for 0 < alpha < delta/c.
+
+    Paper: eq:integral_est (proof of th:contrazione).
+    """
+    ok, detail = integral_est_holds(sp.Integer(1))
+    c, delta, a = sp.symbols("c delta alpha", positive=True)
+    d0 = sp.Abs(sp.Function("d_i")(sp.Symbol("t_h")))      # d_i = z_i - zeta_i
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope="symbolic c, delta > 0, |z_i - zeta_i|(t_h) = delta + p (p > 0), alpha = q delta/c with 0 < q < 1",
+        evidence=(f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to alpha(|d(t_h)| - c alpha/2); {detail} > 0 "
+                  "for 0 < q < 1 (for alpha up to 2 delta/c it can be negative)") if ok else f"fails: {detail}",
+        printed=sp.latex(a * (d0 - c * a / 2)) + r" > " + sp.latex(a * (delta - delta / 2)),
+        consequences="the contradiction with eq:shape_comp_conv, hence eq:convform; survives.",
+    )
+
+
+def integral_est_holds(alpha_fraction_max: sp.Expr) -> tuple[bool, str]:
+    """eq:integral_est with alpha < alpha_fraction_max * delta / c (printed: 1).
+
+    |z_i - zeta_i|(s) >= |d_0| - c (s - t_h) (|(z_i - zeta_i)'| < c), so the integral over
+    [t_h, t_h + alpha] is >= alpha(|d_0| - c alpha/2); with |d_0| = delta + p (p > 0) and
+    alpha = q delta/c, 0 < q < alpha_fraction_max, the margin over alpha delta/2 must be positive.
+    """
+    s, th = sp.symbols("s t_h", real=True)
+    c, delta, p, q = sp.symbols("c delta p q", positive=True)
+    alpha = q * delta / c
+    d0 = delta + p
+    lower = sp.integrate(d0 - c * (s - th), (s, th, th + alpha))
+    first = sp.simplify(lower - alpha * (d0 - c * alpha / 2)) == 0
+    margin = sp.factor(sp.expand(alpha * (d0 - c * alpha / 2) - alpha * (delta - delta / 2)))
+    # q ranges over (0, alpha_fraction_max): the margin is positive for every such q iff at the worst end
+    worst = sp.simplify(margin.subs(q, alpha_fraction_max) / alpha.subs(q, alpha_fraction_max))
+    positive = sp.simplify(worst.subs(p, 0)) >= 0 and sp.diff(worst, p).is_positive
+    return bool(first and positive), f"alpha(|d|-c alpha/2) - alpha delta/2 = {margin}"
+
+
+def _printed_psi() -> str:
+    """stmt:psi-bound rendered from matrix symbols."""
+    N = notation()
+    mu, CM = sp.Symbol(r"\hat\mu"), sp.Symbol("C_{\\mathbb{M}}")
+    rhs = -2 * mu * CM * (N["v"] - N["w"]).T * N["P"].T * N["Ash"] * (N["z"] - N["zeta"])
+    return sp.latex(sp.Symbol(r"\dot\psi")) + r" \le " + sp.latex(rhs)

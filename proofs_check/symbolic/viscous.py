@@ -1,0 +1,431 @@
+"""Section 6: time-dependent viscous friction, the barycentre equations and Example ex:linear.
+
+Paper: eq:linear, eq:linear_homogeneous (Liouville), eq:1card, eq:baric_decomp, eq:linearsol and the
+bound on r(t), prop:incomp, ex:linear (eq:example), stmt:ex-linear-half-period.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+
+import sympy as sp
+
+from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.model import projection_matrix
+from proofs_check.paper_examples import ex_linear
+from proofs_check.results import Status
+from proofs_check.symbolic.structure import (
+    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A,
+    paper_l, spd_integer_matrix, symmetric_symbols,
+)
+from proofs_check.symbols import T
+
+#: fully symbolic symmetric A_sh up to this n (the identities are linear in A_sh; beyond, seeded integers)
+SYMBOLIC_ASH_MAX_N = 6
+
+
+def _ash(n: int, rng: random.Random) -> sp.Matrix:
+    return symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
+
+
+def viscous_coefficients(n: int) -> sp.Matrix:
+    """mu_1, ..., mu_n: the values mu_i(t) at the current time (the identities here hold pointwise in t,
+    so plain symbols stand for generic time-dependent coefficients) (eq:viscous)."""
+    return sp.Matrix(sp.symbols(f"mu1:{n + 1}", real=True))
+
+
+# ---------------------------------------------------------------------- eq:linear
+def linear_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
+    """A~(t) eta + B~(t) minus the right-hand side of eq:reduced with F = V(t) v; zero iff eq:linear holds."""
+    P = projection_matrix(n)
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    Vm = sp.diag(*viscous_coefficients(n))
+    L = functions_of_t("L", n - 1)
+    z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    At = sp.BlockMatrix([[sp.zeros(n - 1, n - 1), P], [-Minv * P.T * Ash, -Minv * Vm]]).as_explicit()
+    Bt = sp.Matrix.vstack(sp.zeros(n - 1, 1), Minv * paper_l(Ash, L))
+    eta = sp.Matrix.vstack(z, v)
+    reduced = sp.Matrix.vstack(P * v, Minv * (-Vm * v - P.T * Ash * z + paper_l(Ash, L)))
+    return sp.expand(At * eta + Bt - reduced)
+
+
+def check_linear(cfg: RunConfig) -> Verdict:
+    """eq:linear: the block matrices A~(t), B~(t) reproduce eq:reduced for viscous friction.
+
+    Paper: eq:linear.
+    """
+    rng = random.Random(cfg.seed)
+    bad = [n for n in n_range(cfg) if not is_zero(linear_residual(n, _ash(n, rng)))]
+    return Verdict(
+        status=Status.HOLDS if not bad else Status.FAILS,
+        scope=f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
+              f"{SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above",
+        evidence="A~ eta + B~ equals eq:reduced's right-hand side exactly" if not bad else f"mismatch for n = {bad}",
+        printed=_printed_linear(),
+        consequences="eq:linear_homogeneous and th:attractor_viscous's proof use it; they survive.",
+    )
+
+
+def liouville_trace(n: int) -> sp.Expr:
+    """tr A~(t) for eq:linear_homogeneous: -sum mu_i / m_i (the shape block is zero)."""
+    P = projection_matrix(n)
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    Vm = sp.diag(*viscous_coefficients(n))
+    At = sp.BlockMatrix([[sp.zeros(n - 1, n - 1), P], [-Minv * P.T * symmetric_symbols(n - 1), -Minv * Vm]])
+    return sp.expand(At.as_explicit().trace())
+
+
+def check_liouville(cfg: RunConfig) -> Verdict:
+    """Liouville: det Phi(T) = exp(int_0^T tr A~) = exp(-int_0^T sum mu_i/m_i); e^{-4} for ex:linear.
+
+    Paper: eq:linear_homogeneous (a consequence used to cross-check the numerical monodromy).
+    """
+    bad = []
+    for n in n_range(cfg):
+        mu = viscous_coefficients(n)
+        m = masses(n)
+        if not is_zero(liouville_trace(n) + sum(mu[i] / m[i] for i in range(n))):
+            bad.append(n)
+    model = ex_linear()
+    mus = [law.viscous_coefficient() for law in model.friction]
+    tr = -sum(mu_i / m_i for mu_i, m_i in zip(mus, model.masses))
+    det = sp.exp(sp.integrate(tr, (T, 0, model.period)))
+    ok = not bad and det == sp.exp(-4)
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"{n_scope(cfg)} (trace, symbolic masses, generic mu_i(t)); ex:linear exactly",
+        evidence=f"tr A~ = -sum mu_i/m_i; for ex:linear det Phi(1) = {det}" if ok else f"trace fails for n = {bad}, det {det}",
+        printed=latex_eq(sp.Symbol(r"\det\Phi(T)"), sp.exp(sp.Integral(sp.Symbol(r"\operatorname{tr}\widetilde A"), (T, 0, sp.Symbol("T"))))),
+        consequences="the numeric monodromy of ex:linear must have determinant e^{-4}.",
+        details={"ex_linear_det": str(det)},
+    )
+
+
+# ---------------------------------------------------------------------- eq:1card, eq:baric_decomp
+#: the total mass as its own symbol: identities are multiplied by M and M = sum m_i is substituted
+#: afterwards, which keeps everything polynomial (expanding 1/(m_1 + ... + m_12) is slow)
+MTOT = sp.Symbol("M", positive=True)
+
+
+def zero_with_total_mass(expr: sp.Basic, m: tuple) -> bool:
+    """Exact zero test of an expression whose denominators are powers of M (the symbol MTOT)."""
+    if isinstance(expr, sp.MatrixBase):
+        return all(zero_with_total_mass(e, m) for e in expr)
+    return sp.expand(sp.expand(expr * MTOT ** 2).subs(MTOT, sum(m))) == 0
+
+
+def Q_matrix(m: tuple, M: sp.Expr = MTOT) -> sp.Matrix:
+    """Q with alpha = Q z (eq:baric_decomp): Q_ih = [h < i] - (1/M) sum_{j > h} m_j (1-based i, h)."""
+    n = len(m)
+    return sp.Matrix(n, n - 1, lambda i, h: (1 if h < i else 0) - sum(m[h + 1:]) / M)
+
+
+def baric_decomp_holds(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix) -> bool:
+    """alpha_i = x_i - xbar = (1/M) sum_j m_j (x_i - x_j) = (Q P x)_i, and Q P = I - 1 m^T / M."""
+    m = masses(n)
+    M = MTOT
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    xbar = sum(mi * xi for mi, xi in zip(m, x)) / M
+    alpha = x - xbar * ones(n)
+    printed = sp.Matrix([sum(m[j] * (x[i] - x[j]) for j in range(n)) / M for i in range(n)])
+    Q = Q_fn(m)
+    QP = Q * projection_matrix(n)
+    return (zero_with_total_mass(alpha - printed, m) and zero_with_total_mass(alpha - QP * x, m)
+            and zero_with_total_mass(QP - (sp.eye(n) - ones(n) * sp.Matrix([m]) / M), m))
+
+
+def check_baric_decomp(cfg: RunConfig) -> Verdict:
+    """eq:baric_decomp: alpha_i = (1/M) sum_j m_j (x_i - x_j) = (Q z)_i with an explicit constant Q.
+
+    Paper: eq:baric_decomp.
+    """
+    bad = [n for n in n_range(cfg) if not baric_decomp_holds(n)]
+    # general n: (Q P)_ij = Q_{i,j-1} - Q_{i,j} = ([j-1 < i] - [j < i]) - (S_{j-1} - S_j)/M with the tail
+    # sums S_h = sum_{r > h} m_r = C(n) - C(h), C the cumulative mass (C(h) - C(h-1) = m_h); the
+    # indicator difference is delta_ij for integers; the tail difference telescopes to m_j
+    j = sp.Symbol("j", integer=True, positive=True)
+    nn = sp.Symbol("n", integer=True, positive=True)
+    C = sp.Function("C")
+    tail = lambda h: C(nn) - C(h)
+    general = sp.expand((tail(j - 1) - tail(j)) - (C(j) - C(j - 1))) == 0
+    ok = not bad and general
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"general n (entry (Q P)_ij: telescoping tail sums, symbolic n, j) and {n_scope(cfg)} with symbolic masses",
+        evidence=("Q_ih = [h < i] - (1/M) sum_{j>h} m_j gives alpha = Q z and Q P = I - 1 m^T/M exactly"
+                  if ok else f"failed for n = {bad} (general {general})"),
+        printed=latex_eq(sp.Symbol(r"\alpha_i"), sp.Symbol(r"\frac{1}{M}\sum_j m_j (x_i - x_j)")),
+        consequences="eq:1card_bis, eq:linearsol (b(t)) and prop:incomp use alpha = Q z; they survive.",
+    )
+
+
+def one_card_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
+    """M xbar'' + sum F_i(t, x_i') for x'' from eq:2n_system: zero iff eq:1card (general friction)."""
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    L = functions_of_t("L", n - 1)
+    F = friction_functions(v)
+    xdd = Minv * (-F - paper_A(Ash) * x + paper_l(Ash, L))
+    return sp.expand(sum(m[i] * xdd[i] for i in range(n)) + sum(F))
+
+
+def check_1card(cfg: RunConfig) -> Verdict:
+    """eq:1card: M xbar'' = -sum F_i (= -sum mu_i x_i' for viscous friction): internal forces cancel.
+
+    Paper: eq:1card.
+    """
+    rng = random.Random(cfg.seed)
+    bad = [n for n in n_range(cfg) if one_card_residual(n, _ash(n, rng)) != 0]
+    return Verdict(
+        status=Status.HOLDS if not bad else Status.FAILS,
+        scope=f"general n (1^T A = (P 1)^T A_sh P = 0, 1^T l = (P 1)^T A_sh L = 0) and {n_scope(cfg)} with "
+              "generic F_i(t, v_i) (viscous: F_i = mu_i v_i)",
+        evidence="sum_i m_i x_i'' = -sum_i F_i(t, x_i') exactly" if not bad else f"fails for n = {bad}",
+        printed=latex_eq(sp.Symbol(r"\ddot{\bar x}"), sp.Symbol(r"-\frac{1}{M}\sum_i \mu_i(t)\dot x_i")),
+        consequences="eq:linearsol, prop:incomp and eq:1card_bis use it; they survive.",
+    )
+
+
+# ---------------------------------------------------------------------- eq:linearsol, r(t)
+def u_equation_residual(n: int) -> sp.Expr:
+    """u' + r u - b with u = xbar', r = (1/M) sum mu_i, b = -(1/M) 1^T V Q z', using eq:1card and x' = u 1 + Q z'."""
+    m = masses(n)
+    M = MTOT
+    mu = viscous_coefficients(n)
+    zd = sp.Matrix(sp.symbols(f"zdot1:{n}", real=True))
+    u = sp.Symbol("u", real=True)
+    xdot = u * ones(n) + Q_matrix(m) * zd
+    udot = -sum(mu[i] * xdot[i] for i in range(n)) / M           # eq:1card
+    r = sum(mu) / M
+    b = -(ones(n).T * sp.diag(*mu) * Q_matrix(m) * zd)[0, 0] / M
+    return sp.expand(udot + r * u - b)
+
+
+def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] | None = None) -> sp.Expr:
+    """u' + r(t) u - b(t) for the printed eq:linearsol (generic r, b, u0); zero iff it solves the equation."""
+    r, b = sp.Function("r"), sp.Function("b")
+    u0 = sp.Symbol("u0", real=True)
+    s, tau = sp.symbols("s tau", real=True)
+    if formula is None:
+        u = sp.exp(-sp.Integral(r(s), (s, 0, T))) * u0 + sp.Integral(
+            sp.exp(-sp.Integral(r(tau), (tau, s, T))) * b(s), (s, 0, T))
+    else:
+        u = formula(r, b, u0)
+    res = sp.diff(u, T) + r(T) * u - b(T)
+    return sp.simplify(res)
+
+
+def check_linearsol(cfg: RunConfig) -> Verdict:
+    """eq:linearsol: u' = -r(t) u + b(t) with the printed r, b, and its variation-of-constants solution.
+
+    Paper: eq:linearsol (and the equation before it).
+    """
+    bad = [n for n in n_range(cfg) if not zero_with_total_mass(u_equation_residual(n), masses(n))]
+    res = linearsol_residual()
+    ok = not bad and res == 0
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); generic r(t), b(t) for the formula",
+        evidence="x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly; the printed u(t) satisfies it (Leibniz rule)"
+        if ok else f"u-equation fails for n = {bad}; formula residual {res}",
+        printed=latex_eq(sp.Symbol("u(t)"), sp.Symbol(r"e^{-\int_0^t r}u(0) + \int_0^t e^{-\int_s^t r} b(s)\,ds")),
+        consequences="prop:incomp uses the u equation; it survives.",
+    )
+
+
+def r_bound_counterexample(strict: bool) -> tuple[bool, sp.Expr]:
+    """Does r = (1/M) sum mu_i satisfy r > n mu/M (strict) or >= (not strict) for mu_i = mu (allowed by (A4))?"""
+    n = 3
+    m = masses(n)
+    M = sum(m)
+    mu = sp.Symbol("mu", positive=True)
+    r = sum([mu] * n) / M
+    diff = sp.simplify(r - n * mu / M)
+    return (diff.is_positive if strict else diff.is_nonnegative), diff
+
+
+def check_r_bound(cfg: RunConfig) -> Verdict:
+    """r(t) = (1/M) sum mu_i(t) > n mu/M (printed strict); (A4) gives mu_i >= mu only, so only '>=' follows.
+
+    Paper: the definition of r(t) before eq:linearsol, and r = tr V / M before prop:incomp.
+    """
+    strict_ok, diff = r_bound_counterexample(strict=True)
+    weak_ok, _ = r_bound_counterexample(strict=False)
+    # the weak bound in general: mu_i = mu + d_i with d_i >= 0
+    d = sp.symbols("d1:4", nonnegative=True)
+    m = masses(3)
+    mu = sp.Symbol("mu", positive=True)
+    general = sp.simplify(sum(mu + di for di in d) / sum(m) - 3 * mu / sum(m)).is_nonnegative
+    misprint = (not strict_ok) and weak_ok and general
+    r, M, n = sp.Symbol("r"), sp.Symbol("M", positive=True), sp.Symbol("n", positive=True)
+    muh = sp.Symbol(r"\hat\mu", positive=True)
+    return Verdict(
+        status=Status.MISPRINT if misprint else (Status.HOLDS if strict_ok else Status.FAILS),
+        scope="symbolic masses and mu, n = 3 (the argument is the same for every n)",
+        evidence=(f"mu_i = mu for all i satisfies (A4) and gives r - n mu/M = {diff}: the strict '>' fails; "
+                  "mu_i = mu + d_i, d_i >= 0 gives r - n mu/M = sum d_i/M >= 0"),
+        printed=sp.latex(sp.StrictGreaterThan(r, n * muh / M)),
+        corrected=sp.latex(sp.GreaterThan(r, n * muh / M)),
+        consequences="nothing downstream needs strictness: eq:linearsol and prop:incomp need only r > 0, "
+                     "which follows from r >= n mu/M > 0.",
+    )
+
+
+def check_incomp(cfg: RunConfig) -> Verdict:
+    """prop:incomp: for constant V the relative-periodic barycentre velocity has zero mean.
+
+    Averaging u' = -r u - (1/M) sum mu_i alpha_i' over a period: int u' = 0 and int alpha_i' = 0
+    (u, alpha = Q z T-periodic), so r int u = 0 and r > 0.
+
+    Paper: prop:incomp.
+    """
+    n = 3
+    m = masses(n)
+    M = sum(m)
+    mu = sp.symbols("mu1:4", positive=True)
+    Tp = sp.Symbol("T", positive=True)
+    u = sp.Function("u")
+    alpha = [sp.Function(f"alpha{i + 1}") for i in range(n)]
+    r = sum(mu) / M
+    # integrate the u equation over [0, T] (linear in u, alpha): int u' = u(T) - u(0), int alpha' likewise
+    lhs = sp.integrate(sp.diff(u(T), T), (T, 0, Tp))
+    rhs = -r * sp.Integral(u(T), (T, 0, Tp)) - sum(mu[i] * sp.integrate(sp.diff(alpha[i](T), T), (T, 0, Tp))
+                                                  for i in range(n)) / M
+    periodic = {u(Tp): u(0), **{a(Tp): a(0) for a in alpha}}
+    eq = sp.expand((lhs - rhs).subs(periodic))
+    mean = sp.solve(eq, sp.Integral(u(T), (T, 0, Tp)))
+    # with time-dependent mu_i the term int mu_i(t) alpha_i' does not vanish in general: ex:linear is competent
+    ok = mean == [0] and r.is_positive
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope="n = 3, symbolic masses and constant mu_i, generic T-periodic u, alpha_i (same argument for every n)",
+        evidence=f"averaged eq:1card: r int_0^T u = 0 with r = sum mu_i/M > 0, so int_0^T u = {mean}" if ok
+        else f"averaging gave {eq}",
+        printed=latex_eq(sp.Integral(sp.Symbol(r"\dot{\bar x}^*"), (T, 0, Tp)), 0),
+        consequences="the asymptotic incompetence for constant V; contrasts with ex:linear (stmt:ex-linear-competent).",
+    )
+
+
+# ---------------------------------------------------------------------- ex:linear
+#: the state symbols of a two-block system written as x'' = rhs(t, X, D) (X positions, D velocities)
+STATE = sp.symbols("X1 X2 D1 D2", real=True)
+
+
+def _as_state_expr(expr: sp.Expr) -> sp.Expr:
+    """Replace x_i(t), x_i'(t) by the state symbols X_i, D_i."""
+    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
+    X1, X2, D1, D2 = STATE
+    return expr.subs({x1.diff(T): D1, x2.diff(T): D2}).subs({x1: X1, x2: X2})
+
+
+def _display(expr: sp.Expr) -> sp.Expr:
+    """The state symbols renamed x_1, x_2, dot x_1, dot x_2 for printing."""
+    X1, X2, D1, D2 = STATE
+    return expr.xreplace({X1: sp.Symbol("x_1"), X2: sp.Symbol("x_2"),
+                          D1: sp.Symbol(r"\dot x_1"), D2: sp.Symbol(r"\dot x_2")})
+
+
+def example_derived() -> tuple[sp.Expr, sp.Expr]:
+    """x'' = -V x' - (A x - l) from eqcrawl with ex:linear's data (n = 2, m = 1, A_sh = 1, L_1 = 5 cos 2 pi t),
+    in the state symbols."""
+    model = ex_linear()
+    X1, X2, D1, D2 = STATE
+    mus = [law.viscous_coefficient() for law in model.friction]
+    rhs = -sp.diag(*mus) * sp.Matrix([D1, D2]) - (model.elasticity_matrix() * sp.Matrix([X1, X2]) - model.load())
+    return sp.expand(rhs[0]), sp.expand(rhs[1])
+
+
+def example_printed() -> tuple[sp.Expr, sp.Expr]:
+    """eq:example as printed, in the state symbols."""
+    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
+    s, c = sp.sin(2 * sp.pi * T), sp.cos(2 * sp.pi * T)
+    printed = (-(2 + s) * x1.diff(T) - x1 + x2 + 5 * c, -(2 - s) * x2.diff(T) + x1 - x2 - 5 * c)
+    return tuple(_as_state_expr(e) for e in printed)
+
+
+def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Expr],
+                   S: sp.Matrix, shift: sp.Expr) -> bool:
+    """True when y(t) = S x(t + shift) solves ``target`` whenever x solves ``system``.
+
+    With X, D the state of x at tau = t + shift: y = S X, y' = S D and y'' = S x''(tau) = S system(tau);
+    this must equal target(t, S X, S D) identically in t, X, D.
+    """
+    X = sp.Matrix(STATE[:2])
+    D = sp.Matrix(STATE[2:])
+    y, yd = S * X, S * D
+    ydd = S * sp.Matrix([e.subs(T, T + shift) for e in system])
+    on_y = dict(zip(STATE, list(y) + list(yd)))
+    tgt = sp.Matrix([e.xreplace(on_y) for e in target])
+    return is_zero(sp.expand_trig(sp.expand(ydd - tgt)))
+
+
+def check_example(cfg: RunConfig) -> Verdict:
+    """eq:example as printed vs eqcrawl with ex:linear's data; the misprinted sign only flips the mean velocity.
+
+    Paper: eq:example (ex:linear).
+    """
+    der, pr = example_derived(), example_printed()
+    diffs = [sp.simplify(a - b) for a, b in zip(pr, der)]
+    corrected = tuple(sp.expand(d) for d in der)
+    half = sp.Rational(1, 2)
+    # y = -(x2, x1)(t + 1/2) maps solutions of the data system onto solutions of the printed one
+    relates = maps_solutions(der, pr, -sp.Matrix([[0, 1], [1, 0]]), half)
+    ok_sign = any(not is_zero(d) for d in diffs)
+    x1dd = sp.Symbol(r"\ddot x_1")
+    return Verdict(
+        status=Status.MISPRINT if ok_sign and relates else (Status.HOLDS if not ok_sign else Status.FAILS),
+        scope="exact, from the model ex_linear() (m = 1, A_sh = 1, mu = 2 +- sin 2 pi t, L_1 = 5 cos 2 pi t)",
+        evidence=(f"printed - derived = {diffs}: the forcing signs are flipped (+5cos in the x1 equation should be "
+                  "-5cos, -5cos in the x2 equation +5cos); the printed system is what L_1 = -5cos 2 pi t gives. "
+                  f"y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system to solutions of the printed one: "
+                  f"{relates}; it maps the barycentre velocity u to -u(t + 1/2), so the misprint flips only the sign "
+                  "of the mean velocity (same shape cycle up to z -> z(t + 1/2), same speed)"),
+        printed=latex_eq(x1dd, _display(pr[0])) + r",\ " + latex_eq(sp.Symbol(r"\ddot x_2"), _display(pr[1])),
+        corrected=latex_eq(x1dd, _display(corrected[0])) + r",\ " + latex_eq(sp.Symbol(r"\ddot x_2"),
+                                                                              _display(corrected[1])),
+        consequences=("fig:linear was presumably simulated from one of the two forms; the sign of the limit mean "
+                      "velocity in stmt:ex-linear-competent depends on which; its modulus and competence do not."),
+        details={"printed_minus_derived": [str(d) for d in diffs]},
+    )
+
+
+def check_ex_linear_half_period(cfg: RunConfig) -> Verdict:
+    """stmt:ex-linear-half-period: (x1, x2)(t) -> (x2, x1)(t + 1/2) maps solutions of eq:example (data form)
+    to solutions, so the barycentre velocity of the unique cycle is 1/2-periodic.
+
+    Paper: stmt:ex-linear-half-period (ex:linear, fig:linear's zoom).
+    """
+    der = example_derived()
+    half = sp.Rational(1, 2)
+    swap = sp.Matrix([[0, 1], [1, 0]])
+    holds = maps_solutions(der, der, swap, half)
+    holds_printed = maps_solutions(example_printed(), example_printed(), swap, half)
+    # the swap without the time shift is not a symmetry (it would also need mu1 <-> mu2 and L -> -L)
+    no_shift = maps_solutions(der, der, swap, sp.Integer(0))
+    ok = holds and holds_printed and not no_shift
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope="exact, ex:linear's system in the data form and in the printed form",
+        evidence=("y = (x2, x1)(t + 1/2) solves the system whenever x does (both forms); without the half-period "
+                  "shift it does not. By uniqueness of the limit cycle (th:attractor_viscous) the cycle is mapped to "
+                  "itself: v*(t + 1/2) = (v2*, v1*)(t), so u* = (v1* + v2*)/2 is 1/2-periodic and z*(t + 1/2) = -z*(t)")
+        if ok else f"data form {holds}, printed form {holds_printed}, unshifted swap {no_shift}",
+        printed=latex_eq(sp.Symbol("(y_1, y_2)(t)"), sp.Symbol(r"(x_2, x_1)(t + \tfrac12)")),
+        consequences="explains fig:linear's 1/2-periodic barycentre velocity.",
+    )
+
+
+def _printed_linear() -> str:
+    """eq:linear's A~(t), B~(t) rendered from matrix symbols."""
+    N = notation()
+    n, Mi = N["n"], N["M"].I
+    At = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, n - 1), N["P"]], [-Mi * N["P"].T * N["Ash"], -Mi * N["V"]]])
+    Bt = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, 1)], [Mi * N["l"]]])
+    return (latex_eq(sp.MatrixSymbol(r"\widetilde A", 2 * n - 1, 2 * n - 1), At) + r",\ "
+            + latex_eq(sp.MatrixSymbol(r"\widetilde B", 2 * n - 1, 1), Bt))

@@ -1,0 +1,54 @@
+"""build_pdf: compiles, is reproducible, and turns a missing pdflatex or a LaTeX error into one clear
+MasseraCheckError (the CLI prints it as one line)."""
+
+from __future__ import annotations
+
+import pathlib
+import shutil
+
+import pytest
+
+from proofs_check.errors import MasseraCheckError
+from verify import pdf
+from verify.pdf import build_pdf
+
+needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None,
+                                    reason="pdflatex not installed (CI installs texlive-latex-base/recommended/extra)")
+
+MINIMAL = "\\documentclass{article}\n\\begin{document}\nHello, $x^2$.\n\\end{document}\n"
+
+
+def test_missing_pdflatex_names_the_packages(tmp_path: pathlib.Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    tex = tmp_path / "report.tex"
+    tex.write_text(MINIMAL, encoding="ascii")
+    monkeypatch.setattr(pdf.shutil, "which", lambda name: None)
+    with pytest.raises(MasseraCheckError) as err:
+        build_pdf(tex)
+    assert "pdflatex not found" in str(err.value)
+    assert "apt-get install texlive-latex-base texlive-latex-recommended texlive-latex-extra" in err.value.one_line()
+
+
+@needs_pdflatex
+def test_missing_tex_file(tmp_path: pathlib.Path) -> None:
+    with pytest.raises(MasseraCheckError, match="no such LaTeX file"):
+        build_pdf(tmp_path / "absent.tex")
+
+
+@needs_pdflatex
+def test_builds_reproducibly(tmp_path: pathlib.Path) -> None:
+    tex = tmp_path / "report.tex"
+    tex.write_text(MINIMAL, encoding="ascii")
+    first = build_pdf(tex).read_bytes()
+    second = build_pdf(tex).read_bytes()
+    assert first.startswith(b"%PDF")
+    assert first == second, "two builds of one .tex differ (a timestamp in the PDF?)"
+
+
+@needs_pdflatex
+def test_latex_error_reports_the_first_error_line(tmp_path: pathlib.Path) -> None:
+    tex = tmp_path / "report.tex"
+    tex.write_text(MINIMAL.replace("Hello", "\\undefinedmacro Hello"), encoding="ascii")
+    with pytest.raises(MasseraCheckError) as err:
+        build_pdf(tex)
+    assert "Undefined control sequence" in str(err.value) and "l.3" in str(err.value)
+    assert "report.log" in err.value.fix

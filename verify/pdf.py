@@ -1,0 +1,65 @@
+"""reports/report.pdf: report.tex compiled with pdflatex (the one module here that runs a program).
+
+Two passes (the second resolves the longtable widths and hyperref targets), in the .tex's directory
+so the relative figure paths resolve, with ``SOURCE_DATE_EPOCH`` fixed so the PDF carries no build
+time. A LaTeX error raises :class:`MasseraCheckError` with the log's first error line.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import shutil
+import subprocess
+
+from proofs_check.errors import MasseraCheckError
+
+#: seconds one pdflatex pass may take: the report compiles in ~2 s; a hang (a missing file prompt
+#: despite nonstopmode, a runaway macro) must not block the CLI
+PDFLATEX_TIMEOUT = 120
+#: the install command named when pdflatex is missing (the packages the report's preamble needs)
+INSTALL_HINT = "install it: apt-get install texlive-latex-base texlive-latex-recommended texlive-latex-extra"
+#: the date written into the PDF (1980-01-01, the ZIP epoch): fixed, so two builds are identical
+SOURCE_DATE_EPOCH = "315532800"
+
+
+def _first_error(log: str) -> str:
+    """The first error of a pdflatex log: a ``! ...`` line (with the ``l.<n>`` line that follows)."""
+    lines = log.splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("!"):
+            where = next((ln.split(" ", 1)[0] for ln in lines[i + 1:i + 12] if ln.startswith("l.")), "")
+            return f"{line[1:].strip()} ({where})" if where else line[1:].strip()
+    return "no error line in the log"
+
+
+def build_pdf(tex_path: pathlib.Path) -> pathlib.Path:
+    """Compile ``tex_path`` with pdflatex (two passes) and return the path of the PDF beside it.
+
+    Raises MasseraCheckError when pdflatex is missing (naming the packages to install), times out,
+    or reports a LaTeX error (with the first error line of the log).
+    """
+    tex_path = pathlib.Path(tex_path)
+    exe = shutil.which("pdflatex")
+    if exe is None:
+        raise MasseraCheckError("pdflatex not found on PATH: cannot build the PDF report", fix=INSTALL_HINT)
+    if not tex_path.is_file():
+        raise MasseraCheckError(f"{tex_path}: no such LaTeX file", fix="render the report first ('verify report')")
+    workdir = tex_path.resolve().parent
+    cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", tex_path.name]
+    env = dict(os.environ, SOURCE_DATE_EPOCH=SOURCE_DATE_EPOCH, FORCE_SOURCE_DATE="1")
+    log_path = workdir / (tex_path.stem + ".log")
+    for _pass in range(2):
+        try:
+            proc = subprocess.run(cmd, cwd=workdir, env=env, stdin=subprocess.DEVNULL, capture_output=True,
+                                  timeout=PDFLATEX_TIMEOUT, check=False)
+        except subprocess.TimeoutExpired:
+            raise MasseraCheckError(f"pdflatex did not finish {tex_path.name} within {PDFLATEX_TIMEOUT} s",
+                                    fix=f"see {log_path}") from None
+        if proc.returncode != 0:
+            log = log_path.read_text(encoding="latin-1") if log_path.is_file() else proc.stdout.decode("latin-1")
+            raise MasseraCheckError(f"pdflatex failed on {tex_path.name}: {_first_error(log)}",
+                                    fix=f"see {log_path}")
+    pdf = workdir / (tex_path.stem + ".pdf")
+    assert pdf.is_file(), f"pdflatex succeeded but wrote no {pdf}"
+    return pdf
