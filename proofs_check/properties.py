@@ -349,11 +349,12 @@ def check_prop_incomp(cfg: RunConfig) -> Verdict:
 
 
 # ----------------------------------------------------------------------------- th:glob_existence
-def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float) -> float:
+def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float, *, load_sign: float = 1.0) -> float:
     """The defect of the appendix's energy identity along a solution of eqcrawl, relative to its size.
 
     1/2|x'|_M^2 + 1/2<Ax, x> + int <F, x'> = C_0 + int <l, x'>, with both integrals carried as extra
-    ODE components so that they are integrated to the solver's tolerance.
+    ODE components so that they are integrated to the solver's tolerance. ``load_sign = -1`` tests
+    the identity with the sign of int <l, x'> flipped (an altered statement, for tests).
     """
     n = model.n
 
@@ -373,7 +374,7 @@ def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float) ->
 
     Y = res.y[:, -1]
     lhs = energy(Y[: 2 * n]) + Y[2 * n]
-    rhs_val = energy(y0) + Y[2 * n + 1]
+    rhs_val = energy(y0) + load_sign * Y[2 * n + 1]
     return abs(lhs - rhs_val) / (1 + abs(lhs) + abs(rhs_val))
 
 

@@ -49,6 +49,32 @@ class Kind(str, enum.Enum):
 _SEVERITY = {Status.FAILS: 4, Status.MISPRINT: 3, Status.GAP: 2, Status.HOLDS: 1, Status.UNDETERMINED: 0}
 
 
+def json_value(value: Any) -> Any:
+    """``value`` with sympy and numpy numbers made plain Python (details must serialise as JSON).
+
+    sympy integers become int, other sympy numbers float, other sympy objects their string; numpy
+    scalars and arrays become Python numbers and lists; containers are converted recursively.
+    """
+    import numpy as np
+    import sympy as sp
+
+    if isinstance(value, dict):
+        return {str(k): json_value(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_value(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return json_value(value.tolist())
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, sp.Basic):
+        if value.is_Integer:
+            return int(value)
+        if value.is_Number:
+            return float(value)
+        return str(value)
+    return value
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """What one check found.
@@ -73,6 +99,7 @@ class CheckResult:
         assert self.scope and self.evidence, "a check must state its scope and its evidence"
         if self.status is Status.MISPRINT:
             assert self.corrected, "a misprint must carry the corrected statement"
+        object.__setattr__(self, "details", json_value(self.details))
 
     @property
     def passed(self) -> bool:

@@ -66,7 +66,10 @@ def build_parser() -> argparse.ArgumentParser:
                      formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common])
     parser.add_argument("--out", type=Path, default=Path("reports"), help="report directory (default: reports)")
     parser.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
-    parser.add_argument("--pdf", action="store_true", help="also compile reports/report.pdf with pdflatex")
+    pdf = parser.add_mutually_exclusive_group()
+    pdf.add_argument("--pdf", action="store_true", help="require reports/report.pdf (an error without pdflatex); "
+                     "by default it is compiled when pdflatex is installed")
+    pdf.add_argument("--no-pdf", action="store_true", help="do not compile reports/report.pdf")
     parser.add_argument("--no-figures", action="store_true", help="do not draw the figures")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
 
@@ -145,6 +148,10 @@ def main(argv: list[str] | None = None) -> int:
     except _CheckCrash as crash:
         sys.stderr.write(crash.text)
         sys.stderr.write(f"verify: a check crashed in claim {crash.claim_id}: this is a bug in massera-check\n")
+        return ExitCode.CRASH
+    except Exception:  # noqa: BLE001 - anything else is a bug too: show it, exit 3
+        sys.stderr.write(traceback.format_exc())
+        sys.stderr.write("verify: internal error: this is a bug in massera-check\n")
         return ExitCode.CRASH
 
 
@@ -246,7 +253,13 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
 
     results = _run_selected(_select([]), cfg, args.quiet)
     print(format_table(results))
-    written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=args.pdf)
+    import shutil
+
+    pdf = args.pdf or (not args.no_pdf and shutil.which("pdflatex") is not None)
+    if not pdf and not args.no_pdf:
+        sys.stderr.write("note: pdflatex not found, reports/report.pdf not built (install: apt-get install "
+                         "texlive-latex-base texlive-latex-recommended texlive-latex-extra)\n")
+    written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf)
     for path in written:
         sys.stderr.write(f"wrote {path}\n")
     return _strict_code(results, args.strict)

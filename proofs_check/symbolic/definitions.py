@@ -92,8 +92,10 @@ def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
                    printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)))
 
 
-def displacement_residual(n: int) -> sp.Matrix:
+def displacement_residual(n: int, sign: int = 1) -> sp.Matrix:
     """Equation of motion in actual positions y = xi + x minus that in displacements x with L_i - (xi_{i+1} - xi_i).
+
+    ``sign = -1`` embeds the reference shape with the wrong sign (an altered statement, for tests).
 
     Paper: rem:displacement.
     """
@@ -105,7 +107,7 @@ def displacement_residual(n: int) -> sp.Matrix:
     Ash = sp.diag(*a)
     y = xi + x
     force_actual = P.T * Ash * (P * y - Lact)
-    force_displ = P.T * Ash * (P * x - (Lact - P * xi))
+    force_displ = P.T * Ash * (P * x - (Lact - sign * P * xi))
     return sp.expand(force_actual - force_displ)
 
 
@@ -132,3 +134,30 @@ def check_initialvalue(cfg: RunConfig) -> Verdict:
     return Verdict(Status.HOLDS if ok and general else Status.FAILS, "general n and " + n_scope(cfg),
                    "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
                    printed=sp.latex(sp.Eq((nn - 1) + nn, 2 * nn - 1)))
+
+
+def check_norm_Ash(cfg: RunConfig) -> Verdict:
+    """hyp:A5: ||.||_{A_sh} := <A_sh ., .> (printed, no square root) and E = 1/2 ||z - L||^2_{A_sh}.
+
+    Read literally, E would be 1/2 <A_sh(z-L), z-L>^2, a quartic whose gradient is not eq:Aenergy's
+    A x - l; with the square root, E = 1/2 <A_sh(z-L), z-L> and eq:Aenergy holds. The same norm test
+    as stmt:norm-M (homogeneity fails for the quadratic form) applies to any SPD weight.
+
+    Paper: hyp:A5, eq:Aenergy, stmt:norm-M.
+    """
+    from proofs_check.symbolic import structure as st
+
+    printed_fail = st.norm_axioms_counterexample(st.quadratic_form)
+    squared = lambda x, Ash, L: sp.Rational(1, 2) * st.quadratic_form(Ash, projection_matrix(len(x)) * x - L) ** 2  # noqa: E731
+    literal_ok = st.gradient_matches(2, st.paper_A, st.paper_l, energy_fn=squared)
+    root_ok = st.gradient_matches(2, st.paper_A, st.paper_l)
+    status = Status.MISPRINT if printed_fail and not literal_ok and root_ok else (
+        Status.HOLDS if not printed_fail else Status.FAILS)
+    x = sp.Symbol(r"\langle \mathbb{A}_{sh} x, x\rangle")
+    return Verdict(status, "n = 2 with a general symmetric A_sh; the norm axioms on an SPD weight",
+                   f"the quadratic form <A_sh x, x> violates {printed_fail}; with the literal reading E = 1/2 "
+                   f"<A_sh(z-L), z-L>^2 the gradient is A x - l: {literal_ok}; with the square-root norm: {root_ok}",
+                   printed=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{A}_{sh}}"), x),
+                   corrected=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{A}_{sh}}"), sp.sqrt(x)),
+                   consequences="eq:Aenergy, eq:defE and eq:Vcoerc use the square-root reading and hold with it; "
+                                "(A5) itself is otherwise as printed (A_sh SPD, L T-periodic and bounded).")
