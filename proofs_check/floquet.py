@@ -2,7 +2,7 @@
 
 Every monodromy is checked against Liouville's formula det Phi(T) = exp(int_0^T tr A~(t) dt), with
 tr A~ = -sum_i F_i,v(t, v_i)/m_i integrated alongside the variational equations; a mismatch beyond
-LIOUVILLE_ATOL (in log|det|) raises IntegrationError, so no multiplier from an inaccurate monodromy
+liouville_tolerance (in log|det|) raises IntegrationError, so no multiplier from an inaccurate monodromy
 is ever reported. For long chains the dense monodromy is out of reach: the spectral radius is then
 estimated by Arnoldi iteration (ARPACK) on the matrix-free action w -> Phi(T) w, one period of the
 variational equations per product, and reported as an estimate with its residual.
@@ -19,7 +19,7 @@ import numpy as np
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
 from proofs_check.periodic import PeriodicOrbit
-from proofs_check.simulate import LIOUVILLE_ATOL, integrate_variational
+from proofs_check.simulate import integrate_variational, liouville_tolerance
 
 #: Arnoldi steps (monodromy products) of the matrix-free spectral radius estimate for long chains
 ARNOLDI_STEPS = 12
@@ -36,7 +36,7 @@ class Liouville:
 
     def to_dict(self) -> dict:
         return {"log_abs_det": self.log_det, "trace_integral": self.trace_integral,
-                "discrepancy": self.discrepancy, "tolerance": LIOUVILLE_ATOL, "ok": self.ok}
+                "discrepancy": self.discrepancy, "tolerance": liouville_tolerance(self.trace_integral), "ok": self.ok}
 
 
 @dataclass(frozen=True)
@@ -55,10 +55,11 @@ def liouville_check(monodromy: np.ndarray, trace_integral: float, *, what: str =
     """Compare log|det Phi| with int tr A~; raise IntegrationError when they disagree."""
     sign, logdet = np.linalg.slogdet(monodromy)
     disc = abs(float(logdet) - trace_integral)
-    ok = bool(sign != 0 and disc <= LIOUVILLE_ATOL)
+    tol = liouville_tolerance(trace_integral)
+    ok = bool(sign != 0 and disc <= tol)
     if not ok:
         raise IntegrationError(f"{what}: Liouville's formula fails, log|det Phi(T)| = {logdet:.12g} but "
-                               f"int_0^T tr A~ = {trace_integral:.12g} (difference {disc:.3g} > {LIOUVILLE_ATOL:g})",
+                               f"int_0^T tr A~ = {trace_integral:.12g} (difference {disc:.3g} > {tol:.3g})",
                                fix="the monodromy is inaccurate: tighten the integration tolerance")
     return Liouville(float(logdet), trace_integral, disc, ok)
 

@@ -22,7 +22,7 @@ from scipy.integrate import quad
 from proofs_check.claims.registry import RunConfig, Verdict
 from proofs_check.errors import IntegrationError
 from proofs_check.floquet import floquet, full_floquet
-from proofs_check.friction import FrictionLaw, linear_cubic, saturating, smooth_dry, viscous
+from proofs_check.friction import FrictionLaw, directional, linear_cubic, saturating, smooth_dry, viscous
 from proofs_check.gait import convergence, cycle_initial_full, gait
 from proofs_check.model import CrawlerModel, apply_P
 from proofs_check.paper_examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K,
@@ -70,6 +70,17 @@ def constant_viscous(n: int = 3) -> CrawlerModel:
                         masses=tuple(sp.Integer(1 + (j % 2)) for j in range(n)), stiffness=sp.Integer(3),
                         friction=tuple(viscous(mu) for mu in mus),
                         rest_length_template=sp.Rational(1, 2) * sp.cos(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
+
+
+def directional_chain(n: int = 4) -> CrawlerModel:
+    """models/directional-four-block.toml in code: friction 2v forward, 4v backward, a peristaltic wave.
+
+    Constant coefficients, yet competent: the law is not viscous (eq:viscous fails), so prop:incomp
+    does not apply.
+    """
+    return CrawlerModel(name=f"directional-{n}-block", period=sp.Integer(1), masses=(sp.Integer(1),) * n,
+                        stiffness=sp.Integer(10), friction=(directional(2, 4),) * n,
+                        rest_length_template=sp.Rational(1, 5) * sp.sin(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
 
 
 def ex_linear_printed() -> CrawlerModel:

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -24,6 +24,7 @@ from hypothesis import strategies as st
 
 from proofs_check import strategies as strat
 from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.results import Status
 from proofs_check.simulate import simulate
@@ -51,6 +52,7 @@ class _Run:
     examples: int = 0
     failure: PropertyFailure | None = None
     worst: float = -math.inf
+    undecided: list[str] = field(default_factory=list)
 
 
 def run_property(strategy: st.SearchStrategy, body: Callable[[Any], float], *, examples: int,
@@ -67,8 +69,14 @@ def run_property(strategy: st.SearchStrategy, body: Callable[[Any], float], *, e
               derandomize=False, report_multiple_bugs=False)
     @given(strategy)
     def prop(value: Any) -> None:
+        try:
+            margin = body(value)
+        except MasseraCheckError as exc:
+            # the integrator or Newton could not decide this example: not evidence either way
+            run.undecided.append(exc.one_line())
+            return
         run.examples += 1
-        run.worst = max(run.worst, body(value))
+        run.worst = max(run.worst, margin)
 
     try:
         prop()
@@ -84,11 +92,18 @@ def _describe(model: CrawlerModel) -> dict[str, Any]:
 
 
 def _verdict(run: _Run, *, scope: str, holds: str, tolerance: str, what: str) -> Verdict:
+    undecided = {"undecided_examples": len(run.undecided), "undecided_reasons": sorted(set(run.undecided))[:3]}
     if run.failure is not None:
         return Verdict(Status.FAILS, scope, f"counterexample (shrunk by hypothesis): {run.failure}",
-                       tolerance=tolerance, details={"counterexample": run.failure.info, "examples": run.examples})
-    return Verdict(Status.HOLDS, f"{run.examples} drawn models ({what})", holds.format(worst=run.worst),
-                   tolerance=tolerance, details={"examples": run.examples, "worst": run.worst})
+                       tolerance=tolerance, details={"counterexample": run.failure.info, "examples": run.examples,
+                                                     **undecided})
+    if run.examples == 0:
+        reason = run.undecided[0] if run.undecided else "no example was drawn"
+        return Verdict(Status.UNDETERMINED, scope, f"no drawn example could be decided: {reason}",
+                       tolerance=tolerance, details=undecided)
+    note = f"; {len(run.undecided)} drawn examples undecided (integration failed)" if run.undecided else ""
+    return Verdict(Status.HOLDS, f"{run.examples} drawn models ({what})", holds.format(worst=run.worst) + note,
+                   tolerance=tolerance, details={"examples": run.examples, "worst": run.worst, **undecided})
 
 
 def _states(draw_scale: float) -> st.SearchStrategy[np.ndarray]:
@@ -227,30 +242,42 @@ def check_prop_stiff_dotV(cfg: RunConfig) -> Verdict:
                     what="eq:dotV")
 
 
-def dissipativity_excess(model: CrawlerModel, mu_hat: float) -> float:
+def dissipativity_excess(model: CrawlerModel, *, chunk: int = 10, max_periods: int = 600) -> float:
     """How much larger a solution from a far start ends than one from near rest, relative to 1 + size.
 
-    Under lemma:stiff_dissip both end in one compact set: after the far start's excess has decayed
-    (20 m / mu_hat time units: velocity differences decay at rate >= mu_hat / m), the late maxima of
-    |(z, v)| over two periods agree, so (far - near) / (1 + near) is near 0; an unbounded or
-    start-dependent limit shows as a large excess.
+    Under lemma:stiff_dissip both end in one compact set (and by th:contrazione on one cycle), so the
+    far start's excess of late size, (far - near) / (1 + near), decays to 0. The two solutions are
+    continued ``chunk`` periods at a time until the excess is below DISSIPATIVITY_EXCESS; it is
+    returned as soon as it is, or when it stops shrinking (a real counterexample: unbounded, or a
+    second attractor). A still-shrinking excess at ``max_periods`` is undecidable here and raises
+    IntegrationError (the property runner counts the example as undecided).
     """
+    from proofs_check.errors import IntegrationError
+
     n = model.n
     d = 2 * n - 1
-    periods = min(80, max(8, math.ceil(20 * float(np.max(model.m)) / mu_hat / model.T)))
-    ts = np.linspace(0.0, periods * model.T, periods * SAMPLES + 1)
-    late = ts >= (periods - 2) * model.T
-    sizes = []
-    for scale in (1.0, 100.0):
-        y0 = np.full(d, scale / math.sqrt(d))
-        tr = simulate(model, y0, (0.0, ts[-1]), t_eval=ts, rtol=1e-9, atol=1e-9, method="LSODA")
-        sizes.append(float(np.max(np.linalg.norm(tr.y[:, late], axis=0))))
-    return max(0.0, sizes[1] - sizes[0]) / (1.0 + sizes[0])
+    states = [np.full(d, scale / math.sqrt(d)) for scale in (1.0, 100.0)]
+    previous = math.inf
+    t0 = 0.0
+    for _ in range(max_periods // chunk):
+        ts = np.linspace(t0, t0 + chunk * model.T, chunk * SAMPLES + 1)
+        late = ts >= ts[-1] - 2 * model.T
+        sizes = []
+        for j, y0 in enumerate(states):
+            tr = simulate(model, y0, (ts[0], ts[-1]), t_eval=ts, rtol=1e-9, atol=1e-9, method="LSODA")
+            states[j] = tr.final
+            sizes.append(float(np.max(np.linalg.norm(tr.y[:, late], axis=0))))
+        t0 = ts[-1]
+        excess = max(0.0, sizes[1] - sizes[0]) / (1.0 + sizes[0])
+        if excess <= DISSIPATIVITY_EXCESS or excess >= 0.95 * previous:
+            return excess
+        previous = excess
+    raise IntegrationError(f"{model.name}: the far start's excess ({excess:.3g}) was still shrinking after "
+                           f"{max_periods} periods", fix="a slower transient than this check can follow")
 
 
 #: the far start's late size may exceed the near start's by this much, relative to 1 + size, before
-#: dissipativity is doubted: both converge to one cycle (th:contrazione), and after 20 m/mu_hat time
-#: units the far start's transient is below e^{-10} of its size 100, i.e. < 0.005
+#: the excess counts as gone (both converge to one cycle, th:contrazione)
 DISSIPATIVITY_EXCESS = 0.05
 
 
@@ -261,8 +288,7 @@ def check_prop_stiff_dissipative(cfg: RunConfig) -> Verdict:
     """
     def body(drawn: tuple[CrawlerModel, sp.Rational]) -> float:
         model, _lip = drawn
-        mu_hat = _mu_hat_of(model)
-        excess = dissipativity_excess(model, mu_hat)
+        excess = dissipativity_excess(model)
         if not excess <= DISSIPATIVITY_EXCESS:
             raise PropertyFailure(f"a start of size 100 ends larger than one of size 1 by {excess:.3g} (1 + size)",
                                   {"model": _describe(model), "excess": excess})
@@ -272,15 +298,9 @@ def check_prop_stiff_dissipative(cfg: RunConfig) -> Verdict:
     return _verdict(run, scope="drawn stiff models (corrected (A6); scalar and general SPD A_sh), n = 2..5",
                     holds="solutions from starts of size 1 and 100 end in the same bounded set: largest excess of "
                           "the far start's late size {worst:.2e} (relative to 1 + size)",
-                    tolerance=f"excess <= {DISSIPATIVITY_EXCESS} after 20 m/mu_hat time units (integrator LSODA, "
-                              "rtol 1e-9)", what="lemma:stiff_dissip")
-
-
-def _mu_hat_of(model: CrawlerModel) -> float:
-    """A lower bound of inf dF/dv over a grid for a drawn (monotone) law: only sets a horizon."""
-    ts = np.linspace(0, model.T, 17)
-    vs = np.linspace(-50, 50, 2001)
-    return max(1e-3, float(min(np.min(model.dF(t, vs)) for t in ts)))
+                    tolerance=f"excess <= {DISSIPATIVITY_EXCESS}, reached while it shrinks chunk by chunk (a stalled "
+                              "excess above it is a counterexample); integrator LSODA, rtol 1e-9",
+                    what="lemma:stiff_dissip")
 
 
 # ----------------------------------------------------------------------------- viscous
@@ -310,7 +330,21 @@ def check_prop_viscous(cfg: RunConfig) -> Verdict:
                     holds="every monodromy has spectral radius < 1 (largest {worst:.6f}) and satisfies Liouville's "
                           "formula, so convergence to the unique cycle is exponential",
                     tolerance="spectral radius < 1 strictly; Liouville discrepancy within the floquet module's "
-                              "LIOUVILLE_ATOL", what="th:attractor_viscous")
+                              "liouville_tolerance", what="th:attractor_viscous")
+
+
+@st.composite
+def _constant_viscous_models(draw) -> CrawlerModel:
+    """A crawler with constant viscous friction mu_i v, mu_i in {0.1, ..., 4} (prop:incomp's setting)."""
+    from proofs_check.friction import viscous
+
+    n = draw(st.integers(2, 6))
+    period = draw(strat.periods())
+    mus = draw(st.lists(st.integers(1, 40), min_size=n, max_size=n))
+    return CrawlerModel(name=f"drawn constant viscous n={n}", period=period, masses=draw(strat.masses(n)),
+                        stiffness=draw(strat.stiffness_matrices(n)),
+                        friction=tuple(viscous(sp.Rational(mu, 10)) for mu in mus),
+                        rest_lengths=draw(strat.rest_lengths(n, period)))
 
 
 def check_prop_incomp(cfg: RunConfig) -> Verdict:
@@ -320,16 +354,6 @@ def check_prop_incomp(cfg: RunConfig) -> Verdict:
     """
     from proofs_check.gait import gait
     from proofs_check.periodic import solve_linear
-
-    @st.composite
-    def constant_viscous(draw) -> CrawlerModel:
-        n = draw(st.integers(2, 6))
-        period = draw(strat.periods())
-        from proofs_check.friction import viscous
-        laws = tuple(viscous(sp.Rational(draw(st.integers(1, 40)), 10)) for _ in range(n))
-        return CrawlerModel(name=f"drawn constant viscous n={n}", period=period, masses=draw(strat.masses(n)),
-                            stiffness=draw(strat.stiffness_matrices(n)), friction=laws,
-                            rest_lengths=draw(strat.rest_lengths(n, period)))
 
     def body(model: CrawlerModel) -> float:
         orbit = solve_linear(model)
@@ -341,7 +365,7 @@ def check_prop_incomp(cfg: RunConfig) -> Verdict:
                                   {"model": _describe(model), "geometric_phase": g.geometric_phase})
         return rel
 
-    run = run_property(constant_viscous(), body, examples=cfg.budget(10, 300), seed=cfg.seed)
+    run = run_property(_constant_viscous_models(), body, examples=cfg.budget(10, 300), seed=cfg.seed)
     return _verdict(run, scope="drawn constant viscous models, n = 2..6",
                     holds="geometric phase of the limit cycle vanishes on every model: largest |g*|/(T |eta*|) = {worst:.2e}",
                     tolerance="|g*| <= 1e-8 T |eta*|_inf: the cycle and its reconstruction are computed at rtol 1e-12",

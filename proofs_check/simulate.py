@@ -209,6 +209,16 @@ def apply_full_jacobian(model: CrawlerModel, t: float, v: np.ndarray, W: np.ndar
 LIOUVILLE_ATOL = 1e-6
 
 
+def liouville_tolerance(trace_integral: float) -> float:
+    """Allowed |log|det Phi(T)| - int tr A~|: LIOUVILLE_ATOL, scaled up by |int tr A~| when that is > 1.
+
+    Strong damping makes Phi's columns as small as e^{int tr A~}; their absolute integration error
+    (atol) is then a large relative one and log|det| loses digits in proportion. A wrong Jacobian still
+    moves the discrepancy by O(|int tr A~|), far above 1e-6 of it.
+    """
+    return LIOUVILLE_ATOL * max(1.0, abs(trace_integral))
+
+
 @dataclass(frozen=True)
 class VariationalResult:
     """The state at t0 + T and the monodromy Phi(T) (d x c), with int_0^T tr J dt (Liouville)."""
@@ -225,11 +235,12 @@ class VariationalResult:
         return float(abs(logdet - self.trace_integral)) if sign != 0 else float("inf")
 
     def require_liouville(self, what: str) -> float:
-        """The discrepancy, or IntegrationError when it exceeds LIOUVILLE_ATOL (every computed monodromy)."""
+        """The discrepancy, or IntegrationError when it exceeds liouville_tolerance (every computed monodromy)."""
         disc = self.liouville_discrepancy()
-        if not disc <= LIOUVILLE_ATOL:
+        tol = liouville_tolerance(self.trace_integral)
+        if not disc <= tol:
             raise IntegrationError(f"{what}: Liouville's formula fails, |log|det Phi(T)| - int_0^T tr A~| = {disc:.3g} "
-                                   f"> {LIOUVILLE_ATOL:g}", fix="the monodromy is inaccurate: tighten the integration tolerance")
+                                   f"> {tol:.3g}", fix="the monodromy is inaccurate: tighten the integration tolerance")
         return disc
 
 

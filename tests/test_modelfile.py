@@ -341,3 +341,12 @@ def test_same_model_comparison_detects_a_difference(tmp_path: Path) -> None:
 @pytest.mark.parametrize("name", sorted(BUILTIN_MODELS))
 def test_builtin_names_load(name: str) -> None:
     assert load_model(name).name == name
+
+
+def test_directional_model_file_matches_its_code_twin():
+    from proofs_check.numeric_checks import directional_chain
+
+    from_file, in_code = load_model(MODELS_DIR / "directional-four-block.toml"), directional_chain(4)
+    assert [sp.simplify(a.expr - b.expr) for a, b in zip(from_file.friction, in_code.friction)] == [0] * 4
+    assert sp.simplify(from_file.rest_length_template - in_code.rest_length_template) == 0
+    assert from_file.stiffness == in_code.stiffness and from_file.masses == in_code.masses

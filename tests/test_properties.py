@@ -71,7 +71,7 @@ def test_energy_identity_defect_small_and_altered_identity_fails():
 
 def test_dissipativity_excess_small_for_a_stiff_model():
     model = chain(viscous(2 + sp.sin(2 * sp.pi * T)), n=3, k=sp.Integer(10))
-    assert properties.dissipativity_excess(model, mu_hat=1.0) <= properties.DISSIPATIVITY_EXCESS
+    assert properties.dissipativity_excess(model) <= properties.DISSIPATIVITY_EXCESS
 
 
 def test_run_property_records_the_shrunk_counterexample():
@@ -99,3 +99,29 @@ def test_property_checks_are_reproducible():
     a = properties.check_prop_incomp(SMALL)
     b = properties.check_prop_incomp(SMALL)
     assert a.details == b.details and a.evidence == b.evidence
+
+
+def test_dissipativity_excess_large_without_dissipation():
+    # friction -v/20 pumps energy in: the far start stays far, the excess does not shrink
+    model = chain(viscous(-sp.Rational(1, 20)), n=2, k=sp.Integer(10))
+    assert properties.dissipativity_excess(model, max_periods=20) > properties.DISSIPATIVITY_EXCESS
+
+
+def test_undecidable_examples_are_counted_not_crashed():
+    from proofs_check.errors import IntegrationError
+
+    def body(x: int) -> float:
+        if x % 2:
+            raise IntegrationError("integration failed")
+        return 0.0
+
+    run = properties.run_property(st.integers(0, 100), body, examples=30, seed=2)
+    assert run.failure is None and run.undecided and run.examples >= 1
+    verdict = properties._verdict(run, scope="s", holds="h {worst}", tolerance="t", what="w")
+    assert verdict.status is Status.HOLDS and "undecided" in verdict.evidence
+
+    def never(x: int) -> float:
+        raise IntegrationError("integration failed")
+
+    none = properties.run_property(st.integers(0, 100), never, examples=5, seed=2)
+    assert properties._verdict(none, scope="s", holds="h", tolerance="t", what="w").status is Status.UNDETERMINED

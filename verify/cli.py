@@ -80,9 +80,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true", help="list the claim ids and exit")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
 
-    p = sub.add_parser("model", parents=[common], help="load, validate and describe a model")
+    p = sub.add_parser("model", parents=[common], help="check a model: data, hypotheses (A1)-(A6), theorems, limit cycle")
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--report", type=Path, metavar="DIR", help="write REPORT.md, report.tex (and .pdf), model.json, figures")
+    p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the cycle's fixed point (default 1e-10)")
+    p.add_argument("--data-only", action="store_true", help="only load, validate and describe (no dynamics)")
 
     p = sub.add_parser("cycle", parents=[common], help="the limit cycle: state, multipliers, geometric phase")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
@@ -91,6 +94,17 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("certify", parents=[common], help="certified enclosures (viscous models, ball arithmetic)")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+    p = sub.add_parser("demo", parents=[common], help="teaching demos that walk through the paper's results")
+    p.add_argument("name", nargs="?", help="resonance, competent, incompetent or contraction (none: list them)")
+    p.add_argument("--out", type=Path, default=Path("reports") / "demos", help="figure directory (default reports/demos)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+
+    p = sub.add_parser("explore", parents=[common], help="explore the paper's open question")
+    p.add_argument("question", choices=["resonance"], help="resonance: can strongly monotone friction fail "
+                   "to tame an internal resonance?")
+    p.add_argument("--budget", type=_positive_int, default=20, help="friction laws to try (default 20)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
     p = sub.add_parser("simulate", parents=[common], help="integrate a model and print the trajectory")
@@ -141,6 +155,10 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_cycle(args)
         if args.command == "certify":
             return _cmd_certify(args)
+        if args.command == "demo":
+            return _cmd_demo(args)
+        if args.command == "explore":
+            return _cmd_explore(args)
         raise AssertionError(args.command)  # argparse admits only the commands above
     except MasseraCheckError as exc:
         sys.stderr.write(f"verify: error: {exc.one_line()}\n")
@@ -174,8 +192,10 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[Cl
     start = time.monotonic()
     width = max(len(c.id) for c in selected)
 
+    live = not quiet and sys.stderr.isatty()  # a redrawn status line only on a terminal
+
     def progress(i: int, total: int, claim: Claim) -> None:
-        if not quiet:
+        if live:
             sys.stderr.write(f"\r[{i + 1:>3}/{total}] {claim.id:<{width}}  {time.monotonic() - start:6.1f}s")
             sys.stderr.flush()
 
@@ -190,7 +210,8 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[Cl
         except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
             raise _CheckCrash(claim.id, traceback.format_exc()) from None
     if not quiet:
-        sys.stderr.write(f"\r{len(results)} claims checked in {time.monotonic() - start:.1f}s" + " " * width + "\n")
+        sys.stderr.write(("\r" if live else "") + f"{len(results)} claims checked in {time.monotonic() - start:.1f}s"
+                         + (" " * width if live else "") + "\n")
     return results
 
 
@@ -292,26 +313,65 @@ def describe_model(model: Any) -> dict[str, Any]:
     return out
 
 
+def model_json(model: Any, prediction: Any | None) -> dict[str, Any]:
+    """The JSON of ``verify model``: the data, and with a prediction ``hypotheses`` keyed by id,
+    ``theorems``, ``cycle``, ``attraction``, ``uniqueness``, ``growth`` and ``tolerances``."""
+    out = describe_model(model)
+    if prediction is not None:
+        pred = prediction.to_dict()
+        out["hypotheses"] = {v["id"]: v for v in pred["hypotheses"]["verdicts"]}
+        for key in ("theorems", "cycle", "attraction", "uniqueness", "growth", "tolerances", "seed"):
+            out[key] = pred[key]
+    return out
+
+
 def _cmd_model(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
 
     model = load_model(args.model)
-    info = describe_model(model)
+    prediction = None
+    if not args.data_only:
+        from proofs_check.prediction import predict_and_confirm
+
+        prediction = predict_and_confirm(model, tol=args.tol, seed=args.seed)
+    info = model_json(model, prediction)
+    if args.report is not None:
+        import shutil
+
+        from verify.model_report import write_model_report
+
+        assert prediction is not None or not args.data_only
+        if prediction is None:
+            raise MasseraCheckError("--report needs the dynamics", fix="drop --data-only")
+        for path in write_model_report(model, prediction, args.report, pdf=shutil.which("pdflatex") is not None):
+            sys.stderr.write(f"wrote {path}\n")
     if args.json:
-        print(json.dumps(info, indent=2, sort_keys=True))
+        print(json.dumps(info, indent=2, sort_keys=True, allow_nan=False, default=str))
         return ExitCode.OK
-    print(f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}")
-    if info["description"]:
-        print(f"  {info['description']}")
-    print(f"  masses        {info['masses']}")
-    print(f"  stiffness     {info['stiffness']}")
-    print(f"  rest lengths  {info['rest_lengths']}")
-    print(f"  friction      {info['friction']}")
-    if "reduced_system" in info:
-        print("reduced system (eq:reduced):")
-        for s, e in info["reduced_system"].items():
-            print(f"  d{s}/dt = {e}")
+    print(format_model(info))
     return ExitCode.OK
+
+
+def format_model(info: dict[str, Any]) -> str:
+    """Human-readable ``verify model`` output."""
+    lines = [f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}"]
+    if info["description"]:
+        lines.append(f"  {info['description']}")
+    lines += [f"  masses        {info['masses']}", f"  stiffness     {info['stiffness']}",
+              f"  rest lengths  {info['rest_lengths']}", f"  friction      {info['friction']}"]
+    if "reduced_system" in info:
+        lines.append("reduced system (eq:reduced):")
+        lines += [f"  d{s}/dt = {e}" for s, e in info["reduced_system"].items()]
+    if "hypotheses" in info:
+        lines.append("hypotheses:")
+        for hid, v in info["hypotheses"].items():
+            lines.append(f"  {hid:<24} {v['status']:<13} {_one_line(v['evidence'], 80)}")
+        lines.append("theorems (applies / confirmed numerically):")
+        for th in info["theorems"]:
+            confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.get("confirmed")]
+            lines.append(f"  {th['id']:<24} {th['applies']:<13} {confirmed:<14} {_one_line(th['predicts'], 60)}")
+        lines.append(format_cycle(info["cycle"]))
+    return "\n".join(lines)
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
@@ -391,4 +451,31 @@ def _cmd_certify(args: argparse.Namespace) -> int:
     print(f"  geometric phase    {ball(cert['geometric_phase'])}")
     print(f"  mean velocity      {ball(cert['mean_velocity'])}")
     print(f"  det Phi(T)         {ball(cert['det_monodromy'])}")
+    return ExitCode.OK
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from verify.demos import DEMOS, render_demo, run_demo
+
+    if args.name is None:
+        for name, demo in DEMOS.items():
+            print(f"{name:<12} {demo.title}  ({demo.section})")
+        return ExitCode.OK
+    result = run_demo(args.name, args.out)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))
+    else:
+        print(render_demo(result))
+    return ExitCode.OK
+
+
+def _cmd_explore(args: argparse.Namespace) -> int:
+    from proofs_check.explore import explore_resonance
+    from verify.demos import render_explore
+
+    result = explore_resonance(budget=args.budget, seed=args.seed)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))
+    else:
+        print(render_explore(result))
     return ExitCode.OK

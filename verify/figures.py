@@ -94,7 +94,7 @@ def _ref_stem(stem: pathlib.Path, root: pathlib.Path | None) -> str:
         return stem.as_posix() if not stem.is_absolute() else f"{stem.parent.name}/{stem.name}"
 
 
-def _save(fig: plt.Figure, stem: os.PathLike | str, *, label: str, title: str, caption: str,
+def save_figure(fig: plt.Figure, stem: os.PathLike | str, *, label: str, title: str, caption: str,
           root: os.PathLike | str | None) -> FigureRef:
     """Write ``stem``.png and ``stem``.pdf reproducibly, close the figure, return its FigureRef."""
     stem = pathlib.Path(stem)
@@ -158,7 +158,7 @@ def fig_crawler(model: Any, stem: os.PathLike | str, *, label: str = "fig:crawle
         name = getattr(model, "name", "")
         caption = caption or (f"The crawler {name}: {n} blocks joined by active elastic links "
                               "(masses below the blocks).").replace("  ", " ")
-        return _save(fig, stem, label=label, title=title, caption=caption, root=root)
+        return save_figure(fig, stem, label=label, title=title, caption=caption, root=root)
 
 
 # ------------------------------------------------------------------ fig:resonance, fig:linear
@@ -185,7 +185,7 @@ def fig_resonance(traj: Any, stem: os.PathLike | str, *, label: str = "fig:reson
         a2.set_ylabel(r"$\dot{\bar x}(t)$")
         a2.set_xlabel("$t$")
         fig.tight_layout()
-        return _save(fig, stem, label=label, title=title, caption=caption, root=root)
+        return save_figure(fig, stem, label=label, title=title, caption=caption, root=root)
 
 
 def fig_linear(trajs: Sequence[Any], stem: os.PathLike | str, *, period: float = 1.0, zoom_periods: float = 2.0,
@@ -225,7 +225,7 @@ def fig_linear(trajs: Sequence[Any], stem: os.PathLike | str, *, period: float =
         if any(tr.label for tr in items):
             a_shape.legend()
         fig.tight_layout()
-        return _save(fig, stem, label=label, title=title, caption=caption, root=root)
+        return save_figure(fig, stem, label=label, title=title, caption=caption, root=root)
 
 
 # ------------------------------------------------------------------ convergence, phase portrait
@@ -264,7 +264,7 @@ def fig_convergence(t: np.ndarray, distances: Mapping[str, np.ndarray] | np.ndar
         if any(name for name, _ in curves) or rate is not None:
             ax.legend()
         fig.tight_layout()
-        return _save(fig, stem, label=label, title=title, caption=caption, root=root)
+        return save_figure(fig, stem, label=label, title=title, caption=caption, root=root)
 
 
 def fig_phase(z: np.ndarray, zdot: np.ndarray, stem: os.PathLike | str, *, cycle: tuple[np.ndarray, np.ndarray] | None = None,
@@ -288,7 +288,7 @@ def fig_phase(z: np.ndarray, zdot: np.ndarray, stem: os.PathLike | str, *, cycle
         ax.set_xlabel("$z$")
         ax.set_ylabel(r"$\dot z$")
         fig.tight_layout()
-        return _save(fig, stem, label=label, title=title, caption=caption, root=root)
+        return save_figure(fig, stem, label=label, title=title, caption=caption, root=root)
 
 
 # ------------------------------------------------------------------ animation

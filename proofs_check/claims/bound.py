@@ -1,6 +1,7 @@
 """Claims of Section 5, "Existence of a limit relative-periodic behaviour" (sec:bound)."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
+from proofs_check import paper_hypotheses
 from proofs_check import properties
 from proofs_check import numeric_checks
 from proofs_check.certified import checks as cert
@@ -22,6 +23,7 @@ CLAIMS: tuple[Claim, ...] = (
         id="eq:viscous", kind=Kind.HYPOTHESIS, section=SECTION, title="Time-dependent viscous friction",
         printed=(r"F(t,v)=\diag(\mu_1(t),\cdots,\mu_n(t))\,v\coloneqq \V(t) \,v;\ \text{(A1)--(A3) automatic; (A4) "
                  r"iff } \mu_i(t)\geq \hat \mu"),
+        checks=(certified(paper_hypotheses.check_viscous_remarks),),
     ),
     Claim(
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",

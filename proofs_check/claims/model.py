@@ -1,6 +1,7 @@
 """Claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
+from proofs_check import paper_hypotheses
 from proofs_check import properties
 from proofs_check import numeric_checks
 from proofs_check.symbolic import definitions, existence, structure
@@ -28,28 +29,31 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="hyp:A1", kind=Kind.HYPOTHESIS, section=SECTION, title="(A1) Caratheodory and periodic",
         printed=r"$F\colon \R\times \R^n\to\R^n$ is a Carathéodory function and is $T$-periodic in $t$",
+        checks=(certified(paper_hypotheses.check_paper_A1),),
     ),
     Claim(
         id="hyp:A2", kind=Kind.HYPOTHESIS, section=SECTION, title="(A2) Locally Lipschitz in v",
         printed=(r"$F(t,v)$ is locally Lipschitz continuous in $v$ uniformly in $t\in[0,T]$: for every compact "
                  r"$K\subset\R^n$ there is $\Lambda_K$ with $\norm{F(t,v)-F(t,w)}\leq \Lambda_K \norm{v-w}$"),
+        checks=(certified(paper_hypotheses.check_paper_A2),),
     ),
     Claim(
         id="hyp:A3", kind=Kind.HYPOTHESIS, section=SECTION, title="(A3) No force at rest",
         printed=r"$F_i(t,0)=0$ for every $t\in \R$ and $i=1,\dots,n$",
+        checks=(certified(paper_hypotheses.check_paper_A3),),
     ),
     Claim(
         id="hyp:A4", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4) Strong monotonicity",
         printed=(r"there exists $\hat \mu>0$ such that $\langle F(t,v)-F(t,w),v-w\rangle\, \geq \hat \mu\norm{v-w}^2$ "
                  r"for every $(t,v,w) \in\R\times \R^n\times \R^n$"),
-        checks=(symbolic(definitions.check_A4_consequences),),
+        checks=(symbolic(definitions.check_A4_consequences), certified(paper_hypotheses.check_paper_A4),),
     ),
     Claim(
         id="hyp:A5", kind=Kind.HYPOTHESIS, section=SECTION, title="(A5) Elastic energy of the shape",
         printed=(r"$\EE(t,x)=\frac{1}{2}\norm{z-L(t)}_{\Ash}^2=\frac{1}{2}\norm{P x-L(t)}_{\Ash}^2$ with $\Ash$ "
                  r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
                  r"$L$ $T$-periodic in $L^\infty([0,T])$"),
-        checks=(symbolic(definitions.check_norm_Ash),),
+        checks=(symbolic(definitions.check_norm_Ash), certified(paper_hypotheses.check_paper_A5),),
     ),
     Claim(
         id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",
@@ -68,6 +72,6 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="hyp:Dfric", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4*) Dissipative friction",
         printed=r"$\langle F(t,v),v\rangle\, \geq 0$, for any $(t,v) \in\R\times \R^n$",
-        checks=(symbolic(definitions.check_Dfric_weaker),),
+        checks=(symbolic(definitions.check_Dfric_weaker), certified(paper_hypotheses.check_paper_Dfric),),
     ),
 )

@@ -7,6 +7,7 @@ the runner names it and stamps its method, so a verdict always comes from a comp
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -74,9 +75,8 @@ class Check:
             return cache[self.fn]
         v = self.fn(cfg)
         assert isinstance(v, Verdict), f"check {self.name} returned {type(v).__name__}, not a Verdict"
-        result = CheckResult(name=self.name, method=self.method, status=v.status, scope=v.scope,
-                             evidence=v.evidence, tolerance=v.tolerance, printed=v.printed,
-                             corrected=v.corrected, consequences=v.consequences, details=dict(v.details))
+        fields = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}  # Verdict is CheckResult less name, method
+        result = CheckResult(name=self.name, method=self.method, **fields)
         if cache is not None:
             cache[self.fn] = result
         return result

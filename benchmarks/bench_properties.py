@@ -1,0 +1,42 @@
+"""Examples per second of every property check (proofs_check.properties), and of the whole verify run.
+
+Baseline: verify's default budgets must keep the full run under 3 minutes (the issue's target); this
+prints, per check, the drawn examples, the seconds and the examples per second, at the default budget
+and at a larger one, so the cost of --thorough can be predicted (seconds = examples / rate).
+Run: python benchmarks/bench_properties.py [--examples N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from proofs_check import properties
+from proofs_check.claims.registry import RunConfig
+
+CHECKS = (properties.check_prop_contraction, properties.check_prop_stiff_dotV,
+          properties.check_prop_stiff_dissipative, properties.check_prop_viscous, properties.check_prop_incomp,
+          properties.check_prop_energy)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--examples", type=int, default=30, help="examples per check in the second run (default 30)")
+    args = parser.parse_args(argv)
+    print(f"{'check':<32} {'budget':>8} {'examples':>9} {'seconds':>8} {'examples/s':>11}")
+    for label, cfg in (("default", RunConfig()), (str(args.examples), RunConfig(examples=args.examples))):
+        total = 0.0
+        for check in CHECKS:
+            start = time.perf_counter()
+            verdict = check(cfg)
+            seconds = time.perf_counter() - start
+            total += seconds
+            count = verdict.details.get("examples", 0)
+            print(f"{check.__name__:<32} {label:>8} {count:>9} {seconds:>8.2f} {count / seconds:>11.2f}  "
+                  f"{verdict.status.value}")
+        print(f"{'all property checks':<32} {label:>8} {'':>9} {total:>8.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
