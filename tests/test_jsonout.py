@@ -135,8 +135,9 @@ def test_every_schema_field_is_described(schema: dict[str, Any]) -> None:
     walk(schema, "$")
 
 
-def test_with_jsonschema_if_installed(schema: dict[str, Any]) -> None:
-    jsonschema = pytest.importorskip("jsonschema")
+def test_with_jsonschema(schema: dict[str, Any]) -> None:
+    import jsonschema  # the reference validator (test extra): the schema itself is valid draft 2020-12
+
     jsonschema.Draft202012Validator.check_schema(schema)
     jsonschema.validate(json.loads(render_json(sample_report())), schema, cls=jsonschema.Draft202012Validator)
 

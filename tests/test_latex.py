@@ -4,6 +4,7 @@ report with its figures, and every statement the claims registry quotes from the
 from __future__ import annotations
 
 import dataclasses
+import os
 import pathlib
 import re
 import shutil
@@ -21,7 +22,8 @@ from verify.texcheck import plausible_math
 from verify.report import Report
 
 GOLDEN = pathlib.Path(__file__).parent / "golden" / "report.tex"
-needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None,
+# skipped on a user's machine without LaTeX; under CI (which installs it) a missing pdflatex fails the test
+needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None and not os.environ.get("CI"),
                                     reason="pdflatex not installed (CI installs texlive-latex-base/recommended/extra)")
 
 
@@ -119,7 +121,7 @@ def test_sample_report_compiles_with_figures(tmp_path: pathlib.Path) -> None:
 def test_every_registry_quote_compiles(tmp_path: pathlib.Path) -> None:
     """Each statement the registry quotes from the paper, typeset as claim and as check field, in
     one document: catches a macro of the paper the preamble does not define."""
-    registry = pytest.importorskip("proofs_check.claims").REGISTRY
+    from proofs_check.claims import REGISTRY as registry
     results = []
     for claim in registry:
         check = CheckResult(name="quote", method=Method.SYMBOLIC, status=Status.HOLDS, scope="as printed",

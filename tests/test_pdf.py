@@ -3,6 +3,7 @@ MasseraCheckError (the CLI prints it as one line)."""
 
 from __future__ import annotations
 
+import os
 import pathlib
 import shutil
 
@@ -12,7 +13,8 @@ from proofs_check.errors import MasseraCheckError
 from verify import pdf
 from verify.pdf import build_pdf
 
-needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None,
+# skipped on a user's machine without LaTeX; under CI (which installs it) a missing pdflatex fails the test
+needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None and not os.environ.get("CI"),
                                     reason="pdflatex not installed (CI installs texlive-latex-base/recommended/extra)")
 
 MINIMAL = "\\documentclass{article}\n\\begin{document}\nHello, $x^2$.\n\\end{document}\n"

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import platform
-import sys
 from collections.abc import Callable
 from importlib import metadata as importlib_metadata
 
@@ -26,17 +25,32 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+def default_tolerances() -> dict[str, float]:
+    """The numerical defaults the checks use unless a check states its own (each check also does)."""
+    from proofs_check import periodic, properties, simulate
+
+    return {
+        "integrator_rtol": simulate.DEFAULT_RTOL,
+        "integrator_atol": simulate.DEFAULT_ATOL,
+        "cycle_fixed_point_tol": periodic.DEFAULT_TOL,
+        "liouville_atol_per_unit_trace": simulate.LIOUVILLE_ATOL,
+        "property_integrator_rtol": properties.PROPERTY_RTOL,
+        "property_E_increase_rtol": properties.E_INCREASE_RTOL,
+        "property_dissipativity_excess": properties.DISSIPATIVITY_EXCESS,
+    }
+
+
 def run_metadata(cfg: RunConfig, command: list[str]) -> dict[str, object]:
-    """The metadata block: versions, seed, budgets, platform and the command line."""
+    """The metadata block: versions, seed, budgets, default tolerances, platform and the command line."""
     return {
         "versions": package_versions(),
+        "tolerances": default_tolerances(),
         "seed": cfg.seed,
         "thorough": cfg.thorough,
         "symbolic_n_max": cfg.n_max,
         "property_examples": cfg.examples or "per-check default",
         "platform": f"{platform.system()} {platform.machine()}",
         "command": " ".join(["verify", *command]),
-        "python_executable_version": sys.version.split()[0],
     }
 
 

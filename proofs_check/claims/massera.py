@@ -4,7 +4,7 @@ from proofs_check.claims.registry import Claim, certified, numeric, prop, symbol
 from proofs_check import properties
 from proofs_check import numeric_checks
 from proofs_check.certified import checks as cert
-from proofs_check.symbolic import contraction, definitions, resonance
+from proofs_check.symbolic import contraction, definitions, notation, resonance
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"
@@ -25,7 +25,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
                  r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
         uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
-        checks=(numeric(numeric_checks.check_massera_loc),),
+        checks=(numeric(numeric_checks.check_massera_loc), symbolic(notation.check_massera_loc_space),),
     ),
     Claim(
         id="th:contrazione", kind=Kind.THEOREM, section=SECTION, title="Contraction of the reduced dynamics",
@@ -119,7 +119,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"each $F_i$ globally Lipschitz in $v$ with constant $C_F$. Then \eqref{eq:conv_shape}--"
                  r"\eqref{eq:conv_vel} hold."),
         uses=_BASE + ("th:contrazione",),
-        checks=(numeric(numeric_checks.check_contraction_lip),),
+        checks=(numeric(numeric_checks.check_contraction_lip), symbolic(notation.check_contrazione_lip_refs),),
     ),
     Claim(
         id="ex:resonance", kind=Kind.EXAMPLE, section=SECTION, title="Resonance: unbounded shape and velocity",

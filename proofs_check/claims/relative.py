@@ -29,8 +29,9 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         id="def:relativeperiodic", kind=Kind.DEFINITION, section=SECTION, title="Relative-periodic solution",
-        printed=(r"A solution $x$ of \eqref{eqcrawl} is relative-periodic iff $(P x, \dot x)$ is a periodic solution "
-                 r"of \eqref{eq:reduced}; then $(x^*(T),\dot x^*(T))=\Gamma_g(x^*(0),\dot x^*(0))$ for some $g$"),
+        printed=(r"A solution $x$ of \eqref{eqcrawl} is relative-periodic if and only if $(P x, \dot x)$ is a periodic "
+                 r"solution of \eqref{eq:reduced}. [\dots] if $\hat x$ is relative $T$-periodic, then $(x^*(T),\dot "
+                 r"x^*(T))=\Gamma_g(x^*(0),\dot x^*(0))$ for some $g\in G$"),
         uses=("eq:reduced",),
         checks=(numeric(numeric_checks.check_relative_periodic),),
     ),
