@@ -43,10 +43,10 @@ def _certified_ex_linear() -> CertifiedGait:
 
 
 def _gait_details(g: CertifiedGait) -> dict:
+    # no timing here: details go into the reports, which must not change between runs (benchmarks time it)
     d = g.to_dict()
     return {k: d[k] for k in ("state0", "geometric_phase", "mean_velocity", "spectral_radius", "det_monodromy",
-                              "liouville_det", "multipliers", "spectral_radius_norm_bound", "steps", "order", "max_tail",
-                              "seconds")} | {
+                              "liouville_det", "multipliers", "spectral_radius_norm_bound", "steps", "order", "max_tail")} | {
         "monodromy_max_radius": max_radius(g.monodromy)}
 
 
