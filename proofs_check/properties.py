@@ -28,6 +28,7 @@ from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.results import Status
 from proofs_check.simulate import simulate
+from proofs_check.symbols import T
 
 #: integrator tolerance of the property runs: E and V are quadratic in the state, so their numerical
 #: error is ~ rtol * |state|^2; 1e-10 keeps it far below the tolerances asserted below
@@ -421,3 +422,43 @@ def check_prop_energy(cfg: RunConfig) -> Verdict:
                     holds="the energy identity holds along every solution: largest relative defect {worst:.2e}",
                     tolerance="relative defect <= 1e-7 (integrals carried in the ODE at rtol 1e-10)",
                     what="th:glob_existence")
+
+
+# ----------------------------------------------------------------------------- weaker (A6)
+def weak_stiff_model() -> CrawlerModel:
+    """n = 3, m = 1, A_sh = I, f = 8v + tanh(v/0.1)/2: C_f = 13, far above both (A6) thresholds (4 and 2).
+
+    It satisfies only the weakened hypothesis of symbolic.weakest.check_weakest_stiff (equal blocks,
+    A_sh = k I, f globally Lipschitz and strongly monotone), not (A6) as printed or corrected.
+    """
+    from proofs_check.friction import saturating
+
+    return CrawlerModel(name="weak-stiff-3", period=sp.Integer(1), masses=(sp.Integer(1),) * 3, stiffness=sp.Integer(1),
+                        friction=(saturating(8, sp.Rational(1, 2), sp.Rational(1, 10)),) * 3,
+                        rest_lengths=(sp.cos(2 * sp.pi * T), sp.sin(2 * sp.pi * T)))
+
+
+def check_weaker_A6_numeric(cfg: RunConfig) -> Verdict:
+    """The weakened (A6) in action: lemma:stiff_dissip's and th:attractor_stiff's conclusions on a model
+    with C_f = 13 > 4 k (1 - cos(pi/(n-1))) = 4, which violates (A6) as printed and as corrected.
+
+    Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (issue: are the hypotheses needed?).
+    """
+    from proofs_check.floquet import floquet
+    from proofs_check.periodic import find_cycle
+
+    model = weak_stiff_model()
+    excess = dissipativity_excess(model)
+    orbit = find_cycle(model)
+    rho = floquet(model, orbit).spectral_radius
+    thresholds = (4 * (1 - math.cos(math.pi / 2)), 4 * (1 - math.cos(math.pi / 3)))
+    ok = excess <= DISSIPATIVITY_EXCESS and rho < 1
+    return Verdict(Status.HOLDS if ok else Status.FAILS,
+                   "one model: n = 3, A_sh = I, f = 8v + tanh(v/0.1)/2 (C_f = 13; printed threshold "
+                   f"{thresholds[0]:.3g}, corrected {thresholds[1]:.3g})",
+                   f"dissipative (far start's late excess {excess:.2e} <= {DISSIPATIVITY_EXCESS}) and an "
+                   f"attracting cycle (rho = {rho:.4f} < 1), although (A6) fails both as printed and corrected: the "
+                   "stiffness bound is not needed for the conclusion, as check_weakest_stiff proves",
+                   tolerance=f"excess <= {DISSIPATIVITY_EXCESS} (see check_prop_stiff_dissipative); cycle to "
+                             "1e-10 with Liouville-checked monodromy",
+                   details={"excess": excess, "spectral_radius": rho, "C_f": 13.0})

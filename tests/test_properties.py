@@ -125,3 +125,15 @@ def test_undecidable_examples_are_counted_not_crashed():
 
     none = properties.run_property(st.integers(0, 100), never, examples=5, seed=2)
     assert properties._verdict(none, scope="s", holds="h", tolerance="t", what="w").status is Status.UNDETERMINED
+
+
+def test_weaker_A6_model_violates_A6_yet_is_dissipative():
+    from proofs_check.hypotheses import check_hypotheses
+
+    model = properties.weak_stiff_model()
+    report = check_hypotheses(model)
+    assert report["hyp:stiffbody"].status is Status.FAILS
+    assert report["hyp:stiffbody/corrected"].status is Status.FAILS
+    assert report["hyp:A4"].status is Status.HOLDS
+    verdict = properties.check_weaker_A6_numeric(RunConfig())
+    assert verdict.status is Status.HOLDS and verdict.details["spectral_radius"] < 1

@@ -29,7 +29,7 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
-        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed),),
+        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed), numeric(properties.check_weaker_A6_numeric),),
     ),
     Claim(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",
