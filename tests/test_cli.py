@@ -109,3 +109,21 @@ def test_python_dash_m_verify_runs():
     proc = subprocess.run([sys.executable, "-m", "verify", "claims", "--list"], capture_output=True, text=True,
                           timeout=120, check=False)
     assert proc.returncode == 0 and "th:Massera_red" in proc.stdout
+
+
+def test_unwritable_report_directory_is_a_usage_error(capsys, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory", encoding="utf-8")
+    code, _, err = run(["model", "paper:ex-linear", "--report", str(blocker / "sub")], capsys)
+    assert code == cli.ExitCode.USAGE
+    assert err.startswith("verify: error: cannot use") and "Traceback" not in err and err.count("\n") == 1
+
+
+def test_oversized_simulation_is_refused(capsys):
+    code, _, err = run(["simulate", "paper:ex-linear", "--periods", "1e9"], capsys)
+    assert code == cli.ExitCode.USAGE and "exceed the limit" in err
+
+
+def test_unknown_demo_suggests_a_name(capsys):
+    code, _, err = run(["demo", "resonanse"], capsys)
+    assert code == cli.ExitCode.USAGE and "resonance" in err and err.count("\n") == 1

@@ -37,6 +37,10 @@ EPILOG = """examples:
 """
 
 
+#: most rows `verify simulate` prints (a million rows is ~100 MB of CSV; more is a mistake, not a plot)
+MAX_SIMULATE_SAMPLES = 1_000_000
+
+
 class ExitCode(enum.IntEnum):
     """Exit status of ``verify``."""
 
@@ -162,6 +166,11 @@ def main(argv: list[str] | None = None) -> int:
         raise AssertionError(args.command)  # argparse admits only the commands above
     except MasseraCheckError as exc:
         sys.stderr.write(f"verify: error: {exc.one_line()}\n")
+        return ExitCode.USAGE
+    except OSError as exc:  # a path the user gave cannot be read or written: their input, not our bug
+        where = exc.filename if exc.filename is not None else "a file"
+        sys.stderr.write(f"verify: error: cannot use '{where}': {exc.strerror or exc}. Give a writable directory "
+                         "(--out, --report) or a readable model file\n")
         return ExitCode.USAGE
     except _CheckCrash as crash:
         sys.stderr.write(crash.text)
@@ -383,6 +392,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     model = load_model(args.model)
     horizon = args.periods * model.T
     count = int(round(args.periods * args.samples)) + 1
+    if count > MAX_SIMULATE_SAMPLES:
+        raise MasseraCheckError(f"--periods {args.periods:g} x --samples {args.samples} = {count - 1} output samples "
+                                f"exceed the limit of {MAX_SIMULATE_SAMPLES}", fix="use fewer periods or samples")
     t_eval = np.linspace(0.0, horizon, count)
     n = model.n
     y0 = np.concatenate([np.array(model.initial.x), np.array(model.initial.v)]) if model.initial else np.zeros(2 * n)
