@@ -63,7 +63,8 @@ _HOLDS, _FAILS, _UNDET = Status.HOLDS, Status.FAILS, Status.UNDETERMINED
 
 def _json_safe(x: Any) -> Any:
     if isinstance(x, float) and not math.isfinite(x):
-        return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+        # the spelling of verify.jsonout (and of JavaScript's JSON), so every output writes them alike
+        return "NaN" if math.isnan(x) else ("Infinity" if x > 0 else "-Infinity")
     if isinstance(x, dict):
         return {k: _json_safe(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
@@ -95,7 +96,7 @@ class HypothesisVerdict:
             assert self.witness, f"{self.id}: a failure needs a witness"
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: enums as values, infinite floats as the strings "inf" / "-inf"."""
+        """JSON-ready: enums as values, infinite floats as the strings "Infinity" / "-Infinity"."""
         out = {f.name: _json_safe(getattr(self, f.name)) for f in fields(self)}
         out["status"], out["method"] = self.status.value, self.method.value
         return out
