@@ -17,8 +17,7 @@ from proofs_check.claims.registry import RunConfig, Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
 from proofs_check.symbolic.structure import (
-    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l,
-    spd_integer_matrix, symmetric_symbols,
+    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l, spd_integer_matrix, stiffness_for,
 )
 from proofs_check.symbols import T
 
@@ -51,10 +50,6 @@ def two_solutions(n: int, Ash: sp.Matrix) -> dict:
     wdot = Minv * (-Fw - P.T * Ash * zeta + l)
     return dict(P=P, m=m, M=sp.diag(*m), z=z, zeta=zeta, v=v, w=w, Fv=Fv, Fw=Fw, Ash=Ash, l=l,
                 vdot=vdot, wdot=wdot)
-
-
-def _ash(n: int, rng: random.Random) -> sp.Matrix:
-    return symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
 
 
 def dotE_residual(n: int, Ash: sp.Matrix, dissipation_sign: int = -1) -> sp.Matrix:
@@ -99,7 +94,7 @@ def check_dotE(cfg: RunConfig) -> Verdict:
     rng = random.Random(cfg.seed)
     bad = []
     for n in n_range(cfg):
-        Ash = _ash(n, rng)
+        Ash = stiffness_for(n, rng)
         checks = [("eq:deriv1", deriv1_residual(n, Ash)), ("eq:dotEb", dotE_residual(n, Ash))]
         if n <= CHAIN_RULE_MAX_N:
             checks.append(("eq:dotE", dotE_chain_rule_residual(n, Ash)))
@@ -152,7 +147,7 @@ def check_psi_bound(cfg: RunConfig) -> Verdict:
     Paper: stmt:psi-bound (proof of th:contrazione).
     """
     rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if not is_zero(psi_remainder(n, _ash(n, rng)))]
+    bad = [n for n in n_range(cfg) if not is_zero(psi_remainder(n, stiffness_for(n, rng)))]
     ok = not bad
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
@@ -190,7 +185,7 @@ def check_conv_integral(cfg: RunConfig) -> Verdict:
     rng = random.Random(cfg.seed)
     bad = []
     for n in n_range(cfg):
-        Ash = _ash(n, rng)
+        Ash = stiffness_for(n, rng)
         if not is_zero(conv_integral_residual(n, Ash)):
             bad.append(f"conv_integral n={n}")
         if rank_PT_Ash(n, spd_integer_matrix(n - 1, rng)) != n - 1:

@@ -20,8 +20,7 @@ from proofs_check.model import projection_matrix
 from proofs_check.results import Status
 from proofs_check.symbolic.spectra import PPT, true_eig
 from proofs_check.symbolic.structure import (
-    functions_of_t, is_zero, latex_eq, n_range, n_scope, notation, paper_A, paper_l, spd_integer_matrix,
-    symmetric_symbols,
+    failing_n, functions_of_t, is_zero, latex_eq, n_range, n_scope, notation, paper_A, paper_l, spd_integer_matrix, symmetric_symbols,
 )
 from proofs_check.symbols import T
 
@@ -58,12 +57,7 @@ def check_z_second_order(cfg: RunConfig) -> Verdict:
 
     Paper: eq:z_second_order.
     """
-    rng = random.Random(cfg.seed)
-    bad = []
-    for n in n_range(cfg):
-        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
-        if not is_zero(z_second_order_residual(n, Ash)):
-            bad.append(n)
+    bad = failing_n(cfg, z_second_order_residual)
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
         scope=f"{n_scope(cfg)}, equal masses, generic common law f(t, u), general symmetric A_sh for n <= "

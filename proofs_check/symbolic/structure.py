@@ -51,6 +51,18 @@ def is_zero(expr: sp.Basic) -> bool:
     return sp.simplify(e) == 0
 
 
+def stiffness_for(n: int, rng: random.Random) -> sp.Matrix:
+    """A_sh for the n-block checks: general symmetric symbols up to SYMBOLIC_ASH_MAX_N, a seeded SPD
+    integer matrix above (the identities are linear in A_sh)."""
+    return symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
+
+
+def failing_n(cfg: RunConfig, residual: Callable[[int, sp.Matrix], sp.Matrix]) -> list[int]:
+    """The n in n_range(cfg) for which ``residual(n, A_sh)`` is not exactly zero (A_sh from stiffness_for)."""
+    rng = random.Random(cfg.seed)
+    return [n for n in n_range(cfg) if not is_zero(residual(n, stiffness_for(n, rng)))]
+
+
 def symmetric_symbols(q: int, name: str = "a") -> sp.Matrix:
     """A general symmetric q x q matrix of real symbols a_ij = a_ji (A_sh in hyp:A5)."""
     syms = {}
@@ -167,7 +179,7 @@ def check_aenergy(cfg: RunConfig) -> Verdict:
     row_sum = sp.Integer(-1) + sp.Integer(1)
     bad: list[str] = []
     for n in n_range(cfg):
-        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
+        Ash = stiffness_for(n, rng)
         if not gradient_matches(n, paper_A, paper_l, Ash):
             bad.append(f"gradient n={n}")
         P = projection_matrix(n)
@@ -326,12 +338,7 @@ def check_symmetryaction(cfg: RunConfig) -> Verdict:
 
     Paper: eq:symmetryaction.
     """
-    rng = random.Random(cfg.seed)
-    bad = []
-    for n in n_range(cfg):
-        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
-        if not is_zero(symmetry_residual(n, Ash)):
-            bad.append(n)
+    bad = failing_n(cfg, symmetry_residual)
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
         scope=f"general n (A 1 = P^T A_sh (P 1), P 1 = 0 row-wise) and {n_scope(cfg)}",
@@ -362,12 +369,7 @@ def check_reduced(cfg: RunConfig) -> Verdict:
 
     Paper: eq:reduced.
     """
-    rng = random.Random(cfg.seed)
-    bad = []
-    for n in n_range(cfg):
-        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
-        if not is_zero(reduced_residual(n, Ash)):
-            bad.append(n)
+    bad = failing_n(cfg, reduced_residual)
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
         scope=f"general n (A x = P^T A_sh (P x) by associativity) and {n_scope(cfg)} "

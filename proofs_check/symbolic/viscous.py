@@ -16,17 +16,12 @@ from proofs_check.model import projection_matrix
 from proofs_check.paper_examples import ex_linear
 from proofs_check.results import Status
 from proofs_check.symbolic.structure import (
-    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A,
-    paper_l, spd_integer_matrix, symmetric_symbols,
+    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A, paper_l, stiffness_for, symmetric_symbols,
 )
 from proofs_check.symbols import T
 
 #: fully symbolic symmetric A_sh up to this n (the identities are linear in A_sh; beyond, seeded integers)
 SYMBOLIC_ASH_MAX_N = 6
-
-
-def _ash(n: int, rng: random.Random) -> sp.Matrix:
-    return symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
 
 
 def viscous_coefficients(n: int) -> sp.Matrix:
@@ -58,7 +53,7 @@ def check_linear(cfg: RunConfig) -> Verdict:
     Paper: eq:linear.
     """
     rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if not is_zero(linear_residual(n, _ash(n, rng)))]
+    bad = [n for n in n_range(cfg) if not is_zero(linear_residual(n, stiffness_for(n, rng)))]
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
         scope=f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
@@ -181,7 +176,7 @@ def check_1card(cfg: RunConfig) -> Verdict:
     Paper: eq:1card.
     """
     rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if one_card_residual(n, _ash(n, rng)) != 0]
+    bad = [n for n in n_range(cfg) if one_card_residual(n, stiffness_for(n, rng)) != 0]
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
         scope=f"general n (1^T A = (P 1)^T A_sh P = 0, 1^T l = (P 1)^T A_sh L = 0) and {n_scope(cfg)} with "
