@@ -12,7 +12,7 @@ import time
 
 from proofs_check.certified.constants import certify_spectrum
 from proofs_check.certified.linear import certify, max_radius
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 
 #: the targets of issue 7
 BASELINE_SECONDS = 30.0

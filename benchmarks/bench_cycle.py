@@ -1,4 +1,4 @@
-"""Benchmark: the limit cycle to 1e-10 by proofs_check.periodic against brute-force forward integration.
+"""Benchmark: the limit cycle to 1e-10 by proofs_check.dynamics.periodic against brute-force forward integration.
 
 Baseline (what a user would do): integrate period after period with solve_ivp (DOP853, rtol = atol =
 1e-12) until the state at multiples of T is within 1e-10 of the limit (the limit taken from our
@@ -32,11 +32,11 @@ from scipy.integrate import solve_ivp
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from proofs_check.floquet import floquet  # noqa: E402
+from proofs_check.dynamics.floquet import floquet  # noqa: E402
 from proofs_check.friction import linear_cubic  # noqa: E402
 from proofs_check.model import CrawlerModel  # noqa: E402
-from proofs_check.paper_examples import ex_linear  # noqa: E402
-from proofs_check.periodic import find_cycle  # noqa: E402
+from proofs_check.examples import ex_linear  # noqa: E402
+from proofs_check.dynamics.periodic import find_cycle  # noqa: E402
 from proofs_check.symbols import I_SYM, N_SYM, T  # noqa: E402
 
 TOL = 1e-10
@@ -99,7 +99,7 @@ def subprocess_wall(n: int) -> tuple[float, str]:
             # the chain's definition is copied, not imported: this script imports scipy.integrate,
             # which the harmonic-balance path does not need and which costs ~0.5 s of start-up
             "import sympy as sp\nfrom proofs_check.friction import linear_cubic\nfrom proofs_check.model import CrawlerModel\n"
-            "from proofs_check.symbols import I_SYM, N_SYM, T\nfrom proofs_check.periodic import find_cycle\n"
+            "from proofs_check.symbols import I_SYM, N_SYM, T\nfrom proofs_check.dynamics.periodic import find_cycle\n"
             + inspect.getsource(chain)
             + f"t1 = time.perf_counter(); m = chain({n}); m.L(0.0); t2 = time.perf_counter()\n"
             f"o = find_cycle(m, tol={TOL}); t3 = time.perf_counter()\n"
@@ -117,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--brute-100", action="store_true", help="run the n = 100 baseline instead of estimating it")
     args = ap.parse_args(argv)
 
-    print(f"# limit cycle to {TOL:g}: proofs_check.periodic vs brute-force forward integration\n")
+    print(f"# limit cycle to {TOL:g}: proofs_check.dynamics.periodic vs brute-force forward integration\n")
     print("| case | baseline | ours | ratio | notes |")
     print("|---|---|---|---|---|")
 

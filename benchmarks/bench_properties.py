@@ -1,4 +1,4 @@
-"""Examples per second of every property check (proofs_check.properties), and of the whole verify run.
+"""Examples per second of every property check (proofs_check.checks.properties), and of the whole verify run.
 
 Baseline: verify's default budgets must keep the full run under 3 minutes (the issue's target); this
 prints, per check, the drawn examples, the seconds and the examples per second, at the default budget
@@ -11,8 +11,8 @@ from __future__ import annotations
 import argparse
 import time
 
-from proofs_check import properties
-from proofs_check.claims.registry import RunConfig
+from proofs_check.checks import properties
+from proofs_check.config import RunConfig
 
 CHECKS = (properties.check_prop_contraction, properties.check_prop_stiff_dotV,
           properties.check_prop_stiff_dissipative, properties.check_prop_viscous, properties.check_prop_incomp,

@@ -1,4 +1,4 @@
-"""Time every symbolic check (proofs_check.symbolic): seconds per check function and the total.
+"""Time every symbolic check (proofs_check.checks.symbolic): seconds per check function and the total.
 
 Baseline: the target of the brief, all symbolic checks together < 60 s on the 2-core reference machine.
 Run: python benchmarks/bench_symbolic.py [--n-max N]. Each check runs once in this process, in the
@@ -12,11 +12,11 @@ import importlib
 import sys
 import time
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 
 #: the target of the brief, in seconds, for all checks together
 TARGET_SECONDS = 60.0
-#: modules of proofs_check.symbolic in the paper's order
+#: modules of proofs_check.checks.symbolic in the paper's order
 MODULES = ("structure", "spectra", "contraction", "resonance", "viscous", "stiff", "existence", "weakest")
 
 
@@ -28,7 +28,7 @@ def main(argv: list[str] | None = None) -> int:
     total = cpu = 0.0
     rows = []
     for name in MODULES:
-        mod = importlib.import_module(f"proofs_check.symbolic.{name}")
+        mod = importlib.import_module(f"proofs_check.checks.symbolic.{name}")
         for fname in sorted(f for f in vars(mod) if f.startswith("check_")):
             t0, c0 = time.perf_counter(), time.process_time()
             verdict = getattr(mod, fname)(cfg)

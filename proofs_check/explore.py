@@ -38,12 +38,12 @@ import numpy as np
 import sympy as sp
 
 from proofs_check.errors import IntegrationError
-from proofs_check.floquet import floquet
+from proofs_check.dynamics.floquet import floquet
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_resonance
-from proofs_check.periodic import find_cycle
-from proofs_check.simulate import integrate, simulate
+from proofs_check.examples import EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_resonance
+from proofs_check.dynamics.periodic import find_cycle
+from proofs_check.dynamics.simulate import integrate, simulate
 from proofs_check.symbols import V
 
 #: laws tried by default: ~20 keeps explore_resonance under ~30 s on one core

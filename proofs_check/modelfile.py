@@ -17,7 +17,7 @@ from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.expressions import parse_constant, parse_expression
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel, InitialState
-from proofs_check.paper_examples import BUILTIN_MODELS
+from proofs_check.examples import BUILTIN_MODELS
 
 #: largest model file read (a hand-written model is a few hundred bytes; a 1000-block one ~100 kB)
 MAX_FILE_BYTES = 2_000_000

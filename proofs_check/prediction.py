@@ -4,7 +4,7 @@
 apply, and then, independently of which apply, computes the limit behaviour with the dynamics engine:
 
 - the cycle: the T-periodic solution of eq:reduced with its Floquet multipliers and gait
-  (:func:`proofs_check.gait.cycle_summary`);
+  (:func:`proofs_check.dynamics.gait.cycle_summary`);
 - attraction: forward solutions of eq:reduced from ATTRACTION_STARTS seeded random starts, sampled at
   t = jT; converged when |eta(jT) - eta*|_inf <= CONVERGED_ATOL, with the fitted exponential rate set
   beside Floquet's -log(rho)/T;
@@ -30,15 +30,14 @@ from typing import Any
 
 import numpy as np
 
+from proofs_check.config import DEFAULT_SEED
 from proofs_check.errors import IntegrationError
-from proofs_check.gait import cycle_summary, fitted_rate
+from proofs_check.dynamics.gait import cycle_summary, fitted_rate
 from proofs_check.hypotheses import HypothesesReport, applicable_theorems, check_hypotheses
 from proofs_check.model import CrawlerModel
-from proofs_check.periodic import DEFAULT_TOL, newton_shooting
-from proofs_check.simulate import simulate
+from proofs_check.dynamics.periodic import DEFAULT_TOL, newton_shooting
+from proofs_check.dynamics.simulate import simulate
 
-#: seed of the random starts unless told (any fixed value: the output must be reproducible)
-DEFAULT_SEED = 20240601
 #: forward solutions tested for attraction, and shooting starts tested for uniqueness (the brief's 3)
 ATTRACTION_STARTS = 3
 UNIQUENESS_STARTS = 3

@@ -76,15 +76,15 @@ def json_value(value: Any) -> Any:
 
 
 @dataclass(frozen=True)
-class CheckResult:
-    """What one check found.
+class Verdict:
+    """What a check function returns: the verdict without the check's name and method.
 
-    ``printed`` and ``corrected`` are LaTeX produced by ``sympy.latex`` of the expressions that were
-    checked (or short text where the statement is not a formula); ``details`` holds JSON numbers.
+    ``scope`` ("general n", "n = 2..12", "400 drawn models"), ``evidence`` (one line), ``tolerance``
+    (value and why it suffices), ``printed``/``corrected`` (LaTeX from ``sympy.latex`` of the
+    expressions that were checked, or short text where the statement is not a formula),
+    ``consequences`` (which later claims use it and whether they survive), ``details`` (JSON numbers).
     """
 
-    name: str
-    method: Method
     status: Status
     scope: str
     evidence: str
@@ -94,6 +94,18 @@ class CheckResult:
     consequences: str = ""
     details: dict[str, Any] = field(default_factory=dict)
 
+
+@dataclass(frozen=True, kw_only=True)
+class CheckResult(Verdict):
+    """What one check found: its :class:`Verdict`, stamped with the check's name and method.
+
+    Built by the registry's runner (``claims.registry.Check.run``), so a result always names the
+    computation that produced it.
+    """
+
+    name: str
+    method: Method
+
     def __post_init__(self) -> None:
         assert isinstance(self.method, Method) and isinstance(self.status, Status)
         assert self.scope and self.evidence, "a check must state its scope and its evidence"
@@ -101,13 +113,19 @@ class CheckResult:
             assert self.corrected, "a misprint must carry the corrected statement"
         object.__setattr__(self, "details", json_value(self.details))
 
+    @classmethod
+    def stamp(cls, verdict: Verdict, *, name: str, method: Method) -> "CheckResult":
+        """``verdict`` as the result of the check ``name`` by ``method``."""
+        return cls(name=name, method=method, **{f.name: getattr(verdict, f.name) for f in fields(Verdict)})
+
     @property
     def passed(self) -> bool:
         """True when the statement as printed passed this check."""
         return self.status is Status.HOLDS
 
     def to_dict(self) -> dict[str, Any]:
-        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out = {"name": self.name, "method": self.method}
+        out.update({f.name: getattr(self, f.name) for f in fields(Verdict)})
         out["method"] = self.method.value
         out["status"] = self.status.value
         out["passed"] = self.passed

@@ -17,7 +17,7 @@ from scipy.integrate import solve_ivp
 
 from proofs_check.certified import certify
 from proofs_check.certified.arbexpr import ball_dict, compile_ball, eval_constant, exact_arb, working_precision
-from proofs_check.certified.checks import (alpha_verdict, attractor_verdict, check_attractor_viscous_certified,
+from proofs_check.checks.certified import (alpha_verdict, attractor_verdict, check_attractor_viscous_certified,
                                            check_delta_cond_certified, check_eig_PPT_certified,
                                            check_ex_linear_competent_certified, check_lambda_min_B_certified,
                                            check_linear_homogeneous_certified, check_res_alpha_certified,
@@ -27,11 +27,11 @@ from proofs_check.certified.constants import (EIG_CORRECTED, EIG_PRINTED, J_SYM,
                                               certify_spectrum, count_below)
 from proofs_check.certified.linear import max_radius, spectral_radius_bound
 from proofs_check.certified.taylor import LinearSystem, fundamental_matrix
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear, ex_resonance
+from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.results import Status
 from proofs_check.symbols import T
 
@@ -375,7 +375,7 @@ def test_section_6_checks_hold() -> None:
 
 # ------------------------------------------------------------------ stretch: Krawczyk for cubic friction
 def test_krawczyk_proves_cubic_periodic_orbit() -> None:
-    from proofs_check.certified.checks import check_cubic_periodic_orbit_certified
+    from proofs_check.checks.certified import check_cubic_periodic_orbit_certified
     v = check_cubic_periodic_orbit_certified(RunConfig())
     assert v.status is Status.HOLDS, v.evidence
     # the proved box contains the scipy shooting solution's periodic state (atol = the box radius)

@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 
 from proofs_check import claims as registry
-from proofs_check.claims.registry import Check, Claim, RunConfig, Verdict
+from proofs_check.claims.registry import Check, Claim
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.errors import UnknownClaimError
 from proofs_check.results import Kind, Method, Status
 
@@ -48,13 +50,13 @@ def test_unlabelled_claims_are_registered():
 
 def test_uses_refer_to_registered_claims():
     known = set(registry.ids())
-    for claim in registry.REGISTRY:
+    for claim in registry.all_claims():
         unknown = set(claim.uses) - known
         assert not unknown, f"{claim.id} uses unknown ids {unknown}"
 
 
 def test_claims_quote_the_printed_statement():
-    for claim in registry.REGISTRY:
+    for claim in registry.all_claims():
         assert isinstance(claim.kind, Kind)
         assert claim.printed.strip(), claim.id
         assert claim.title.strip(), claim.id

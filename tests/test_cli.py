@@ -8,7 +8,9 @@ import sys
 
 import pytest
 
-from proofs_check.claims.registry import Check, Claim, RunConfig, Verdict
+from proofs_check.claims.registry import Check, Claim
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.results import Kind, Method, Status
 from verify import cli
 

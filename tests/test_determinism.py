@@ -4,7 +4,7 @@ output). The selection covers every method, including the seeded property and hy
 from __future__ import annotations
 
 from proofs_check import claims as registry
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from verify.jsonout import render_json
 from verify.markdown import render_markdown
 from verify.report import Report

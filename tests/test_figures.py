@@ -11,7 +11,7 @@ import pytest
 import sympy as sp
 from PIL import Image
 
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from verify import figures
 from verify.figures import Trajectory
 

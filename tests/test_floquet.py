@@ -1,4 +1,4 @@
-"""Tests of proofs_check.floquet: multipliers against expm, Liouville's formula, the translation multiplier."""
+"""Tests of proofs_check.dynamics.floquet: multipliers against expm, Liouville's formula, the translation multiplier."""
 
 from __future__ import annotations
 
@@ -9,11 +9,11 @@ import pytest
 import scipy.linalg as sla
 
 from proofs_check.errors import IntegrationError
-from proofs_check.floquet import (averaged_chain_radius, floquet, full_floquet, liouville_check,
+from proofs_check.dynamics.floquet import (averaged_chain_radius, floquet, full_floquet, liouville_check,
                                   spectral_radius_estimate)
-from proofs_check.numeric_checks import cubic_chain
-from proofs_check.paper_examples import ex_linear
-from proofs_check.periodic import find_cycle
+from proofs_check.checks.numeric import cubic_chain
+from proofs_check.examples import ex_linear
+from proofs_check.dynamics.periodic import find_cycle
 from test_simulate import constant_viscous_model, reduced_matrix
 
 

@@ -1,4 +1,4 @@
-"""Tests of proofs_check.gait: geometric phase, reconstruction, convergence, the CLI summary, figure arrays."""
+"""Tests of proofs_check.dynamics.gait: geometric phase, reconstruction, convergence, the CLI summary, figure arrays."""
 
 from __future__ import annotations
 
@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from proofs_check.floquet import floquet
-from proofs_check.gait import (barycentre_offset, convergence, cycle_initial_full, cycle_summary,
+from proofs_check.dynamics.floquet import floquet
+from proofs_check.dynamics.gait import (barycentre_offset, convergence, cycle_initial_full, cycle_summary,
                                ex_linear_figure_data, ex_resonance_figure_data, fitted_rate, gait)
-from proofs_check.numeric_checks import constant_viscous, cubic_chain, ex_linear_printed
-from proofs_check.paper_examples import EX_LINEAR_INITIALS, ex_linear, ex_resonance
-from proofs_check.periodic import find_cycle, harmonic_balance
-from proofs_check.simulate import simulate
+from proofs_check.checks.numeric import constant_viscous, cubic_chain, ex_linear_printed
+from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear, ex_resonance
+from proofs_check.dynamics.periodic import find_cycle, harmonic_balance
+from proofs_check.dynamics.simulate import simulate
 
 
 def test_geometric_phase_is_integral_of_v1():
@@ -113,7 +113,7 @@ def test_figure_arrays_have_the_right_shapes():
 
 
 def test_relative_periodic_solution_is_a_solution():
-    from proofs_check.gait import relative_periodic_solution
+    from proofs_check.dynamics.gait import relative_periodic_solution
     model = ex_linear()
     orbit = find_cycle(model)
     ts = np.linspace(0.0, 3.0, 13)

@@ -20,7 +20,7 @@ from proofs_check.hypotheses import (
     SAMPLE_V, TAIL_R, HypothesesReport, applicable_theorems, check_hypotheses,
 )
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear, ex_resonance
+from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.results import Status
 from proofs_check.symbols import T, V
 from strategies import friction_laws_with_constant, lipschitz_friction_laws, non_monotone_friction_laws

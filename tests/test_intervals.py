@@ -10,7 +10,7 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from proofs_check.intervals import (
+from proofs_check.certified.interval import (
     INF, Box, Interval, UnsupportedExpression, compile_expr, constant_interval, cover, domain_boxes, minimize,
 )
 from proofs_check.symbols import T, V

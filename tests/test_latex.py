@@ -121,7 +121,8 @@ def test_sample_report_compiles_with_figures(tmp_path: pathlib.Path) -> None:
 def test_every_registry_quote_compiles(tmp_path: pathlib.Path) -> None:
     """Each statement the registry quotes from the paper, typeset as claim and as check field, in
     one document: catches a macro of the paper the preamble does not define."""
-    from proofs_check.claims import REGISTRY as registry
+    from proofs_check.claims import all_claims
+    registry = all_claims()
     results = []
     for claim in registry:
         check = CheckResult(name="quote", method=Method.SYMBOLIC, status=Status.HOLDS, scope="as printed",

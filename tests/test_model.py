@@ -21,7 +21,7 @@ import strategies as S
 from proofs_check.errors import ModelError
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel, apply_P, apply_PT, projection_matrix, reconstruct
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from proofs_check.symbols import I_SYM, N_SYM, T
 
 #: integration tolerances of the ODE-based properties: DOP853 at rtol 1e-10 keeps the global error

@@ -12,7 +12,7 @@ import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.modelfile import MAX_FILE_BYTES, load_model, model_from_dict
-from proofs_check.paper_examples import BUILTIN_MODELS, ex_linear, ex_resonance
+from proofs_check.examples import BUILTIN_MODELS, ex_linear, ex_resonance
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 
@@ -344,7 +344,7 @@ def test_builtin_names_load(name: str) -> None:
 
 
 def test_directional_model_file_matches_its_code_twin():
-    from proofs_check.numeric_checks import directional_chain
+    from proofs_check.checks.numeric import directional_chain
 
     from_file, in_code = load_model(MODELS_DIR / "directional-four-block.toml"), directional_chain(4)
     assert [sp.simplify(a.expr - b.expr) for a, b in zip(from_file.friction, in_code.friction)] == [0] * 4

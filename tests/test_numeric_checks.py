@@ -9,11 +9,12 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from proofs_check import numeric_checks as nc
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.checks import numeric as numeric_checks as nc
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear, ex_nonresonant, ex_resonance
+from proofs_check.examples import ex_linear, ex_nonresonant, ex_resonance
 from proofs_check.results import Status
 from proofs_check.symbols import T, V
 

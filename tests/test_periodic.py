@@ -1,4 +1,4 @@
-"""Tests of proofs_check.periodic: the period map's fixed point by the three solvers, against exact references."""
+"""Tests of proofs_check.dynamics.periodic: the period map's fixed point by the three solvers, against exact references."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import sympy as sp
 from proofs_check.errors import IntegrationError
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.numeric_checks import cubic_chain
-from proofs_check.paper_examples import ex_linear, ex_nonresonant, ex_resonance
-from proofs_check.periodic import find_cycle, harmonic_balance, newton_shooting, period_map, solve_linear
+from proofs_check.checks.numeric import cubic_chain
+from proofs_check.examples import ex_linear, ex_nonresonant, ex_resonance
+from proofs_check.dynamics.periodic import find_cycle, harmonic_balance, newton_shooting, period_map, solve_linear
 from proofs_check.symbols import T
 from test_simulate import reduced_matrix
 

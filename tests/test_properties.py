@@ -7,11 +7,11 @@ import pytest
 import sympy as sp
 from hypothesis import strategies as st
 
-from proofs_check import properties
-from proofs_check.claims.registry import RunConfig
+from proofs_check.checks import properties
+from proofs_check.config import RunConfig
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from proofs_check.results import Status
 from proofs_check.symbols import T
 

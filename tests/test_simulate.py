@@ -1,4 +1,4 @@
-"""Tests of proofs_check.simulate: the checked solve_ivp wrapper and the structured variational equations."""
+"""Tests of proofs_check.dynamics.simulate: the checked solve_ivp wrapper and the structured variational equations."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import sympy as sp
 from proofs_check.errors import IntegrationError
 from proofs_check.friction import FrictionLaw, linear_cubic, viscous
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.paper_examples import ex_linear
-from proofs_check.simulate import apply_reduced_jacobian, integrate_variational, simulate
+from proofs_check.examples import ex_linear
+from proofs_check.dynamics.simulate import apply_reduced_jacobian, integrate_variational, simulate
 from proofs_check.symbols import T, V
 
 
@@ -87,7 +87,7 @@ def test_wrong_shape_raises():
 
 def test_viscous_shortcut_matches_model():
     # the linear hot path (F = mu(t) v) is pinned to the model's own right-hand side and F_v
-    from proofs_check.simulate import fast_reduced_rhs, viscous_coefficients
+    from proofs_check.dynamics.simulate import fast_reduced_rhs, viscous_coefficients
     for model in (ex_linear(), constant_viscous_model(3)):
         rng = np.random.default_rng(3)
         rhs = fast_reduced_rhs(model)

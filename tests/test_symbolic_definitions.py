@@ -1,12 +1,12 @@
-"""Section 2's definitions and remarks (proofs_check.symbolic.definitions): pass as printed, reject alterations."""
+"""Section 2's definitions and remarks (proofs_check.checks.symbolic.definitions): pass as printed, reject alterations."""
 
 from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import definitions as d
+from proofs_check.checks.symbolic import definitions as d
 
 CFG = RunConfig(n_max=4)
 

@@ -1,11 +1,11 @@
-"""Tests of proofs_check.symbolic.existence and proofs_check.symbolic.weakest."""
+"""Tests of proofs_check.checks.symbolic.existence and proofs_check.checks.symbolic.weakest."""
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import existence as e
-from proofs_check.symbolic import weakest as w
+from proofs_check.checks.symbolic import existence as e
+from proofs_check.checks.symbolic import weakest as w
 
 CFG = RunConfig()
 

@@ -1,12 +1,12 @@
-"""proofs_check.symbolic.notation: a conclusion about symbols a statement never introduced is flagged."""
+"""proofs_check.checks.symbolic.notation: a conclusion about symbols a statement never introduced is flagged."""
 
 from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import notation
+from proofs_check.checks.symbolic import notation
 
 t = notation.t
 

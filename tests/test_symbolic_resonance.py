@@ -1,10 +1,10 @@
-"""Tests of proofs_check.symbolic.resonance."""
+"""Tests of proofs_check.checks.symbolic.resonance."""
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import resonance as r
+from proofs_check.checks.symbolic import resonance as r
 
 CFG = RunConfig()
 

@@ -1,11 +1,11 @@
-"""Tests of proofs_check.symbolic.spectra."""
+"""Tests of proofs_check.checks.symbolic.spectra."""
 
 import sympy as sp
 import pytest
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import spectra as sp_
+from proofs_check.checks.symbolic import spectra as sp_
 
 CFG = RunConfig()
 

@@ -1,11 +1,11 @@
-"""Tests of proofs_check.symbolic.stiff."""
+"""Tests of proofs_check.checks.symbolic.stiff."""
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import stiff as s
-from proofs_check.symbolic.spectra import PPT
+from proofs_check.checks.symbolic import stiff as s
+from proofs_check.checks.symbolic.spectra import PPT
 
 CFG = RunConfig()
 

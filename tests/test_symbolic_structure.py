@@ -1,13 +1,13 @@
-"""Tests of proofs_check.symbolic.structure: each check holds on the paper's statement and rejects
+"""Tests of proofs_check.checks.symbolic.structure: each check holds on the paper's statement and rejects
 a deliberately altered one."""
 
 import sympy as sp
 import pytest
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.symbolic import structure as st
+from proofs_check.checks.symbolic import structure as st
 
 CFG = RunConfig()
 

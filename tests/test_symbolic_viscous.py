@@ -1,11 +1,11 @@
-"""Tests of proofs_check.symbolic.viscous."""
+"""Tests of proofs_check.checks.symbolic.viscous."""
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.symbolic import viscous as vs
-from proofs_check.symbolic.structure import symmetric_symbols
+from proofs_check.checks.symbolic import viscous as vs
+from proofs_check.checks.symbolic.structure import symmetric_symbols
 
 CFG = RunConfig()
 

@@ -22,7 +22,8 @@ from typing import Any, NoReturn
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-from proofs_check.claims.registry import DEFAULT_SEED, Claim, RunConfig  # noqa: E402 - after the settings
+from proofs_check.claims.registry import Claim  # noqa: E402 - after the settings
+from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402
 from proofs_check.errors import MasseraCheckError  # noqa: E402
 from proofs_check.results import ClaimResult, Status  # noqa: E402
 
@@ -228,9 +229,9 @@ def _select(ids: list[str]) -> list[Claim]:
     from proofs_check import claims as registry
 
     if not ids:
-        return list(registry.REGISTRY)
+        return list(registry.all_claims())
     wanted = {registry.get(i).id for i in ids}  # raises with close matches on an unknown id
-    return [c for c in registry.REGISTRY if c.id in wanted]  # the paper's order
+    return [c for c in registry.all_claims() if c.id in wanted]  # the paper's order
 
 
 def _strict_code(results: list[ClaimResult], strict: bool) -> int:
@@ -266,7 +267,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
     from proofs_check import claims as registry
 
     if args.list:
-        for c in registry.REGISTRY:
+        for c in registry.all_claims():
             print(f"{c.id:<28} {c.kind.value:<12} {c.title}")
         return ExitCode.OK
     selected = _select(args.ids)
@@ -387,7 +388,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     import numpy as np
 
     from proofs_check.modelfile import load_model
-    from proofs_check.simulate import simulate
+    from proofs_check.dynamics.simulate import simulate
 
     model = load_model(args.model)
     horizon = args.periods * model.T
@@ -416,7 +417,7 @@ def _fmt(x: float | None) -> str:
 
 
 def _cmd_cycle(args: argparse.Namespace) -> int:
-    from proofs_check.gait import cycle_summary
+    from proofs_check.dynamics.gait import cycle_summary
     from proofs_check.modelfile import load_model
 
     model = load_model(args.model)
@@ -429,7 +430,7 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
 
 
 def format_cycle(info: dict[str, Any]) -> str:
-    """Human-readable lines of a cycle summary (proofs_check.gait.cycle_summary)."""
+    """Human-readable lines of a cycle summary (proofs_check.dynamics.gait.cycle_summary)."""
     if not info.get("found"):
         return f"no limit cycle found: {info.get('reason', 'unknown reason')}"
     lines = [f"limit cycle ({info['method']}, {info['iterations']} iterations, residual {_fmt(info.get('residual'))}, "

@@ -42,9 +42,6 @@ COMPARE_PERIODS = 10
 #: periods of the contraction demo, samples per period: E falls by rho^2 ~ 0.14 per period
 CONTRACTION_PERIODS = 12
 CONTRACTION_SAMPLES = 50
-#: E-increase tolerance relative to E(0): dense DOP853 output at rtol 1e-12 is accurate to ~1e-11
-#: relative, while a failing contraction would raise E by O(1)
-E_INCREASE_RTOL = 1e-8
 #: E below this is integration noise (distances ~1e-10) and is left out of the rate fit
 E_FLOOR = 1e-18
 
@@ -98,11 +95,11 @@ def _demo_resonance(out: pathlib.Path) -> DemoResult:
     import matplotlib.pyplot as plt
 
     from proofs_check.explore import fit_growth, peak_amplitudes
-    from proofs_check.floquet import floquet
+    from proofs_check.dynamics.floquet import floquet
     from proofs_check.hypotheses import check_hypotheses
-    from proofs_check.paper_examples import EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_nonresonant, ex_resonance
-    from proofs_check.periodic import find_cycle
-    from proofs_check.simulate import simulate
+    from proofs_check.examples import EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_nonresonant, ex_resonance
+    from proofs_check.dynamics.periodic import find_cycle
+    from proofs_check.dynamics.simulate import simulate
 
     k, A = float(RESONANCE_K), float(RESONANCE_A)
     w = math.sqrt(2 * k)
@@ -184,10 +181,10 @@ def _demo_resonance(out: pathlib.Path) -> DemoResult:
 
 def _demo_competent(out: pathlib.Path) -> DemoResult:
     """ex:linear: one gait, mean velocity g*/T; barycentre offsets tend to nonzero constants."""
-    from proofs_check import gait
-    from proofs_check.floquet import floquet
-    from proofs_check.paper_examples import EX_LINEAR_INITIALS, ex_linear
-    from proofs_check.periodic import find_cycle
+    from proofs_check.dynamics import gait
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
+    from proofs_check.dynamics.periodic import find_cycle
     from verify.paper_figures import cycle_shape
 
     model = ex_linear()
@@ -238,11 +235,11 @@ def _demo_competent(out: pathlib.Path) -> DemoResult:
 
 def _demo_incompetent(out: pathlib.Path) -> DemoResult:
     """prop:incomp: constant viscous friction, zero geometric phase; directional friction advances."""
-    from proofs_check import gait
-    from proofs_check.floquet import floquet
+    from proofs_check.dynamics import gait
+    from proofs_check.dynamics.floquet import floquet
     from proofs_check.hypotheses import check_hypotheses
-    from proofs_check.numeric_checks import constant_viscous, directional_chain
-    from proofs_check.periodic import find_cycle
+    from proofs_check.checks.numeric import constant_viscous, directional_chain
+    from proofs_check.dynamics.periodic import find_cycle
 
     still = constant_viscous(3)
     o_still = find_cycle(still)
@@ -289,12 +286,12 @@ def _demo_incompetent(out: pathlib.Path) -> DemoResult:
 
 def _demo_contraction(out: pathlib.Path) -> DemoResult:
     """th:contrazione: E(t) between two solutions of a cubic-friction chain is non-increasing and tends to 0."""
-    from proofs_check.floquet import floquet
-    from proofs_check.gait import fitted_rate
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.dynamics.gait import fitted_rate
     from proofs_check.hypotheses import check_hypotheses
-    from proofs_check.numeric_checks import cubic_chain
-    from proofs_check.periodic import find_cycle
-    from proofs_check.simulate import fast_reduced_rhs, integrate
+    from proofs_check.checks.numeric import cubic_chain
+    from proofs_check.dynamics.periodic import find_cycle
+    from proofs_check.dynamics.simulate import fast_reduced_rhs, integrate
 
     model = cubic_chain(3)
     n, d = model.n, 2 * model.n - 1

@@ -26,7 +26,7 @@ def tests_mentioning(name: str, tests_dir: Path) -> list[str]:
 def claims_table(tests_dir: Path) -> str:
     """A Markdown table: claim id, kind, checks (method: function), tests that exercise them."""
     rows = ["| claim | kind | checks | tests |", "|---|---|---|---|"]
-    for claim in registry.REGISTRY:
+    for claim in registry.all_claims():
         checks = "<br>".join(f"{c.method.value}: `{c.name}`" for c in claim.checks) or "none yet"
         tests: list[str] = []
         for c in claim.checks:

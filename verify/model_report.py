@@ -398,8 +398,8 @@ def write_figures(model: CrawlerModel, pred: dict[str, Any], fig_dir: Path, root
 
     Paper: fig:crawler, fig:linear (the same panels for this model), th:Massera_red.
     """
-    from proofs_check.gait import trajectory_arrays
-    from proofs_check.simulate import simulate
+    from proofs_check.dynamics.gait import trajectory_arrays
+    from proofs_check.dynamics.simulate import simulate
     from verify.figures import fig_convergence, fig_crawler, fig_linear, fig_phase
 
     name, T, n = model.name, model.T, model.n

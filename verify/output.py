@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from proofs_check.claims.registry import RunConfig
+from proofs_check.config import RunConfig
 from proofs_check.results import ClaimResult
 from verify.report import FigureRef, Report
 from verify.run import run_metadata

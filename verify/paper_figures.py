@@ -1,7 +1,7 @@
 """The report's figures: the paper's fig:crawler, fig:resonance and fig:linear redrawn from the
 computed solutions, plus a convergence plot, a phase portrait and a gait animation for teaching.
 
-The arrays come from :mod:`proofs_check.gait`; the drawing from :mod:`verify.figures`.
+The arrays come from :mod:`proofs_check.dynamics.gait`; the drawing from :mod:`verify.figures`.
 """
 
 from __future__ import annotations
@@ -11,10 +11,10 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from proofs_check import gait
+from proofs_check.dynamics import gait
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from proofs_check.symbols import T
 from verify import figures
 from verify.report import FigureRef
@@ -40,8 +40,8 @@ def four_block_crawler() -> CrawlerModel:
 
 def cycle_shape(model: CrawlerModel, samples: int = 400) -> tuple[np.ndarray, np.ndarray]:
     """(z*(t), z*'(t)) of the first link over one period of the limit cycle."""
-    from proofs_check.periodic import find_cycle
-    from proofs_check.simulate import simulate
+    from proofs_check.dynamics.periodic import find_cycle
+    from proofs_check.dynamics.simulate import simulate
 
     orbit = find_cycle(model)
     ts = np.linspace(0.0, model.T, samples + 1)

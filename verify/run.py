@@ -7,7 +7,8 @@ from collections.abc import Callable
 from importlib import metadata as importlib_metadata
 
 from proofs_check import claims as registry
-from proofs_check.claims.registry import Claim, RunConfig
+from proofs_check.claims.registry import Claim
+from proofs_check.config import RunConfig
 from proofs_check.results import ClaimResult
 
 #: the packages whose versions every report records
@@ -27,7 +28,7 @@ def package_versions() -> dict[str, str]:
 
 def default_tolerances() -> dict[str, float]:
     """The numerical defaults the checks use unless a check states its own (each check also does)."""
-    from proofs_check import periodic, properties, simulate
+    from proofs_check.dynamics import periodic, properties, simulate
 
     return {
         "integrator_rtol": simulate.DEFAULT_RTOL,

@@ -1,11 +1,11 @@
 """The claims of the paper, in the paper's order, one module per section.
 
-``REGISTRY`` is the ordered tuple of every claim; ``get`` finds one by id (with close matches in the
-error); ``run_claims`` runs a selection.
+``all_claims()`` is the ordered tuple of every claim; ``get`` finds one by id (with close matches in
+the error); ``run_claims`` runs a selection.
 
-The section modules import the concept modules (symbolic, numeric, ...), which import this package's
-``registry`` for ``Verdict`` and ``RunConfig``; so the sections are imported on first use of
-``REGISTRY`` (PEP 562 module ``__getattr__``), not when the package is, which keeps the graph acyclic.
+The section modules import every check (and so sympy, scipy, hypothesis, python-flint); they are
+imported on the first call that needs them, not when this package is, so that ``verify model`` and
+the other model commands do not pay for them.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ import importlib
 from collections.abc import Callable, Iterable
 from functools import cache
 
-from proofs_check.claims.registry import Claim, RunConfig
+from proofs_check.claims.registry import Claim
+from proofs_check.config import RunConfig
 from proofs_check.errors import UnknownClaimError
 from proofs_check.results import ClaimResult
 
@@ -33,10 +34,9 @@ def _registry() -> tuple[tuple[Claim, ...], dict[str, Claim]]:
     return claims, by_id
 
 
-def __getattr__(name: str) -> object:
-    if name == "REGISTRY":
-        return _registry()[0]
-    raise AttributeError(name)
+def all_claims() -> tuple[Claim, ...]:
+    """Every claim of the paper, in the paper's order."""
+    return _registry()[0]
 
 
 def ids() -> list[str]:

@@ -1,8 +1,8 @@
 """Claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence)."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import properties
-from proofs_check.symbolic import existence
+from proofs_check.checks import properties
+from proofs_check.checks.symbolic import existence
 from proofs_check.results import Kind
 
 SECTION = "A. Proof of Theorem th:glob_existence"

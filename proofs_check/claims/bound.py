@@ -1,11 +1,11 @@
 """Claims of Section 5, "Existence of a limit relative-periodic behaviour" (sec:bound)."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import paper_hypotheses
-from proofs_check import properties
-from proofs_check import numeric_checks
-from proofs_check.certified import checks as cert
-from proofs_check.symbolic import definitions, spectra, stiff, weakest
+from proofs_check.checks import hypotheses as paper_hypotheses
+from proofs_check.checks import properties
+from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks import certified as cert
+from proofs_check.checks.symbolic import definitions, spectra, stiff, weakest
 from proofs_check.results import Kind
 
 SECTION = "5. Existence of a limit relative-periodic behaviour"

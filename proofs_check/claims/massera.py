@@ -1,10 +1,10 @@
 """Claims of Section 4, "A Massera-type Theorem" (sec:massera), with Example ex:resonance."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import properties
-from proofs_check import numeric_checks
-from proofs_check.certified import checks as cert
-from proofs_check.symbolic import contraction, definitions, notation, resonance
+from proofs_check.checks import properties
+from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks import certified as cert
+from proofs_check.checks.symbolic import contraction, definitions, notation, resonance
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"

@@ -1,10 +1,10 @@
 """Claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import paper_hypotheses
-from proofs_check import properties
-from proofs_check import numeric_checks
-from proofs_check.symbolic import definitions, existence, structure
+from proofs_check.checks import hypotheses as paper_hypotheses
+from proofs_check.checks import properties
+from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks.symbolic import definitions, existence, structure
 from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"

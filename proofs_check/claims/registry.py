@@ -7,56 +7,11 @@ the runner names it and stamps its method, so a verdict always comes from a comp
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass
 
-from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, combine
-
-#: default seed of every randomised check (recorded in reports)
-DEFAULT_SEED = 20261213
-
-
-@dataclass(frozen=True)
-class RunConfig:
-    """Options every check receives.
-
-    ``n_max`` bounds the concrete-n loops of symbolic checks (the general-n argument is separate);
-    ``thorough`` raises the budgets of property checks; ``seed`` seeds every random draw.
-    """
-
-    seed: int = DEFAULT_SEED
-    thorough: bool = False
-    n_max: int = 12
-    examples: int = 0  # property-check examples; 0 means the check's own default
-
-    def budget(self, default: int, thorough: int) -> int:
-        """The number of drawn examples for a property check."""
-        if self.examples:
-            return self.examples
-        return thorough if self.thorough else default
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """What a check function returns; the runner adds its name and method.
-
-    Fields as in :class:`proofs_check.results.CheckResult`: ``scope`` ("general n", "n = 2..12",
-    "400 drawn models"), ``evidence`` (one line), ``tolerance`` (value and why it suffices),
-    ``printed``/``corrected`` (``sympy.latex`` of the expressions checked), ``consequences`` (which
-    later claims use it and whether they survive), ``details`` (JSON numbers).
-    """
-
-    status: Status
-    scope: str
-    evidence: str
-    tolerance: str = ""
-    printed: str = ""
-    corrected: str = ""
-    consequences: str = ""
-    details: dict[str, Any] = field(default_factory=dict)
-
+from proofs_check.config import RunConfig
+from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Verdict, combine
 
 CheckFn = Callable[[RunConfig], Verdict]
 
@@ -75,8 +30,7 @@ class Check:
             return cache[self.fn]
         v = self.fn(cfg)
         assert isinstance(v, Verdict), f"check {self.name} returned {type(v).__name__}, not a Verdict"
-        fields = {f.name: getattr(v, f.name) for f in dataclasses.fields(v)}  # Verdict is CheckResult less name, method
-        result = CheckResult(name=self.name, method=self.method, **fields)
+        result = CheckResult.stamp(v, name=self.name, method=self.method)
         if cache is not None:
             cache[self.fn] = result
         return result

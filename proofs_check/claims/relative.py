@@ -1,8 +1,8 @@
 """Claims of Section 3, "Relative-periodic solutions in rectilinear locomotion" (sec:relative)."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import numeric_checks
-from proofs_check.symbolic import structure
+from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks.symbolic import structure
 from proofs_check.results import Kind
 
 SECTION = "3. Relative-periodic solutions in rectilinear locomotion"

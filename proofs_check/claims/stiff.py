@@ -1,9 +1,9 @@
 """Claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check import properties
-from proofs_check.certified import checks as cert
-from proofs_check.symbolic import spectra, stiff
+from proofs_check.checks import properties
+from proofs_check.checks import certified as cert
+from proofs_check.checks.symbolic import spectra, stiff
 from proofs_check.results import Kind
 
 SECTION = "7. Proof of Lemma lemma:stiff_dissip"

@@ -16,10 +16,11 @@ from collections.abc import Callable
 import mpmath
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.symbolic.structure import is_zero, n_range, n_scope, spd_integer_matrix
+from proofs_check.checks.symbolic.structure import is_zero, n_range, n_scope, spd_integer_matrix
 
 #: a formula for the j-th eigenvalue of P P^T as a function of (j, n)
 EigFormula = Callable[[sp.Expr, sp.Expr], sp.Expr]

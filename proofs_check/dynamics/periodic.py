@@ -36,7 +36,7 @@ import scipy.linalg as sla
 
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
-from proofs_check.simulate import fast_reduced_rhs, integrate, integrate_variational, is_linear
+from proofs_check.dynamics.simulate import fast_reduced_rhs, integrate, integrate_variational, is_linear
 
 #: default accuracy of the cycle's initial state (max norm), the brief's 1e-10
 DEFAULT_TOL = 1e-10

@@ -11,11 +11,12 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from proofs_check.results import Status
-from proofs_check.symbolic.structure import (
+from proofs_check.checks.symbolic.structure import (
     friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A, paper_l, stiffness_for, symmetric_symbols,
 )
 from proofs_check.symbols import T

@@ -19,12 +19,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.symbolic.spectra import true_eig
-from proofs_check.symbolic.stiff import CF, DELTA, K, LAM, MBAR, MU, first_coefficient, second_coefficient
-from proofs_check.symbolic.structure import is_zero, n_range, n_scope
+from proofs_check.checks.symbolic.spectra import true_eig
+from proofs_check.checks.symbolic.stiff import CF, DELTA, K, LAM, MBAR, MU, first_coefficient, second_coefficient
+from proofs_check.checks.symbolic.structure import is_zero, n_range, n_scope
 
 
 def quadratic_part(delta: sp.Expr = DELTA) -> sp.Matrix:

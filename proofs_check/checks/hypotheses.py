@@ -14,11 +14,12 @@ from functools import cache
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.friction import viscous
 from proofs_check.hypotheses import HypothesesReport, check_hypotheses
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear, ex_resonance
+from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.results import Status
 from proofs_check.symbols import T
 

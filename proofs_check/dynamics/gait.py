@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from proofs_check.errors import IntegrationError
-from proofs_check.floquet import floquet
+from proofs_check.dynamics.floquet import floquet
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.periodic import DEFAULT_TOL, PeriodicOrbit, find_cycle, period_map
-from proofs_check.simulate import Trajectory, simulate
+from proofs_check.dynamics.periodic import DEFAULT_TOL, PeriodicOrbit, find_cycle, period_map
+from proofs_check.dynamics.simulate import Trajectory, simulate
 
 #: samples per period of reconstructed trajectories handed to figures and checks
 SAMPLES_PER_PERIOD = 200
@@ -220,7 +220,7 @@ def ex_linear_figure_data(periods: int = 10, samples_per_period: int = SAMPLES_P
 
     Paper: ex:linear, fig:linear.
     """
-    from proofs_check.paper_examples import EX_LINEAR_INITIALS, ex_linear
+    from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
     model = ex_linear()
     return [trajectory_arrays(model, q, periods * model.T, periods * samples_per_period + 1) | {"initial": q}
             for q in EX_LINEAR_INITIALS]
@@ -231,5 +231,5 @@ def ex_resonance_figure_data(t_end: float = 30.0, samples: int = 3001) -> dict:
 
     Paper: ex:resonance, fig:resonance.
     """
-    from proofs_check.paper_examples import EX_RESONANCE_INITIAL, ex_resonance
+    from proofs_check.examples import EX_RESONANCE_INITIAL, ex_resonance
     return trajectory_arrays(ex_resonance(), EX_RESONANCE_INITIAL, t_end, samples) | {"initial": EX_RESONANCE_INITIAL}

@@ -23,19 +23,17 @@ from hypothesis import seed as hypothesis_seed
 from hypothesis import strategies as st
 
 from proofs_check import strategies as strat
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL, RunConfig
+from proofs_check.results import Verdict
 from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.results import Status
-from proofs_check.simulate import simulate
+from proofs_check.dynamics.simulate import simulate
 from proofs_check.symbols import T
 
 #: integrator tolerance of the property runs: E and V are quadratic in the state, so their numerical
 #: error is ~ rtol * |state|^2; 1e-10 keeps it far below the tolerances asserted below
 PROPERTY_RTOL = 1e-10
-#: allowed relative increase of E between samples: E is non-increasing exactly; the integrator's
-#: error on E is ~1e-9 relative at PROPERTY_RTOL, so 1e-7 separates noise from a real increase
-E_INCREASE_RTOL = 1e-7
 #: samples per period along each solution
 SAMPLES = 40
 
@@ -311,8 +309,8 @@ def check_prop_viscous(cfg: RunConfig) -> Verdict:
 
     Paper: th:attractor_viscous, eq:linear_homogeneous.
     """
-    from proofs_check.floquet import floquet
-    from proofs_check.periodic import solve_linear
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.dynamics.periodic import solve_linear
 
     def body(drawn: tuple[CrawlerModel, np.ndarray]) -> float:
         model, state = drawn
@@ -353,8 +351,8 @@ def check_prop_incomp(cfg: RunConfig) -> Verdict:
 
     Paper: prop:incomp.
     """
-    from proofs_check.gait import gait
-    from proofs_check.periodic import solve_linear
+    from proofs_check.dynamics.gait import gait
+    from proofs_check.dynamics.periodic import solve_linear
 
     def body(model: CrawlerModel) -> float:
         orbit = solve_linear(model)
@@ -388,7 +386,7 @@ def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float, *,
         v = y[n:]
         return np.concatenate([model.full_rhs(t, y), [model.F(t, v) @ v, model.ell(t) @ v]])
 
-    from proofs_check.simulate import integrate
+    from proofs_check.dynamics.simulate import integrate
     Y0 = np.concatenate([y0, [0.0, 0.0]])
     res = integrate(rhs, Y0, (0.0, t_end), what=f"energy identity of {model.name}", rtol=PROPERTY_RTOL,
                     atol=PROPERTY_RTOL)
@@ -444,8 +442,8 @@ def check_weaker_A6_numeric(cfg: RunConfig) -> Verdict:
 
     Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (issue: are the hypotheses needed?).
     """
-    from proofs_check.floquet import floquet
-    from proofs_check.periodic import find_cycle
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.dynamics.periodic import find_cycle
 
     model = weak_stiff_model()
     excess = dissipativity_excess(model)

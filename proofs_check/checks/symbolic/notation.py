@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
 

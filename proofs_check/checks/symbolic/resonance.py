@@ -15,11 +15,12 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.friction import smooth_dry
-from proofs_check.paper_examples import RESONANCE_A, RESONANCE_K
+from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.results import Status
-from proofs_check.symbolic.structure import is_zero, latex_eq, paper_A, paper_l
+from proofs_check.checks.symbolic.structure import is_zero, latex_eq, paper_A, paper_l
 from proofs_check.symbols import T, V
 
 K, AMP = sp.symbols("k A", positive=True)

@@ -18,8 +18,8 @@ import numpy as np
 
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
-from proofs_check.periodic import PeriodicOrbit
-from proofs_check.simulate import integrate_variational, liouville_tolerance
+from proofs_check.dynamics.periodic import PeriodicOrbit
+from proofs_check.dynamics.simulate import integrate_variational, liouville_tolerance
 
 #: Arnoldi steps (monodromy products) of the matrix-free spectral radius estimate for long chains
 ARNOLDI_STEPS = 12

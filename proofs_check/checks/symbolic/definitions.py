@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.symbolic.structure import is_zero, latex_eq, n_range, n_scope
+from proofs_check.checks.symbolic.structure import is_zero, latex_eq, n_range, n_scope
 from proofs_check.symbols import T
 
 
@@ -145,7 +146,7 @@ def check_norm_Ash(cfg: RunConfig) -> Verdict:
 
     Paper: hyp:A5, eq:Aenergy, stmt:norm-M.
     """
-    from proofs_check.symbolic import structure as st
+    from proofs_check.checks.symbolic import structure as st
 
     printed_fail = st.norm_axioms_counterexample(st.quadratic_form)
     squared = lambda x, Ash, L: sp.Rational(1, 2) * st.quadratic_form(Ash, projection_matrix(len(x)) * x - L) ** 2  # noqa: E731

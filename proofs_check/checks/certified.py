@@ -20,9 +20,10 @@ from proofs_check.certified.constants import (EIG_CORRECTED, EIG_PRINTED, J_SYM,
                                               STIFF_CORRECTED, STIFF_PRINTED, certify_alpha, compare_spectrum,
                                               stiff_constants)
 from proofs_check.certified.linear import CertifiedGait, certify, max_radius
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import CrawlerModel
-from proofs_check.paper_examples import ex_linear
+from proofs_check.examples import ex_linear
 from proofs_check.results import Status
 from proofs_check.symbols import T
 

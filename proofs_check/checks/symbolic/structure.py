@@ -15,7 +15,8 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
 from proofs_check.symbols import T

@@ -9,9 +9,10 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.results import Status
-from proofs_check.symbolic.structure import (
+from proofs_check.checks.symbolic.structure import (
     friction_functions, functions_of_t, masses, n_range, notation, paper_A, paper_l, symmetric_symbols,
 )
 from proofs_check.symbols import T

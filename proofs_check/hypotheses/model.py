@@ -1,7 +1,7 @@
 """Which of the paper's hypotheses a crawler model satisfies, and which results then apply.
 
 For each friction law F_i the checks decide, by symbolic computation and certified interval
-enclosures (proofs_check.intervals), never by sampling alone:
+enclosures (proofs_check.certified.interval), never by sampling alone:
 
 - hyp:A1   Caratheodory and T-periodic: F defined and continuous in v (``sign`` of a vanishing
            argument is the only source of jumps in the grammar; the jump is computed symbolically),
@@ -33,7 +33,7 @@ import numpy as np
 import sympy as sp
 
 from proofs_check.friction import FrictionLaw
-from proofs_check.intervals import (
+from proofs_check.certified.interval import (
     INF, _down, _up, Box, Enclosure, Interval, UnsupportedExpression, compile_expr, constant_interval, cover,
     domain_boxes, minimize,
 )

@@ -19,25 +19,23 @@ import numpy as np
 import sympy as sp
 from scipy.integrate import quad
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import E_INCREASE_RTOL, RunConfig
+from proofs_check.results import Verdict
 from proofs_check.errors import IntegrationError
-from proofs_check.floquet import floquet, full_floquet
+from proofs_check.dynamics.floquet import floquet, full_floquet
 from proofs_check.friction import FrictionLaw, directional, linear_cubic, saturating, smooth_dry, viscous
-from proofs_check.gait import convergence, cycle_initial_full, gait
+from proofs_check.dynamics.gait import convergence, cycle_initial_full, gait
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.paper_examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K,
+from proofs_check.examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K,
                                          ex_linear, ex_nonresonant, ex_resonance)
-from proofs_check.periodic import PeriodicOrbit, find_cycle, newton_shooting
+from proofs_check.dynamics.periodic import PeriodicOrbit, find_cycle, newton_shooting
 from proofs_check.results import Status
-from proofs_check.simulate import simulate
+from proofs_check.dynamics.simulate import simulate
 from proofs_check.symbols import I_SYM, N_SYM, T
 
 #: agreement of two computed cycles (max norm): shooting converges to <= 1e-10 each, integration
 #: noise of the period map is ~1e-12; 1e-8 leaves a factor 100 margin, a second cycle would be O(1) away
 SAME_CYCLE_ATOL = 1e-8
-#: tolerance on E increments (relative to E(0)): dense output of DOP853 at rtol 1e-12 is accurate to
-#: ~1e-11 relative; a genuine increase of E (a failing contraction) is O(1) relative
-E_INCREASE_RTOL = 1e-8
 #: relative-periodicity defects on computed cycles: cycle error <= 1e-10 propagated over one period
 RELPER_ATOL = 1e-9
 

@@ -15,11 +15,12 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.claims.registry import RunConfig, Verdict
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.symbolic.spectra import PPT, true_eig
-from proofs_check.symbolic.structure import (
+from proofs_check.checks.symbolic.spectra import PPT, true_eig
+from proofs_check.checks.symbolic.structure import (
     failing_n, functions_of_t, is_zero, latex_eq, n_range, n_scope, notation, paper_A, paper_l, spd_integer_matrix, symmetric_symbols,
 )
 from proofs_check.symbols import T
