@@ -7,6 +7,9 @@ A false claim is a result (``fails``, ``misprint``, ``gap``); being unable to de
 from __future__ import annotations
 
 import enum
+import math
+from collections.abc import Mapping
+from pathlib import PurePath
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -49,30 +52,48 @@ class Kind(str, enum.Enum):
 _SEVERITY = {Status.FAILS: 4, Status.MISPRINT: 3, Status.GAP: 2, Status.HOLDS: 1, Status.UNDETERMINED: 0}
 
 
-def json_value(value: Any) -> Any:
-    """``value`` with sympy and numpy numbers made plain Python (details must serialise as JSON).
+def to_json_value(value: Any, *, nonfinite: str = "string") -> Any:
+    """``value`` as JSON data: the one encoder of every output (claims.json, model.json, ``--json``).
 
     sympy integers become int, other sympy numbers float, other sympy objects their string; numpy
-    scalars and arrays become Python numbers and lists; containers are converted recursively.
+    scalars and arrays Python numbers and lists; enums their value; paths POSIX strings; containers
+    are converted recursively. JSON has no NaN or infinity: with ``nonfinite="string"`` such floats
+    become ``"NaN"``, ``"Infinity"``, ``"-Infinity"`` (JavaScript's spelling); ``"keep"`` leaves them
+    as floats (for data still to be computed with, e.g. a check's ``details``).
     """
     import numpy as np
     import sympy as sp
 
-    if isinstance(value, dict):
-        return {str(k): json_value(v) for k, v in value.items()}
+    if value is None or isinstance(value, (bool, int, str)):
+        return value
+    if isinstance(value, float):
+        if nonfinite == "string" and not math.isfinite(value):
+            return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
+        return float(value)  # also numpy.float64, a float subclass
+    if isinstance(value, enum.Enum):
+        return to_json_value(value.value, nonfinite=nonfinite)
+    if isinstance(value, Mapping):
+        return {str(k): to_json_value(v, nonfinite=nonfinite) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [json_value(v) for v in value]
+        return [to_json_value(v, nonfinite=nonfinite) for v in value]
+    if isinstance(value, PurePath):
+        return value.as_posix()
     if isinstance(value, np.ndarray):
-        return json_value(value.tolist())
+        return to_json_value(value.tolist(), nonfinite=nonfinite)
     if isinstance(value, np.generic):
-        return value.item()
+        return to_json_value(value.item(), nonfinite=nonfinite)
     if isinstance(value, sp.Basic):
         if value.is_Integer:
             return int(value)
         if value.is_Number:
-            return float(value)
+            return to_json_value(float(value), nonfinite=nonfinite)
         return str(value)
     return value
+
+
+def json_value(value: Any) -> Any:
+    """``to_json_value`` keeping non-finite floats (the form of a check's ``details``)."""
+    return to_json_value(value, nonfinite="keep")
 
 
 @dataclass(frozen=True)
