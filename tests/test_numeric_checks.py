@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from proofs_check.checks import numeric as numeric_checks as nc
+from proofs_check.checks import numeric as nc
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw
