@@ -379,7 +379,8 @@ def test_krawczyk_proves_cubic_periodic_orbit() -> None:
     v = check_cubic_periodic_orbit_certified(RunConfig())
     assert v.status is Status.HOLDS, v.evidence
     # the proved box contains the scipy shooting solution's periodic state (atol = the box radius)
-    from proofs_check.certified.nonlinear import cubic_two_block_model, numerical_periodic_state
+    from proofs_check.certified.nonlinear import numerical_periodic_state
+    from proofs_check.examples import cubic_two_block_model
     y = numerical_periodic_state(cubic_two_block_model())
     for b, yi in zip(v.details["box"], y):
         assert abs(b["mid"] - yi) <= b["rad"]
@@ -388,8 +389,8 @@ def test_krawczyk_proves_cubic_periodic_orbit() -> None:
 @pytest.mark.slow
 def test_krawczyk_fails_off_the_orbit() -> None:
     """A box moved 20 radii away from the periodic state contains no periodic orbit: no proof."""
-    from proofs_check.certified.nonlinear import (KRAWCZYK_RADIUS, cubic_two_block_model, krawczyk_periodic_orbit,
-                                                  numerical_periodic_state)
+    from proofs_check.certified.nonlinear import KRAWCZYK_RADIUS, krawczyk_periodic_orbit, numerical_periodic_state
+    from proofs_check.examples import cubic_two_block_model
     model = cubic_two_block_model()
     off = numerical_periodic_state(model) + 20 * KRAWCZYK_RADIUS
     assert not krawczyk_periodic_orbit(model, centre=off).proved

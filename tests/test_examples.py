@@ -1,4 +1,4 @@
-"""The built-in models carry the data the paper states (proofs_check/paper_examples.py).
+"""The built-in models carry the data the paper states (proofs_check/examples.py).
 
 Each number is compared with the paper's text: ex:linear and eq:example with fig:linear's caption,
 ex:resonance and eq:example2 with fig:resonance's caption, and the remark after ex:resonance

@@ -11,7 +11,7 @@ import scipy.linalg as sla
 from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import (averaged_chain_radius, floquet, full_floquet, liouville_check,
                                   spectral_radius_estimate)
-from proofs_check.checks.numeric import cubic_chain
+from proofs_check.examples import cubic_chain
 from proofs_check.examples import ex_linear
 from proofs_check.dynamics.periodic import find_cycle
 from test_simulate import constant_viscous_model, reduced_matrix

@@ -12,7 +12,8 @@ import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.modelfile import MAX_FILE_BYTES, load_model, model_from_dict
-from proofs_check.examples import BUILTIN_MODELS, ex_linear, ex_resonance
+from proofs_check.model import SYMBOLIC_MAX_N
+from proofs_check.examples import BUILTIN_MODELS, MODEL_FILE_TWINS, ex_linear, ex_resonance
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 
@@ -310,7 +311,10 @@ def _same_model(a, b) -> None:
     for ma, mb in zip(a.masses, b.masses):
         assert sp.simplify(ma - mb) == 0
     assert sp.simplify(a.period - b.period) == 0
-    assert sp.simplify(sp.Matrix(a.stiffness_matrix()) - sp.Matrix(b.stiffness_matrix())) == sp.zeros(a.n - 1)
+    if a.n <= SYMBOLIC_MAX_N:
+        assert sp.simplify(sp.Matrix(a.stiffness_matrix()) - sp.Matrix(b.stiffness_matrix())) == sp.zeros(a.n - 1)
+    else:  # long chains have no symbolic A_sh: compare the data it is built from
+        assert sp.sympify(a.stiffness) == sp.sympify(b.stiffness), (a.stiffness, b.stiffness)
     for La, Lb in zip(a.rest_length_exprs, b.rest_length_exprs, strict=True):
         assert sp.simplify(La - Lb) == 0, (La, Lb)
     for fa, fb in zip(a.friction, b.friction, strict=True):
@@ -322,10 +326,14 @@ def _same_model(a, b) -> None:
         np.testing.assert_allclose(a.initial.v, b.initial.v, rtol=1e-15, atol=1e-15)
 
 
-@pytest.mark.parametrize(("filename", "builtin"), [("paper-ex-linear.toml", ex_linear),
-                                                    ("paper-ex-resonance.toml", ex_resonance)])
-def test_paper_model_files_equal_builtins(filename: str, builtin) -> None:
-    _same_model(load_model(MODELS_DIR / filename), builtin())
+@pytest.mark.parametrize("filename", sorted(MODEL_FILE_TWINS))
+def test_model_files_equal_their_twins_in_examples(filename: str) -> None:
+    """Every models/*.toml that proofs_check.examples also defines is the same model."""
+    _same_model(load_model(MODELS_DIR / filename), MODEL_FILE_TWINS[filename]())
+
+
+def test_every_twin_names_a_shipped_file() -> None:
+    assert set(MODEL_FILE_TWINS) <= {p.name for p in SHIPPED}
 
 
 def test_same_model_comparison_detects_a_difference(tmp_path: Path) -> None:
@@ -341,12 +349,3 @@ def test_same_model_comparison_detects_a_difference(tmp_path: Path) -> None:
 @pytest.mark.parametrize("name", sorted(BUILTIN_MODELS))
 def test_builtin_names_load(name: str) -> None:
     assert load_model(name).name == name
-
-
-def test_directional_model_file_matches_its_code_twin():
-    from proofs_check.checks.numeric import directional_chain
-
-    from_file, in_code = load_model(MODELS_DIR / "directional-four-block.toml"), directional_chain(4)
-    assert [sp.simplify(a.expr - b.expr) for a, b in zip(from_file.friction, in_code.friction)] == [0] * 4
-    assert sp.simplify(from_file.rest_length_template - in_code.rest_length_template) == 0
-    assert from_file.stiffness == in_code.stiffness and from_file.masses == in_code.masses

@@ -14,7 +14,7 @@ from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import ex_linear, ex_nonresonant, ex_resonance
+from proofs_check.examples import constant_viscous, ex_linear, ex_nonresonant, ex_resonance
 from proofs_check.results import Status
 from proofs_check.symbols import T, V
 
@@ -54,7 +54,7 @@ CASES = [
     ("check_incomp", Status.HOLDS, {"models": (ex_linear(),)}, Status.FAILS),
     ("check_ex_linear", Status.HOLDS, {"offsets_vanish": True}, Status.FAILS),
     ("check_ex_linear_half_period", Status.HOLDS, {"shift_samples": 50}, Status.FAILS),
-    ("check_ex_linear_competent", Status.HOLDS, {"model": nc.constant_viscous(3)}, Status.FAILS),
+    ("check_ex_linear_competent", Status.HOLDS, {"model": constant_viscous(3)}, Status.FAILS),
     ("check_resonance_bound", Status.MISPRINT, {"alpha_scale": 0.0}, Status.FAILS),
     ("check_unbounded_plus", Status.HOLDS, {"forcing": ex_nonresonant()}, Status.FAILS),
     ("check_unbounded_minus", Status.HOLDS, {"forcing": ex_nonresonant()}, Status.FAILS),

@@ -9,7 +9,7 @@ import sympy as sp
 from proofs_check.errors import IntegrationError
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.checks.numeric import cubic_chain
+from proofs_check.examples import cubic_chain
 from proofs_check.examples import ex_linear, ex_nonresonant, ex_resonance
 from proofs_check.dynamics.periodic import find_cycle, harmonic_balance, newton_shooting, period_map, solve_linear
 from proofs_check.symbols import T

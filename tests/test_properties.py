@@ -8,6 +8,7 @@ import sympy as sp
 from hypothesis import strategies as st
 
 from proofs_check.checks import properties
+from proofs_check.examples import weak_stiff_model
 from proofs_check.config import RunConfig
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
@@ -130,7 +131,7 @@ def test_undecidable_examples_are_counted_not_crashed():
 def test_weaker_A6_model_violates_A6_yet_is_dissipative():
     from proofs_check.hypotheses import check_hypotheses
 
-    model = properties.weak_stiff_model()
+    model = weak_stiff_model()
     report = check_hypotheses(model)
     assert report["hyp:stiffbody"].status is Status.FAILS
     assert report["hyp:stiffbody/corrected"].status is Status.FAILS

@@ -21,7 +21,7 @@ def test_walkthrough_runs_and_prints_its_findings(tmp_path):
     for section in ("Section 2", "Section 3", "Section 4", "Section 5", "Section 6", "Section 7"):
         assert section in out
     assert re.search(r"^mean velocity = 0\.1903\d per unit time$", out, re.M)
-    assert re.search(r"^claim stmt:eig-PPT: (holds|misprint|gap|fails|undetermined) ", out, re.M)
+    assert re.search(r"^claim stmt:eig-PPT: misprint ", out, re.M)  # the printed spectrum is wrong (Section 7)
     assert re.search(r"^claim prop:incomp: holds ", out, re.M)
     assert re.search(r"hyp:A4 fails", out)  # ex:resonance's bounded friction
     assert re.search(r"spectral radius rho = 0\.36\d+ < 1", out)

@@ -24,7 +24,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import sympy as sp
 from flint import arb, arb_mat, arb_series
 from scipy.integrate import solve_ivp
 from scipy.optimize import fsolve
@@ -32,7 +31,6 @@ from scipy.optimize import fsolve
 from proofs_check.certified.arbexpr import coefficient_values, compile_ball_multi, eval_constant, working_precision
 from proofs_check.certified.linear import spectral_radius_bound
 from proofs_check.errors import IntegrationError
-from proofs_check.friction import linear_cubic
 from proofs_check.model import CrawlerModel
 from proofs_check.symbols import T
 
@@ -193,16 +191,3 @@ def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float = KRAWCZYK_RAD
         proved = all(X[i].contains_interior(image[i]) for i in range(d))
         rho, _, _ = spectral_radius_bound(DPi)
     return KrawczykResult(tuple(X), image, proved, DPi, rho)
-
-
-def cubic_two_block_model() -> CrawlerModel:
-    """ex:linear's crawler with cubic friction added, mu_i(t) v + v^3, A_sh = 2, L_1 = cos 2 pi t.
-
-    Not a model of the paper: the test case of the nonlinear certificate (issue 7, stretch item).
-    """
-    s = sp.sin(2 * sp.pi * T)
-    return CrawlerModel(name="two-block cubic (certified stretch model)", period=sp.Integer(1),
-                        masses=(sp.Integer(1), sp.Integer(1)), stiffness=sp.Integer(2),
-                        friction=(linear_cubic(2 + s, 1), linear_cubic(2 - s, 1)),
-                        rest_lengths=(sp.cos(2 * sp.pi * T),),
-                        description="mu_{1,2} = 2 +- sin 2 pi t plus v^3: strongly monotone (hyp:A4), not viscous")

@@ -323,7 +323,8 @@ def krawczyk_verdict(result, model_name: str) -> Verdict:
 
 def check_cubic_periodic_orbit_certified(cfg: RunConfig) -> Verdict:
     """A certified unique periodic orbit of a two-block crawler with cubic friction (stretch item)."""
-    from proofs_check.certified.nonlinear import cubic_two_block_model, krawczyk_periodic_orbit
+    from proofs_check.certified.nonlinear import krawczyk_periodic_orbit
+    from proofs_check.examples import cubic_two_block_model
     model = cubic_two_block_model()
     return krawczyk_verdict(krawczyk_periodic_orbit(model), model.name)
 

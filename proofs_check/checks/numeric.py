@@ -23,70 +23,22 @@ from proofs_check.config import E_INCREASE_RTOL, RunConfig
 from proofs_check.results import Verdict
 from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet, full_floquet
-from proofs_check.friction import FrictionLaw, directional, linear_cubic, saturating, smooth_dry, viscous
+from proofs_check.friction import FrictionLaw, smooth_dry
 from proofs_check.dynamics.gait import convergence, cycle_initial_full, gait
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K,
+from proofs_check.examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, constant_viscous,
+                                   cubic_chain, ex_linear_printed, lipschitz_chain,
                                          ex_linear, ex_nonresonant, ex_resonance)
 from proofs_check.dynamics.periodic import PeriodicOrbit, find_cycle, newton_shooting
 from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.symbols import I_SYM, N_SYM, T
+from proofs_check.symbols import T
 
 #: agreement of two computed cycles (max norm): shooting converges to <= 1e-10 each, integration
 #: noise of the period map is ~1e-12; 1e-8 leaves a factor 100 margin, a second cycle would be O(1) away
 SAME_CYCLE_ATOL = 1e-8
 #: relative-periodicity defects on computed cycles: cycle error <= 1e-10 propagated over one period
 RELPER_ATOL = 1e-9
-
-
-# ---------------------------------------------------------------------------------------------------
-# small models satisfying the hypotheses of the claims
-
-
-def cubic_chain(n: int = 3, k: int = 20) -> CrawlerModel:
-    """n equal blocks, f = (1 + sin(2 pi t)/2) v + 0.3 v^3 (A1-A4 with mu = 1/2), travelling-wave L."""
-    law = linear_cubic(1 + sp.sin(2 * sp.pi * T) / 2, sp.Rational(3, 10))
-    return CrawlerModel(name=f"cubic-chain-{n}", period=sp.Integer(1), masses=(sp.Integer(1),) * n,
-                        stiffness=sp.Integer(k), friction=(law,) * n,
-                        rest_length_template=sp.Rational(3, 10) * sp.sin(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
-
-
-def lipschitz_chain(n: int = 3, k: int = 5, mu: sp.Expr = sp.Integer(1), a: sp.Expr = sp.Rational(1, 2),
-                    eps: sp.Expr = sp.Rational(1, 2)) -> CrawlerModel:
-    """n equal blocks, f = mu v + a tanh(v/eps): strongly monotone (mu_hat = min mu), Lipschitz mu + a/eps."""
-    law = saturating(mu, a, eps)
-    return CrawlerModel(name=f"lipschitz-chain-{n}-k{k}", period=sp.Integer(1), masses=(sp.Integer(1),) * n,
-                        stiffness=sp.Integer(k), friction=(law,) * n,
-                        rest_length_template=sp.Rational(1, 2) * sp.sin(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
-
-
-def constant_viscous(n: int = 3) -> CrawlerModel:
-    """Constant viscous friction, different per block, unequal masses (prop:incomp's setting)."""
-    mus = [1 + j for j in range(n)]
-    return CrawlerModel(name=f"constant-viscous-{n}", period=sp.Integer(1),
-                        masses=tuple(sp.Integer(1 + (j % 2)) for j in range(n)), stiffness=sp.Integer(3),
-                        friction=tuple(viscous(mu) for mu in mus),
-                        rest_length_template=sp.Rational(1, 2) * sp.cos(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
-
-
-def directional_chain(n: int = 4) -> CrawlerModel:
-    """models/directional-four-block.toml in code: friction 2v forward, 4v backward, a peristaltic wave.
-
-    Constant coefficients, yet competent: the law is not viscous (eq:viscous fails), so prop:incomp
-    does not apply.
-    """
-    return CrawlerModel(name=f"directional-{n}-block", period=sp.Integer(1), masses=(sp.Integer(1),) * n,
-                        stiffness=sp.Integer(10), friction=(directional(2, 4),) * n,
-                        rest_length_template=sp.Rational(1, 5) * sp.sin(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM))
-
-
-def ex_linear_printed() -> CrawlerModel:
-    """eq:example as printed: the forcing's sign flipped, i.e. L_1 = -5 cos 2 pi t in the data model."""
-    base = ex_linear()
-    return CrawlerModel(name="paper:ex-linear (eq:example as printed)", period=base.period, masses=base.masses,
-                        stiffness=base.stiffness, friction=base.friction,
-                        rest_lengths=(-5 * sp.cos(2 * sp.pi * T),), initial=base.initial)
 
 
 @lru_cache(maxsize=32)

@@ -24,12 +24,12 @@ from hypothesis import strategies as st
 
 from proofs_check import strategies as strat
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL, RunConfig
+from proofs_check.examples import weak_stiff_model
 from proofs_check.results import Verdict
 from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.symbols import T
 
 #: integrator tolerance of the property runs: E and V are quadratic in the state, so their numerical
 #: error is ~ rtol * |state|^2; 1e-10 keeps it far below the tolerances asserted below
@@ -423,19 +423,6 @@ def check_prop_energy(cfg: RunConfig) -> Verdict:
 
 
 # ----------------------------------------------------------------------------- weaker (A6)
-def weak_stiff_model() -> CrawlerModel:
-    """n = 3, m = 1, A_sh = I, f = 8v + tanh(v/0.1)/2: C_f = 13, far above both (A6) thresholds (4 and 2).
-
-    It satisfies only the weakened hypothesis of symbolic.weakest.check_weakest_stiff (equal blocks,
-    A_sh = k I, f globally Lipschitz and strongly monotone), not (A6) as printed or corrected.
-    """
-    from proofs_check.friction import saturating
-
-    return CrawlerModel(name="weak-stiff-3", period=sp.Integer(1), masses=(sp.Integer(1),) * 3, stiffness=sp.Integer(1),
-                        friction=(saturating(8, sp.Rational(1, 2), sp.Rational(1, 10)),) * 3,
-                        rest_lengths=(sp.cos(2 * sp.pi * T), sp.sin(2 * sp.pi * T)))
-
-
 def check_weaker_A6_numeric(cfg: RunConfig) -> Verdict:
     """The weakened (A6) in action: lemma:stiff_dissip's and th:attractor_stiff's conclusions on a model
     with C_f = 13 > 4 k (1 - cos(pi/(n-1))) = 4, which violates (A6) as printed and as corrected.
