@@ -11,12 +11,16 @@ from __future__ import annotations
 import argparse
 import time
 
-from proofs_check.checks import properties
+from proofs_check.checks.properties.bound import check_prop_stiff_dissipative, check_prop_viscous
+from proofs_check.checks.properties.massera import check_prop_contraction
+from proofs_check.checks.properties.model import check_prop_energy
+from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
+from proofs_check.checks.properties.viscous import check_prop_incomp
 from proofs_check.config import RunConfig
 
-CHECKS = (properties.check_prop_contraction, properties.check_prop_stiff_dotV,
-          properties.check_prop_stiff_dissipative, properties.check_prop_viscous, properties.check_prop_incomp,
-          properties.check_prop_energy)
+CHECKS = (check_prop_contraction, check_prop_stiff_dotV,
+          check_prop_stiff_dissipative, check_prop_viscous, check_prop_incomp,
+          check_prop_energy)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -9,7 +9,9 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from proofs_check.checks import numeric as nc
+from proofs_check.checks.numeric import bound, massera, model as model_section, relative, resonance, viscous
+from proofs_check.checks.numeric.bound import stiff_thresholds
+from proofs_check.checks.numeric.resonance import check_resonance_bound
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw
@@ -19,6 +21,9 @@ from proofs_check.results import Status
 from proofs_check.symbols import T, V
 
 CFG = RunConfig()
+#: every numeric check by name, from the section modules
+NUMERIC_CHECKS = {name: getattr(m, name) for m in (model_section, relative, massera, resonance, bound, viscous)
+                  for name in dir(m) if name.startswith("check_")}
 
 
 def anti_monotone_chain() -> CrawlerModel:
@@ -67,33 +72,34 @@ CASES = [
 
 @pytest.mark.parametrize("name,expected,_knobs,_altered", CASES, ids=[c[0] for c in CASES])
 def test_check_on_the_paper(name, expected, _knobs, _altered):
-    assert_verdict(getattr(nc, name)(CFG), expected)
+    assert_verdict(NUMERIC_CHECKS[name](CFG), expected)
 
 
 @pytest.mark.parametrize("name,_expected,knobs,altered", CASES, ids=[c[0] for c in CASES])
 def test_check_detects_altered_statement(name, _expected, knobs, altered):
-    assert_verdict(getattr(nc, name)(CFG, **knobs), altered)
+    assert_verdict(NUMERIC_CHECKS[name](CFG, **knobs), altered)
 
 
 def test_resonance_bound_misprint_carries_sympy_latex():
-    v = nc.check_resonance_bound(CFG)
+    v = check_resonance_bound(CFG)
     assert "\\sqrt" in v.corrected and "\\sqrt" not in v.printed.split("\\sin")[0]
     assert v.consequences
 
 
 def test_stiff_thresholds_corrected_is_the_eigenvalue_bound():
-    th = nc.stiff_thresholds(5, 2.0)
+    th = stiff_thresholds(5, 2.0)
     assert th["corrected"] == pytest.approx(th["2k_lambda_min"], rel=1e-12)
     assert th["printed"] > th["corrected"]
 
 
 def test_every_check_is_listed():
     listed = {c[0] for c in CASES}
-    defined = {n for n in dir(nc) if n.startswith("check_")}
-    assert listed == defined
+    defined = set(NUMERIC_CHECKS)
+    # check_weaker_A6_numeric has no knob: its model and its control are tested in test_properties.py
+    assert listed | {"check_weaker_A6_numeric"} == defined
 
 
 def test_details_are_json_ready():
     import json
     for name in ("check_ex_linear_half_period", "check_incomp", "check_reconstruction", "check_relative_periodic"):
-        json.dumps(getattr(nc, name)(CFG).details)
+        json.dumps(NUMERIC_CHECKS[name](CFG).details)

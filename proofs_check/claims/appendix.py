@@ -1,7 +1,7 @@
 """Claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence)."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import properties
+from proofs_check.claims.registry import Claim, prop, symbolic
+from proofs_check.checks.properties.model import check_prop_energy
 from proofs_check.checks.symbolic import existence
 from proofs_check.results import Kind
 
@@ -13,7 +13,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
                  r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(existence.check_energy_identity), prop(properties.check_prop_energy),),
+        checks=(symbolic(existence.check_energy_identity), prop(check_prop_energy),),
     ),
     Claim(
         id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",

@@ -2,8 +2,10 @@
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.checks import hypotheses as paper_hypotheses
-from proofs_check.checks import properties
-from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks.numeric.bound import check_attractor_stiff, check_attractor_viscous, check_weaker_A6_numeric
+from proofs_check.checks.properties.bound import check_prop_stiff_dissipative, check_prop_viscous
+from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
+
 from proofs_check.checks import certified as cert
 from proofs_check.checks.symbolic import definitions, spectra, stiff, weakest
 from proofs_check.results import Kind
@@ -17,7 +19,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"$T$-periodic. Then \eqref{eqcrawl} admits a unique, globally asymptotically stable, relative-periodic "
                  r"behaviour and the convergences \eqref{eq:conv_shape}--\eqref{eq:conv_vel} are exponential."),
         uses=("hyp:A4", "hyp:A5", "eq:viscous", "cor:contrazione_lip", "cor:Massera_loc", "eq:linear_homogeneous"),
-        checks=(certified(cert.check_attractor_viscous_certified), numeric(numeric_checks.check_attractor_viscous), prop(properties.check_prop_viscous),),
+        checks=(certified(cert.check_attractor_viscous_certified), numeric(check_attractor_viscous), prop(check_prop_viscous),),
     ),
     Claim(
         id="eq:viscous", kind=Kind.HYPOTHESIS, section=SECTION, title="Time-dependent viscous friction",
@@ -29,14 +31,14 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
-        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed), numeric(properties.check_weaker_A6_numeric),),
+        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed), numeric(check_weaker_A6_numeric),),
     ),
     Claim(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",
         printed=(r"Under the assumptions of Section~\ref{sec:model} and \ref{hyp:stiffbody}, \eqref{eqcrawl} admits a "
                  r"unique, globally asymptotically stable, relative-periodic behaviour."),
         uses=("lemma:stiff_dissip", "cor:Massera_loc", "hyp:stiffbody"),
-        checks=(numeric(numeric_checks.check_attractor_stiff), prop(properties.check_prop_stiff_dissipative),),
+        checks=(numeric(check_attractor_stiff), prop(check_prop_stiff_dissipative),),
     ),
     Claim(
         id="lemma:stiff_dissip", kind=Kind.LEMMA, section=SECTION, title="Point dissipativity for a stiff body",
@@ -46,7 +48,7 @@ CLAIMS: tuple[Claim, ...] = (
         uses=("hyp:stiffbody", "eq:z_second_order", "eq:delta_cond", "stmt:eig-PPT", "stmt:lambda-min-B",
               "eq:Vcoerc", "eq:dotV", "eq:Vsteep", "eq:1card_bis", "eq:baric_dissip", "stmt:stiff-beta",
               "eq:baric_bound"),
-        checks=(symbolic(spectra.check_B_symmetry), symbolic(stiff.check_vsteep), prop(properties.check_prop_stiff_dotV), prop(properties.check_prop_stiff_dissipative),),
+        checks=(symbolic(spectra.check_B_symmetry), symbolic(stiff.check_vsteep), prop(check_prop_stiff_dotV), prop(check_prop_stiff_dissipative),),
     ),
     Claim(
         id="eq:initialvalue", kind=Kind.DEFINITION, section=SECTION, title="The initial value",

@@ -1,8 +1,10 @@
 """Claims of Section 4, "A Massera-type Theorem" (sec:massera), with Example ex:resonance."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import properties
-from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks.numeric.massera import check_contraction, check_contraction_lip, check_massera_loc, check_massera_red
+from proofs_check.checks.numeric.resonance import check_nonresonant, check_resonance_bound, check_unbounded_minus, check_unbounded_plus
+from proofs_check.checks.properties.massera import check_prop_contraction
+
 from proofs_check.checks import certified as cert
 from proofs_check.checks.symbolic import contraction, definitions, notation, resonance
 from proofs_check.results import Kind
@@ -17,7 +19,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"$[0,+\infty)$. Then \eqref{eq:reduced} admits a $T$-periodic solution $(z^*,v^*)$, and every solution "
                  r"$(z,v)$ satisfies $\lim_{t\to +\infty}\norm{z^*(t)-z(t)}+\norm{v^*(t)-v(t)}=0$."),
         uses=_BASE + ("th:contrazione",),
-        checks=(certified(cert.check_cubic_periodic_orbit_certified), numeric(numeric_checks.check_massera_red),),
+        checks=(certified(cert.check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
     ),
     Claim(
         id="cor:Massera_loc", kind=Kind.COROLLARY, section=SECTION, title="Massera-type theorem, locomotion model",
@@ -25,7 +27,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
                  r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
         uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
-        checks=(numeric(numeric_checks.check_massera_loc), symbolic(notation.check_massera_loc_space),),
+        checks=(numeric(check_massera_loc), symbolic(notation.check_massera_loc_space),),
     ),
     Claim(
         id="th:contrazione", kind=Kind.THEOREM, section=SECTION, title="Contraction of the reduced dynamics",
@@ -33,17 +35,17 @@ CLAIMS: tuple[Claim, ...] = (
                  r"bounded, $\abs{v(t)}<C_v$. Then $z(t)-\zeta(t)\to0$ \eqref{eq:convform} and $v(t)-w(t)\to 0$ "
                  r"\eqref{eq:convelo}."),
         uses=_BASE + ("eq:defE", "eq:dotEb", "stmt:psi-bound", "eq:conv_integral", "eq:F_estimate", "eq:integral_est"),
-        checks=(numeric(numeric_checks.check_contraction), prop(properties.check_prop_contraction),),
+        checks=(numeric(check_contraction), prop(check_prop_contraction),),
     ),
     Claim(
         id="eq:convform", kind=Kind.EQUATION, section=SECTION, title="Convergence of the shapes of two solutions",
         printed=r"\lim_{t\to +\infty}z(t)-\zeta(t)=0", uses=("th:contrazione",),
-        checks=(numeric(numeric_checks.check_contraction),),
+        checks=(numeric(check_contraction),),
     ),
     Claim(
         id="eq:convelo", kind=Kind.EQUATION, section=SECTION, title="Convergence of the velocities of two solutions",
         printed=r"\lim_{t\to +\infty}  v(t)-w(t)= 0", uses=("th:contrazione",),
-        checks=(numeric(numeric_checks.check_contraction),),
+        checks=(numeric(check_contraction),),
     ),
     Claim(
         id="eq:defE", kind=Kind.DEFINITION, section=SECTION, title="The Lyapunov function E",
@@ -119,7 +121,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"each $F_i$ globally Lipschitz in $v$ with constant $C_F$. Then \eqref{eq:conv_shape}--"
                  r"\eqref{eq:conv_vel} hold."),
         uses=_BASE + ("th:contrazione",),
-        checks=(numeric(numeric_checks.check_contraction_lip), symbolic(notation.check_contrazione_lip_refs),),
+        checks=(numeric(check_contraction_lip), symbolic(notation.check_contrazione_lip_refs),),
     ),
     Claim(
         id="ex:resonance", kind=Kind.EXAMPLE, section=SECTION, title="Resonance: unbounded shape and velocity",
@@ -127,7 +129,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"(A4$^*$) and \eqref{eq:bound}: all solutions have unbounded shape (\eqref{eq:unboundedplus}, "
                  r"\eqref{eq:unboundedminus}) and unbounded velocity."),
         uses=("eq:bound", "eq:example2", "eq:res_osc", "stmt:res-green", "stmt:res-integral", "stmt:res-th"),
-        checks=(symbolic(resonance.check_res_th), numeric(numeric_checks.check_unbounded_plus), numeric(numeric_checks.check_unbounded_minus),),
+        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_plus), numeric(check_unbounded_minus),),
     ),
     Claim(
         id="eq:bound", kind=Kind.HYPOTHESIS, section=SECTION, title="Bounded friction",
@@ -150,12 +152,12 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="eq:unboundedplus", kind=Kind.EQUATION, section=SECTION, title="The shape is unbounded above",
         printed=r"\limsup_{t\to +\infty} w(t)=+\infty", uses=("stmt:res-th",),
-        checks=(symbolic(resonance.check_res_th), numeric(numeric_checks.check_unbounded_plus),),
+        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_plus),),
     ),
     Claim(
         id="eq:unboundedminus", kind=Kind.EQUATION, section=SECTION, title="The shape is unbounded below",
         printed=r"\liminf_{t\to +\infty}  w(t)=-\infty", uses=("stmt:res-th",),
-        checks=(symbolic(resonance.check_res_th), numeric(numeric_checks.check_unbounded_minus),),
+        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_minus),),
     ),
     Claim(
         id="stmt:res-green", kind=Kind.STATEMENT, section=SECTION, title="Variation of constants for eq:res_osc",
@@ -169,7 +171,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\int_0^t \sin(\sqrt{2k}(t-s))\cos(\sqrt{2k} t)\,ds=\frac{t}{2}\sin(\sqrt{2k} t);\quad"
                  r"(-\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)\leq w(t)\leq (\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)"),
         uses=("stmt:res-green", "eq:bound"),
-        checks=(symbolic(resonance.check_res_integral), symbolic(resonance.check_res_bound), numeric(numeric_checks.check_resonance_bound),),
+        checks=(symbolic(resonance.check_res_integral), symbolic(resonance.check_res_bound), numeric(check_resonance_bound),),
     ),
     Claim(
         id="stmt:res-th", kind=Kind.STATEMENT, section=SECTION, title="The sequences t_h and tau_h",
@@ -190,7 +192,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"If we eliminate the resonance \dots considering for example $L_1(t)=\cos(t)$, the numerical "
                  r"simulations \dots suggest the possible existence of a global periodic attractor."),
         uses=("ex:resonance",),
-        checks=(numeric(numeric_checks.check_nonresonant),),
+        checks=(numeric(check_nonresonant),),
     ),
     Claim(
         id="rem:displacement", kind=Kind.REMARK, section=SECTION, title="Positions as displacements",

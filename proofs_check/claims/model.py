@@ -2,9 +2,10 @@
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.checks import hypotheses as paper_hypotheses
-from proofs_check.checks import properties
-from proofs_check.checks import numeric as numeric_checks
-from proofs_check.checks.symbolic import definitions, existence, structure
+from proofs_check.checks.numeric.model import check_glob_existence
+from proofs_check.checks.properties.model import check_prop_energy
+
+from proofs_check.checks.symbolic import definitions, structure
 from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"
@@ -67,7 +68,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"Assume (A1), (A2), (A3), (A5) and (A4$^*$). Fixed any $t_0\in\R$, the solutions of system "
                  r"\eqref{eqcrawl} are defined on $[t_0,+\infty)$."),
         uses=("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A5", "hyp:Dfric", "stmt:app-energy-identity", "stmt:app-gronwall"),
-        checks=(numeric(numeric_checks.check_glob_existence), prop(properties.check_prop_energy),),
+        checks=(numeric(check_glob_existence), prop(check_prop_energy),),
     ),
     Claim(
         id="hyp:Dfric", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4*) Dissipative friction",

@@ -1,7 +1,8 @@
 """Claims of Section 3, "Relative-periodic solutions in rectilinear locomotion" (sec:relative)."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import numeric as numeric_checks
+from proofs_check.claims.registry import Claim, numeric, symbolic
+from proofs_check.checks.numeric.massera import check_massera_loc
+from proofs_check.checks.numeric.relative import check_reconstruction, check_relative_periodic
 from proofs_check.checks.symbolic import structure
 from proofs_check.results import Kind
 
@@ -33,7 +34,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"solution of \eqref{eq:reduced}. [\dots] if $\hat x$ is relative $T$-periodic, then $(x^*(T),\dot "
                  r"x^*(T))=\Gamma_g(x^*(0),\dot x^*(0))$ for some $g\in G$"),
         uses=("eq:reduced",),
-        checks=(numeric(numeric_checks.check_relative_periodic),),
+        checks=(numeric(check_relative_periodic),),
     ),
     Claim(
         id="lemma:reconst", kind=Kind.LEMMA, section=SECTION, title="Reconstruction",
@@ -41,30 +42,30 @@ CLAIMS: tuple[Claim, ...] = (
                  r"with $(Px^*,\dot x^*)=(z^*,v^*)$. If $(z^*,v^*)$ is $T$-periodic, $x^*$ is relative $T$-periodic "
                  r"with geometric phase \eqref{eq:reconstruction}."),
         uses=("eq:reduced",),
-        checks=(symbolic(structure.check_reconstruction), numeric(numeric_checks.check_reconstruction),),
+        checks=(symbolic(structure.check_reconstruction), numeric(check_reconstruction),),
     ),
     Claim(
         id="eq:reconstruction", kind=Kind.EQUATION, section=SECTION, title="The reconstruction equation",
         printed=(r"g^*= \int_{0}^{T}v_1(t)\dd t\quad\text{(well defined: }\int_{0}^{T}v_1 =\cdots= "
                  r"\int_{0}^{T}v_n\text{)}"),
         uses=("lemma:reconst",),
-        checks=(symbolic(structure.check_reconstruction), numeric(numeric_checks.check_reconstruction),),
+        checks=(symbolic(structure.check_reconstruction), numeric(check_reconstruction),),
     ),
     Claim(
         id="def:asympt_gait", kind=Kind.DEFINITION, section=SECTION,
         title="Unique, globally asymptotically stable, relative-periodic behaviour",
         printed=(r"i) \eqref{eqcrawl} has a relative-periodic solution $x^*$ and all others are $\Gamma_g x^*$; "
                  r"ii) every solution $\xi$ satisfies \eqref{eq:conv_shape}, \eqref{eq:conv_vel}"),
-        checks=(numeric(numeric_checks.check_massera_loc),),
+        checks=(numeric(check_massera_loc),),
     ),
     Claim(
         id="eq:conv_shape", kind=Kind.DEFINITION, section=SECTION, title="Convergence of the shape",
         printed=r"\lim_{t\to +\infty}P  (x^*(t)-\xi(t))=0",
-        checks=(numeric(numeric_checks.check_massera_loc),),
+        checks=(numeric(check_massera_loc),),
     ),
     Claim(
         id="eq:conv_vel", kind=Kind.DEFINITION, section=SECTION, title="Convergence of the velocities",
         printed=r"\lim_{t\to +\infty}  \dot{x}^*(t)-\dot{\xi}(t)= 0",
-        checks=(numeric(numeric_checks.check_massera_loc),),
+        checks=(numeric(check_massera_loc),),
     ),
 )

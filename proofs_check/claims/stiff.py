@@ -1,7 +1,7 @@
 """Claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import properties
+from proofs_check.claims.registry import Claim, certified, prop, symbolic
+from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
 from proofs_check.checks import certified as cert
 from proofs_check.checks.symbolic import spectra, stiff
 from proofs_check.results import Kind
@@ -49,7 +49,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\right)\right]\norm{\dot z}^2 +\frac{\delta}{k}\left(\frac{C_f}{2\bar{m}}-\lambda_\mathrm{min}\right)"
                  r"\norm{z}^2 +c_1(\norm{\dot z}+ \norm{z})"),
         uses=("eq:z_second_order", "hyp:A4", "hyp:stiffbody", "stmt:lambda-min-B"),
-        checks=(symbolic(stiff.check_dotV), symbolic(spectra.check_B_symmetry), prop(properties.check_prop_stiff_dotV),),
+        checks=(symbolic(stiff.check_dotV), symbolic(spectra.check_B_symmetry), prop(check_prop_stiff_dotV),),
     ),
     Claim(
         id="eq:Vsteep", kind=Kind.EQUATION, section=SECTION, title="V decreases steeply far away",

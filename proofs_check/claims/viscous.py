@@ -1,8 +1,9 @@
 """Claims of Section 6, "Time-dependent viscous friction" (sec:viscous), with Example ex:linear."""
 
 from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import properties
-from proofs_check.checks import numeric as numeric_checks
+from proofs_check.checks.numeric.viscous import check_ex_linear, check_ex_linear_competent, check_ex_linear_half_period, check_incomp
+from proofs_check.checks.properties.viscous import check_prop_incomp
+
 from proofs_check.checks import certified as cert
 from proofs_check.checks.symbolic import viscous
 from proofs_check.results import Kind
@@ -55,7 +56,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"If $\V$ does not depend on time, the relative-periodic solutions satisfy $\int_0^T\dot{\bar x}^*"
                  r"(t)\dd t=0$, and every solution has $\lim_{t\to+\infty} (\bar x(t)-\bar x(0))/t=0$."),
         uses=("th:attractor_viscous", "eq:1card", "stmt:r-bound"),
-        checks=(symbolic(viscous.check_incomp), numeric(numeric_checks.check_incomp), prop(properties.check_prop_incomp),),
+        checks=(symbolic(viscous.check_incomp), numeric(check_incomp), prop(check_prop_incomp),),
     ),
     Claim(
         id="ex:linear", kind=Kind.EXAMPLE, section=SECTION, title="A competent viscous crawler",
@@ -63,7 +64,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"5\cos 2\pi t$: all solutions converge to the same relative-periodic behaviour, and barycentre "
                  r"positions of two solutions may differ by a nonzero constant in the limit."),
         uses=("th:attractor_viscous", "eq:example"),
-        checks=(numeric(numeric_checks.check_ex_linear),),
+        checks=(numeric(check_ex_linear),),
     ),
     Claim(
         id="eq:example", kind=Kind.EQUATION, section=SECTION, title="The system of Example ex:linear",
@@ -78,13 +79,13 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"while the shape converges to a $1$-periodic cycle, the velocity of the barycenter seems to "
                  r"converge to a $1/2$-periodic cycle"),
         uses=("ex:linear",),
-        checks=(symbolic(viscous.check_ex_linear_half_period), numeric(numeric_checks.check_ex_linear_half_period),),
+        checks=(symbolic(viscous.check_ex_linear_half_period), numeric(check_ex_linear_half_period),),
     ),
     Claim(
         id="stmt:ex-linear-competent", kind=Kind.STATEMENT, section=SECTION, title="Nonzero limit average velocity",
         printed=(r"an effective discrete model of crawler employing time-dependent viscous friction to achieve a "
                  r"nonzero limit average velocity"),
         uses=("ex:linear",),
-        checks=(certified(cert.check_ex_linear_competent_certified), numeric(numeric_checks.check_ex_linear_competent),),
+        checks=(certified(cert.check_ex_linear_competent_certified), numeric(check_ex_linear_competent),),
     ),
 )

@@ -1,0 +1,156 @@
+"""Numeric checks of Section 5 (sec:bound): the attractor for viscous friction and for a stiff body.
+
+Paper: th:attractor_viscous, th:attractor_stiff, hyp:stiffbody.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
+from proofs_check.errors import IntegrationError
+from proofs_check.dynamics.floquet import floquet
+from proofs_check.friction import FrictionLaw
+from proofs_check.dynamics.gait import convergence
+from proofs_check.model import CrawlerModel
+from proofs_check.examples import (constant_viscous,
+                                   lipschitz_chain,
+                                         ex_linear)
+from proofs_check.dynamics.periodic import newton_shooting
+from proofs_check.results import Status
+from proofs_check.symbols import T
+import math
+from proofs_check.examples import weak_stiff_model
+from proofs_check.checks.numeric.cycles import SAME_CYCLE_ATOL, paper_cycle, random_states
+from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS, dissipativity_excess
+
+
+def check_attractor_viscous(cfg: RunConfig, *, rate_factor: float = 1.0) -> Verdict:
+    """th:attractor_viscous: multipliers inside the unit circle, exponential convergence at rate -log(rho)/T.
+
+    ``rate_factor`` scales the predicted rate (1 for the theorem; a test alters it).
+
+    Paper: th:attractor_viscous, eq:linear.
+    """
+    periods = 18
+    rows = []
+    ok = True
+    rng = np.random.default_rng(cfg.seed + 2)
+    for model in (ex_linear(), constant_viscous(3), constant_viscous(5)):
+        orbit = paper_cycle(model)
+        fl = floquet(model, orbit)
+        n = model.n
+        y0 = np.concatenate([rng.standard_normal(n) * 3.0, rng.standard_normal(n) * 3.0])
+        conv = convergence(model, orbit, y0, periods)
+        rel = abs(conv.rate - rate_factor * fl.rate) / (rate_factor * fl.rate)
+        good = fl.spectral_radius < 1.0 and rel <= 0.15
+        ok &= good
+        rows.append({"model": model.name, "spectral_radius": fl.spectral_radius, "predicted_rate": fl.rate,
+                     "fitted_rate": conv.rate, "relative_difference": rel,
+                     "liouville_discrepancy": fl.liouville.discrepancy if fl.liouville else None})
+    return Verdict(
+        Status.HOLDS if ok else Status.FAILS,
+        scope="ex:linear and constant-viscous chains n = 3, 5 (linear case, all multipliers computed)",
+        evidence=("rho = " + ", ".join(f"{r['spectral_radius']:.4g}" for r in rows) + " < 1; fitted rates "
+                  + ", ".join(f"{r['fitted_rate']:.4g}" for r in rows) + " vs predicted "
+                  + ", ".join(f"{r['predicted_rate']:.4g}" for r in rows)),
+        tolerance=("fitted rate within 15% of -log(rho)/T: the max-norm of a sum of modes decays as rho^j times a "
+                   "bounded oscillating factor (complex multipliers), which moves a fitted slope over ~15 periods "
+                   "by a few percent; Liouville discrepancy <= 1e-6"),
+        details={"models": rows})
+
+
+def stiff_thresholds(n: int, k: float) -> dict:
+    """(A6)'s threshold on C_f: printed 4k(1 - cos(pi/(n-1))), corrected 4k(1 - cos(pi/n)) = 2k lambda_min(P P^T)."""
+    P = np.diff(np.eye(n), axis=0)
+    lam = float(np.linalg.eigvalsh(P @ P.T)[0])
+    return {"lambda_min_PPt": lam, "corrected": 4 * k * (1 - np.cos(np.pi / n)), "printed": 4 * k * (1 - np.cos(np.pi / (n - 1))),
+            "2k_lambda_min": 2 * k * lam}
+
+
+def _lipschitz_on_grid(law: FrictionLaw, T_: float) -> float:
+    """sup |f_v(t, v)| on a grid of t in [0, T] and v in [-10, 10] (the laws used here attain it in there)."""
+    vs = np.linspace(-10, 10, 4001)
+    return max(float(np.max(np.abs(law.dv(t, vs)))) for t in np.linspace(0, T_, 41))
+
+
+def check_attractor_stiff(cfg: RunConfig, *, model: CrawlerModel | None = None) -> Verdict:
+    """th:attractor_stiff under the corrected (A6) C_f < 4k(1 - cos(pi/n)): one attractor, found from many starts.
+
+    Also records a model between the corrected and the printed threshold (where the printed (A6) holds
+    but the proof's eigenvalue bound does not): the numerics find an attractor there too, so no
+    counterexample to the theorem with the printed hypothesis is known from this check. ``model``
+    replaces the main case (a test passes one that drops (A4)).
+
+    Paper: th:attractor_stiff, hyp:stiffbody, lemma:stiff_dissip.
+    """
+    rng = np.random.default_rng(cfg.seed + 4)
+    starts = cfg.budget(3, 10)
+    # f = (3/2 + sin(2 pi t)/2) v + tanh(2 v)/2: mu_hat = 1, C_f = 2 + 1 = 3
+    law_mu = sp.Rational(3, 2) + sp.sin(2 * sp.pi * T) / 2
+    main = lipschitz_chain(4, 5, mu=law_mu, a=sp.Rational(1, 2), eps=sp.Rational(1, 2)) if model is None else model
+    cases = [("main", main), ("between thresholds", lipschitz_chain(4, 2, mu=law_mu, a=sp.Rational(1, 2),
+                                                                      eps=sp.Rational(1, 2)))]
+    rows = []
+    for label, mdl in cases:
+        n, k = mdl.n, float(mdl.k_scalar)
+        th = stiff_thresholds(n, k)
+        C_f = _lipschitz_on_grid(mdl.friction[0], mdl.T)
+        row = {"case": label, "model": mdl.name, "n": n, "k": k, "C_f": C_f, **th,
+               "corrected_A6": bool(C_f < th["corrected"]), "printed_A6": bool(C_f < th["printed"])}
+        try:
+            base = paper_cycle(mdl)
+            spread = max(float(np.max(np.abs(newton_shooting(mdl, initial=y0).state0 - base.state0)))
+                         for y0 in random_states(rng, mdl, starts, 4.0))
+            rho = floquet(mdl, base).spectral_radius
+            row.update(fixed_point_spread=spread, spectral_radius=rho,
+                       attractor_found=bool(spread <= SAME_CYCLE_ATOL and rho < 1))
+        except IntegrationError as exc:
+            row.update(attractor_found=False, reason=exc.one_line())
+        rows.append(row)
+    m0, gap = rows
+    if not m0["corrected_A6"]:
+        return Verdict(Status.UNDETERMINED, scope=m0["model"],
+                       evidence=f"the model does not satisfy the corrected (A6): C_f = {m0['C_f']:.4g} >= {m0['corrected']:.4g}",
+                       details={"cases": rows})
+    ok = m0["attractor_found"]
+    return Verdict(
+        Status.HOLDS if ok else Status.FAILS,
+        scope=f"{m0['model']} (C_f = {m0['C_f']:.3g} < 4k(1 - cos(pi/n)) = {m0['corrected']:.4g}: corrected (A6) holds)",
+        evidence=((f"one attracting cycle from {starts} starts (spread {m0['fixed_point_spread']:.2g}, rho = "
+                   f"{m0['spectral_radius']:.4g})") if ok else f"no attracting cycle: {m0.get('reason', m0)}")
+        + (f"; between thresholds (k = 2: corrected {gap['corrected']:.4g} < C_f = {gap['C_f']:.3g} < printed "
+           f"{gap['printed']:.4g}) an attractor is found too ({gap['attractor_found']})"),
+        tolerance=(f"fixed points equal to {SAME_CYCLE_ATOL:g}; multipliers from a Liouville-checked monodromy; C_f "
+                   "as sup |f_v| on a grid (the laws' sup is at v = 0, on the grid)"),
+        consequences=("the theorem is checked under the corrected hyp:stiffbody (pi/n); with the printed pi/(n-1) "
+                      "the proof's bound lambda_min(B) >= 2k(1 - cos(pi/(n-1)))/m is false, the theorem is not refuted"),
+        details={"cases": rows})
+
+
+# ----------------------------------------------------------------------------- weaker (A6)
+def check_weaker_A6_numeric(cfg: RunConfig) -> Verdict:
+    """The weakened (A6) in action: lemma:stiff_dissip's and th:attractor_stiff's conclusions on a model
+    with C_f = 13 > 4 k (1 - cos(pi/(n-1))) = 4, which violates (A6) as printed and as corrected.
+
+    Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (issue: are the hypotheses needed?).
+    """
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.dynamics.periodic import find_cycle
+
+    model = weak_stiff_model()
+    excess = dissipativity_excess(model)
+    orbit = find_cycle(model)
+    rho = floquet(model, orbit).spectral_radius
+    thresholds = (4 * (1 - math.cos(math.pi / 2)), 4 * (1 - math.cos(math.pi / 3)))
+    ok = excess <= DISSIPATIVITY_EXCESS and rho < 1
+    return Verdict(Status.HOLDS if ok else Status.FAILS,
+                   "one model: n = 3, A_sh = I, f = 8v + tanh(v/0.1)/2 (C_f = 13; printed threshold "
+                   f"{thresholds[0]:.3g}, corrected {thresholds[1]:.3g})",
+                   f"dissipative (far start's late excess {excess:.2e} <= {DISSIPATIVITY_EXCESS}) and an "
+                   f"attracting cycle (rho = {rho:.4f} < 1), although (A6) fails both as printed and corrected: the "
+                   "stiffness bound is not needed for the conclusion, as check_weakest_stiff proves",
+                   tolerance=f"excess <= {DISSIPATIVITY_EXCESS} (see check_prop_stiff_dissipative); cycle to "
+                             "1e-10 with Liouville-checked monodromy",
+                   details={"excess": excess, "spectral_radius": rho, "C_f": 13.0})

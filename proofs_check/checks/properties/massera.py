@@ -1,0 +1,68 @@
+"""Property checks of Section 4 (sec:massera): contraction of E over drawn models.
+
+Paper: th:contrazione.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import strategies as st
+from proofs_check import strategies as strat
+from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL, RunConfig
+from proofs_check.results import Verdict
+from proofs_check.model import CrawlerModel
+from proofs_check.dynamics.simulate import simulate
+from proofs_check.checks.properties.runner import PROPERTY_RTOL, PropertyFailure, SAMPLES, describe_model, drawn_states, property_verdict, run_property
+
+
+# ----------------------------------------------------------------------------- th:contrazione
+def _energy_distance(model: CrawlerModel, ya: np.ndarray, yb: np.ndarray) -> np.ndarray:
+    """E of eq:defE between two reduced trajectories, shape (K,)."""
+    n = model.n
+    dz, dv = ya[: n - 1] - yb[: n - 1], ya[n - 1:] - yb[n - 1:]
+    kinetic = 0.5 * np.sum(model.m[:, None] * dv**2, axis=0)
+    elastic = 0.5 * np.sum(dz * model.apply_Ash(dz), axis=0)
+    return kinetic + elastic
+
+
+def contraction_margin(model: CrawlerModel, ya0: np.ndarray, yb0: np.ndarray, periods: int) -> tuple[float, float]:
+    """The largest relative increase of E between samples, and E(end)/E(0), for two solutions."""
+    ts = np.linspace(0.0, periods * model.T, periods * SAMPLES + 1)
+    a = simulate(model, ya0, (0.0, ts[-1]), t_eval=ts, rtol=PROPERTY_RTOL, atol=PROPERTY_RTOL)
+    b = simulate(model, yb0, (0.0, ts[-1]), t_eval=ts, rtol=PROPERTY_RTOL, atol=PROPERTY_RTOL)
+    E = _energy_distance(model, a.y, b.y)
+    assert E[0] > 0, "the two starts must differ"
+    return float(np.max(np.diff(E)) / E[0]), float(E[-1] / E[0])
+
+
+def check_prop_contraction(cfg: RunConfig) -> Verdict:
+    """th:contrazione: along pairs of solutions of drawn (A1)-(A5) models, E is non-increasing.
+
+    Paper: th:contrazione, eq:dotEb.
+    """
+    periods = 4
+    ratios: list[float] = []
+
+    def body(drawn: tuple[CrawlerModel, np.ndarray, np.ndarray]) -> float:
+        model, sa, diff = drawn
+        d = 2 * model.n - 1
+        step = diff[:d].copy()
+        step[0] += 0.5 if step[0] >= 0 else -0.5  # the two starts differ: |step[0]| >= 0.5
+        sb = sa[:d] + step
+        increase, ratio = contraction_margin(model, sa[:d], sb, periods)
+        ratios.append(ratio)
+        if increase > E_INCREASE_RTOL:
+            raise PropertyFailure(f"E increased by {increase:.3g} E(0) on {model.name}",
+                                  {"model": describe_model(model), "start_a": sa[:d].tolist(), "start_b": sb.tolist(),
+                                   "relative_increase": increase})
+        return increase
+
+    strategy = st.tuples(strat.crawler_models(max_n=5 if cfg.thorough else 4), drawn_states(2.0), drawn_states(2.0))
+    run = run_property(strategy, body, examples=cfg.budget(8, 200), seed=cfg.seed)
+    verdict = property_verdict(run, scope="drawn (A1)-(A5) models, n = 2..4, 2 solutions each, 4 periods",
+                       holds="E non-increasing along every pair; largest change between samples "
+                             "{worst:.2e} E(0) (negative: a decrease); median E(4T)/E(0) = " + f"{np.median(ratios) if ratios else float('nan'):.3g}",
+                       tolerance=f"relative increase <= {E_INCREASE_RTOL:g} between samples (integrator rtol "
+                                 f"{PROPERTY_RTOL:g}; E's numerical error is ~1e-9 relative)",
+                       what="th:contrazione")
+    return verdict

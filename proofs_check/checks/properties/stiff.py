@@ -1,0 +1,95 @@
+"""Property checks of Section 7 (sec:stiff): the terms of eq:dotV on drawn stiff models.
+
+Paper: eq:dotV, lemma:stiff_dissip.
+"""
+
+from __future__ import annotations
+
+import math
+import numpy as np
+import sympy as sp
+from hypothesis import strategies as st
+from proofs_check import strategies as strat
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
+from proofs_check.model import CrawlerModel, apply_P, apply_PT
+from proofs_check.checks.properties.runner import PropertyFailure, describe_model, property_verdict, run_property
+
+
+# ----------------------------------------------------------------------------- lemma:stiff_dissip
+@st.composite
+def _scalar_stiff_models(draw) -> tuple[CrawlerModel, float, float, float]:
+    """(model, mu_hat, C_f, k): equal masses m, one law, A_sh = k I with C_f < 4k(1 - cos(pi/n))."""
+    n = draw(st.integers(2, 6))
+    period = draw(strat.periods())
+    law, mu_hat, lip = draw(strat.lipschitz_friction_laws(period))
+    margin = draw(st.integers(2, 30)) / 10
+    k = sp.Rational(math.ceil(float(lip) * (1 + margin) / strat.stiff_bound(1.0, n) * 100), 100)
+    m = draw(st.sampled_from([sp.Integer(1), sp.Rational(1, 2), sp.Integer(2)]))
+    model = CrawlerModel(name=f"drawn stiff n={n}", period=period, masses=(m,) * n, stiffness=k,
+                         friction=(law,) * n, rest_lengths=draw(strat.rest_lengths(n, period)))
+    return model, float(mu_hat), float(lip), float(k)
+
+
+def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: float, z: np.ndarray,
+               xdot: np.ndarray) -> tuple[float, float]:
+    """V' along the orbit at (t, z, x') exactly, and the right-hand side of eq:dotV before c_1.
+
+    With B = P P^T A_sh / m symmetric (A_sh = k I), zdd = Psi - B (z - L) (eq:z_second_order) and
+    V' = <zdd, zd> + <B z, zd> + (delta/k)|zd|^2 + (delta/k)<z, zdd>. The bound is eq:dotV with its
+    linear term written out, c_1(|zd| + |z|) -> |<B L, zd>| + (delta/k)|<B L, z>|, which is what the
+    proof bounds by c_1(...).
+    """
+    k = model.k_scalar
+    assert k is not None
+    m = float(model.m[0])
+    n = model.n
+    f = model.F(t, xdot)
+    zd = apply_P(xdot)
+    psi = (f[:-1] - f[1:]) / m
+    B = lambda y: apply_P(apply_PT(k * y)) / m  # noqa: E731 - B = P P^T A_sh / m
+    L = model.L(t)
+    zdd = psi - B(z - L)
+    vdot = zdd @ zd + B(z) @ zd + delta / k * zd @ zd + delta / k * z @ zdd
+    lam = 2 * k / m * (1 - math.cos(math.pi / n))  # lambda_min(B), the true one (stmt:eig-PPT)
+    quad = (-mu / m + delta / k * (1 + C_f / (2 * m))) * (zd @ zd) + delta / k * (C_f / (2 * m) - lam) * (z @ z)
+    linear = abs(B(L) @ zd) + delta / k * abs(B(L) @ z)
+    return float(vdot), float(quad + linear)
+
+
+def check_prop_stiff_dotV(cfg: RunConfig) -> Verdict:
+    """eq:dotV at sampled states of drawn stiff models, and dissipativity (lemma:stiff_dissip).
+
+    Paper: lemma:stiff_dissip, eq:dotV, eq:delta_cond.
+    """
+    rng = np.random.default_rng(cfg.seed)
+
+    def body(drawn: tuple[tuple[CrawlerModel, float, float, float], np.ndarray]) -> float:
+        (model, mu, lip, k), _ = drawn
+        m = float(model.m[0])
+        n = model.n
+        bound = min(2 * mu * k / (2 * m + lip), k / 2, k * k / m * (1 - math.cos(math.pi / n)))
+        delta = 0.5 * bound  # inside eq:delta_cond
+        worst = -math.inf
+        for _ in range(50):
+            t = float(rng.uniform(0, model.T))
+            scale = 10.0 ** rng.uniform(-1, 3)
+            z = rng.normal(size=n - 1) * scale
+            xdot = rng.normal(size=n) * scale
+            vdot, rhs = dotV_terms(model, delta, mu, lip, t, z, xdot)
+            slack = (vdot - rhs) / (1 + abs(rhs))
+            worst = max(worst, slack)
+            if slack > 1e-9:
+                raise PropertyFailure(f"V' = {vdot:.6g} exceeds the bound {rhs:.6g} of eq:dotV",
+                                      {"model": describe_model(model), "t": t, "z": z.tolist(), "xdot": xdot.tolist(),
+                                       "delta": delta, "C_f": lip, "mu_hat": mu})
+        return worst
+
+    strategy = st.tuples(_scalar_stiff_models(), st.just(np.zeros(1)))
+    run = run_property(strategy, body, examples=cfg.budget(15, 300), seed=cfg.seed)
+    return property_verdict(run, scope="drawn stiff models (corrected (A6), A_sh = k I, n = 2..6), 50 random states "
+                               "each over 4 decades of amplitude",
+                    holds="V' <= the bound of eq:dotV at every sampled state; largest relative slack {worst:.2e} "
+                          "(negative: the bound held with room)",
+                    tolerance="V' - bound <= 1e-9 (1 + |bound|): exact arithmetic up to double rounding",
+                    what="eq:dotV")

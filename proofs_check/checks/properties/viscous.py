@@ -1,0 +1,54 @@
+"""Property checks of Section 6 (sec:viscous): incompetence under constant viscous friction.
+
+Paper: prop:incomp.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+from hypothesis import strategies as st
+from proofs_check import strategies as strat
+from proofs_check.config import RunConfig
+from proofs_check.results import Verdict
+from proofs_check.model import CrawlerModel
+from proofs_check.checks.properties.runner import PropertyFailure, describe_model, property_verdict, run_property
+
+
+@st.composite
+def _constant_viscous_models(draw) -> CrawlerModel:
+    """A crawler with constant viscous friction mu_i v, mu_i in {0.1, ..., 4} (prop:incomp's setting)."""
+    from proofs_check.friction import viscous
+
+    n = draw(st.integers(2, 6))
+    period = draw(strat.periods())
+    mus = draw(st.lists(st.integers(1, 40), min_size=n, max_size=n))
+    return CrawlerModel(name=f"drawn constant viscous n={n}", period=period, masses=draw(strat.masses(n)),
+                        stiffness=draw(strat.stiffness_matrices(n)),
+                        friction=tuple(viscous(sp.Rational(mu, 10)) for mu in mus),
+                        rest_lengths=draw(strat.rest_lengths(n, period)))
+
+
+def check_prop_incomp(cfg: RunConfig) -> Verdict:
+    """prop:incomp on drawn constant-viscous models: the cycle's geometric phase vanishes.
+
+    Paper: prop:incomp.
+    """
+    from proofs_check.dynamics.gait import gait
+    from proofs_check.dynamics.periodic import solve_linear
+
+    def body(model: CrawlerModel) -> float:
+        orbit = solve_linear(model)
+        g = gait(model, orbit)
+        scale = float(np.max(np.abs(orbit.state0))) * model.T + 1e-300
+        rel = abs(g.geometric_phase) / scale
+        if rel > 1e-8:
+            raise PropertyFailure(f"geometric phase {g.geometric_phase:.3g} is not 0 (relative {rel:.2g})",
+                                  {"model": describe_model(model), "geometric_phase": g.geometric_phase})
+        return rel
+
+    run = run_property(_constant_viscous_models(), body, examples=cfg.budget(10, 300), seed=cfg.seed)
+    return property_verdict(run, scope="drawn constant viscous models, n = 2..6",
+                    holds="geometric phase of the limit cycle vanishes on every model: largest |g*|/(T |eta*|) = {worst:.2e}",
+                    tolerance="|g*| <= 1e-8 T |eta*|_inf: the cycle and its reconstruction are computed at rtol 1e-12",
+                    what="prop:incomp")
