@@ -17,7 +17,7 @@ from proofs_check.config import RunConfig
 #: the target of the brief, in seconds, for all checks together
 TARGET_SECONDS = 60.0
 #: modules of proofs_check.checks.symbolic in the paper's order
-MODULES = ("structure", "spectra", "contraction", "resonance", "viscous", "stiff", "existence", "weakest")
+MODULES = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -29,7 +29,8 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for name in MODULES:
         mod = importlib.import_module(f"proofs_check.checks.symbolic.{name}")
-        for fname in sorted(f for f in vars(mod) if f.startswith("check_")):
+        for fname in sorted(f for f, fn in vars(mod).items()
+                            if f.startswith("check_") and getattr(fn, "__module__", "") == mod.__name__):
             t0, c0 = time.perf_counter(), time.process_time()
             verdict = getattr(mod, fname)(cfg)
             dt, dc = time.perf_counter() - t0, time.process_time() - c0

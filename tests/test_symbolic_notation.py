@@ -6,22 +6,23 @@ import sympy as sp
 
 from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.checks.symbolic import notation
+from proofs_check.checks.symbolic import massera as symbolic_massera
+from proofs_check.checks.symbolic.massera import check_contrazione_lip_refs, check_massera_loc_space, foreign_symbols
 
-t = notation.t
+t = symbolic_massera.t
 
 
 def test_foreign_symbols_found_and_not_found():
     z, xi, xs = sp.Function("z"), sp.Function("xi"), sp.Function("x^*")
-    assert notation.foreign_symbols([xs(t) - xi(t)], {z, xi}) == {"x^*"}
-    assert notation.foreign_symbols([z(t) - xi(t)], {z, xi}) == set()
+    assert foreign_symbols([xs(t) - xi(t)], {z, xi}) == {"x^*"}
+    assert foreign_symbols([z(t) - xi(t)], {z, xi}) == set()
 
 
 def test_contrazione_lip_reference_is_a_misprint():
-    v = notation.check_contrazione_lip_refs(RunConfig())
+    v = check_contrazione_lip_refs(RunConfig())
     assert v.status is Status.MISPRINT and "x^*" in v.evidence and r"\xi" in v.corrected
 
 
 def test_massera_loc_space_is_a_misprint():
-    v = notation.check_massera_loc_space(RunConfig())
+    v = check_massera_loc_space(RunConfig())
     assert v.status is Status.MISPRINT and "R}^{n}" in v.corrected.replace("\\mathbb", "")

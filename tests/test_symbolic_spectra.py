@@ -5,54 +5,54 @@ import pytest
 
 from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.checks.symbolic import spectra as sp_
+from proofs_check.checks.symbolic.stiff import check_B_symmetry, check_eig_PPT, check_lambda_min_B, corrected_lambda_bound, eig_formula_holds, general_n_eigen, lambda_bound_holds, printed_eig, printed_lambda_bound, quadratic_form_counterexample, true_eig
 
 CFG = RunConfig()
 
 
 @pytest.mark.parametrize("n", range(2, 9))
 def test_true_formula_is_the_spectrum(n):
-    assert sp_.eig_formula_holds(sp_.true_eig, n)
+    assert eig_formula_holds(true_eig, n)
 
 
 @pytest.mark.parametrize("n", range(2, 9))
 def test_printed_formula_is_rejected(n):
-    assert not sp_.eig_formula_holds(sp_.printed_eig, n)
+    assert not eig_formula_holds(printed_eig, n)
 
 
 def test_altered_formulas_rejected():
     # a wrong constant, and the right values with one repeated (multiplicity must match)
-    assert not sp_.eig_formula_holds(lambda j, n: 2 - sp.cos(j * sp.pi / n), 5)
-    assert not sp_.eig_formula_holds(lambda j, n: 2 - 2 * sp.cos(sp.pi / n), 5)
+    assert not eig_formula_holds(lambda j, n: 2 - sp.cos(j * sp.pi / n), 5)
+    assert not eig_formula_holds(lambda j, n: 2 - 2 * sp.cos(sp.pi / n), 5)
 
 
 def test_general_n_eigenvectors():
-    ok, _ = sp_.general_n_eigen(lambda j, n: j * sp.pi / n)
-    bad, last = sp_.general_n_eigen(lambda j, n: j * sp.pi / (n - 1))
+    ok, _ = general_n_eigen(lambda j, n: j * sp.pi / n)
+    bad, last = general_n_eigen(lambda j, n: j * sp.pi / (n - 1))
     assert ok and not bad and "sin" in last
 
 
 def test_check_eig_PPT_misprint():
-    v = sp_.check_eig_PPT(CFG)
+    v = check_eig_PPT(CFG)
     assert v.status is Status.MISPRINT
     assert "n - 1" in v.printed or "n-1" in v.printed.replace(" ", "")
 
 
 def test_lambda_bound():
-    assert not sp_.lambda_bound_holds(sp_.printed_lambda_bound, 4)
-    assert sp_.lambda_bound_holds(sp_.corrected_lambda_bound, 4)
+    assert not lambda_bound_holds(printed_lambda_bound, 4)
+    assert lambda_bound_holds(corrected_lambda_bound, 4)
     # an inflated bound (factor 2) is rejected, also for a non-scalar A_sh
-    inflated = lambda k, m, n: 2 * sp_.corrected_lambda_bound(k, m, n)
-    assert not sp_.lambda_bound_holds(inflated, 4)
+    inflated = lambda k, m, n: 2 * corrected_lambda_bound(k, m, n)
+    assert not lambda_bound_holds(inflated, 4)
     A = sp.Matrix([[3, 1, 0], [1, 2, 0], [0, 0, 5]])
-    assert sp_.lambda_bound_holds(sp_.corrected_lambda_bound, 4, A, sp.Integer(2))
-    assert not sp_.lambda_bound_holds(lambda k, m, n: 10 * sp_.corrected_lambda_bound(k, m, n), 4, A, sp.Integer(2))
+    assert lambda_bound_holds(corrected_lambda_bound, 4, A, sp.Integer(2))
+    assert not lambda_bound_holds(lambda k, m, n: 10 * corrected_lambda_bound(k, m, n), 4, A, sp.Integer(2))
 
 
 def test_lambda_min_B_gap_and_counterexample():
-    Ash, z, q, lam = sp_.quadratic_form_counterexample()
+    Ash, z, q, lam = quadratic_form_counterexample()
     assert all(e > 0 for e in Ash.eigenvals()) and q < 0 and lam > 0
-    assert sp_.check_B_symmetry(CFG).status is Status.GAP
-    v = sp_.check_lambda_min_B(CFG)
+    assert check_B_symmetry(CFG).status is Status.GAP
+    v = check_lambda_min_B(CFG)
     assert v.status is Status.MISPRINT
     assert v.corrected

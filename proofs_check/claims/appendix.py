@@ -2,7 +2,7 @@
 
 from proofs_check.claims.registry import Claim, prop, symbolic
 from proofs_check.checks.properties.model import check_prop_energy
-from proofs_check.checks.symbolic import existence
+from proofs_check.checks.symbolic.appendix import check_energy_identity, check_young_gronwall
 from proofs_check.results import Kind
 
 SECTION = "A. Proof of Theorem th:glob_existence"
@@ -13,7 +13,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
                  r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(existence.check_energy_identity), prop(check_prop_energy),),
+        checks=(symbolic(check_energy_identity), prop(check_prop_energy),),
     ),
     Claim(
         id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",
@@ -21,6 +21,6 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\int_{t_0}^t \frac{1}{2}\norm{\dot x(s)}^2_{\mathbb{M}}\dd s,\quad \frac{1}{2}\norm{\dot x(t)}^2_{"
                  r"\mathbb{M}}\leq \alpha(\omega) e^{\widehat{C}(t-t_0)}\leq \alpha(\omega)e^{\widehat{C}(\omega-t_0)}"),
         uses=("stmt:app-energy-identity", "hyp:Dfric"),
-        checks=(symbolic(existence.check_young_gronwall),),
+        checks=(symbolic(check_young_gronwall),),
     ),
 )

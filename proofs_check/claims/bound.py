@@ -7,7 +7,8 @@ from proofs_check.checks.properties.bound import check_prop_stiff_dissipative, c
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
 
 from proofs_check.checks import certified as cert
-from proofs_check.checks.symbolic import definitions, spectra, stiff, weakest
+from proofs_check.checks.symbolic.bound import check_equal_masses_needed, check_initialvalue, check_stiffbody, check_weakest_stiff
+from proofs_check.checks.symbolic.stiff import check_B_symmetry, check_vsteep
 from proofs_check.results import Kind
 
 SECTION = "5. Existence of a limit relative-periodic behaviour"
@@ -31,7 +32,7 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
-        checks=(symbolic(stiff.check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(weakest.check_weakest_stiff), symbolic(weakest.check_equal_masses_needed), numeric(check_weaker_A6_numeric),),
+        checks=(symbolic(check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(check_weakest_stiff), symbolic(check_equal_masses_needed), numeric(check_weaker_A6_numeric),),
     ),
     Claim(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",
@@ -48,11 +49,11 @@ CLAIMS: tuple[Claim, ...] = (
         uses=("hyp:stiffbody", "eq:z_second_order", "eq:delta_cond", "stmt:eig-PPT", "stmt:lambda-min-B",
               "eq:Vcoerc", "eq:dotV", "eq:Vsteep", "eq:1card_bis", "eq:baric_dissip", "stmt:stiff-beta",
               "eq:baric_bound"),
-        checks=(symbolic(spectra.check_B_symmetry), symbolic(stiff.check_vsteep), prop(check_prop_stiff_dotV), prop(check_prop_stiff_dissipative),),
+        checks=(symbolic(check_B_symmetry), symbolic(check_vsteep), prop(check_prop_stiff_dotV), prop(check_prop_stiff_dissipative),),
     ),
     Claim(
         id="eq:initialvalue", kind=Kind.DEFINITION, section=SECTION, title="The initial value",
         printed=r"(z(0),v(0))=(z_0,v_0)\in \R^{2n-1}",
-        checks=(symbolic(definitions.check_initialvalue),),
+        checks=(symbolic(check_initialvalue),),
     ),
 )

@@ -6,7 +6,8 @@ from proofs_check.checks.numeric.resonance import check_nonresonant, check_reson
 from proofs_check.checks.properties.massera import check_prop_contraction
 
 from proofs_check.checks import certified as cert
-from proofs_check.checks.symbolic import contraction, definitions, notation, resonance
+from proofs_check.checks.symbolic.massera import check_contrazione_lip_refs, check_conv_integral, check_dotE, check_integral_est, check_massera_loc_space, check_psi_bound
+from proofs_check.checks.symbolic.resonance import check_displacement, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"
@@ -27,7 +28,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
                  r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
         uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
-        checks=(numeric(check_massera_loc), symbolic(notation.check_massera_loc_space),),
+        checks=(numeric(check_massera_loc), symbolic(check_massera_loc_space),),
     ),
     Claim(
         id="th:contrazione", kind=Kind.THEOREM, section=SECTION, title="Contraction of the reduced dynamics",
@@ -51,69 +52,69 @@ CLAIMS: tuple[Claim, ...] = (
         id="eq:defE", kind=Kind.DEFINITION, section=SECTION, title="The Lyapunov function E",
         printed=r"E(z,\zeta,v,w)\coloneqq\frac{\norm{v-w}^2_{\mathbb{M}}}{2}+\frac{\norm{z-\zeta}^2_{\Ash}}{2}",
         uses=("stmt:norm-M",),
-        checks=(symbolic(contraction.check_dotE),),
+        checks=(symbolic(check_dotE),),
     ),
     Claim(
         id="eq:dotE", kind=Kind.EQUATION, section=SECTION, title="Derivative of E",
         printed=r"\dot E=\langle \mathbb{M}(\dot v-\dot w), v-w\rangle+ \langle \Ash(z-\zeta), \dot z-\dot \zeta\rangle",
         uses=("eq:defE",),
-        checks=(symbolic(contraction.check_dotE),),
+        checks=(symbolic(check_dotE),),
     ),
     Claim(
         id="eq:deriv1", kind=Kind.EQUATION, section=SECTION, title="The kinetic part of the derivative of E",
         printed=(r"\langle \mathbb{M}(\dot v-\dot w), v- w\rangle=-\langle F(t,v)-F(t, w), v- w\rangle-\langle P^\top "
                  r"\Ash (z-\zeta) , v- w\rangle"),
         uses=("eq:reduced",),
-        checks=(symbolic(contraction.check_dotE),),
+        checks=(symbolic(check_dotE),),
     ),
     Claim(
         id="eq:dotEb", kind=Kind.EQUATION, section=SECTION, title="E decreases",
         printed=(r"\dot E=-\langle F(t,v)-F(t, w), v- w\rangle\leq -\hat \mu\norm{v- w}^2\leq -\hat \mu C_{\mathbb{M}}"
                  r"\norm{v- w}_{\mathbb{M}}^2"),
         uses=("eq:dotE", "eq:deriv1", "hyp:A4"),
-        checks=(symbolic(contraction.check_dotE),),
+        checks=(symbolic(check_dotE),),
     ),
     Claim(
         id="stmt:psi-bound", kind=Kind.STATEMENT, section=SECTION, title="The bound on the derivative of psi",
         printed=(r"\psi\coloneqq \hat \mu C_{\mathbb{M}} \norm{v- w}^2_{\mathbb{M}},\qquad \dot\psi\leq - 2\hat \mu "
                  r"C_{\mathbb{M}}\langle P^\top\Ash(z-\zeta), v- w\rangle,\qquad \dot\psi\leq B"),
         uses=("eq:deriv1", "hyp:A4", "eq:dotEb"),
-        checks=(symbolic(contraction.check_psi_bound),),
+        checks=(symbolic(check_psi_bound),),
     ),
     Claim(
         id="eq:doublereduced", kind=Kind.EQUATION, section=SECTION, title="Two copies of the reduced system",
         printed=(r"\dot{z}= P v,\ \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0,\ \dot{\zeta}= P w,\ "
                  r"\mathbb{M}\dot w+F(t,w)+P^\top\Ash  \zeta - \ell(t)=0"),
         uses=("eq:reduced",),
-        checks=(symbolic(contraction.check_conv_integral),),
+        checks=(symbolic(check_conv_integral),),
     ),
     Claim(
         id="eq:shape_comp_conv", kind=Kind.EQUATION, section=SECTION, title="Weak convergence of the shapes",
         printed=(r"\lim_{t\to+\infty}\Theta_i(t)=\lim_{t\to+\infty}\int_t^{t+\alpha}\left[z_i(s)-\zeta_i(s)\right]"
                  r"\dd s =0\quad (0<\alpha<T)"),
         uses=("eq:conv_integral", "eq:F_estimate"),
-        checks=(symbolic(contraction.check_conv_integral),),
+        checks=(symbolic(check_conv_integral),),
     ),
     Claim(
         id="eq:conv_integral", kind=Kind.EQUATION, section=SECTION, title="The integrated i-th component",
         printed=(r"0=\int_{t}^{t+\alpha}\left[ m_i\bigl(\dot v_i(s)-\dot w_i(s)\bigr)+F_i(s,v_i)-F_i(s,w_i) +e_i^\top "
                  r"P^\top\Ash \bigl(z(s)-\zeta(s)\bigr)\right] \dd s"),
         uses=("eq:doublereduced",),
-        checks=(symbolic(contraction.check_conv_integral),),
+        checks=(symbolic(check_conv_integral),),
     ),
     Claim(
         id="eq:F_estimate", kind=Kind.EQUATION, section=SECTION, title="The friction estimate",
         printed=(r"\int_t^{t+\alpha}\abs{F_i(s,v_i(s))-F_i(s,w_i(s))}\dd s \leq \alpha \Lambda_K \epsilon,\qquad "
                  r"\abs{e_i^\top P^\top \Ash\Theta(t)}\leq \left(2m_i+\alpha\Lambda_K\right)\epsilon"),
         uses=("hyp:A2", "eq:convelo"),
-        checks=(symbolic(contraction.check_conv_integral),),
+        checks=(symbolic(check_conv_integral),),
     ),
     Claim(
         id="eq:integral_est", kind=Kind.EQUATION, section=SECTION, title="The integral estimate",
         printed=(r"\int_{t_h}^{t_h+\alpha}\abs{z_i(s)-\zeta_i(s)}\dd s>\alpha\left( \abs{z_i(t_h)-\zeta_i(t_h)}-"
                  r"\frac{c\alpha}{2}\right)>\alpha\left(\delta-\frac{\delta}{2}\right)=\frac{\alpha\delta}{2}>0"),
         uses=("eq:shape_comp_conv",),
-        checks=(symbolic(contraction.check_integral_est),),
+        checks=(symbolic(check_integral_est),),
     ),
     Claim(
         id="cor:contrazione_lip", kind=Kind.COROLLARY, section=SECTION, title="Contraction under global Lipschitz friction",
@@ -121,7 +122,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"each $F_i$ globally Lipschitz in $v$ with constant $C_F$. Then \eqref{eq:conv_shape}--"
                  r"\eqref{eq:conv_vel} hold."),
         uses=_BASE + ("th:contrazione",),
-        checks=(numeric(check_contraction_lip), symbolic(notation.check_contrazione_lip_refs),),
+        checks=(numeric(check_contraction_lip), symbolic(check_contrazione_lip_refs),),
     ),
     Claim(
         id="ex:resonance", kind=Kind.EXAMPLE, section=SECTION, title="Resonance: unbounded shape and velocity",
@@ -129,63 +130,63 @@ CLAIMS: tuple[Claim, ...] = (
                  r"(A4$^*$) and \eqref{eq:bound}: all solutions have unbounded shape (\eqref{eq:unboundedplus}, "
                  r"\eqref{eq:unboundedminus}) and unbounded velocity."),
         uses=("eq:bound", "eq:example2", "eq:res_osc", "stmt:res-green", "stmt:res-integral", "stmt:res-th"),
-        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_plus), numeric(check_unbounded_minus),),
+        checks=(symbolic(check_res_th), numeric(check_unbounded_plus), numeric(check_unbounded_minus),),
     ),
     Claim(
         id="eq:bound", kind=Kind.HYPOTHESIS, section=SECTION, title="Bounded friction",
         printed=r"\abs{F_1(t,v_1)}+\abs{F_2(t,v_2)}\leq\alpha \in (0, kA),\quad (t,v_1,v_2)\in\R\times \R\times\R",
-        checks=(symbolic(resonance.check_res_alpha),),
+        checks=(symbolic(check_res_alpha),),
     ),
     Claim(
         id="eq:example2", kind=Kind.EQUATION, section=SECTION, title="The resonant system",
         printed=(r"\ddot{x}_1=-F_1(t,\dot{x}_1)+k(x_2-x_1)-kA\cos (\sqrt{2k}t),\quad \ddot{x}_2=-F_2(t,\dot{x}_2)+"
                  r"k(x_1-x_2)+kA\cos(\sqrt{2k} t)"),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(resonance.check_example2),),
+        checks=(symbolic(check_example2),),
     ),
     Claim(
         id="eq:res_osc", kind=Kind.EQUATION, section=SECTION, title="The forced oscillator of the shape",
         printed=r"\ddot{w}+2kw=p(t)+2kA\cos(\sqrt{2k} t),\qquad p(t)\coloneqq -F_2(t,\dot{x}_2(t))+F_1(t,\dot{x}_1(t))",
         uses=("eq:example2",),
-        checks=(symbolic(resonance.check_res_osc),),
+        checks=(symbolic(check_res_osc),),
     ),
     Claim(
         id="eq:unboundedplus", kind=Kind.EQUATION, section=SECTION, title="The shape is unbounded above",
         printed=r"\limsup_{t\to +\infty} w(t)=+\infty", uses=("stmt:res-th",),
-        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_plus),),
+        checks=(symbolic(check_res_th), numeric(check_unbounded_plus),),
     ),
     Claim(
         id="eq:unboundedminus", kind=Kind.EQUATION, section=SECTION, title="The shape is unbounded below",
         printed=r"\liminf_{t\to +\infty}  w(t)=-\infty", uses=("stmt:res-th",),
-        checks=(symbolic(resonance.check_res_th), numeric(check_unbounded_minus),),
+        checks=(symbolic(check_res_th), numeric(check_unbounded_minus),),
     ),
     Claim(
         id="stmt:res-green", kind=Kind.STATEMENT, section=SECTION, title="Variation of constants for eq:res_osc",
         printed=(r"w(t)=w_h(t)+\int_0^t \sin(\sqrt{2k}(t-s))[p(s)+2kA\cos(\sqrt{2k} s)]\,ds,\quad w_h(t)=C_1"
                  r"\cos(\sqrt{2k} t)+C_2\sin(\sqrt{2k} t)"),
         uses=("eq:res_osc",),
-        checks=(symbolic(resonance.check_res_green),),
+        checks=(symbolic(check_res_green),),
     ),
     Claim(
         id="stmt:res-integral", kind=Kind.STATEMENT, section=SECTION, title="The resonant integral and the two-sided bound",
         printed=(r"\int_0^t \sin(\sqrt{2k}(t-s))\cos(\sqrt{2k} t)\,ds=\frac{t}{2}\sin(\sqrt{2k} t);\quad"
                  r"(-\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)\leq w(t)\leq (\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)"),
         uses=("stmt:res-green", "eq:bound"),
-        checks=(symbolic(resonance.check_res_integral), symbolic(resonance.check_res_bound), numeric(check_resonance_bound),),
+        checks=(symbolic(check_res_integral), symbolic(check_res_bound), numeric(check_resonance_bound),),
     ),
     Claim(
         id="stmt:res-th", kind=Kind.STATEMENT, section=SECTION, title="The sequences t_h and tau_h",
         printed=(r"t_h\coloneqq \frac{1}{\sqrt{2k}}(2h+1/2)\pi:\ \lim_{h\to +\infty}w(t_h)=+\infty;\quad "
                  r"\tau_h\coloneqq t_h+\frac{\pi}{\sqrt{2k}}:\ \lim_{h\to+\infty} w(\tau_h)=-\infty"),
         uses=("stmt:res-integral",),
-        checks=(symbolic(resonance.check_res_th),),
+        checks=(symbolic(check_res_th),),
     ),
     Claim(
         id="stmt:res-alpha", kind=Kind.STATEMENT, section=SECTION, title="The bound alpha of the simulated law",
         printed=(r"k=2,\ A=3,\ F_1=F_2=\tfrac{1}{4}\arctan(v)(5-\arctan(v)):\quad \alpha=\frac{5}{4}\pi+"
                  r"\frac{\pi^2}{8}\in (0,6)"),
         uses=("eq:bound",),
-        checks=(symbolic(resonance.check_res_alpha), certified(cert.check_res_alpha_certified),),
+        checks=(symbolic(check_res_alpha), certified(cert.check_res_alpha_certified),),
     ),
     Claim(
         id="stmt:nonresonant", kind=Kind.REMARK, section=SECTION, title="Off resonance a periodic attractor seems to exist",
@@ -199,6 +200,6 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"Any choice of the reference configuration $\xi$ leads to the very same dynamics \eqref{eqcrawl}, "
                  r"up to embedding the constant $\xi_{i+1}-\xi_i$ in $L_i(t)$."),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(definitions.check_displacement),),
+        checks=(symbolic(check_displacement),),
     ),
 )

@@ -5,7 +5,7 @@ from proofs_check.checks import hypotheses as paper_hypotheses
 from proofs_check.checks.numeric.model import check_glob_existence
 from proofs_check.checks.properties.model import check_prop_energy
 
-from proofs_check.checks.symbolic import definitions, structure
+from proofs_check.checks.symbolic.model import check_2n_system, check_A4_consequences, check_Dfric_weaker, check_aenergy, check_example_kI, check_massmatrix, check_norm_Ash, check_norm_M
 from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"
@@ -14,18 +14,18 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="eq:massmatrix", kind=Kind.DEFINITION, section=SECTION, title="The inertia matrix",
         printed=r"\mathbb{M}=\diag(m_1,m_2,\cdots, m_n),\quad \,m_i>0",
-        checks=(symbolic(definitions.check_massmatrix),),
+        checks=(symbolic(check_massmatrix),),
     ),
     Claim(
         id="stmt:norm-M", kind=Kind.DEFINITION, section=SECTION, title="The norm induced by the inertia matrix",
         printed=r"\norm{\cdot}_{\mathbb{M}}\coloneqq \langle{\mathbb{M}}\cdot, \cdot\rangle",
         uses=("eq:massmatrix",),
-        checks=(symbolic(structure.check_norm_M),),
+        checks=(symbolic(check_norm_M),),
     ),
     Claim(
         id="eqcrawl", kind=Kind.EQUATION, section=SECTION, title="The equation of motion",
         printed=r"{\mathbb{M}}\ddot x+F(t,\dot x)+\nabla_x\EE(t,x)=0",
-        checks=(symbolic(structure.check_2n_system),),
+        checks=(symbolic(check_2n_system),),
     ),
     Claim(
         id="hyp:A1", kind=Kind.HYPOTHESIS, section=SECTION, title="(A1) Caratheodory and periodic",
@@ -47,21 +47,21 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:A4", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4) Strong monotonicity",
         printed=(r"there exists $\hat \mu>0$ such that $\langle F(t,v)-F(t,w),v-w\rangle\, \geq \hat \mu\norm{v-w}^2$ "
                  r"for every $(t,v,w) \in\R\times \R^n\times \R^n$"),
-        checks=(symbolic(definitions.check_A4_consequences), certified(paper_hypotheses.check_paper_A4),),
+        checks=(symbolic(check_A4_consequences), certified(paper_hypotheses.check_paper_A4),),
     ),
     Claim(
         id="hyp:A5", kind=Kind.HYPOTHESIS, section=SECTION, title="(A5) Elastic energy of the shape",
         printed=(r"$\EE(t,x)=\frac{1}{2}\norm{z-L(t)}_{\Ash}^2=\frac{1}{2}\norm{P x-L(t)}_{\Ash}^2$ with $\Ash$ "
                  r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
                  r"$L$ $T$-periodic in $L^\infty([0,T])$"),
-        checks=(symbolic(definitions.check_norm_Ash), certified(paper_hypotheses.check_paper_A5),),
+        checks=(symbolic(check_norm_Ash), certified(paper_hypotheses.check_paper_A5),),
     ),
     Claim(
         id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",
         printed=(r"\nabla_x\EE(t,x)=\A x -\ell(t) \qquad\text{where\, $\ell(t)= P^\top\Ash L(t)$}"
                  r"\quad(\A\coloneqq P^\top \Ash P \text{ positive semidefinite since it has rank } n-1)"),
         uses=("hyp:A5",),
-        checks=(symbolic(structure.check_aenergy), symbolic(structure.check_example_kI),),
+        checks=(symbolic(check_aenergy), symbolic(check_example_kI),),
     ),
     Claim(
         id="th:glob_existence", kind=Kind.THEOREM, section=SECTION, title="Global forward existence",
@@ -73,6 +73,6 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="hyp:Dfric", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4*) Dissipative friction",
         printed=r"$\langle F(t,v),v\rangle\, \geq 0$, for any $(t,v) \in\R\times \R^n$",
-        checks=(symbolic(definitions.check_Dfric_weaker), certified(paper_hypotheses.check_paper_Dfric),),
+        checks=(symbolic(check_Dfric_weaker), certified(paper_hypotheses.check_paper_Dfric),),
     ),
 )

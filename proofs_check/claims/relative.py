@@ -3,7 +3,9 @@
 from proofs_check.claims.registry import Claim, numeric, symbolic
 from proofs_check.checks.numeric.massera import check_massera_loc
 from proofs_check.checks.numeric.relative import check_reconstruction, check_relative_periodic
-from proofs_check.checks.symbolic import structure
+from proofs_check.checks.symbolic.model import check_2n_system
+from proofs_check.checks.symbolic import relative as symbolic_relative
+from proofs_check.checks.symbolic.relative import check_reduced, check_symmetryaction
 from proofs_check.results import Kind
 
 SECTION = "3. Relative-periodic solutions in rectilinear locomotion"
@@ -13,20 +15,20 @@ CLAIMS: tuple[Claim, ...] = (
         id="eq:2n_system", kind=Kind.EQUATION, section=SECTION, title="The first-order system in R^{2n}",
         printed=(r"\dot{x}= v,\qquad \dot v=-\mathbb{M}^{-1}F(t,v)-\mathbb{M}^{-1}\A x +\mathbb{M}^{-1} \ell(t)"),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(structure.check_2n_system),),
+        checks=(symbolic(check_2n_system),),
     ),
     Claim(
         id="eq:symmetryaction", kind=Kind.EQUATION, section=SECTION, title="Invariance under translations",
         printed=(r"\Phi(t, x,v)=\Phi(t, \Gamma_g (x,v)),\quad \Gamma_g(x,v)=(x+g\mathds{1}_n,v),"
                  r"\ \text{for every } (t,x,v,g)"),
         uses=("eq:2n_system",),
-        checks=(symbolic(structure.check_symmetryaction),),
+        checks=(symbolic(check_symmetryaction),),
     ),
     Claim(
         id="eq:reduced", kind=Kind.EQUATION, section=SECTION, title="The reduced system",
         printed=r"\dot{z}= P v,\qquad \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0",
         uses=("eq:2n_system", "eq:symmetryaction"),
-        checks=(symbolic(structure.check_reduced),),
+        checks=(symbolic(check_reduced),),
     ),
     Claim(
         id="def:relativeperiodic", kind=Kind.DEFINITION, section=SECTION, title="Relative-periodic solution",
@@ -42,14 +44,14 @@ CLAIMS: tuple[Claim, ...] = (
                  r"with $(Px^*,\dot x^*)=(z^*,v^*)$. If $(z^*,v^*)$ is $T$-periodic, $x^*$ is relative $T$-periodic "
                  r"with geometric phase \eqref{eq:reconstruction}."),
         uses=("eq:reduced",),
-        checks=(symbolic(structure.check_reconstruction), numeric(check_reconstruction),),
+        checks=(symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
     ),
     Claim(
         id="eq:reconstruction", kind=Kind.EQUATION, section=SECTION, title="The reconstruction equation",
         printed=(r"g^*= \int_{0}^{T}v_1(t)\dd t\quad\text{(well defined: }\int_{0}^{T}v_1 =\cdots= "
                  r"\int_{0}^{T}v_n\text{)}"),
         uses=("lemma:reconst",),
-        checks=(symbolic(structure.check_reconstruction), numeric(check_reconstruction),),
+        checks=(symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
     ),
     Claim(
         id="def:asympt_gait", kind=Kind.DEFINITION, section=SECTION,

@@ -3,7 +3,7 @@
 from proofs_check.claims.registry import Claim, certified, prop, symbolic
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
 from proofs_check.checks import certified as cert
-from proofs_check.checks.symbolic import spectra, stiff
+from proofs_check.checks.symbolic.stiff import check_1card_bis, check_B_symmetry, check_baric_bound, check_baric_dissip, check_delta_cond, check_dotV, check_eig_PPT, check_lambda_min_B, check_stiff_beta, check_vsteep, check_z_second_order
 from proofs_check.results import Kind
 
 SECTION = "7. Proof of Lemma lemma:stiff_dissip"
@@ -15,7 +15,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"f(t,\dot x_n)\end{pmatrix}-\frac{1}{\bar{m}}P P^\top\Ash (z-L(t))\eqqcolon\Psi(t,\dot x)-\B "
                  r"(z-L(t))"),
         uses=("eqcrawl", "hyp:stiffbody"),
-        checks=(symbolic(stiff.check_z_second_order),),
+        checks=(symbolic(check_z_second_order),),
     ),
     Claim(
         id="eq:delta_cond", kind=Kind.STATEMENT, section=SECTION, title="The bounds on delta make V positive definite",
@@ -23,25 +23,25 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\frac{\pi}{n})\right\},\quad \VV(z,\dot{z})= \frac{\norm{\dot{z}}^2}{2}+\frac{1}{2}\scal{\B z}{z}+"
                  r"\frac{\delta}{k} \scal{z}{\dot{z}}"),
         uses=("eq:z_second_order",),
-        checks=(symbolic(stiff.check_delta_cond), certified(cert.check_delta_cond_certified),),
+        checks=(symbolic(check_delta_cond), certified(cert.check_delta_cond_certified),),
     ),
     Claim(
         id="stmt:eig-PPT", kind=Kind.STATEMENT, section=SECTION, title="The eigenvalues of PP^T",
         printed=r"\text{the eigenvalues of } P P^\top \text{ are } 2-2\cos\frac{j\pi}{n-1},\ j=1,\dots,n-1",
-        checks=(symbolic(spectra.check_eig_PPT), certified(cert.check_eig_PPT_certified),),
+        checks=(symbolic(check_eig_PPT), certified(cert.check_eig_PPT_certified),),
     ),
     Claim(
         id="stmt:lambda-min-B", kind=Kind.STATEMENT, section=SECTION, title="The smallest eigenvalue of B",
         printed=(r"\lambda_\mathrm{min}(\B)\geq 2\frac{k}{\bar{m}}\left(1-\cos\frac{\pi}{n-1}\right)>0,\qquad \B\coloneqq"
                  r" \frac{1}{\bar{m}}P P^\top\Ash"),
         uses=("stmt:eig-PPT",),
-        checks=(symbolic(spectra.check_lambda_min_B), certified(cert.check_lambda_min_B_certified),),
+        checks=(symbolic(check_lambda_min_B), certified(cert.check_lambda_min_B_certified),),
     ),
     Claim(
         id="eq:Vcoerc", kind=Kind.EQUATION, section=SECTION, title="V is coercive",
         printed=r"\lim_{\norm{(z,\theta)}\to+\infty}\VV(z,\theta)=+\infty",
         uses=("eq:delta_cond", "stmt:lambda-min-B"),
-        checks=(symbolic(stiff.check_delta_cond), symbolic(spectra.check_B_symmetry),),
+        checks=(symbolic(check_delta_cond), symbolic(check_B_symmetry),),
     ),
     Claim(
         id="eq:dotV", kind=Kind.EQUATION, section=SECTION, title="The derivative of V along orbits",
@@ -49,31 +49,31 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\right)\right]\norm{\dot z}^2 +\frac{\delta}{k}\left(\frac{C_f}{2\bar{m}}-\lambda_\mathrm{min}\right)"
                  r"\norm{z}^2 +c_1(\norm{\dot z}+ \norm{z})"),
         uses=("eq:z_second_order", "hyp:A4", "hyp:stiffbody", "stmt:lambda-min-B"),
-        checks=(symbolic(stiff.check_dotV), symbolic(spectra.check_B_symmetry), prop(check_prop_stiff_dotV),),
+        checks=(symbolic(check_dotV), symbolic(check_B_symmetry), prop(check_prop_stiff_dotV),),
     ),
     Claim(
         id="eq:Vsteep", kind=Kind.EQUATION, section=SECTION, title="V decreases steeply far away",
         printed=r"\lim_{\norm{(z,\theta)}\to+\infty}\dot \VV(z,\theta)=-\infty",
         uses=("eq:dotV", "hyp:stiffbody", "eq:delta_cond"),
-        checks=(symbolic(stiff.check_vsteep),),
+        checks=(symbolic(check_vsteep),),
     ),
     Claim(
         id="eq:1card_bis", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation for equal blocks",
         printed=r"\dot u= -\frac{1}{n\bar{m}}\sum_{i=1}^n f(t,u+\dot\alpha_i)",
         uses=("eq:baric_decomp", "hyp:stiffbody"),
-        checks=(symbolic(stiff.check_1card_bis),),
+        checks=(symbolic(check_1card_bis),),
     ),
     Claim(
         id="eq:baric_bound", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity enters a bounded set",
         printed=r"\abs{u(t)}=\abs{\dot{\bar{x}}(t)}\leq c_2+1 \qquad\text{for every $t\geq t_0$}",
         uses=("eq:baric_dissip", "stmt:stiff-beta"),
-        checks=(symbolic(stiff.check_baric_bound),),
+        checks=(symbolic(check_baric_bound),),
     ),
     Claim(
         id="eq:baric_dissip", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity decays",
         printed=r"\frac{\dd \abs{u(t)}}{\dd t}<-\frac{\hat \mu}{\bar{m}}\qquad\text{when $\abs{u(t)}\geq c_2+1$}",
         uses=("eq:1card_bis", "hyp:A3", "hyp:A4"),
-        checks=(symbolic(stiff.check_baric_dissip),),
+        checks=(symbolic(check_baric_dissip),),
     ),
     Claim(
         id="stmt:stiff-beta", kind=Kind.STATEMENT, section=SECTION, title="The time beta and t_0",
@@ -81,6 +81,6 @@ CLAIMS: tuple[Claim, ...] = (
                  r"t_0\coloneqq\tilde t_0+\frac{\bar{m} (c_2+1-\abs{u(\tilde t_0)}) }{\hat\mu}\ \text{if } "
                  r"\abs{u(\tilde t_0)}> c_2+1"),
         uses=("eq:baric_dissip",),
-        checks=(symbolic(stiff.check_stiff_beta),),
+        checks=(symbolic(check_stiff_beta),),
     ),
 )

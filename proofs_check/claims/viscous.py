@@ -5,7 +5,8 @@ from proofs_check.checks.numeric.viscous import check_ex_linear, check_ex_linear
 from proofs_check.checks.properties.viscous import check_prop_incomp
 
 from proofs_check.checks import certified as cert
-from proofs_check.checks.symbolic import viscous
+from proofs_check.checks.symbolic import viscous as symbolic_viscous
+from proofs_check.checks.symbolic.viscous import check_1card, check_baric_decomp, check_example, check_linear, check_linearsol, check_liouville, check_r_bound
 from proofs_check.results import Kind
 
 SECTION = "6. Time-dependent viscous friction"
@@ -17,46 +18,46 @@ CLAIMS: tuple[Claim, ...] = (
                  r"-\mathbb{M}^{-1} P^\top \Ash & -\mathbb{M}^{-1}\V(t)\end{bmatrix},\quad \widetilde B(t)= "
                  r"\begin{bmatrix} 0\\ \mathbb{M}^{-1}\ell(t)\end{bmatrix}"),
         uses=("eq:reduced", "eq:viscous"),
-        checks=(symbolic(viscous.check_linear),),
+        checks=(symbolic(check_linear),),
     ),
     Claim(
         id="eq:linear_homogeneous", kind=Kind.EQUATION, section=SECTION, title="The homogeneous system and its multipliers",
         printed=(r"\dot d=\widetilde{A}(t)d;\ \text{all characteristic multipliers have modulus less than one and }"
                  r"\norm{d(t)}\leq \norm{d(0)}Ke^{-\alpha t}"),
         uses=("eq:linear", "cor:contrazione_lip"),
-        checks=(symbolic(viscous.check_liouville), certified(cert.check_linear_homogeneous_certified),),
+        checks=(symbolic(check_liouville), certified(cert.check_linear_homogeneous_certified),),
     ),
     Claim(
         id="eq:1card", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation",
         printed=r"\ddot{\bar x}(t)=-\frac{1}{M}\sum_{i=1}^n \mu_i(t)\dot x_i(t)",
         uses=("eq:2n_system",),
-        checks=(symbolic(viscous.check_1card),),
+        checks=(symbolic(check_1card),),
     ),
     Claim(
         id="eq:baric_decomp", kind=Kind.EQUATION, section=SECTION, title="Positions relative to the barycentre",
         printed=(r"\alpha_i=\frac{1}{M}\sum_{j=1}^n m_j(x_i-x_j),\quad \alpha(t)=Q z(t)\ \text{for a constant } "
                  r"Q\in\R^{n\times(n-1)}"),
-        checks=(symbolic(viscous.check_baric_decomp),),
+        checks=(symbolic(check_baric_decomp),),
     ),
     Claim(
         id="stmt:r-bound", kind=Kind.STATEMENT, section=SECTION, title="The barycentre equation in u and its rate r(t)",
         printed=(r"\dot u=-r(t)u(t)+b(t),\quad r(t)=\frac{1}{M}\sum_{i=1}^n \mu_i(t)>\frac{n\hat\mu}{M},\quad "
                  r"b(t)=-\frac{1}{M}\mathds{1}_n^\top\V(t)Q\dot z(t)"),
         uses=("eq:1card", "eq:baric_decomp", "eq:viscous"),
-        checks=(symbolic(viscous.check_r_bound),),
+        checks=(symbolic(check_r_bound),),
     ),
     Claim(
         id="eq:linearsol", kind=Kind.EQUATION, section=SECTION, title="Solutions of the barycentre equation",
         printed=(r"u(t)=e^{-\int_{0}^{t}r(s)\dd s}u(0)+\int_{0}^{t}e^{-\int_{s}^{t}r(\tau)\dd \tau}b(s)\dd s"),
         uses=("stmt:r-bound",),
-        checks=(symbolic(viscous.check_linearsol),),
+        checks=(symbolic(check_linearsol),),
     ),
     Claim(
         id="prop:incomp", kind=Kind.PROPOSITION, section=SECTION, title="Constant viscous friction is incompetent",
         printed=(r"If $\V$ does not depend on time, the relative-periodic solutions satisfy $\int_0^T\dot{\bar x}^*"
                  r"(t)\dd t=0$, and every solution has $\lim_{t\to+\infty} (\bar x(t)-\bar x(0))/t=0$."),
         uses=("th:attractor_viscous", "eq:1card", "stmt:r-bound"),
-        checks=(symbolic(viscous.check_incomp), numeric(check_incomp), prop(check_prop_incomp),),
+        checks=(symbolic(symbolic_viscous.check_incomp), numeric(check_incomp), prop(check_prop_incomp),),
     ),
     Claim(
         id="ex:linear", kind=Kind.EXAMPLE, section=SECTION, title="A competent viscous crawler",
@@ -71,7 +72,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\ddot{x}_1=-(2+\sin 2\pi t)\dot{x}_1-x_1+x_2+5\cos 2\pi t,\quad \ddot{x}_2=-(2-\sin 2\pi t)"
                  r"\dot{x}_2+x_1-x_2-5\cos 2\pi t"),
         uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(viscous.check_example),),
+        checks=(symbolic(check_example),),
     ),
     Claim(
         id="stmt:ex-linear-half-period", kind=Kind.STATEMENT, section=SECTION,
@@ -79,7 +80,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"while the shape converges to a $1$-periodic cycle, the velocity of the barycenter seems to "
                  r"converge to a $1/2$-periodic cycle"),
         uses=("ex:linear",),
-        checks=(symbolic(viscous.check_ex_linear_half_period), numeric(check_ex_linear_half_period),),
+        checks=(symbolic(symbolic_viscous.check_ex_linear_half_period), numeric(check_ex_linear_half_period),),
     ),
     Claim(
         id="stmt:ex-linear-competent", kind=Kind.STATEMENT, section=SECTION, title="Nonzero limit average velocity",

@@ -1,31 +1,65 @@
-"""Example ex:resonance (Section 4): the shape oscillator, its Green formula, the unbounded growth.
+"""Symbolic checks of Example ex:resonance (Section 4) and Remark rem:displacement.
 
-omega = sqrt(2k) throughout. The printed variation-of-constants formula and the two-sided bound lack
-the factor 1/omega, and the printed resonance integral has cos(omega t) where cos(omega s) is meant;
-the conclusion (eq:unboundedplus/minus) survives with the corrected bound.
-
-Paper: ex:resonance, eq:example2, eq:res_osc, stmt:res-green, stmt:res-integral, eq:bound,
-stmt:res-alpha, stmt:res-th, eq:unboundedplus, eq:unboundedminus.
+Paper: ex:resonance, eq:bound, eq:example2, eq:res_osc, stmt:res-green, stmt:res-integral, stmt:res-th,
+stmt:res-alpha, rem:displacement.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import sympy as sp
-from sympy.simplify.fu import TR8
-
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status
+from proofs_check.symbols import T
+from collections.abc import Callable
+from sympy.simplify.fu import TR8
 from proofs_check.friction import smooth_dry
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
-from proofs_check.results import Status
-from proofs_check.checks.symbolic.structure import is_zero, latex_eq, paper_A, paper_l
-from proofs_check.symbols import T, V
+from proofs_check.symbols import V
+from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope, paper_A, paper_l
+
+
+def displacement_residual(n: int, sign: int = 1) -> sp.Matrix:
+    """Equation of motion in actual positions y = xi + x minus that in displacements x with L_i - (xi_{i+1} - xi_i).
+
+    ``sign = -1`` embeds the reference shape with the wrong sign (an altered statement, for tests).
+
+    Paper: rem:displacement.
+    """
+    P = projection_matrix(n)
+    xi = sp.Matrix(sp.symbols(f"xi1:{n + 1}", real=True))
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    Lact = sp.Matrix([sp.Function(f"Lt{i}")(T) for i in range(1, n)])  # rest lengths between actual positions
+    a = sp.symbols(f"k1:{n}", positive=True)
+    Ash = sp.diag(*a)
+    y = xi + x
+    force_actual = P.T * Ash * (P * y - Lact)
+    force_displ = P.T * Ash * (P * x - (Lact - sign * P * xi))
+    return sp.expand(force_actual - force_displ)
+
+
+def check_displacement(cfg: RunConfig) -> Verdict:
+    """rem:displacement: a constant reference configuration xi changes eqcrawl only through L_i -> L_i - (xi_{i+1} - xi_i).
+
+    Paper: rem:displacement.
+    """
+    ok = all(is_zero(displacement_residual(n)) for n in n_range(cfg))
+    return Verdict(Status.HOLDS if ok else Status.FAILS, n_scope(cfg) + ", diagonal A_sh with symbolic k_i",
+                   "the elastic force P^T A_sh (P(xi + x) - L) equals P^T A_sh (P x - (L - P xi)), and the inertia "
+                   "and friction terms see only x'' and x', so positions may be read as displacements",
+                   printed=r"\xi_{i+1}+x_{i+1}-\xi_i-x_i=z_i+(\xi_{i+1}-\xi_i)")
+
 
 K, AMP = sp.symbols("k A", positive=True)
+
+
 S = sp.Symbol("s", real=True)
+
+
 OMEGA = sp.sqrt(2 * K)
+
+
 #: a positive symbol standing for omega inside integrals (sympy integrates faster; substituted back)
 W = sp.Symbol("omega", positive=True)
 

@@ -1,31 +1,93 @@
-"""Item 10, "are the hypotheses needed?": how far (A6) can be weakened in lemma:stiff_dissip's proof.
+"""Symbolic checks of Section 5 (sec:bound): hypothesis (A6) and how weak it can be.
 
-(i) The stiffness bound. eq:dotV comes from the Young split (C_f/m) X Y <= (C_f/(2m))(X^2 + Y^2). With
-a free weight, (C_f/m) X Y <= (C_f/(2m))(eps X^2 + Y^2/eps), the ||z||^2 coefficient is
-(delta/k)(C_f eps/(2m) - lambda) (negative for eps < 2 m lambda/C_f) and the ||z'||^2 coefficient
--mu/m + (delta/k)(1 + C_f/(2 m eps)) (negative for delta small): for *every* C_f some (eps, delta)
-works. Equivalently, without Young, the quadratic form in (X, Y) is negative definite iff
-delta (C_f^2 + 4 lambda m^2) < 4 mu lambda k m, which has solutions delta > 0 for every C_f. So the
-stiffness condition of (A6) is not needed by the argument (with B symmetric, e.g. A_sh = k I).
-
-(ii) Equal masses and equal laws. With unequal masses Psi_i = F_i(x_i')/m_i - F_{i+1}(x_{i+1}')/m_{i+1}
-is not a function of the differences x_{i+1}' - x_i', and <Psi, z'> <= -c ||z'||^2 fails; what the
-argument needs is F_i = m_i g with one law g (friction proportional to mass).
-
-Paper: hyp:stiffbody, eq:dotV, eq:delta_cond, eq:z_second_order, lemma:stiff_dissip.
+Paper: hyp:stiffbody, eq:initialvalue.
 """
 
 from __future__ import annotations
 
 import sympy as sp
-
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.spectra import true_eig
-from proofs_check.checks.symbolic.stiff import CF, DELTA, K, LAM, MBAR, MU, first_coefficient, second_coefficient
-from proofs_check.checks.symbolic.structure import is_zero, n_range, n_scope
+from collections.abc import Callable
+from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
+from proofs_check.checks.symbolic.stiff import CF, DELTA, K, LAM, MBAR, MU, first_coefficient, true_eig
+
+
+def check_initialvalue(cfg: RunConfig) -> Verdict:
+    """eq:initialvalue: the reduced state (z, v) has (n-1) + n = 2n-1 components, matching R^{2n-1}.
+
+    Paper: eq:initialvalue, eq:reduced.
+    """
+    ok = all(projection_matrix(n).shape[0] + n == 2 * n - 1 for n in n_range(cfg))
+    nn = sp.Symbol("n", integer=True, positive=True)
+    general = sp.simplify((nn - 1) + nn - (2 * nn - 1)) == 0
+    return Verdict(Status.HOLDS if ok and general else Status.FAILS, "general n and " + n_scope(cfg),
+                   "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
+                   printed=sp.latex(sp.Eq((nn - 1) + nn, 2 * nn - 1)))
+
+
+def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam: sp.Expr = LAM) -> sp.Expr:
+    """The coefficient of ||z||^2 in eq:dotV (Young weight eps; printed eps = 1)."""
+    return delta / K * (CF * eps / (2 * MBAR) - lam)
+
+
+# ---------------------------------------------------------------------- hyp:stiffbody
+def printed_threshold(k: sp.Expr, n: sp.Expr) -> sp.Expr:
+    """(A6) as printed: C_f < 4k(1 - cos(pi/(n-1)))."""
+    return 4 * k * (1 - sp.cos(sp.pi / (n - 1)))
+
+
+def proof_threshold(k: sp.Expr, n: sp.Expr, lam_min: Callable[[sp.Expr], sp.Expr] = lambda n: true_eig(1, n)) -> sp.Expr:
+    """The threshold the proof needs: second coefficient of eq:dotV < 0 <=> C_f < 2 m lambda_min(B),
+    lambda_min(B) = (k/m) lambda_min(P P^T) for A_sh = k I."""
+    c = sp.solve(sp.Eq(second_coefficient(lam=K / MBAR * lam_min(n)), 0), CF)
+    assert len(c) == 1
+    return sp.simplify(c[0]).subs(K, k)
+
+
+def check_stiffbody(cfg: RunConfig) -> Verdict:
+    """hyp:stiffbody: the exact threshold from eq:dotV's coefficients vs the printed C_f < 4k(1 - cos(pi/(n-1))).
+
+    Paper: hyp:stiffbody, eq:dotV, stmt:eig-PPT.
+    """
+    n = sp.Symbol("n", integer=True, positive=True)
+    k = sp.Symbol("k", positive=True)
+    derived = proof_threshold(k, n)
+    formula_ok = is_zero(sp.expand_trig(derived - 4 * k * (1 - sp.cos(sp.pi / n))))
+    # the second coefficient is negative iff C_f < 2 m lambda (delta/k > 0 factors out)
+    sign_rule = sp.factor(second_coefficient()) == sp.factor(DELTA / K * (CF - 2 * MBAR * LAM) / (2 * MBAR))
+    per_n = {}
+    bad = []
+    for nn in n_range(cfg):
+        pr = printed_threshold(sp.Integer(1), sp.Integer(nn))
+        de = derived.subs({k: 1, n: nn})
+        if not sp.simplify(pr - de).is_positive:
+            bad.append(nn)
+        mid = (pr + de) / 2                    # satisfies printed (A6), violates the proof's requirement
+        coeff = second_coefficient(lam=true_eig(sp.Integer(1), sp.Integer(nn))).subs({K: 1, MBAR: 1, CF: mid})
+        if not sp.simplify(coeff / DELTA).is_positive:
+            bad.append(nn)
+        per_n[nn] = {"printed": float(pr), "needed": float(de), "C_f_between": float(mid)}
+    misprint = formula_ok and sign_rule and not bad
+    return Verdict(
+        status=Status.MISPRINT if misprint else Status.FAILS,
+        scope=f"general n (threshold solved symbolically) and {n_scope(cfg)} exactly (k = 1, m = 1); A_sh = k I",
+        evidence=("eq:dotV's second coefficient (delta/k)(C_f/(2m) - lambda_min) is negative iff C_f < 2 m lambda_min(B) "
+                  "= 4k(1 - cos(pi/n)); the printed 4k(1 - cos(pi/(n-1))) is larger for every n (it uses the misprinted "
+                  "spectrum, stmt:eig-PPT). For k = 1: "
+                  + ", ".join(f"n={nn}: C_f = {v['C_f_between']:.4g} satisfies printed (A6) (< {v['printed']:.4g}) "
+                              f"but not C_f < {v['needed']:.4g}" for nn, v in list(per_n.items())[:3]) + ", ...")
+        if misprint else f"formula {formula_ok}, sign rule {sign_rule}, failures at n = {bad}",
+        printed=sp.latex(sp.StrictLessThan(CF, printed_threshold(k, n))),
+        corrected=sp.latex(sp.StrictLessThan(CF, 4 * k * (1 - sp.cos(sp.pi / n)))),
+        consequences=("with the printed (A6) the proof of lemma:stiff_dissip (eq:dotV's coefficients) does not cover "
+                      "4k(1-cos(pi/n)) <= C_f < 4k(1-cos(pi/(n-1))); th:attractor_stiff is proven under the corrected "
+                      "(A6). weakest.check_weakest_stiff shows a better Young weight removes the stiffness condition "
+                      "altogether, so th:attractor_stiff survives even under the printed (A6) (for A_sh = k I)."),
+        details={"per_n": {str(k_): v for k_, v in per_n.items()}},
+    )
 
 
 def quadratic_part(delta: sp.Expr = DELTA) -> sp.Matrix:

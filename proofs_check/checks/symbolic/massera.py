@@ -1,30 +1,26 @@
-"""Section 4, th:contrazione: the Lyapunov function E, psi, eq:conv_integral, the rank argument.
+"""Symbolic checks of Section 4 (sec:massera): the Lyapunov function E and the contraction proof.
 
-Two solutions (z, v), (zeta, w) of eq:reduced are generic functions of t; their derivatives are
-replaced by the right-hand side of eq:reduced, with generic friction functions F_i(t, v_i).
-
-Paper: th:contrazione (eq:defE, eq:dotE, eq:deriv1, eq:dotEb, stmt:psi-bound, eq:conv_integral,
-eq:F_estimate, eq:integral_est).
+Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb, stmt:psi-bound, eq:conv_integral, eq:F_estimate, eq:integral_est,
+cor:contrazione_lip, cor:Massera_loc.
 """
 
 from __future__ import annotations
 
 import random
-
 import sympy as sp
-
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.structure import (
-    friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l, spd_integer_matrix, stiffness_for,
-)
 from proofs_check.symbols import T
+from proofs_check.checks.symbolic.algebra import friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l, spd_integer_matrix, stiffness_for
+
 
 #: largest n with a fully symbolic symmetric A_sh in these checks (beyond, a seeded SPD integer A_sh;
 #: the identities are linear in A_sh, so the symbolic range already covers the structure)
 SYMBOLIC_ASH_MAX_N = 7
+
+
 #: eq:dotE (the chain rule on generic functions of t) is checked up to this n: it is the same
 #: product rule for every n, and undefined-function derivatives make sympy slow
 CHAIN_RULE_MAX_N = 4
@@ -266,3 +262,65 @@ def _printed_psi() -> str:
     mu, CM = sp.Symbol(r"\hat\mu"), sp.Symbol("C_{\\mathbb{M}}")
     rhs = -2 * mu * CM * (N["v"] - N["w"]).T * N["P"].T * N["Ash"] * (N["z"] - N["zeta"])
     return sp.latex(sp.Symbol(r"\dot\psi")) + r" \le " + sp.latex(rhs)
+
+
+t = sp.Symbol("t", real=True)
+
+
+def _solution_symbols(*names: str) -> dict[str, sp.Function]:
+    return {name: sp.Function(name) for name in names}
+
+
+def foreign_symbols(concluded: list[sp.Expr], introduced: set[sp.Function]) -> set[str]:
+    """Names of the functions in ``concluded`` that the statement did not introduce."""
+    used = set()
+    for expr in concluded:
+        used |= {type(f) for f in expr.atoms(sp.Function) if isinstance(f, sp.core.function.AppliedUndef)}
+    return {str(f) for f in used - introduced}
+
+
+def check_contrazione_lip_refs(cfg: RunConfig) -> Verdict:
+    """cor:contrazione_lip concludes eq:conv_shape-eq:conv_vel, which are about x* and xi of def:asympt_gait.
+
+    The corollary introduces two solutions (z, v) and (xi, w) of eq:reduced; eq:conv_shape and
+    eq:conv_vel state P(x* - xi) -> 0 and x*' - xi' -> 0 for a relative-periodic x* of eqcrawl,
+    which the corollary never mentions. The conclusion meant is th:contrazione's eq:convform-eq:convelo
+    for the two solutions: z - xi -> 0 and v - w -> 0 (the numeric check of this claim verifies that).
+
+    Paper: cor:contrazione_lip, eq:conv_shape, eq:conv_vel, eq:convform, eq:convelo.
+    """
+    s = _solution_symbols("z", "v", "xi", "w", "x^*")
+    introduced = {s["z"], s["v"], s["xi"], s["w"]}
+    P = sp.Symbol("P")
+    printed = [P * (s["x^*"](t) - s["xi"](t)), sp.Derivative(s["x^*"](t), t) - sp.Derivative(s["xi"](t), t)]
+    corrected = [s["z"](t) - s["xi"](t), s["v"](t) - s["w"](t)]
+    bad = foreign_symbols(printed, introduced)
+    good = foreign_symbols(corrected, introduced)
+    status = Status.MISPRINT if bad and not good else Status.HOLDS
+    lim = lambda e: sp.Eq(sp.Limit(e, t, sp.oo), 0)  # noqa: E731
+    return Verdict(status, "the symbols of the corollary's statement",
+                   f"the printed conclusion speaks of {sorted(bad)}, which the corollary does not introduce; "
+                   f"the two solutions it introduces are (z, v) and (xi, w)",
+                   printed=r",\ ".join(sp.latex(lim(e)) for e in printed),
+                   corrected=r",\ ".join(sp.latex(lim(e)) for e in corrected),
+                   consequences="a wrong cross-reference only: the corrected conclusion is th:contrazione's "
+                                "eq:convform-eq:convelo, which the corollary's proof establishes and which "
+                                "th:attractor_viscous uses; nothing downstream changes.")
+
+
+def check_massera_loc_space(cfg: RunConfig) -> Verdict:
+    """cor:Massera_loc writes x° in W^{2,1}_loc([0, oo), R^{2n}); a solution of eqcrawl takes values in R^n.
+
+    Paper: cor:Massera_loc, eqcrawl.
+    """
+    n = sp.Symbol("n", positive=True, integer=True)
+    dims = {k: projection_matrix(k).shape[1] for k in range(2, max(cfg.n_max, 12) + 1)}  # x has n components
+    ok = all(d == k for k, d in dims.items())
+    printed_dim, true_dim = 2 * n, n
+    status = Status.MISPRINT if ok and sp.simplify(printed_dim - true_dim) != 0 else Status.HOLDS
+    return Verdict(status, f"n = 2..{max(cfg.n_max, 12)} (P x needs x in R^n) and symbolic n",
+                   "x° solves eqcrawl, whose unknown x = (x_1, ..., x_n) has n components (P is (n-1) x n), "
+                   "so x° lies in W^{2,1}_loc([0, oo), R^n); R^{2n} is the phase space of (x, x')",
+                   printed=sp.latex(sp.Symbol(r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{2n})")),
+                   corrected=sp.latex(sp.Symbol(r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{n})")),
+                   consequences="notation only; the corollary and its proof are unaffected.")
