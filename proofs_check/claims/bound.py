@@ -6,7 +6,7 @@ from proofs_check.checks.numeric.bound import check_attractor_stiff, check_attra
 from proofs_check.checks.properties.bound import check_prop_stiff_dissipative, check_prop_viscous
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
 
-from proofs_check.checks import certified as cert
+from proofs_check.checks.certified.bound import check_attractor_viscous_certified, check_stiffbody_certified
 from proofs_check.checks.symbolic.bound import check_equal_masses_needed, check_initialvalue, check_stiffbody, check_weakest_stiff
 from proofs_check.checks.symbolic.stiff import check_B_symmetry, check_vsteep
 from proofs_check.results import Kind
@@ -20,7 +20,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"$T$-periodic. Then \eqref{eqcrawl} admits a unique, globally asymptotically stable, relative-periodic "
                  r"behaviour and the convergences \eqref{eq:conv_shape}--\eqref{eq:conv_vel} are exponential."),
         uses=("hyp:A4", "hyp:A5", "eq:viscous", "cor:contrazione_lip", "cor:Massera_loc", "eq:linear_homogeneous"),
-        checks=(certified(cert.check_attractor_viscous_certified), numeric(check_attractor_viscous), prop(check_prop_viscous),),
+        checks=(certified(check_attractor_viscous_certified), numeric(check_attractor_viscous), prop(check_prop_viscous),),
     ),
     Claim(
         id="eq:viscous", kind=Kind.HYPOTHESIS, section=SECTION, title="Time-dependent viscous friction",
@@ -32,7 +32,7 @@ CLAIMS: tuple[Claim, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
-        checks=(symbolic(check_stiffbody), certified(cert.check_stiffbody_certified), symbolic(check_weakest_stiff), symbolic(check_equal_masses_needed), numeric(check_weaker_A6_numeric),),
+        checks=(symbolic(check_stiffbody), certified(check_stiffbody_certified), symbolic(check_weakest_stiff), symbolic(check_equal_masses_needed), numeric(check_weaker_A6_numeric),),
     ),
     Claim(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",

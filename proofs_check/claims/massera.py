@@ -5,7 +5,8 @@ from proofs_check.checks.numeric.massera import check_contraction, check_contrac
 from proofs_check.checks.numeric.resonance import check_nonresonant, check_resonance_bound, check_unbounded_minus, check_unbounded_plus
 from proofs_check.checks.properties.massera import check_prop_contraction
 
-from proofs_check.checks import certified as cert
+from proofs_check.checks.certified.massera import check_cubic_periodic_orbit_certified
+from proofs_check.checks.certified.resonance import check_res_alpha_certified
 from proofs_check.checks.symbolic.massera import check_contrazione_lip_refs, check_conv_integral, check_dotE, check_integral_est, check_massera_loc_space, check_psi_bound
 from proofs_check.checks.symbolic.resonance import check_displacement, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th
 from proofs_check.results import Kind
@@ -20,7 +21,7 @@ CLAIMS: tuple[Claim, ...] = (
                  r"$[0,+\infty)$. Then \eqref{eq:reduced} admits a $T$-periodic solution $(z^*,v^*)$, and every solution "
                  r"$(z,v)$ satisfies $\lim_{t\to +\infty}\norm{z^*(t)-z(t)}+\norm{v^*(t)-v(t)}=0$."),
         uses=_BASE + ("th:contrazione",),
-        checks=(certified(cert.check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
+        checks=(certified(check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
     ),
     Claim(
         id="cor:Massera_loc", kind=Kind.COROLLARY, section=SECTION, title="Massera-type theorem, locomotion model",
@@ -186,7 +187,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"k=2,\ A=3,\ F_1=F_2=\tfrac{1}{4}\arctan(v)(5-\arctan(v)):\quad \alpha=\frac{5}{4}\pi+"
                  r"\frac{\pi^2}{8}\in (0,6)"),
         uses=("eq:bound",),
-        checks=(symbolic(check_res_alpha), certified(cert.check_res_alpha_certified),),
+        checks=(symbolic(check_res_alpha), certified(check_res_alpha_certified),),
     ),
     Claim(
         id="stmt:nonresonant", kind=Kind.REMARK, section=SECTION, title="Off resonance a periodic attractor seems to exist",

@@ -2,7 +2,7 @@
 
 from proofs_check.claims.registry import Claim, certified, prop, symbolic
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
-from proofs_check.checks import certified as cert
+from proofs_check.checks.certified.stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified
 from proofs_check.checks.symbolic.stiff import check_1card_bis, check_B_symmetry, check_baric_bound, check_baric_dissip, check_delta_cond, check_dotV, check_eig_PPT, check_lambda_min_B, check_stiff_beta, check_vsteep, check_z_second_order
 from proofs_check.results import Kind
 
@@ -23,19 +23,19 @@ CLAIMS: tuple[Claim, ...] = (
                  r"\frac{\pi}{n})\right\},\quad \VV(z,\dot{z})= \frac{\norm{\dot{z}}^2}{2}+\frac{1}{2}\scal{\B z}{z}+"
                  r"\frac{\delta}{k} \scal{z}{\dot{z}}"),
         uses=("eq:z_second_order",),
-        checks=(symbolic(check_delta_cond), certified(cert.check_delta_cond_certified),),
+        checks=(symbolic(check_delta_cond), certified(check_delta_cond_certified),),
     ),
     Claim(
         id="stmt:eig-PPT", kind=Kind.STATEMENT, section=SECTION, title="The eigenvalues of PP^T",
         printed=r"\text{the eigenvalues of } P P^\top \text{ are } 2-2\cos\frac{j\pi}{n-1},\ j=1,\dots,n-1",
-        checks=(symbolic(check_eig_PPT), certified(cert.check_eig_PPT_certified),),
+        checks=(symbolic(check_eig_PPT), certified(check_eig_PPT_certified),),
     ),
     Claim(
         id="stmt:lambda-min-B", kind=Kind.STATEMENT, section=SECTION, title="The smallest eigenvalue of B",
         printed=(r"\lambda_\mathrm{min}(\B)\geq 2\frac{k}{\bar{m}}\left(1-\cos\frac{\pi}{n-1}\right)>0,\qquad \B\coloneqq"
                  r" \frac{1}{\bar{m}}P P^\top\Ash"),
         uses=("stmt:eig-PPT",),
-        checks=(symbolic(check_lambda_min_B), certified(cert.check_lambda_min_B_certified),),
+        checks=(symbolic(check_lambda_min_B), certified(check_lambda_min_B_certified),),
     ),
     Claim(
         id="eq:Vcoerc", kind=Kind.EQUATION, section=SECTION, title="V is coercive",

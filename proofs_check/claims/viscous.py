@@ -4,7 +4,7 @@ from proofs_check.claims.registry import Claim, certified, numeric, prop, symbol
 from proofs_check.checks.numeric.viscous import check_ex_linear, check_ex_linear_competent, check_ex_linear_half_period, check_incomp
 from proofs_check.checks.properties.viscous import check_prop_incomp
 
-from proofs_check.checks import certified as cert
+from proofs_check.checks.certified.viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified
 from proofs_check.checks.symbolic import viscous as symbolic_viscous
 from proofs_check.checks.symbolic.viscous import check_1card, check_baric_decomp, check_example, check_linear, check_linearsol, check_liouville, check_r_bound
 from proofs_check.results import Kind
@@ -25,7 +25,7 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"\dot d=\widetilde{A}(t)d;\ \text{all characteristic multipliers have modulus less than one and }"
                  r"\norm{d(t)}\leq \norm{d(0)}Ke^{-\alpha t}"),
         uses=("eq:linear", "cor:contrazione_lip"),
-        checks=(symbolic(check_liouville), certified(cert.check_linear_homogeneous_certified),),
+        checks=(symbolic(check_liouville), certified(check_linear_homogeneous_certified),),
     ),
     Claim(
         id="eq:1card", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation",
@@ -87,6 +87,6 @@ CLAIMS: tuple[Claim, ...] = (
         printed=(r"an effective discrete model of crawler employing time-dependent viscous friction to achieve a "
                  r"nonzero limit average velocity"),
         uses=("ex:linear",),
-        checks=(certified(cert.check_ex_linear_competent_certified), numeric(check_ex_linear_competent),),
+        checks=(certified(check_ex_linear_competent_certified), numeric(check_ex_linear_competent),),
     ),
 )
