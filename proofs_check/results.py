@@ -64,14 +64,14 @@ def to_json_value(value: Any, *, nonfinite: str = "string") -> Any:
     import numpy as np
     import sympy as sp
 
+    if isinstance(value, enum.Enum):  # first: Status and Method are str enums
+        return to_json_value(value.value, nonfinite=nonfinite)
     if value is None or isinstance(value, (bool, int, str)):
         return value
     if isinstance(value, float):
         if nonfinite == "string" and not math.isfinite(value):
             return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
         return float(value)  # also numpy.float64, a float subclass
-    if isinstance(value, enum.Enum):
-        return to_json_value(value.value, nonfinite=nonfinite)
     if isinstance(value, Mapping):
         return {str(k): to_json_value(v, nonfinite=nonfinite) for k, v in value.items()}
     if isinstance(value, (list, tuple)):

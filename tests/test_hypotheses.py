@@ -17,11 +17,11 @@ from hypothesis import HealthCheck, given, settings
 
 from proofs_check.friction import FrictionLaw, directional, linear_cubic, saturating, smooth_dry, viscous
 from proofs_check.hypotheses import (
-    SAMPLE_V, TAIL_R, HypothesesReport, applicable_theorems, check_hypotheses,
+    SAMPLE_V, TAIL_R, HypothesesReport, HypothesisVerdict, applicable_theorems, check_hypotheses,
 )
 from proofs_check.model import CrawlerModel
 from proofs_check.examples import ex_linear, ex_resonance
-from proofs_check.results import Status
+from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T, V
 from strategies import friction_laws_with_constant, lipschitz_friction_laws, non_monotone_friction_laws
 
@@ -273,3 +273,13 @@ def test_report_round_trips_through_json():
     again = HypothesesReport.from_dict(data)
     assert [v.status for v in again.verdicts] == [v.status for v in rep.verdicts]
     assert again["hyp:A4"].witness == rep["hyp:A4"].witness
+
+
+def test_verdicts_are_check_verdicts_with_witness_and_constants_as_details():
+    rep = check_hypotheses(ex_resonance())
+    a4 = rep["hyp:A4"]
+    assert isinstance(a4, HypothesisVerdict) and isinstance(a4, Verdict)
+    assert a4.details == {"witness": a4.witness, "constants": a4.constants}
+    assert list(a4.to_dict()) == ["id", "status", "method", "scope", "evidence", "tolerance", "printed", "witness",
+                                  "constants"]
+    assert a4.to_dict()["status"] == "fails" and type(a4.to_dict()["status"]) is str

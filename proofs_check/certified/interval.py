@@ -1,4 +1,11 @@
-"""Sound interval enclosures of friction laws on boxes in (t, v), and branch and bound over them.
+"""Floating-point interval arithmetic with outward rounding, for branch and bound over boxes in (t, v).
+
+This is the certified/ package's floating-point interval arithmetic, used for the branch and bound
+of the hypotheses checks (proofs_check.hypotheses); it stands beside the Arb-based modules
+(:mod:`.arbexpr`, :mod:`.taylor`, :mod:`.linear`, :mod:`.nonlinear`, :mod:`.constants`), which
+compute in python-flint balls throughout. Float endpoints keep the many small box evaluations of
+a branch and bound cheap; Arb is called only at endpoints, for what IEEE arithmetic does not round
+correctly (transcendental functions, powers, reciprocals, constants).
 
 An :class:`Interval` is a closed set [lo, hi] of the extended reals with float endpoints. Every
 operation returns an interval that contains the exact range: + - * / use IEEE arithmetic (correctly
@@ -14,7 +21,7 @@ certainly continuous (no ``sign`` of an argument that may vanish) on the box. :f
 is a best-first branch and bound for a certified lower bound of an infimum over [t0, t1] x [v0, v1]
 (v0, v1 may be infinite).
 
-Paper: hyp:A4 (mu_hat), hyp:stiffbody (C_f), hyp:Dfric, hyp:A1 (continuity) -- used by hypotheses.py.
+Paper: hyp:A4 (mu_hat), hyp:stiffbody (C_f), hyp:Dfric, hyp:A1 (continuity).
 """
 
 from __future__ import annotations
@@ -32,11 +39,17 @@ from proofs_check.symbols import T, V
 INF = math.inf
 
 
-def _down(x: float) -> float:
+def round_down(x: float) -> float:
+    """The next float below ``x`` (-inf stays -inf): a lower bound of any real that rounds to ``x``.
+
+    One ulp outward covers the error of one correctly rounded IEEE operation, so the endpoints of
+    an interval built from such results stay sound.
+    """
     return math.nextafter(x, -INF)
 
 
-def _up(x: float) -> float:
+def round_up(x: float) -> float:
+    """The next float above ``x`` (+inf stays +inf): an upper bound of any real that rounds to ``x``."""
     return math.nextafter(x, INF)
 
 
@@ -44,14 +57,14 @@ def _lo(ball: arb) -> float:
     """A float <= every point of the ball (exact when the ball's lower end is a float)."""
     end = ball.lower()
     x = float(end)
-    return x if arb(x) <= end else _down(x)
+    return x if arb(x) <= end else round_down(x)
 
 
 def _hi(ball: arb) -> float:
     """A float >= every point of the ball (exact when the ball's upper end is a float)."""
     end = ball.upper()
     x = float(end)
-    return x if arb(x) >= end else _up(x)
+    return x if arb(x) >= end else round_up(x)
 
 
 def _two_sum_exact(a: float, b: float, s: float) -> bool:
@@ -64,12 +77,12 @@ def _two_sum_exact(a: float, b: float, s: float) -> bool:
 
 def _add_lo(a: float, b: float) -> float:
     s = a + b
-    return s if (math.isinf(s) and s < 0) or _two_sum_exact(a, b, s) else _down(s)
+    return s if (math.isinf(s) and s < 0) or _two_sum_exact(a, b, s) else round_down(s)
 
 
 def _add_hi(a: float, b: float) -> float:
     s = a + b
-    return s if (math.isinf(s) and s > 0) or _two_sum_exact(a, b, s) else _up(s)
+    return s if (math.isinf(s) and s > 0) or _two_sum_exact(a, b, s) else round_up(s)
 
 
 def _mul_bounds(x: float, y: float) -> tuple[float, float]:
@@ -80,7 +93,7 @@ def _mul_bounds(x: float, y: float) -> tuple[float, float]:
     p = x * y
     if math.isinf(p) and (math.isinf(x) or math.isinf(y)):
         return p, p
-    return _down(p), _up(p)
+    return round_down(p), round_up(p)
 
 
 class Interval:
@@ -314,7 +327,7 @@ def _number(c: sp.Expr) -> Interval:
     if c.is_Float:
         # a sympy Float may carry more than 53 bits: enclose its decimal value
         f = float(c)
-        return Interval(_down(f), _up(f))
+        return Interval(round_down(f), round_up(f))
     if c is sp.pi:
         return Interval.from_ball(arb.pi())
     if c is sp.E:

@@ -20,8 +20,8 @@ from proofs_check.config import RunConfig
 from proofs_check.errors import UnknownClaimError
 from proofs_check.results import ClaimResult
 
-#: the section modules, in the paper's order (sections 2-7, then the appendix)
-SECTIONS = ("model", "relative", "massera", "bound", "viscous", "stiff", "appendix")
+#: the section modules, in the paper's order (sections 2-7, then the appendix; Section 4 in two parts)
+SECTIONS = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")
 
 
 @cache

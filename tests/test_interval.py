@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from proofs_check.certified.interval import (
     INF, Box, Interval, UnsupportedExpression, compile_expr, constant_interval, cover, domain_boxes, minimize,
+    round_down, round_up,
 )
 from proofs_check.symbols import T, V
 
@@ -71,6 +72,16 @@ def test_arithmetic_contains_exact_value(a, b):
     for op, ref in ((Interval.__add__, X + Y), (Interval.__sub__, X - Y), (Interval.__mul__, X * Y)):
         r = op(ia, ib)
         assert mpmath.mpf(r.lo) <= ref <= mpmath.mpf(r.hi)
+
+
+@settings(max_examples=200, deadline=None, derandomize=True)
+@given(x=finite, y=finite)
+def test_outward_rounding_brackets_a_rounded_operation(x, y):
+    # one ulp outward of a correctly rounded sum or product contains the exact value
+    for rounded, exact in ((x + y, mpmath.mpf(x) + mpmath.mpf(y)), (x * y, mpmath.mpf(x) * mpmath.mpf(y))):
+        assert mpmath.mpf(round_down(rounded)) <= exact <= mpmath.mpf(round_up(rounded))
+    assert round_down(x) < x < round_up(x)
+    assert round_down(-INF) == -INF and round_up(INF) == INF
 
 
 def test_enclosures_are_tight_where_it_matters():
