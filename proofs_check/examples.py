@@ -9,7 +9,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.friction import directional, linear_cubic, saturating, smooth_dry, viscous
+from proofs_check.friction import (
+    directional,
+    linear_cubic,
+    saturating,
+    smooth_dry,
+    viscous,
+)
 from proofs_check.model import CrawlerModel, InitialState
 from proofs_check.symbols import I_SYM, N_SYM, T
 
@@ -154,6 +160,12 @@ def cubic_two_block_model() -> CrawlerModel:
                         friction=(linear_cubic(2 + s, 1), linear_cubic(2 - s, 1)),
                         rest_lengths=(sp.cos(2 * sp.pi * T),),
                         description="mu_{1,2} = 2 +- sin 2 pi t plus v^3: strongly monotone (hyp:A4), not viscous")
+
+
+def viscous_two_block(mu: sp.Expr) -> CrawlerModel:
+    """Two unit blocks with the same viscous law mu(t) v, A_sh = 1, L_1 = cos 2 pi t (eq:viscous's remarks)."""
+    return CrawlerModel(name=f"viscous {mu}", period=sp.Integer(1), masses=(sp.Integer(1),) * 2,
+                        stiffness=sp.Integer(1), friction=(viscous(mu),) * 2, rest_lengths=(sp.cos(2 * sp.pi * T),))
 
 
 def benchmark_chain(n: int) -> CrawlerModel:

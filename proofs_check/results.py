@@ -9,8 +9,8 @@ from __future__ import annotations
 import enum
 import math
 from collections.abc import Mapping
-from pathlib import PurePath
 from dataclasses import dataclass, field, fields
+from pathlib import PurePath
 from typing import Any
 
 

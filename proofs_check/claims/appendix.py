@@ -1,8 +1,11 @@
 """Claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence)."""
 
-from proofs_check.claims.registry import Claim, prop, symbolic
 from proofs_check.checks.properties.model import check_prop_energy
-from proofs_check.checks.symbolic.appendix import check_energy_identity, check_young_gronwall
+from proofs_check.checks.symbolic.appendix import (
+    check_energy_identity,
+    check_young_gronwall,
+)
+from proofs_check.claims.registry import Claim, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "A. Proof of Theorem th:glob_existence"

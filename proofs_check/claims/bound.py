@@ -1,14 +1,28 @@
 """Claims of Section 5, "Existence of a limit relative-periodic behaviour" (sec:bound)."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import hypotheses as paper_hypotheses
-from proofs_check.checks.numeric.bound import check_attractor_stiff, check_attractor_viscous, check_weaker_A6_numeric
-from proofs_check.checks.properties.bound import check_prop_stiff_dissipative, check_prop_viscous
+from proofs_check.checks.certified.bound import (
+    check_attractor_viscous_certified,
+    check_stiffbody_certified,
+    check_viscous_remarks,
+)
+from proofs_check.checks.numeric.bound import (
+    check_attractor_stiff,
+    check_attractor_viscous,
+    check_weaker_A6_numeric,
+)
+from proofs_check.checks.properties.bound import (
+    check_prop_stiff_dissipative,
+    check_prop_viscous,
+)
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
-
-from proofs_check.checks.certified.bound import check_attractor_viscous_certified, check_stiffbody_certified
-from proofs_check.checks.symbolic.bound import check_equal_masses_needed, check_initialvalue, check_stiffbody, check_weakest_stiff
+from proofs_check.checks.symbolic.bound import (
+    check_equal_masses_needed,
+    check_initialvalue,
+    check_stiffbody,
+    check_weakest_stiff,
+)
 from proofs_check.checks.symbolic.stiff import check_B_symmetry, check_vsteep
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "5. Existence of a limit relative-periodic behaviour"
@@ -26,7 +40,7 @@ CLAIMS: tuple[Claim, ...] = (
         id="eq:viscous", kind=Kind.HYPOTHESIS, section=SECTION, title="Time-dependent viscous friction",
         printed=(r"F(t,v)=\diag(\mu_1(t),\cdots,\mu_n(t))\,v\coloneqq \V(t) \,v;\ \text{(A1)--(A3) automatic; (A4) "
                  r"iff } \mu_i(t)\geq \hat \mu"),
-        checks=(certified(paper_hypotheses.check_viscous_remarks),),
+        checks=(certified(check_viscous_remarks),),
     ),
     Claim(
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",

@@ -1,11 +1,22 @@
 """Claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py)."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks.numeric.massera import check_contraction, check_contraction_lip, check_massera_loc, check_massera_red
-from proofs_check.checks.properties.massera import check_prop_contraction
-
 from proofs_check.checks.certified.massera import check_cubic_periodic_orbit_certified
-from proofs_check.checks.symbolic.massera import check_contrazione_lip_refs, check_conv_integral, check_dotE, check_integral_est, check_massera_loc_space, check_psi_bound
+from proofs_check.checks.numeric.massera import (
+    check_contraction,
+    check_contraction_lip,
+    check_massera_loc,
+    check_massera_red,
+)
+from proofs_check.checks.properties.massera import check_prop_contraction
+from proofs_check.checks.symbolic.massera import (
+    check_contrazione_lip_refs,
+    check_conv_integral,
+    check_dotE,
+    check_integral_est,
+    check_massera_loc_space,
+    check_psi_bound,
+)
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"

@@ -1,11 +1,26 @@
 """Claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks import hypotheses as paper_hypotheses
+from proofs_check.checks.certified.model import (
+    check_paper_A1,
+    check_paper_A2,
+    check_paper_A3,
+    check_paper_A4,
+    check_paper_A5,
+    check_paper_Dfric,
+)
 from proofs_check.checks.numeric.model import check_glob_existence
 from proofs_check.checks.properties.model import check_prop_energy
-
-from proofs_check.checks.symbolic.model import check_2n_system, check_A4_consequences, check_Dfric_weaker, check_aenergy, check_example_kI, check_massmatrix, check_norm_Ash, check_norm_M
+from proofs_check.checks.symbolic.model import (
+    check_2n_system,
+    check_A4_consequences,
+    check_aenergy,
+    check_Dfric_weaker,
+    check_example_kI,
+    check_massmatrix,
+    check_norm_Ash,
+    check_norm_M,
+)
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"
@@ -30,31 +45,31 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="hyp:A1", kind=Kind.HYPOTHESIS, section=SECTION, title="(A1) Caratheodory and periodic",
         printed=r"$F\colon \R\times \R^n\to\R^n$ is a Carathéodory function and is $T$-periodic in $t$",
-        checks=(certified(paper_hypotheses.check_paper_A1),),
+        checks=(certified(check_paper_A1),),
     ),
     Claim(
         id="hyp:A2", kind=Kind.HYPOTHESIS, section=SECTION, title="(A2) Locally Lipschitz in v",
         printed=(r"$F(t,v)$ is locally Lipschitz continuous in $v$ uniformly in $t\in[0,T]$: for every compact "
                  r"$K\subset\R^n$ there is $\Lambda_K$ with $\norm{F(t,v)-F(t,w)}\leq \Lambda_K \norm{v-w}$"),
-        checks=(certified(paper_hypotheses.check_paper_A2),),
+        checks=(certified(check_paper_A2),),
     ),
     Claim(
         id="hyp:A3", kind=Kind.HYPOTHESIS, section=SECTION, title="(A3) No force at rest",
         printed=r"$F_i(t,0)=0$ for every $t\in \R$ and $i=1,\dots,n$",
-        checks=(certified(paper_hypotheses.check_paper_A3),),
+        checks=(certified(check_paper_A3),),
     ),
     Claim(
         id="hyp:A4", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4) Strong monotonicity",
         printed=(r"there exists $\hat \mu>0$ such that $\langle F(t,v)-F(t,w),v-w\rangle\, \geq \hat \mu\norm{v-w}^2$ "
                  r"for every $(t,v,w) \in\R\times \R^n\times \R^n$"),
-        checks=(symbolic(check_A4_consequences), certified(paper_hypotheses.check_paper_A4),),
+        checks=(symbolic(check_A4_consequences), certified(check_paper_A4),),
     ),
     Claim(
         id="hyp:A5", kind=Kind.HYPOTHESIS, section=SECTION, title="(A5) Elastic energy of the shape",
         printed=(r"$\EE(t,x)=\frac{1}{2}\norm{z-L(t)}_{\Ash}^2=\frac{1}{2}\norm{P x-L(t)}_{\Ash}^2$ with $\Ash$ "
                  r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
                  r"$L$ $T$-periodic in $L^\infty([0,T])$"),
-        checks=(symbolic(check_norm_Ash), certified(paper_hypotheses.check_paper_A5),),
+        checks=(symbolic(check_norm_Ash), certified(check_paper_A5),),
     ),
     Claim(
         id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",
@@ -73,6 +88,6 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         id="hyp:Dfric", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4*) Dissipative friction",
         printed=r"$\langle F(t,v),v\rangle\, \geq 0$, for any $(t,v) \in\R\times \R^n$",
-        checks=(symbolic(check_Dfric_weaker), certified(paper_hypotheses.check_paper_Dfric),),
+        checks=(symbolic(check_Dfric_weaker), certified(check_paper_Dfric),),
     ),
 )

@@ -11,7 +11,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from proofs_check.config import RunConfig
-from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Verdict, combine
+from proofs_check.results import (
+    CheckResult,
+    ClaimResult,
+    Kind,
+    Method,
+    Verdict,
+    combine,
+)
 
 CheckFn = Callable[[RunConfig], Verdict]
 

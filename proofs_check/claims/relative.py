@@ -1,11 +1,14 @@
 """Claims of Section 3, "Relative-periodic solutions in rectilinear locomotion" (sec:relative)."""
 
-from proofs_check.claims.registry import Claim, numeric, symbolic
 from proofs_check.checks.numeric.massera import check_massera_loc
-from proofs_check.checks.numeric.relative import check_reconstruction, check_relative_periodic
-from proofs_check.checks.symbolic.model import check_2n_system
+from proofs_check.checks.numeric.relative import (
+    check_reconstruction,
+    check_relative_periodic,
+)
 from proofs_check.checks.symbolic import relative as symbolic_relative
+from proofs_check.checks.symbolic.model import check_2n_system
 from proofs_check.checks.symbolic.relative import check_reduced, check_symmetryaction
+from proofs_check.claims.registry import Claim, numeric, symbolic
 from proofs_check.results import Kind
 
 SECTION = "3. Relative-periodic solutions in rectilinear locomotion"

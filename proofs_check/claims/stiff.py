@@ -1,9 +1,25 @@
 """Claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order."""
 
-from proofs_check.claims.registry import Claim, certified, prop, symbolic
+from proofs_check.checks.certified.stiff import (
+    check_delta_cond_certified,
+    check_eig_PPT_certified,
+    check_lambda_min_B_certified,
+)
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
-from proofs_check.checks.certified.stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified
-from proofs_check.checks.symbolic.stiff import check_1card_bis, check_B_symmetry, check_baric_bound, check_baric_dissip, check_delta_cond, check_dotV, check_eig_PPT, check_lambda_min_B, check_stiff_beta, check_vsteep, check_z_second_order
+from proofs_check.checks.symbolic.stiff import (
+    check_1card_bis,
+    check_B_symmetry,
+    check_baric_bound,
+    check_baric_dissip,
+    check_delta_cond,
+    check_dotV,
+    check_eig_PPT,
+    check_lambda_min_B,
+    check_stiff_beta,
+    check_vsteep,
+    check_z_second_order,
+)
+from proofs_check.claims.registry import Claim, certified, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "7. Proof of Lemma lemma:stiff_dissip"

@@ -1,12 +1,27 @@
 """Claims of Section 6, "Time-dependent viscous friction" (sec:viscous), with Example ex:linear."""
 
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.checks.numeric.viscous import check_ex_linear, check_ex_linear_competent, check_ex_linear_half_period, check_incomp
+from proofs_check.checks.certified.viscous import (
+    check_ex_linear_competent_certified,
+    check_linear_homogeneous_certified,
+)
+from proofs_check.checks.numeric.viscous import (
+    check_ex_linear,
+    check_ex_linear_competent,
+    check_ex_linear_half_period,
+    check_incomp,
+)
 from proofs_check.checks.properties.viscous import check_prop_incomp
-
-from proofs_check.checks.certified.viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified
 from proofs_check.checks.symbolic import viscous as symbolic_viscous
-from proofs_check.checks.symbolic.viscous import check_1card, check_baric_decomp, check_example, check_linear, check_linearsol, check_liouville, check_r_bound
+from proofs_check.checks.symbolic.viscous import (
+    check_1card,
+    check_baric_decomp,
+    check_example,
+    check_linear,
+    check_linearsol,
+    check_liouville,
+    check_r_bound,
+)
+from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
 from proofs_check.results import Kind
 
 SECTION = "6. Time-dependent viscous friction"

@@ -2,20 +2,34 @@
 
 Ball arithmetic (python-flint/Arb); each verdict states the working precision.
 
-Paper: th:attractor_viscous, hyp:stiffbody.
+Paper: th:attractor_viscous, hyp:stiffbody, eq:viscous.
 """
 
 from __future__ import annotations
 
 import sympy as sp
+
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
-from proofs_check.certified.constants import (K_SYM, N_SYM_LOCAL,
-                                              STIFF_CORRECTED, STIFF_PRINTED, stiff_constants)
+from proofs_check.certified.constants import (
+    K_SYM,
+    N_SYM_LOCAL,
+    STIFF_CORRECTED,
+    STIFF_PRINTED,
+    stiff_constants,
+)
 from proofs_check.certified.linear import CertifiedGait
+from proofs_check.checks.certified.common import (
+    EX_LINEAR_CONSTANTS,
+    TOLERANCE,
+    certified_ex_linear,
+    gait_details,
+    spectral_n_range,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Status
-from proofs_check.checks.certified.common import EX_LINEAR_CONSTANTS, TOLERANCE, certified_ex_linear, gait_details, spectral_n_range
+from proofs_check.examples import viscous_two_block
+from proofs_check.hypotheses import check_hypotheses
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 
 # ---------------------------------------------------------------------------------------- Section 6
@@ -89,3 +103,30 @@ def stiffbody_verdict(ns: range, printed: sp.Expr = STIFF_PRINTED, corrected: sp
 def check_stiffbody_certified(cfg: RunConfig) -> Verdict:
     """hyp:stiffbody: printed vs corrected threshold, certified for n = 2..50 and ex:linear's constants."""
     return stiffbody_verdict(spectral_n_range(cfg))
+
+
+def check_viscous_remarks(cfg: RunConfig) -> Verdict:
+    """eq:viscous: (A1)-(A3) hold automatically, and (A4) holds iff mu_i >= mu_hat > 0.
+
+    On mu = 2 + sin(2 pi t) (min 1: (A4) with mu_hat = 1) and mu = 1 + sin(2 pi t) (min 0: (A4) fails),
+    the checker must find (A1)-(A3) and eq:viscous hold in both, (A4) hold with certified mu_hat equal to
+    min mu in the first and fail in the second.
+
+    Paper: eq:viscous, th:attractor_viscous.
+    """
+    good, bad = check_hypotheses(viscous_two_block(2 + sp.sin(2 * sp.pi * T))), \
+        check_hypotheses(viscous_two_block(1 + sp.sin(2 * sp.pi * T)))
+    auto = all(r[h].status is Status.HOLDS for r in (good, bad) for h in ("hyp:A1", "hyp:A2", "hyp:A3", "eq:viscous"))
+    mu_hat = good["hyp:A4"].constants.get("mu_hat_lower")
+    iff = (good["hyp:A4"].status is Status.HOLDS and mu_hat is not None and abs(float(mu_hat) - 1) < 1e-9
+           and bad["hyp:A4"].status is Status.FAILS)
+    undecided = [r[h] for r in (good, bad) for h in ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "eq:viscous")
+                 if r[h].status is Status.UNDETERMINED]
+    scope = "mu(t) = 2 + sin(2 pi t) and 1 + sin(2 pi t), n = 2"
+    if undecided:
+        return Verdict(Status.UNDETERMINED, scope, "the checker could not decide: " + undecided[0].evidence)
+    status = Status.HOLDS if auto and iff else Status.FAILS
+    return Verdict(status, scope,
+                   f"(A1)-(A3) and eq:viscous hold for both laws: {auto}; (A4) holds with certified mu_hat = "
+                   f"{mu_hat} = min mu for the first and fails for the second (min mu = 0): {iff}",
+                   tolerance="certified lower bound of inf dF/dv compared with min mu to 1e-9")

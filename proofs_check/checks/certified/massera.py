@@ -8,10 +8,9 @@ Paper: th:Massera_red.
 from __future__ import annotations
 
 from proofs_check.certified.arbexpr import ball_dict
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Status
 from proofs_check.checks.certified.common import TOLERANCE
+from proofs_check.config import RunConfig
+from proofs_check.results import Status, Verdict
 
 
 def krawczyk_verdict(result, model_name: str) -> Verdict:

@@ -8,12 +8,12 @@ Paper: stmt:res-alpha, eq:bound.
 from __future__ import annotations
 
 import sympy as sp
+
 from proofs_check.certified.arbexpr import ball_dict, working_precision
-from proofs_check.certified.constants import (certify_alpha)
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Status
+from proofs_check.certified.constants import certify_alpha
 from proofs_check.checks.certified.common import TOLERANCE
+from proofs_check.config import RunConfig
+from proofs_check.results import Status, Verdict
 
 
 # ---------------------------------------------------------------------------------------- Section 4

@@ -8,14 +8,24 @@ Paper: stmt:eig-PPT, stmt:lambda-min-B, eq:delta_cond.
 from __future__ import annotations
 
 import sympy as sp
+
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
-from proofs_check.certified.constants import (EIG_CORRECTED, EIG_PRINTED, J_SYM, K_SYM, N_SYM_LOCAL,
-                                              compare_spectrum,
-                                              stiff_constants)
+from proofs_check.certified.constants import (
+    EIG_CORRECTED,
+    EIG_PRINTED,
+    J_SYM,
+    K_SYM,
+    N_SYM_LOCAL,
+    compare_spectrum,
+    stiff_constants,
+)
+from proofs_check.checks.certified.common import (
+    EX_LINEAR_CONSTANTS,
+    TOLERANCE,
+    spectral_n_range,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Status
-from proofs_check.checks.certified.common import EX_LINEAR_CONSTANTS, TOLERANCE, spectral_n_range
+from proofs_check.results import Status, Verdict
 
 
 def eig_verdict(ns: range, printed: sp.Expr = EIG_PRINTED, corrected: sp.Expr = EIG_CORRECTED) -> Verdict:

@@ -8,16 +8,20 @@ Paper: eq:linear_homogeneous, ex:linear.
 from __future__ import annotations
 
 import sympy as sp
+
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
 from proofs_check.certified.linear import CertifiedGait
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import CrawlerModel
-from proofs_check.examples import ex_linear
-from proofs_check.results import Status
-from proofs_check.symbols import T
 from proofs_check.checks.certified.bound import attractor_verdict
-from proofs_check.checks.certified.common import TOLERANCE, certified_ex_linear, gait_details
+from proofs_check.checks.certified.common import (
+    TOLERANCE,
+    certified_ex_linear,
+    gait_details,
+)
+from proofs_check.config import RunConfig
+from proofs_check.examples import ex_linear
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 
 def liouville_verdict(model: CrawlerModel, gait: CertifiedGait, formula: sp.Expr) -> Verdict:

@@ -5,25 +5,35 @@ Paper: th:attractor_viscous, th:attractor_stiff, hyp:stiffbody.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import sympy as sp
+
+from proofs_check.checks.numeric.cycles import (
+    SAME_CYCLE_ATOL,
+    paper_cycle,
+    random_states,
+)
+from proofs_check.checks.properties.bound import (
+    DISSIPATIVITY_EXCESS,
+    dissipativity_excess,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet
-from proofs_check.friction import FrictionLaw
 from proofs_check.dynamics.gait import convergence
-from proofs_check.model import CrawlerModel
-from proofs_check.examples import (constant_viscous,
-                                   lipschitz_chain,
-                                         ex_linear)
 from proofs_check.dynamics.periodic import newton_shooting
-from proofs_check.results import Status
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import (
+    constant_viscous,
+    ex_linear,
+    lipschitz_chain,
+    weak_stiff_model,
+)
+from proofs_check.friction import FrictionLaw
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T
-import math
-from proofs_check.examples import weak_stiff_model
-from proofs_check.checks.numeric.cycles import SAME_CYCLE_ATOL, paper_cycle, random_states
-from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS, dissipativity_excess
 
 
 def check_attractor_viscous(cfg: RunConfig, *, rate_factor: float = 1.0) -> Verdict:

@@ -6,10 +6,11 @@ Paper: th:contrazione (eq:defE), def:relativeperiodic.
 from __future__ import annotations
 
 from functools import lru_cache
-import numpy as np
-from proofs_check.model import CrawlerModel
-from proofs_check.dynamics.periodic import PeriodicOrbit, find_cycle
 
+import numpy as np
+
+from proofs_check.dynamics.periodic import PeriodicOrbit, find_cycle
+from proofs_check.model import CrawlerModel
 
 #: agreement of two computed cycles (max norm): shooting converges to <= 1e-10 each, integration
 #: noise of the period map is ~1e-12; 1e-8 leaves a factor 100 margin, a second cycle would be O(1) away

@@ -9,18 +9,22 @@ Paper: th:contrazione, cor:contrazione_lip, th:Massera_red, cor:Massera_loc.
 from __future__ import annotations
 
 import numpy as np
+
+from proofs_check.checks.numeric.cycles import (
+    RELPER_ATOL,
+    SAME_CYCLE_ATOL,
+    paper_cycle,
+    random_states,
+)
 from proofs_check.config import E_INCREASE_RTOL, RunConfig
-from proofs_check.results import Verdict
-from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import convergence, gait
-from proofs_check.model import CrawlerModel
-from proofs_check.examples import (cubic_chain, lipschitz_chain,
-                                         ex_linear)
 from proofs_check.dynamics.periodic import newton_shooting
-from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.checks.numeric.cycles import RELPER_ATOL, SAME_CYCLE_ATOL, paper_cycle, random_states
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import cubic_chain, ex_linear, lipschitz_chain
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Status, Verdict
 
 
 def _energy_gap(model: CrawlerModel, ya: np.ndarray, yb: np.ndarray) -> np.ndarray:

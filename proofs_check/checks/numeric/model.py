@@ -6,13 +6,13 @@ Paper: th:glob_existence.
 from __future__ import annotations
 
 import numpy as np
+
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.errors import IntegrationError
-from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.examples import (EX_RESONANCE_INITIAL, ex_nonresonant, ex_resonance)
-from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import EX_RESONANCE_INITIAL, ex_nonresonant, ex_resonance
+from proofs_check.model import CrawlerModel, apply_P
+from proofs_check.results import Status, Verdict
 
 
 def check_glob_existence(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:

@@ -7,14 +7,14 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.integrate import quad
+
+from proofs_check.checks.numeric.cycles import RELPER_ATOL, paper_cycle
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.dynamics.floquet import floquet, full_floquet
 from proofs_check.dynamics.gait import cycle_initial_full, gait
-from proofs_check.examples import (cubic_chain, ex_linear, ex_nonresonant)
-from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.checks.numeric.cycles import RELPER_ATOL, paper_cycle
+from proofs_check.examples import cubic_chain, ex_linear, ex_nonresonant
+from proofs_check.results import Status, Verdict
 
 
 def check_reconstruction(cfg: RunConfig, *, sign: int = 1) -> Verdict:

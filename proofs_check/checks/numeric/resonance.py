@@ -7,18 +7,28 @@ from __future__ import annotations
 
 import numpy as np
 import sympy as sp
+
+from proofs_check.checks.numeric.cycles import (
+    SAME_CYCLE_ATOL,
+    paper_cycle,
+    random_states,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet
-from proofs_check.friction import FrictionLaw, smooth_dry
 from proofs_check.dynamics.gait import gait
-from proofs_check.model import CrawlerModel
-from proofs_check.examples import (EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_nonresonant, ex_resonance)
 from proofs_check.dynamics.periodic import newton_shooting
-from proofs_check.results import Status
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.checks.numeric.cycles import SAME_CYCLE_ATOL, paper_cycle, random_states
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import (
+    EX_RESONANCE_INITIAL,
+    RESONANCE_A,
+    RESONANCE_K,
+    ex_nonresonant,
+    ex_resonance,
+)
+from proofs_check.friction import FrictionLaw, smooth_dry
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Status, Verdict
 
 
 def _resonance_run(law: FrictionLaw, alpha: float, t_end: float, forcing: CrawlerModel | None = None) -> dict:

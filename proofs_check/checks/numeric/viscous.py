@@ -6,15 +6,19 @@ Paper: prop:incomp, ex:linear.
 from __future__ import annotations
 
 import numpy as np
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.dynamics.gait import cycle_initial_full, gait
-from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.examples import (EX_LINEAR_INITIALS, constant_viscous,
-                                   ex_linear_printed, ex_linear)
-from proofs_check.results import Status
-from proofs_check.dynamics.simulate import simulate
+
 from proofs_check.checks.numeric.cycles import paper_cycle
+from proofs_check.config import RunConfig
+from proofs_check.dynamics.gait import cycle_initial_full, gait
+from proofs_check.dynamics.simulate import simulate
+from proofs_check.examples import (
+    EX_LINEAR_INITIALS,
+    constant_viscous,
+    ex_linear,
+    ex_linear_printed,
+)
+from proofs_check.model import CrawlerModel, apply_P
+from proofs_check.results import Status, Verdict
 
 
 def check_incomp(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:

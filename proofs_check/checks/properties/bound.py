@@ -6,15 +6,24 @@ Paper: th:attractor_viscous, th:attractor_stiff, lemma:stiff_dissip.
 from __future__ import annotations
 
 import math
+
 import numpy as np
 import sympy as sp
 from hypothesis import strategies as st
+
 from proofs_check import strategies as strat
+from proofs_check.checks.properties.runner import (
+    SAMPLES,
+    PropertyFailure,
+    describe_model,
+    drawn_states,
+    property_verdict,
+    run_property,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import CrawlerModel
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.checks.properties.runner import PropertyFailure, SAMPLES, describe_model, drawn_states, property_verdict, run_property
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Verdict
 
 
 def dissipativity_excess(model: CrawlerModel, *, chunk: int = 10, max_periods: int = 600) -> float:

@@ -7,12 +7,22 @@ from __future__ import annotations
 
 import numpy as np
 from hypothesis import strategies as st
+
 from proofs_check import strategies as strat
-from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL, RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import CrawlerModel
+from proofs_check.checks.properties.runner import (
+    PROPERTY_RTOL,
+    SAMPLES,
+    PropertyFailure,
+    describe_model,
+    drawn_states,
+    property_verdict,
+    run_property,
+)
+from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL
+from proofs_check.config import RunConfig
 from proofs_check.dynamics.simulate import simulate
-from proofs_check.checks.properties.runner import PROPERTY_RTOL, PropertyFailure, SAMPLES, describe_model, drawn_states, property_verdict, run_property
+from proofs_check.model import CrawlerModel
+from proofs_check.results import Verdict
 
 
 # ----------------------------------------------------------------------------- th:contrazione

@@ -7,11 +7,19 @@ from __future__ import annotations
 
 import numpy as np
 from hypothesis import strategies as st
+
 from proofs_check import strategies as strat
+from proofs_check.checks.properties.runner import (
+    PROPERTY_RTOL,
+    PropertyFailure,
+    describe_model,
+    drawn_states,
+    property_verdict,
+    run_property,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.checks.properties.runner import PROPERTY_RTOL, PropertyFailure, describe_model, drawn_states, property_verdict, run_property
+from proofs_check.results import Verdict
 
 
 # ----------------------------------------------------------------------------- th:glob_existence

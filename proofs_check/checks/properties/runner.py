@@ -10,15 +10,15 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
+
 import numpy as np
 from hypothesis import HealthCheck, Phase, Verbosity, given, settings
 from hypothesis import seed as hypothesis_seed
 from hypothesis import strategies as st
-from proofs_check.results import Verdict
+
 from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel
-from proofs_check.results import Status
-
+from proofs_check.results import Status, Verdict
 
 #: integrator tolerance of the property runs: E and V are quadratic in the state, so their numerical
 #: error is ~ rtol * |state|^2; 1e-10 keeps it far below the tolerances asserted below

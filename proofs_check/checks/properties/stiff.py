@@ -6,14 +6,21 @@ Paper: eq:dotV, lemma:stiff_dissip.
 from __future__ import annotations
 
 import math
+
 import numpy as np
 import sympy as sp
 from hypothesis import strategies as st
+
 from proofs_check import strategies as strat
+from proofs_check.checks.properties.runner import (
+    PropertyFailure,
+    describe_model,
+    property_verdict,
+    run_property,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
-from proofs_check.checks.properties.runner import PropertyFailure, describe_model, property_verdict, run_property
+from proofs_check.results import Verdict
 
 
 # ----------------------------------------------------------------------------- lemma:stiff_dissip

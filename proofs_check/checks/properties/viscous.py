@@ -8,11 +8,17 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 from hypothesis import strategies as st
+
 from proofs_check import strategies as strat
+from proofs_check.checks.properties.runner import (
+    PropertyFailure,
+    describe_model,
+    property_verdict,
+    run_property,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.model import CrawlerModel
-from proofs_check.checks.properties.runner import PropertyFailure, describe_model, property_verdict, run_property
+from proofs_check.results import Verdict
 
 
 @st.composite

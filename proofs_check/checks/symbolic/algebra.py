@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+
 import sympy as sp
+
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.symbols import T
-
 
 #: smallest n_max the concrete loops accept: the brief asks for every n in 2..12 at least
 MIN_N_MAX = 12

@@ -6,13 +6,22 @@ Paper: th:glob_existence, stmt:app-gronwall.
 from __future__ import annotations
 
 from collections.abc import Callable
-import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Status
-from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import friction_functions, functions_of_t, masses, n_range, notation, paper_A, paper_l, symmetric_symbols
 
+import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import (
+    friction_functions,
+    functions_of_t,
+    masses,
+    n_range,
+    notation,
+    paper_A,
+    paper_l,
+    symmetric_symbols,
+)
+from proofs_check.config import RunConfig
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 #: the energy identity is checked on generic functions x_i(t) up to this n (the same product rule for
 #: every n; beyond it sympy's undefined-function derivatives dominate the run time)

@@ -5,14 +5,24 @@ Paper: hyp:stiffbody, eq:initialvalue.
 
 from __future__ import annotations
 
-import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import projection_matrix
-from proofs_check.results import Status
 from collections.abc import Callable
+
+import sympy as sp
+
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
-from proofs_check.checks.symbolic.stiff import CF, DELTA, K, LAM, MBAR, MU, first_coefficient, true_eig
+from proofs_check.checks.symbolic.stiff import (
+    CF,
+    DELTA,
+    LAM,
+    MBAR,
+    MU,
+    K,
+    first_coefficient,
+    true_eig,
+)
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status, Verdict
 
 
 def check_initialvalue(cfg: RunConfig) -> Verdict:

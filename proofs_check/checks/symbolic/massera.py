@@ -7,14 +7,26 @@ cor:contrazione_lip, cor:Massera_loc.
 from __future__ import annotations
 
 import random
-import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import projection_matrix
-from proofs_check.results import Status
-from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, paper_l, spd_integer_matrix, stiffness_for
 
+import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import (
+    friction_functions,
+    functions_of_t,
+    is_zero,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    paper_l,
+    spd_integer_matrix,
+    stiffness_for,
+)
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 #: largest n with a fully symbolic symmetric A_sh in these checks (beyond, a seeded SPD integer A_sh;
 #: the identities are linear in A_sh, so the symbolic range already covers the structure)
@@ -105,7 +117,6 @@ def check_dotE(cfg: RunConfig) -> Verdict:
     coeffs = [sp.simplify(1 - (mmax - g) / mmax) for g in gaps]
     norm_equiv = all(c.is_nonnegative for c in coeffs)
     ok = not bad and norm_equiv
-    dv, dz = sp.Symbol("v-w"), sp.Symbol(r"z-\zeta")
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
         scope=(f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "

@@ -7,13 +7,31 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+
 import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import (
+    SYMBOLIC_ASH_MAX_N,
+    friction_functions,
+    functions_of_t,
+    is_zero,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    ones,
+    paper_A,
+    paper_l,
+    phi,
+    spd_integer_matrix,
+    stiffness_for,
+    symmetric_symbols,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status
+from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import SYMBOLIC_ASH_MAX_N, friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A, paper_l, phi, spd_integer_matrix, stiffness_for, symmetric_symbols
 
 
 # ---------------------------------------------------------------------- eq:Aenergy
@@ -254,8 +272,6 @@ def check_norm_M(cfg: RunConfig) -> Verdict:
     printed_energy_ok = gradient_matches(2, paper_A, paper_l, energy_fn=squared_reading)
     corrected_energy_ok = gradient_matches(2, paper_A, paper_l)
     ok_corrected = not corrected_fail and lagrange and corrected_energy_ok
-    x = sp.Symbol("x")
-    Mm = sp.Symbol(r"\mathbb{M}")
     status = Status.MISPRINT if printed_fail and ok_corrected else (
         Status.HOLDS if not printed_fail else Status.FAILS)
     return Verdict(

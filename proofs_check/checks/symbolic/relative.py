@@ -6,13 +6,28 @@ Paper: eq:symmetryaction, eq:reduced, lemma:reconst, eq:reconstruction.
 from __future__ import annotations
 
 from collections.abc import Callable
+
 import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import (
+    SYMBOLIC_ASH_MAX_N,
+    failing_n,
+    friction_functions,
+    functions_of_t,
+    is_zero,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    ones,
+    paper_l,
+    phi,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status
+from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import SYMBOLIC_ASH_MAX_N, failing_n, friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_l, phi
 
 
 def symmetry_residual(n: int, Ash: sp.Matrix, phi_fn: Callable = phi) -> sp.Matrix:

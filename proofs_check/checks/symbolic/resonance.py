@@ -6,18 +6,25 @@ stmt:res-alpha, rem:displacement.
 
 from __future__ import annotations
 
-import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import projection_matrix
-from proofs_check.results import Status
-from proofs_check.symbols import T
 from collections.abc import Callable
+
+import sympy as sp
 from sympy.simplify.fu import TR8
-from proofs_check.friction import smooth_dry
+
+from proofs_check.checks.symbolic.algebra import (
+    is_zero,
+    latex_eq,
+    n_range,
+    n_scope,
+    paper_A,
+    paper_l,
+)
+from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
-from proofs_check.symbols import V
-from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope, paper_A, paper_l
+from proofs_check.friction import smooth_dry
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T, V
 
 
 def displacement_residual(n: int, sign: int = 1) -> sp.Matrix:

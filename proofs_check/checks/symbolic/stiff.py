@@ -8,15 +8,27 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+
 import mpmath
 import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import projection_matrix
-from proofs_check.results import Status
-from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import failing_n, functions_of_t, is_zero, latex_eq, n_range, n_scope, notation, paper_A, paper_l, spd_integer_matrix, symmetric_symbols
 
+from proofs_check.checks.symbolic.algebra import (
+    failing_n,
+    functions_of_t,
+    is_zero,
+    latex_eq,
+    n_range,
+    n_scope,
+    notation,
+    paper_A,
+    paper_l,
+    spd_integer_matrix,
+    symmetric_symbols,
+)
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 #: a formula for the j-th eigenvalue of P P^T as a function of (j, n)
 EigFormula = Callable[[sp.Expr, sp.Expr], sp.Expr]
@@ -355,7 +367,7 @@ def check_delta_cond(cfg: RunConfig) -> Verdict:
     # concrete: at delta = min of the bounds, G is positive definite for A_sh = k I, n = 2..N (k = 1, m = 1)
     bad = []
     for n in n_range(cfg):
-        B = PPT(n)                       # k = m = 1
+        PPT(n)                       # k = m = 1
         bnds = [b.subs({K: 1, MBAR: 1, MU: 1, CF: 1}) for b in printed_delta_bounds(sp.Integer(n))]
         d = sp.Min(*bnds)
         lam = true_eig(sp.Integer(1), sp.Integer(n))

@@ -8,15 +8,29 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
-import sympy as sp
-from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.model import projection_matrix
-from proofs_check.examples import ex_linear
-from proofs_check.results import Status
-from proofs_check.symbols import T
-from proofs_check.checks.symbolic.algebra import friction_functions, functions_of_t, is_zero, latex_eq, masses, n_range, n_scope, notation, ones, paper_A, paper_l, stiffness_for, symmetric_symbols
 
+import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import (
+    friction_functions,
+    functions_of_t,
+    is_zero,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    ones,
+    paper_A,
+    paper_l,
+    stiffness_for,
+    symmetric_symbols,
+)
+from proofs_check.config import RunConfig
+from proofs_check.examples import ex_linear
+from proofs_check.model import projection_matrix
+from proofs_check.results import Status, Verdict
+from proofs_check.symbols import T
 
 #: fully symbolic symmetric A_sh up to this n (the identities are linear in A_sh; beyond, seeded integers)
 SYMBOLIC_ASH_MAX_N = 6
