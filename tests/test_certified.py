@@ -15,7 +15,7 @@ import sympy as sp
 from flint import acb, arb, arb_mat
 from scipy.integrate import solve_ivp
 
-from proofs_check.certified import certify
+from proofs_check.certified.linear import certify
 from proofs_check.certified.arbexpr import ball_dict, compile_ball, eval_constant, exact_arb, working_precision
 from proofs_check.checks.certified.bound import attractor_verdict, check_attractor_viscous_certified, check_stiffbody_certified, stiffbody_verdict
 from proofs_check.checks.certified.resonance import alpha_verdict, check_res_alpha_certified

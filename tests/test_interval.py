@@ -7,7 +7,7 @@ import math
 import mpmath
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from proofs_check.certified.interval import (
@@ -55,8 +55,8 @@ UNARY = [
 @given(data=interval_and_point())
 def test_enclosure_contains_exact_value(expr, ref, domain, data):
     iv, x = data
-    if domain is not None and not domain(iv):
-        return  # the drawn interval leaves the domain; covered by the flag tests below
+    # a drawn interval that leaves the domain is discarded (the flag tests below cover that case)
+    assume(domain is None or domain(iv))
     enc = compile_expr(expr)
     val, flags = enc(Interval(0.0), iv)
     exact = ref(mpmath.mpf(x))
