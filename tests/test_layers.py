@@ -21,7 +21,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("proofs_check.expressions", "proofs_check.friction", "proofs_check.model"),
     ("proofs_check.modelfile", "proofs_check.examples", "proofs_check.strategies"),
     ("proofs_check.dynamics", "proofs_check.certified", "proofs_check.hypotheses"),
-    ("proofs_check.prediction", "proofs_check.explore", "proofs_check.demos"),
+    ("proofs_check.prediction", "proofs_check.explore", "proofs_check.description", "proofs_check.demos"),
     ("proofs_check.checks",),
     ("proofs_check.claims",),
     ("verify",),
