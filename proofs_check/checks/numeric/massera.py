@@ -20,18 +20,12 @@ from proofs_check.config import E_INCREASE_RTOL, RunConfig
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import convergence, gait
 from proofs_check.dynamics.periodic import newton_shooting
+from proofs_check.dynamics.lyapunov import contraction_energy
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import cubic_chain, ex_linear, lipschitz_chain
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Verdict
-
-
-def _energy_gap(model: CrawlerModel, ya: np.ndarray, yb: np.ndarray) -> np.ndarray:
-    """E of eq:defE along two reduced trajectories, shape (K,)."""
-    n = model.n
-    dz, dv = ya[: n - 1] - yb[: n - 1], ya[n - 1:] - yb[n - 1:]
-    return 0.5 * np.sum(model.m[:, None] * dv**2, axis=0) + 0.5 * np.sum(dz * model.apply_Ash(dz), axis=0)
 
 
 def _contraction_runs(model: CrawlerModel, cfg: RunConfig, scale: float, periods: int) -> dict:
@@ -43,7 +37,7 @@ def _contraction_runs(model: CrawlerModel, cfg: RunConfig, scale: float, periods
         a, b = random_states(rng, model, 2, scale)
         ta = simulate(model, a, (0.0, ts[-1]), t_eval=ts)
         tb = simulate(model, b, (0.0, ts[-1]), t_eval=ts)
-        E = _energy_gap(model, ta.y, tb.y)
+        E = contraction_energy(model, ta.y, tb.y)
         worst_increase = max(worst_increase, float(np.max(np.diff(E))) / E[0])
         worst_final = max(worst_final, float(E[-1] / E[0]))
     return {"model": model.name, "pairs": pairs, "periods": periods, "max_relative_increase": worst_increase,

@@ -20,27 +20,19 @@ from proofs_check.checks.properties.runner import (
 )
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL
 from proofs_check.config import RunConfig
+from proofs_check.dynamics.lyapunov import contraction_energy
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Verdict
 
 
 # ----------------------------------------------------------------------------- th:contrazione
-def _energy_distance(model: CrawlerModel, ya: np.ndarray, yb: np.ndarray) -> np.ndarray:
-    """E of eq:defE between two reduced trajectories, shape (K,)."""
-    n = model.n
-    dz, dv = ya[: n - 1] - yb[: n - 1], ya[n - 1:] - yb[n - 1:]
-    kinetic = 0.5 * np.sum(model.m[:, None] * dv**2, axis=0)
-    elastic = 0.5 * np.sum(dz * model.apply_Ash(dz), axis=0)
-    return kinetic + elastic
-
-
 def contraction_margin(model: CrawlerModel, ya0: np.ndarray, yb0: np.ndarray, periods: int) -> tuple[float, float]:
     """The largest relative increase of E between samples, and E(end)/E(0), for two solutions."""
     ts = np.linspace(0.0, periods * model.T, periods * SAMPLES + 1)
     a = simulate(model, ya0, (0.0, ts[-1]), t_eval=ts, rtol=PROPERTY_RTOL, atol=PROPERTY_RTOL)
     b = simulate(model, yb0, (0.0, ts[-1]), t_eval=ts, rtol=PROPERTY_RTOL, atol=PROPERTY_RTOL)
-    E = _energy_distance(model, a.y, b.y)
+    E = contraction_energy(model, a.y, b.y)
     assert E[0] > 0, "the two starts must differ"
     return float(np.max(np.diff(E)) / E[0]), float(E[-1] / E[0])
 
