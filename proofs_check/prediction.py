@@ -35,6 +35,7 @@ from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.gait import cycle_summary, fitted_rate
 from proofs_check.hypotheses import HypothesesReport, applicable_theorems, check_hypotheses
 from proofs_check.model import CrawlerModel
+from proofs_check.results import to_json_value
 from proofs_check.dynamics.periodic import DEFAULT_TOL, newton_shooting
 from proofs_check.dynamics.simulate import simulate
 
@@ -79,31 +80,6 @@ _CONTRACTION = ("th:contrazione", "cor:contrazione_lip")
 ATTRACTOR_PREDICTION = "a unique globally attracting cycle of the reduced system"
 
 
-def _json(value: Any) -> Any:
-    """``value`` as JSON data: Python floats/ints/bools/str/None, lists and dicts; non-finite floats as
-    the strings "NaN", "Infinity", "-Infinity" (as verify.jsonout writes them)."""
-    if isinstance(value, bool) or value is None or isinstance(value, str):
-        return value
-    if isinstance(value, (int, np.integer)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        x = float(value)
-        if math.isnan(x):
-            return "NaN"
-        if math.isinf(x):
-            return "Infinity" if x > 0 else "-Infinity"
-        return x
-    if isinstance(value, dict):
-        return {str(k): _json(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_json(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return _json(value.tolist())
-    if hasattr(value, "value"):  # enums (Status, Method)
-        return _json(value.value)
-    raise TypeError(f"{type(value).__name__} value {value!r} has no JSON form")
-
-
 @dataclass(frozen=True)
 class Prediction:
     """The hypotheses, the applicable results with their confirmation, and the computed limit behaviour.
@@ -125,8 +101,9 @@ class Prediction:
     tolerances: dict[str, Any]
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON data (numbers, strings, booleans, null, lists, dicts only)."""
-        return _json({
+        """JSON data (numbers, strings, booleans, null, lists, dicts only; non-finite floats as the
+        strings "NaN", "Infinity", "-Infinity", by :func:`proofs_check.results.to_json_value`)."""
+        return to_json_value({
             "model": self.model, "seed": self.seed, "hypotheses": self.hypotheses.to_dict(),
             "theorems": list(self.theorems), "cycle": self.cycle, "attraction": self.attraction,
             "uniqueness": self.uniqueness, "growth": self.growth, "tolerances": self.tolerances,

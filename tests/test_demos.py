@@ -8,7 +8,9 @@ import pathlib
 import pytest
 
 from proofs_check.errors import MasseraCheckError
-from verify.demos import DEMOS, DemoResult, render_demo, render_explore, run_demo
+from verify.demos import DEMOS, DemoResult, run_demo
+from verify.render.text import format_demo as render_demo
+from verify.render.text import format_explore as render_explore
 from verify.report import FigureRef
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from proofs_check import claims as registry
 from proofs_check.config import RunConfig
-from verify.jsonout import render_json
-from verify.markdown import render_markdown
+from verify.render.jsonout import render_json
+from verify.render.markdown import render_markdown
 from verify.report import Report
 
 #: one claim per method family, cheap enough to run twice: symbolic, numeric, property, certified

@@ -18,7 +18,7 @@ import pytest
 
 from proofs_check.results import CheckResult, ClaimResult, Method, Status
 from sample_report import sample_report
-from verify.jsonout import SCHEMA_PATH, SCHEMA_VERSION, render_json, report_data
+from verify.render.jsonout import SCHEMA_PATH, SCHEMA_VERSION, render_json, report_data
 from verify.report import Report
 
 _TYPES = {"object": dict, "array": list, "string": str, "boolean": bool, "null": type(None)}

@@ -16,9 +16,9 @@ import sympy as sp
 from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status
 from sample_report import sample_report
 from verify import figures
-from verify.latex import display_math, escape, formula, render_latex, text
+from verify.render.latex import display_math, escape, formula, render_latex, text
 from verify.pdf import build_pdf
-from verify.texcheck import plausible_math
+from verify.render.tex.check import plausible_math
 from verify.report import Report
 
 GOLDEN = pathlib.Path(__file__).parent / "golden" / "report.tex"

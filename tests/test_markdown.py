@@ -12,9 +12,9 @@ import sympy as sp
 
 from proofs_check.results import CheckResult, Method, Status
 from sample_report import sample_report
-from verify.markdown import display_math, escape, formula, render_markdown
+from verify.render.markdown import display_math, escape, formula, render_markdown
 from verify.report import Report
-from verify.texsource import classify, expand_macros, neutralise_refs
+from verify.render.tex.source import classify, expand_macros, neutralise_refs
 
 GOLDEN = pathlib.Path(__file__).parent / "golden" / "REPORT.md"
 

@@ -1,4 +1,4 @@
-"""Tests of verify.model_report: the per-model report (REPORT.md, report.tex, model.json, figures).
+"""Tests of verify.render.model_report: the per-model report (REPORT.md, report.tex, model.json, figures).
 
 Paper: eq:reduced, th:attractor_viscous (ex:linear's report), fig:crawler.
 """
@@ -14,9 +14,10 @@ import pytest
 
 from proofs_check.modelfile import load_model, model_from_dict
 from proofs_check.prediction import predict_and_confirm
-from verify.model_report import (
-    EXPLICIT_MAX_N, describe, render_model_latex, render_model_markdown, write_model_report,
-)
+from proofs_check.description import EXPLICIT_MAX_N
+from proofs_check.description import describe_model as describe
+from verify.output import write_model_report
+from verify.render.model_report import render_model_latex, render_model_markdown
 from verify.pdf import build_pdf
 
 FIGURES = ("crawler", "solutions", "convergence", "phase")

@@ -117,7 +117,7 @@ def test_cubic_massera_confirmed_without_global_lipschitz(cubic: Prediction) -> 
     # cubic friction: no global Lipschitz constant, so (A6) fails (C_f unbounded) and the
     # stiff-body theorem does not apply, while th:Massera_red (A1-A5) does and is confirmed
     assert cubic.hypotheses.status("hyp:stiffbody/corrected").value == "fails"
-    # C_f = sup |f'| is unbounded; hypotheses.to_dict writes +inf as verify.jsonout does ("Infinity")
+    # C_f = sup |f'| is unbounded; hypotheses.to_dict writes +inf as verify.render.jsonout does ("Infinity")
     assert cubic.to_dict()["hypotheses"]["verdicts"][-1]["constants"]["C_f_upper"] == "Infinity"
     assert _theorem(cubic, "cor:contrazione_lip")["applies"] == "no"
     stiff = _theorem(cubic, "th:attractor_stiff")

@@ -26,6 +26,7 @@ from proofs_check.claims.registry import Claim  # noqa: E402 - after the setting
 from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402
 from proofs_check.errors import MasseraCheckError  # noqa: E402
 from proofs_check.results import ClaimResult, Status  # noqa: E402
+from verify.render import text  # noqa: E402
 
 EPILOG = """examples:
   verify                                  run every claim, print the table, write reports/
@@ -240,29 +241,6 @@ def _strict_code(results: list[ClaimResult], strict: bool) -> int:
     return ExitCode.OK
 
 
-def format_table(results: list[ClaimResult]) -> str:
-    """The stdout table: id, status, methods, one-line evidence."""
-    rows = [("claim", "status", "methods", "evidence")]
-    for r in results:
-        methods = ",".join(dict.fromkeys(c.method.value for c in r.checks)) or "-"
-        evidence = r.reason if r.status is not Status.HOLDS else (r.checks[0].evidence if r.checks else "")
-        rows.append((r.id, r.status.value, methods, _one_line(evidence, 90)))
-    widths = [max(len(row[i]) for row in rows) for i in range(3)]
-    lines = [f"{a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip() for a, b, c, d in rows]
-    lines.insert(1, "-" * min(120, sum(widths) + 6 + 20))
-    counts: dict[str, int] = {}
-    for r in results:
-        counts[r.status.value] = counts.get(r.status.value, 0) + 1
-    lines.append("")
-    lines.append(", ".join(f"{n} {s}" for s, n in sorted(counts.items())))
-    return "\n".join(lines)
-
-
-def _one_line(text: str, limit: int) -> str:
-    text = " ".join(text.split())
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
 def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
     from proofs_check import claims as registry
 
@@ -275,7 +253,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
-        print(format_table(results))
+        print(text.format_table(results))
     return _strict_code(results, args.strict)
 
 
@@ -283,7 +261,7 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
     results = _run_selected(_select([]), cfg, args.quiet)
-    print(format_table(results))
+    print(text.format_table(results))
     import shutil
 
     pdf = args.pdf or (not args.no_pdf and shutil.which("pdflatex") is not None)
@@ -297,36 +275,18 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
 
 
 # ---------------------------------------------------------------------------- models
-def describe_model(model: Any) -> dict[str, Any]:
-    """A JSON-ready description of a model: its data and its reduced system (eq:reduced)."""
-    import sympy as sp
-
-    out: dict[str, Any] = {
-        "name": model.name,
-        "description": model.description,
-        "n": model.n,
-        "period": str(model.period),
-        "masses": [str(m) for m in model.masses],
-        "stiffness": str(model.stiffness) if model.scalar_stiffness else [[str(e) for e in row]
-                                                                           for row in model.stiffness.tolist()],
-        "rest_lengths": ([str(L) for L in model.rest_lengths] if model.rest_length_template is None
-                         else {"template": str(model.rest_length_template)}),
-        "friction": [str(law.expr) for law in model.friction],
-    }
-    if model.initial is not None:
-        out["initial"] = {"x": list(model.initial.x), "v": list(model.initial.v)}
-    if model.n <= 12:
-        state, rhs = model.reduced_system()
-        out["reduced_system"] = {str(s): str(sp.simplify(e)) for s, e in zip(state, rhs)}
-        out["reduced_system_latex"] = [sp.latex(sp.Eq(sp.Symbol(f"\\dot{{{sp.latex(s)}}}"), sp.simplify(e)))
-                                       for s, e in zip(state, rhs)]
-    return out
+#: the keys of the model's description that ``verify model --json`` prints (the LaTeX forms are the report's)
+MODEL_JSON_KEYS = ("name", "description", "n", "period", "masses", "stiffness", "rest_lengths", "friction",
+                   "initial", "reduced_system", "reduced_system_latex")
 
 
 def model_json(model: Any, prediction: Any | None) -> dict[str, Any]:
     """The JSON of ``verify model``: the data, and with a prediction ``hypotheses`` keyed by id,
     ``theorems``, ``cycle``, ``attraction``, ``uniqueness``, ``growth`` and ``tolerances``."""
-    out = describe_model(model)
+    from proofs_check.description import CLI_EXPLICIT_MAX_N, describe_model
+
+    desc = describe_model(model, explicit_max_n=CLI_EXPLICIT_MAX_N)
+    out = {k: desc[k] for k in MODEL_JSON_KEYS if k in desc}
     if prediction is not None:
         pred = prediction.to_dict()
         out["hypotheses"] = {v["id"]: v for v in pred["hypotheses"]["verdicts"]}
@@ -348,7 +308,7 @@ def _cmd_model(args: argparse.Namespace) -> int:
     if args.report is not None:
         import shutil
 
-        from verify.model_report import write_model_report
+        from verify.output import write_model_report
 
         assert prediction is not None or not args.data_only
         if prediction is None:
@@ -358,30 +318,8 @@ def _cmd_model(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(info, indent=2, sort_keys=True, allow_nan=False, default=str))
         return ExitCode.OK
-    print(format_model(info))
+    print(text.format_model(info))
     return ExitCode.OK
-
-
-def format_model(info: dict[str, Any]) -> str:
-    """Human-readable ``verify model`` output."""
-    lines = [f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}"]
-    if info["description"]:
-        lines.append(f"  {info['description']}")
-    lines += [f"  masses        {info['masses']}", f"  stiffness     {info['stiffness']}",
-              f"  rest lengths  {info['rest_lengths']}", f"  friction      {info['friction']}"]
-    if "reduced_system" in info:
-        lines.append("reduced system (eq:reduced):")
-        lines += [f"  d{s}/dt = {e}" for s, e in info["reduced_system"].items()]
-    if "hypotheses" in info:
-        lines.append("hypotheses:")
-        for hid, v in info["hypotheses"].items():
-            lines.append(f"  {hid:<24} {v['status']:<13} {_one_line(v['evidence'], 80)}")
-        lines.append("theorems (applies / confirmed numerically):")
-        for th in info["theorems"]:
-            confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.get("confirmed")]
-            lines.append(f"  {th['id']:<24} {th['applies']:<13} {confirmed:<14} {_one_line(th['predicts'], 60)}")
-        lines.append(format_cycle(info["cycle"]))
-    return "\n".join(lines)
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
@@ -405,15 +343,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         print(json.dumps({"model": model.name, "t": traj.t.tolist(),
                           **{name: traj.y[i].tolist() for i, name in enumerate(names)}}, indent=1))
     else:
-        sep = "," if args.csv else " "
-        print(sep.join(["t", *names]))
-        for j in range(traj.t.size):
-            print(sep.join(f"{v:.10g}" for v in [traj.t[j], *traj.y[:, j]]))
+        print(text.format_samples(names, traj.t, traj.y, "," if args.csv else " "))
     return ExitCode.OK
-
-
-def _fmt(x: float | None) -> str:
-    return "-" if x is None else f"{x:.12g}"
 
 
 def _cmd_cycle(args: argparse.Namespace) -> int:
@@ -425,32 +356,12 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({"model": model.name, "cycle": info}, indent=2, sort_keys=True))
         return ExitCode.OK
-    print(format_cycle(info))
+    print(text.format_cycle(info))
     return ExitCode.OK
 
 
-def format_cycle(info: dict[str, Any]) -> str:
-    """Human-readable lines of a cycle summary (proofs_check.dynamics.gait.cycle_summary)."""
-    if not info.get("found"):
-        return f"no limit cycle found: {info.get('reason', 'unknown reason')}"
-    lines = [f"limit cycle ({info['method']}, {info['iterations']} iterations, residual {_fmt(info.get('residual'))}, "
-             f"error estimate {_fmt(info.get('error_estimate'))})",
-             f"  z*(0)            {[round(x, 10) for x in info['state0']['z']]}",
-             f"  v*(0)            {[round(x, 10) for x in info['state0']['v']]}",
-             f"  spectral radius  {_fmt(info.get('spectral_radius'))}",
-             f"  geometric phase  {_fmt(info.get('geometric_phase'))} per period",
-             f"  mean velocity    {_fmt(info.get('mean_velocity'))}"]
-    mult = info.get("floquet_multipliers")
-    if mult:
-        shown = ", ".join(f"{complex(re, im):.6g}" for re, im in mult[:8])
-        lines.append(f"  multipliers      {shown}{' ...' if len(mult) > 8 else ''}")
-    if info.get("floquet_note"):
-        lines.append(f"  note             {info['floquet_note']}")
-    return "\n".join(lines)
-
-
 def _cmd_certify(args: argparse.Namespace) -> int:
-    from proofs_check.certified import certify
+    from proofs_check.certified.linear import certify
     from proofs_check.modelfile import load_model
 
     model = load_model(args.model)
@@ -458,17 +369,12 @@ def _cmd_certify(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(cert, indent=2, sort_keys=True))
         return ExitCode.OK
-    ball = lambda b: f"{b['mid']:.15g} +- {b['rad']:.2e}"  # noqa: E731
-    print(f"certified gait of {model.name} (ball arithmetic, python-flint/Arb)")
-    print(f"  spectral radius <= {ball(cert['spectral_radius'])}")
-    print(f"  geometric phase    {ball(cert['geometric_phase'])}")
-    print(f"  mean velocity      {ball(cert['mean_velocity'])}")
-    print(f"  det Phi(T)         {ball(cert['det_monodromy'])}")
+    print(text.format_certificate(model.name, cert))
     return ExitCode.OK
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    from verify.demos import DEMOS, render_demo, run_demo
+    from verify.demos import DEMOS, run_demo
 
     if args.name is None:
         for name, demo in DEMOS.items():
@@ -478,17 +384,16 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))
     else:
-        print(render_demo(result))
+        print(text.format_demo(result))
     return ExitCode.OK
 
 
 def _cmd_explore(args: argparse.Namespace) -> int:
     from proofs_check.explore import explore_resonance
-    from verify.demos import render_explore
 
     result = explore_resonance(budget=args.budget, seed=args.seed)
     if args.json:
         print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))
     else:
-        print(render_explore(result))
+        print(text.format_explore(result))
     return ExitCode.OK

@@ -160,7 +160,7 @@ def _demo_resonance(out: pathlib.Path) -> DemoResult:
               "a4_status": a4.status.value, "nonresonant_spectral_radius": rho,
               "nonresonant_cycle_amplitude": cyc_amp, "nonresonant_late_amplitude": off_late}
     text = _lines(
-        f"ex:resonance: n = 2, k = 2, A = 3, L_1 = A cos(2t), friction F = atan(v)(5 - atan v)/4 on both blocks.",
+        "ex:resonance: n = 2, k = 2, A = 3, L_1 = A cos(2t), friction F = atan(v)(5 - atan v)/4 on both blocks.",
         f"The friction is bounded: |F_1| + |F_2| <= alpha = {alpha:.4f} (the paper's 5pi/4 + pi^2/8 = {alpha_paper:.4f}),"
         f" so hyp:A4 {a4.status.value}.",
         f"The forcing is at the shape's natural frequency sqrt(2k) = {w:g}: energy is pumped in every period (eq:res_osc).",
@@ -185,7 +185,7 @@ def _demo_competent(out: pathlib.Path) -> DemoResult:
     from proofs_check.dynamics.floquet import floquet
     from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
     from proofs_check.dynamics.periodic import find_cycle
-    from verify.paper_figures import cycle_shape
+    from proofs_check.dynamics.trajectories import cycle_shape
 
     model = ex_linear()
     orbit = find_cycle(model)
@@ -238,7 +238,7 @@ def _demo_incompetent(out: pathlib.Path) -> DemoResult:
     from proofs_check.dynamics import gait
     from proofs_check.dynamics.floquet import floquet
     from proofs_check.hypotheses import check_hypotheses
-    from proofs_check.checks.numeric import constant_viscous, directional_chain
+    from proofs_check.examples import constant_viscous, directional_chain
     from proofs_check.dynamics.periodic import find_cycle
 
     still = constant_viscous(3)
@@ -289,7 +289,7 @@ def _demo_contraction(out: pathlib.Path) -> DemoResult:
     from proofs_check.dynamics.floquet import floquet
     from proofs_check.dynamics.gait import fitted_rate
     from proofs_check.hypotheses import check_hypotheses
-    from proofs_check.checks.numeric import cubic_chain
+    from proofs_check.examples import cubic_chain
     from proofs_check.dynamics.periodic import find_cycle
     from proofs_check.dynamics.simulate import fast_reduced_rhs, integrate
 
@@ -368,27 +368,3 @@ def run_demo(name: str, out: pathlib.Path) -> DemoResult:
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     return DEMOS[name].run(out)
-
-
-def render_demo(result: DemoResult) -> str:
-    """Plain text of a demo's result for stdout: title, section, explanation, files written."""
-    files = []
-    for f in result.figures:
-        files.extend([f.stem + ".png", f.stem + ".pdf"] if isinstance(f, FigureRef) else [f.name])
-    return (f"{result.title}\n({result.section})\n\n{result.explanation}\n\nfigures: " + ", ".join(files) + "\n")
-
-
-def render_explore(result: Any) -> str:
-    """Plain text of an :class:`proofs_check.explore.ExploreResult`: one line per law, then the conclusion."""
-    head = (f"{'law f(v)':<46} {'class':<10} {'slope':>9} {'last peak':>10} {'cycle amp':>10} "
-            f"{'HB pred':>9} {'2kA/(mu w)':>10} {'rms<=bnd':>8} {'rho':>7}")
-    rows = [f"resonant forcing L_1 = {result.amplitude:g} cos(sqrt(2k) t), k = {result.k:g}, n = 2; "
-            f"{len(result.outcomes)} laws, seed {result.seed}", head]
-    for o in result.outcomes:
-        amp = f"{o.cycle_amplitude:10.4f}" if o.cycle_amplitude is not None else f"{'-':>10}"
-        rho = f"{o.spectral_radius:7.4f}" if o.spectral_radius is not None else f"{'-':>7}"
-        held = {True: "yes", False: "NO", None: "-"}[o.rms_bound_held]
-        rows.append(f"{o.law.label():<46} {o.classification:<10} {o.growth.slope:9.2e} {o.growth.last_peak:10.4f} "
-                    f"{amp} {o.predicted_harmonic:9.4f} {o.predicted_linear:10.4f} {held:>8} {rho}")
-    rows += ["", result.conclusion, "", "theory: " + result.theory]
-    return "\n".join(rows) + "\n"

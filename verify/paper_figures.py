@@ -1,7 +1,8 @@
 """The report's figures: the paper's fig:crawler, fig:resonance and fig:linear redrawn from the
 computed solutions, plus a convergence plot, a phase portrait and a gait animation for teaching.
 
-The arrays come from :mod:`proofs_check.dynamics.gait`; the drawing from :mod:`verify.figures`.
+The arrays come from :mod:`proofs_check.dynamics.gait` and :mod:`proofs_check.dynamics.trajectories`
+(nothing is integrated here); the drawing from :mod:`verify.figures`.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from proofs_check.dynamics import gait
+from proofs_check.dynamics import gait, trajectories
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
 from proofs_check.examples import ex_linear
@@ -38,17 +39,6 @@ def four_block_crawler() -> CrawlerModel:
                         friction=(viscous(2 + s),) * 4, rest_lengths=(sp.Integer(0),) * 3)
 
 
-def cycle_shape(model: CrawlerModel, samples: int = 400) -> tuple[np.ndarray, np.ndarray]:
-    """(z*(t), z*'(t)) of the first link over one period of the limit cycle."""
-    from proofs_check.dynamics.periodic import find_cycle
-    from proofs_check.dynamics.simulate import simulate
-
-    orbit = find_cycle(model)
-    ts = np.linspace(0.0, model.T, samples + 1)
-    tr = simulate(model, orbit.state0, (0.0, model.T), t_eval=ts)
-    return tr.z[0], tr.v[1] - tr.v[0]
-
-
 def draw_all(out: Path) -> tuple[FigureRef, ...]:
     """Draw every figure into ``out / "figures"``; returns their references (relative to ``out``)."""
     fig_dir = out / "figures"
@@ -61,20 +51,14 @@ def draw_all(out: Path) -> tuple[FigureRef, ...]:
     refs.append(figures.fig_linear([_plot_traj(d) for d in lin], fig_dir / "fig-linear", root=out))
 
     model = ex_linear()
-    mass = model.m
-    distances = {}
-    labels = ("orange", "violet", "green")
-    for i, j in ((0, 1), (0, 2), (1, 2)):
-        dv = lin[i]["v"] - lin[j]["v"]
-        dz = np.asarray(lin[i]["z"]) - np.asarray(lin[j]["z"])
-        distances[f"E({labels[i]}, {labels[j]})"] = 0.5 * (mass @ dv**2) + 0.5 * np.sum(dz * model.apply_Ash(dz), axis=0)
+    distances = trajectories.pairwise_energy(model, lin, ("orange", "violet", "green"))
     refs.append(figures.fig_convergence(
         lin[0]["t"], distances, fig_dir / "fig-contraction", root=out, label="th:contrazione",
         title="Contraction: E between the three solutions of ex:linear",
         caption="E(z, zeta, v, w) of eq:defE between each pair of the three solutions of fig:linear; "
                 "th:contrazione says it decreases to 0 (here exponentially, th:attractor_viscous)."))
 
-    orbit_data = cycle_shape(model)
+    orbit_data = trajectories.cycle_shape(model)
     zs = np.vstack([np.asarray(d["z"])[0] for d in lin])
     zdots = np.vstack([d["v"][1] - d["v"][0] for d in lin])
     refs.append(figures.fig_phase(zs, zdots, fig_dir / "fig-phase-linear", root=out, label="th:Massera_red",

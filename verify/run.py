@@ -28,16 +28,19 @@ def package_versions() -> dict[str, str]:
 
 def default_tolerances() -> dict[str, float]:
     """The numerical defaults the checks use unless a check states its own (each check also does)."""
-    from proofs_check.dynamics import periodic, properties, simulate
+    from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS
+    from proofs_check.checks.properties.runner import PROPERTY_RTOL
+    from proofs_check.config import PROPERTY_E_INCREASE_RTOL
+    from proofs_check.dynamics import periodic, simulate
 
     return {
         "integrator_rtol": simulate.DEFAULT_RTOL,
         "integrator_atol": simulate.DEFAULT_ATOL,
         "cycle_fixed_point_tol": periodic.DEFAULT_TOL,
         "liouville_atol_per_unit_trace": simulate.LIOUVILLE_ATOL,
-        "property_integrator_rtol": properties.PROPERTY_RTOL,
-        "property_E_increase_rtol": properties.E_INCREASE_RTOL,
-        "property_dissipativity_excess": properties.DISSIPATIVITY_EXCESS,
+        "property_integrator_rtol": PROPERTY_RTOL,
+        "property_E_increase_rtol": PROPERTY_E_INCREASE_RTOL,
+        "property_dissipativity_excess": DISSIPATIVITY_EXCESS,
     }
 
 

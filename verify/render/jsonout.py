@@ -3,48 +3,35 @@
 ``{"schema_version": 1, "metadata": {...}, "claims": [ClaimResult.to_dict(), ...]}``, keys sorted,
 indent 2, claims in the registry's order; documented by ``verify/claims.schema.json``
 (:data:`SCHEMA_PATH`). JSON has no NaN or infinity: such floats are written as the strings ``"NaN"``,
-``"Infinity"``, ``"-Infinity"``; numpy scalars and arrays as numbers and lists.
+``"Infinity"``, ``"-Infinity"``; numpy scalars and arrays as numbers and lists
+(:func:`proofs_check.results.to_json_value`, the encoder of every output).
 """
 
 from __future__ import annotations
 
-import enum
 import json
-import math
 import pathlib
-from collections.abc import Mapping
 from typing import Any
+
+from proofs_check.results import to_json_value
 
 from verify.report import Report
 
 #: bumped when a field is removed or changes meaning (adding a field keeps the version)
 SCHEMA_VERSION = 1
 #: the JSON Schema (draft 2020-12) of the output
-SCHEMA_PATH = pathlib.Path(__file__).with_name("claims.schema.json")
+SCHEMA_PATH = pathlib.Path(__file__).parents[1] / "claims.schema.json"
 
 
 def _plain(value: Any) -> Any:
-    """``value`` as JSON data: non-finite floats as strings, numpy values as Python, enums by value."""
-    if isinstance(value, bool) or value is None or isinstance(value, (int, str)):
-        return value
-    if isinstance(value, float):
-        if math.isnan(value):
-            return "NaN"
-        if math.isinf(value):
-            return "Infinity" if value > 0 else "-Infinity"
-        return value
-    if isinstance(value, enum.Enum):
-        return _plain(value.value)
-    if isinstance(value, Mapping):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
-    if isinstance(value, pathlib.PurePath):
-        return value.as_posix()
-    tolist = getattr(value, "tolist", None)  # numpy scalars and arrays
-    if callable(tolist):
-        return _plain(tolist())
-    raise TypeError(f"{type(value).__name__} value {value!r} has no JSON form: give numbers, strings, lists or dicts")
+    """``value`` as JSON data (:func:`proofs_check.results.to_json_value`, the one encoder); TypeError
+    when something in it has no JSON form."""
+    data = to_json_value(value)
+    try:
+        json.dumps(data, allow_nan=False)
+    except TypeError as exc:  # to_json_value passes unknown objects through; json names their type
+        raise TypeError(f"{exc}: the value has no JSON form: give numbers, strings, lists or dicts") from None
+    return data
 
 
 def report_data(report: Report) -> dict[str, Any]:

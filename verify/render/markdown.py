@@ -11,11 +11,12 @@ from __future__ import annotations
 import re
 import unicodedata
 
-from proofs_check.results import CheckResult, ClaimResult, Status
+from proofs_check.results import ClaimResult, Status
 
-from verify import outline
+from verify.render import outline
+from verify.render.claims_report import render_claims
 from verify.report import FigureRef, Report
-from verify.texsource import braces_balanced, classify, dollar_positions, expand_macros, neutralise_refs
+from verify.render.tex.source import braces_balanced, classify, dollar_positions, expand_macros, neutralise_refs
 
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]<>|#~])")
 
@@ -126,7 +127,7 @@ def text(field: str) -> str:
 
 def formula(field: str) -> str:
     """A printed/corrected field as a Markdown block: display math, a LaTeX sentence with inline
-    math, or escaped prose (see :func:`verify.texsource.classify`)."""
+    math, or escaped prose (see :func:`verify.render.tex.source.classify`)."""
     kind = classify(field)
     if kind == "empty":
         return ""
@@ -150,111 +151,119 @@ def _cell(value: str) -> str:
     return value.replace("|", "\\|") if value else " "
 
 
-# ------------------------------------------------------------------ sections
+class MarkdownWriter:
+    """The pieces of the claims report as GitHub-flavoured Markdown (see :class:`ClaimsWriter`)."""
 
+    text = staticmethod(text)
+    escape = staticmethod(escape)
+    formula = staticmethod(formula)
+    code = staticmethod(_code)
 
-def _summary(report: Report, anchors: dict[str, str]) -> list[str]:
-    counts = ", ".join(f"{n} {s.value}" for s, n in outline.status_counts(report))
-    lines = [f"{len(report.results)} claims checked: {counts}." if report.results else "No claims were checked.", ""]
-    lines += ["| Claim | Kind | Status | Methods | Scope |", "|---|---|---|---|---|"]
-    for c in report.results:
-        status = c.status.value if c.status is Status.HOLDS else f"**{c.status.value}**"
-        lines.append(f"| [{_code(c.id)}](#{anchors[c.id]}) | {c.kind.value} | {status} | "
-                     f"{', '.join(outline.claim_methods(c)) or 'none'} | {_cell(text(outline.claim_scope(c)))} |")
-    return lines
+    def status(self, status: Status) -> str:
+        return f"**{status.value}**"
 
+    def link(self, anchor: str, claim_id: str) -> str:
+        return f"[{_code(claim_id)}](#{anchor})"
 
-def _finding(report: Report, claim: ClaimResult, anchors: dict[str, str]) -> list[str]:
-    lines = [f"### {_code(claim.id)}: {text(claim.title)} ({claim.status.value})", ""]
-    lines += [f"**{claim.status.value}**: {outline.STATUS_MEANING[claim.status]}. [Full entry](#{anchors[claim.id]}).", ""]
-    lines += ["**Printed.**", "", formula(claim.printed) or "(no statement recorded)", ""]
-    lines += ["**What is true.**", ""]
-    for check in outline.finding_checks(claim):
-        lines.append(f"- {_code(check.name)} ({check.method.value}, {check.status.value}): {text(check.evidence)}")
-    if not claim.checks:
-        lines.append(f"- {text(claim.reason or 'no check implemented')}")
-    lines.append("")
-    if claim.corrected:
-        lines += ["**Corrected statement.**", "", formula(claim.corrected), ""]
-    affects = list(outline.claim_consequences(claim))
-    users = outline.used_by(report, claim.id)
-    if users:
-        affects.append("used by " + ", ".join(f"[{_code(u)}](#{anchors[u]})" for u in users))
-    lines += [f"**What it affects.** {'; '.join(text(a) if not a.startswith('used by ') else a for a in affects) or 'no later claim uses it'}.", ""]
-    return lines
+    def label(self, text: str) -> str:
+        return f"**{text}**"
 
+    def detail_key(self, key: str) -> str:
+        return escape(key)
 
-def _check(index: int, check: CheckResult) -> list[str]:
-    lines = [f"##### Check {index}: {_code(check.name)}", ""]
-    rows = [("Method", check.method.value), ("Status", f"**{check.status.value}**"),
-            ("Scope", text(check.scope))]
-    if check.tolerance:
-        rows.append(("Tolerance", text(check.tolerance)))
-    rows.append(("Evidence", text(check.evidence)))
-    if check.consequences:
-        rows.append(("Consequences", text(check.consequences)))
-    if check.details:
-        rows.append(("Details", "; ".join(f"{escape(k)} = {escape(v)}" for k, v in outline.flatten(check.details))))
-    lines += [f"- {name}: {value}" for name, value in rows]
-    lines.append("")
-    for label, field in (("Checked as printed", check.printed), ("Corrected", check.corrected)):
-        if field:
-            lines += [f"{label}:", "", formula(field), ""]
-    return lines
+    def begin(self, title: str) -> list[str]:
+        return [f"# {text(title)}", ""]
 
+    def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
+        lines = [sentence, "", "| Claim | Kind | Status | Methods | Scope |", "|---|---|---|---|---|"]
+        for link, kind, status, methods, scope in rows:
+            shown = status.value if status is Status.HOLDS else self.status(status)
+            lines.append(f"| {link} | {kind} | {shown} | {methods} | {_cell(scope)} |")
+        return lines
 
-def _claim(report: Report, claim: ClaimResult, anchors: dict[str, str]) -> list[str]:
-    lines = [f'<a id="{anchors[claim.id]}"></a>', "", f"#### {_code(claim.id)}: {text(claim.title)}", ""]
-    facts = [f"Kind: {claim.kind.value}", f"status: **{claim.status.value}**"]
-    if claim.uses:
-        facts.append("uses: " + ", ".join(_code(u) for u in claim.uses))
-    lines += ["; ".join(facts) + ".", ""]
-    lines += ["Printed:", "", formula(claim.printed) or "(no statement recorded)", ""]
-    if claim.reason:
-        lines += [f"Reason: {text(claim.reason)}", ""]
-    if claim.corrected:
-        lines += ["Corrected:", "", formula(claim.corrected), ""]
-    if not claim.checks:
-        lines += ["No check is implemented for this claim.", ""]
-    for k, check in enumerate(claim.checks, start=1):
-        lines += _check(k, check)
-    return lines
+    def section(self, title: str) -> list[str]:
+        return [f"## {title}", ""]
 
+    def subsection(self, title: str) -> list[str]:
+        return [f"### {text(title)}", ""]
 
-def _figure(fig: FigureRef) -> list[str]:
-    alt = " ".join(re.sub(r"[\[\]$`\\]", "", fig.title).split())
-    return [f"### {text(fig.title)} ({_code(fig.label)})", "", f"![{alt}]({fig.stem}.png)", "",
-            f"*{text(fig.caption)}*" if fig.caption else "", ""]
+    def finding_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
+        return [f"### {_code(claim.id)}: {text(claim.title)} ({claim.status.value})", "",
+                f"{self.status(claim.status)}: {outline.STATUS_MEANING[claim.status]}. [Full entry](#{anchor}).", ""]
+
+    def bullets(self, items: list[str]) -> list[str]:
+        return ["", *(f"- {item}" for item in items), ""]
+
+    def claim_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
+        return [f'<a id="{anchor}"></a>', "", f"#### {_code(claim.id)}: {text(claim.title)}", ""]
+
+    def check_heading(self, index: int, name: str) -> list[str]:
+        return [f"##### Check {index}: {_code(name)}", ""]
+
+    def fields(self, rows: list[tuple[str, str]]) -> list[str]:
+        return [f"- {name}: {value}" for name, value in rows] + [""]
+
+    def figure(self, fig: FigureRef) -> list[str]:
+        alt = " ".join(re.sub(r"[\[\]$`\\]", "", fig.title).split())
+        return [f"### {text(fig.title)} ({_code(fig.label)})", "", f"![{alt}]({fig.stem}.png)", "",
+                f"*{text(fig.caption)}*" if fig.caption else "", ""]
+
+    def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
+        return ["| Key | Value |", "|---|---|"] + [f"| {_code(k)} | {_cell(escape(v))} |" for k, v in rows]
+
+    def end(self) -> list[str]:
+        return []
 
 
 def render_markdown(report: Report) -> str:
-    """The whole report as GitHub-flavoured Markdown (deterministic: same report, same text).
+    """The whole report as GitHub-flavoured Markdown (deterministic: same report, same text); the
+    outline is :func:`verify.render.claims_report.render_claims`'s."""
+    return render_claims(report, MarkdownWriter())
 
-    Order: title, summary table, findings, one section per claim in registry order, figures, metadata.
-    """
-    anchors = outline.anchors(report)
-    lines = [f"# {text(report.title)}", ""]
-    lines += _summary(report, anchors) + [""]
-    lines += ["## Findings", ""]
-    found = outline.findings(report)
-    if not found:
-        lines += ["Every claim holds as printed, within the scope of its checks.", ""]
-    for claim in found:
-        lines += _finding(report, claim, anchors)
-    lines += ["## Claims", ""]
-    for section in outline.sections(report):
-        lines += [f"### {text(section.title)}", ""] if section.title else []
-        for claim in section.claims:
-            lines += _claim(report, claim, anchors)
-    if report.figures:
-        lines += ["## Figures", ""]
-        for fig in report.figures:
-            lines += _figure(fig)
-    lines += ["## Metadata", ""]
-    rows = outline.flatten(report.metadata)
-    if rows:
-        lines += ["| Key | Value |", "|---|---|"] + [f"| {_code(k)} | {_cell(escape(v))} |" for k, v in rows]
-    else:
-        lines.append("No metadata recorded.")
-    text_out = "\n".join(lines)
-    return re.sub(r"\n{3,}", "\n\n", text_out).strip() + "\n"
+
+# ------------------------------------------------------------------ the model report
+
+
+def _model_cell(value: str) -> str:
+    # cells arrive escaped (escape writes \|); a pipe in inline math still needs its backslash
+    return re.sub(r"(?<!\\)\|", r"\\|", value.replace("\n", " ")) if value else " "
+
+
+class ModelMarkdownWriter:
+    """The pieces of the per-model report as Markdown (see :class:`verify.render.model_report.ModelWriter`)."""
+
+    def begin(self, title: str) -> list[str]:
+        return [f"# {escape(title)}", ""]
+
+    def prose(self, text: str) -> str:
+        return escape(text)
+
+    def paragraph(self, parts: list[str | outline.Strong]) -> list[str]:
+        return ["".join(f"**{escape(p.text)}**" if isinstance(p, outline.Strong) else escape(p) for p in parts), ""]
+
+    def section(self, title: str, ref: str = "") -> list[str]:
+        return [f"## {title}" + (f" ({ref})" if ref else ""), ""]
+
+    def _cell(self, cell: outline.Cell) -> str:
+        kind, value = cell
+        if kind == "raw":
+            return value
+        if kind == "formulas":
+            prose, forms = value
+            return escape(prose) + "; ".join(inline_math(f) for f in forms)
+        return escape(value)
+
+    def table(self, columns: list[outline.Column], rows: list[list[outline.Cell]]) -> list[str]:
+        lines = ["| " + " | ".join(escape(c.header) for c in columns) + " |", "|" + "|".join("---" for _ in columns) + "|"]
+        lines += ["| " + " | ".join(_model_cell(self._cell(c)) for c in row) + " |" for row in rows]
+        return lines + [""]
+
+    def displays(self, formulas: list[str]) -> list[str]:
+        return [display_math(e) + "\n" for e in formulas]
+
+    def figure(self, fig: dict[str, str]) -> list[str]:
+        return [f"![{escape(fig['title'])}]({fig['stem']}.png)", "",
+                f"**{escape(fig['title'])}** (`{fig['label']}`). {escape(fig['caption'])}", ""]
+
+    def end(self) -> list[str]:
+        return []

@@ -5,7 +5,7 @@ letters become accent commands), so it does not depend on the input encoding a T
 defaults to. The paper's macros are defined in the preamble (from :data:`PAPER_MACROS`, the same table
 the Markdown renderer expands); its cross-references become typewriter text.
 
-Fields are typeset by kind (:func:`verify.texsource.classify`): a formula as displayed math, shrunk to
+Fields are typeset by kind (:func:`verify.render.tex.source.classify`): a formula as displayed math, shrunk to
 the line width when wider; a sentence of the paper with ``$...$`` as LaTeX text; prose escaped. A
 field that would not compile (unbalanced braces, an odd number of ``$``) is shown verbatim in
 typewriter type rather than breaking the document.
@@ -17,12 +17,13 @@ from __future__ import annotations
 
 import re
 
-from proofs_check.results import CheckResult, ClaimResult, Status
+from proofs_check.results import ClaimResult, Status
 
-from verify import outline
+from verify.render import outline
+from verify.render.claims_report import render_claims
 from verify.report import FigureRef, Report
-from verify.texcheck import KNOWN_TEXT_COMMANDS, known_commands, plausible_math, text_symbols_ok
-from verify.texsource import PAPER_MACROS, ascii_latex, braces_balanced, classify, dollar_positions, neutralise_refs
+from verify.render.tex.check import KNOWN_TEXT_COMMANDS, known_commands, plausible_math, text_symbols_ok
+from verify.render.tex.source import PAPER_MACROS, ascii_latex, braces_balanced, classify, dollar_positions, neutralise_refs
 
 #: text-mode replacements of LaTeX's special characters; < > | need math mode in OT1 fonts
 _TEXT_SPECIAL = {
@@ -195,126 +196,149 @@ def _status(status: Status) -> str:
     return rf"\status{{{status.value}}}"
 
 
-def _summary(report: Report, anchors: dict[str, str]) -> list[str]:
-    counts = ", ".join(f"{n} {s.value}" for s, n in outline.status_counts(report))
-    lines = [r"\section*{Summary}",
-             f"{len(report.results)} claims checked: {counts}." if report.results else "No claims were checked.",
-             "",
-             # \small and these widths: bold 'undetermined' and 'proposition' fit, the sum fits the page
-             r"\begingroup\small",
-             r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{3.3cm}>{\raggedright\arraybackslash}p{2.1cm}"
-             r">{\raggedright\arraybackslash}p{2.6cm}>{\raggedright\arraybackslash}p{2.2cm}"
-             r">{\raggedright\arraybackslash}p{4.4cm}@{}}",
-             r"\toprule Claim & Kind & Status & Methods & Scope\\ \midrule \endhead",
-             r"\bottomrule \endlastfoot"]
-    for c in report.results:
-        lines.append(rf"\hyperref[{anchors[c.id]}]{{{_tt(c.id)}}} & {c.kind.value} & {_status(c.status)} & "
-                     rf"{', '.join(outline.claim_methods(c)) or 'none'} & {text(outline.claim_scope(c))} \\")
-    lines += [r"\end{longtable}", r"\endgroup"]
-    return lines
+def _link(anchor: str, claim_id: str) -> str:
+    return rf"\hyperref[{anchor}]{{{_tt(claim_id)}}}"
 
 
-def _finding(report: Report, claim: ClaimResult, anchors: dict[str, str]) -> list[str]:
-    lines = [rf"\subsection*{{{_tt(claim.id)}: {text(claim.title)}}}",
-             rf"{_status(claim.status)}: {escape(outline.STATUS_MEANING[claim.status])}. "
-             rf"Full entry: \hyperref[{anchors[claim.id]}]{{{_tt(claim.id)}}}.", "",
-             r"\textbf{Printed.}", "", formula(claim.printed) or "(no statement recorded)", "",
-             r"\textbf{What is true.}", r"\begin{itemize}"]
-    for check in outline.finding_checks(claim):
-        lines.append(rf"\item {_tt(check.name)} ({check.method.value}, {check.status.value}): {text(check.evidence)}")
-    if not claim.checks:
-        lines.append(rf"\item {text(claim.reason or 'no check implemented')}")
-    lines.append(r"\end{itemize}")
-    if claim.corrected:
-        lines += [r"\textbf{Corrected statement.}", "", formula(claim.corrected), ""]
-    affects = [text(a) for a in outline.claim_consequences(claim)]
-    users = outline.used_by(report, claim.id)
-    if users:
-        affects.append("used by " + ", ".join(rf"\hyperref[{anchors[u]}]{{{_tt(u)}}}" for u in users))
-    lines += [rf"\textbf{{What it affects.}} {'; '.join(affects) or 'no later claim uses it'}.", ""]
-    return lines
+class LatexWriter:
+    """The pieces of the claims report as LaTeX (see :class:`ClaimsWriter`)."""
 
+    text = staticmethod(text)
+    escape = staticmethod(escape)
+    formula = staticmethod(formula)
+    code = staticmethod(_tt)
+    status = staticmethod(_status)
+    link = staticmethod(_link)
+    detail_key = staticmethod(_tt)
 
-def _check(index: int, check: CheckResult) -> list[str]:
-    lines = [rf"\paragraph*{{Check {index}: {_tt(check.name)}}}", r"\begin{description}",
-             rf"\item[Method] {check.method.value}", rf"\item[Status] {_status(check.status)}",
-             rf"\item[Scope] {text(check.scope)}"]
-    if check.tolerance:
-        lines.append(rf"\item[Tolerance] {text(check.tolerance)}")
-    lines.append(rf"\item[Evidence] {text(check.evidence)}")
-    if check.consequences:
-        lines.append(rf"\item[Consequences] {text(check.consequences)}")
-    if check.details:
-        details = "; ".join(f"{_tt(k)} = {escape(v)}" for k, v in outline.flatten(check.details))
-        lines.append(rf"\item[Details] {details}")
-    lines.append(r"\end{description}")
-    for label, field in (("Checked as printed", check.printed), ("Corrected", check.corrected)):
-        if field:
-            lines += [f"{label}:", "", formula(field), ""]
-    return lines
+    def label(self, text: str) -> str:
+        return rf"\textbf{{{text}}}"
 
+    def begin(self, title: str) -> list[str]:
+        return [preamble(title), r"\begin{document}", r"\maketitle", ""]
 
-def _claim(report: Report, claim: ClaimResult, anchors: dict[str, str]) -> list[str]:
-    facts = [f"Kind: {claim.kind.value}", f"status: {_status(claim.status)}"]
-    if claim.uses:
-        facts.append("uses: " + ", ".join(_tt(u) for u in claim.uses))
-    lines = [rf"\subsubsection*{{{_tt(claim.id)}: {text(claim.title)}}}",
-             rf"\phantomsection\label{{{anchors[claim.id]}}}",
-             "; ".join(facts) + ".", "", "Printed:", "", formula(claim.printed) or "(no statement recorded)", ""]
-    if claim.reason:
-        lines += [f"Reason: {text(claim.reason)}", ""]
-    if claim.corrected:
-        lines += ["Corrected:", "", formula(claim.corrected), ""]
-    if not claim.checks:
-        lines += ["No check is implemented for this claim.", ""]
-    for k, check in enumerate(claim.checks, start=1):
-        lines += _check(k, check)
-    return lines
+    def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
+        lines = [r"\section*{Summary}", sentence, "",
+                 # \small and these widths: bold 'undetermined' and 'proposition' fit, the sum fits the page
+                 r"\begingroup\small",
+                 r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{3.3cm}>{\raggedright\arraybackslash}p{2.1cm}"
+                 r">{\raggedright\arraybackslash}p{2.6cm}>{\raggedright\arraybackslash}p{2.2cm}"
+                 r">{\raggedright\arraybackslash}p{4.4cm}@{}}",
+                 r"\toprule Claim & Kind & Status & Methods & Scope\\ \midrule \endhead",
+                 r"\bottomrule \endlastfoot"]
+        lines += [rf"{link} & {kind} & {_status(status)} & {methods} & {scope} \\"
+                  for link, kind, status, methods, scope in rows]
+        return lines + [r"\end{longtable}", r"\endgroup"]
 
+    def section(self, title: str) -> list[str]:
+        # report.tex's layout (pinned by tests/golden/report.tex): a blank line after the parts that
+        # open with prose or figures, none before the first finding or the metadata table
+        return [rf"\section*{{{title}}}"] + ([""] if title in ("Claims", "Figures") else [])
 
-def _figure(fig: FigureRef) -> list[str]:
-    path = f"{fig.stem}.pdf"
-    missing = rf"\fbox{{\parbox{{0.8\linewidth}}{{Figure file {_tt(path)} not found: run the report command.}}}}"
-    return [r"\begin{figure}[htbp]", r"\centering",
-            rf"\IfFileExists{{{path}}}{{\includegraphics[width=\linewidth,height=0.42\textheight,"
-            rf"keepaspectratio]{{{path}}}}}{{{missing}}}",
-            rf"\caption{{\textbf{{{text(fig.title)}}} ({_tt(fig.label)}). {text(fig.caption)}}}",
-            r"\end{figure}", ""]
+    def subsection(self, title: str) -> list[str]:
+        return [rf"\subsection*{{{text(title)}}}", ""]
+
+    def finding_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
+        return [rf"\subsection*{{{_tt(claim.id)}: {text(claim.title)}}}",
+                rf"{_status(claim.status)}: {escape(outline.STATUS_MEANING[claim.status])}. "
+                rf"Full entry: {_link(anchor, claim.id)}.", ""]
+
+    def bullets(self, items: list[str]) -> list[str]:
+        return [r"\begin{itemize}", *(rf"\item {item}" for item in items), r"\end{itemize}"]
+
+    def claim_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
+        return [rf"\subsubsection*{{{_tt(claim.id)}: {text(claim.title)}}}", rf"\phantomsection\label{{{anchor}}}"]
+
+    def check_heading(self, index: int, name: str) -> list[str]:
+        return [rf"\paragraph*{{Check {index}: {_tt(name)}}}"]
+
+    def fields(self, rows: list[tuple[str, str]]) -> list[str]:
+        return [r"\begin{description}", *(rf"\item[{name}] {value}" for name, value in rows), r"\end{description}"]
+
+    def figure(self, fig: FigureRef) -> list[str]:
+        path = f"{fig.stem}.pdf"
+        missing = rf"\fbox{{\parbox{{0.8\linewidth}}{{Figure file {_tt(path)} not found: run the report command.}}}}"
+        return [r"\begin{figure}[htbp]", r"\centering",
+                rf"\IfFileExists{{{path}}}{{\includegraphics[width=\linewidth,height=0.42\textheight,"
+                rf"keepaspectratio]{{{path}}}}}{{{missing}}}",
+                rf"\caption{{\textbf{{{text(fig.title)}}} ({_tt(fig.label)}). {text(fig.caption)}}}",
+                r"\end{figure}", ""]
+
+    def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
+        return [r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{4.5cm}>{\raggedright\arraybackslash}p{10.5cm}@{}}",
+                r"\toprule Key & Value\\ \midrule \endhead", r"\bottomrule \endlastfoot",
+                *(rf"{_tt(k)} & {escape(v)} \\" for k, v in rows), r"\end{longtable}"]
+
+    def end(self) -> list[str]:
+        return ["", r"\end{document}"]
 
 
 def render_latex(report: Report) -> str:
-    """The whole report as a LaTeX article (deterministic: same report, same text).
+    """The whole report as a LaTeX article (deterministic: same report, same text); the outline is
+    :func:`verify.render.claims_report.render_claims`'s, shared with the Markdown report."""
+    return render_claims(report, LatexWriter())
 
-    Same outline as :func:`verify.markdown.render_markdown`: summary, findings, claims by section,
-    figures, metadata.
+
+# ------------------------------------------------------------------ the model report
+
+
+def _id(label: str) -> str:
+    """A claim or hypothesis id in typewriter type that may break after ``:`` ``/`` ``_`` (narrow columns)."""
+    return r"\texttt{" + re.sub(r"(:|/|\\_)", r"\1\\allowbreak{}", escape(label)) + "}"
+
+
+class ModelLatexWriter:
+    """The pieces of the per-model report as LaTeX (see :class:`verify.render.model_report.ModelWriter`).
+
+    Paragraphs carry no emphasis here (the Markdown report bolds :class:`~verify.render.outline.Strong`).
     """
-    anchors = outline.anchors(report)
-    lines = [preamble(report.title), r"\begin{document}", r"\maketitle", ""]
-    lines += _summary(report, anchors) + [""]
-    lines += [r"\section*{Findings}"]
-    found = outline.findings(report)
-    if not found:
-        lines += ["Every claim holds as printed, within the scope of its checks.", ""]
-    for claim in found:
-        lines += _finding(report, claim, anchors)
-    lines += [r"\section*{Claims}", ""]
-    for section in outline.sections(report):
-        if section.title:
-            lines += [rf"\subsection*{{{text(section.title)}}}", ""]
-        for claim in section.claims:
-            lines += _claim(report, claim, anchors)
-    if report.figures:
-        lines += [r"\section*{Figures}", ""]
-        for fig in report.figures:
-            lines += _figure(fig)
-    lines += [r"\section*{Metadata}"]
-    rows = outline.flatten(report.metadata)
-    if rows:
-        lines += [r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{4.5cm}>{\raggedright\arraybackslash}p{10.5cm}@{}}",
-                  r"\toprule Key & Value\\ \midrule \endhead", r"\bottomrule \endlastfoot"]
-        lines += [rf"{_tt(k)} & {escape(v)} \\" for k, v in rows]
-        lines.append(r"\end{longtable}")
-    else:
-        lines.append("No metadata recorded.")
-    lines += ["", r"\end{document}"]
-    return re.sub(r"\n{3,}", "\n\n", "\n".join(lines)).strip() + "\n"
+
+    def begin(self, title: str) -> list[str]:
+        return [preamble(title), r"\begin{document}", r"\maketitle", ""]
+
+    def prose(self, field: str) -> str:
+        return text(field)
+
+    def paragraph(self, parts: list[str | outline.Strong]) -> list[str]:
+        return [text("".join(p.text if isinstance(p, outline.Strong) else p for p in parts)), ""]
+
+    def section(self, title: str, ref: str = "") -> list[str]:
+        head = rf"\section*{{{title}" + (rf" (\texttt{{{ref}}})" if ref else "") + "}"
+        return [head, ""] if title == "Figures" else [head]
+
+    def _cell(self, cell: outline.Cell) -> str:
+        kind, value = cell
+        if kind == "raw":
+            return value
+        if kind == "formulas":
+            prose, forms = value
+            return text(prose) + "; ".join(inline_math(f) for f in forms)
+        if kind == "id":
+            return _id(value)
+        if kind == "status":
+            return rf"\status{{{value}}}"
+        if kind == "key":
+            return escape(value)
+        return text(value)
+
+    def table(self, columns: list[outline.Column], rows: list[list[outline.Cell]]) -> list[str]:
+        spec = "".join(rf">{{\raggedright\arraybackslash}}p{{{c.width}}}" for c in columns)
+        header = [c.latex_header or c.header[:1].upper() + c.header[1:] for c in columns]
+        lines = [rf"\begin{{longtable}}{{@{{}}{spec}@{{}}}}", r"\toprule " + " & ".join(header) + r"\\ \midrule \endhead",
+                 r"\bottomrule \endlastfoot"]
+        lines += [" & ".join(self._cell(c) for c in row) + r" \\" for row in rows]
+        return lines + [r"\end{longtable}", ""]
+
+    def displays(self, formulas: list[str]) -> list[str]:
+        return [display_math(e) for e in formulas] + [""]
+
+    def figure(self, fig: dict[str, str]) -> list[str]:
+        path = f"{fig['stem']}.pdf"
+        return [r"\begin{figure}[htbp]", r"\centering",
+                rf"\IfFileExists{{{path}}}{{\includegraphics[width=\linewidth,height=0.4\textheight,"
+                rf"keepaspectratio]{{{path}}}}}{{\fbox{{Figure file \texttt{{{escape(path)}}} not found.}}}}",
+                rf"\caption{{\textbf{{{text(fig['title'])}}} (\texttt{{{escape(fig['label'])}}}). {text(fig['caption'])}}}",
+                r"\end{figure}", ""]
+
+    def end(self) -> list[str]:
+        return [r"\end{document}"]

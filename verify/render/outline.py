@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from proofs_check.results import CheckResult, ClaimResult, Method, Status
 
@@ -20,6 +20,10 @@ from verify.report import Report
 #: the one float format of every report: 6 significant digits show a tolerance (1e-10) or a rate
 #: (0.381966) exactly enough to compare runs, and rounding noise below 1e-6 relative never shows
 FLOAT_FORMAT = "{:.6g}"
+#: the float format of the per-model report (verify.render.model_report), kept at 8 digits: its tests
+#: and readers compare the gait's mean velocity with the paper's five printed digits plus margin
+#: (0.1903399), which 6 digits would round to the paper's own 0.19034
+MODEL_REPORT_FLOAT_FORMAT = "{:.8g}"
 
 #: the order findings are listed in: a refutation before a gap before an open question
 FINDING_ORDER: tuple[Status, ...] = (Status.FAILS, Status.MISPRINT, Status.GAP, Status.UNDETERMINED)
@@ -156,3 +160,28 @@ def anchors(report: Report) -> dict[str, str]:
         taken.add(candidate)
         out[claim.id] = candidate
     return out
+
+
+# ------------------------------------------------------------------ tables of the model report
+
+#: how a writer typesets a table cell: prose (with ``$...$``), a hypothesis or result id, a status
+#: word, a key (escaped, no math), a value shown as it is, or (prose, [formulas]) of the model table
+CellKind = Literal["prose", "id", "status", "key", "raw", "formulas"]
+Cell = tuple[CellKind, Any]
+
+
+@dataclass(frozen=True)
+class Column:
+    """A table column: its header (plain text), its width in report.tex, the header there if not
+    the plain one capitalised."""
+
+    header: str
+    width: str
+    latex_header: str | None = None
+
+
+@dataclass(frozen=True)
+class Strong:
+    """A run of a paragraph that REPORT.md sets in bold."""
+
+    text: str

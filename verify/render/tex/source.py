@@ -12,7 +12,7 @@ the LaTeX preamble defines the macros, the Markdown renderer expands them becaus
 MathJax does not know them) and the same neutralisation of ``\\label``/``\\eqref``/``\\ref``/``\\cite``,
 which point into the paper, not into the report.
 
-Whether a field can be typeset as it is, is :mod:`verify.texcheck`'s question.
+Whether a field can be typeset as it is, is :mod:`verify.render.tex.check`'s question.
 
 Paper: the preamble of paper.tex (its macros ``\\R \\M \\Ash \\EE \\norm ...``).
 """

@@ -1,0 +1,135 @@
+"""What ``verify`` prints on a terminal: the claims table, a model, its cycle, a certificate, demos.
+
+Pure functions of results (or of their JSON dicts) to text; :mod:`verify.cli` prints them.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from proofs_check.results import ClaimResult, Status
+
+from verify.report import FigureRef
+
+if TYPE_CHECKING:
+    from verify.demos import DemoResult
+
+#: rows of ``verify simulate`` carry 10 significant digits: enough to restart a run, short enough to read
+SAMPLE_FORMAT = "{:.10g}"
+
+
+def format_table(results: list[ClaimResult]) -> str:
+    """The stdout table: id, status, methods, one-line evidence."""
+    rows = [("claim", "status", "methods", "evidence")]
+    for r in results:
+        methods = ",".join(dict.fromkeys(c.method.value for c in r.checks)) or "-"
+        evidence = r.reason if r.status is not Status.HOLDS else (r.checks[0].evidence if r.checks else "")
+        rows.append((r.id, r.status.value, methods, _one_line(evidence, 90)))
+    widths = [max(len(row[i]) for row in rows) for i in range(3)]
+    lines = [f"{a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip() for a, b, c, d in rows]
+    lines.insert(1, "-" * min(120, sum(widths) + 6 + 20))
+    counts: dict[str, int] = {}
+    for r in results:
+        counts[r.status.value] = counts.get(r.status.value, 0) + 1
+    lines.append("")
+    lines.append(", ".join(f"{n} {s}" for s, n in sorted(counts.items())))
+    return "\n".join(lines)
+
+
+def _one_line(text: str, limit: int) -> str:
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def format_model(info: dict[str, Any]) -> str:
+    """Human-readable ``verify model`` output."""
+    lines = [f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}"]
+    if info["description"]:
+        lines.append(f"  {info['description']}")
+    lines += [f"  masses        {info['masses']}", f"  stiffness     {info['stiffness']}",
+              f"  rest lengths  {info['rest_lengths']}", f"  friction      {info['friction']}"]
+    if "reduced_system" in info:
+        lines.append("reduced system (eq:reduced):")
+        lines += [f"  d{s}/dt = {e}" for s, e in info["reduced_system"].items()]
+    if "hypotheses" in info:
+        lines.append("hypotheses:")
+        for hid, v in info["hypotheses"].items():
+            lines.append(f"  {hid:<24} {v['status']:<13} {_one_line(v['evidence'], 80)}")
+        lines.append("theorems (applies / confirmed numerically):")
+        for th in info["theorems"]:
+            confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.get("confirmed")]
+            lines.append(f"  {th['id']:<24} {th['applies']:<13} {confirmed:<14} {_one_line(th['predicts'], 60)}")
+        lines.append(format_cycle(info["cycle"]))
+    return "\n".join(lines)
+
+
+def _fmt(x: float | None) -> str:
+    return "-" if x is None else f"{x:.12g}"
+
+
+def format_cycle(info: dict[str, Any]) -> str:
+    """Human-readable lines of a cycle summary (proofs_check.dynamics.gait.cycle_summary)."""
+    if not info.get("found"):
+        return f"no limit cycle found: {info.get('reason', 'unknown reason')}"
+    lines = [f"limit cycle ({info['method']}, {info['iterations']} iterations, residual {_fmt(info.get('residual'))}, "
+             f"error estimate {_fmt(info.get('error_estimate'))})",
+             f"  z*(0)            {[round(x, 10) for x in info['state0']['z']]}",
+             f"  v*(0)            {[round(x, 10) for x in info['state0']['v']]}",
+             f"  spectral radius  {_fmt(info.get('spectral_radius'))}",
+             f"  geometric phase  {_fmt(info.get('geometric_phase'))} per period",
+             f"  mean velocity    {_fmt(info.get('mean_velocity'))}"]
+    mult = info.get("floquet_multipliers")
+    if mult:
+        shown = ", ".join(f"{complex(re, im):.6g}" for re, im in mult[:8])
+        lines.append(f"  multipliers      {shown}{' ...' if len(mult) > 8 else ''}")
+    if info.get("floquet_note"):
+        lines.append(f"  note             {info['floquet_note']}")
+    return "\n".join(lines)
+
+
+def format_certificate(model_name: str, cert: dict[str, Any]) -> str:
+    """Human-readable ``verify certify`` output from a certificate's ``to_dict()``."""
+    def ball(b: dict[str, float]) -> str:
+        return f"{b['mid']:.15g} +- {b['rad']:.2e}"
+
+    return "\n".join([f"certified gait of {model_name} (ball arithmetic, python-flint/Arb)",
+                      f"  spectral radius <= {ball(cert['spectral_radius'])}",
+                      f"  geometric phase    {ball(cert['geometric_phase'])}",
+                      f"  mean velocity      {ball(cert['mean_velocity'])}",
+                      f"  det Phi(T)         {ball(cert['det_monodromy'])}"])
+
+
+def format_samples(names: list[str], t: Any, y: Any, sep: str) -> str:
+    """``verify simulate``'s table: a header ``t`` + ``names``, then one row per time, ``sep``-separated.
+
+    ``t`` shape (K,), ``y`` shape (len(names), K).
+    """
+    rows = [sep.join(["t", *names])]
+    for j in range(len(t)):
+        rows.append(sep.join(SAMPLE_FORMAT.format(v) for v in [t[j], *y[:, j]]))
+    return "\n".join(rows)
+
+
+def format_demo(result: DemoResult) -> str:
+    """Plain text of a demo's result for stdout: title, section, explanation, files written."""
+    files = []
+    for f in result.figures:
+        files.extend([f.stem + ".png", f.stem + ".pdf"] if isinstance(f, FigureRef) else [f.name])
+    return (f"{result.title}\n({result.section})\n\n{result.explanation}\n\nfigures: " + ", ".join(files) + "\n")
+
+
+def format_explore(result: Any) -> str:
+    """Plain text of an :class:`proofs_check.explore.ExploreResult`: one line per law, then the conclusion."""
+    head = (f"{'law f(v)':<46} {'class':<10} {'slope':>9} {'last peak':>10} {'cycle amp':>10} "
+            f"{'HB pred':>9} {'2kA/(mu w)':>10} {'rms<=bnd':>8} {'rho':>7}")
+    rows = [f"resonant forcing L_1 = {result.amplitude:g} cos(sqrt(2k) t), k = {result.k:g}, n = 2; "
+            f"{len(result.outcomes)} laws, seed {result.seed}", head]
+    for o in result.outcomes:
+        amp = f"{o.cycle_amplitude:10.4f}" if o.cycle_amplitude is not None else f"{'-':>10}"
+        rho = f"{o.spectral_radius:7.4f}" if o.spectral_radius is not None else f"{'-':>7}"
+        held = {True: "yes", False: "NO", None: "-"}[o.rms_bound_held]
+        rows.append(f"{o.law.label():<46} {o.classification:<10} {o.growth.slope:9.2e} {o.growth.last_peak:10.4f} "
+                    f"{amp} {o.predicted_harmonic:9.4f} {o.predicted_linear:10.4f} {held:>8} {rho}")
+    rows += ["", result.conclusion, "", "theory: " + result.theory]
+    return "\n".join(rows) + "\n"
+
