@@ -6,7 +6,8 @@ second-order model of rectilinear locomotion*. No printing, no files, no argv: t
 
 The layers, bottom first (``tests/test_layers.py`` keeps imports running downward):
 
-1. ``results``, ``config``, ``errors``, ``symbols``: verdicts as data, run options, the error tree;
+1. ``results``, ``config``, ``errors``, ``symbols``, ``paper``: verdicts as data, run options, the
+   error tree, the paper's statements as data;
 2. ``expressions``, ``friction``, ``model``: the safe parser, the friction laws, the crawler;
 3. ``modelfile``, ``examples``, ``strategies``: model files, every named model, drawn models;
 4. ``dynamics``, ``certified``, ``hypotheses``: floating-point dynamics, ball arithmetic, (A1)-(A6);

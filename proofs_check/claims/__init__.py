@@ -1,4 +1,7 @@
-"""The claims of the paper, in the paper's order, one module per section.
+"""The claims registry: each statement of :mod:`proofs_check.paper` with its checks, in the paper's order.
+
+One module per section wires claim ids to checks (``CHECKS``); the statements themselves are data in
+:mod:`proofs_check.paper`.
 
 ``all_claims()`` is the ordered tuple of every claim; ``get`` finds one by id (with close matches in
 the error); ``run_claims`` runs a selection.
@@ -15,23 +18,26 @@ import importlib
 from collections.abc import Callable, Iterable
 from functools import cache
 
+from proofs_check import paper
 from proofs_check.claims.registry import Claim
 from proofs_check.config import RunConfig
 from proofs_check.errors import UnknownClaimError
+from proofs_check.paper import SECTIONS
 from proofs_check.results import ClaimResult
-
-#: the section modules, in the paper's order (sections 2-7, then the appendix; Section 4 in two parts)
-SECTIONS = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")
 
 
 @cache
 def _registry() -> tuple[tuple[Claim, ...], dict[str, Claim]]:
-    claims: tuple[Claim, ...] = ()
+    checks: dict[str, tuple] = {}
     for name in SECTIONS:
-        claims += importlib.import_module(f"proofs_check.claims.{name}").CLAIMS
-    by_id = {c.id: c for c in claims}
-    assert len(by_id) == len(claims), "duplicate claim id"
-    return claims, by_id
+        section_checks = importlib.import_module(f"proofs_check.claims.{name}").CHECKS
+        assert not set(section_checks) & set(checks), f"claims.{name} wires a claim another section wires"
+        checks.update(section_checks)
+    known = {s.id for s in paper.statements()}
+    assert set(checks) <= known, f"checks for claims the paper does not state: {sorted(set(checks) - known)}"
+    claims = tuple(Claim(id=s.id, kind=s.kind, section=s.section, title=s.title, printed=s.printed,
+                         checks=checks.get(s.id, ()), uses=s.uses) for s in paper.statements())
+    return claims, {c.id: c for c in claims}
 
 
 def all_claims() -> tuple[Claim, ...]:

@@ -1,29 +1,16 @@
-"""Claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence)."""
+"""The checks of the claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence).
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.appendix`.
+"""
 
 from proofs_check.checks.properties.model import check_prop_energy
 from proofs_check.checks.symbolic.appendix import (
     check_energy_identity,
     check_young_gronwall,
 )
-from proofs_check.claims.registry import Claim, prop, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, prop, symbolic
 
-SECTION = "A. Proof of Theorem th:glob_existence"
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="stmt:app-energy-identity", kind=Kind.STATEMENT, section=SECTION, title="The energy identity",
-        printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
-                 r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
-        uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(check_energy_identity), prop(check_prop_energy),),
-    ),
-    Claim(
-        id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",
-        printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}\leq C_0+\frac{\widehat{C}}{2} (t-t_0)+\widehat{C}"
-                 r"\int_{t_0}^t \frac{1}{2}\norm{\dot x(s)}^2_{\mathbb{M}}\dd s,\quad \frac{1}{2}\norm{\dot x(t)}^2_{"
-                 r"\mathbb{M}}\leq \alpha(\omega) e^{\widehat{C}(t-t_0)}\leq \alpha(\omega)e^{\widehat{C}(\omega-t_0)}"),
-        uses=("stmt:app-energy-identity", "hyp:Dfric"),
-        checks=(symbolic(check_young_gronwall),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'stmt:app-energy-identity': (symbolic(check_energy_identity), prop(check_prop_energy),),
+    'stmt:app-gronwall': (symbolic(check_young_gronwall),),
+}

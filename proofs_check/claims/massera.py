@@ -1,4 +1,7 @@
-"""Claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py)."""
+"""The checks of the claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py).
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.massera`.
+"""
 
 from proofs_check.checks.certified.massera import check_cubic_periodic_orbit_certified
 from proofs_check.checks.numeric.massera import (
@@ -16,121 +19,23 @@ from proofs_check.checks.symbolic.massera import (
     check_massera_loc_space,
     check_psi_bound,
 )
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, certified, numeric, prop, symbolic
 
-SECTION = "4. A Massera-type Theorem"
-_BASE = ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5")
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="th:Massera_red", kind=Kind.THEOREM, section=SECTION, title="Massera-type theorem, reduced dynamics",
-        printed=(r"Suppose (A1)--(A5) and that \eqref{eq:reduced} admits a solution $(z^\circ,v^\circ)$ bounded on "
-                 r"$[0,+\infty)$. Then \eqref{eq:reduced} admits a $T$-periodic solution $(z^*,v^*)$, and every solution "
-                 r"$(z,v)$ satisfies $\lim_{t\to +\infty}\norm{z^*(t)-z(t)}+\norm{v^*(t)-v(t)}=0$."),
-        uses=_BASE + ("th:contrazione",),
-        checks=(certified(check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
-    ),
-    Claim(
-        id="cor:Massera_loc", kind=Kind.COROLLARY, section=SECTION, title="Massera-type theorem, locomotion model",
-        printed=(r"Suppose (A1)--(A5) and that \eqref{eqcrawl} admits a solution $x^\circ\in W^{2,1}_\mathrm{loc}"
-                 r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
-                 r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
-        uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
-        checks=(numeric(check_massera_loc), symbolic(check_massera_loc_space),),
-    ),
-    Claim(
-        id="th:contrazione", kind=Kind.THEOREM, section=SECTION, title="Contraction of the reduced dynamics",
-        printed=(r"Assume (A1)--(A5). Let $(z,v)$ and $(\zeta,w)$ be two solutions of \eqref{eq:reduced} with $v$ "
-                 r"bounded, $\abs{v(t)}<C_v$. Then $z(t)-\zeta(t)\to0$ \eqref{eq:convform} and $v(t)-w(t)\to 0$ "
-                 r"\eqref{eq:convelo}."),
-        uses=_BASE + ("eq:defE", "eq:dotEb", "stmt:psi-bound", "eq:conv_integral", "eq:F_estimate", "eq:integral_est"),
-        checks=(numeric(check_contraction), prop(check_prop_contraction),),
-    ),
-    Claim(
-        id="eq:convform", kind=Kind.EQUATION, section=SECTION, title="Convergence of the shapes of two solutions",
-        printed=r"\lim_{t\to +\infty}z(t)-\zeta(t)=0", uses=("th:contrazione",),
-        checks=(numeric(check_contraction),),
-    ),
-    Claim(
-        id="eq:convelo", kind=Kind.EQUATION, section=SECTION, title="Convergence of the velocities of two solutions",
-        printed=r"\lim_{t\to +\infty}  v(t)-w(t)= 0", uses=("th:contrazione",),
-        checks=(numeric(check_contraction),),
-    ),
-    Claim(
-        id="eq:defE", kind=Kind.DEFINITION, section=SECTION, title="The Lyapunov function E",
-        printed=r"E(z,\zeta,v,w)\coloneqq\frac{\norm{v-w}^2_{\mathbb{M}}}{2}+\frac{\norm{z-\zeta}^2_{\Ash}}{2}",
-        uses=("stmt:norm-M",),
-        checks=(symbolic(check_dotE),),
-    ),
-    Claim(
-        id="eq:dotE", kind=Kind.EQUATION, section=SECTION, title="Derivative of E",
-        printed=r"\dot E=\langle \mathbb{M}(\dot v-\dot w), v-w\rangle+ \langle \Ash(z-\zeta), \dot z-\dot \zeta\rangle",
-        uses=("eq:defE",),
-        checks=(symbolic(check_dotE),),
-    ),
-    Claim(
-        id="eq:deriv1", kind=Kind.EQUATION, section=SECTION, title="The kinetic part of the derivative of E",
-        printed=(r"\langle \mathbb{M}(\dot v-\dot w), v- w\rangle=-\langle F(t,v)-F(t, w), v- w\rangle-\langle P^\top "
-                 r"\Ash (z-\zeta) , v- w\rangle"),
-        uses=("eq:reduced",),
-        checks=(symbolic(check_dotE),),
-    ),
-    Claim(
-        id="eq:dotEb", kind=Kind.EQUATION, section=SECTION, title="E decreases",
-        printed=(r"\dot E=-\langle F(t,v)-F(t, w), v- w\rangle\leq -\hat \mu\norm{v- w}^2\leq -\hat \mu C_{\mathbb{M}}"
-                 r"\norm{v- w}_{\mathbb{M}}^2"),
-        uses=("eq:dotE", "eq:deriv1", "hyp:A4"),
-        checks=(symbolic(check_dotE),),
-    ),
-    Claim(
-        id="stmt:psi-bound", kind=Kind.STATEMENT, section=SECTION, title="The bound on the derivative of psi",
-        printed=(r"\psi\coloneqq \hat \mu C_{\mathbb{M}} \norm{v- w}^2_{\mathbb{M}},\qquad \dot\psi\leq - 2\hat \mu "
-                 r"C_{\mathbb{M}}\langle P^\top\Ash(z-\zeta), v- w\rangle,\qquad \dot\psi\leq B"),
-        uses=("eq:deriv1", "hyp:A4", "eq:dotEb"),
-        checks=(symbolic(check_psi_bound),),
-    ),
-    Claim(
-        id="eq:doublereduced", kind=Kind.EQUATION, section=SECTION, title="Two copies of the reduced system",
-        printed=(r"\dot{z}= P v,\ \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0,\ \dot{\zeta}= P w,\ "
-                 r"\mathbb{M}\dot w+F(t,w)+P^\top\Ash  \zeta - \ell(t)=0"),
-        uses=("eq:reduced",),
-        checks=(symbolic(check_conv_integral),),
-    ),
-    Claim(
-        id="eq:shape_comp_conv", kind=Kind.EQUATION, section=SECTION, title="Weak convergence of the shapes",
-        printed=(r"\lim_{t\to+\infty}\Theta_i(t)=\lim_{t\to+\infty}\int_t^{t+\alpha}\left[z_i(s)-\zeta_i(s)\right]"
-                 r"\dd s =0\quad (0<\alpha<T)"),
-        uses=("eq:conv_integral", "eq:F_estimate"),
-        checks=(symbolic(check_conv_integral),),
-    ),
-    Claim(
-        id="eq:conv_integral", kind=Kind.EQUATION, section=SECTION, title="The integrated i-th component",
-        printed=(r"0=\int_{t}^{t+\alpha}\left[ m_i\bigl(\dot v_i(s)-\dot w_i(s)\bigr)+F_i(s,v_i)-F_i(s,w_i) +e_i^\top "
-                 r"P^\top\Ash \bigl(z(s)-\zeta(s)\bigr)\right] \dd s"),
-        uses=("eq:doublereduced",),
-        checks=(symbolic(check_conv_integral),),
-    ),
-    Claim(
-        id="eq:F_estimate", kind=Kind.EQUATION, section=SECTION, title="The friction estimate",
-        printed=(r"\int_t^{t+\alpha}\abs{F_i(s,v_i(s))-F_i(s,w_i(s))}\dd s \leq \alpha \Lambda_K \epsilon,\qquad "
-                 r"\abs{e_i^\top P^\top \Ash\Theta(t)}\leq \left(2m_i+\alpha\Lambda_K\right)\epsilon"),
-        uses=("hyp:A2", "eq:convelo"),
-        checks=(symbolic(check_conv_integral),),
-    ),
-    Claim(
-        id="eq:integral_est", kind=Kind.EQUATION, section=SECTION, title="The integral estimate",
-        printed=(r"\int_{t_h}^{t_h+\alpha}\abs{z_i(s)-\zeta_i(s)}\dd s>\alpha\left( \abs{z_i(t_h)-\zeta_i(t_h)}-"
-                 r"\frac{c\alpha}{2}\right)>\alpha\left(\delta-\frac{\delta}{2}\right)=\frac{\alpha\delta}{2}>0"),
-        uses=("eq:shape_comp_conv",),
-        checks=(symbolic(check_integral_est),),
-    ),
-    Claim(
-        id="cor:contrazione_lip", kind=Kind.COROLLARY, section=SECTION, title="Contraction under global Lipschitz friction",
-        printed=(r"Assume (A1)--(A5). Let $(z,v)$ and $(\xi,w)$ be two solutions of \eqref{eq:reduced} and assume "
-                 r"each $F_i$ globally Lipschitz in $v$ with constant $C_F$. Then \eqref{eq:conv_shape}--"
-                 r"\eqref{eq:conv_vel} hold."),
-        uses=_BASE + ("th:contrazione",),
-        checks=(numeric(check_contraction_lip), symbolic(check_contrazione_lip_refs),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'th:Massera_red': (certified(check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
+    'cor:Massera_loc': (numeric(check_massera_loc), symbolic(check_massera_loc_space),),
+    'th:contrazione': (numeric(check_contraction), prop(check_prop_contraction),),
+    'eq:convform': (numeric(check_contraction),),
+    'eq:convelo': (numeric(check_contraction),),
+    'eq:defE': (symbolic(check_dotE),),
+    'eq:dotE': (symbolic(check_dotE),),
+    'eq:deriv1': (symbolic(check_dotE),),
+    'eq:dotEb': (symbolic(check_dotE),),
+    'stmt:psi-bound': (symbolic(check_psi_bound),),
+    'eq:doublereduced': (symbolic(check_conv_integral),),
+    'eq:shape_comp_conv': (symbolic(check_conv_integral),),
+    'eq:conv_integral': (symbolic(check_conv_integral),),
+    'eq:F_estimate': (symbolic(check_conv_integral),),
+    'eq:integral_est': (symbolic(check_integral_est),),
+    'cor:contrazione_lip': (numeric(check_contraction_lip), symbolic(check_contrazione_lip_refs),),
+}

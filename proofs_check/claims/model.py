@@ -1,4 +1,7 @@
-"""Claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order."""
+"""The checks of the claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order.
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.model`.
+"""
 
 from proofs_check.checks.certified.model import (
     check_paper_A1,
@@ -20,74 +23,18 @@ from proofs_check.checks.symbolic.model import (
     check_norm_Ash,
     check_norm_M,
 )
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, certified, numeric, prop, symbolic
 
-SECTION = "2. A model of rectilinear crawling locomotion"
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="eq:massmatrix", kind=Kind.DEFINITION, section=SECTION, title="The inertia matrix",
-        printed=r"\mathbb{M}=\diag(m_1,m_2,\cdots, m_n),\quad \,m_i>0",
-        checks=(symbolic(check_massmatrix),),
-    ),
-    Claim(
-        id="stmt:norm-M", kind=Kind.DEFINITION, section=SECTION, title="The norm induced by the inertia matrix",
-        printed=r"\norm{\cdot}_{\mathbb{M}}\coloneqq \langle{\mathbb{M}}\cdot, \cdot\rangle",
-        uses=("eq:massmatrix",),
-        checks=(symbolic(check_norm_M),),
-    ),
-    Claim(
-        id="eqcrawl", kind=Kind.EQUATION, section=SECTION, title="The equation of motion",
-        printed=r"{\mathbb{M}}\ddot x+F(t,\dot x)+\nabla_x\EE(t,x)=0",
-        checks=(symbolic(check_2n_system),),
-    ),
-    Claim(
-        id="hyp:A1", kind=Kind.HYPOTHESIS, section=SECTION, title="(A1) Caratheodory and periodic",
-        printed=r"$F\colon \R\times \R^n\to\R^n$ is a Carathéodory function and is $T$-periodic in $t$",
-        checks=(certified(check_paper_A1),),
-    ),
-    Claim(
-        id="hyp:A2", kind=Kind.HYPOTHESIS, section=SECTION, title="(A2) Locally Lipschitz in v",
-        printed=(r"$F(t,v)$ is locally Lipschitz continuous in $v$ uniformly in $t\in[0,T]$: for every compact "
-                 r"$K\subset\R^n$ there is $\Lambda_K$ with $\norm{F(t,v)-F(t,w)}\leq \Lambda_K \norm{v-w}$"),
-        checks=(certified(check_paper_A2),),
-    ),
-    Claim(
-        id="hyp:A3", kind=Kind.HYPOTHESIS, section=SECTION, title="(A3) No force at rest",
-        printed=r"$F_i(t,0)=0$ for every $t\in \R$ and $i=1,\dots,n$",
-        checks=(certified(check_paper_A3),),
-    ),
-    Claim(
-        id="hyp:A4", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4) Strong monotonicity",
-        printed=(r"there exists $\hat \mu>0$ such that $\langle F(t,v)-F(t,w),v-w\rangle\, \geq \hat \mu\norm{v-w}^2$ "
-                 r"for every $(t,v,w) \in\R\times \R^n\times \R^n$"),
-        checks=(symbolic(check_A4_consequences), certified(check_paper_A4),),
-    ),
-    Claim(
-        id="hyp:A5", kind=Kind.HYPOTHESIS, section=SECTION, title="(A5) Elastic energy of the shape",
-        printed=(r"$\EE(t,x)=\frac{1}{2}\norm{z-L(t)}_{\Ash}^2=\frac{1}{2}\norm{P x-L(t)}_{\Ash}^2$ with $\Ash$ "
-                 r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
-                 r"$L$ $T$-periodic in $L^\infty([0,T])$"),
-        checks=(symbolic(check_norm_Ash), certified(check_paper_A5),),
-    ),
-    Claim(
-        id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",
-        printed=(r"\nabla_x\EE(t,x)=\A x -\ell(t) \qquad\text{where\, $\ell(t)= P^\top\Ash L(t)$}"
-                 r"\quad(\A\coloneqq P^\top \Ash P \text{ positive semidefinite since it has rank } n-1)"),
-        uses=("hyp:A5",),
-        checks=(symbolic(check_aenergy), symbolic(check_example_kI),),
-    ),
-    Claim(
-        id="th:glob_existence", kind=Kind.THEOREM, section=SECTION, title="Global forward existence",
-        printed=(r"Assume (A1), (A2), (A3), (A5) and (A4$^*$). Fixed any $t_0\in\R$, the solutions of system "
-                 r"\eqref{eqcrawl} are defined on $[t_0,+\infty)$."),
-        uses=("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A5", "hyp:Dfric", "stmt:app-energy-identity", "stmt:app-gronwall"),
-        checks=(numeric(check_glob_existence), prop(check_prop_energy),),
-    ),
-    Claim(
-        id="hyp:Dfric", kind=Kind.HYPOTHESIS, section=SECTION, title="(A4*) Dissipative friction",
-        printed=r"$\langle F(t,v),v\rangle\, \geq 0$, for any $(t,v) \in\R\times \R^n$",
-        checks=(symbolic(check_Dfric_weaker), certified(check_paper_Dfric),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'eq:massmatrix': (symbolic(check_massmatrix),),
+    'stmt:norm-M': (symbolic(check_norm_M),),
+    'eqcrawl': (symbolic(check_2n_system),),
+    'hyp:A1': (certified(check_paper_A1),),
+    'hyp:A2': (certified(check_paper_A2),),
+    'hyp:A3': (certified(check_paper_A3),),
+    'hyp:A4': (symbolic(check_A4_consequences), certified(check_paper_A4),),
+    'hyp:A5': (symbolic(check_norm_Ash), certified(check_paper_A5),),
+    'eq:Aenergy': (symbolic(check_aenergy), symbolic(check_example_kI),),
+    'th:glob_existence': (numeric(check_glob_existence), prop(check_prop_energy),),
+    'hyp:Dfric': (symbolic(check_Dfric_weaker), certified(check_paper_Dfric),),
+}

@@ -1,4 +1,7 @@
-"""Claims of Section 3, "Relative-periodic solutions in rectilinear locomotion" (sec:relative)."""
+"""The checks of the claims of Section 3, "Relative-periodic solutions in rectilinear locomotion" (sec:relative).
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.relative`.
+"""
 
 from proofs_check.checks.numeric.massera import check_massera_loc
 from proofs_check.checks.numeric.relative import (
@@ -8,69 +11,16 @@ from proofs_check.checks.numeric.relative import (
 from proofs_check.checks.symbolic import relative as symbolic_relative
 from proofs_check.checks.symbolic.model import check_2n_system
 from proofs_check.checks.symbolic.relative import check_reduced, check_symmetryaction
-from proofs_check.claims.registry import Claim, numeric, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, numeric, symbolic
 
-SECTION = "3. Relative-periodic solutions in rectilinear locomotion"
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="eq:2n_system", kind=Kind.EQUATION, section=SECTION, title="The first-order system in R^{2n}",
-        printed=(r"\dot{x}= v,\qquad \dot v=-\mathbb{M}^{-1}F(t,v)-\mathbb{M}^{-1}\A x +\mathbb{M}^{-1} \ell(t)"),
-        uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(check_2n_system),),
-    ),
-    Claim(
-        id="eq:symmetryaction", kind=Kind.EQUATION, section=SECTION, title="Invariance under translations",
-        printed=(r"\Phi(t, x,v)=\Phi(t, \Gamma_g (x,v)),\quad \Gamma_g(x,v)=(x+g\mathds{1}_n,v),"
-                 r"\ \text{for every } (t,x,v,g)"),
-        uses=("eq:2n_system",),
-        checks=(symbolic(check_symmetryaction),),
-    ),
-    Claim(
-        id="eq:reduced", kind=Kind.EQUATION, section=SECTION, title="The reduced system",
-        printed=r"\dot{z}= P v,\qquad \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0",
-        uses=("eq:2n_system", "eq:symmetryaction"),
-        checks=(symbolic(check_reduced),),
-    ),
-    Claim(
-        id="def:relativeperiodic", kind=Kind.DEFINITION, section=SECTION, title="Relative-periodic solution",
-        printed=(r"A solution $x$ of \eqref{eqcrawl} is relative-periodic if and only if $(P x, \dot x)$ is a periodic "
-                 r"solution of \eqref{eq:reduced}. [\dots] if $\hat x$ is relative $T$-periodic, then $(x^*(T),\dot "
-                 r"x^*(T))=\Gamma_g(x^*(0),\dot x^*(0))$ for some $g\in G$"),
-        uses=("eq:reduced",),
-        checks=(numeric(check_relative_periodic),),
-    ),
-    Claim(
-        id="lemma:reconst", kind=Kind.LEMMA, section=SECTION, title="Reconstruction",
-        printed=(r"Given a solution $(z^*,v^*)$ of \eqref{eq:reduced}, there exists a solution $x^*$ of \eqref{eqcrawl} "
-                 r"with $(Px^*,\dot x^*)=(z^*,v^*)$. If $(z^*,v^*)$ is $T$-periodic, $x^*$ is relative $T$-periodic "
-                 r"with geometric phase \eqref{eq:reconstruction}."),
-        uses=("eq:reduced",),
-        checks=(symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
-    ),
-    Claim(
-        id="eq:reconstruction", kind=Kind.EQUATION, section=SECTION, title="The reconstruction equation",
-        printed=(r"g^*= \int_{0}^{T}v_1(t)\dd t\quad\text{(well defined: }\int_{0}^{T}v_1 =\cdots= "
-                 r"\int_{0}^{T}v_n\text{)}"),
-        uses=("lemma:reconst",),
-        checks=(symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
-    ),
-    Claim(
-        id="def:asympt_gait", kind=Kind.DEFINITION, section=SECTION,
-        title="Unique, globally asymptotically stable, relative-periodic behaviour",
-        printed=(r"i) \eqref{eqcrawl} has a relative-periodic solution $x^*$ and all others are $\Gamma_g x^*$; "
-                 r"ii) every solution $\xi$ satisfies \eqref{eq:conv_shape}, \eqref{eq:conv_vel}"),
-        checks=(numeric(check_massera_loc),),
-    ),
-    Claim(
-        id="eq:conv_shape", kind=Kind.DEFINITION, section=SECTION, title="Convergence of the shape",
-        printed=r"\lim_{t\to +\infty}P  (x^*(t)-\xi(t))=0",
-        checks=(numeric(check_massera_loc),),
-    ),
-    Claim(
-        id="eq:conv_vel", kind=Kind.DEFINITION, section=SECTION, title="Convergence of the velocities",
-        printed=r"\lim_{t\to +\infty}  \dot{x}^*(t)-\dot{\xi}(t)= 0",
-        checks=(numeric(check_massera_loc),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'eq:2n_system': (symbolic(check_2n_system),),
+    'eq:symmetryaction': (symbolic(check_symmetryaction),),
+    'eq:reduced': (symbolic(check_reduced),),
+    'def:relativeperiodic': (numeric(check_relative_periodic),),
+    'lemma:reconst': (symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
+    'eq:reconstruction': (symbolic(symbolic_relative.check_reconstruction), numeric(check_reconstruction),),
+    'def:asympt_gait': (numeric(check_massera_loc),),
+    'eq:conv_shape': (numeric(check_massera_loc),),
+    'eq:conv_vel': (numeric(check_massera_loc),),
+}

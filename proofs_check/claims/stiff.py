@@ -1,4 +1,7 @@
-"""Claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order."""
+"""The checks of the claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order.
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.stiff`.
+"""
 
 from proofs_check.checks.certified.stiff import (
     check_delta_cond_certified,
@@ -19,84 +22,18 @@ from proofs_check.checks.symbolic.stiff import (
     check_vsteep,
     check_z_second_order,
 )
-from proofs_check.claims.registry import Claim, certified, prop, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, certified, prop, symbolic
 
-SECTION = "7. Proof of Lemma lemma:stiff_dissip"
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="eq:z_second_order", kind=Kind.EQUATION, section=SECTION, title="The second-order shape equation",
-        printed=(r"\ddot z=\frac{1}{\bar{m}}\begin{pmatrix} f(t,\dot x_1)-f(t,\dot x_2)\\ \vdots\\ f(t,\dot x_{n-1})-"
-                 r"f(t,\dot x_n)\end{pmatrix}-\frac{1}{\bar{m}}P P^\top\Ash (z-L(t))\eqqcolon\Psi(t,\dot x)-\B "
-                 r"(z-L(t))"),
-        uses=("eqcrawl", "hyp:stiffbody"),
-        checks=(symbolic(check_z_second_order),),
-    ),
-    Claim(
-        id="eq:delta_cond", kind=Kind.STATEMENT, section=SECTION, title="The bounds on delta make V positive definite",
-        printed=(r"0<\delta<\min\left\{\frac{2\hat \mu k}{(2\bar{m}+C_f)},\frac{k}{2},\frac{k^2}{\bar{m}}(1-\cos"
-                 r"\frac{\pi}{n})\right\},\quad \VV(z,\dot{z})= \frac{\norm{\dot{z}}^2}{2}+\frac{1}{2}\scal{\B z}{z}+"
-                 r"\frac{\delta}{k} \scal{z}{\dot{z}}"),
-        uses=("eq:z_second_order",),
-        checks=(symbolic(check_delta_cond), certified(check_delta_cond_certified),),
-    ),
-    Claim(
-        id="stmt:eig-PPT", kind=Kind.STATEMENT, section=SECTION, title="The eigenvalues of PP^T",
-        printed=r"\text{the eigenvalues of } P P^\top \text{ are } 2-2\cos\frac{j\pi}{n-1},\ j=1,\dots,n-1",
-        checks=(symbolic(check_eig_PPT), certified(check_eig_PPT_certified),),
-    ),
-    Claim(
-        id="stmt:lambda-min-B", kind=Kind.STATEMENT, section=SECTION, title="The smallest eigenvalue of B",
-        printed=(r"\lambda_\mathrm{min}(\B)\geq 2\frac{k}{\bar{m}}\left(1-\cos\frac{\pi}{n-1}\right)>0,\qquad \B\coloneqq"
-                 r" \frac{1}{\bar{m}}P P^\top\Ash"),
-        uses=("stmt:eig-PPT",),
-        checks=(symbolic(check_lambda_min_B), certified(check_lambda_min_B_certified),),
-    ),
-    Claim(
-        id="eq:Vcoerc", kind=Kind.EQUATION, section=SECTION, title="V is coercive",
-        printed=r"\lim_{\norm{(z,\theta)}\to+\infty}\VV(z,\theta)=+\infty",
-        uses=("eq:delta_cond", "stmt:lambda-min-B"),
-        checks=(symbolic(check_delta_cond), symbolic(check_B_symmetry),),
-    ),
-    Claim(
-        id="eq:dotV", kind=Kind.EQUATION, section=SECTION, title="The derivative of V along orbits",
-        printed=(r"\dot \VV(z,\dot z)\leq \left[-\frac{\hat \mu}{\bar{m}}+\frac{\delta}{k}\left(1+\frac{C_f}{2\bar{m}}"
-                 r"\right)\right]\norm{\dot z}^2 +\frac{\delta}{k}\left(\frac{C_f}{2\bar{m}}-\lambda_\mathrm{min}\right)"
-                 r"\norm{z}^2 +c_1(\norm{\dot z}+ \norm{z})"),
-        uses=("eq:z_second_order", "hyp:A4", "hyp:stiffbody", "stmt:lambda-min-B"),
-        checks=(symbolic(check_dotV), symbolic(check_B_symmetry), prop(check_prop_stiff_dotV),),
-    ),
-    Claim(
-        id="eq:Vsteep", kind=Kind.EQUATION, section=SECTION, title="V decreases steeply far away",
-        printed=r"\lim_{\norm{(z,\theta)}\to+\infty}\dot \VV(z,\theta)=-\infty",
-        uses=("eq:dotV", "hyp:stiffbody", "eq:delta_cond"),
-        checks=(symbolic(check_vsteep),),
-    ),
-    Claim(
-        id="eq:1card_bis", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation for equal blocks",
-        printed=r"\dot u= -\frac{1}{n\bar{m}}\sum_{i=1}^n f(t,u+\dot\alpha_i)",
-        uses=("eq:baric_decomp", "hyp:stiffbody"),
-        checks=(symbolic(check_1card_bis),),
-    ),
-    Claim(
-        id="eq:baric_bound", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity enters a bounded set",
-        printed=r"\abs{u(t)}=\abs{\dot{\bar{x}}(t)}\leq c_2+1 \qquad\text{for every $t\geq t_0$}",
-        uses=("eq:baric_dissip", "stmt:stiff-beta"),
-        checks=(symbolic(check_baric_bound),),
-    ),
-    Claim(
-        id="eq:baric_dissip", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity decays",
-        printed=r"\frac{\dd \abs{u(t)}}{\dd t}<-\frac{\hat \mu}{\bar{m}}\qquad\text{when $\abs{u(t)}\geq c_2+1$}",
-        uses=("eq:1card_bis", "hyp:A3", "hyp:A4"),
-        checks=(symbolic(check_baric_dissip),),
-    ),
-    Claim(
-        id="stmt:stiff-beta", kind=Kind.STATEMENT, section=SECTION, title="The time beta and t_0",
-        printed=(r"\abs{u(t+\beta)}\leq c_2+1\ \text{where } \beta=\frac{\bar{m}(c_2+1-\abs{u(t)}) }{\hat\mu}>0;\quad "
-                 r"t_0\coloneqq\tilde t_0+\frac{\bar{m} (c_2+1-\abs{u(\tilde t_0)}) }{\hat\mu}\ \text{if } "
-                 r"\abs{u(\tilde t_0)}> c_2+1"),
-        uses=("eq:baric_dissip",),
-        checks=(symbolic(check_stiff_beta),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'eq:z_second_order': (symbolic(check_z_second_order),),
+    'eq:delta_cond': (symbolic(check_delta_cond), certified(check_delta_cond_certified),),
+    'stmt:eig-PPT': (symbolic(check_eig_PPT), certified(check_eig_PPT_certified),),
+    'stmt:lambda-min-B': (symbolic(check_lambda_min_B), certified(check_lambda_min_B_certified),),
+    'eq:Vcoerc': (symbolic(check_delta_cond), symbolic(check_B_symmetry),),
+    'eq:dotV': (symbolic(check_dotV), symbolic(check_B_symmetry), prop(check_prop_stiff_dotV),),
+    'eq:Vsteep': (symbolic(check_vsteep),),
+    'eq:1card_bis': (symbolic(check_1card_bis),),
+    'eq:baric_bound': (symbolic(check_baric_bound),),
+    'eq:baric_dissip': (symbolic(check_baric_dissip),),
+    'stmt:stiff-beta': (symbolic(check_stiff_beta),),
+}

@@ -1,4 +1,7 @@
-"""Claims of Section 6, "Time-dependent viscous friction" (sec:viscous), with Example ex:linear."""
+"""The checks of the claims of Section 6, "Time-dependent viscous friction" (sec:viscous), with Example ex:linear.
+
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.viscous`.
+"""
 
 from proofs_check.checks.certified.viscous import (
     check_ex_linear_competent_certified,
@@ -21,87 +24,18 @@ from proofs_check.checks.symbolic.viscous import (
     check_liouville,
     check_r_bound,
 )
-from proofs_check.claims.registry import Claim, certified, numeric, prop, symbolic
-from proofs_check.results import Kind
+from proofs_check.claims.registry import Check, certified, numeric, prop, symbolic
 
-SECTION = "6. Time-dependent viscous friction"
-
-CLAIMS: tuple[Claim, ...] = (
-    Claim(
-        id="eq:linear", kind=Kind.EQUATION, section=SECTION, title="The reduced system is linear",
-        printed=(r"\dot{\eta}=\widetilde A(t)\eta+ \widetilde B(t),\quad \widetilde A(t)=\begin{bmatrix} 0 & P\\ "
-                 r"-\mathbb{M}^{-1} P^\top \Ash & -\mathbb{M}^{-1}\V(t)\end{bmatrix},\quad \widetilde B(t)= "
-                 r"\begin{bmatrix} 0\\ \mathbb{M}^{-1}\ell(t)\end{bmatrix}"),
-        uses=("eq:reduced", "eq:viscous"),
-        checks=(symbolic(check_linear),),
-    ),
-    Claim(
-        id="eq:linear_homogeneous", kind=Kind.EQUATION, section=SECTION, title="The homogeneous system and its multipliers",
-        printed=(r"\dot d=\widetilde{A}(t)d;\ \text{all characteristic multipliers have modulus less than one and }"
-                 r"\norm{d(t)}\leq \norm{d(0)}Ke^{-\alpha t}"),
-        uses=("eq:linear", "cor:contrazione_lip"),
-        checks=(symbolic(check_liouville), certified(check_linear_homogeneous_certified),),
-    ),
-    Claim(
-        id="eq:1card", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation",
-        printed=r"\ddot{\bar x}(t)=-\frac{1}{M}\sum_{i=1}^n \mu_i(t)\dot x_i(t)",
-        uses=("eq:2n_system",),
-        checks=(symbolic(check_1card),),
-    ),
-    Claim(
-        id="eq:baric_decomp", kind=Kind.EQUATION, section=SECTION, title="Positions relative to the barycentre",
-        printed=(r"\alpha_i=\frac{1}{M}\sum_{j=1}^n m_j(x_i-x_j),\quad \alpha(t)=Q z(t)\ \text{for a constant } "
-                 r"Q\in\R^{n\times(n-1)}"),
-        checks=(symbolic(check_baric_decomp),),
-    ),
-    Claim(
-        id="stmt:r-bound", kind=Kind.STATEMENT, section=SECTION, title="The barycentre equation in u and its rate r(t)",
-        printed=(r"\dot u=-r(t)u(t)+b(t),\quad r(t)=\frac{1}{M}\sum_{i=1}^n \mu_i(t)>\frac{n\hat\mu}{M},\quad "
-                 r"b(t)=-\frac{1}{M}\mathds{1}_n^\top\V(t)Q\dot z(t)"),
-        uses=("eq:1card", "eq:baric_decomp", "eq:viscous"),
-        checks=(symbolic(check_r_bound),),
-    ),
-    Claim(
-        id="eq:linearsol", kind=Kind.EQUATION, section=SECTION, title="Solutions of the barycentre equation",
-        printed=(r"u(t)=e^{-\int_{0}^{t}r(s)\dd s}u(0)+\int_{0}^{t}e^{-\int_{s}^{t}r(\tau)\dd \tau}b(s)\dd s"),
-        uses=("stmt:r-bound",),
-        checks=(symbolic(check_linearsol),),
-    ),
-    Claim(
-        id="prop:incomp", kind=Kind.PROPOSITION, section=SECTION, title="Constant viscous friction is incompetent",
-        printed=(r"If $\V$ does not depend on time, the relative-periodic solutions satisfy $\int_0^T\dot{\bar x}^*"
-                 r"(t)\dd t=0$, and every solution has $\lim_{t\to+\infty} (\bar x(t)-\bar x(0))/t=0$."),
-        uses=("th:attractor_viscous", "eq:1card", "stmt:r-bound"),
-        checks=(symbolic(symbolic_viscous.check_incomp), numeric(check_incomp), prop(check_prop_incomp),),
-    ),
-    Claim(
-        id="ex:linear", kind=Kind.EXAMPLE, section=SECTION, title="A competent viscous crawler",
-        printed=(r"$n=2$, $m_1=m_2=1$, $\Ash= 1$, $\mu_1(t)=2+\sin 2\pi t$, $\mu_2(t)=2-\sin 2\pi t$, $L_1(t)="
-                 r"5\cos 2\pi t$: all solutions converge to the same relative-periodic behaviour, and barycentre "
-                 r"positions of two solutions may differ by a nonzero constant in the limit."),
-        uses=("th:attractor_viscous", "eq:example"),
-        checks=(numeric(check_ex_linear),),
-    ),
-    Claim(
-        id="eq:example", kind=Kind.EQUATION, section=SECTION, title="The system of Example ex:linear",
-        printed=(r"\ddot{x}_1=-(2+\sin 2\pi t)\dot{x}_1-x_1+x_2+5\cos 2\pi t,\quad \ddot{x}_2=-(2-\sin 2\pi t)"
-                 r"\dot{x}_2+x_1-x_2-5\cos 2\pi t"),
-        uses=("eqcrawl", "eq:Aenergy"),
-        checks=(symbolic(check_example),),
-    ),
-    Claim(
-        id="stmt:ex-linear-half-period", kind=Kind.STATEMENT, section=SECTION,
-        title="The barycentre velocity converges to a 1/2-periodic cycle",
-        printed=(r"while the shape converges to a $1$-periodic cycle, the velocity of the barycenter seems to "
-                 r"converge to a $1/2$-periodic cycle"),
-        uses=("ex:linear",),
-        checks=(symbolic(symbolic_viscous.check_ex_linear_half_period), numeric(check_ex_linear_half_period),),
-    ),
-    Claim(
-        id="stmt:ex-linear-competent", kind=Kind.STATEMENT, section=SECTION, title="Nonzero limit average velocity",
-        printed=(r"an effective discrete model of crawler employing time-dependent viscous friction to achieve a "
-                 r"nonzero limit average velocity"),
-        uses=("ex:linear",),
-        checks=(certified(check_ex_linear_competent_certified), numeric(check_ex_linear_competent),),
-    ),
-)
+CHECKS: dict[str, tuple[Check, ...]] = {
+    'eq:linear': (symbolic(check_linear),),
+    'eq:linear_homogeneous': (symbolic(check_liouville), certified(check_linear_homogeneous_certified),),
+    'eq:1card': (symbolic(check_1card),),
+    'eq:baric_decomp': (symbolic(check_baric_decomp),),
+    'stmt:r-bound': (symbolic(check_r_bound),),
+    'eq:linearsol': (symbolic(check_linearsol),),
+    'prop:incomp': (symbolic(symbolic_viscous.check_incomp), numeric(check_incomp), prop(check_prop_incomp),),
+    'ex:linear': (numeric(check_ex_linear),),
+    'eq:example': (symbolic(check_example),),
+    'stmt:ex-linear-half-period': (symbolic(symbolic_viscous.check_ex_linear_half_period), numeric(check_ex_linear_half_period),),
+    'stmt:ex-linear-competent': (certified(check_ex_linear_competent_certified), numeric(check_ex_linear_competent),),
+}

@@ -32,6 +32,7 @@ from proofs_check.hypotheses.laws import (
     BNB_TOL, MIN_WIDTH, SIMPLIFY_MAX_OPS, LawFacts, LawFinding, fmt, is_zero,
 )
 from proofs_check.model import CrawlerModel
+from proofs_check.paper import theorem_needs
 from proofs_check.results import Method, Status, Verdict, json_value, to_json_value
 from proofs_check.symbols import T, V
 
@@ -386,26 +387,6 @@ def _law_difference(i: int, d: sp.Expr, period: float) -> LawFinding:
 
 # ---------------------------------------------------------------------- which results apply
 
-_THEOREMS: tuple[tuple[str, tuple[str, ...], str], ...] = (
-    ("th:glob_existence", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A5", "hyp:Dfric"),
-     "solutions exist for all t >= 0"),
-    ("th:contrazione", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5"),
-     "any two solutions, one with bounded velocity, converge to each other in shape and velocity"),
-    ("th:Massera_red", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5"),
-     "if one solution is bounded, a T-periodic solution of the reduced system attracts all solutions"),
-    ("cor:Massera_loc", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5"),
-     "if one solution is bounded in shape and velocity, a unique globally attracting relative-periodic gait"),
-    ("cor:contrazione_lip", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5", "global Lipschitz"),
-     "any two solutions converge to each other in shape and velocity"),
-    ("th:attractor_viscous", ("hyp:A4", "hyp:A5", "eq:viscous"),
-     "a unique globally attracting relative-periodic gait, reached exponentially fast"),
-    ("th:attractor_stiff", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5", "(A6)"),
-     "a unique globally attracting relative-periodic gait"),
-    ("lemma:stiff_dissip", ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5", "(A6)"),
-     "a compact set that every solution of the reduced system enters and stays in"),
-    ("prop:incomp", ("hyp:A4", "hyp:A5", "eq:viscous", "constant coefficients"),
-     "zero geometric phase: the limit gait does not advance, (x(t) - x(0))/t -> 0"),
-)
 
 
 def _global_lipschitz(model: CrawlerModel) -> Status:
@@ -425,6 +406,10 @@ def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[d
     Paper: th:glob_existence, th:contrazione, th:Massera_red, cor:Massera_loc, cor:contrazione_lip,
     th:attractor_viscous, th:attractor_stiff, lemma:stiff_dissip, prop:incomp.
 
+    The results and their hypotheses are the paper's statements (:func:`proofs_check.paper.theorem_needs`:
+    the hypothesis claims each statement uses, and the conditions it states without a label);
+    hyp:stiffbody is judged in its corrected form, the one the proof of lemma:stiff_dissip needs.
+
     Each entry: ``id``, ``applies`` ("yes", "no", "undetermined"), ``needs``, ``missing`` (the
     hypotheses that fail or are undetermined), ``predicts``, and for the stiff-body results
     ``a6`` = "printed", "corrected" (which (A6) holds; the corrected one is the stronger).
@@ -432,12 +417,13 @@ def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[d
     extra: dict[str, Status] = {"global Lipschitz": _global_lipschitz(model)}
     a6p, a6c = report.status("hyp:stiffbody"), report.status("hyp:stiffbody/corrected")
     # the proof needs the corrected (A6); the printed one is weaker for n >= 3 and for n = 2
-    extra["(A6)"] = a6c
+    extra["hyp:stiffbody"] = a6c
     visc = report["eq:viscous"]
     extra["constant coefficients"] = _HOLDS if visc.status is _HOLDS and visc.constants.get("constant_coefficients") \
         else (_FAILS if visc.status is _HOLDS or visc.status is _FAILS else _UNDET)
     out = []
-    for tid, needs, predicts in _THEOREMS:
+    for theorem in theorem_needs():
+        tid, needs, predicts = theorem.id, theorem.needs, theorem.predicts
         sts = {h: (extra[h] if h in extra else report.status(h)) for h in needs}
         missing = [h for h, s in sts.items() if s is not _HOLDS]
         if not missing:
@@ -448,7 +434,7 @@ def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[d
             applies = "undetermined"
         entry = {"id": tid, "applies": applies, "needs": list(needs), "missing": missing,
                  "statuses": {h: s.value for h, s in sts.items()}, "predicts": predicts}
-        if "(A6)" in needs:
+        if "hyp:stiffbody" in needs:
             entry["a6"] = {"printed": a6p.value, "corrected": a6c.value}
             if a6p is _HOLDS and a6c is not _HOLDS:
                 entry["note"] = ("the printed (A6) holds but the corrected one does not: the proof of "

@@ -1,0 +1,25 @@
+"""The claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence).
+
+As data: ids, kinds, the statements as printed, what each uses.
+"""
+
+from proofs_check.paper.statement import Statement
+from proofs_check.results import Kind
+
+SECTION = "A. Proof of Theorem th:glob_existence"
+
+STATEMENTS: tuple[Statement, ...] = (
+    Statement(
+        id="stmt:app-energy-identity", kind=Kind.STATEMENT, section=SECTION, title="The energy identity",
+        printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
+                 r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
+        uses=("eqcrawl", "eq:Aenergy"),
+    ),
+    Statement(
+        id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",
+        printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}\leq C_0+\frac{\widehat{C}}{2} (t-t_0)+\widehat{C}"
+                 r"\int_{t_0}^t \frac{1}{2}\norm{\dot x(s)}^2_{\mathbb{M}}\dd s,\quad \frac{1}{2}\norm{\dot x(t)}^2_{"
+                 r"\mathbb{M}}\leq \alpha(\omega) e^{\widehat{C}(t-t_0)}\leq \alpha(\omega)e^{\widehat{C}(\omega-t_0)}"),
+        uses=("stmt:app-energy-identity", "hyp:Dfric"),
+    ),
+)

@@ -1,0 +1,114 @@
+"""The claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py).
+
+As data: ids, kinds, the statements as printed, what each uses.
+"""
+
+from proofs_check.paper.statement import Statement
+from proofs_check.results import Kind
+
+SECTION = "4. A Massera-type Theorem"
+_BASE = ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5")
+
+STATEMENTS: tuple[Statement, ...] = (
+    Statement(
+        id="th:Massera_red", kind=Kind.THEOREM, section=SECTION, title="Massera-type theorem, reduced dynamics",
+        printed=(r"Suppose (A1)--(A5) and that \eqref{eq:reduced} admits a solution $(z^\circ,v^\circ)$ bounded on "
+                 r"$[0,+\infty)$. Then \eqref{eq:reduced} admits a $T$-periodic solution $(z^*,v^*)$, and every solution "
+                 r"$(z,v)$ satisfies $\lim_{t\to +\infty}\norm{z^*(t)-z(t)}+\norm{v^*(t)-v(t)}=0$."),
+        uses=_BASE + ("th:contrazione",),
+        predicts="if one solution is bounded, a T-periodic solution of the reduced system attracts all solutions",
+    ),
+    Statement(
+        id="cor:Massera_loc", kind=Kind.COROLLARY, section=SECTION, title="Massera-type theorem, locomotion model",
+        printed=(r"Suppose (A1)--(A5) and that \eqref{eqcrawl} admits a solution $x^\circ\in W^{2,1}_\mathrm{loc}"
+                 r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
+                 r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
+        uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
+        predicts="if one solution is bounded in shape and velocity, a unique globally attracting relative-periodic gait",
+    ),
+    Statement(
+        id="th:contrazione", kind=Kind.THEOREM, section=SECTION, title="Contraction of the reduced dynamics",
+        printed=(r"Assume (A1)--(A5). Let $(z,v)$ and $(\zeta,w)$ be two solutions of \eqref{eq:reduced} with $v$ "
+                 r"bounded, $\abs{v(t)}<C_v$. Then $z(t)-\zeta(t)\to0$ \eqref{eq:convform} and $v(t)-w(t)\to 0$ "
+                 r"\eqref{eq:convelo}."),
+        uses=_BASE + ("eq:defE", "eq:dotEb", "stmt:psi-bound", "eq:conv_integral", "eq:F_estimate", "eq:integral_est"),
+        predicts="any two solutions, one with bounded velocity, converge to each other in shape and velocity",
+    ),
+    Statement(
+        id="eq:convform", kind=Kind.EQUATION, section=SECTION, title="Convergence of the shapes of two solutions",
+        printed=r"\lim_{t\to +\infty}z(t)-\zeta(t)=0",
+        uses=("th:contrazione",),
+    ),
+    Statement(
+        id="eq:convelo", kind=Kind.EQUATION, section=SECTION, title="Convergence of the velocities of two solutions",
+        printed=r"\lim_{t\to +\infty}  v(t)-w(t)= 0",
+        uses=("th:contrazione",),
+    ),
+    Statement(
+        id="eq:defE", kind=Kind.DEFINITION, section=SECTION, title="The Lyapunov function E",
+        printed=r"E(z,\zeta,v,w)\coloneqq\frac{\norm{v-w}^2_{\mathbb{M}}}{2}+\frac{\norm{z-\zeta}^2_{\Ash}}{2}",
+        uses=("stmt:norm-M",),
+    ),
+    Statement(
+        id="eq:dotE", kind=Kind.EQUATION, section=SECTION, title="Derivative of E",
+        printed=r"\dot E=\langle \mathbb{M}(\dot v-\dot w), v-w\rangle+ \langle \Ash(z-\zeta), \dot z-\dot \zeta\rangle",
+        uses=("eq:defE",),
+    ),
+    Statement(
+        id="eq:deriv1", kind=Kind.EQUATION, section=SECTION, title="The kinetic part of the derivative of E",
+        printed=(r"\langle \mathbb{M}(\dot v-\dot w), v- w\rangle=-\langle F(t,v)-F(t, w), v- w\rangle-\langle P^\top "
+                 r"\Ash (z-\zeta) , v- w\rangle"),
+        uses=("eq:reduced",),
+    ),
+    Statement(
+        id="eq:dotEb", kind=Kind.EQUATION, section=SECTION, title="E decreases",
+        printed=(r"\dot E=-\langle F(t,v)-F(t, w), v- w\rangle\leq -\hat \mu\norm{v- w}^2\leq -\hat \mu C_{\mathbb{M}}"
+                 r"\norm{v- w}_{\mathbb{M}}^2"),
+        uses=("eq:dotE", "eq:deriv1", "hyp:A4"),
+    ),
+    Statement(
+        id="stmt:psi-bound", kind=Kind.STATEMENT, section=SECTION, title="The bound on the derivative of psi",
+        printed=(r"\psi\coloneqq \hat \mu C_{\mathbb{M}} \norm{v- w}^2_{\mathbb{M}},\qquad \dot\psi\leq - 2\hat \mu "
+                 r"C_{\mathbb{M}}\langle P^\top\Ash(z-\zeta), v- w\rangle,\qquad \dot\psi\leq B"),
+        uses=("eq:deriv1", "hyp:A4", "eq:dotEb"),
+    ),
+    Statement(
+        id="eq:doublereduced", kind=Kind.EQUATION, section=SECTION, title="Two copies of the reduced system",
+        printed=(r"\dot{z}= P v,\ \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0,\ \dot{\zeta}= P w,\ "
+                 r"\mathbb{M}\dot w+F(t,w)+P^\top\Ash  \zeta - \ell(t)=0"),
+        uses=("eq:reduced",),
+    ),
+    Statement(
+        id="eq:shape_comp_conv", kind=Kind.EQUATION, section=SECTION, title="Weak convergence of the shapes",
+        printed=(r"\lim_{t\to+\infty}\Theta_i(t)=\lim_{t\to+\infty}\int_t^{t+\alpha}\left[z_i(s)-\zeta_i(s)\right]"
+                 r"\dd s =0\quad (0<\alpha<T)"),
+        uses=("eq:conv_integral", "eq:F_estimate"),
+    ),
+    Statement(
+        id="eq:conv_integral", kind=Kind.EQUATION, section=SECTION, title="The integrated i-th component",
+        printed=(r"0=\int_{t}^{t+\alpha}\left[ m_i\bigl(\dot v_i(s)-\dot w_i(s)\bigr)+F_i(s,v_i)-F_i(s,w_i) +e_i^\top "
+                 r"P^\top\Ash \bigl(z(s)-\zeta(s)\bigr)\right] \dd s"),
+        uses=("eq:doublereduced",),
+    ),
+    Statement(
+        id="eq:F_estimate", kind=Kind.EQUATION, section=SECTION, title="The friction estimate",
+        printed=(r"\int_t^{t+\alpha}\abs{F_i(s,v_i(s))-F_i(s,w_i(s))}\dd s \leq \alpha \Lambda_K \epsilon,\qquad "
+                 r"\abs{e_i^\top P^\top \Ash\Theta(t)}\leq \left(2m_i+\alpha\Lambda_K\right)\epsilon"),
+        uses=("hyp:A2", "eq:convelo"),
+    ),
+    Statement(
+        id="eq:integral_est", kind=Kind.EQUATION, section=SECTION, title="The integral estimate",
+        printed=(r"\int_{t_h}^{t_h+\alpha}\abs{z_i(s)-\zeta_i(s)}\dd s>\alpha\left( \abs{z_i(t_h)-\zeta_i(t_h)}-"
+                 r"\frac{c\alpha}{2}\right)>\alpha\left(\delta-\frac{\delta}{2}\right)=\frac{\alpha\delta}{2}>0"),
+        uses=("eq:shape_comp_conv",),
+    ),
+    Statement(
+        id="cor:contrazione_lip", kind=Kind.COROLLARY, section=SECTION, title="Contraction under global Lipschitz friction",
+        printed=(r"Assume (A1)--(A5). Let $(z,v)$ and $(\xi,w)$ be two solutions of \eqref{eq:reduced} and assume "
+                 r"each $F_i$ globally Lipschitz in $v$ with constant $C_F$. Then \eqref{eq:conv_shape}--"
+                 r"\eqref{eq:conv_vel} hold."),
+        uses=_BASE + ("th:contrazione",),
+        predicts="any two solutions converge to each other in shape and velocity",
+        assumes=("global Lipschitz",),
+    ),
+)
