@@ -6,10 +6,10 @@ second-order model of rectilinear locomotion*. No printing, no files, no argv: t
 
 The layers, bottom first (``tests/test_layers.py`` keeps imports running downward):
 
-1. ``results``, ``config``, ``errors``, ``symbols``, ``paper``: verdicts as data, run options, the
-   error tree, the paper's statements as data;
+1. ``results``, ``config``, ``errors``, ``symbols``: verdicts as data, run options, the error tree;
 2. ``expressions``, ``friction``, ``model``: the safe parser, the friction laws, the crawler;
-3. ``modelfile``, ``examples``, ``strategies``: model files, every named model, drawn models;
+3. ``modelfile``, ``examples``, ``strategies``, ``paper``: model files, every named model, drawn
+   models, the paper's statements as data;
 4. ``dynamics``, ``certified``, ``hypotheses``: floating-point dynamics, ball arithmetic, (A1)-(A6);
 5. ``prediction``, ``explore``, ``description``: what the theorems predict for a model, the
    resonance search, a model as printable data;

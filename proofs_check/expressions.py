@@ -10,7 +10,8 @@ arguments are rejected before anything is evaluated.
 from __future__ import annotations
 
 import ast
-from collections.abc import Iterable
+import reprlib
+from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
@@ -25,6 +26,46 @@ MAX_DEPTH = 60
 MAX_MAGNITUDE = sp.Float(1e300)
 #: largest exponent of a numeric power
 MAX_EXPONENT = 100
+#: largest polynomial degree in the variables, measured AFTER sympy's automatic folding, which turns
+#: ``((1+t)**100)**100`` into ``(1+t)**10000`` and ``v*v*...*v`` into ``v**901`` although every
+#: literal exponent is small; ``expand`` of a degree-d power has O(d) terms (O(d^k) in k variables),
+#: so 100 keeps every later expand/simplify/lambdify cheap while being far above any friction law
+#: or rest length in the literature (cubic, quintic)
+MAX_DEGREE = 100
+#: largest number of nodes of the folded expression tree: a 2000-character text gives at most ~1000;
+#: folding may distribute a power over a product, so allow some growth, not unbounded growth
+MAX_NODES = 2000
+#: most digits of the numerator or denominator of an exact rational constant (``1e-300`` becomes
+#: 1/10**300); more only slows every later exact computation
+MAX_CONSTANT_DIGITS = 320
+
+#: operators and constructs of Python that are not part of the expression language, in words
+_NOT_IN_LANGUAGE: dict[type, str] = {
+    ast.MatMult: "'@' (matrix product)", ast.FloorDiv: "'//' (floor division)", ast.Mod: "'%' (modulo)",
+    ast.BitXor: "'^' (use ** for powers)", ast.BitAnd: "'&' (bitwise and)", ast.BitOr: "'|' (bitwise or)",
+    ast.LShift: "'<<' (shift)", ast.RShift: "'>>' (shift)", ast.Invert: "'~' (bitwise not)",
+    ast.Not: "'not'", ast.Compare: "a comparison", ast.BoolOp: "'and'/'or'", ast.IfExp: "'if ... else'",
+    ast.Lambda: "a lambda", ast.Attribute: "an attribute access ('.')", ast.Subscript: "a subscript ('[...]')",
+    ast.Tuple: "a tuple (',')", ast.List: "a list", ast.Dict: "a dictionary", ast.Set: "a set",
+    ast.ListComp: "a comprehension", ast.SetComp: "a comprehension", ast.DictComp: "a comprehension",
+    ast.GeneratorExp: "a generator", ast.JoinedStr: "an f-string", ast.NamedExpr: "':=' (assignment)",
+    ast.Starred: "'*' unpacking", ast.Await: "'await'", ast.Yield: "'yield'", ast.YieldFrom: "'yield'",
+    ast.Slice: "a slice",
+}
+
+#: short, safe display of raw input in messages: a nested list 10^5 deep or a 5000-digit integer
+#: must neither recurse nor hit Python's int-to-str limit
+_REPR = reprlib.Repr()
+_REPR.maxlevel, _REPR.maxlist, _REPR.maxdict, _REPR.maxstring, _REPR.maxother = 3, 6, 4, 60, 60
+_REPR.maxlong = 40
+
+
+def show(value: object) -> str:
+    """A short repr of raw input for messages (bounded length and depth, never raises)."""
+    try:
+        return _REPR.repr(value)
+    except (ValueError, RecursionError, MemoryError):  # pragma: no cover - reprlib bounds both
+        return f"<{type(value).__name__}>"
 
 VARIABLES: dict[str, sp.Symbol] = {"t": T, "v": V, "i": I_SYM, "n": N_SYM}
 
@@ -58,9 +99,10 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
     allowed = tuple(variables)
     assert set(allowed) <= set(VARIABLES), allowed
     if isinstance(text, bool) or not isinstance(text, (str, int, float)):
-        raise ExpressionError(f"{where} = {text!r}: must be a number or an expression string")
+        raise ExpressionError(f"{where} = {show(text)}: must be a number or an expression string")
     if isinstance(text, (int, float)):
         return _number(text, where)
+    text = text.lstrip("\ufeff")  # a byte-order mark pasted from an editor is not part of the formula
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"{where}: expression of {len(text)} characters exceeds the limit of {MAX_LENGTH}")
     if not text.strip():
@@ -74,7 +116,15 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
         hint = " (use ** for powers)" if "^" in text else ""
         raise ExpressionError(f"{where} = {_short(text)}: not a valid expression{hint}") from exc
     builder = _Builder(allowed, where, text)
-    expr = builder.build(tree.body, 0)
+    try:
+        expr = builder.build(tree.body, 0)
+    except (RecursionError, MemoryError, OverflowError, ValueError, ZeroDivisionError) as exc:
+        # sympy's automatic evaluation of a hostile constant (a huge integer power, an overflowing
+        # float conversion) is refused like any other over-limit input, not shown as a traceback
+        raise ExpressionError(f"{where} = {_short(text)}: too large to evaluate ({type(exc).__name__})",
+                              fix=f"keep constants below {float(MAX_MAGNITUDE):g} and exponents below "
+                              f"{MAX_EXPONENT}") from None
+    measure_expression(expr, where=where, text=text)
     if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
         raise ExpressionError(f"{where} = {_short(text)}: evaluates to an infinite or undefined value")
     if expr.has(sp.I):
@@ -83,9 +133,111 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
     return expr
 
 
+def parse_statement(text: str, symbols: Mapping[str, sp.Expr], *, where: str) -> sp.Expr:
+    """Parse a formula of the paper (a part of a claim's statement) in the model files' syntax.
+
+    ``symbols`` maps each name the formula may use (e.g. ``j``, ``n``, ``k``, ``C_f``) to its sympy
+    symbol; the whitelist of functions and constants is the model files'. Used for the printed and
+    corrected statements of :mod:`proofs_check.paper` and for a user's ``--with`` file.
+
+    Raises
+    ------
+    ExpressionError
+        naming ``where``, the offending token and the rule.
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise ExpressionError(f"{where} = {text!r}: must be a non-empty expression string")
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(f"{where}: expression of {len(text)} characters exceeds the limit of {MAX_LENGTH}")
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
+        hint = " (use ** for powers)" if "^" in text else ""
+        raise ExpressionError(f"{where} = {_short(text)}: not a valid expression{hint}") from exc
+    return _Builder((), where, text, symbols).build(tree.body, 0)
+
+
 def parse_constant(text: object, *, where: str) -> sp.Expr:
     """Parse a constant (a number or an expression without variables, e.g. ``"2*pi"``)."""
     return parse_expression(text, variables=(), where=where)
+
+
+def measure_expression(expr: sp.Expr, *, where: str, text: str = "") -> None:
+    """Refuse an expression past the size limits, measured after sympy's folding.
+
+    Checks the polynomial degree in the variables (:data:`MAX_DEGREE`), the number of tree nodes
+    (:data:`MAX_NODES`), the nesting depth (:data:`MAX_DEPTH`) and the size of exact constants
+    (:data:`MAX_CONSTANT_DIGITS`, :data:`MAX_MAGNITUDE`). Linear in the size of the tree and does no
+    expansion, so it runs before any ``expand``/``simplify``/``lambdify``.
+
+    Raises
+    ------
+    ExpressionError
+        naming ``where``, the measure and the limit.
+    """
+    label = f"{where} = {_short(text)}" if text else where
+    nodes = 0
+    # an explicit stack: a hostile tree must not exhaust the Python stack while it is measured
+    stack: list[tuple[sp.Basic, int]] = [(expr, 1)]
+    while stack:
+        node, depth = stack.pop()
+        nodes += 1
+        if nodes > MAX_NODES:
+            raise ExpressionError(f"{label}: more than {MAX_NODES} terms and operations after simplification",
+                                  fix="write a shorter expression")
+        if depth > MAX_DEPTH:
+            raise ExpressionError(f"{label}: nested deeper than {MAX_DEPTH}", fix="write a flatter expression")
+        if node.is_Rational and not node.is_Integer:
+            _check_digits(node.p, label)
+            _check_digits(node.q, label)
+        elif node.is_Integer:
+            _check_digits(node.p, label)
+        stack.extend((a, depth + 1) for a in node.args)
+    degree = _degree(expr)
+    if degree > MAX_DEGREE:
+        raise ExpressionError(f"{label}: polynomial degree {degree} in the variables exceeds the limit of "
+                              f"{MAX_DEGREE} (after folding powers of powers and repeated factors)",
+                              fix=f"use powers of degree at most {MAX_DEGREE}")
+
+
+def _check_digits(value: int, label: str) -> None:
+    # bit_length, not str(): converting a 5000-digit integer to text is itself refused by Python
+    if abs(value).bit_length() > MAX_CONSTANT_DIGITS * 3.33:
+        raise ExpressionError(f"{label}: an exact constant with more than {MAX_CONSTANT_DIGITS} digits",
+                              fix=f"keep constants between 1e-300 and {float(MAX_MAGNITUDE):g}")
+
+
+def _degree(expr: sp.Basic) -> int:
+    """An upper bound of the largest polynomial degree in the free symbols of any subexpression.
+
+    deg(Add) = max, deg(Mul) = sum, deg(b**k) = |k| deg(b) for a numeric k, and a function's
+    argument is measured on its own (sin(t**200) has degree 200 inside). Iterative (post-order).
+    """
+    outer: dict[int, int] = {}
+    worst = 0
+    stack: list[tuple[sp.Basic, bool]] = [(expr, False)]
+    while stack:
+        node, done = stack.pop()
+        if not done:
+            stack.append((node, True))
+            stack.extend((a, False) for a in node.args)
+            continue
+        if node.is_Symbol:
+            d = 1
+        elif not node.args or not node.free_symbols:
+            d = 0
+        elif node.is_Add:
+            d = max(outer[id(a)] for a in node.args)
+        elif node.is_Mul:
+            d = sum(outer[id(a)] for a in node.args)
+        elif node.is_Pow and node.exp.is_Number:
+            base = outer[id(node.base)]
+            d = int(sp.ceiling(abs(node.exp) * base)) if base else 0
+        else:  # a function, or a power with a symbolic exponent: its arguments were measured already
+            d = 0
+        outer[id(node)] = d
+        worst = max(worst, d)
+    return worst
 
 
 def _short(text: str, limit: int = 60) -> str:
@@ -106,8 +258,11 @@ def _paren_depth(text: str) -> int:
 def _number(value: int | float, where: str) -> sp.Expr:
     if isinstance(value, float) and (value != value or value in (float("inf"), float("-inf"))):
         raise ExpressionError(f"{where} = {value!r}: must be a finite number")
+    if isinstance(value, int) and abs(value).bit_length() > 1100:  # > ~1e331: no str(), no sympify
+        raise ExpressionError(f"{where} = an integer of about {int(abs(value).bit_length() * 0.30103)} digits: "
+                              f"magnitude exceeds {float(MAX_MAGNITUDE):g}")
     if abs(value) > MAX_MAGNITUDE:
-        raise ExpressionError(f"{where} = {value!r}: magnitude exceeds {float(MAX_MAGNITUDE):g}")
+        raise ExpressionError(f"{where} = {show(value)}: magnitude exceeds {float(MAX_MAGNITUDE):g}")
     # floats become exact rationals of their decimal form, so 0.5 is 1/2 in symbolic checks
     return sp.Integer(value) if isinstance(value, int) else sp.nsimplify(sp.Float(repr(value)), rational=True)
 
@@ -115,8 +270,10 @@ def _number(value: int | float, where: str) -> sp.Expr:
 class _Builder:
     """Walks a syntax tree, accepting only whitelisted nodes, and builds the sympy expression."""
 
-    def __init__(self, allowed: tuple[str, ...], where: str, text: str) -> None:
+    def __init__(self, allowed: tuple[str, ...], where: str, text: str,
+                 symbols: Mapping[str, sp.Expr] | None = None) -> None:
         self.allowed = allowed
+        self.symbols = dict(symbols or {})
         self.where = where
         self.text = text
 
@@ -150,11 +307,16 @@ class _Builder:
             return value
         if isinstance(node, ast.Call):
             return self.call(node, depth)
-        if isinstance(node, ast.BinOp) and isinstance(node.op, ast.BitXor):
-            raise self.fail("'^' (use ** for powers)")
+        construct = node.op if isinstance(node, (ast.BinOp, ast.UnaryOp)) else node
+        words = _NOT_IN_LANGUAGE.get(type(construct))
+        if words is not None:
+            raise ExpressionError(f"{self.where} = {_short(self.text)}: {words} is not part of the expression "
+                                  "language")
         raise self.fail(f"the construct {type(node).__name__}")
 
     def name(self, name: str) -> sp.Expr:
+        if name in self.symbols:  # a statement's own symbols (parse_statement) take precedence
+            return self.symbols[name]
         if name in CONSTANTS:
             return CONSTANTS[name]
         if name in self.allowed:
@@ -189,7 +351,41 @@ class _Builder:
             out = left ** right
         if out.is_Number and abs(out) > MAX_MAGNITUDE:
             raise ExpressionError(f"{self.where} = {_short(self.text)}: a constant exceeds {float(MAX_MAGNITUDE):g}")
+        self.check_folded(out)
         return out
+
+    def check_folded(self, out: sp.Expr) -> None:
+        """Refuse, as it is built, a power that sympy's folding pushed past the limits.
+
+        ``(x**a)**b`` folds to ``x**(a b)`` and ``x**a * x`` to ``x**(a+1)``, and a power of a product
+        distributes over its factors; so the new powers are ``out`` or its direct arguments. Checking
+        at every step keeps ``(((1+t)**100)**100)**100`` from ever reaching exponent 10^6.
+        """
+        for node in (out, *out.args):
+            if node.is_Pow and node.exp.is_Number:
+                if node.base.free_symbols and abs(node.exp) > MAX_DEGREE:
+                    raise ExpressionError(f"{self.where} = {_short(self.text)}: the power {_short(str(node), 40)} "
+                                          f"has degree {node.exp} after folding, over the limit of {MAX_DEGREE}",
+                                          fix=f"use powers of degree at most {MAX_DEGREE}")
+        if not out.free_symbols and not out.is_Number:
+            self.check_constant(out)
+
+    def check_constant(self, value: sp.Expr) -> None:
+        """Refuse a constant subexpression (``exp(1000)``, ``E**10000``) whose value exceeds the limit.
+
+        Evaluated with 15 digits by mpmath, whose exponents are unbounded integers, so ``exp(10**299)``
+        is measured (about 10**(4.3e298)) without overflowing; every argument has passed this test,
+        so the evaluation is of a bounded input.
+        """
+        try:
+            num = sp.N(value, 15)
+            big = bool(abs(num) > MAX_MAGNITUDE) if num.is_number else False
+        except (OverflowError, ValueError, RecursionError, MemoryError, TypeError):
+            big = True
+        if big:
+            raise ExpressionError(f"{self.where} = {_short(self.text)}: the constant {_short(str(value), 40)} "
+                                  f"exceeds {float(MAX_MAGNITUDE):g}",
+                                  fix=f"keep constants below {float(MAX_MAGNITUDE):g}")
 
     def call(self, node: ast.Call, depth: int) -> sp.Expr:
         if not isinstance(node.func, ast.Name):
@@ -207,4 +403,7 @@ class _Builder:
             raise ExpressionError(f"{self.where} = {_short(self.text)}: log of a non-positive number")
         if name == "sqrt" and args[0].is_Number and args[0].is_negative:
             raise ExpressionError(f"{self.where} = {_short(self.text)}: sqrt of a negative number")
-        return func(*args)  # type: ignore[operator]
+        out = func(*args)  # type: ignore[operator]
+        if not out.free_symbols and not out.is_Number:
+            self.check_constant(out)
+        return out

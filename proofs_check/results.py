@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import enum
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import PurePath
@@ -31,6 +32,32 @@ class Method(str, enum.Enum):
     NUMERIC = "numeric"
     PROPERTY = "property"
     CERTIFIED = "certified"
+
+
+class Strength(str, enum.Enum):
+    """How strong a decided verdict is, strongest first."""
+
+    PROOF = "proof"          # an exact symbolic identity for symbolic general n, or a certified enclosure of
+                             # exactly the quantity claimed
+    FINITE = "finite"        # exact (or certified), for every n up to a stated N
+    INSTANCE = "instance"    # exact or certified, for named models only
+    EVIDENCE = "evidence"    # floating-point or property runs on K models
+
+
+#: the order of strengths, strongest first
+STRENGTH_ORDER = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE, Strength.EVIDENCE)
+
+
+def default_strength(method: "Method", scope: str) -> Strength:
+    """The strength a check's verdict has unless it states one: symbolic checks prove what their scope
+    says (general n, or an example's exact data), finite loops are ``finite``; certified checks are
+    ``instance``; numeric and property runs are ``evidence``."""
+    if method is Method.SYMBOLIC:
+        return Strength.PROOF if "general n" in scope or not re.search(r"\bn\s*(=|<=|in)\s*\d", scope) \
+            else Strength.FINITE
+    if method is Method.CERTIFIED:
+        return Strength.INSTANCE
+    return Strength.EVIDENCE
 
 
 class Kind(str, enum.Enum):
@@ -114,6 +141,8 @@ class Verdict:
     corrected: str = ""
     consequences: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+    #: how strong the verdict is where it decided (None: the method's default, see default_strength)
+    strength: Strength | None = None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -132,6 +161,8 @@ class CheckResult(Verdict):
         assert self.scope and self.evidence, "a check must state its scope and its evidence"
         if self.status is Status.MISPRINT:
             assert self.corrected, "a misprint must carry the corrected statement"
+        if self.strength is None:
+            object.__setattr__(self, "strength", default_strength(self.method, self.scope))
         object.__setattr__(self, "details", json_value(self.details))
 
     @classmethod
@@ -149,6 +180,7 @@ class CheckResult(Verdict):
         out.update({f.name: getattr(self, f.name) for f in fields(Verdict)})
         out["method"] = self.method.value
         out["status"] = self.status.value
+        out["strength"] = self.strength.value
         out["passed"] = self.passed
         return out
 
@@ -157,6 +189,8 @@ class CheckResult(Verdict):
         kwargs = {f.name: data[f.name] for f in fields(cls) if f.name in data}
         kwargs["method"] = Method(kwargs["method"])
         kwargs["status"] = Status(kwargs["status"])
+        if kwargs.get("strength") is not None:
+            kwargs["strength"] = Strength(kwargs["strength"])
         return cls(**kwargs)
 
 
@@ -174,6 +208,14 @@ class ClaimResult:
     reason: str = ""
     corrected: str = ""
     uses: tuple[str, ...] = ()
+    #: the strength of the strongest check that decided, lowered one step when a check stayed undetermined
+    strength: Strength | None = None
+    #: the checks that could not decide (shown beside the verdict)
+    undecided: tuple[str, ...] = ()
+    #: the claims with a gap that this one rests on, through ``uses`` (transitively)
+    conditional_on: tuple[str, ...] = ()
+    #: which statement was judged: "paper" (as printed) or the file of a revision (verify claims --with)
+    statement: str = "paper"
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -182,6 +224,10 @@ class ClaimResult:
             "section": self.section,
             "title": self.title,
             "status": self.status.value,
+            "strength": self.strength.value if self.strength else None,
+            "undecided": list(self.undecided),
+            "conditional_on": list(self.conditional_on),
+            "statement": self.statement,
             "printed": self.printed,
             "corrected": self.corrected,
             "reason": self.reason,
@@ -196,21 +242,42 @@ class ClaimResult:
             printed=data["printed"], status=Status(data["status"]), reason=data.get("reason", ""),
             corrected=data.get("corrected", ""), uses=tuple(data.get("uses", ())),
             checks=tuple(CheckResult.from_dict(c) for c in data["checks"]),
+            strength=Strength(data["strength"]) if data.get("strength") else None,
+            undecided=tuple(data.get("undecided", ())), conditional_on=tuple(data.get("conditional_on", ())),
+            statement=data.get("statement", "paper"),
         )
 
 
-def combine(checks: tuple[CheckResult, ...]) -> tuple[Status, str, str]:
-    """The claim's status from its checks: (status, reason, corrected statement).
+@dataclass(frozen=True)
+class Combined:
+    """What a claim's checks say together (see :func:`combine`)."""
 
-    A refutation (fails > misprint > gap) outranks a confirmation; a claim with only undetermined
-    checks, or none, is undetermined with the reasons joined.
+    status: Status
+    reason: str
+    corrected: str
+    strength: Strength | None
+    undecided: tuple[str, ...]
+
+
+def combine(checks: tuple[CheckResult, ...]) -> Combined:
+    """The claim's verdict from its checks.
+
+    A refutation (fails > misprint > gap) outranks a confirmation. Undetermined checks never vanish:
+    they are listed in ``undecided``, and a verdict reached beside them has its strength lowered one
+    step. The strength is that of the strongest check that reached the claim's verdict. A claim whose
+    checks are all undetermined, or that has none, is undetermined with the reasons joined.
     """
     if not checks:
-        return Status.UNDETERMINED, "no check implemented", ""
+        return Combined(Status.UNDETERMINED, "no check implemented", "", None, ())
+    undecided = tuple(c.name for c in checks if c.status is Status.UNDETERMINED)
     worst = max(checks, key=lambda c: _SEVERITY[c.status])
     if worst.status is Status.UNDETERMINED:
         reason = "; ".join(dict.fromkeys(c.evidence for c in checks))
-        return Status.UNDETERMINED, reason, ""
-    corrected = next((c.corrected for c in checks if c.status is worst.status and c.corrected), "")
+        return Combined(Status.UNDETERMINED, reason, "", None, undecided)
+    deciding = [c for c in checks if c.status is worst.status]
+    strength = min((c.strength for c in deciding), key=STRENGTH_ORDER.index)
+    if undecided:
+        strength = STRENGTH_ORDER[min(STRENGTH_ORDER.index(strength) + 1, len(STRENGTH_ORDER) - 1)]
+    corrected = next((c.corrected for c in deciding if c.corrected), "")
     reason = worst.evidence if worst.status is not Status.HOLDS else ""
-    return worst.status, reason, corrected
+    return Combined(worst.status, reason, corrected, strength, undecided)

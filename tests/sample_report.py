@@ -18,7 +18,8 @@ _z = sp.Symbol("z", real=True)
 
 def _claim(id: str, kind: Kind, section: str, title: str, printed: str, checks: tuple[CheckResult, ...],
            uses: tuple[str, ...] = ()) -> ClaimResult:
-    status, reason, corrected = combine(checks)
+    c = combine(checks)
+    status, reason, corrected = c.status, c.reason, c.corrected
     return ClaimResult(id=id, kind=kind, section=section, title=title, printed=printed, checks=checks,
                        status=status, reason=reason, corrected=corrected, uses=uses)
 

@@ -32,7 +32,8 @@ def check_results(draw, status: Status | None = None) -> CheckResult:
 @st.composite
 def claim_results(draw) -> ClaimResult:
     checks = tuple(draw(st.lists(check_results(), max_size=4)))
-    status, reason, corrected = combine(checks)
+    c = combine(checks)
+    status, reason, corrected = c.status, c.reason, c.corrected
     return ClaimResult(id=draw(_text), kind=draw(st.sampled_from(list(Kind))), section=draw(_text),
                        title=draw(_text), printed=draw(_text), checks=checks, status=status, reason=reason,
                        corrected=corrected, uses=tuple(draw(st.lists(_text, max_size=3))))
@@ -59,7 +60,8 @@ def test_claim_result_round_trip(result: ClaimResult) -> None:
 @given(st.lists(st.sampled_from(list(Status)), min_size=1, max_size=6), st.data())
 def test_combine_takes_the_most_severe_status(statuses: list[Status], data) -> None:
     checks = tuple(data.draw(check_results(s)) for s in statuses)
-    status, reason, corrected = combine(checks)
+    c = combine(checks)
+    status, reason, corrected = c.status, c.reason, c.corrected
     assert status is max(statuses, key=ORDER.index)
     if status is Status.UNDETERMINED:
         assert reason == "; ".join(dict.fromkeys(c.evidence for c in checks))
@@ -80,17 +82,19 @@ def test_combine_pairwise_precedence(stronger: Status, weaker: Status) -> None:
                            corrected="c" if status is Status.MISPRINT else "")
 
     for order in ((make(stronger), make(weaker)), (make(weaker), make(stronger))):
-        assert combine(order)[0] is stronger
+        assert combine(order).status is stronger
 
 
 def test_combine_of_nothing_is_undetermined() -> None:
-    assert combine(()) == (Status.UNDETERMINED, "no check implemented", "")
+    c = combine(())
+    assert (c.status, c.reason, c.corrected) == (Status.UNDETERMINED, "no check implemented", "")
 
 
 def test_only_undetermined_checks_join_their_reasons() -> None:
     checks = tuple(CheckResult(name=f"c{i}", method=Method.SYMBOLIC, status=Status.UNDETERMINED, scope="s",
                                evidence=e) for i, e in enumerate(["timeout", "no closed form", "timeout"]))
-    assert combine(checks) == (Status.UNDETERMINED, "timeout; no closed form", "")
+    c = combine(checks)
+    assert (c.status, c.reason, c.corrected) == (Status.UNDETERMINED, "timeout; no closed form", "")
 
 
 def test_invariants_of_a_check_result() -> None:

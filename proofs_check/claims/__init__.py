@@ -13,9 +13,10 @@ the other model commands do not pay for them.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import importlib
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from functools import cache
 
 from proofs_check import paper
@@ -23,7 +24,8 @@ from proofs_check.claims.registry import Claim
 from proofs_check.config import RunConfig
 from proofs_check.errors import UnknownClaimError
 from proofs_check.paper import SECTIONS
-from proofs_check.results import ClaimResult
+from proofs_check.paper.statement import Judged
+from proofs_check.results import ClaimResult, Status
 
 
 @cache
@@ -36,7 +38,7 @@ def _registry() -> tuple[tuple[Claim, ...], dict[str, Claim]]:
     known = {s.id for s in paper.statements()}
     assert set(checks) <= known, f"checks for claims the paper does not state: {sorted(set(checks) - known)}"
     claims = tuple(Claim(id=s.id, kind=s.kind, section=s.section, title=s.title, printed=s.printed,
-                         checks=checks.get(s.id, ()), uses=s.uses) for s in paper.statements())
+                         checks=checks.get(s.id, ()), uses=s.uses, statement=s) for s in paper.statements())
     return claims, {c.id: c for c in claims}
 
 
@@ -63,17 +65,41 @@ def get(claim_id: str) -> Claim:
 
 def run_claims(selected: Iterable[Claim], cfg: RunConfig,
                progress: Callable[[int, int, Claim], None] | None = None,
-               cache: dict | None = None) -> list[ClaimResult]:
+               cache: dict | None = None, revision: Mapping[str, Judged] | None = None) -> list[ClaimResult]:
     """Run the checks of each selected claim, in order; ``progress(i, total, claim)`` before each.
 
-    A check shared by several claims runs once per call (``cache``, fresh unless given): nothing is
-    kept between calls, so no result outlives the run that computed it.
+    ``revision`` maps claim ids to the statement to judge instead of the printed one (``verify claims
+    --with``). Each result's ``conditional_on`` names the claims with a gap that it rests on through
+    ``uses`` (transitively); the claims it rests on are run too where the selection leaves them out,
+    so that a gap is found whatever was selected. A check shared by several claims runs once per call
+    (``cache``, fresh unless given): nothing is kept between calls.
     """
     claims = list(selected)
     cache = {} if cache is None else cache
+    revision = revision or {}
+    _, by_id = _registry()
     out = []
     for i, claim in enumerate(claims):
         if progress is not None:
             progress(i, len(claims), claim)
-        out.append(claim.run(cfg, cache))
-    return out
+        out.append(claim.run(cfg, cache, revision.get(claim.id)))
+    status = {r.id: r.status for r in out}
+    for dep in sorted(set().union(*(rests_on(c.id) for c in claims)) - set(status), key=ids().index):
+        status[dep] = by_id[dep].run(cfg, cache, revision.get(dep)).status
+    return [dataclasses.replace(r, conditional_on=tuple(d for d in sorted(rests_on(r.id), key=ids().index)
+                                                        if status.get(d) is Status.GAP)) for r in out]
+
+
+@cache
+def rests_on(claim_id: str) -> frozenset[str]:
+    """Every claim that ``claim_id`` uses, directly or through the claims it uses."""
+    by_id = _registry()[1]
+    seen: set[str] = set()
+    todo = list(by_id[claim_id].uses) if claim_id in by_id else []
+    while todo:
+        u = todo.pop()
+        if u in seen or u not in by_id or u == claim_id:
+            continue
+        seen.add(u)
+        todo.extend(by_id[u].uses)
+    return frozenset(seen)

@@ -7,10 +7,12 @@ the runner names it and stamps its method, so a verdict always comes from a comp
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from proofs_check.config import RunConfig
+from proofs_check.paper.statement import Judged, Statement
 from proofs_check.results import (
     CheckResult,
     ClaimResult,
@@ -23,23 +25,36 @@ from proofs_check.results import (
 CheckFn = Callable[[RunConfig], Verdict]
 
 
+def judges_statement(fn: Callable) -> bool:
+    """True when ``fn`` takes the statement it judges (a second parameter named ``statement``)."""
+    return "statement" in inspect.signature(fn).parameters
+
+
 @dataclass(frozen=True)
 class Check:
-    """A named check of a claim by one method."""
+    """A named check of a claim by one method.
+
+    A check is ``fn(cfg) -> Verdict``, or ``fn(cfg, statement) -> Verdict`` when it judges the parts of
+    its claim's statement (:class:`proofs_check.paper.Judged`): then it decides from the parts it is
+    given, so a corrected statement gets ``holds`` and a false one does not.
+    """
 
     name: str
     method: Method
     fn: CheckFn
 
-    def run(self, cfg: RunConfig, cache: dict[CheckFn, CheckResult] | None = None) -> CheckResult:
+    def run(self, cfg: RunConfig, cache: dict | None = None, judged: Judged | None = None) -> CheckResult:
         """Run the check; ``cache`` (one per run) lets claims that share a check run it once."""
-        if cache is not None and self.fn in cache:
-            return cache[self.fn]
-        v = self.fn(cfg)
+        takes = judges_statement(self.fn)
+        assert not takes or judged is not None, f"check {self.name} judges a statement; none was given"
+        key = (self.fn, (judged.source, tuple(sorted(judged.texts.items()))) if takes else None)
+        if cache is not None and key in cache:
+            return cache[key]
+        v = self.fn(cfg, judged) if takes else self.fn(cfg)
         assert isinstance(v, Verdict), f"check {self.name} returned {type(v).__name__}, not a Verdict"
         result = CheckResult.stamp(v, name=self.name, method=self.method)
         if cache is not None:
-            cache[self.fn] = result
+            cache[key] = result
         return result
 
 
@@ -78,11 +93,19 @@ class Claim:
     printed: str
     checks: tuple[Check, ...] = ()
     uses: tuple[str, ...] = ()
+    statement: Statement | None = None
 
-    def run(self, cfg: RunConfig, cache: dict[CheckFn, CheckResult] | None = None) -> ClaimResult:
-        """Run every check of the claim and combine their verdicts (results.combine)."""
-        results = tuple(c.run(cfg, cache) for c in self.checks)
-        status, reason, corrected = combine(results)
+    def judged(self) -> Judged | None:
+        """The paper's statement of this claim, as printed (None for a claim built without one)."""
+        return Judged(self.statement) if self.statement is not None else None
+
+    def run(self, cfg: RunConfig, cache: dict | None = None, judged: Judged | None = None) -> ClaimResult:
+        """Run every check of the claim on ``judged`` (default: the statement as printed) and
+        combine their verdicts (results.combine)."""
+        judged = judged if judged is not None else self.judged()
+        results = tuple(c.run(cfg, cache, judged) for c in self.checks)
+        c = combine(results)
         return ClaimResult(id=self.id, kind=self.kind, section=self.section, title=self.title,
-                           printed=self.printed, checks=results, status=status, reason=reason,
-                           corrected=corrected, uses=self.uses)
+                           printed=self.printed, checks=results, status=c.status, reason=c.reason,
+                           corrected=c.corrected, uses=self.uses, strength=c.strength, undecided=c.undecided,
+                           statement=judged.source if judged is not None else "paper")

@@ -1,7 +1,7 @@
 """The paper's claims as data, in the paper's order: one module per section (Section 4 in two parts).
 
-The bottom layer beside :mod:`proofs_check.results`: it imports nothing but the result kinds, so every
-layer may read what the paper states (``verify model`` reads the hypotheses of each theorem from here;
+It sits beside the model files (it parses formulas with the model files' safe parser), below the
+dynamics, the hypotheses and the checks, so every layer above may read what the paper states (``verify model`` reads the hypotheses of each theorem from here;
 the claims registry pairs each statement with its checks).
 
 Paper: every label of the paper (and the ``stmt:`` ids of its unlabelled claims).
@@ -13,13 +13,13 @@ import importlib
 from dataclasses import dataclass
 from functools import cache
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Judged, Part, Statement
 from proofs_check.results import Kind
 
 #: the section modules, in the paper's order (sections 2-7, then the appendix; Section 4 in two parts)
 SECTIONS = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")
 
-__all__ = ["SECTIONS", "Statement", "TheoremNeeds", "statements", "statement", "theorem_needs"]
+__all__ = ["SECTIONS", "Judged", "Part", "Statement", "TheoremNeeds", "statements", "statement", "theorem_needs"]
 
 
 @cache

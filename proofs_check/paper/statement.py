@@ -5,9 +5,81 @@ Paper: every label of the paper (and the ``stmt:`` ids of its unlabelled claims)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Literal
 
+import sympy as sp
+
+from proofs_check.expressions import parse_statement
 from proofs_check.results import Kind
+
+#: the symbols a statement's formulas may use, with the assumptions the paper makes on them
+SYMBOLS: dict[str, sp.Symbol] = {
+    "j": sp.Symbol("j", integer=True, positive=True),       # an eigenvalue index, 1 <= j <= n-1
+    "n": sp.Symbol("n", integer=True, positive=True),       # the number of blocks, n >= 2
+    "k": sp.Symbol("k", positive=True),                     # the smallest eigenvalue of A_sh
+    "m": sp.Symbol("m", positive=True),                     # the common mass m-bar (A6)
+    "M": sp.Symbol("M", positive=True),                     # the total mass
+    "C_f": sp.Symbol("C_f", nonnegative=True),              # the Lipschitz constant of f (A6)
+    "mu_hat": sp.Symbol("mu_hat", positive=True),           # the constant of strong monotonicity (A4)
+    "mu": sp.Symbol("mu", positive=True),
+    "r": sp.Symbol("r", positive=True),                     # the barycentre rate r(t)
+    "delta": sp.Symbol("delta", positive=True),
+    "A": sp.Symbol("A", positive=True),                     # ex:resonance's amplitude
+    "alpha": sp.Symbol("alpha", positive=True),
+    "omega": sp.Symbol("omega", positive=True),
+    "t": sp.Symbol("t", real=True),
+    "s": sp.Symbol("s", real=True),
+    "c2": sp.Symbol("c_2", positive=True),
+    "u": sp.Symbol("u", real=True),
+}
+
+#: how a part is written: a formula, a relation symbol, or a list of names
+PartKind = Literal["expression", "relation", "names"]
+RELATIONS = ("<", "<=", ">", ">=", "=")
+
+
+@dataclass(frozen=True)
+class Part:
+    """One checkable piece of a claim's statement, as the paper prints it.
+
+    ``printed`` is an expression in the model files' safe syntax over ``symbols`` (kind
+    "expression"), one of :data:`RELATIONS` (kind "relation"), or comma-separated names (kind
+    "names", e.g. the solutions a conclusion speaks of); ``line`` is its line in the paper's source;
+    ``corrected`` the verified correction where the claim is a misprint.
+    """
+
+    name: str
+    printed: str
+    symbols: tuple[str, ...] = ()
+    line: int = 0
+    corrected: str = ""
+    kind: PartKind = "expression"
+
+    def __post_init__(self) -> None:
+        unknown = [x for x in self.symbols if x not in SYMBOLS]
+        assert not unknown, f"part {self.name}: unknown symbols {unknown}"
+        for text in (self.printed, self.corrected):
+            if text:
+                self.parse(text)  # a statement that does not parse is a bug in the registry
+
+    def parse(self, text: str, *, where: str = "") -> sp.Expr | str | tuple[str, ...]:
+        """``text`` read as this part: a sympy expression, a relation symbol, or a tuple of names.
+
+        Raises ExpressionError (expressions) or ValueError (relations, names) naming ``where``.
+        """
+        where = where or self.name
+        if self.kind == "relation":
+            if text.strip() not in RELATIONS:
+                raise ValueError(f"{where} = {text!r}: a relation must be one of {', '.join(RELATIONS)}")
+            return text.strip()
+        if self.kind == "names":
+            names = tuple(x.strip() for x in text.split(",") if x.strip())
+            if not names:
+                raise ValueError(f"{where} = {text!r}: give comma-separated names")
+            return names
+        return parse_statement(text, {x: SYMBOLS[x] for x in self.symbols}, where=where)
 
 
 @dataclass(frozen=True)
@@ -28,3 +100,49 @@ class Statement:
     uses: tuple[str, ...] = ()
     assumes: tuple[str, ...] = ()
     predicts: str = ""
+    parts: tuple[Part, ...] = ()
+
+    def part(self, name: str) -> Part:
+        """The part called ``name`` (KeyError if the statement has none)."""
+        for p in self.parts:
+            if p.name == name:
+                return p
+        raise KeyError(f"{self.id} has no part {name!r}")
+
+
+@dataclass(frozen=True)
+class Judged:
+    """The statement a check judges: a claim's parts, as printed or as a revision gives them.
+
+    ``source`` is "paper", "corrected" (every part at its ``corrected`` value) or the path of a
+    revision file; ``texts`` maps each part name to the text judged.
+    """
+
+    statement: Statement
+    source: str = "paper"
+    texts: Mapping[str, str] = field(default_factory=dict)
+
+    def text(self, name: str) -> str:
+        """The judged text of part ``name``."""
+        return self.texts.get(name, self.statement.part(name).printed)
+
+    def value(self, name: str):
+        """The judged part, parsed (see :meth:`Part.parse`)."""
+        return self.statement.part(name).parse(self.text(name), where=f"{self.statement.id}.{name}")
+
+    def printed(self, name: str):
+        """The part as the paper prints it, parsed."""
+        return self.statement.part(name).parse(self.statement.part(name).printed)
+
+    def corrected(self, name: str):
+        """The part's verified correction, parsed (None where the paper's form is not a misprint)."""
+        p = self.statement.part(name)
+        return p.parse(p.corrected) if p.corrected else None
+
+    def is_printed(self, name: str) -> bool:
+        """True when the judged text of ``name`` is the paper's."""
+        return self.text(name) == self.statement.part(name).printed
+
+    def with_texts(self, source: str, texts: Mapping[str, str]) -> "Judged":
+        """This statement with some parts replaced (a revision, a mutant in a test)."""
+        return Judged(self.statement, source, {**self.texts, **texts})

@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "7. Proof of Lemma lemma:stiff_dissip"
@@ -26,6 +26,8 @@ STATEMENTS: tuple[Statement, ...] = (
     Statement(
         id="stmt:eig-PPT", kind=Kind.STATEMENT, section=SECTION, title="The eigenvalues of PP^T",
         printed=r"\text{the eigenvalues of } P P^\top \text{ are } 2-2\cos\frac{j\pi}{n-1},\ j=1,\dots,n-1",
+        parts=(Part("eigenvalue", "2 - 2*cos(j*pi/(n - 1))", ("j", "n"), line=795,
+                    corrected="2 - 2*cos(j*pi/n)"),),
     ),
     Statement(
         id="stmt:lambda-min-B", kind=Kind.STATEMENT, section=SECTION, title="The smallest eigenvalue of B",

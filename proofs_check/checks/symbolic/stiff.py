@@ -27,6 +27,10 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.paper import statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Strength
 from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T
 
@@ -48,14 +52,11 @@ MP_DIGITS = 40
 MP_TOL = mpmath.mpf("1e-30")
 
 
-def printed_eig(j: sp.Expr, n: sp.Expr) -> sp.Expr:
-    """The printed eigenvalues 2 - 2 cos(j pi / (n-1)), j = 1..n-1."""
-    return 2 - 2 * sp.cos(j * sp.pi / (n - 1))
-
-
 def true_eig(j: sp.Expr, n: sp.Expr) -> sp.Expr:
-    """The corrected eigenvalues 2 - 2 cos(j pi / n), j = 1..n-1."""
-    return 2 - 2 * sp.cos(j * sp.pi / n)
+    """The j-th eigenvalue of P P^T: stmt:eig-PPT's recorded correction, which check_eig_PPT verifies
+    (for general n), read from the registry rather than written here again."""
+    p = statement("stmt:eig-PPT").part("eigenvalue")
+    return p.parse(p.corrected).subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n})
 
 
 def PPT(n: int) -> sp.Matrix:
@@ -115,33 +116,72 @@ def general_n_eigen(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> tuple[
     return ok, str(-sp.sin(n * th))
 
 
-def check_eig_PPT(cfg: RunConfig) -> Verdict:
-    """stmt:eig-PPT: the eigenvalues of P P^T are 2 - 2cos(j pi/(n-1)) (printed) -- they are 2 - 2cos(j pi/n).
+def _as_formula(expr: sp.Expr) -> EigFormula:
+    """``expr`` in the paper's symbols j, n as a function of (j, n)."""
+    j, n = SYMBOLS["j"], SYMBOLS["n"]
+    return lambda jj, nn: expr.subs({j: jj, n: nn})
+
+
+def general_n_theta(expr: sp.Expr) -> sp.Expr | None:
+    """theta(j, n) when ``expr`` has the form 2 - 2 cos(theta) (the form the eigenvector argument needs)."""
+    w = sp.Wild("w")
+    match = sp.expand(expr).match(2 - 2 * sp.cos(w))
+    return match[w] if match else None
+
+
+def decide_eigenvalues(cfg: RunConfig, expr: sp.Expr) -> Decision:
+    """Is {expr(j, n) : j = 1..n-1} the spectrum of P P^T?  Exact for n = 2..n_max; for general n by the
+    eigenvector argument (v_i = sin(i theta)) when expr = 2 - 2 cos(theta(j, n)).
+
+    Paper: stmt:eig-PPT.
+    """
+    formula = _as_formula(expr)
+    bad, unknown = [], []
+    for n in n_range(cfg):
+        try:
+            ok = eig_formula_holds(formula, n)
+        except (NotImplementedError, ValueError, TypeError) as exc:  # no minimal polynomial for this value
+            unknown.append((n, type(exc).__name__))
+            continue
+        if not ok:
+            bad.append(n)
+    if bad:
+        n0 = bad[0]
+        spectrum = sorted(float(x) for x in PPT(n0).eigenvals(multiple=True))
+        values = sorted(float(sp.N(formula(sp.Integer(j), sp.Integer(n0)))) for j in range(1, n0))
+        return Decision(False, f"not the spectrum of P P^T for n = {bad} (n = {n0}: spectrum {spectrum}, "
+                        f"formula gives {values})", n_scope(cfg), Strength.FINITE,
+                        {"n": n0, "spectrum": spectrum, "values": values, "fails_for_n": bad})
+    if unknown:
+        return Decision(None, f"sympy finds no minimal polynomial of the values for n = {[u[0] for u in unknown]}",
+                        n_scope(cfg), Strength.FINITE)
+    theta = general_n_theta(expr)
+    if theta is not None:
+        general, _ = general_n_eigen(lambda j, n: theta.subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n}))
+        if general:
+            return Decision(True, f"the spectrum of P P^T for every n: v_j = (sin(i theta_j)) with theta_j = "
+                            f"{theta} satisfies every row (and exactly for {n_scope(cfg)})",
+                            f"general n (eigenvectors sin(i theta), generic row i and boundary rows) and "
+                            f"{n_scope(cfg)} exactly", Strength.PROOF)
+    return Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
+                    "characteristic polynomial, values distinct); no general-n argument for this form",
+                    n_scope(cfg), Strength.FINITE)
+
+
+def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:eig-PPT: the eigenvalues of P P^T are the judged formula lambda_j(j, n), j = 1..n-1.
+
+    The paper prints 2 - 2cos(j pi/(n-1)); the spectrum is 2 - 2cos(j pi/n).
 
     Paper: stmt:eig-PPT (Section 7, citing Gregory-Karney Example 7.4).
     """
-    printed_bad = [n for n in n_range(cfg) if not eig_formula_holds(printed_eig, n)]
-    true_bad = [n for n in n_range(cfg) if not eig_formula_holds(true_eig, n)]
-    gen_true, _ = general_n_eigen(lambda j, n: j * sp.pi / n)
-    gen_printed, last_printed = general_n_eigen(lambda j, n: j * sp.pi / (n - 1))
-    j, n = sp.symbols("j n", integer=True, positive=True)
     lam = sp.Symbol(r"\lambda_j")
-    misprint = bool(printed_bad) and not true_bad and gen_true and not gen_printed
-    return Verdict(
-        status=Status.MISPRINT if misprint else (Status.HOLDS if not printed_bad else Status.FAILS),
-        scope=f"general n (eigenvectors sin(i j pi/n), generic row i and boundary rows) and {n_scope(cfg)} "
-              "(exact: minimal polynomials divide the characteristic polynomial, candidates distinct)",
-        evidence=(f"the printed values are not the spectrum for n = {printed_bad} (e.g. n = 2: P P^T = (2), "
-                  "printed 4); 2 - 2cos(j pi/n) is the spectrum for every n checked, and for general n "
-                  "v_j = (sin(i j pi/n)) satisfies every row; with theta = j pi/(n-1) the last row leaves "
-                  f"{last_printed} != 0; the index is shifted by one)"),
-        printed=sp.latex(sp.Eq(lam, printed_eig(j, n))),
-        corrected=sp.latex(sp.Eq(lam, true_eig(j, n))),
-        consequences=("stmt:lambda-min-B, eq:delta_cond (its third bound already uses cos(pi/n)), hyp:stiffbody "
-                      "and eq:dotV depend on lambda_min(P P^T) = 2 - 2cos(pi/n) < 2 - 2cos(pi/(n-1)): "
-                      "the printed lambda_min bound and the printed (A6) threshold are too large."),
-        details={"printed_fails_for_n": printed_bad, "true_fails_for_n": true_bad},
-    )
+    return judge(statement, ("eigenvalue",), lambda v: decide_eigenvalues(cfg, v["eigenvalue"]),
+                 latex=lambda v: sp.latex(sp.Eq(lam, v["eigenvalue"])),
+                 tolerance="none: exact (minimal polynomials, sympy) for the finite n; symbolic for general n",
+                 consequences=("stmt:lambda-min-B, hyp:stiffbody and eq:dotV depend on lambda_min(P P^T), which is "
+                               "2 - 2cos(pi/n) < 2 - 2cos(pi/(n-1)): the printed lambda_min bound and the printed (A6) "
+                               "threshold are too large; eq:delta_cond's third bound already uses cos(pi/n)."))
 
 
 # ---------------------------------------------------------------------- lambda_min(B)
