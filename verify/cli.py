@@ -85,6 +85,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.add_argument("--list", action="store_true", help="list the claim ids and exit")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
+    p.add_argument("--with", dest="revision", metavar="FILE", help="judge the statements of FILE (TOML: "
+                   "[claim-id] tables of part = \"expression\"; 'corrected' for every recorded correction) "
+                   "instead of the printed ones")
+
+    p = sub.add_parser("statements", parents=[common], help="the checkable parts of each claim's statement")
+    p.add_argument("ids", nargs="*", help="claim ids (none: every claim with parts)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--toml", action="store_true", help="print the corrected parts as a revision file for --with")
 
     p = sub.add_parser("model", parents=[common], help="check a model: data, hypotheses (A1)-(A6), theorems, limit cycle")
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
@@ -153,6 +161,8 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_all(args, cfg, argv)
         if args.command == "claims":
             return _cmd_claims(args, cfg)
+        if args.command == "statements":
+            return _cmd_statements(args)
         if args.command == "model":
             return _cmd_model(args)
         if args.command == "simulate":
@@ -197,7 +207,34 @@ class _CheckCrash(Exception):
         self.text = text
 
 
-def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[ClaimResult]:
+def _revision(spec: str) -> dict:
+    """The revision --with names: 'corrected' (every recorded correction) or a TOML file."""
+    from proofs_check.paper.revision import corrected_revision, load_revision
+
+    return corrected_revision() if spec == "corrected" else load_revision(spec)
+
+
+def _cmd_statements(args: argparse.Namespace) -> int:
+    from proofs_check import claims as registry
+    from proofs_check.paper import statement, statements
+    from proofs_check.paper.revision import corrected_revision, revision_toml
+
+    if args.toml:
+        print(revision_toml(corrected_revision()), end="")
+        return ExitCode.OK
+    chosen = [statement(registry.get(i).id) for i in args.ids] if args.ids else [s for s in statements() if s.parts]
+    data = [{"id": s.id, "title": s.title,
+             "parts": [{"name": p.name, "kind": p.kind, "printed": p.printed, "symbols": list(p.symbols),
+                        "line": p.line, **({"corrected": p.corrected} if p.corrected else {})} for p in s.parts]}
+            for s in chosen]
+    if args.json:
+        print(json.dumps(data, indent=2, sort_keys=True))
+        return ExitCode.OK
+    print(text.format_statements(data))
+    return ExitCode.OK
+
+
+def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: dict | None = None) -> list[ClaimResult]:
     from verify.run import run
 
     start = time.monotonic()
@@ -215,7 +252,7 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool) -> list[Cl
     for claim in selected:
         progress(len(results), len(selected), claim)
         try:
-            results.extend(run([claim], cfg, cache=cache))
+            results.extend(run([claim], cfg, cache=cache, revision=revision))
         except MasseraCheckError:
             raise
         except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
@@ -248,8 +285,9 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
         for c in registry.all_claims():
             print(f"{c.id:<28} {c.kind.value:<12} {c.title}")
         return ExitCode.OK
-    selected = _select(args.ids)
-    results = _run_selected(selected, cfg, args.quiet)
+    revision = _revision(args.revision) if args.revision else None
+    selected = _select(args.ids) if args.ids or revision is None else _select(sorted(revision))
+    results = _run_selected(selected, cfg, args.quiet, revision)
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
@@ -318,7 +356,7 @@ def _cmd_model(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(info, indent=2, sort_keys=True, allow_nan=False, default=str))
         return ExitCode.OK
-    print(text.format_model(info))
+    print(text.format_model(info, prediction))
     return ExitCode.OK
 
 
@@ -352,11 +390,11 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
 
     model = load_model(args.model)
-    info = cycle_summary(model, tol=args.tol)
+    summary = cycle_summary(model, tol=args.tol)
     if args.json:
-        print(json.dumps({"model": model.name, "cycle": info}, indent=2, sort_keys=True))
+        print(json.dumps({"model": model.name, "cycle": summary.to_dict()}, indent=2, sort_keys=True))
         return ExitCode.OK
-    print(text.format_cycle(info))
+    print(text.format_cycle(summary))
     return ExitCode.OK
 
 

@@ -59,6 +59,7 @@ def run_metadata(cfg: RunConfig, command: list[str]) -> dict[str, object]:
 
 
 def run(selected: list[Claim], cfg: RunConfig, progress: Callable[[int, int, Claim], None] | None = None,
-        cache: dict | None = None) -> list[ClaimResult]:
-    """Run the selected claims in the order given (``cache`` shares checks within one run)."""
-    return registry.run_claims(selected, cfg, progress, cache)
+        cache: dict | None = None, revision: dict | None = None) -> list[ClaimResult]:
+    """Run the selected claims in the order given (``cache`` shares checks within one run; ``revision``:
+    claim id -> the statement to judge instead of the printed one)."""
+    return registry.run_claims(selected, cfg, progress, cache, revision=revision)

@@ -12,6 +12,8 @@ from proofs_check.results import ClaimResult, Status
 from verify.report import FigureRef
 
 if TYPE_CHECKING:
+    from proofs_check.dynamics.gait import CycleSummary
+    from proofs_check.prediction import Prediction
     from verify.demos import DemoResult
 
 #: rows of ``verify simulate`` carry 10 significant digits: enough to restart a run, short enough to read
@@ -41,8 +43,9 @@ def _one_line(text: str, limit: int) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def format_model(info: dict[str, Any]) -> str:
-    """Human-readable ``verify model`` output."""
+def format_model(info: dict[str, Any], prediction: Prediction | None = None) -> str:
+    """Human-readable ``verify model`` output: the model's data from ``info`` (its JSON), then, with a
+    ``prediction``, the hypotheses, the theorems and the cycle."""
     lines = [f"model {info['name']}: n = {info['n']} blocks, period T = {info['period']}"]
     if info["description"]:
         lines.append(f"  {info['description']}")
@@ -51,15 +54,15 @@ def format_model(info: dict[str, Any]) -> str:
     if "reduced_system" in info:
         lines.append("reduced system (eq:reduced):")
         lines += [f"  d{s}/dt = {e}" for s, e in info["reduced_system"].items()]
-    if "hypotheses" in info:
+    if prediction is not None:
         lines.append("hypotheses:")
-        for hid, v in info["hypotheses"].items():
-            lines.append(f"  {hid:<24} {v['status']:<13} {_one_line(v['evidence'], 80)}")
+        for v in prediction.hypotheses.verdicts:
+            lines.append(f"  {v.id:<24} {v.status.value:<13} {_one_line(v.evidence, 80)}")
         lines.append("theorems (applies / confirmed numerically):")
-        for th in info["theorems"]:
-            confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.get("confirmed")]
-            lines.append(f"  {th['id']:<24} {th['applies']:<13} {confirmed:<14} {_one_line(th['predicts'], 60)}")
-        lines.append(format_cycle(info["cycle"]))
+        for th in prediction.theorems:
+            confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.confirmed]
+            lines.append(f"  {th.id:<24} {th.applies:<13} {confirmed:<14} {_one_line(th.predicts, 60)}")
+        lines.append(format_cycle(prediction.cycle))
     return "\n".join(lines)
 
 
@@ -67,23 +70,24 @@ def _fmt(x: float | None) -> str:
     return "-" if x is None else f"{x:.12g}"
 
 
-def format_cycle(info: dict[str, Any]) -> str:
-    """Human-readable lines of a cycle summary (proofs_check.dynamics.gait.cycle_summary)."""
-    if not info.get("found"):
-        return f"no limit cycle found: {info.get('reason', 'unknown reason')}"
-    lines = [f"limit cycle ({info['method']}, {info['iterations']} iterations, residual {_fmt(info.get('residual'))}, "
-             f"error estimate {_fmt(info.get('error_estimate'))})",
-             f"  z*(0)            {[round(x, 10) for x in info['state0']['z']]}",
-             f"  v*(0)            {[round(x, 10) for x in info['state0']['v']]}",
-             f"  spectral radius  {_fmt(info.get('spectral_radius'))}",
-             f"  geometric phase  {_fmt(info.get('geometric_phase'))} per period",
-             f"  mean velocity    {_fmt(info.get('mean_velocity'))}"]
-    mult = info.get("floquet_multipliers")
+def format_cycle(cycle: CycleSummary) -> str:
+    """Human-readable lines of a :class:`~proofs_check.dynamics.gait.CycleSummary`."""
+    if not cycle.found:
+        return f"no limit cycle found: {cycle.reason or 'unknown reason'}"
+    assert cycle.state0 is not None
+    lines = [f"limit cycle ({cycle.method}, {cycle.iterations} iterations, residual {_fmt(cycle.residual)}, "
+             f"error estimate {_fmt(cycle.error_estimate)})",
+             f"  z*(0)            {[round(x, 10) for x in cycle.state0.z]}",
+             f"  v*(0)            {[round(x, 10) for x in cycle.state0.v]}",
+             f"  spectral radius  {_fmt(cycle.spectral_radius)}",
+             f"  geometric phase  {_fmt(cycle.geometric_phase)} per period",
+             f"  mean velocity    {_fmt(cycle.mean_velocity)}"]
+    mult = cycle.floquet_multipliers
     if mult:
-        shown = ", ".join(f"{complex(re, im):.6g}" for re, im in mult[:8])
+        shown = ", ".join(f"{z:.6g}" for z in mult[:8])
         lines.append(f"  multipliers      {shown}{' ...' if len(mult) > 8 else ''}")
-    if info.get("floquet_note"):
-        lines.append(f"  note             {info['floquet_note']}")
+    if cycle.floquet_note:
+        lines.append(f"  note             {cycle.floquet_note}")
     return "\n".join(lines)
 
 
@@ -133,3 +137,15 @@ def format_explore(result: Any) -> str:
     rows += ["", result.conclusion, "", "theory: " + result.theory]
     return "\n".join(rows) + "\n"
 
+
+def format_statements(data: list[dict]) -> str:
+    """``verify statements``: each claim's parts, printed (and corrected where it is a misprint)."""
+    lines = []
+    for claim in data:
+        lines.append(f"{claim['id']}  {claim['title']}")
+        for part in claim["parts"]:
+            symbols = ", ".join(part["symbols"]) or "-"
+            lines.append(f"  {part['name']:<14} printed   {part['printed']}   (in {symbols}; paper line {part['line']})")
+            if "corrected" in part:
+                lines.append(f"  {'':<14} corrected {part['corrected']}")
+    return "\n".join(lines)
