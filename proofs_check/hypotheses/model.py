@@ -400,6 +400,23 @@ def _global_lipschitz(model: CrawlerModel) -> Status:
     return _HOLDS if all(s is _HOLDS for s in statuses) else _UNDET
 
 
+#: relative tolerance of "A_sh commutes with P P^T" (exact data, float products: rounding is ~1e-15)
+COMMUTE_RTOL = 1e-12
+
+
+def ashes_commute_with_PPT(model: CrawlerModel) -> bool:
+    """True when A_sh P P^T = P P^T A_sh (what the proof of lemma:stiff_dissip needs: B symmetric).
+
+    Paper: lemma:stiff_dissip, stmt:lambda-min-B (the gap found by check_B_symmetry).
+    """
+    if model.scalar_stiffness:
+        return True
+    A = model.Ash
+    q = A.shape[0]
+    G = 2 * np.eye(q) - np.eye(q, k=1) - np.eye(q, k=-1)  # P P^T
+    return bool(np.linalg.norm(A @ G - G @ A) <= COMMUTE_RTOL * max(1.0, np.linalg.norm(A)) * np.linalg.norm(G))
+
+
 def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[dict[str, Any]]:
     """Which results of the paper apply to ``model``, from the verdicts, and what each predicts.
 
@@ -421,6 +438,7 @@ def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[d
     visc = report["eq:viscous"]
     extra["constant coefficients"] = _HOLDS if visc.status is _HOLDS and visc.constants.get("constant_coefficients") \
         else (_FAILS if visc.status is _HOLDS or visc.status is _FAILS else _UNDET)
+    commutes = ashes_commute_with_PPT(model)
     out = []
     for theorem in theorem_needs():
         tid, needs, predicts = theorem.id, theorem.needs, theorem.predicts
@@ -439,5 +457,10 @@ def applicable_theorems(model: CrawlerModel, report: HypothesesReport) -> list[d
             if a6p is _HOLDS and a6c is not _HOLDS:
                 entry["note"] = ("the printed (A6) holds but the corrected one does not: the proof of "
                                  "lemma:stiff_dissip does not cover this model")
+            elif not commutes:
+                entry["proof_gap"] = ("lemma:stiff_dissip (gap): its proof needs A_sh to commute with P P^T "
+                                      "(B = P P^T A_sh / m symmetric); this model's A_sh does not, so the "
+                                      "published proof does not cover it; what the numerics show is reported "
+                                      "as confirmation, not as the theorem")
         out.append(entry)
     return out

@@ -84,13 +84,32 @@ class ClaimsWriter(Protocol):
 def _summary(report: Report, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
     counts = ", ".join(f"{n} {s.value}" for s, n in outline.status_counts(report))
     sentence = f"{len(report.results)} claims checked: {counts}." if report.results else "No claims were checked."
-    rows = [(w.link(anchors[c.id], c.id), c.kind.value, c.status, ", ".join(outline.claim_methods(c)) or "none",
+    rows = [(w.link(anchors[c.id], c.id), c.kind.value, c.status,
+             (", ".join(outline.claim_methods(c)) or "none") + (f"; {c.strength.value}" if c.strength else ""),
              w.text(outline.claim_scope(c))) for c in report.results]
     return w.summary(sentence, rows)
 
 
+def _standing(claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str] | None = None) -> list[str]:
+    """How strong the verdict is, what stayed undecided, and the gaps it rests on (as facts)."""
+    facts = []
+    if claim.strength:
+        facts.append(f"strength: {claim.strength.value}")
+    if claim.statement != "paper":
+        facts.append(f"statement judged: {w.escape(claim.statement)}")
+    if claim.undecided:
+        facts.append("undecided: " + ", ".join(w.code(u) for u in claim.undecided))
+    if claim.conditional_on:
+        ids = [w.link(anchors[u], u) if anchors and u in anchors else w.code(u) for u in claim.conditional_on]
+        facts.append("conditional on " + ", ".join(ids) + " (a gap)")
+    return facts
+
+
 def _finding(report: Report, claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
     lines = w.finding_heading(claim, anchors[claim.id])
+    standing = _standing(claim, w, anchors)
+    if standing:
+        lines += ["; ".join(standing).capitalize() + ".", ""]
     lines += [w.label("Printed."), "", w.formula(claim.printed) or "(no statement recorded)", ""]
     items = [f"{w.code(check.name)} ({check.method.value}, {check.status.value}): {w.text(check.evidence)}"
              for check in outline.finding_checks(claim)]
@@ -108,7 +127,8 @@ def _finding(report: Report, claim: ClaimResult, w: ClaimsWriter, anchors: dict[
 
 
 def _check(index: int, check: CheckResult, w: ClaimsWriter) -> list[str]:
-    rows = [("Method", check.method.value), ("Status", w.status(check.status)), ("Scope", w.text(check.scope))]
+    rows = [("Method", check.method.value), ("Status", w.status(check.status)), ("Strength", check.strength.value),
+            ("Scope", w.text(check.scope))]
     if check.tolerance:
         rows.append(("Tolerance", w.text(check.tolerance)))
     rows.append(("Evidence", w.text(check.evidence)))
@@ -124,7 +144,7 @@ def _check(index: int, check: CheckResult, w: ClaimsWriter) -> list[str]:
 
 
 def _claim(claim: ClaimResult, w: ClaimsWriter, anchor: str) -> list[str]:
-    facts = [f"Kind: {claim.kind.value}", f"status: {w.status(claim.status)}"]
+    facts = [f"Kind: {claim.kind.value}", f"status: {w.status(claim.status)}"] + _standing(claim, w)
     if claim.uses:
         facts.append("uses: " + ", ".join(w.code(u) for u in claim.uses))
     lines = w.claim_heading(claim, anchor)
