@@ -13,8 +13,11 @@ apply, and then, independently of which apply, computes the limit behaviour with
 - the horizon run: HORIZON_PERIODS periods from the model's initial state (zero when none), with
   max |z| per period and its trend (the growth report when no cycle is found, cf. ex:resonance).
 
-Each result of the paper then gets ``confirmed``: True or False from these computations, or None with
-the reason when they cannot decide (a theorem whose premise, one bounded solution, was not exhibited).
+Each result of the paper then gets ``confirmed``: True from these computations, False only when the
+computed dynamics contradict its prediction (a cycle that does not attract, a second cycle, a nonzero
+geometric phase), or None ("undetermined") with the reason when they cannot decide: a theorem whose
+premise, one bounded solution, was not exhibited, or a numerical failure (an integration that fails
+or overflows, a cycle search that does not converge), which is never evidence against a theorem.
 A result whose hypotheses do not hold gets ``confirmed = None`` and, separately, ``observed``: whether
 its conclusion nevertheless holds numerically for this model.
 
@@ -32,7 +35,7 @@ import numpy as np
 
 from proofs_check.config import DEFAULT_SEED
 from proofs_check.errors import IntegrationError
-from proofs_check.dynamics.gait import cycle_summary, fitted_rate
+from proofs_check.dynamics.gait import CycleSummary, cycle_summary, fitted_rate
 from proofs_check.hypotheses import HypothesesReport, applicable_theorems, check_hypotheses
 from proofs_check.model import CrawlerModel
 from proofs_check.results import to_json_value
@@ -80,42 +83,298 @@ _CONTRACTION = ("th:contrazione", "cor:contrazione_lip")
 ATTRACTOR_PREDICTION = "a unique globally attracting cycle of the reduced system"
 
 
+# ---------------------------------------------------------------------------------------------------
+# the results, as typed data
+
+
+def _float(x: Any) -> float | None:
+    """A float read back from JSON: the strings "NaN", "Infinity", "-Infinity" of to_json_value as floats."""
+    if x is None or isinstance(x, bool):
+        return x
+    if isinstance(x, str):
+        return {"NaN": math.nan, "Infinity": math.inf, "-Infinity": -math.inf}[x]
+    return float(x)
+
+
+@dataclass(frozen=True)
+class AttractionRun:
+    """One forward solution of eq:reduced from ``start``, sampled at t = jT, j = 0..periods.
+
+    ``completed`` False: the integration failed (``reason``), which decides nothing. Completed:
+    ``distances`` |eta(jT) - eta*|_inf shape (periods+1,), ``final_distance`` the last of them,
+    ``converged`` = final_distance <= CONVERGED_ATOL, ``fitted_rate`` (None when too few distances
+    lie above RATE_FLOOR) and ``rate_agrees`` with Floquet's -log(rho)/T (None when either is missing).
+    """
+
+    start: tuple[float, ...]
+    periods: int
+    initial_distance: float
+    completed: bool
+    converged: bool
+    reason: str = ""
+    final_distance: float | None = None
+    distances: tuple[float, ...] = ()
+    fitted_rate: float | None = None
+    rate_agrees: bool | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"start": list(self.start), "periods": self.periods,
+                               "initial_distance": self.initial_distance, "completed": self.completed,
+                               "converged": self.converged}
+        if not self.completed:
+            out["reason"] = self.reason
+            return out
+        out.update(final_distance=self.final_distance, distances=list(self.distances), fitted_rate=self.fitted_rate,
+                   rate_agrees=self.rate_agrees)
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> AttractionRun:
+        return cls(start=tuple(d["start"]), periods=d["periods"], initial_distance=_float(d["initial_distance"]),
+                   completed=d["completed"], converged=d["converged"], reason=d.get("reason", ""),
+                   final_distance=_float(d.get("final_distance")),
+                   distances=tuple(_float(x) for x in d.get("distances", ())),
+                   fitted_rate=_float(d.get("fitted_rate")), rate_agrees=d.get("rate_agrees"))
+
+
+@dataclass(frozen=True)
+class Attraction:
+    """Forward solutions from ``starts`` seeded random starts (th:Massera_red, th:attractor_viscous).
+
+    ``all_converge``: True when every run completed and converged, False when a completed run did
+    not converge (the computed dynamics contradict attraction), None when some runs failed to
+    integrate and none contradicts, or when nothing was computed (``computed`` False, ``reason``).
+    """
+
+    computed: bool
+    starts: int
+    all_converge: bool | None
+    runs: tuple[AttractionRun, ...] = ()
+    expected_rate: float | None = None
+    times_step: float | None = None
+    reason: str = ""
+
+    @property
+    def converged_count(self) -> int:
+        return sum(1 for r in self.runs if r.converged)
+
+    @property
+    def failed_count(self) -> int:
+        """Runs whose integration failed (numerical failures, not evidence either way)."""
+        return sum(1 for r in self.runs if not r.completed)
+
+    def to_dict(self) -> dict[str, Any]:
+        runs = [r.to_dict() for r in self.runs]
+        if not self.computed:
+            return {"computed": False, "reason": self.reason, "starts": self.starts, "all_converge": self.all_converge,
+                    "runs": runs}
+        return {"computed": True, "starts": self.starts, "all_converge": self.all_converge,
+                "expected_rate": self.expected_rate, "runs": runs, "times_step": self.times_step}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Attraction:
+        return cls(computed=d["computed"], starts=d["starts"], all_converge=d["all_converge"],
+                   runs=tuple(AttractionRun.from_dict(r) for r in d["runs"]), expected_rate=_float(d.get("expected_rate")),
+                   times_step=_float(d.get("times_step")), reason=d.get("reason", ""))
+
+
+@dataclass(frozen=True)
+class UniquenessRun:
+    """Newton shooting from ``start``: ``found`` (else ``reason``), the ``state0`` it returned, its
+    ``distance_to_cycle`` |eta0 - eta*|_inf, ``same`` = distance <= UNIQUE_ATOL."""
+
+    start: tuple[float, ...]
+    found: bool
+    reason: str = ""
+    state0: tuple[float, ...] | None = None
+    distance_to_cycle: float | None = None
+    same: bool | None = None
+    iterations: int | None = None
+    warm_periods: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        if not self.found:
+            return {"start": list(self.start), "found": False, "reason": self.reason}
+        assert self.state0 is not None
+        return {"start": list(self.start), "found": True, "state0": list(self.state0),
+                "distance_to_cycle": self.distance_to_cycle, "same": self.same, "iterations": self.iterations,
+                "warm_periods": self.warm_periods}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> UniquenessRun:
+        return cls(start=tuple(d["start"]), found=d["found"], reason=d.get("reason", ""),
+                   state0=tuple(d["state0"]) if "state0" in d else None,
+                   distance_to_cycle=_float(d.get("distance_to_cycle")), same=d.get("same"),
+                   iterations=d.get("iterations"), warm_periods=d.get("warm_periods"))
+
+
+@dataclass(frozen=True)
+class Uniqueness:
+    """Newton shooting from ``starts`` other seeded starts (th:Massera_red: the cycle is unique).
+
+    ``unique``: False when a run found another cycle, None when some run did not converge (and none
+    found another) or nothing was computed, True otherwise.
+    """
+
+    computed: bool
+    starts: int
+    unique: bool | None
+    runs: tuple[UniquenessRun, ...] = ()
+    reason: str = ""
+
+    @property
+    def same_count(self) -> int:
+        return sum(1 for r in self.runs if r.same)
+
+    def to_dict(self) -> dict[str, Any]:
+        runs = [r.to_dict() for r in self.runs]
+        if not self.computed:
+            return {"computed": False, "reason": self.reason, "starts": self.starts, "unique": self.unique, "runs": runs}
+        return {"computed": True, "starts": self.starts, "unique": self.unique, "runs": runs}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Uniqueness:
+        return cls(computed=d["computed"], starts=d["starts"], unique=d["unique"],
+                   runs=tuple(UniquenessRun.from_dict(r) for r in d["runs"]), reason=d.get("reason", ""))
+
+
+@dataclass(frozen=True)
+class HorizonRun:
+    """HORIZON_PERIODS periods of eq:reduced from ``start`` (``start_is`` says which state that is).
+
+    ``completed`` False: the integration failed (``reason``). Completed: ``max_abs_z_per_period``
+    shape (periods,), its ``slope_per_period`` after the transient, ``window_ratio`` last/first
+    window, ``trend`` "growing" or "bounded", ``final_max_abs_v`` |v(end)|_inf.
+    """
+
+    periods: int
+    start: tuple[float, ...]
+    start_is: str
+    completed: bool
+    trend: str
+    reason: str = ""
+    max_abs_z_per_period: tuple[float, ...] = ()
+    slope_per_period: float | None = None
+    window_ratio: float | None = None
+    final_max_abs_v: float | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"periods": self.periods, "start": list(self.start), "start_is": self.start_is}
+        if not self.completed:
+            out.update(completed=False, reason=self.reason, trend=self.trend)
+            return out
+        out.update(completed=True, max_abs_z_per_period=list(self.max_abs_z_per_period),
+                   slope_per_period=self.slope_per_period, window_ratio=self.window_ratio, trend=self.trend,
+                   final_max_abs_v=self.final_max_abs_v)
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> HorizonRun:
+        return cls(periods=d["periods"], start=tuple(d["start"]), start_is=d["start_is"], completed=d["completed"],
+                   trend=d["trend"], reason=d.get("reason", ""),
+                   max_abs_z_per_period=tuple(_float(x) for x in d.get("max_abs_z_per_period", ())),
+                   slope_per_period=_float(d.get("slope_per_period")), window_ratio=_float(d.get("window_ratio")),
+                   final_max_abs_v=_float(d.get("final_max_abs_v")))
+
+
+#: the value of ``confirmed`` / ``observed``: True, False (the computed dynamics contradict), None (undetermined)
+Confirmation = bool | None
+
+
+@dataclass(frozen=True)
+class TheoremPrediction:
+    """One result of the paper for this model: whether it applies, what it predicts, and whether the
+    computed dynamics confirm it.
+
+    ``applies`` "yes", "no" or "undetermined"; ``needs`` its hypotheses, ``missing`` those that do not
+    hold, ``statuses`` the status of each need; ``a6`` (stiff-body results: which (A6) holds) and
+    ``note``, or None. ``observed``: whether the conclusion holds numerically (True, False when the
+    computed dynamics contradict it, None when undetermined, e.g. a numerical failure), with
+    ``observed_evidence``. ``confirmed`` = ``observed`` when the result applies, else None;
+    ``evidence`` says why.
+    """
+
+    id: str
+    applies: str
+    needs: tuple[str, ...]
+    missing: tuple[str, ...]
+    statuses: dict[str, str]
+    predicts: str
+    observed: Confirmation
+    observed_evidence: str
+    confirmed: Confirmation
+    evidence: str
+    a6: dict[str, str] | None = None
+    note: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"id": self.id, "applies": self.applies, "needs": list(self.needs),
+                               "missing": list(self.missing), "statuses": dict(self.statuses), "predicts": self.predicts}
+        if self.a6 is not None:
+            out["a6"] = dict(self.a6)
+        if self.note is not None:
+            out["note"] = self.note
+        out.update(observed=self.observed, observed_evidence=self.observed_evidence, confirmed=self.confirmed,
+                   evidence=self.evidence)
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> TheoremPrediction:
+        return cls(id=d["id"], applies=d["applies"], needs=tuple(d["needs"]), missing=tuple(d["missing"]),
+                   statuses=dict(d["statuses"]), predicts=d["predicts"], observed=d["observed"],
+                   observed_evidence=d["observed_evidence"], confirmed=d["confirmed"], evidence=d["evidence"],
+                   a6=d.get("a6"), note=d.get("note"))
+
+
 @dataclass(frozen=True)
 class Prediction:
     """The hypotheses, the applicable results with their confirmation, and the computed limit behaviour.
 
-    ``theorems``: one dict per result of the paper (id, applies, needs, missing, predicts, confirmed,
-    evidence, observed, observed_evidence); ``cycle``: cycle_summary's dict; ``attraction``,
-    ``uniqueness``, ``growth`` (the horizon run): the computations of the module docstring;
-    ``tolerances``: every threshold used, with why.
+    ``theorems``: one :class:`TheoremPrediction` per result of the paper; ``cycle``: the
+    :class:`~proofs_check.dynamics.gait.CycleSummary`; ``attraction``, ``uniqueness``, ``growth``
+    (the horizon run): the computations of the module docstring; ``tolerances``: every threshold
+    used, with why.
     """
 
     model: str
     seed: int
     hypotheses: HypothesesReport
-    theorems: tuple[dict[str, Any], ...]
-    cycle: dict[str, Any]
-    attraction: dict[str, Any]
-    uniqueness: dict[str, Any]
-    growth: dict[str, Any]
-    tolerances: dict[str, Any]
+    theorems: tuple[TheoremPrediction, ...]
+    cycle: CycleSummary
+    attraction: Attraction
+    uniqueness: Uniqueness
+    growth: HorizonRun
+    tolerances: dict[str, str]
+
+    def theorem(self, tid: str) -> TheoremPrediction:
+        """The prediction of result ``tid``; KeyError when the paper has no such result."""
+        for t in self.theorems:
+            if t.id == tid:
+                return t
+        raise KeyError(tid)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON data (numbers, strings, booleans, null, lists, dicts only; non-finite floats as the
         strings "NaN", "Infinity", "-Infinity", by :func:`proofs_check.results.to_json_value`)."""
         return to_json_value({
             "model": self.model, "seed": self.seed, "hypotheses": self.hypotheses.to_dict(),
-            "theorems": list(self.theorems), "cycle": self.cycle, "attraction": self.attraction,
-            "uniqueness": self.uniqueness, "growth": self.growth, "tolerances": self.tolerances,
+            "theorems": [t.to_dict() for t in self.theorems], "cycle": self.cycle.to_dict(),
+            "attraction": self.attraction.to_dict(), "uniqueness": self.uniqueness.to_dict(),
+            "growth": self.growth.to_dict(), "tolerances": self.tolerances,
         })
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Prediction:
+        """The prediction written by :meth:`to_dict` (model.json's ``prediction``)."""
+        return cls(model=d["model"], seed=d["seed"], hypotheses=HypothesesReport.from_dict(d["hypotheses"]),
+                   theorems=tuple(TheoremPrediction.from_dict(t) for t in d["theorems"]),
+                   cycle=CycleSummary.from_dict(d["cycle"]), attraction=Attraction.from_dict(d["attraction"]),
+                   uniqueness=Uniqueness.from_dict(d["uniqueness"]), growth=HorizonRun.from_dict(d["growth"]),
+                   tolerances=dict(d["tolerances"]))
 
 
 # ---------------------------------------------------------------------------------------------------
 # the computations
-
-
-def _cycle_state(cycle: dict[str, Any]) -> np.ndarray:
-    return np.array(cycle["state0"]["z"] + cycle["state0"]["v"], dtype=float)
 
 
 def _random_starts(rng: np.random.Generator, centre: np.ndarray, count: int) -> list[np.ndarray]:
@@ -125,15 +384,14 @@ def _random_starts(rng: np.random.Generator, centre: np.ndarray, count: int) -> 
     return [centre + s * rng.uniform(-1.0, 1.0, centre.shape) for _ in range(count)]
 
 
-def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None,
-                starts: list[np.ndarray]) -> dict[str, Any]:
+def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, starts: list[np.ndarray]) -> Attraction:
     """Forward solutions of eq:reduced from ``starts``: distances to eta* at t = jT and the fitted rate.
 
     Paper: th:Massera_red (every solution converges to the cycle), th:attractor_viscous (exponentially).
     """
     expected = -math.log(rho) / model.T if rho is not None and 0.0 < rho < 1.0 else None
-    runs, all_ok = [], True
-    for k, y0 in enumerate(starts):
+    runs = []
+    for y0 in starts:
         d0 = float(np.max(np.abs(y0 - eta_star)))
         if rho is not None and 0.0 < rho < 1.0:
             periods = math.ceil(math.log(ATTRACTION_TARGET / d0) / math.log(rho))
@@ -141,56 +399,57 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None,
         else:
             periods = MAX_ATTRACTION_PERIODS
         times = model.T * np.arange(periods + 1)
-        run: dict[str, Any] = {"start": y0.tolist(), "periods": periods, "initial_distance": d0}
+        head = {"start": tuple(y0.tolist()), "periods": periods, "initial_distance": d0}
         try:
             tr = simulate(model, y0, (0.0, float(times[-1])), coords="reduced", t_eval=times)
         except IntegrationError as exc:
-            run.update(completed=False, converged=False, reason=exc.one_line())
-            runs.append(run)
-            all_ok = False
+            runs.append(AttractionRun(**head, completed=False, converged=False, reason=exc.one_line()))
             continue
         dist = np.max(np.abs(tr.y - eta_star[:, None]), axis=0)
         try:
             rate = fitted_rate(times, dist, floor=RATE_FLOOR)
         except IntegrationError:
             rate = None
-        converged = bool(dist[-1] <= CONVERGED_ATOL)
-        run.update(completed=True, converged=converged, final_distance=float(dist[-1]),
-                   distances=dist.tolist(), fitted_rate=rate,
-                   rate_agrees=(None if rate is None or expected is None
-                                else bool(abs(rate - expected) <= RATE_RTOL * expected)))
-        all_ok = all_ok and converged
-        runs.append(run)
-    return {"computed": True, "starts": len(starts), "all_converge": all_ok, "expected_rate": expected,
-            "runs": runs, "times_step": model.T}
+        runs.append(AttractionRun(**head, completed=True, converged=bool(dist[-1] <= CONVERGED_ATOL),
+                                  final_distance=float(dist[-1]), distances=tuple(dist.tolist()), fitted_rate=rate,
+                                  rate_agrees=(None if rate is None or expected is None
+                                               else bool(abs(rate - expected) <= RATE_RTOL * expected))))
+    # a run that failed to integrate neither confirms nor contradicts attraction
+    if any(r.completed and not r.converged for r in runs):
+        all_ok: bool | None = False
+    elif any(not r.completed for r in runs):
+        all_ok = None
+    else:
+        all_ok = True
+    return Attraction(computed=True, starts=len(starts), all_converge=all_ok, runs=tuple(runs), expected_rate=expected,
+                      times_step=model.T)
 
 
-def _uniqueness(model: CrawlerModel, eta_star: np.ndarray, starts: list[np.ndarray], tol: float) -> dict[str, Any]:
+def _uniqueness(model: CrawlerModel, eta_star: np.ndarray, starts: list[np.ndarray], tol: float) -> Uniqueness:
     """Newton shooting from ``starts``: each must return eta* within UNIQUE_ATOL.
 
     Paper: th:Massera_red (uniqueness of the periodic solution follows from the attraction).
     """
-    runs, unique = [], True
+    runs = []
+    unique: bool | None = True
     for y0 in starts:
-        run: dict[str, Any] = {"start": y0.tolist()}
+        start = tuple(y0.tolist())
         try:
             orbit = newton_shooting(model, initial=y0, tol=tol)
         except IntegrationError as exc:
-            run.update(found=False, reason=exc.one_line())
+            runs.append(UniquenessRun(start, found=False, reason=exc.one_line()))
             unique = None if unique is not False else False
-            runs.append(run)
             continue
         diff = float(np.max(np.abs(orbit.state0 - eta_star)))
         same = diff <= UNIQUE_ATOL
-        run.update(found=True, state0=orbit.state0.tolist(), distance_to_cycle=diff, same=same,
-                   iterations=orbit.iterations, warm_periods=orbit.warm_periods)
+        runs.append(UniquenessRun(start, found=True, state0=tuple(orbit.state0.tolist()), distance_to_cycle=diff,
+                                  same=same, iterations=orbit.iterations, warm_periods=orbit.warm_periods))
         if not same:
             unique = False
-        runs.append(run)
-    return {"computed": True, "starts": len(starts), "unique": unique, "runs": runs}
+    return Uniqueness(computed=True, starts=len(starts), unique=unique, runs=tuple(runs))
 
 
-def _horizon(model: CrawlerModel) -> dict[str, Any]:
+def _horizon(model: CrawlerModel) -> HorizonRun:
     """HORIZON_PERIODS periods of eq:reduced from the model's initial state: max |z| per period, trend.
 
     Paper: th:glob_existence (forward existence), ex:resonance (unbounded shape).
@@ -198,13 +457,12 @@ def _horizon(model: CrawlerModel) -> dict[str, Any]:
     y0 = model.initial_reduced() if model.initial is not None else np.zeros(2 * model.n - 1)
     samples = HORIZON_PERIODS * GROWTH_SAMPLES + 1
     ts = np.linspace(0.0, HORIZON_PERIODS * model.T, samples)
-    out: dict[str, Any] = {"periods": HORIZON_PERIODS, "start": y0.tolist(),
-                           "start_is": "model initial state" if model.initial is not None else "rest state (zero)"}
+    head = {"periods": HORIZON_PERIODS, "start": tuple(y0.tolist()),
+            "start_is": "model initial state" if model.initial is not None else "rest state (zero)"}
     try:
         tr = simulate(model, y0, (0.0, float(ts[-1])), coords="reduced", t_eval=ts)
     except IntegrationError as exc:
-        out.update(completed=False, reason=exc.one_line(), trend="blow-up or integration failure")
-        return out
+        return HorizonRun(**head, completed=False, reason=exc.one_line(), trend="blow-up or integration failure")
     zmax = np.max(np.abs(tr.z), axis=0)
     per = [float(np.max(zmax[j * GROWTH_SAMPLES:(j + 1) * GROWTH_SAMPLES + 1])) for j in range(HORIZON_PERIODS)]
     per_arr = np.array(per)
@@ -214,37 +472,41 @@ def _horizon(model: CrawlerModel) -> dict[str, Any]:
     first = float(np.max(per_arr[GROWTH_WINDOW:2 * GROWTH_WINDOW]))
     last = float(np.max(per_arr[-GROWTH_WINDOW:]))
     ratio = last / first if first > 0 else (math.inf if last > 0 else 1.0)
-    out.update(completed=True, max_abs_z_per_period=per, slope_per_period=slope, window_ratio=ratio,
-               trend="growing" if ratio > GROWTH_FACTOR else "bounded",
-               final_max_abs_v=float(np.max(np.abs(tr.v[:, -1]))))
-    return out
+    return HorizonRun(**head, completed=True, max_abs_z_per_period=tuple(per), slope_per_period=slope,
+                      window_ratio=ratio, trend="growing" if ratio > GROWTH_FACTOR else "bounded",
+                      final_max_abs_v=float(np.max(np.abs(tr.v[:, -1]))))
 
 
 # ---------------------------------------------------------------------------------------------------
-# which predictions are confirmed
+# which predictions are confirmed: False only when the computed dynamics contradict the prediction;
+# a numerical failure (an integration that fails, a cycle search that does not converge) is None
 
 
-def _attractor_observed(cycle: dict, attraction: dict, uniqueness: dict) -> tuple[bool | None, str]:
-    """(observed, evidence) for "a unique globally attracting cycle of eq:reduced"."""
-    if not cycle.get("found"):
-        return False, f"no periodic solution found: {cycle.get('reason', '')}"
-    rho = cycle.get("spectral_radius")
-    parts = [f"cycle found ({cycle.get('method')}), spectral radius rho = {rho:.6g}" if rho is not None
+def _no_cycle(cycle: CycleSummary) -> str:
+    return ("undetermined: no periodic solution found, the cycle search failed for a numerical reason: "
+            f"{cycle.reason}")
+
+
+def _attractor_observed(cycle: CycleSummary, attraction: Attraction, uniqueness: Uniqueness) -> tuple[Confirmation, str]:
+    """(observed, evidence) for "a unique globally attracting cycle of eq:reduced", the cycle found."""
+    rho = cycle.spectral_radius
+    parts = [f"cycle found ({cycle.method}), spectral radius rho = {rho:.6g}" if rho is not None
              else "cycle found, spectral radius not computed"]
-    ok: bool | None = True
+    ok: Confirmation = True
     if rho is None:
         ok = None
     elif not rho < 1.0:
         ok = False
         parts.append("rho >= 1: the cycle is not asymptotically stable")
-    n_conv = sum(1 for r in attraction["runs"] if r.get("converged"))
-    parts.append(f"{n_conv}/{attraction['starts']} forward solutions converge to it "
+    parts.append(f"{attraction.converged_count}/{attraction.starts} forward solutions converge to it "
                  f"(|eta(jT) - eta*| <= {CONVERGED_ATOL:g})")
-    if not attraction["all_converge"]:
+    if attraction.all_converge is False:
         ok = False
-    u = uniqueness["unique"]
-    n_same = sum(1 for r in uniqueness["runs"] if r.get("same"))
-    parts.append(f"{n_same}/{uniqueness['starts']} shooting starts return it (within {UNIQUE_ATOL:g})")
+    elif attraction.all_converge is None and ok is True:
+        ok = None
+        parts.append(f"{attraction.failed_count} forward integrations failed, so attraction is not decided")
+    u = uniqueness.unique
+    parts.append(f"{uniqueness.same_count}/{uniqueness.starts} shooting starts return it (within {UNIQUE_ATOL:g})")
     if u is False:
         ok = False
     elif u is None and ok is True:
@@ -253,57 +515,68 @@ def _attractor_observed(cycle: dict, attraction: dict, uniqueness: dict) -> tupl
     return ok, "; ".join(parts)
 
 
-def _observe(tid: str, cycle: dict, attraction: dict, uniqueness: dict, horizon: dict) -> tuple[bool | None, str]:
+def _observe(tid: str, cycle: CycleSummary, attraction: Attraction, uniqueness: Uniqueness,
+             horizon: HorizonRun) -> tuple[Confirmation, str]:
     """Whether the conclusion of result ``tid`` holds for the computed dynamics: (True/False/None, evidence)."""
     if tid == "th:glob_existence":
-        if horizon["completed"]:
-            return True, f"the forward solution from the {horizon['start_is']} exists on [0, {horizon['periods']} T]"
-        return False, f"the forward integration failed: {horizon['reason']}"
+        if horizon.completed:
+            return True, f"the forward solution from the {horizon.start_is} exists on [0, {horizon.periods} T]"
+        return None, f"undetermined: the forward integration failed for a numerical reason: {horizon.reason}"
     if tid in _UNCONDITIONAL_ATTRACTOR:
+        if not cycle.found:
+            if horizon.completed and horizon.trend == "growing":
+                # computed dynamics, not a numerical failure: the shape keeps growing (cf. ex:resonance)
+                return False, (f"no periodic solution found and the horizon run grows (max |z| over the last "
+                               f"window / the first: {horizon.window_ratio:.6g}): {cycle.reason}")
+            return None, _no_cycle(cycle)
         return _attractor_observed(cycle, attraction, uniqueness)
     if tid in _CONDITIONAL_ATTRACTOR:
-        if not cycle.get("found"):
-            if horizon.get("trend") == "growing" or not horizon["completed"]:
+        if not cycle.found:
+            if horizon.trend == "growing" or not horizon.completed:
                 return None, ("the premise (one bounded solution) is not exhibited: no cycle found and the "
-                              f"horizon run is {horizon.get('trend')}; the theorem then predicts nothing")
-            return False, f"the horizon run stays bounded but no periodic solution was found: {cycle.get('reason', '')}"
+                              f"horizon run is {horizon.trend}; the theorem then predicts nothing")
+            return None, "the horizon run stays bounded, but " + _no_cycle(cycle)
         return _attractor_observed(cycle, attraction, uniqueness)
     if tid in _CONTRACTION or tid == "lemma:stiff_dissip":
-        if not cycle.get("found"):
+        if not cycle.found:
             return None, "no bounded reference solution was found, so convergence of solutions to each other is not tested"
-        n_conv = sum(1 for r in attraction["runs"] if r.get("converged"))
-        ok = attraction["all_converge"]
         what = ("so they converge to each other" if tid in _CONTRACTION
                 else "so they enter every neighbourhood of the cycle, a compact absorbing set")
-        return ok, f"{n_conv}/{attraction['starts']} forward solutions converge to the cycle, {what}"
+        evidence = f"{attraction.converged_count}/{attraction.starts} forward solutions converge to the cycle, {what}"
+        if attraction.all_converge is None:
+            evidence += f"; {attraction.failed_count} forward integrations failed, so this is undetermined"
+        return attraction.all_converge, evidence
     if tid == "prop:incomp":
-        if not cycle.get("found"):
+        if not cycle.found or cycle.geometric_phase is None:
             return None, "no cycle found, so no geometric phase"
-        g = float(cycle["geometric_phase"])
-        scale = max(1.0, float(np.max(np.abs(_cycle_state(cycle)))))
+        assert cycle.state0 is not None
+        g = float(cycle.geometric_phase)
+        scale = max(1.0, float(np.max(np.abs(cycle.state0.array()))))
         ok = abs(g) <= GEOMETRIC_PHASE_ATOL * scale
         return ok, f"geometric phase g* = {g:.6g}, threshold {GEOMETRIC_PHASE_ATOL:g} * {scale:.6g}"
     return None, f"no numerical test of {tid}'s conclusion is implemented"
 
 
-def _theorem_entries(applicable: list[dict], cycle: dict, attraction: dict, uniqueness: dict,
-                     horizon: dict) -> tuple[dict[str, Any], ...]:
+def _theorem_entries(applicable: list[dict[str, Any]], cycle: CycleSummary, attraction: Attraction,
+                     uniqueness: Uniqueness, horizon: HorizonRun) -> tuple[TheoremPrediction, ...]:
     out = []
     for entry in applicable:
         tid = entry["id"]
         observed, evidence = _observe(tid, cycle, attraction, uniqueness, horizon)
-        e = dict(entry)
+        predicts = entry["predicts"]
         if tid in _CONDITIONAL_ATTRACTOR + _UNCONDITIONAL_ATTRACTOR:
-            e["predicts"] = ATTRACTOR_PREDICTION + f" ({entry['predicts']})"
-        e["observed"], e["observed_evidence"] = observed, evidence
+            predicts = ATTRACTOR_PREDICTION + f" ({entry['predicts']})"
         if entry["applies"] == "yes":
-            e["confirmed"], e["evidence"] = observed, evidence
+            confirmed, why = observed, evidence
         else:
             missing = ", ".join(entry["missing"])
-            e["confirmed"] = None
-            e["evidence"] = (f"not applicable ({entry['applies']}: {missing}); the conclusion observed "
-                             f"numerically: {observed} ({evidence})")
-        out.append(e)
+            confirmed = None
+            why = (f"not applicable ({entry['applies']}: {missing}); the conclusion observed "
+                   f"numerically: {observed} ({evidence})")
+        out.append(TheoremPrediction(id=tid, applies=entry["applies"], needs=tuple(entry["needs"]),
+                                     missing=tuple(entry["missing"]), statuses=dict(entry["statuses"]),
+                                     predicts=predicts, observed=observed, observed_evidence=evidence,
+                                     confirmed=confirmed, evidence=why, a6=entry.get("a6"), note=entry.get("note")))
     return tuple(out)
 
 
@@ -335,15 +608,15 @@ def predict_and_confirm(model: CrawlerModel, *, tol: float = DEFAULT_TOL, seed: 
     cycle = cycle_summary(model, tol=tol)
     rng = np.random.default_rng(seed)
     horizon = _horizon(model)
-    if cycle.get("found"):
-        eta_star = _cycle_state(cycle)
-        rho = cycle.get("spectral_radius")
-        attraction = _attraction(model, eta_star, rho, _random_starts(rng, eta_star, ATTRACTION_STARTS))
+    if cycle.found:
+        assert cycle.state0 is not None
+        eta_star = cycle.state0.array()
+        attraction = _attraction(model, eta_star, cycle.spectral_radius, _random_starts(rng, eta_star, ATTRACTION_STARTS))
         uniqueness = _uniqueness(model, eta_star, _random_starts(rng, eta_star, UNIQUENESS_STARTS), tol)
     else:
         why = "no cycle found, nothing to converge to"
-        attraction = {"computed": False, "reason": why, "starts": 0, "all_converge": None, "runs": []}
-        uniqueness = {"computed": False, "reason": why, "starts": 0, "unique": None, "runs": []}
+        attraction = Attraction(computed=False, starts=0, all_converge=None, reason=why)
+        uniqueness = Uniqueness(computed=False, starts=0, unique=None, reason=why)
     theorems = _theorem_entries(applicable, cycle, attraction, uniqueness, horizon)
     return Prediction(model=model.name, seed=seed, hypotheses=report, theorems=theorems, cycle=cycle,
                       attraction=attraction, uniqueness=uniqueness, growth=horizon, tolerances=_tolerances(tol))

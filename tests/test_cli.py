@@ -129,3 +129,11 @@ def test_oversized_simulation_is_refused(capsys):
 def test_unknown_demo_suggests_a_name(capsys):
     code, _, err = run(["demo", "resonanse"], capsys)
     assert code == cli.ExitCode.USAGE and "resonance" in err and err.count("\n") == 1
+
+
+def test_cycle_text_and_json_agree(capsys):
+    code, out, _ = run(["cycle", "paper:ex-linear"], capsys)
+    assert code == cli.ExitCode.OK and out.startswith("limit cycle (linear")
+    code, out_json, _ = run(["cycle", "paper:ex-linear", "--json"], capsys)
+    cycle = json.loads(out_json)["cycle"]
+    assert cycle["found"] is True and f"{cycle['spectral_radius']:.12g}" in out

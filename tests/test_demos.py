@@ -100,3 +100,37 @@ def test_render_explore_has_a_row_per_law():
     res = ExploreResult(1, 0, 2.0, 3.0, (out,), 0, (), "no candidate: test", "theory: test")
     text = render_explore(res)
     assert "0.1 v" in text and "bounded" in text and "no candidate: test" in text
+
+
+def test_computations_live_in_proofs_check():
+    # verify.demos only draws: each demo's computation is the proofs_check.demos function
+    from proofs_check import demos as computed
+
+    assert [DEMOS[n].compute for n in DEMOS] == [computed.resonance, computed.competent, computed.incompetent,
+                                                 computed.contraction]
+
+
+def test_contraction_computation_is_eq_defE():
+    import numpy as np
+
+    from proofs_check import demos as computed
+    from proofs_check.dynamics.lyapunov import contraction_energy
+
+    r = computed.contraction(periods=3, samples_per_period=10)
+    assert r.t.shape == r.E.shape == r.kinetic.shape == (31,)
+    # E = kinetic + elastic part, both >= 0; non-increasing (eq:dotEb) and the identity E + D = E(0)
+    assert np.all(r.kinetic <= r.E * (1 + 1e-12))
+    assert r.max_relative_increase <= 1e-8 and r.energy_identity_residual < 1e-8
+    assert r.values()["E0"] == r.E0 and r.E0 > 0
+    # E of two equal trajectories is 0: the formula is lyapunov.contraction_energy's
+    y = np.vstack([np.sin(r.t)] * 5)
+    np.testing.assert_allclose(contraction_energy(computed.cubic_chain(3), y, y), 0.0, rtol=0, atol=0)
+
+
+def test_incompetent_computation_is_typed():
+    from proofs_check import demos as computed
+
+    r = computed.incompetent(periods=2)
+    assert r.viscous_model and r.directional_model and len(r.runs) == 2
+    assert abs(r.geometric_phase_viscous) < 1e-8 < r.geometric_phase_directional
+    assert r.values()["travel"] == list(r.travel)

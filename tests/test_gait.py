@@ -9,7 +9,7 @@ import pytest
 from scipy.integrate import quad
 
 from proofs_check.dynamics.floquet import floquet
-from proofs_check.dynamics.gait import (barycentre_offset, convergence, cycle_initial_full, cycle_summary,
+from proofs_check.dynamics.gait import (CycleSummary, barycentre_offset, convergence, cycle_initial_full, cycle_summary,
                                ex_linear_figure_data, ex_resonance_figure_data, fitted_rate, gait)
 from proofs_check.examples import constant_viscous, cubic_chain, ex_linear_printed
 from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear, ex_resonance
@@ -81,26 +81,31 @@ def test_cycle_initial_full_reconstructs_shape():
 
 def test_cycle_summary_is_json_ready():
     s = cycle_summary(ex_linear())
-    text = json.dumps(s)
-    assert s["found"] and s["liouville"]["ok"] and s["spectral_radius"] < 1
+    d = s.to_dict()
+    text = json.dumps(d)
+    assert s.found and s.liouville["ok"] and s.spectral_radius < 1
     for key in ("state0", "residual", "iterations", "floquet_multipliers", "geometric_phase", "mean_velocity",
                 "period"):
-        assert key in s, key
-    assert json.loads(text)["mean_velocity"] == pytest.approx(s["mean_velocity"])
+        assert key in d, key
+    assert json.loads(text)["mean_velocity"] == pytest.approx(s.mean_velocity)
+    assert CycleSummary.from_dict(json.loads(text)).to_dict() == d
+    np.testing.assert_allclose(s.state0.array(), find_cycle(ex_linear()).state0, rtol=0, atol=1e-12)
 
 
 def test_cycle_summary_reports_failure():
     s = cycle_summary(ex_resonance())
-    assert not s["found"] and "ex-resonance" in s["reason"]
-    json.dumps(s)
+    assert not s.found and "ex-resonance" in s.reason
+    assert list(s.to_dict()) == ["model", "n", "period", "found", "reason"]
+    json.dumps(s.to_dict())
 
 
 def test_cycle_summary_long_chain_uses_estimate():
     s = cycle_summary(cubic_chain(100, k=10))
-    assert s["found"] and s["method"] == "harmonic"
-    assert s["multipliers_complete"] is False and "not all computed" in s["floquet_note"]
-    assert 0.9 < s["spectral_radius"] < 1
-    json.dumps(s)
+    assert s.found and s.method == "harmonic"
+    assert s.multipliers_complete is False and "not all computed" in s.floquet_note
+    assert 0.9 < s.spectral_radius < 1
+    assert s.relative_periodicity is None and "relative_periodicity" not in s.to_dict()
+    json.dumps(s.to_dict())
 
 
 def test_figure_arrays_have_the_right_shapes():

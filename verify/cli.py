@@ -63,14 +63,14 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``verify`` (exposed for tests and docs)."""
     common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("--seed", type=int, default=DEFAULT_SEED, help=f"seed of every random draw (default {DEFAULT_SEED})")
+    common.add_argument("--seed", type=_seed, default=DEFAULT_SEED, help=f"seed of every random draw (default {DEFAULT_SEED})")
     common.add_argument("--thorough", action="store_true", help="larger budgets for property checks")
     common.add_argument("--quiet", action="store_true", help="no progress display on stderr")
 
     parser = _Parser(prog="verify", description="Verify, by running code, the claims of Gidoni & Margheri's "
                      "Massera-type theorem for a second-order crawler model.", epilog=EPILOG,
                      formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common])
-    parser.add_argument("--out", type=Path, default=Path("reports"), help="report directory (default: reports)")
+    parser.add_argument("--out", type=_dir_arg, default=Path("reports"), help="report directory (default: reports)")
     parser.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
     pdf = parser.add_mutually_exclusive_group()
     pdf.add_argument("--pdf", action="store_true", help="require reports/report.pdf (an error without pdflatex); "
@@ -97,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("model", parents=[common], help="check a model: data, hypotheses (A1)-(A6), theorems, limit cycle")
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--report", type=Path, metavar="DIR", help="write REPORT.md, report.tex (and .pdf), model.json, figures")
+    p.add_argument("--report", type=_dir_arg, metavar="DIR", help="write REPORT.md, report.tex (and .pdf), model.json, figures")
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the cycle's fixed point (default 1e-10)")
     p.add_argument("--data-only", action="store_true", help="only load, validate and describe (no dynamics)")
 
@@ -112,7 +112,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("demo", parents=[common], help="teaching demos that walk through the paper's results")
     p.add_argument("name", nargs="?", help="resonance, competent, incompetent or contraction (none: list them)")
-    p.add_argument("--out", type=Path, default=Path("reports") / "demos", help="figure directory (default reports/demos)")
+    p.add_argument("--out", type=_dir_arg, default=Path("reports") / "demos", help="figure directory (default reports/demos)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
     p = sub.add_parser("explore", parents=[common], help="explore the paper's open question")
@@ -141,6 +141,37 @@ def _positive_float(text: str) -> float:
     return val
 
 
+#: largest seed: numpy's legacy generators (and scipy's) take seeds 0 <= s < 2**32
+MAX_SEED = 2**32 - 1
+
+
+def _seed(text: str) -> int:
+    try:
+        val = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number") from None
+    if not 0 <= val <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"'{text}' must be between 0 and {MAX_SEED} (2**32 - 1)")
+    return val
+
+
+def _dir_arg(text: str) -> Path:
+    # Path("") is "." : an empty name (an unset shell variable) must not mean the current directory
+    if not text.strip():
+        raise argparse.ArgumentTypeError("the directory name is empty")
+    return Path(text)
+
+
+def _check_paths(args: argparse.Namespace) -> None:
+    """Refuse, before any work, an output directory that is /, a system directory or a non-directory."""
+    from verify.output import check_output_dir
+
+    if args.command in (None, "demo"):
+        check_output_dir(args.out, "--out")
+    if getattr(args, "report", None) is not None:
+        check_output_dir(args.report, "--report")
+
+
 def _positive_int(text: str) -> int:
     try:
         val = int(text)
@@ -157,6 +188,7 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     cfg = RunConfig(seed=args.seed, thorough=args.thorough)
     try:
+        _check_paths(args)
         if args.command is None:
             return _cmd_all(args, cfg, argv)
         if args.command == "claims":

@@ -9,27 +9,26 @@ Paper: fig:crawler, fig:linear (the same panels for any model), th:Massera_red.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from proofs_check.dynamics.trajectories import FIGURE_MAX_SHAPE_ROWS, FIGURE_PERIODS, model_figure_data
 from proofs_check.model import CrawlerModel
+from proofs_check.prediction import Prediction
 from verify.figures import fig_convergence, fig_crawler, fig_linear, fig_phase
 from verify.report import FigureRef
 
 
-def write_figures(model: CrawlerModel, pred: dict[str, Any], fig_dir: Path, root: Path) -> list[FigureRef]:
+def write_figures(model: CrawlerModel, pred: Prediction, fig_dir: Path, root: Path) -> list[FigureRef]:
     """Crawler, solutions (shape, barycentre), convergence (or growth), phase portrait with the cycle.
-
-    ``pred`` is the prediction's ``to_dict()``.
 
     Paper: fig:crawler, fig:linear (the same panels for this model), th:Massera_red.
     """
     name, T, n = model.name, model.T, model.n
     refs = [fig_crawler(model, fig_dir / "crawler", label="fig:model-crawler", title=f"The crawler {name}",
                         caption=f"n = {n} blocks with their masses, joined by active elastic links.", root=root)]
-    data = model_figure_data(model, pred)
+    # model_figure_data (proofs_check.dynamics, below prediction) reads the prediction as JSON data
+    data = model_figure_data(model, pred.to_dict())
     trajs = [{"t": s.t, "z": s.z[:FIGURE_MAX_SHAPE_ROWS], "xbar": s.barycentre, "xbar_dot": s.barycentre_velocity,
               "label": f"solution {s.index}"} for s in data.solutions]
     if trajs:
@@ -38,19 +37,19 @@ def write_figures(model: CrawlerModel, pred: dict[str, Any], fig_dir: Path, root
                                caption=(f"{len(trajs)} solutions over {FIGURE_PERIODS} periods: shape z(t) (at most "
                                         f"{FIGURE_MAX_SHAPE_ROWS} components), barycentre position and velocity, "
                                         "and the velocity on the last two periods."), root=root))
-    att = pred["attraction"]
-    done = [r for r in att["runs"] if r.get("completed")]
+    att = pred.attraction
+    done = [r for r in att.runs if r.completed]
     if done:
-        L = min(len(r["distances"]) for r in done)
-        refs.append(fig_convergence(T * np.arange(L), {f"start {k}": np.array(r["distances"][:L])
+        L = min(len(r.distances) for r in done)
+        refs.append(fig_convergence(T * np.arange(L), {f"start {k}": np.array(r.distances[:L])
                                                        for k, r in enumerate(done, start=1)},
                                     fig_dir / "convergence", ylabel=r"$|\eta(jT) - \eta^*|_\infty$",
-                                    rate=att.get("expected_rate"), label="fig:model-convergence",
+                                    rate=att.expected_rate, label="fig:model-convergence",
                                     title=f"Convergence to the cycle of {name}",
                                     caption=("Distance of forward solutions of eq:reduced to the cycle at t = jT; "
                                              "dashed: the Floquet rate -log(rho)/T."), root=root))
-    elif pred["growth"].get("completed"):
-        per = np.array(pred["growth"]["max_abs_z_per_period"])
+    elif pred.growth.completed:
+        per = np.array(pred.growth.max_abs_z_per_period)
         refs.append(fig_convergence(T * np.arange(len(per)), {"max |z| over the period": per}, fig_dir / "growth",
                                     ylabel=r"$\max |z|$", label="fig:model-growth", title=f"Growth of the shape of {name}",
                                     caption="No cycle was found: max |z| over each period of the horizon run.", root=root))

@@ -10,6 +10,7 @@ Paper: lemma:reconst, eq:reconstruction, def:relativeperiodic, def:asympt_gait, 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -148,50 +149,164 @@ def barycentre_offset(model: CrawlerModel, y0_a: np.ndarray, y0_b: np.ndarray, p
     return mass @ ta.y[: model.n] - mass @ tb.y[: model.n]
 
 
-def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> dict:
-    """JSON-ready summary of the limit cycle for ``verify cycle`` / ``verify model --json``.
+@dataclass(frozen=True)
+class CycleState:
+    """eta*(0) = (z*(0), v*(0)) of the limit cycle of eq:reduced: shape (n-1,) and velocities (n,)."""
 
-    Keys: found, reason (when not found), state0 {z, v}, residual, error_estimate, iterations, method,
-    floquet_multipliers [[re, im], ...], spectral_radius, rate, geometric_phase, mean_velocity, period,
-    liouville {...}, relative_periodicity {translation_spread, velocity_defect}.
+    z: tuple[float, ...]
+    v: tuple[float, ...]
+
+    def array(self) -> np.ndarray:
+        """eta*(0) as one vector, shape (2n-1,)."""
+        return np.array(self.z + self.v, dtype=float)
+
+    def to_dict(self) -> dict[str, list[float]]:
+        return {"z": list(self.z), "v": list(self.v)}
+
+
+@dataclass(frozen=True)
+class RelativePeriodicity:
+    """max_i |x_i*(T) - x_i*(0) - g*| and |v*(T) - v*(0)|_inf of the reconstructed x*(t) (def:relativeperiodic)."""
+
+    translation_spread: float
+    velocity_defect: float
+
+    def to_dict(self) -> dict[str, float]:
+        return {"translation_spread": self.translation_spread, "velocity_defect": self.velocity_defect}
+
+
+@dataclass(frozen=True)
+class CycleSummary:
+    """The limit cycle of eq:reduced, its Floquet multipliers and its gait, for ``verify cycle`` and
+    ``verify model``.
+
+    ``found`` False: ``reason`` says why (the one line of the solver's IntegrationError) and every
+    field after ``reason`` is None. Found: ``method`` ("linear", "shooting", "harmonic"), ``state0``
+    eta*(0), ``residual`` |phi_T(eta0) - eta0|_inf, ``error_estimate`` (the Newton correction),
+    ``iterations``, ``warm_periods``, ``solver`` (the solver's scalar details, or None). Floquet:
+    ``floquet_multipliers`` (None when the variational equations failed; then ``floquet_note`` says
+    why and ``rate``/``multipliers_complete`` are None), ``spectral_radius``, ``rate`` = -log(rho)/T,
+    ``multipliers_complete`` (False for a harmonic-balance estimate of long chains), ``liouville``
+    (the Liouville-formula check as data, or None). Gait: ``geometric_phase`` g*, ``mean_velocity``
+    g*/T, ``relative_periodicity`` (None when g* is read off the harmonic balance's drift).
+
+    :meth:`to_dict` is the JSON of ``verify cycle --json``: the keys present are those of the case.
+
+    Paper: th:Massera_red, th:attractor_viscous, eq:reconstruction, def:relativeperiodic.
+    """
+
+    model: str
+    n: int
+    period: float
+    found: bool
+    reason: str = ""
+    method: str | None = None
+    state0: CycleState | None = None
+    residual: float | None = None
+    error_estimate: float | None = None
+    iterations: int | None = None
+    warm_periods: int | None = None
+    solver: dict[str, Any] | None = None
+    floquet_multipliers: tuple[complex, ...] | None = None
+    spectral_radius: float | None = None
+    rate: float | None = None
+    multipliers_complete: bool | None = None
+    floquet_note: str = ""
+    liouville: dict[str, Any] | None = None
+    geometric_phase: float | None = None
+    mean_velocity: float | None = None
+    relative_periodicity: RelativePeriodicity | None = None
+
+    @property
+    def floquet_computed(self) -> bool:
+        """Whether the Floquet multipliers were computed (the variational equations integrated)."""
+        return self.floquet_multipliers is not None
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict, keys in the order ``verify cycle --json`` has always written them."""
+        out: dict[str, Any] = {"model": self.model, "n": self.n, "period": self.period}
+        if not self.found:
+            out.update(found=False, reason=self.reason)
+            return out
+        assert self.state0 is not None
+        out.update(found=True, reason=self.reason, method=self.method, state0=self.state0.to_dict(),
+                   residual=self.residual, error_estimate=self.error_estimate, iterations=self.iterations,
+                   warm_periods=self.warm_periods)
+        if self.solver is not None:
+            out["solver"] = dict(self.solver)
+        if self.floquet_multipliers is not None:
+            out.update(floquet_multipliers=[[float(z.real), float(z.imag)] for z in self.floquet_multipliers],
+                       spectral_radius=self.spectral_radius, rate=self.rate,
+                       multipliers_complete=self.multipliers_complete, floquet_note=self.floquet_note,
+                       liouville=self.liouville)
+        else:
+            out.update(floquet_multipliers=None, spectral_radius=None, floquet_note=self.floquet_note, liouville=None)
+        out.update(geometric_phase=self.geometric_phase, mean_velocity=self.mean_velocity)
+        if self.relative_periodicity is not None:
+            out["relative_periodicity"] = self.relative_periodicity.to_dict()
+        return out
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> CycleSummary:
+        """The summary written by :meth:`to_dict` (also after a JSON round trip)."""
+        base = {"model": data["model"], "n": data["n"], "period": data["period"], "found": data["found"],
+                "reason": data.get("reason", "")}
+        if not data["found"]:
+            return cls(**base)
+        mult = data.get("floquet_multipliers")
+        rp = data.get("relative_periodicity")
+        return cls(**base, method=data["method"], state0=CycleState(tuple(data["state0"]["z"]), tuple(data["state0"]["v"])),
+                   residual=data["residual"], error_estimate=data["error_estimate"], iterations=data["iterations"],
+                   warm_periods=data["warm_periods"], solver=data.get("solver"),
+                   floquet_multipliers=None if mult is None else tuple(complex(re, im) for re, im in mult),
+                   spectral_radius=data.get("spectral_radius"), rate=data.get("rate"),
+                   multipliers_complete=data.get("multipliers_complete"), floquet_note=data.get("floquet_note", ""),
+                   liouville=data.get("liouville"), geometric_phase=data.get("geometric_phase"),
+                   mean_velocity=data.get("mean_velocity"),
+                   relative_periodicity=None if rp is None else RelativePeriodicity(**rp))
+
+
+def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary:
+    """The limit cycle of ``model`` (``find_cycle`` to ``tol``), its Floquet multipliers and its gait.
+
+    A cycle search that fails gives ``found=False`` with the reason; a failure of the variational
+    equations leaves the multipliers None with the reason in ``floquet_note``.
 
     Paper: th:Massera_red, th:attractor_viscous, eq:reconstruction.
     """
-    out: dict = {"model": model.name, "n": model.n, "period": model.T}
+    head = {"model": model.name, "n": model.n, "period": model.T}
     try:
         orbit = find_cycle(model, tol=tol)
     except IntegrationError as exc:
-        out.update(found=False, reason=exc.one_line())
-        return out
+        return CycleSummary(**head, found=False, reason=exc.one_line())
     n = model.n
     residual = orbit.residual
     if residual is None:
         # harmonic balance: its residual is the BVP's; the period map's is one O(n) integration away
         # (it does not bound the error: that is error_estimate, the Newton correction)
         residual = float(np.max(np.abs(period_map(model, orbit.state0) - orbit.state0)))
-    out.update(found=True, reason="", method=orbit.method,
-               state0={"z": orbit.z0(n).tolist(), "v": orbit.v0(n).tolist()},
-               residual=residual, error_estimate=orbit.error_estimate, iterations=orbit.iterations,
-               warm_periods=orbit.warm_periods)
-    if orbit.details:
-        out["solver"] = {k: v for k, v in orbit.details.items() if not isinstance(v, np.ndarray)}
+    found = dict(found=True, reason="", method=orbit.method,
+                 state0=CycleState(tuple(orbit.z0(n).tolist()), tuple(orbit.v0(n).tolist())),
+                 residual=residual, error_estimate=orbit.error_estimate, iterations=orbit.iterations,
+                 warm_periods=orbit.warm_periods,
+                 solver=({k: v for k, v in orbit.details.items() if not isinstance(v, np.ndarray)}
+                         if orbit.details else None))
     try:
         fl = floquet(model, orbit)
-        out.update(floquet_multipliers=[[float(z.real), float(z.imag)] for z in fl.multipliers],
-                   spectral_radius=fl.spectral_radius, rate=fl.rate, multipliers_complete=fl.exact,
-                   floquet_note=fl.note, liouville=fl.liouville.to_dict() if fl.liouville else None)
+        flo = dict(floquet_multipliers=tuple(complex(z) for z in fl.multipliers), spectral_radius=fl.spectral_radius,
+                   rate=fl.rate, multipliers_complete=fl.exact, floquet_note=fl.note,
+                   liouville=fl.liouville.to_dict() if fl.liouville else None)
     except IntegrationError as exc:
-        out.update(floquet_multipliers=None, spectral_radius=None, floquet_note=exc.one_line(), liouville=None)
+        flo = dict(floquet_note=exc.one_line())
     if orbit.method == "harmonic" and n > GAIT_INTEGRATION_MAX_N:
         # x* = c t 1 + p(t) with p periodic, so g* = c T exactly (def:relativeperiodic)
         g = float(orbit.details["velocity_drift"]) * model.T
-        out.update(geometric_phase=g, mean_velocity=g / model.T)
+        gt = dict(geometric_phase=g, mean_velocity=g / model.T)
     else:
         ga = gait(model, orbit)
-        out.update(geometric_phase=ga.geometric_phase, mean_velocity=ga.mean_velocity,
-                   relative_periodicity={"translation_spread": ga.translation_spread,
-                                         "velocity_defect": ga.velocity_defect})
-    return out
+        gt = dict(geometric_phase=ga.geometric_phase, mean_velocity=ga.mean_velocity,
+                  relative_periodicity=RelativePeriodicity(ga.translation_spread, ga.velocity_defect))
+    return CycleSummary(**head, **found, **flo, **gt)
 
 
 # ---------------------------------------------------------------------------------------------------

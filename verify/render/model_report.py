@@ -2,7 +2,8 @@
 
 The data is model.json's dict (:func:`verify.output.model_report_data`): the model's description
 (:func:`proofs_check.description.describe_model`, formulas from ``sympy.latex``), the
-:class:`~proofs_check.prediction.Prediction` as ``to_dict()``, the figures, a metadata block.
+:class:`~proofs_check.prediction.Prediction` as ``to_dict()``, the figures, a metadata block;
+the prediction is read back with ``Prediction.from_dict`` and rendered from its attributes.
 :func:`render_model` walks it once against a :class:`ModelWriter`; :func:`render_model_markdown` and
 :func:`render_model_latex` are that walk with the Markdown and LaTeX writers. Pure: same data, same
 text, numbers in :data:`verify.render.outline.MODEL_REPORT_FLOAT_FORMAT`.
@@ -13,10 +14,14 @@ prop:incomp, fig:crawler.
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Any, Protocol
 
 from proofs_check.description import EXPLICIT_MAX_N
+from proofs_check.dynamics.gait import CycleSummary
+from proofs_check.prediction import HorizonRun, Prediction
+from proofs_check.results import to_json_value
 
 from verify.render import outline
 from verify.render.latex import ModelLatexWriter
@@ -60,7 +65,9 @@ def _num(x: Any) -> str:
     if isinstance(x, int):
         return str(x)
     if isinstance(x, float):
-        return outline.MODEL_REPORT_FLOAT_FORMAT.format(x)
+        # non-finite floats as model.json spells them (to_json_value), so a render of the typed
+        # prediction and one of model.json read back agree
+        return outline.MODEL_REPORT_FLOAT_FORMAT.format(x) if math.isfinite(x) else str(to_json_value(x))
     return str(x)
 
 
@@ -77,58 +84,59 @@ def _value(x: Any) -> str:
 # ------------------------------------------------------------------ rows
 
 
-def _cycle_rows(cycle: dict[str, Any]) -> list[tuple[str, str]]:
+def _cycle_rows(cycle: CycleSummary) -> list[tuple[str, str]]:
     """(quantity, value) rows of the limit cycle, shared by both renderers."""
-    rows = [("method", str(cycle.get("method", ""))),
-            ("z*(0)", _value(cycle["state0"]["z"])), ("v*(0)", _value(cycle["state0"]["v"])),
-            ("residual |phi_T(eta*) - eta*|", _num(cycle.get("residual"))),
-            ("error estimate |eta0 - eta*|", _num(cycle.get("error_estimate")))]
-    mult = cycle.get("floquet_multipliers")
+    assert cycle.state0 is not None
+    rows = [("method", str(cycle.method or "")),
+            ("z*(0)", _value(list(cycle.state0.z))), ("v*(0)", _value(list(cycle.state0.v))),
+            ("residual |phi_T(eta*) - eta*|", _num(cycle.residual)),
+            ("error estimate |eta0 - eta*|", _num(cycle.error_estimate))]
+    mult = cycle.floquet_multipliers
     if mult is not None:
-        rows.append(("Floquet multipliers", ", ".join(f"{_num(re_)}{'+' if im >= 0 else '-'}{_num(abs(im))}i"
-                                                      for re_, im in mult)))
-    rows += [("spectral radius rho", _num(cycle.get("spectral_radius"))),
-             ("rate -log(rho)/T", _num(cycle.get("rate"))),
-             ("geometric phase g*", _num(cycle.get("geometric_phase"))),
-             ("mean velocity g*/T", _num(cycle.get("mean_velocity")))]
+        rows.append(("Floquet multipliers", ", ".join(f"{_num(z.real)}{'+' if z.imag >= 0 else '-'}{_num(abs(z.imag))}i"
+                                                      for z in mult)))
+    rows += [("spectral radius rho", _num(cycle.spectral_radius)),
+             ("rate -log(rho)/T", _num(cycle.rate)),
+             ("geometric phase g*", _num(cycle.geometric_phase)),
+             ("mean velocity g*/T", _num(cycle.mean_velocity))]
     return rows
 
 
-def _hyp_rows(pred: dict[str, Any]) -> list[list[str]]:
+def _hyp_rows(pred: Prediction) -> list[list[str]]:
     rows = []
-    for v in pred["hypotheses"]["verdicts"]:
-        why = v["evidence"] + (f" Witness: {_value(v['witness'])}." if v.get("witness") else "")
-        rows.append([v["id"], v["status"], _value(v.get("constants") or {}), why])
+    for v in pred.hypotheses.verdicts:
+        why = v.evidence + (f" Witness: {_value(v.witness)}." if v.witness else "")
+        rows.append([v.id, v.status.value, _value(v.constants or {}), why])
     return rows
 
 
-def _theorem_rows(pred: dict[str, Any]) -> list[list[str]]:
-    return [[t["id"], t["applies"], t["predicts"], _CONFIRMED[t["confirmed"]], t["evidence"]] for t in pred["theorems"]]
+def _theorem_rows(pred: Prediction) -> list[list[str]]:
+    return [[t.id, t.applies, t.predicts, _CONFIRMED[t.confirmed], t.evidence] for t in pred.theorems]
 
 
-def _attraction_rows(pred: dict[str, Any]) -> list[list[str]]:
+def _attraction_rows(pred: Prediction) -> list[list[str]]:
     rows = []
-    for k, r in enumerate(pred["attraction"]["runs"], start=1):
-        if not r.get("completed"):
-            rows.append([str(k), _num(r["initial_distance"]), str(r["periods"]), "failed", "", r.get("reason", "")])
+    for k, r in enumerate(pred.attraction.runs, start=1):
+        if not r.completed:
+            rows.append([str(k), _num(r.initial_distance), str(r.periods), "failed", "", r.reason])
             continue
-        rows.append([str(k), _num(r["initial_distance"]), str(r["periods"]), _num(r["final_distance"]),
-                     _num(r["fitted_rate"]), "yes" if r["converged"] else "no"])
+        rows.append([str(k), _num(r.initial_distance), str(r.periods), _num(r.final_distance),
+                     _num(r.fitted_rate), "yes" if r.converged else "no"])
     return rows
 
 
-def _uniqueness_rows(pred: dict[str, Any]) -> list[list[str]]:
+def _uniqueness_rows(pred: Prediction) -> list[list[str]]:
     rows = []
-    for k, r in enumerate(pred["uniqueness"]["runs"], start=1):
-        if r.get("found"):
-            rows.append([str(k), _num(r["distance_to_cycle"]), "yes" if r["same"] else "no"])
+    for k, r in enumerate(pred.uniqueness.runs, start=1):
+        if r.found:
+            rows.append([str(k), _num(r.distance_to_cycle), "yes" if r.same else "no"])
         else:
-            rows.append([str(k), "not found", r.get("reason", "")])
+            rows.append([str(k), "not found", r.reason])
     return rows
 
 
-def _growth_rows(growth: dict[str, Any]) -> list[list[str]]:
-    per = growth.get("max_abs_z_per_period", [])
+def _growth_rows(growth: HorizonRun) -> list[list[str]]:
+    per = growth.max_abs_z_per_period
     return [[str(j), _num(per[j])] for j in range(0, len(per), GROWTH_TABLE_STRIDE)] + \
         ([[str(len(per) - 1), _num(per[-1])]] if per and (len(per) - 1) % GROWTH_TABLE_STRIDE else [])
 
@@ -152,7 +160,7 @@ def _prose_rows(rows: list[list[str]]) -> list[list[Cell]]:
 def render_model(data: dict[str, Any], w: ModelWriter) -> str:
     """The model report in ``w``'s format: model, reduced system, hypotheses, results and their
     confirmation, limit cycle, attraction and uniqueness, horizon run, figures, tolerances, metadata."""
-    m, pred = data["model"], data["prediction"]
+    m, pred = data["model"], Prediction.from_dict(data["prediction"])
     lines = w.begin(f"Model report: {m['name']}")
     if m.get("description"):
         lines += [w.prose(m["description"]), ""]
@@ -171,44 +179,44 @@ def render_model(data: dict[str, Any], w: ModelWriter) -> str:
     lines += w.table([Column("result", "2.4cm"), Column("applies", "1.6cm"), Column("predicts", "3.4cm"),
                       Column("numerically", "2.1cm"), Column("evidence", "4.7cm")],
                      [[("id", r[0])] + [("prose", c) for c in r[1:]] for r in _theorem_rows(pred)])
-    cycle = pred["cycle"]
+    cycle = pred.cycle
     lines += w.section("Limit cycle")
-    if cycle.get("found"):
+    if cycle.found:
         lines += w.table([Column("quantity", "5cm"), Column("value", "10cm")],
                          _prose_rows([list(r) for r in _cycle_rows(cycle)]))
     else:
-        lines += w.paragraph(["No periodic solution found: " + cycle.get("reason", "")])
-    att, uni = pred["attraction"], pred["uniqueness"]
+        lines += w.paragraph(["No periodic solution found: " + cycle.reason])
+    att, uni = pred.attraction, pred.uniqueness
     lines += w.section("Attraction and uniqueness")
-    if att.get("computed"):
-        lines += w.paragraph([f"Forward solutions of eq:reduced from {att['starts']} seeded random starts (seed "
-                              f"{pred['seed']}); distance to the cycle at t = jT; expected rate -log(rho)/T = "
-                              f"{_num(att['expected_rate'])}."])
+    if att.computed:
+        lines += w.paragraph([f"Forward solutions of eq:reduced from {att.starts} seeded random starts (seed "
+                              f"{pred.seed}); distance to the cycle at t = jT; expected rate -log(rho)/T = "
+                              f"{_num(att.expected_rate)}."])
         lines += w.table([Column("start", "1.1cm"), Column("initial distance", "2.4cm"), Column("periods", "1.4cm"),
                           Column("final distance", "2.6cm"), Column("fitted rate", "2.4cm"),
                           Column("converged", "2cm")], _prose_rows(_attraction_rows(pred)))
-        lines += w.paragraph([f"Newton shooting from {uni['starts']} other seeded starts:"])
+        lines += w.paragraph([f"Newton shooting from {uni.starts} other seeded starts:"])
         lines += w.table([Column("start", "1.2cm"), Column("distance to the cycle", "5cm"),
                           Column("same cycle", "8cm")], _prose_rows(_uniqueness_rows(pred)))
     else:
-        lines += w.paragraph([att.get("reason", "")])
-    growth = pred["growth"]
+        lines += w.paragraph([att.reason])
+    growth = pred.growth
     lines += w.section("Horizon run and growth")
-    if growth.get("completed"):
-        lines += w.paragraph([f"{growth['periods']} periods from the {growth['start_is']}: trend ",
-                              Strong(growth["trend"]), f", slope of max |z| {_num(growth['slope_per_period'])} per "
-                              f"period, ratio last/first window {_num(growth['window_ratio'])}."])
+    if growth.completed:
+        lines += w.paragraph([f"{growth.periods} periods from the {growth.start_is}: trend ",
+                              Strong(growth.trend), f", slope of max |z| {_num(growth.slope_per_period)} per "
+                              f"period, ratio last/first window {_num(growth.window_ratio)}."])
         lines += w.table([Column("period", "2cm"), Column("max |z|", "5cm", latex_header=r"max $|z|$")],
                          [[("raw", c) for c in row] for row in _growth_rows(growth)])
     else:
-        lines += w.paragraph(["The forward integration failed: " + growth.get("reason", "")])
+        lines += w.paragraph(["The forward integration failed: " + growth.reason])
     if data["figures"]:
         lines += w.section("Figures")
         for f in data["figures"]:
             lines += w.figure(f)
     lines += w.section("Tolerances")
     lines += w.table([Column("quantity", "3cm"), Column("tolerance", "12cm")],
-                     [[("key", k), ("prose", v)] for k, v in sorted(pred["tolerances"].items())])
+                     [[("key", k), ("prose", v)] for k, v in sorted(pred.tolerances.items())])
     lines += w.section("Metadata")
     meta: list[list[Cell]] = [[("key", f"versions.{k}"), ("key", str(v))]
                               for k, v in sorted(data["metadata"]["versions"].items())]
