@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import re
+import os
 from pathlib import Path
 
 import pytest
@@ -12,9 +12,11 @@ from proofs_check.claims.registry import Check, Claim
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.errors import UnknownClaimError
+from proofs_check.paper.index import index_paper, shipped_index
 from proofs_check.results import Kind, Method, Status
 
-PAPER = Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex"
+#: the paper's source, where one is at hand: $MASSERA_PAPER, else ../shared/paper/paper.tex beside the checkout
+PAPER = Path(os.environ.get("MASSERA_PAPER") or Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex")
 #: labels that name no claim: sections and figures
 NOT_CLAIMS = ("sec:", "fig:", "subfig:")
 #: ids the project gives to the paper's unlabelled claims (the foundation issue's list)
@@ -24,12 +26,22 @@ UNLABELLED = ("stmt:norm-M", "stmt:eig-PPT", "stmt:lambda-min-B", "stmt:psi-boun
 
 
 def paper_labels() -> list[str]:
-    text = PAPER.read_text(encoding="utf-8")
-    return [m for m in re.findall(r"\\label\{([^}]*)\}", text) if not m.startswith(NOT_CLAIMS)]
+    """The labels of the paper that state something, in the paper's order (from the shipped index)."""
+    return [x.label for x in shipped_index().labels if not x.label.startswith(NOT_CLAIMS)]
 
 
-def test_paper_is_present():
-    assert PAPER.is_file(), f"the paper's source must lie at {PAPER} (beside every checkout and in CI)"
+def test_the_shipped_index_is_the_papers() -> None:
+    """The index the tests rely on was made from the paper's current source (when the source is here)."""
+    if not PAPER.is_file():
+        pytest.skip(f"no paper source at {PAPER} (set MASSERA_PAPER to check the shipped index against one)")
+    fresh = index_paper(PAPER.read_text(encoding="utf-8"))
+    assert fresh == shipped_index(), "the index is stale: run python -m verify.paperindex " + str(PAPER)
+
+
+def test_the_index_numbers_what_the_paper_typesets() -> None:
+    idx = shipped_index()
+    assert [idx.get(k).number for k in ("th:Massera_red", "eq:dotV", "hyp:Dfric", "hyp:stiffbody", "eq:conv_vel")] == \
+        ["Theorem 4.1", "(7.5)", "(A4*)", "(A6)", "(3.5b)"]
 
 
 def test_every_label_has_a_claim():
