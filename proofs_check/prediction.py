@@ -306,6 +306,9 @@ class TheoremPrediction:
     evidence: str
     a6: dict[str, str] | None = None
     note: str | None = None
+    #: where the result applies but its published proof has a gap this model falls into (the theorem's
+    #: conclusion is then not covered by the paper; the numerics are evidence, not the theorem)
+    proof_gap: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"id": self.id, "applies": self.applies, "needs": list(self.needs),
@@ -314,6 +317,8 @@ class TheoremPrediction:
             out["a6"] = dict(self.a6)
         if self.note is not None:
             out["note"] = self.note
+        if self.proof_gap is not None:
+            out["proof_gap"] = self.proof_gap
         out.update(observed=self.observed, observed_evidence=self.observed_evidence, confirmed=self.confirmed,
                    evidence=self.evidence)
         return out
@@ -323,7 +328,7 @@ class TheoremPrediction:
         return cls(id=d["id"], applies=d["applies"], needs=tuple(d["needs"]), missing=tuple(d["missing"]),
                    statuses=dict(d["statuses"]), predicts=d["predicts"], observed=d["observed"],
                    observed_evidence=d["observed_evidence"], confirmed=d["confirmed"], evidence=d["evidence"],
-                   a6=d.get("a6"), note=d.get("note"))
+                   a6=d.get("a6"), note=d.get("note"), proof_gap=d.get("proof_gap"))
 
 
 @dataclass(frozen=True)
@@ -576,7 +581,8 @@ def _theorem_entries(applicable: list[dict[str, Any]], cycle: CycleSummary, attr
         out.append(TheoremPrediction(id=tid, applies=entry["applies"], needs=tuple(entry["needs"]),
                                      missing=tuple(entry["missing"]), statuses=dict(entry["statuses"]),
                                      predicts=predicts, observed=observed, observed_evidence=evidence,
-                                     confirmed=confirmed, evidence=why, a6=entry.get("a6"), note=entry.get("note")))
+                                     confirmed=confirmed, evidence=why, a6=entry.get("a6"), note=entry.get("note"),
+                                     proof_gap=entry.get("proof_gap")))
     return tuple(out)
 
 

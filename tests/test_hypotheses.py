@@ -283,3 +283,29 @@ def test_verdicts_are_check_verdicts_with_witness_and_constants_as_details():
     assert list(a4.to_dict()) == ["id", "status", "method", "scope", "evidence", "tolerance", "printed", "witness",
                                   "constants"]
     assert a4.to_dict()["status"] == "fails" and type(a4.to_dict()["status"]) is str
+
+
+def test_a_stiff_body_whose_A_sh_does_not_commute_with_PPT_is_flagged_as_outside_the_published_proof() -> None:
+    """lemma:stiff_dissip's proof needs B = P P^T A_sh / m symmetric (the gap of check_B_symmetry): a
+    model with (A6) but A_sh = diag(1, 100) gets the note next to 'applies'; A_sh = k I does not."""
+    import sympy as sp
+
+    from proofs_check.friction import saturating
+    from proofs_check.hypotheses import applicable_theorems, check_hypotheses
+    from proofs_check.hypotheses.model import ashes_commute_with_PPT
+    from proofs_check.model import CrawlerModel
+    from proofs_check.symbols import T
+
+    def model(stiffness):
+        return CrawlerModel(name="stiff", period=sp.Integer(1), masses=(sp.Integer(1),) * 3, stiffness=stiffness,
+                            friction=(saturating(sp.Rational(1, 2), sp.Rational(1, 5), sp.Integer(1)),) * 3,
+                            rest_lengths=(sp.sin(2 * sp.pi * T) / 3, sp.cos(2 * sp.pi * T) / 3))
+
+    diag, scalar = model(sp.Matrix([[1, 0], [0, 100]])), model(sp.Integer(5))
+    assert not ashes_commute_with_PPT(diag) and ashes_commute_with_PPT(scalar)
+    for m, flagged in ((diag, True), (scalar, False)):
+        entries = {e["id"]: e for e in applicable_theorems(m, check_hypotheses(m))}
+        for tid in ("th:attractor_stiff", "lemma:stiff_dissip"):
+            assert entries[tid]["applies"] == "yes"
+            assert ("proof_gap" in entries[tid]) is flagged
+        assert "proof_gap" not in entries["th:Massera_red"]

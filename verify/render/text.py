@@ -62,6 +62,8 @@ def format_model(info: dict[str, Any], prediction: Prediction | None = None) -> 
         for th in prediction.theorems:
             confirmed = {True: "confirmed", False: "NOT confirmed", None: "-"}[th.confirmed]
             lines.append(f"  {th.id:<24} {th.applies:<13} {confirmed:<14} {_one_line(th.predicts, 60)}")
+            if th.proof_gap:
+                lines.append(f"  {'':<24} note: {_one_line(th.proof_gap, 100)}")
         lines.append(format_cycle(prediction.cycle))
     return "\n".join(lines)
 
