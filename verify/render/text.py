@@ -21,14 +21,29 @@ SAMPLE_FORMAT = "{:.10g}"
 
 
 def format_table(results: list[ClaimResult]) -> str:
-    """The stdout table: id, status, methods, one-line evidence."""
-    rows = [("claim", "status", "methods", "evidence")]
+    """The stdout table: id, verdict with its strength ("holds - proof"), methods, one-line evidence;
+    the gaps a claim is conditional on and its undecided checks follow its row."""
+    rows = [("claim", "verdict", "methods", "evidence")]
+    notes: dict[int, list[str]] = {}
     for r in results:
         methods = ",".join(dict.fromkeys(c.method.value for c in r.checks)) or "-"
         evidence = r.reason if r.status is not Status.HOLDS else (r.checks[0].evidence if r.checks else "")
-        rows.append((r.id, r.status.value, methods, _one_line(evidence, 90)))
+        verdict = r.status.value + (f" - {r.strength.value}" if r.strength else "")
+        rows.append((r.id, verdict, methods, _one_line(evidence, 90)))
+        extra = []
+        if r.statement != "paper":
+            extra.append(f"judged: {r.statement}")
+        if r.conditional_on:
+            extra.append("conditional on " + ", ".join(r.conditional_on) + " (gap)")
+        if r.undecided:
+            extra.append("undecided: " + ", ".join(r.undecided))
+        if extra:
+            notes[len(rows) - 1] = extra
     widths = [max(len(row[i]) for row in rows) for i in range(3)]
-    lines = [f"{a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip() for a, b, c, d in rows]
+    lines = []
+    for k, (a, b, c, d) in enumerate(rows):
+        lines.append(f"{a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip())
+        lines += [f"{'':<{widths[0]}}  {x}" for x in notes.get(k, [])]
     lines.insert(1, "-" * min(120, sum(widths) + 6 + 20))
     counts: dict[str, int] = {}
     for r in results:
