@@ -153,7 +153,10 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
 
     out = _make_dir(Path(out))
     figs = paper_figures(out) if figures else ()
-    report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=run_metadata(cfg, argv))
+    from proofs_check.paper.findings import summarize
+
+    report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=run_metadata(cfg, argv),
+                    findings=summarize(results))
     written = []
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
                        ("report.tex", render_latex(report))):

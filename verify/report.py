@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from proofs_check.paper.findings import Finding
 from proofs_check.results import ClaimResult
 
 
@@ -35,3 +36,5 @@ class Report:
     results: tuple[ClaimResult, ...]
     figures: tuple[FigureRef, ...] = ()
     metadata: dict[str, Any] = field(default_factory=dict)
+    #: the findings table, worst first (proofs_check.paper.findings.summarize of ``results``)
+    findings: tuple[Finding, ...] = ()

@@ -54,6 +54,9 @@ class ClaimsWriter(Protocol):
     def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
         """The summary: ``sentence``, then a table of (link, kind, status, methods, scope) rows."""
 
+    def findings_table(self, sentence: str, rows: list[tuple[str, str, str, str, str, str]]) -> list[str]:
+        """The findings first: ``sentence``, then (severity, finding, where, verdict, why, affects) rows."""
+
     def section(self, title: str) -> list[str]:
         """A part of the report: Findings, Claims, Figures, Metadata."""
 
@@ -103,6 +106,27 @@ def _standing(claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str] | Non
         ids = [w.link(anchors[u], u) if anchors and u in anchors else w.code(u) for u in claim.conditional_on]
         facts.append("conditional on " + ", ".join(ids) + " (a gap)")
     return facts
+
+
+def _findings_table(report: Report, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
+    strengths: dict[str, int] = {}
+    for c in report.results:
+        if c.status is Status.HOLDS and c.strength:
+            strengths[c.strength.value] = strengths.get(c.strength.value, 0) + 1
+    held = sum(strengths.values())
+    by = ", ".join(f"{n} by {s}" for s, n in sorted(strengths.items(), key=lambda kv: -kv[1]))
+    severities = [f.severity for f in report.findings]
+    counted = ", ".join(f"{severities.count(s)} {s}" for s in ("major", "minor", "typo") if s in severities)
+    sentence = (f"{len(report.results)} claims: {held} hold ({by}); {len(report.findings)} findings ({counted})."
+                if report.results else "No claims were checked.")
+    rows = []
+    for f in report.findings:
+        title = w.link(anchors[f.claims[0]], f.claims[0]) if len(f.claims) == 1 else w.escape(f.title)
+        if len(f.claims) > 1:
+            title += ": " + " -> ".join(w.link(anchors[c], c) for c in f.claims)
+        rows.append((f.severity, title, w.escape(f.where) or "-", f.verdict, w.escape(f.why),
+                     ", ".join(w.code(a) for a in f.affects[:6]) + (" ..." if len(f.affects) > 6 else "") or "-"))
+    return w.findings_table(sentence, rows)
 
 
 def _finding(report: Report, claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
@@ -168,6 +192,7 @@ def render_claims(report: Report, w: ClaimsWriter) -> str:
     """
     anchors = outline.anchors(report)
     lines = w.begin(report.title)
+    lines += _findings_table(report, w, anchors) + [""]
     lines += _summary(report, w, anchors) + [""]
     lines += w.section("Findings")
     found = outline.findings(report)

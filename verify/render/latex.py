@@ -217,6 +217,20 @@ class LatexWriter:
     def begin(self, title: str) -> list[str]:
         return [preamble(title), r"\begin{document}", r"\maketitle", ""]
 
+    def findings_table(self, sentence: str, rows: list[tuple[str, str, str, str, str, str]]) -> list[str]:
+        lines = [r"\section*{Findings at a glance}", text(sentence), ""]
+        if rows:
+            lines += [r"\begingroup\small",
+                      r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{1.2cm}>{\raggedright\arraybackslash}p{4.2cm}"
+                      r">{\raggedright\arraybackslash}p{2.4cm}>{\raggedright\arraybackslash}p{1.9cm}"
+                      r">{\raggedright\arraybackslash}p{5.0cm}@{}}",
+                      r"\toprule Severity & Finding & Where & Verdict & Why\\ \midrule \endhead",
+                      r"\bottomrule \endlastfoot"]
+            lines += [rf"\textbf{{{sev}}} & {what} & {where} & {verdict} & {why} \\"
+                      for sev, what, where, verdict, why, _affects in rows]
+            lines += [r"\end{longtable}", r"\endgroup"]
+        return lines
+
     def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
         lines = [r"\section*{Summary}", sentence, "",
                  # \small and these widths: bold 'undetermined' and 'proposition' fit, the sum fits the page

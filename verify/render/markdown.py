@@ -174,6 +174,14 @@ class MarkdownWriter:
     def begin(self, title: str) -> list[str]:
         return [f"# {text(title)}", ""]
 
+    def findings_table(self, sentence: str, rows: list[tuple[str, str, str, str, str, str]]) -> list[str]:
+        lines = ["## Findings at a glance", "", sentence, ""]
+        if rows:
+            lines += ["| Severity | Finding | Where in the paper | Verdict | Why | Affects |", "|---|---|---|---|---|---|"]
+            lines += [f"| **{sev}** | {what} | {where} | {verdict} | {_cell(why)} | {affects} |"
+                      for sev, what, where, verdict, why, affects in rows]
+        return lines
+
     def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
         lines = [sentence, "", "| Claim | Kind | Status | Methods | Scope |", "|---|---|---|---|---|"]
         for link, kind, status, methods, scope in rows:
