@@ -216,6 +216,9 @@ class ClaimResult:
     conditional_on: tuple[str, ...] = ()
     #: which statement was judged: "paper" (as printed) or the file of a revision (verify claims --with)
     statement: str = "paper"
+    #: where the claim stands in the paper's source (line) and its number as typeset ("Theorem 4.1", "(7.5)")
+    line: int = 0
+    number: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -228,6 +231,8 @@ class ClaimResult:
             "undecided": list(self.undecided),
             "conditional_on": list(self.conditional_on),
             "statement": self.statement,
+            "line": self.line,
+            "number": self.number,
             "printed": self.printed,
             "corrected": self.corrected,
             "reason": self.reason,
@@ -244,7 +249,7 @@ class ClaimResult:
             checks=tuple(CheckResult.from_dict(c) for c in data["checks"]),
             strength=Strength(data["strength"]) if data.get("strength") else None,
             undecided=tuple(data.get("undecided", ())), conditional_on=tuple(data.get("conditional_on", ())),
-            statement=data.get("statement", "paper"),
+            statement=data.get("statement", "paper"), line=data.get("line", 0), number=data.get("number", ""),
         )
 
 

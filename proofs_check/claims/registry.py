@@ -12,6 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from proofs_check.config import RunConfig
+from proofs_check.paper.findings import place
 from proofs_check.paper.statement import Judged, Statement
 from proofs_check.results import (
     CheckResult,
@@ -105,7 +106,8 @@ class Claim:
         judged = judged if judged is not None else self.judged()
         results = tuple(c.run(cfg, cache, judged) for c in self.checks)
         c = combine(results)
-        return ClaimResult(id=self.id, kind=self.kind, section=self.section, title=self.title,
+        line, number = place(self.id) if self.statement is not None else (0, "")
+        return ClaimResult(line=line, number=number, id=self.id, kind=self.kind, section=self.section, title=self.title,
                            printed=self.printed, checks=results, status=c.status, reason=c.reason,
                            corrected=c.corrected, uses=self.uses, strength=c.strength, undecided=c.undecided,
                            statement=judged.source if judged is not None else "paper")

@@ -169,6 +169,8 @@ def _check(index: int, check: CheckResult, w: ClaimsWriter) -> list[str]:
 
 def _claim(claim: ClaimResult, w: ClaimsWriter, anchor: str) -> list[str]:
     facts = [f"Kind: {claim.kind.value}", f"status: {w.status(claim.status)}"] + _standing(claim, w)
+    if claim.line:
+        facts.insert(1, "paper: " + w.escape(f"line {claim.line}" + (f", {claim.number}" if claim.number else "")))
     if claim.uses:
         facts.append("uses: " + ", ".join(w.code(u) for u in claim.uses))
     lines = w.claim_heading(claim, anchor)
