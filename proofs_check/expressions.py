@@ -377,6 +377,8 @@ class _Builder:
         is measured (about 10**(4.3e298)) without overflowing; every argument has passed this test,
         so the evaluation is of a bounded input.
         """
+        if value.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+            raise ExpressionError(f"{self.where} = {_short(self.text)}: evaluates to an infinite or undefined value")
         try:
             num = sp.N(value, 15)
             big = bool(abs(num) > MAX_MAGNITUDE) if num.is_number else False

@@ -33,6 +33,23 @@ PERIODICITY_GRID = 97
 PERIODICITY_RTOL = 1e-9
 #: largest n for which sympy matrices of the model are built on request (they are O(n^2))
 SYMBOLIC_MAX_N = 60
+#: the budget of sympy's periodicity decision (expand, then simplify): larger expressions go to the
+#: frequency test and the grid. simplify of (sin t + cos t)**100 or of ten nested sin does not finish
+#: in minutes; every rest length in models/ and in the tests is well inside these limits
+#: - tree nodes
+PERIODIC_SYMBOLIC_MAX_NODES = 150
+#: - integer power of a non-atomic base (expand makes O(p^k) terms of a k-term base to the power p)
+PERIODIC_SYMBOLIC_MAX_POWER = 8
+#: - nesting of functions (simplify tries rewrites at every level: exponential in the depth)
+PERIODIC_SYMBOLIC_MAX_NESTING = 3
+#: points per period on which a possible pole (tan, a negative power, log) of a rest length is
+#: looked for: a sign change or a zero of the denominator between two points is a pole
+POLE_GRID = 1025
+#: |denominator| below this fraction of its largest value on the grid counts as a zero (a double
+#: zero such as sin(2 pi t)**2 touches 0 without changing sign; rounding gives ~1e-32 there)
+POLE_RTOL = 1e-12
+#: links of a rest-length template evaluated at once (memory: chunk x grid doubles, ~8 MB)
+TEMPLATE_CHUNK = 1024
 
 
 def projection_matrix(n: int) -> sp.ImmutableMatrix:
@@ -86,6 +103,7 @@ class CrawlerModel:
     initial: InitialState | None = None
     description: str = ""
     _num: dict = field(init=False, repr=False, compare=False, default_factory=dict)
+    _validation: dict = field(init=False, repr=False, compare=False, default_factory=dict)
 
     # ------------------------------------------------------------------ validation
     def __post_init__(self) -> None:
@@ -143,7 +161,9 @@ class CrawlerModel:
             if extra:
                 raise ModelError(f"rest_lengths template uses {sorted(map(str, extra))}: only t, i, n are allowed")
             sym_check = self.rest_length_template.subs(N_SYM, n)
-            _check_periodic(sym_check, self.period, period, "rest_lengths (template)", index=True, n_links=n - 1)
+            how = _check_periodic(sym_check, self.period, period, "rest_lengths (template)", index=True,
+                                  n_links=n - 1)
+            self._validation["rest_lengths (template)"] = how
             return
         if len(self.rest_lengths) != n - 1:
             raise ModelError(f"rest_lengths has {len(self.rest_lengths)} entries for {n} blocks: give n-1 = {n - 1} "
@@ -152,7 +172,13 @@ class CrawlerModel:
             extra = sp.sympify(L).free_symbols - {T}
             if extra:
                 raise ModelError(f"rest_lengths[{i}] = {L} uses {sorted(map(str, extra))}: rest lengths depend on t only")
-            _check_periodic(L, self.period, period, f"rest_lengths[{i}]")
+            self._validation[f"rest_lengths[{i}]"] = _check_periodic(L, self.period, period, f"rest_lengths[{i}]")
+
+    @property
+    def validation(self) -> dict[str, str]:
+        """How the load-time checks were decided, by field: e.g. ``{"rest_lengths[0]": "T-periodic:
+        frequency test; bounded: no pole possible"}`` (for the evidence of hyp:A5)."""
+        return dict(self._validation)
 
     # ------------------------------------------------------------------ basic data
     @property
@@ -361,48 +387,211 @@ def _constant_value(expr: object, where: str) -> float:
         raise ModelError(f"{where} = {expr!r}: not a number") from exc
     if e.free_symbols:
         raise ModelError(f"{where} = {e}: must be a constant, but depends on {sorted(map(str, e.free_symbols))}")
-    val = complex(e.evalf())
+    try:
+        val = complex(e.evalf())
+    except (OverflowError, ValueError, TypeError) as exc:  # a constant too large for a float
+        raise ModelError(f"{where} = {str(e)[:60]}: must be a finite real number below 1e308") from exc
     if val.imag != 0 or not np.isfinite(val.real):
         raise ModelError(f"{where} = {e}: must be a finite real number")
     return val.real
 
 
 def _check_periodic(expr: sp.Expr, period: sp.Expr, per: float, where: str, index: bool = False,
-                    n_links: int = 3) -> None:
-    """Raise unless expr(t + T) = expr(t): exactly by sympy where it can, else on a grid."""
+                    n_links: int = 3) -> str:
+    """Raise unless L is T-periodic and bounded (hyp:A5); return how that was decided.
+
+    Periodicity, by the first method that decides: the frequency test (every ``t`` sits in a sin,
+    cos or tan whose argument is a t + b with a T an integer multiple of the function's period:
+    sufficient, and linear in the size), sympy (``expand``, then ``simplify``, only within the
+    PERIODIC_SYMBOLIC_* budget), and a grid of PERIODICITY_GRID points. A template in the link index
+    ``i`` is evaluated on EVERY link i = 1..n-1 (vectorised), so a division by zero at one link is
+    found. Boundedness: see :func:`_check_bounded`.
+
+    Paper: hyp:A5 (L T-periodic, L in L^infinity).
+    """
     expr = sp.sympify(expr)
-    diff = expr.subs(T, T + period) - expr
-    # expand first: it distributes 2 pi (t + T)/T inside cos/sin, whose auto-evaluation then drops
-    # whole periods; that decides trigonometric polynomials in well under a millisecond, where
-    # simplify takes tens of milliseconds (it matters for hypothesis-drawn models)
-    expanded = sp.expand(diff)
-    if expanded == 0:
-        return
-    if expanded.is_Number:
-        # decided symbolically: L(t + T) - L(t) is a nonzero constant (e.g. a drift c t)
-        raise ModelError(f"{where} = {expr} is not T-periodic with T = {period}: L(t+T) - L(t) = {expanded} "
-                         "(hyp:A5)")
-    try:
-        exact = sp.simplify(sp.expand_trig(diff)) == 0 or sp.simplify(diff) == 0
-    except Exception:  # noqa: BLE001 - sympy may fail to simplify exotic input; the grid decides then
-        exact = False
-    if exact:
-        return
-    ts = np.linspace(0.0, per, PERIODICITY_GRID)
-    # a template is checked at the first links and the last one (i = 1..n-1 only: an index outside
-    # the chain may be singular without the model being wrong)
-    idx_values = sorted({i for i in (1, 2, 3, n_links) if 1 <= i <= n_links}) if index else [None]
-    for iv in idx_values:
-        e = expr.subs(I_SYM, iv) if iv is not None else expr
-        fn = sp.lambdify(T, e, modules="numpy")
+    how = "frequency test" if _periodic_by_frequencies(expr, period) else None
+    if how is None and _within_symbolic_budget(expr):
+        diff = expr.subs(T, T + period) - expr
+        # expand first: it distributes 2 pi (t + T)/T inside cos/sin, whose auto-evaluation then drops
+        # whole periods; that decides trigonometric polynomials in well under a millisecond
+        expanded = sp.expand(diff)
+        if expanded == 0:
+            how = "sympy"
+        elif expanded.is_Number:
+            # decided symbolically: L(t + T) - L(t) is a nonzero constant (e.g. a drift c t)
+            raise ModelError(f"{where} = {expr} is not T-periodic with T = {period}: L(t+T) - L(t) = {expanded} "
+                             "(decided by sympy) (hyp:A5)")
+        else:
+            try:
+                if sp.simplify(sp.expand_trig(diff)) == 0 or sp.simplify(diff) == 0:
+                    how = "sympy"
+            except Exception:  # noqa: BLE001 - sympy may fail to simplify exotic input; the grid decides then
+                pass
+    links = np.arange(1, n_links + 1, dtype=float) if index else None
+    parts = _singular_parts(expr)
+    if how is None or parts:
+        # without tan, log or negative/fractional powers L is finite and real everywhere (and on every
+        # link); otherwise it is evaluated, which finds a division by zero at one link of a template
+        _grid_check(expr, per, where, links, periodic_known=how is not None, period=period)
+    bounded = _check_bounded(expr, per, where, links, parts)
+    return f"T-periodic: {how or 'grid'}{' (every link)' if index else ''}; bounded: {bounded}"
+
+
+def _periodic_by_frequencies(expr: sp.Expr, period: sp.Expr) -> bool:
+    """True when every occurrence of t is inside sin/cos/tan(a t + b) with a T / (2 pi) (pi for tan)
+    an integer: then expr(t + T) = expr(t) whatever surrounds those functions (a sufficient test)."""
+    if T not in expr.free_symbols:
+        return True
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if T not in node.free_symbols:
+            continue
+        if isinstance(node, (sp.sin, sp.cos, sp.tan)):
+            arg = node.args[0]
+            a = sp.diff(arg, T)
+            if T in a.free_symbols:
+                return False
+            base = sp.pi if isinstance(node, sp.tan) else 2 * sp.pi
+            if (a * period / base).is_integer is not True:
+                return False
+            continue
+        if node == T or not node.args:
+            return False
+        stack.extend(node.args)
+    return True
+
+
+def _within_symbolic_budget(expr: sp.Expr) -> bool:
+    """True when sympy's expand/simplify may decide periodicity in bounded time (the PERIODIC_SYMBOLIC_*
+    limits: tree size, integer powers of non-atomic bases, nesting of functions)."""
+    nodes = 0
+    stack: list[tuple[sp.Basic, int]] = [(expr, 0)]
+    while stack:
+        node, nesting = stack.pop()
+        nodes += 1
+        if nodes > PERIODIC_SYMBOLIC_MAX_NODES:
+            return False
+        if node.is_Pow and node.exp.is_Number and not node.base.is_Atom and abs(node.exp) > PERIODIC_SYMBOLIC_MAX_POWER:
+            return False
+        if isinstance(node, sp.Function):
+            nesting += 1
+            if nesting > PERIODIC_SYMBOLIC_MAX_NESTING:
+                return False
+        stack.extend((a, nesting) for a in node.args)
+    return True
+
+
+def _evaluate(expr: sp.Expr, ts: np.ndarray, links: np.ndarray | None) -> np.ndarray:
+    """expr on the grid ts (shape (K,)), or on ts x links (shape (K, len(links))) for a template."""
+    if links is None:
+        fn = sp.lambdify(T, expr, modules="numpy")
         with np.errstate(all="ignore"):
-            a = np.broadcast_to(np.asarray(fn(ts), dtype=float), ts.shape)
-            b = np.broadcast_to(np.asarray(fn(ts + per), dtype=float), ts.shape)
-        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
-            raise ModelError(f"{where} = {expr}: not finite on [0, T]; rest lengths must be bounded (hyp:A5)")
-        gap = float(np.max(np.abs(a - b)))
-        scale = 1.0 + float(np.max(np.abs(a)))
-        if gap > PERIODICITY_RTOL * scale:
-            worst = float(ts[int(np.argmax(np.abs(a - b)))])
-            raise ModelError(f"{where} = {expr} is not T-periodic with T = {period}: L(t+T) - L(t) = {gap:.3g} "
-                             f"at t = {worst:.4g} (hyp:A5)")
+            return np.broadcast_to(np.asarray(fn(ts), dtype=complex), ts.shape)
+    fn = sp.lambdify((T, I_SYM), expr, modules="numpy")
+    with np.errstate(all="ignore"):
+        return np.broadcast_to(np.asarray(fn(ts[:, None], links[None, :]), dtype=complex), (ts.size, links.size))
+
+
+def _chunks(links: np.ndarray | None):
+    if links is None:
+        yield None
+        return
+    for k in range(0, links.size, TEMPLATE_CHUNK):
+        yield links[k:k + TEMPLATE_CHUNK]
+
+
+def _link_text(links: np.ndarray | None, col: int) -> str:
+    return "" if links is None else f" on link i = {int(links[col])}"
+
+
+def _grid_check(expr: sp.Expr, per: float, where: str, links: np.ndarray | None, *, periodic_known: bool,
+                period: sp.Expr) -> None:
+    """Finite and real on a grid of [0, T] (every link of a template); T-periodic there unless known."""
+    ts = np.linspace(0.0, per, PERIODICITY_GRID)
+    for chunk in _chunks(links):
+        a = _evaluate(expr, ts, chunk)
+        b = None if periodic_known else _evaluate(expr, ts + per, chunk)
+        for vals in (a, b):
+            if vals is None:
+                continue
+            bad = ~np.isfinite(vals)
+            if bad.any():
+                k = np.argwhere(bad)[0]
+                t0 = float(ts[k[0]]) + (per if vals is b else 0.0)
+                raise ModelError(f"{where} = {expr} is not defined (or not finite) at t = {t0:.4g}"
+                                 f"{_link_text(chunk, k[1]) if chunk is not None else ''}: rest lengths must be "
+                                 "bounded, L in L^infinity (hyp:A5)")
+            if np.any(np.abs(vals.imag) > PERIODICITY_RTOL * (1.0 + np.abs(vals.real))):
+                k = np.argwhere(np.abs(vals.imag) > PERIODICITY_RTOL * (1.0 + np.abs(vals.real)))[0]
+                raise ModelError(f"{where} = {expr} is not real at t = {float(ts[k[0]]):.4g}"
+                                 f"{_link_text(chunk, k[1]) if chunk is not None else ''}: rest lengths are real "
+                                 "lengths (hyp:A5)")
+        if b is None:
+            continue
+        gap_all = np.abs(a - b)
+        scale = 1.0 + np.max(np.abs(a), axis=0)
+        rel = gap_all / scale
+        if np.max(rel) > PERIODICITY_RTOL:
+            k = np.unravel_index(int(np.argmax(rel)), rel.shape)
+            link = _link_text(chunk, k[1]) if chunk is not None else ""
+            raise ModelError(f"{where} = {expr} is not T-periodic with T = {period}: L(t+T) - L(t) = "
+                             f"{float(gap_all[k]):.3g} at t = {float(ts[k[0]]):.4g}{link} (decided on a grid of "
+                             f"{PERIODICITY_GRID} points) (hyp:A5)")
+
+
+def _singular_parts(expr: sp.Expr) -> list[tuple[sp.Expr, str]]:
+    """The subexpressions where expr can blow up or leave the reals, as (g, kind): a pole where g = 0
+    (negative powers, tan via cos, log), not real where g < 0 (fractional powers, log)."""
+    out = []
+    for node in sp.preorder_traversal(expr):
+        if isinstance(node, sp.tan):
+            out.append((sp.cos(node.args[0]), "pole"))
+        elif isinstance(node, sp.log):
+            out.append((node.args[0], "pole+real"))
+        elif node.is_Pow and node.base.free_symbols:
+            e = node.exp
+            kind = ("pole" if e.is_negative else "") + ("" if e.is_integer else "+real")
+            if kind:
+                out.append((node.base, kind.lstrip("+")))
+    return [(g, k) for g, k in out if g.free_symbols & {T, I_SYM}]
+
+
+def _check_bounded(expr: sp.Expr, per: float, where: str, links: np.ndarray | None,
+                   parts: list[tuple[sp.Expr, str]]) -> str:
+    """Raise when L has a pole or leaves the reals on [0, T] (hyp:A5 asks L in L^infinity).
+
+    Structural first: without tan, log, negative or fractional powers, L is a composition of
+    functions continuous on R, hence bounded on the period. Otherwise each denominator g is
+    evaluated on POLE_GRID points (every link of a template): a sign change, or |g| below
+    POLE_RTOL max |g|, is a pole (a zero of a continuous g, by the intermediate value theorem).
+    """
+    if not parts:
+        return "no pole possible (structural)"
+    ts = np.linspace(0.0, per, POLE_GRID)
+    for g, kind in parts:
+        for chunk in _chunks(links):
+            vals = _evaluate(g, ts, chunk)
+            re = vals.real if vals.ndim == 2 else vals.real[:, None]
+            bad_imag = np.abs(vals.imag) > 0
+            bad_imag = bad_imag if bad_imag.ndim == 2 else bad_imag[:, None]
+            if "real" in kind and (np.any(re < 0) or np.any(bad_imag)):
+                k = np.argwhere((re < 0) | bad_imag)[0]
+                raise ModelError(f"{where} = {expr} is not real at t = {float(ts[k[0]]):.4g}"
+                                 f"{_link_text(chunk, k[1]) if chunk is not None else ''}: {g} < 0 there; rest "
+                                 "lengths are real (hyp:A5)")
+            if "pole" not in kind:
+                continue
+            scale = np.max(np.abs(np.where(np.isfinite(re), re, 0.0)), axis=0)
+            near = (np.abs(re) <= POLE_RTOL * scale) | ~np.isfinite(re)
+            flips = np.zeros_like(near)
+            flips[:-1] = np.sign(re[:-1]) * np.sign(re[1:]) < 0
+            hit = near | flips
+            if hit.any():
+                k = np.argwhere(hit)[0]
+                t0 = float(ts[k[0]]) if near[tuple(k)] else 0.5 * float(ts[k[0]] + ts[k[0] + 1])
+                raise ModelError(f"{where} = {expr} is unbounded: {g} vanishes near t = {t0:.4g}"
+                                 f"{_link_text(chunk, k[1]) if chunk is not None else ''}, a pole; rest lengths "
+                                 "must be bounded, L in L^infinity (hyp:A5)")
+    return f"no pole found on a grid of {POLE_GRID} points"

@@ -54,3 +54,21 @@ def test_latex_error_reports_the_first_error_line(tmp_path: pathlib.Path) -> Non
         build_pdf(tex)
     assert "Undefined control sequence" in str(err.value) and "l.3" in str(err.value)
     assert "report.log" in err.value.fix
+
+
+@needs_pdflatex
+def test_outputs_never_follow_a_planted_symlink(tmp_path: pathlib.Path) -> None:
+    # pdflatex writes into a private directory; only the .pdf and .log are renamed into place, over
+    # (not through) a link planted there, and nothing else is left beside the .tex
+    victim = tmp_path / "victim"
+    victim.write_text("precious", encoding="ascii")
+    out = tmp_path / "out"
+    out.mkdir()
+    tex = out / "report.tex"
+    tex.write_text(MINIMAL, encoding="ascii")
+    for name in ("report.log", "report.pdf"):
+        (out / name).symlink_to(victim)
+    pdf_path = build_pdf(tex)
+    assert victim.read_text(encoding="ascii") == "precious"
+    assert pdf_path.read_bytes().startswith(b"%PDF") and not pdf_path.is_symlink()
+    assert sorted(p.name for p in out.iterdir()) == ["report.log", "report.pdf", "report.tex"]  # no .aux/.out

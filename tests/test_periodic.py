@@ -104,15 +104,12 @@ def test_auto_picks_solvers():
     assert find_cycle(load_model(root / "models" / "directional-four-block.toml")).method == "shooting"
 
 
-def test_harmonic_balance_long_chain_is_fast_and_accurate():
-    import time
+def test_harmonic_balance_long_chain_is_accurate():
+    # its speed (~0.1 s) is a benchmark's business (benchmarks/), not a test's: a wall-clock bound
+    # on a shared machine either flakes or is too generous to mean anything
     model = cubic_chain(1000, k=10)
-    model.L(0.0)  # build the lambdified rest lengths outside the timing
-    t0 = time.perf_counter()
     hb = harmonic_balance(model)
-    elapsed = time.perf_counter() - t0
     assert hb.error_estimate <= 1e-10
-    assert elapsed < 10.0  # ~0.1 s measured; generous for a shared machine
 
 
 def test_harmonic_balance_true_error_on_a_slow_chain():

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.bound import check_initialvalue
 from proofs_check.checks.symbolic.model import check_A4_consequences, check_Dfric_weaker, check_massmatrix, check_norm_Ash, mass_matrix_positive, monotone_sum_residual
@@ -14,13 +15,34 @@ CFG = RunConfig(n_max=4)
 
 
 def test_mass_matrix_is_positive_definite_only_for_positive_masses():
-    assert mass_matrix_positive(3)
+    # the model's own M (not a form built to equal sum m_i x_i^2): positive definite for m_i > 0,
+    # and the same test rejects a chain with one non-positive mass
+    from proofs_check.examples import ex_linear
+
+    M = ex_linear().mass_matrix()
+    x = sp.Matrix(sp.symbols("x1:3", real=True))
+    assert sp.expand((x.T * M * x)[0, 0] - sum(m * xi**2 for m, xi in zip(ex_linear().masses, x))) == 0
+    assert M.is_positive_definite
+    assert not sp.diag(1, 0, 2).is_positive_definite and not sp.diag(1, -1, 2).is_positive_definite
     assert not mass_matrix_positive(3, sign=-1)
     assert check_massmatrix(CFG).status is Status.HOLDS
 
 
 def test_A4_is_componentwise():
     assert monotone_sum_residual(4) == 0
+    # what componentwise (A4) gives, on laws where it could fail: F_i(v) = mu v + c_i v^3 (c_i >= 0)
+    # satisfies <F(v) - F(w), v - w> >= mu |v - w|^2 at every sampled pair; F_i(v) = v - v^3 does not
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    v, w = rng.normal(size=(2, 500, 4)) * 2
+    mu, c = 0.5, np.array([0.0, 1.0, 0.3, 2.0])
+
+    def gap(F):
+        return np.sum((F(v) - F(w)) * (v - w), axis=1) - mu * np.sum((v - w) ** 2, axis=1)
+
+    assert np.all(gap(lambda u: mu * u + c * u**3) >= -1e-12)
+    assert np.any(gap(lambda u: u - u**3) < 0)
     assert check_A4_consequences(CFG).status is Status.HOLDS
 
 
@@ -40,6 +62,6 @@ def test_reduced_state_dimension():
 
 
 def test_norm_of_Ash_is_misprinted_and_corrected():
-    v = check_norm_Ash(CFG)
+    v = check_norm_Ash(CFG, Judged(statement("hyp:A5")))
     assert v.status is Status.MISPRINT
     assert r"\sqrt" in v.corrected and "homogeneity" in v.evidence

@@ -64,7 +64,7 @@ def check_output_dir(path: Path | str, option: str) -> Path:
     except FileNotFoundError:
         return Path(path)
     except OSError as exc:
-        raise OutputPathError(f"{option} {text}: cannot be used ({exc.strerror or exc})") from None
+        raise OutputPathError(f"cannot use '{text}' ({option}): {exc.strerror or exc}") from None
     if not stat.S_ISDIR(st.st_mode):
         kind = "a FIFO" if stat.S_ISFIFO(st.st_mode) else "a file" if stat.S_ISREG(st.st_mode) else "not a directory"
         raise OutputPathError(f"{option} {text}: exists and is {kind}, not a directory")

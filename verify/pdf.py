@@ -21,6 +21,8 @@ PDFLATEX_TIMEOUT = 120
 INSTALL_HINT = "install it: apt-get install texlive-latex-base texlive-latex-recommended texlive-latex-extra"
 #: the date written into the PDF (1980-01-01, the ZIP epoch): fixed, so two builds are identical
 SOURCE_DATE_EPOCH = "315532800"
+#: the private directory, inside the report directory, where pdflatex writes its files
+BUILD_DIR = ".pdflatex-build"
 
 
 def _first_error(log: str) -> str:
@@ -46,20 +48,45 @@ def build_pdf(tex_path: pathlib.Path) -> pathlib.Path:
     if not tex_path.is_file():
         raise MasseraCheckError(f"{tex_path}: no such LaTeX file", fix="render the report first ('verify report')")
     workdir = tex_path.resolve().parent
-    cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", tex_path.name]
+    # pdflatex writes .aux/.log/.out/.pdf into a fresh private directory (where no link can have been
+    # planted), and only the .pdf and the .log are then renamed into workdir with os.replace, which
+    # replaces a symlink at the target instead of writing through it. The name is fixed (not random)
+    # because pdfTeX hashes the output path into the PDF's /ID: two builds must be identical.
+    build = workdir / BUILD_DIR
+    if build.is_symlink() or (build.exists() and not build.is_dir()):
+        raise MasseraCheckError(f"{build} exists and is not a directory: refusing to build the PDF there",
+                                fix="remove it")
+    if build.exists():
+        shutil.rmtree(build)  # left by an interrupted build; rmtree never follows a link out of it
+    os.mkdir(build, 0o700)
+    cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", f"-output-directory={BUILD_DIR}",
+           tex_path.name]
     env = dict(os.environ, SOURCE_DATE_EPOCH=SOURCE_DATE_EPOCH, FORCE_SOURCE_DATE="1")
     log_path = workdir / (tex_path.stem + ".log")
-    for _pass in range(2):
-        try:
-            proc = subprocess.run(cmd, cwd=workdir, env=env, stdin=subprocess.DEVNULL, capture_output=True,
-                                  timeout=PDFLATEX_TIMEOUT, check=False)
-        except subprocess.TimeoutExpired:
-            raise MasseraCheckError(f"pdflatex did not finish {tex_path.name} within {PDFLATEX_TIMEOUT} s",
-                                    fix=f"see {log_path}") from None
-        if proc.returncode != 0:
-            log = log_path.read_text(encoding="latin-1") if log_path.is_file() else proc.stdout.decode("latin-1")
-            raise MasseraCheckError(f"pdflatex failed on {tex_path.name}: {_first_error(log)}",
-                                    fix=f"see {log_path}")
+    try:
+        for _pass in range(2):
+            try:
+                proc = subprocess.run(cmd, cwd=workdir, env=env, stdin=subprocess.DEVNULL, capture_output=True,
+                                      timeout=PDFLATEX_TIMEOUT, check=False)
+            except subprocess.TimeoutExpired:
+                _keep(build, workdir, tex_path.stem + ".log")
+                raise MasseraCheckError(f"pdflatex did not finish {tex_path.name} within {PDFLATEX_TIMEOUT} s",
+                                        fix=f"see {log_path}") from None
+            if proc.returncode != 0:
+                _keep(build, workdir, tex_path.stem + ".log")
+                log = log_path.read_text(encoding="latin-1") if log_path.is_file() else proc.stdout.decode("latin-1")
+                raise MasseraCheckError(f"pdflatex failed on {tex_path.name}: {_first_error(log)}",
+                                        fix=f"see {log_path}")
+        _keep(build, workdir, tex_path.stem + ".log")
+        _keep(build, workdir, tex_path.stem + ".pdf")
+    finally:
+        shutil.rmtree(build, ignore_errors=True)
     pdf = workdir / (tex_path.stem + ".pdf")
     assert pdf.is_file(), f"pdflatex succeeded but wrote no {pdf}"
     return pdf
+
+
+def _keep(build: pathlib.Path, workdir: pathlib.Path, name: str) -> None:
+    """Rename build/name over workdir/name (replacing, never following, a link there), if it exists."""
+    if (build / name).is_file():
+        os.replace(build / name, workdir / name)
