@@ -41,6 +41,21 @@ def general_form_latex(n: int) -> list[str]:
     return [sp.latex(first, order="none"), sp.latex(second, order="none")]
 
 
+#: simplify only right-hand sides this small, with constants this moderate: sympy's simplify factors
+#: integers and expands trigonometric nestings, which takes tens of seconds on ``stiffness = 1e299``
+#: or ten nested sines, and shows nothing a reader needs there
+TIDY_MAX_OPS = 200
+TIDY_MAX_CONSTANT = 10**15
+
+
+def _tidy(expr: sp.Expr) -> sp.Expr:
+    """``sympy.simplify(expr)`` when that is cheap (see TIDY_MAX_OPS), else ``expr`` as it is."""
+    big = any(abs(a) > TIDY_MAX_CONSTANT for a in expr.atoms(sp.Number) if a.is_finite)
+    if big or sp.count_ops(expr) > TIDY_MAX_OPS:
+        return expr
+    return sp.simplify(expr)
+
+
 def describe_model(model: CrawlerModel, *, explicit_max_n: int = EXPLICIT_MAX_N) -> dict[str, Any]:
     """The model's data as JSON-ready values, each formula also as ``<key>_latex``, the general form of
     eq:reduced, and for n <= ``explicit_max_n`` its explicit equations (``reduced_system``: state name ->
@@ -71,7 +86,7 @@ def describe_model(model: CrawlerModel, *, explicit_max_n: int = EXPLICIT_MAX_N)
         out["initial"] = {"x": [float(x) for x in model.initial.x], "v": [float(v) for v in model.initial.v]}
     if n <= explicit_max_n:
         state, rhs = model.reduced_system()
-        simplified = [sp.simplify(e) for e in rhs]
+        simplified = [_tidy(e) for e in rhs]
         out["reduced_system"] = {str(s): str(e) for s, e in zip(state, simplified)}
         out["reduced_system_latex"] = [sp.latex(sp.Eq(sp.Symbol(rf"\dot{{{sp.latex(s)}}}"), e))
                                        for s, e in zip(state, simplified)]
