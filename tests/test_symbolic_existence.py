@@ -3,6 +3,7 @@
 import sympy as sp
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.appendix import _dominates, check_energy_identity, check_young_gronwall, energy_identity_residual, energy_printed_norm, energy_root_norm
 from proofs_check.checks.symbolic.bound import check_equal_masses_needed, check_weakest_stiff, delta_window, negative_definite_at
@@ -20,7 +21,7 @@ def test_energy_identity():
 
 
 def test_young_gronwall_endpoint_misprint():
-    v = check_young_gronwall(CFG)
+    v = check_young_gronwall(CFG, Judged(statement("stmt:app-gronwall")))
     assert v.status is Status.MISPRINT
     h, om = sp.symbols("h omega", positive=True)
     assert _dominates(sp.exp(om), sp.exp(h), h, om)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic import massera as symbolic_massera
 from proofs_check.checks.symbolic.massera import check_contrazione_lip_refs, check_massera_loc_space, foreign_symbols
@@ -19,10 +20,10 @@ def test_foreign_symbols_found_and_not_found():
 
 
 def test_contrazione_lip_reference_is_a_misprint():
-    v = check_contrazione_lip_refs(RunConfig())
-    assert v.status is Status.MISPRINT and "x^*" in v.evidence and r"\xi" in v.corrected
+    v = check_contrazione_lip_refs(RunConfig(), Judged(statement("cor:contrazione_lip")))
+    assert v.status is Status.MISPRINT and "x*" in v.evidence and r"\xi" in v.corrected
 
 
 def test_massera_loc_space_is_a_misprint():
-    v = check_massera_loc_space(RunConfig())
+    v = check_massera_loc_space(RunConfig(), Judged(statement("cor:Massera_loc")))
     assert v.status is Status.MISPRINT and "R}^{n}" in v.corrected.replace("\\mathbb", "")

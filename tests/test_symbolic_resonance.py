@@ -3,6 +3,7 @@
 import sympy as sp
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.resonance import OMEGA, bound_violation, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th, corrected_bound_holds, green_residual, res_osc_residual, resonance_integral, sup_abs_friction
 from proofs_check.symbols import T
@@ -17,21 +18,21 @@ def test_example2_and_res_osc_hold():
 
 
 def test_green_formula():
-    assert check_res_green(CFG).status is Status.MISPRINT
+    assert check_res_green(CFG, Judged(statement("stmt:res-green"))).status is Status.MISPRINT
     assert green_residual(1 / OMEGA) == 0
     assert green_residual(sp.Integer(1)) != 0
     assert green_residual(2 / OMEGA) != 0          # a changed constant is rejected
 
 
 def test_resonance_integral():
-    assert check_res_integral(CFG).status is Status.MISPRINT
+    assert check_res_integral(CFG, Judged(statement("stmt:res-integral"))).status is Status.MISPRINT
     target = T / 2 * sp.sin(OMEGA * T)
     assert sp.simplify(resonance_integral(lambda s: OMEGA * s) - target) == 0
     assert sp.simplify(resonance_integral(lambda s: 2 * OMEGA * s) - target) != 0
 
 
 def test_two_sided_bound():
-    v = check_res_bound(CFG)
+    v = check_res_bound(CFG, Judged(statement("stmt:res-integral")))
     assert v.status is Status.MISPRINT
     two, three, one = sp.Integer(2), sp.Integer(3), sp.Integer(1)
     assert bound_violation(two, three, one, one).is_positive

@@ -5,6 +5,7 @@ import sympy as sp
 import pytest
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.model import projection_matrix
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import is_zero, ones, paper_A, paper_l, phi, symmetric_symbols
@@ -89,7 +90,7 @@ def test_reconstruction_holds_and_rejects_wrong_induction():
 
 
 def test_norm_M_misprint():
-    v = check_norm_M(CFG)
+    v = check_norm_M(CFG, Judged(statement("stmt:norm-M")))
     assert v.status is Status.MISPRINT
     assert v.corrected and "sqrt" in v.corrected
     assert norm_axioms_counterexample(quadratic_form)

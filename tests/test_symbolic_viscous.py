@@ -3,6 +3,7 @@
 import sympy as sp
 
 from proofs_check.config import RunConfig
+from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import masses, symmetric_symbols
 from proofs_check.checks.symbolic.viscous import MTOT, Q_matrix, baric_decomp_holds, check_1card, check_baric_decomp, check_ex_linear_half_period, check_example, check_incomp, check_linear, check_linearsol, check_liouville, check_r_bound, example_derived, linearsol_residual, liouville_trace, maps_solutions, one_card_residual, r_bound_counterexample, viscous_coefficients
@@ -39,7 +40,7 @@ def test_linearsol():
 
 
 def test_r_bound_misprint():
-    v = check_r_bound(CFG)
+    v = check_r_bound(CFG, Judged(statement("stmt:r-bound")))
     assert v.status is Status.MISPRINT
     assert r_bound_counterexample(strict=True)[0] is False
     assert r_bound_counterexample(strict=False)[0] is True
@@ -50,7 +51,7 @@ def test_incomp():
 
 
 def test_example_sign_misprint_and_symmetries():
-    assert check_example(CFG).status is Status.MISPRINT
+    assert check_example(CFG, Judged(statement("eq:example"))).status is Status.MISPRINT
     assert check_ex_linear_half_period(CFG).status is Status.HOLDS
     der = example_derived()
     swap = sp.Matrix([[0, 1], [1, 0]])

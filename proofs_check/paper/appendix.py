@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "A. Proof of Theorem th:glob_existence"
@@ -21,5 +21,9 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\int_{t_0}^t \frac{1}{2}\norm{\dot x(s)}^2_{\mathbb{M}}\dd s,\quad \frac{1}{2}\norm{\dot x(t)}^2_{"
                  r"\mathbb{M}}\leq \alpha(\omega) e^{\widehat{C}(t-t_0)}\leq \alpha(\omega)e^{\widehat{C}(\omega-t_0)}"),
         uses=("stmt:app-energy-identity", "hyp:Dfric"),
+        # the uniform bound of 1/2||x'(t)||_M^2 for every t in J = [t_0, t_0 + omega) (line 876): printed
+        # alpha(omega) e^{C^(omega - t_0)}, alpha(t) = C_0 + C^(t - t_0)/2
+        parts=(Part("uniform_bound", "(C0 + Chat*(omega - t0)/2)*exp(Chat*(omega - t0))", ("C0", "Chat", "omega", "t0"),
+                    line=892, corrected="(C0 + Chat*omega/2)*exp(Chat*omega)"),),
     ),
 )

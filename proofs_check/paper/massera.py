@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"
@@ -24,6 +24,8 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"([0,+\infty),\R^{2n})$ bounded in shape and velocity. Then \eqref{eqcrawl} admits a unique, globally "
                  r"asymptotically stable, relative $T$-periodic behaviour (Definition~\ref{def:asympt_gait})."),
         uses=_BASE + ("th:Massera_red", "lemma:reconst", "def:asympt_gait"),
+        # x° in W^{2,1}_loc([0, +oo), R^dimension)
+        parts=(Part("dimension", "2*n", ("n",), line=385, corrected="n"),),
         predicts="if one solution is bounded in shape and velocity, a unique globally attracting relative-periodic gait",
     ),
     Statement(
@@ -110,5 +112,7 @@ STATEMENTS: tuple[Statement, ...] = (
         uses=_BASE + ("th:contrazione",),
         predicts="any two solutions converge to each other in shape and velocity",
         assumes=("global Lipschitz",),
+        # the solutions the conclusion speaks of: eq:conv_shape-eq:conv_vel are P(x* - xi) -> 0, x*' - xi' -> 0
+        parts=(Part("concluded_about", "x*, xi", line=494, corrected="z, xi, v, w", kind="names"),),
     ),
 )

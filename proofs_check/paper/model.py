@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"
@@ -17,6 +17,8 @@ STATEMENTS: tuple[Statement, ...] = (
         id="stmt:norm-M", kind=Kind.DEFINITION, section=SECTION, title="The norm induced by the inertia matrix",
         printed=r"\norm{\cdot}_{\mathbb{M}}\coloneqq \langle{\mathbb{M}}\cdot, \cdot\rangle",
         uses=("eq:massmatrix",),
+        # ||x||_M as a function of the quadratic form q = <M x, x>
+        parts=(Part("norm", "q", ("q",), line=174, corrected="sqrt(q)"),),
     ),
     Statement(
         id="eqcrawl", kind=Kind.EQUATION, section=SECTION, title="The equation of motion",
@@ -45,6 +47,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"$\EE(t,x)=\frac{1}{2}\norm{z-L(t)}_{\Ash}^2=\frac{1}{2}\norm{P x-L(t)}_{\Ash}^2$ with $\Ash$ "
                  r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
                  r"$L$ $T$-periodic in $L^\infty([0,T])$"),
+        # ||y||_{A_sh} as a function of the quadratic form q = <A_sh y, y>
+        parts=(Part("norm", "q", ("q",), line=226, corrected="sqrt(q)"),),
     ),
     Statement(
         id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",

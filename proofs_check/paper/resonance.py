@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "4. A Massera-type Theorem"
@@ -46,12 +46,22 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"w(t)=w_h(t)+\int_0^t \sin(\sqrt{2k}(t-s))[p(s)+2kA\cos(\sqrt{2k} s)]\,ds,\quad w_h(t)=C_1"
                  r"\cos(\sqrt{2k} t)+C_2\sin(\sqrt{2k} t)"),
         uses=("eq:res_osc",),
+        # the kernel K(t, s) of w = w_h + int_0^t K(t, s) g(s) ds, g = p + 2kA cos(sqrt(2k) s)
+        parts=(Part("kernel", "sin(sqrt(2*k)*(t - s))", ("k", "t", "s"), line=560,
+                    corrected="sin(sqrt(2*k)*(t - s))/sqrt(2*k)"),),
     ),
     Statement(
         id="stmt:res-integral", kind=Kind.STATEMENT, section=SECTION, title="The resonant integral and the two-sided bound",
         printed=(r"\int_0^t \sin(\sqrt{2k}(t-s))\cos(\sqrt{2k} t)\,ds=\frac{t}{2}\sin(\sqrt{2k} t);\quad"
                  r"(-\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)\leq w(t)\leq (\alpha+ kA\sin(\sqrt{2k}t))t+w_h(t)"),
         uses=("stmt:res-green", "eq:bound"),
+        # int_0^t sin(sqrt(2k)(t-s)) factor ds = value; lower <= w - w_h <= upper for t >= 0
+        parts=(Part("factor", "cos(sqrt(2*k)*t)", ("k", "t", "s"), line=564, corrected="cos(sqrt(2*k)*s)"),
+               Part("value", "t/2*sin(sqrt(2*k)*t)", ("k", "t"), line=564),
+               Part("lower", "(-alpha + k*A*sin(sqrt(2*k)*t))*t", ("alpha", "k", "A", "t"), line=568,
+                    corrected="(-alpha + k*A*sin(sqrt(2*k)*t))*t/sqrt(2*k)"),
+               Part("upper", "(alpha + k*A*sin(sqrt(2*k)*t))*t", ("alpha", "k", "A", "t"), line=568,
+                    corrected="(alpha + k*A*sin(sqrt(2*k)*t))*t/sqrt(2*k)")),
     ),
     Statement(
         id="stmt:res-th", kind=Kind.STATEMENT, section=SECTION, title="The sequences t_h and tau_h",

@@ -33,6 +33,11 @@ SYMBOLS: dict[str, sp.Symbol] = {
     "s": sp.Symbol("s", real=True),
     "c2": sp.Symbol("c_2", positive=True),
     "u": sp.Symbol("u", real=True),
+    "q": sp.Symbol("q", nonnegative=True),                  # a quadratic form <W x, x>, W SPD (a norm's square)
+    "C0": sp.Symbol("C_0", positive=True),                  # the appendix's C_0 (energy at t_0)
+    "Chat": sp.Symbol(r"\widehat{C}", positive=True),      # the appendix's C^ = C* ||l||_oo
+    "t0": sp.Symbol("t_0", real=True),                      # the appendix's initial time
+    "t0_tilde": sp.Symbol(r"\tilde{t}_0", nonnegative=True),  # lemma:stiff_dissip's entry time of K~
 }
 
 #: how a part is written: a formula, a relation symbol, or a list of names

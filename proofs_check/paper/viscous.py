@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "6. Time-dependent viscous friction"
@@ -37,6 +37,9 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\dot u=-r(t)u(t)+b(t),\quad r(t)=\frac{1}{M}\sum_{i=1}^n \mu_i(t)>\frac{n\hat\mu}{M},\quad "
                  r"b(t)=-\frac{1}{M}\mathds{1}_n^\top\V(t)Q\dot z(t)"),
         uses=("eq:1card", "eq:baric_decomp", "eq:viscous"),
+        # the claim r(t) <relation> lower_bound, for every admissible mu_i(t) >= mu_hat
+        parts=(Part("relation", ">", line=700, corrected=">=", kind="relation"),
+               Part("lower_bound", "n*mu_hat/M", ("n", "mu_hat", "M"), line=700)),
     ),
     Statement(
         id="eq:linearsol", kind=Kind.EQUATION, section=SECTION, title="Solutions of the barycentre equation",
@@ -63,6 +66,9 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\ddot{x}_1=-(2+\sin 2\pi t)\dot{x}_1-x_1+x_2+5\cos 2\pi t,\quad \ddot{x}_2=-(2-\sin 2\pi t)"
                  r"\dot{x}_2+x_1-x_2-5\cos 2\pi t"),
         uses=("eqcrawl", "eq:Aenergy"),
+        # the forcing terms (the terms free of x, x') of the two equations
+        parts=(Part("forcing_1", "5*cos(2*pi*t)", ("t",), line=751, corrected="-5*cos(2*pi*t)"),
+               Part("forcing_2", "-5*cos(2*pi*t)", ("t",), line=752, corrected="5*cos(2*pi*t)")),
     ),
     Statement(
         id="stmt:ex-linear-half-period", kind=Kind.STATEMENT, section=SECTION, title="The barycentre velocity converges to a 1/2-periodic cycle",

@@ -13,6 +13,7 @@ from proofs_check.checks.numeric.cycles import (
     paper_cycle,
     random_states,
 )
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import gait
@@ -28,7 +29,10 @@ from proofs_check.examples import (
 )
 from proofs_check.friction import FrictionLaw, smooth_dry
 from proofs_check.model import CrawlerModel
-from proofs_check.results import Status, Verdict
+from proofs_check.paper import Judged
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS
+from proofs_check.results import Status, Strength, Verdict
 
 
 def _resonance_run(law: FrictionLaw, alpha: float, t_end: float, forcing: CrawlerModel | None = None) -> dict:
@@ -67,39 +71,67 @@ def _resonance_alpha(scale: float) -> float:
     return scale * float(5 * sp.pi / 4 + sp.pi**2 / 8)
 
 
-def check_resonance_bound(cfg: RunConfig, *, alpha_scale: float = 1.0) -> Verdict:
-    """ex:resonance's two-sided bound on w(t): printed without the 1/sqrt(2k) of the Green's function.
+#: a judged bound holds on a run if its margin is >= -BOUND_TOL (the trajectory is accurate to ~1e-9 on
+#: this horizon) and is violated if the margin is < -BOUND_VIOLATION (far above the integration error)
+BOUND_TOL, BOUND_VIOLATION = 1e-6, 1e-3
 
-    Printed: (-alpha + kA sin(sqrt(2k) t)) t + w_h <= w <= (alpha + kA sin(sqrt(2k) t)) t + w_h.
-    Corrected: the same with t replaced by t / sqrt(2k). Checked on the paper's friction and on the same
-    law scaled by 1/10 (alpha/10, still in (0, kA)), where the printed lower bound fails at the peaks.
-    ``alpha_scale`` multiplies alpha in both bounds (1 for the paper; a test alters it).
 
-    Paper: ex:resonance, eq:res_osc.
+def _bound_margins(law: FrictionLaw, alpha: float, t_end: float, lower, upper) -> dict:
+    """Simulate ex:resonance with friction ``law``; the smallest margins of w - w_h above ``lower(alpha, t)``
+    and below ``upper(alpha, t)`` (numpy functions of the judged bounds with k, A of the example)."""
+    k = float(RESONANCE_K)
+    base = ex_resonance()
+    model = CrawlerModel(name="ex:resonance", period=base.period, masses=base.masses, stiffness=base.stiffness,
+                         friction=(law, law), rest_lengths=base.rest_lengths)
+    w = np.sqrt(2 * k)
+    x1, v1, x2, v2 = EX_RESONANCE_INITIAL
+    ts = np.linspace(0.0, t_end, int(200 * t_end) + 1)
+    tr = simulate(model, np.array([x1, x2, v1, v2]), (0.0, t_end), coords="full", t_eval=ts)
+    wh = (x2 - x1) * np.cos(w * ts) + (v2 - v1) / w * np.sin(w * ts)
+    dev = tr.z[0] - wh
+    low, up = dev - lower(alpha, ts), upper(alpha, ts) - dev
+    return {"law": law.name, "alpha": alpha, "t_end": t_end, "lower_margin": float(np.min(low)),
+            "upper_margin": float(np.min(up)), "t_lower": float(ts[np.argmin(low)]), "t_upper": float(ts[np.argmin(up)])}
+
+
+def check_resonance_bound(cfg: RunConfig, statement: Judged | None = None, *, alpha_scale: float = 1.0) -> Verdict:
+    """ex:resonance's two-sided bound lower(t) <= w - w_h <= upper(t), the judged parts of stmt:res-integral.
+
+    Printed: (-+alpha + kA sin(sqrt(2k) t)) t; corrected: the same divided by sqrt(2k). Checked along
+    simulated solutions with the paper's friction and with the same law scaled by 1/10 (alpha/10, still
+    in (0, kA)), where the printed lower bound fails at the peaks. ``alpha_scale`` multiplies alpha in
+    both bounds (1 for the paper; a test alters it). ``statement`` defaults to the paper's.
+
+    Paper: ex:resonance, eq:res_osc, stmt:res-integral.
     """
+    statement = Judged(paper_statement("stmt:res-integral")) if statement is None else statement
     t_end = 100.0 if cfg.thorough else 30.0
-    tt, kk, AA, aa, wh = sp.symbols("t k A alpha w_h", positive=True)
-    om = sp.sqrt(2 * kk)
-    printed = sp.latex(sp.Le((-aa + kk * AA * sp.sin(om * tt)) * tt + wh, sp.Symbol("w(t)")))
-    corrected = sp.latex(sp.Le((-aa + kk * AA * sp.sin(om * tt)) * tt / om + wh, sp.Symbol("w(t)")))
-    paper = _resonance_run(smooth_dry(), alpha_scale * _resonance_alpha(1.0), t_end)
-    weak = _resonance_run(FrictionLaw(smooth_dry().expr / 10, name="smooth dry / 10"),
-                          alpha_scale * _resonance_alpha(0.1), t_end)
-    tol = 1e-6
-    corrected_ok = all(r["corrected_lower_margin"] >= -tol and r["corrected_upper_margin"] >= -tol for r in (paper, weak))
-    printed_fails = any(r["printed_lower_margin"] < -1e-3 or r["printed_upper_margin"] < -1e-3 for r in (paper, weak))
-    status = (Status.MISPRINT if printed_fails and corrected_ok else Status.HOLDS if corrected_ok and not printed_fails
-              else Status.FAILS)
-    return Verdict(
-        status,
-        scope=f"ex:resonance (k = 2, A = 3) over [0, {t_end:g}], friction of fig:resonance and the same law / 10",
-        evidence=(f"printed bounds violated by {-weak['printed_lower_margin']:.4g} (lower) and "
-                  f"{-weak['printed_upper_margin']:.4g} (upper) for the law / 10 (alpha = {weak['alpha']:.4g}); "
-                  f"corrected bounds hold with margins >= {min(paper['corrected_lower_margin'], weak['corrected_lower_margin']):.3g}"),
-        tolerance=f"bounds hold if the margin >= -{tol:g} (trajectory accurate to ~1e-9 on this horizon); a violation counts if < -1e-3",
-        printed=printed, corrected=corrected,
-        consequences="eq:unboundedplus and eq:unboundedminus survive: the corrected bound still grows like (kA - alpha) t / sqrt(2k)",
-        details={"paper_friction": paper, "scaled_friction": weak})
+    k, A, al, t = (SYMBOLS[x] for x in ("k", "A", "alpha", "t"))
+    data = {k: RESONANCE_K, A: RESONANCE_A}
+    laws = ((smooth_dry(), _resonance_alpha(1.0)),
+            (FrictionLaw(smooth_dry().expr / 10, name="smooth dry / 10"), _resonance_alpha(0.1)))
+    scope = f"ex:resonance (k = 2, A = 3) over [0, {t_end:g}], friction of fig:resonance and the same law / 10"
+
+    def decide(v) -> Decision:
+        lower, upper = (sp.lambdify((al, t), v[side].subs(data), "numpy") for side in ("lower", "upper"))
+        runs = [_bound_margins(law, alpha_scale * a, t_end, lower, upper) for law, a in laws]
+        worst = min(min(r["lower_margin"], r["upper_margin"]) for r in runs)
+        text = "; ".join(f"{r['law']} (alpha = {r['alpha']:.4g}): margins {r['lower_margin']:.4g} (lower, t = "
+                         f"{r['t_lower']:.4g}), {r['upper_margin']:.4g} (upper, t = {r['t_upper']:.4g})" for r in runs)
+        if worst >= -BOUND_TOL:
+            return Decision(True, f"both bounds hold along the runs: {text}", scope, Strength.EVIDENCE)
+        bad = next(r for r in runs if min(r["lower_margin"], r["upper_margin"]) == worst)
+        if worst < -BOUND_VIOLATION:
+            return Decision(False, f"bound violated: {text}", scope, Strength.EVIDENCE, bad)
+        return Decision(None, f"margin {worst:.3g} within the integration error: {text}", scope, Strength.EVIDENCE)
+
+    return judge(statement, ("lower", "upper"), decide,
+                 latex=lambda v: sp.latex(sp.Le(v["lower"] + sp.Symbol("w_h"), sp.Symbol("w(t)"))) + r",\ "
+                 + sp.latex(sp.Le(sp.Symbol("w(t)"), v["upper"] + sp.Symbol("w_h"))),
+                 tolerance=f"bounds hold if the margin >= -{BOUND_TOL:g} (trajectory accurate to ~1e-9 on this "
+                           f"horizon); a violation counts if < -{BOUND_VIOLATION:g}",
+                 consequences="eq:unboundedplus and eq:unboundedminus survive: the corrected bound still grows like "
+                              "(kA - alpha) t / sqrt(2k)")
 
 
 def _check_unbounded(cfg: RunConfig, sign: int, forcing: CrawlerModel | None) -> Verdict:

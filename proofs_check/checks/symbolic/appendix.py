@@ -19,8 +19,11 @@ from proofs_check.checks.symbolic.algebra import (
     paper_l,
     symmetric_symbols,
 )
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.model import sign_or_witness
 from proofs_check.config import RunConfig
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 #: the energy identity is checked on generic functions x_i(t) up to this n (the same product rule for
@@ -80,12 +83,9 @@ def check_energy_identity(cfg: RunConfig) -> Verdict:
     )
 
 
-def check_young_gronwall(cfg: RunConfig) -> Verdict:
-    """The Cauchy-Schwarz, Young and Gronwall steps, and the endpoint notation J = [t0, t0 + omega).
-
-    Paper: th:glob_existence (proof): C* = m_min^(-1/2); a <= (1 + a^2)/2; alpha(t) increasing; the bound
-    alpha(omega) e^{C^(omega - t0)} (printed) vs alpha(t0 + omega) e^{C^ omega} for J = [t0, t0 + omega).
-    """
+def gronwall_steps() -> tuple[bool, str]:
+    """The Cauchy-Schwarz, Young and Gronwall steps before the uniform bound, in symbolic constants:
+    (all verified, what failed)."""
     # Cauchy-Schwarz + equivalence: |<l, x'>| <= ||l|| ||x'|| <= ||l|| ||x'||_M / sqrt(m_min): ||y||^2 m_min <= <My,y>
     g = sp.symbols("g1:4", nonnegative=True)
     mmin = sp.Symbol("m_min", positive=True)
@@ -97,40 +97,81 @@ def check_young_gronwall(cfg: RunConfig) -> Verdict:
     young_ok = sp.factor((1 + a ** 2) / 2 - a) == (a - 1) ** 2 / 2
     # Gronwall with increasing alpha: phi <= alpha + C int phi gives phi <= alpha(t) e^{C(t - t0)}; the
     # exact Gronwall majorant G = alpha(t) + C int_t0^t alpha(s) e^{C(t-s)} ds is <= alpha(t) e^{C(t-t0)}
-    t0, s = sp.symbols("t0 s", real=True)
-    C0, Ch, om, h = sp.symbols("C0 Chat omega h", positive=True)
-    alpha = lambda t: C0 + Ch / 2 * (t - t0)
-    increasing = sp.diff(alpha(T), T).is_positive
-    G = alpha(T) + Ch * sp.integrate(alpha(s) * sp.exp(Ch * (T - s)), (s, t0, T))
-    slack = sp.simplify((alpha(T) * sp.exp(Ch * (T - t0)) - G).subs(T, t0 + h))   # h = t - t0 > 0
+    C0, Ch, t0 = (SYMBOLS[x] for x in ("C0", "Chat", "t0"))
+    s, h = sp.Symbol("s", real=True), sp.Symbol("h", positive=True)
+    increasing = sp.diff(_alpha(T), T).is_positive
+    G = _alpha(T) + Ch * sp.integrate(_alpha(s) * sp.exp(Ch * (T - s)), (s, t0, T))
+    slack = sp.simplify((_alpha(T) * sp.exp(Ch * (T - t0)) - G).subs(T, t0 + h))   # h = t - t0 > 0
     gronwall_ok = _positive_on_h(slack, h)
-    # endpoint: for t in J = [t0, t0 + omega) the bound must be uniform: corrected alpha(t0+omega) e^{C omega}
-    corrected_bound = alpha(t0 + om) * sp.exp(Ch * om)
-    uniform_ok = _dominates(corrected_bound, alpha(t0 + h) * sp.exp(Ch * h), h, om)
-    # printed alpha(omega) e^{C(omega - t0)}: fails for t0 = 1, omega = 1, t close to t0 + omega = 2
-    printed_bound = alpha(om) * sp.exp(Ch * (om - t0))
-    case = {t0: 1, om: 1, C0: 1, Ch: 1}
-    value_printed = printed_bound.subs(case)
-    value_at = (alpha(T) * sp.exp(Ch * (T - t0))).subs(case).subs(T, sp.Rational(19, 10))
-    printed_fails = sp.N(value_at - value_printed) > 0
-    ok = equiv_ok and young_ok and increasing and gronwall_ok and uniform_ok
-    return Verdict(
-        status=Status.MISPRINT if ok and printed_fails else (Status.HOLDS if ok else Status.FAILS),
-        scope="symbolic constants C0, C^, t0, omega; concrete t0 = omega = C0 = C^ = 1 for the endpoint slip",
-        evidence=("C* = m_min^(-1/2) works; Young a <= (1+a^2)/2 (difference (a-1)^2/2); alpha(t) = C0 + C^(t-t0)/2 is "
-                  "increasing and the Gronwall majorant is <= alpha(t) e^{C^(t-t0)}; but with J = [t0, t0+omega) the "
-                  f"printed uniform bound alpha(omega) e^{{C^(omega-t0)}} is exceeded: at t0 = omega = 1, t = 1.9 the "
-                  f"bound alpha(t)e^{{C^(t-t0)}} = {sp.N(value_at, 5)} > {sp.N(value_printed, 5)}; the proof mixes "
-                  "J = [t0, t0+omega) with [t0, omega) (its last sentence); the corrected uniform bound "
-                  "alpha(t0+omega) e^{C^ omega} holds")
-        if ok else f"equiv {equiv_ok}, young {young_ok}, increasing {increasing}, gronwall {gronwall_ok}, uniform {uniform_ok}",
-        printed=sp.latex(sp.LessThan(sp.Symbol(r"\tfrac12\|\dot x(t)\|_{\mathbb M}^2"),
-                                     sp.Function(r"\alpha")(om) * sp.exp(Ch * (om - t0)))),
-        corrected=sp.latex(sp.LessThan(sp.Symbol(r"\tfrac12\|\dot x(t)\|_{\mathbb M}^2"),
-                                       sp.Function(r"\alpha")(t0 + om) * sp.exp(Ch * om))) + r",\ t\in[t_0,t_0+\omega)",
-        consequences="a notation slip (with t0 = 0 both readings agree); the conclusion omega = +infinity survives.",
-        details={"printed_bound": float(value_printed), "value_at_t": float(value_at), "t": 1.9},
-    )
+    steps = {"norm equivalence": equiv_ok, "Young": young_ok, "alpha increasing": bool(increasing),
+             "Gronwall majorant": gronwall_ok}
+    return all(steps.values()), ", ".join(k for k, v in steps.items() if not v)
+
+
+def _alpha(t: sp.Expr) -> sp.Expr:
+    """alpha(t) = C_0 + C^(t - t_0)/2 (the proof's increasing function)."""
+    return SYMBOLS["C0"] + SYMBOLS["Chat"] / 2 * (t - SYMBOLS["t0"])
+
+
+def decide_uniform_bound(bound: sp.Expr) -> Decision:
+    """Is alpha(t) e^{C^(t - t_0)} <= bound for every t in J = [t_0, t_0 + omega) and all constants?
+
+    alpha(t) e^{C^(t - t_0)} is increasing with supremum alpha(t_0 + omega) e^{C^ omega} on J, so the
+    bound holds iff bound - alpha(t_0 + omega) e^{C^ omega} >= 0 (checked for symbolic C_0, C^, omega > 0
+    and real t_0; a witness for a failure).
+
+    Paper: stmt:app-gronwall (th:glob_existence, proof).
+    """
+    C0, Ch, om, t0 = (SYMBOLS[x] for x in ("C0", "Chat", "omega", "t0"))
+    scope = "symbolic constants C0, C^, omega > 0, t0 real; J = [t0, t0 + omega)"
+    steps_ok, failed = gronwall_steps()
+    if not steps_ok:
+        return Decision(False, f"the proof's steps failed: {failed}", scope, Strength.PROOF)
+    h = sp.Symbol("h", positive=True)
+    f = _alpha(t0 + h) * sp.exp(Ch * h)                    # the Gronwall bound at t = t0 + h
+    sup = f.subs(h, om)
+    if not _dominates(sup, f, h, om):
+        return Decision(False, "alpha(t) e^{C^(t-t0)} is not increasing on J", scope, Strength.PROOF)
+    points = [{C0: c, Ch: ch, om: o, t0: s} for c in (1, sp.Rational(1, 10)) for ch in (1, 3)
+              for o in (1, sp.Rational(1, 2)) for s in (1, 0, -2, 5)]
+    ok, wit = _nonnegative(bound - sup, points)
+    if ok is None:
+        return Decision(None, f"sympy cannot decide the sign of {bound} - alpha(t0 + omega) e^(C^ omega)", scope,
+                        Strength.PROOF)
+    if ok:
+        return Decision(True, "C* = m_min^(-1/2) works; Young a <= (1+a^2)/2; alpha is increasing and the Gronwall "
+                        "majorant is <= alpha(t) e^{C^(t-t0)}, whose supremum on J = [t0, t0+omega) is alpha(t0+omega) "
+                        f"e^(C^ omega) <= {bound}", scope, Strength.PROOF)
+    return Decision(False, f"for t in J close to t0 + omega, alpha(t) e^(C^(t-t0)) -> alpha(t0+omega) e^(C^ omega), "
+                    f"which exceeds {bound} (by {-wit['value']:.5g}) at "
+                    f"{', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')}; the proof mixes J = [t0, t0+omega) "
+                    "with [t0, omega) (its last sentence)", scope, Strength.PROOF, wit)
+
+
+def check_young_gronwall(cfg: RunConfig, statement: Judged) -> Verdict:
+    """The Cauchy-Schwarz, Young and Gronwall steps, and the judged uniform bound on J = [t0, t0 + omega).
+
+    Paper: th:glob_existence (proof): C* = m_min^(-1/2); a <= (1 + a^2)/2; alpha(t) increasing; the bound
+    alpha(omega) e^{C^(omega - t0)} (printed) vs alpha(t0 + omega) e^{C^ omega} for J = [t0, t0 + omega).
+    """
+    lhs = sp.Symbol(r"\tfrac12\|\dot x(t)\|_{\mathbb M}^2")
+    return judge(statement, ("uniform_bound",), lambda v: decide_uniform_bound(v["uniform_bound"]),
+                 latex=lambda v: sp.latex(sp.LessThan(lhs, v["uniform_bound"])) + r",\ t\in[t_0,t_0+\omega)",
+                 tolerance="none: exact (sympy); a witness is evaluated at 40 digits",
+                 consequences="a notation slip (with t0 = 0 both readings agree); the conclusion omega = +infinity survives.")
+
+
+def _nonnegative(expr: sp.Expr, points: list[dict]) -> tuple[bool | None, dict]:
+    """expr >= 0 for all constants (sympy assumptions), else a witness, else None (:func:`sign_or_witness`).
+
+    First with e^{C^ omega} written 1 + u, u > 0 (C^ omega > 0): a polynomial in positive symbols whose
+    expanded terms are all positive is decided by sympy's assumptions.
+    """
+    Ch, om = SYMBOLS["Chat"], SYMBOLS["omega"]
+    u = sp.Symbol("u", positive=True)
+    if sp.expand(expr.subs(sp.exp(Ch * om), 1 + u)).is_nonnegative:
+        return True, {}
+    return sign_or_witness(sp.factor(sp.expand(expr)), points, strict=False)
 
 
 def _positive_on_h(expr: sp.Expr, h: sp.Symbol) -> bool:

@@ -7,6 +7,7 @@ cor:contrazione_lip, cor:Massera_loc.
 from __future__ import annotations
 
 import random
+import re
 
 import sympy as sp
 
@@ -23,9 +24,12 @@ from proofs_check.checks.symbolic.algebra import (
     spd_integer_matrix,
     stiffness_for,
 )
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 #: largest n with a fully symbolic symmetric A_sh in these checks (beyond, a seeded SPD integer A_sh;
@@ -198,33 +202,36 @@ def check_conv_integral(cfg: RunConfig) -> Verdict:
             bad.append(f"conv_integral n={n}")
         if rank_PT_Ash(n, spd_integer_matrix(n - 1, rng)) != n - 1:
             bad.append(f"rank n={n}")
-    # general n: P^T y = 0 gives y_1 = 0 (row 1 is -y_1) and y_{i-1} - y_i = 0 (generic row i), so y = 0:
-    # P^T is injective, A_sh invertible, hence rank P^T A_sh = n - 1
-    i = sp.Symbol("i", integer=True)
-    y = sp.IndexedBase("y")
-    row_i = y[i - 1] - y[i]
-    forced = sp.solve(row_i, y[i])[0] == y[i - 1]
-    # eq:F_estimate chain: e_i^T P^T A_sh Theta = -m_i[(v_i-w_i)(t+a) - (v_i-w_i)(t)] - int (F_i(v_i)-F_i(w_i));
-    # each |.| < eps (velocities), int |F_i diff| <= a Lambda eps: the sum of the bounds is (2 m_i + a Lambda) eps
+    # P^T injective (so P^T A_sh has rank n - 1 for every invertible A_sh), from the model's P for each n
+    injective = [n for n in n_range(cfg) if projection_matrix(n).T.nullspace()]
+    forced = not injective
+    # eq:F_estimate's chain, from the integrated component identity: e_i^T P^T A_sh Theta = -(int_t^{t+a} m_i d'
+    # + I_F), d = v_i - w_i and I_F = int (F_i(v_i) - F_i(w_i)); each term bounded (|d| < eps at both ends,
+    # |I_F| <= a Lambda_K eps), the sum of |coefficient| x bound is the majorant
     mi, a, Lam, eps = sp.symbols("m_i alpha Lambda_K epsilon", positive=True)
-    chain = sp.simplify(mi * eps + mi * eps + a * Lam * eps - (2 * mi + a * Lam) * eps) == 0
-    # the identity behind it: int_t^{t+a} m_i (v_i - w_i)' ds = m_i [(v_i - w_i)]_t^{t+a}
     s_ = sp.Symbol("s", real=True)
-    d = sp.Function("d")
-    fund = sp.simplify(sp.integrate(mi * sp.diff(d(s_), s_), (s_, T, T + a)) - mi * (d(T + a) - d(T))) == 0
+    d, IF = sp.Function("d"), sp.Symbol("I_F")
+    identity = sp.expand(sp.integrate(mi * sp.diff(d(s_), s_), (s_, T, T + a)) + IF)
+    bounds = {d(T + a): eps, d(T): eps, IF: a * Lam * eps}
+    coeffs = {atom: identity.coeff(atom) for atom in bounds}
+    fund = is_zero(identity - sum(c * atom for atom, c in coeffs.items()))   # every term is bounded
+    derived = sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
+    chain = is_zero(derived - (2 * mi + a * Lam) * eps)
     ok = not bad and forced and chain and fund
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
-        scope=(f"{n_scope(cfg)} for the component identity and the rank (seeded SPD integer A_sh); general n for the "
-               "rank (generic row of P^T y = 0); symbolic constants for eq:F_estimate's chain"),
+        scope=(f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity of "
+               "P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain"),
+        strength=Strength.FINITE,
         evidence=("component i of the difference of the two copies of eq:reduced is the printed integrand (l "
                   "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
                   "P^T A_sh Theta -> 0 forces Theta -> 0); the three bounds add to (2 m_i + alpha Lambda_K) eps")
-        if ok else f"failed: {bad}, rank-general {forced}, chain {chain}, fundamental theorem {fund}",
+        if ok else f"failed: {bad}, P^T not injective for n = {injective}, chain {chain} (majorant {derived}), "
+                   f"fundamental theorem {fund}",
         printed=sp.latex(sp.LessThan(sp.Symbol(r"|e_i^\top P^\top\mathbb{A}_{sh}\Theta(t)|"),
                                      (2 * mi + a * Lam) * eps)),
         consequences="eq:shape_comp_conv and eq:convform follow; they survive.",
-        details={"failures": bad},
+        details={"failures": bad, "PT_not_injective": injective},
     )
 
 
@@ -278,10 +285,6 @@ def _printed_psi() -> str:
 t = sp.Symbol("t", real=True)
 
 
-def _solution_symbols(*names: str) -> dict[str, sp.Function]:
-    return {name: sp.Function(name) for name in names}
-
-
 def foreign_symbols(concluded: list[sp.Expr], introduced: set[sp.Function]) -> set[str]:
     """Names of the functions in ``concluded`` that the statement did not introduce."""
     used = set()
@@ -290,48 +293,97 @@ def foreign_symbols(concluded: list[sp.Expr], introduced: set[sp.Function]) -> s
     return {str(f) for f in used - introduced}
 
 
-def check_contrazione_lip_refs(cfg: RunConfig) -> Verdict:
+#: how the corollary introduces its solutions: "Let $(z,v)$ and $(\xi,w)$ be two solutions of ..."
+_INTRODUCED = re.compile(r"Let \$\(([^$]*)\)\$ and \$\(([^$]*)\)\$ be two solutions")
+
+
+def introduced_solutions(printed: str) -> tuple[str, ...] | None:
+    """The names of the solutions a statement's LaTeX introduces ("Let $(z,v)$ and $(\\xi,w)$ be two
+    solutions"), LaTeX commands without the backslash; None if the text introduces none that way."""
+    m = _INTRODUCED.search(printed)
+    if m is None:
+        return None
+    return tuple(x.strip().lstrip("\\") for pair in m.groups() for x in pair.split(","))
+
+
+def decide_concluded_names(printed: str, names: tuple[str, ...]) -> Decision:
+    """Does the conclusion speak only of solutions the statement introduces?  From the statement's text.
+
+    Paper: cor:contrazione_lip.
+    """
+    scope = "the solutions the corollary's statement introduces (read from its printed text)"
+    introduced = introduced_solutions(printed)
+    if introduced is None:
+        return Decision(None, "the statement introduces no solutions in the form 'Let $(..)$ and $(..)$ be two "
+                        "solutions'", scope, Strength.PROOF)
+    foreign = sorted(set(names) - set(introduced))
+    if foreign:
+        return Decision(False, f"the conclusion speaks of {foreign}, which the corollary does not introduce; the two "
+                        f"solutions it introduces are {', '.join(introduced)}", scope, Strength.PROOF,
+                        {"foreign": foreign, "introduced": list(introduced)})
+    return Decision(True, f"the conclusion speaks of {', '.join(names)}, all introduced by the corollary "
+                    f"({', '.join(introduced)})", scope, Strength.PROOF)
+
+
+def check_contrazione_lip_refs(cfg: RunConfig, statement: Judged) -> Verdict:
     """cor:contrazione_lip concludes eq:conv_shape-eq:conv_vel, which are about x* and xi of def:asympt_gait.
 
     The corollary introduces two solutions (z, v) and (xi, w) of eq:reduced; eq:conv_shape and
     eq:conv_vel state P(x* - xi) -> 0 and x*' - xi' -> 0 for a relative-periodic x* of eqcrawl,
     which the corollary never mentions. The conclusion meant is th:contrazione's eq:convform-eq:convelo
     for the two solutions: z - xi -> 0 and v - w -> 0 (the numeric check of this claim verifies that).
+    The judged part is the list of solutions the conclusion speaks of.
 
     Paper: cor:contrazione_lip, eq:conv_shape, eq:conv_vel, eq:convform, eq:convelo.
     """
-    s = _solution_symbols("z", "v", "xi", "w", "x^*")
-    introduced = {s["z"], s["v"], s["xi"], s["w"]}
-    P = sp.Symbol("P")
-    printed = [P * (s["x^*"](t) - s["xi"](t)), sp.Derivative(s["x^*"](t), t) - sp.Derivative(s["xi"](t), t)]
-    corrected = [s["z"](t) - s["xi"](t), s["v"](t) - s["w"](t)]
-    bad = foreign_symbols(printed, introduced)
-    good = foreign_symbols(corrected, introduced)
-    status = Status.MISPRINT if bad and not good else Status.HOLDS
-    lim = lambda e: sp.Eq(sp.Limit(e, t, sp.oo), 0)  # noqa: E731
-    return Verdict(status, "the symbols of the corollary's statement",
-                   f"the printed conclusion speaks of {sorted(bad)}, which the corollary does not introduce; "
-                   f"the two solutions it introduces are (z, v) and (xi, w)",
-                   printed=r",\ ".join(sp.latex(lim(e)) for e in printed),
-                   corrected=r",\ ".join(sp.latex(lim(e)) for e in corrected),
-                   consequences="a wrong cross-reference only: the corrected conclusion is th:contrazione's "
-                                "eq:convform-eq:convelo, which the corollary's proof establishes and which "
-                                "th:attractor_viscous uses; nothing downstream changes.")
+    return judge(statement, ("concluded_about",),
+                 lambda v: decide_concluded_names(statement.statement.printed, v["concluded_about"]),
+                 latex=lambda v: r"\text{the conclusion speaks of } " + ", ".join(
+                     sp.latex(sp.Symbol(x if len(x) == 1 or x.endswith("*") else "\\" + x)) for x in v["concluded_about"]),
+                 tolerance="none: exact (the names in the statement)",
+                 consequences="a wrong cross-reference only: the corrected conclusion is th:contrazione's "
+                              "eq:convform-eq:convelo, which the corollary's proof establishes and which "
+                              "th:attractor_viscous uses; nothing downstream changes.")
 
 
-def check_massera_loc_space(cfg: RunConfig) -> Verdict:
-    """cor:Massera_loc writes x° in W^{2,1}_loc([0, oo), R^{2n}); a solution of eqcrawl takes values in R^n.
+def unknown_dimension(n: int) -> int:
+    """The number of components of eqcrawl's unknown x for n blocks, from the model: P x is defined, so x
+    has as many components as P = projection_matrix(n) has columns."""
+    return projection_matrix(n).shape[1]
+
+
+def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
+    """Is R^dim(n) the space of eqcrawl's unknown, for each n of the n-range?  Exact.
 
     Paper: cor:Massera_loc, eqcrawl.
     """
-    n = sp.Symbol("n", positive=True, integer=True)
-    dims = {k: projection_matrix(k).shape[1] for k in range(2, max(cfg.n_max, 12) + 1)}  # x has n components
-    ok = all(d == k for k, d in dims.items())
-    printed_dim, true_dim = 2 * n, n
-    status = Status.MISPRINT if ok and sp.simplify(printed_dim - true_dim) != 0 else Status.HOLDS
-    return Verdict(status, f"n = 2..{max(cfg.n_max, 12)} (P x needs x in R^n) and symbolic n",
-                   "x° solves eqcrawl, whose unknown x = (x_1, ..., x_n) has n components (P is (n-1) x n), "
-                   "so x° lies in W^{2,1}_loc([0, oo), R^n); R^{2n} is the phase space of (x, x')",
-                   printed=sp.latex(sp.Symbol(r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{2n})")),
-                   corrected=sp.latex(sp.Symbol(r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{n})")),
-                   consequences="notation only; the corollary and its proof are unaffected.")
+    nn = SYMBOLS["n"]
+    scope = f"{n_scope(cfg)} (the number of columns of the model's P, on which x lives)"
+    unknown = []
+    for n in n_range(cfg):
+        true = unknown_dimension(n)
+        ok, wit = zero_or_witness(dim.subs(nn, n) - true, [{}])
+        if ok is False:
+            phase = "; R^{2n} is the phase space of (x, x')" if is_zero(dim.subs(nn, n) - 2 * true) else ""
+            return Decision(False, f"x° solves eqcrawl, whose unknown has {true} components for n = {n}, not "
+                            f"{dim.subs(nn, n)}{phase}", scope, Strength.FINITE,
+                            {"n": n, "judged": str(dim.subs(nn, n)), "components": true})
+        if ok is None:
+            unknown.append(n)
+    if unknown:
+        return Decision(None, f"sympy cannot simplify the dimension for n = {unknown} (numerically right)", scope,
+                        Strength.FINITE)
+    return Decision(True, "x° takes values in R^n: the unknown of eqcrawl has as many components as P has columns",
+                    scope, Strength.FINITE)
+
+
+def check_massera_loc_space(cfg: RunConfig, statement: Judged) -> Verdict:
+    """cor:Massera_loc writes x° in W^{2,1}_loc([0, oo), R^dimension) (printed 2n); a solution of eqcrawl takes
+    values in R^n.
+
+    Paper: cor:Massera_loc, eqcrawl.
+    """
+    return judge(statement, ("dimension",), lambda v: decide_dimension(cfg, v["dimension"]),
+                 latex=lambda v: r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{" + sp.latex(v["dimension"]) + "})",
+                 tolerance="none: exact",
+                 consequences="notation only; the corollary and its proof are unaffected.")

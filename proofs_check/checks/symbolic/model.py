@@ -6,7 +6,8 @@ Paper: eq:massmatrix, stmt:norm-M, eqcrawl, hyp:A4, hyp:A5, eq:Aenergy, hyp:Dfri
 from __future__ import annotations
 
 import random
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import replace
 
 import sympy as sp
 
@@ -28,9 +29,11 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
@@ -78,8 +81,9 @@ def check_aenergy(cfg: RunConfig) -> Verdict:
     """
     rng = random.Random(cfg.seed)
     general = general_n_gradient()
-    # P 1 = 0 row by row: row i of P is -e_i + e_{i+1}, so every row sums to -1 + 1 (generic i)
-    row_sum = sp.Integer(-1) + sp.Integer(1)
+    # P 1 = 0, computed from the model's P for each n (projection_matrix has no symbolic-n form, so no
+    # general-n argument for the kernel: the scope says n = 2..N for it)
+    kernel_ones = all(is_zero(projection_matrix(n) * ones(n)) for n in n_range(cfg))
     bad: list[str] = []
     for n in n_range(cfg):
         Ash = stiffness_for(n, rng)
@@ -97,20 +101,21 @@ def check_aenergy(cfg: RunConfig) -> Verdict:
     # the printed reason "PSD since it has rank n-1" is not an inference: diag(1,-1,0) has rank 2 = n-1
     counter = sp.diag(1, -1, 0)
     non_sequitur = counter.rank() == 2 and min(counter.eigenvals()) < 0   # True: rank says nothing of sign
-    ok = general and row_sum == 0 and not bad
+    ok = general and kernel_ones and not bad
     N = notation()
     printed = latex_eq(N["gradE"], N["A"] * N["x"] - N["l"]) + r",\ " + latex_eq(N["A"], N["P"].T * N["Ash"] * N["P"]) \
         + r",\ " + latex_eq(N["l"], N["P"].T * N["Ash"] * N["L"])
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (MatrixSymbol gradient; P 1 = 0 row-wise) and {n_scope(cfg)} "
-              f"(general symmetric A_sh symbols for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; rank/kernel "
-              "with seeded SPD integer A_sh)",
+        scope=f"the gradient identity for symbolic n (MatrixSymbol calculus); {n_scope(cfg)} for P 1 = 0, the "
+              f"gradient with the explicit P (general symmetric A_sh symbols for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD "
+              "integer A_sh above), PSD, rank and kernel (seeded SPD integer A_sh)",
+        strength=Strength.FINITE,
         evidence=("grad_x 1/2<A_sh(Px-L),Px-L> = P^T A_sh P x - P^T A_sh L exactly; <Ax,x> = <A_sh Px,Px> "
                   "so A is PSD; rank n-1 and kernel span(1) for every n. Note: the printed reason 'PSD since "
                   "it has rank n-1' is not an inference (diag(1,-1,0) has rank 2 = n-1 and a negative "
                   f"eigenvalue: {non_sequitur}); PSD follows from <Ax,x> = <A_sh Px,Px> >= 0."
-                  if ok else f"failed: {bad}, general-n gradient {general}"),
+                  if ok else f"failed: {bad}, general-n gradient {general}, P 1 = 0 {kernel_ones}"),
         printed=printed,
         consequences="eq:2n_system, eq:reduced and every later use of A x - l rest on this; all survive.",
         details={"failures": bad},
@@ -219,18 +224,81 @@ def check_2n_system(cfg: RunConfig) -> Verdict:
     )
 
 
-# ---------------------------------------------------------------------- stmt:norm-M
+# ---------------------------------------------------------------------- judging a formula
+#: digits of the numeric search for a witness, and the size a residual must exceed there to count
+#: as nonzero: far above the rounding of a 40-digit evaluation, far below any real discrepancy
+WITNESS_DIGITS = 40
+WITNESS_TOL = sp.Float(10) ** -25
+
+
+def _numeric(expr: sp.Expr, point: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr | None:
+    """expr at ``point`` to WITNESS_DIGITS digits, or None when it is not a finite real number there."""
+    try:
+        val = sp.N(sp.sympify(expr).subs(point), WITNESS_DIGITS)
+    except (TypeError, ValueError, ZeroDivisionError):  # pragma: no cover - sympy refusing a value
+        return None
+    if not val.is_number or val.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        return None
+    re, im = val.as_real_imag()
+    return re if abs(im) <= WITNESS_TOL else None
+
+
+def _witness(point: Mapping[sp.Symbol, sp.Expr], value: sp.Expr) -> dict:
+    """A counterexample as JSON values: the point and the value found there."""
+    return {**{str(k): str(v) for k, v in point.items()}, "value": float(value)}
+
+
+def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]) -> tuple[bool | None, dict]:
+    """Is ``expr`` identically 0?  (True, {}) when exactly zero (is_zero), (False, witness) at the first
+    point where it is clearly nonzero, (None, {}) when sympy cannot simplify it and every point gives 0."""
+    if is_zero(expr):
+        return True, {}
+    for p in points:
+        val = _numeric(expr, p)
+        if val is not None and abs(val) > WITNESS_TOL:
+            return False, _witness(p, val)
+    return None, {}
+
+
+def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]], *,
+                    strict: bool) -> tuple[bool | None, dict]:
+    """Is ``expr`` > 0 (strict) or >= 0 for all values of its symbols (their sympy assumptions)?
+
+    True when sympy decides it from the assumptions; (False, witness) at the first point where it is
+    clearly negative (or exactly 0, when strict); None when neither.
+    """
+    e = sp.simplify(expr)
+    if (e.is_positive if strict else (e.is_nonnegative or is_zero(e))):
+        return True, {}
+    for p in points:
+        val = _numeric(e, p)
+        if val is None:
+            continue
+        if val < -WITNESS_TOL or (strict and is_zero(e.subs(p))):
+            return False, _witness(p, val)
+    return None, {}
+
+
+# ---------------------------------------------------------------------- stmt:norm-M, hyp:A5
 def quadratic_form(Mm: sp.Matrix, x: sp.Matrix) -> sp.Expr:
     """<M x, x>: the printed definition of ||x||_M (eq:massmatrix)."""
     return (x.T * Mm * x)[0, 0]
 
 
-def norm_axioms_counterexample(norm: Callable[[sp.Matrix, sp.Matrix], sp.Expr], n: int = 2) -> str:
-    """A violated norm axiom for ``norm`` with M = diag(m_i), or '' if homogeneity and the triangle
-    inequality hold on the exact test vectors (homogeneity with symbolic c, triangle with x = y = e_1).
+def norm_from_form(g: sp.Expr) -> Callable[[sp.Matrix, sp.Matrix], sp.Expr]:
+    """The norm ||x||_W = g(<W x, x>) that a judged part ``g`` (in q = <W x, x>) defines."""
+    q = SYMBOLS["q"]
+    return lambda W, x: g.subs(q, quadratic_form(W, x))
+
+
+def norm_axioms_counterexample(norm: Callable[[sp.Matrix, sp.Matrix], sp.Expr], n: int = 2,
+                               weight: sp.Matrix | None = None) -> str:
+    """A violated norm axiom for ``norm`` with the weight W (default M = diag(m_i)), or '' if homogeneity
+    and the triangle inequality hold on the exact test vectors (homogeneity with symbolic c, triangle
+    with x = y = e_1).
     """
-    m = masses(n)
-    Mm = sp.diag(*m)
+    Mm = sp.diag(*masses(n)) if weight is None else weight
+    n = Mm.shape[0]
     x = sp.Matrix(sp.symbols(f"y1:{n + 1}", real=True))
     c = sp.Symbol("c", real=True)
     if not is_zero(norm(Mm, c * x) - sp.Abs(c) * norm(Mm, x)):
@@ -242,10 +310,10 @@ def norm_axioms_counterexample(norm: Callable[[sp.Matrix, sp.Matrix], sp.Expr], 
     return ""
 
 
-def weighted_lagrange_identity(n: int) -> bool:
+def weighted_lagrange_identity(n: int, weights: tuple | None = None) -> bool:
     """(sum m x^2)(sum m y^2) - (sum m x y)^2 = sum_{i<j} m_i m_j (x_i y_j - x_j y_i)^2: Cauchy-Schwarz,
-    hence the triangle inequality, for <M., .>^{1/2}."""
-    m = masses(n)
+    hence the triangle inequality, for <M., .>^{1/2} (``weights`` default: symbolic masses)."""
+    m = masses(n) if weights is None else weights
     x = sp.symbols(f"x1:{n + 1}", real=True)
     y = sp.symbols(f"y1:{n + 1}", real=True)
     lhs = sum(m[i] * x[i] ** 2 for i in range(n)) * sum(m[i] * y[i] ** 2 for i in range(n)) \
@@ -259,37 +327,97 @@ def root_norm(Mm: sp.Matrix, x: sp.Matrix) -> sp.Expr:
     return sp.sqrt(quadratic_form(Mm, x))
 
 
-def check_norm_M(cfg: RunConfig) -> Verdict:
-    """stmt:norm-M: ||.||_M := <M., .> (printed, no square root) is not a norm; the paper uses it as one.
+def cauchy_schwarz_spd(cfg: RunConfig, weight: str) -> tuple[bool, str]:
+    """Cauchy-Schwarz for <W., .> (so the triangle inequality for <W., .>^{1/2}), for every dimension of
+    the n-range: W = diag(m_i) by the weighted Lagrange identity (symbolic masses); W = A_sh SPD by
+    W = R^T R (exact Cholesky of seeded SPD integer matrices), so <Wx, y> = <Rx, Ry>, and the
+    Euclidean Lagrange identity in Rx, Ry. Returns (verified, scope text)."""
+    if weight == "mass":
+        return all(weighted_lagrange_identity(n) for n in n_range(cfg)), \
+            f"weighted Lagrange identity with symbolic masses for {n_scope(cfg)}"
+    rng = random.Random(cfg.seed)
+    ok = True
+    for n in n_range(cfg):
+        d = n - 1
+        W = spd_integer_matrix(d, rng)
+        R = W.cholesky(hermitian=False)            # W = R R^T, R lower triangular, exact
+        ok = ok and is_zero(R * R.T - W) and weighted_lagrange_identity(d, (1,) * d)
+    return ok, f"A_sh = R R^T (exact Cholesky of seeded SPD integer A_sh) and the Lagrange identity, {n_scope(cfg)}"
 
-    Paper: eq:massmatrix (and the same definition of ||.||_{A_sh} in hyp:A5).
+
+def _axiom_points() -> list[dict]:
+    """Points (c, q) where a homogeneity residual is evaluated when sympy cannot simplify it."""
+    c, q = sp.Symbol("c", real=True), SYMBOLS["q"]
+    return [{c: cv, q: qv} for cv in (2, -3, sp.Rational(1, 2)) for qv in (1, 2, sp.Rational(7, 3))]
+
+
+def decide_norm(cfg: RunConfig, g: sp.Expr, weight: str) -> Decision:
+    """Is ||x||_W := g(<W x, x>) a norm for every SPD weight W (the masses, or A_sh)?
+
+    Homogeneity g(c^2 q) = |c| g(q) for symbolic c, q forces g(q) = g(1) q^{1/2} (q > 0) and g(0) = 0;
+    then definiteness is g(1) > 0, and the triangle inequality is Cauchy-Schwarz for <W., .>,
+    verified for every dimension of the n-range (:func:`cauchy_schwarz_spd`).
+
+    Paper: stmt:norm-M (W = M), hyp:A5 (W = A_sh).
     """
-    printed_fail = norm_axioms_counterexample(quadratic_form)
-    corrected_fail = norm_axioms_counterexample(root_norm)
-    lagrange = all(weighted_lagrange_identity(n) for n in n_range(cfg))
-    # usage: E = 1/2||Px-L||^2_{A_sh} must have gradient Ax - l (eq:Aenergy): only with the square root
-    squared_reading = lambda x, Ash, L: sp.Rational(1, 2) * quadratic_form(Ash, projection_matrix(len(x)) * x - L) ** 2
-    printed_energy_ok = gradient_matches(2, paper_A, paper_l, energy_fn=squared_reading)
-    corrected_energy_ok = gradient_matches(2, paper_A, paper_l)
-    ok_corrected = not corrected_fail and lagrange and corrected_energy_ok
-    status = Status.MISPRINT if printed_fail and ok_corrected else (
-        Status.HOLDS if not printed_fail else Status.FAILS)
-    return Verdict(
-        status=status,
-        scope=f"symbolic masses; homogeneity for symbolic c (n = 2), triangle inequality via the weighted "
-              f"Lagrange identity for {n_scope(cfg)}; usage checked in eq:Aenergy (n = 2)",
-        evidence=(f"printed <M.,.> violates {printed_fail}; the paper writes ||v-w||_M^2 (eq:defE), "
-                  "||x'||_M (appendix, as a norm) and E = 1/2||Px-L||^2_{A_sh}, whose gradient is A x - l only "
-                  f"with the square root (squared reading gives A x - l: {printed_energy_ok}; root reading: "
-                  f"{corrected_energy_ok}). So the definition should be <M.,.>^(1/2); every use is consistent "
-                  "with that reading"),
-        printed=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{M}}"), sp.Symbol(r"\langle \mathbb{M} x, x\rangle")),
-        corrected=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{M}}"), sp.sqrt(sp.Symbol(r"\langle \mathbb{M} x, x\rangle"))),
-        consequences=("hyp:A5 has the same slip for ||.||_{A_sh}. eq:defE, eq:dotE, eq:dotEb, stmt:psi-bound and "
-                      "the appendix (th:glob_existence) are correct with the square-root reading; none survives "
-                      "the literal reading, all survive the corrected one."),
-        details={"printed_violation": printed_fail, "corrected_violation": corrected_fail},
-    )
+    q, c = SYMBOLS["q"], sp.Symbol("c", real=True)
+    Wn = sp.diag(*masses(2)) if weight == "mass" else symmetric_symbols(2)
+    scope_hom = "homogeneity for symbolic c, q (every dimension)"
+    hom = g.subs(q, c ** 2 * q) - sp.Abs(c) * g
+    ok, wit = zero_or_witness(hom, _axiom_points())
+    if ok is False:
+        shown = norm_axioms_counterexample(norm_from_form(g), weight=Wn)
+        return Decision(False, f"not a norm: {shown or 'homogeneity fails'} (W = {Wn.tolist()})", scope_hom,
+                        Strength.PROOF, {"axiom": "homogeneity", **wit})
+    if ok is None:
+        return Decision(None, f"sympy cannot simplify g(c^2 q) - |c| g(q) = {hom}, numerically 0", scope_hom,
+                        Strength.PROOF)
+    g1 = g.subs(q, 1)
+    val = _numeric(g1, {})
+    if is_zero(g1) or (val is not None and val < -WITNESS_TOL):
+        return Decision(False, f"not a norm: g(1) = {g1} is not > 0, so ||x|| <= 0 for x != 0", scope_hom,
+                        Strength.PROOF, {"axiom": "definiteness", "q": "1", "value": float(val or 0)})
+    if val is None or val <= WITNESS_TOL:
+        return Decision(None, f"the sign of g(1) = {g1} (numerically 0)", scope_hom, Strength.PROOF)
+    cs, cs_scope = cauchy_schwarz_spd(cfg, weight)
+    scope = f"{scope_hom}; triangle inequality: {cs_scope}"
+    if not cs:
+        return Decision(False, "Cauchy-Schwarz identity failed", scope, Strength.FINITE)
+    return Decision(True, f"g(c^2 q) = |c| g(q) exactly, so ||x|| = g(1) <W x, x>^(1/2) with g(1) = {g1} > 0; "
+                    "the triangle inequality is Cauchy-Schwarz for <W., .>", scope, Strength.FINITE)
+
+
+def energy_reading(g: sp.Expr) -> bool:
+    """Does E = 1/2 ||P x - L||^2_{A_sh}, with the judged norm, have eq:Aenergy's gradient A x - l (n = 2)?"""
+    norm = norm_from_form(g)
+    return gradient_matches(2, paper_A, paper_l,
+                            energy_fn=lambda x, Ash, L: sp.Rational(1, 2) * norm(Ash, projection_matrix(len(x)) * x - L) ** 2)
+
+
+def _judge_norm(cfg: RunConfig, statement: Judged, weight: str, name: str, consequences: str) -> Verdict:
+    """The verdict of decide_norm on the part ``norm``, with the reading of E in the evidence."""
+    def decide(v: Mapping) -> Decision:
+        d = decide_norm(cfg, v["norm"], weight)
+        usage = energy_reading(v["norm"])
+        return replace(d, evidence=f"{d.evidence}; with this norm E = 1/2||Px-L||^2_{{A_sh}} has eq:Aenergy's "
+                       f"gradient A x - l: {usage}")
+    form = sp.Symbol(rf"\langle {name} x, x\rangle")
+    lhs = sp.Symbol(rf"\|x\|_{{{name}}}")
+    return judge(statement, ("norm",), decide,
+                 latex=lambda v: latex_eq(lhs, v["norm"].subs(SYMBOLS["q"], form)),
+                 tolerance="none: exact (sympy); a numeric witness at 40 digits only to exhibit a failure",
+                 consequences=consequences)
+
+
+def check_norm_M(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:norm-M: ||.||_M := g(<M., .>), printed g(q) = q (no square root), is a norm; the paper uses it as one.
+
+    Paper: eq:massmatrix, stmt:norm-M (and the same definition of ||.||_{A_sh} in hyp:A5).
+    """
+    return _judge_norm(cfg, statement, "mass", r"\mathbb{M}", (
+        "hyp:A5 has the same slip for ||.||_{A_sh}. eq:defE, eq:dotE, eq:dotEb, stmt:psi-bound and the appendix "
+        "(th:glob_existence) are correct with the square-root reading; none survives the literal reading, all "
+        "survive the corrected one."))
 
 
 def _printed_2n() -> str:
@@ -376,26 +504,14 @@ def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
                    printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)))
 
 
-def check_norm_Ash(cfg: RunConfig) -> Verdict:
-    """hyp:A5: ||.||_{A_sh} := <A_sh ., .> (printed, no square root) and E = 1/2 ||z - L||^2_{A_sh}.
+def check_norm_Ash(cfg: RunConfig, statement: Judged) -> Verdict:
+    """hyp:A5: ||.||_{A_sh} := g(<A_sh ., .>), printed g(q) = q (no square root), is a norm on R^{n-1}.
 
-    Read literally, E would be 1/2 <A_sh(z-L), z-L>^2, a quartic whose gradient is not eq:Aenergy's
-    A x - l; with the square root, E = 1/2 <A_sh(z-L), z-L> and eq:Aenergy holds. The same norm test
-    as stmt:norm-M (homogeneity fails for the quadratic form) applies to any SPD weight.
+    Read literally, E = 1/2 ||z - L||^2_{A_sh} would be 1/2 <A_sh(z-L), z-L>^2, a quartic whose gradient is
+    not eq:Aenergy's A x - l (reported in the evidence); the norm axioms are tested with A_sh weights.
 
     Paper: hyp:A5, eq:Aenergy, stmt:norm-M.
     """
-    printed_fail = norm_axioms_counterexample(quadratic_form)
-    squared = lambda x, Ash, L: sp.Rational(1, 2) * quadratic_form(Ash, projection_matrix(len(x)) * x - L) ** 2  # noqa: E731
-    literal_ok = gradient_matches(2, paper_A, paper_l, energy_fn=squared)
-    root_ok = gradient_matches(2, paper_A, paper_l)
-    status = Status.MISPRINT if printed_fail and not literal_ok and root_ok else (
-        Status.HOLDS if not printed_fail else Status.FAILS)
-    x = sp.Symbol(r"\langle \mathbb{A}_{sh} x, x\rangle")
-    return Verdict(status, "n = 2 with a general symmetric A_sh; the norm axioms on an SPD weight",
-                   f"the quadratic form <A_sh x, x> violates {printed_fail}; with the literal reading E = 1/2 "
-                   f"<A_sh(z-L), z-L>^2 the gradient is A x - l: {literal_ok}; with the square-root norm: {root_ok}",
-                   printed=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{A}_{sh}}"), x),
-                   corrected=latex_eq(sp.Symbol(r"\|x\|_{\mathbb{A}_{sh}}"), sp.sqrt(x)),
-                   consequences="eq:Aenergy, eq:defE and eq:Vcoerc use the square-root reading and hold with it; "
-                                "(A5) itself is otherwise as printed (A_sh SPD, L T-periodic and bounded).")
+    return _judge_norm(cfg, statement, "A_sh", r"\mathbb{A}_{sh}", (
+        "eq:Aenergy, eq:defE and eq:Vcoerc use the square-root reading and hold with it; (A5) itself is "
+        "otherwise as printed (A_sh SPD, L T-periodic and bounded)."))

@@ -26,7 +26,7 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
@@ -48,7 +48,9 @@ def check_symmetryaction(cfg: RunConfig) -> Verdict:
     bad = failing_n(cfg, symmetry_residual)
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"general n (A 1 = P^T A_sh (P 1), P 1 = 0 row-wise) and {n_scope(cfg)}",
+        scope=f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n; P has no "
+              "symbolic-n form, so no general-n argument ran)",
+        strength=Strength.FINITE,
         evidence="Phi(t, x + g1, v) - Phi(t, x, v) = -M^{-1} A g 1 = 0 exactly" if not bad
         else f"nonzero for n = {bad}",
         printed=_printed_symmetry(),
@@ -71,18 +73,33 @@ def reduced_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
                             sp.diag(*m) * vdot + friction_functions(v) + P.T * Ash * z - paper_l(Ash, L))
 
 
+def general_n_reduced() -> bool:
+    """For symbolic n (MatrixSymbols of the right shapes): with v' from eq:2n_system, v' = M^{-1}(-F - A x + l)
+    and A = P^T A_sh P, the pair (z, v) = (P x, v) satisfies M v' + F + P^T A_sh z - l = 0 (and z' = P x' = P v
+    by linearity)."""
+    n = sp.Symbol("n", integer=True, positive=True)
+    P = sp.MatrixSymbol("P", n - 1, n)
+    x, v, F, l = (sp.MatrixSymbol(name, n, 1) for name in ("x", "v", "F", "l"))
+    Ash, M = sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("M", n, n)
+    vdot = M.I * (-F - (P.T * Ash * P) * x + l)
+    residual = sp.expand((M * vdot + F + P.T * Ash * (P * x) - l).doit())
+    return residual == 0 or residual == sp.ZeroMatrix(n, 1)
+
+
 def check_reduced(cfg: RunConfig) -> Verdict:
     """eq:reduced is the projection (P x, v) of eq:2n_system.
 
     Paper: eq:reduced.
     """
     bad = failing_n(cfg, reduced_residual)
+    general = general_n_reduced()
+    ok = not bad and general
     return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"general n (A x = P^T A_sh (P x) by associativity) and {n_scope(cfg)} "
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"general n (MatrixSymbol identity, A = P^T A_sh P) and {n_scope(cfg)} with the explicit P "
               f"(general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above)",
-        evidence="(P x, v) satisfies z' = P v and M v' + F + P^T A_sh z - l = 0 exactly" if not bad
-        else f"residual nonzero for n = {bad}",
+        evidence="(P x, v) satisfies z' = P v and M v' + F + P^T A_sh z - l = 0 exactly" if ok
+        else f"residual nonzero for n = {bad}; general-n identity {general}",
         printed=_printed_reduced(),
         consequences="all of Sections 4-7 work on eq:reduced; they survive.",
     )

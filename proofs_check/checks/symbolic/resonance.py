@@ -11,6 +11,7 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero,
     latex_eq,
@@ -19,11 +20,13 @@ from proofs_check.checks.symbolic.algebra import (
     paper_A,
     paper_l,
 )
+from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.friction import smooth_dry
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T, V
 
 
@@ -154,27 +157,56 @@ def green_residual(prefactor: sp.Expr) -> sp.Expr:
     return sp.simplify(res)
 
 
-def check_res_green(cfg: RunConfig) -> Verdict:
-    """stmt:res-green: w = w_h + int_0^t sin(omega(t-s))[p(s) + 2kA cos(omega s)] ds solves eq:res_osc (printed).
+def green_conditions(kernel: sp.Expr) -> dict[str, sp.Expr]:
+    """The residuals that must vanish for w = w_h + int_0^t K(t, s) g(s) ds to solve w'' + 2k w = g for
+    every forcing g: by the Leibniz rule w'' + 2k w - g = int_0^t (K_tt + 2k K) g ds + (d/dt K(t,t) +
+    K_t(t,t)) g(t) + K(t,t) g'(t) - g(t), which is 0 for every g iff these three are 0."""
+    return {"K_tt + 2k K = 0": sp.diff(kernel, T, 2) + OMEGA ** 2 * kernel,
+            "K(t, t) = 0": kernel.subs(S, T),
+            "K_t(t, t) = 1": sp.diff(kernel, T).subs(S, T) - 1}
+
+
+def _points(*names: str) -> list[dict]:
+    """Sample points of the statement symbols ``names`` (k, A, t, s, alpha), for numeric witnesses."""
+    grid = {"k": (2, sp.Rational(1, 2), 3), "A": (3, 1), "t": (1, sp.Rational(7, 3), 5),
+            "s": (sp.Rational(1, 3), sp.Rational(1, 2)), "alpha": (1, sp.Rational(1, 4))}
+    pts: list[dict] = [{}]
+    for name in names:
+        pts = [{**p, SYMBOLS[name]: v} for p in pts for v in grid[name]]
+    return pts
+
+
+def decide_green(kernel: sp.Expr) -> Decision:
+    """Is w = w_h + int_0^t K(t, s) g(s) ds a solution of w'' + 2k w = g for every g?  Exact, symbolic k.
+
+    Paper: stmt:res-green.
+    """
+    scope = "symbolic k > 0, t, s; every forcing g (Leibniz rule under the integral)"
+    for name, res in green_conditions(kernel).items():
+        ok, wit = zero_or_witness(res, _points("k", "t", "s"))
+        if ok is False:
+            return Decision(False, f"{name} fails: residual {sp.simplify(res)}", scope, Strength.PROOF,
+                            {"condition": name, **wit})
+        if ok is None:
+            return Decision(None, f"sympy cannot simplify the residual of {name}, {res} (numerically 0)", scope,
+                            Strength.PROOF)
+    return Decision(True, "K_tt + 2k K = 0, K(t, t) = 0 and K_t(t, t) = 1 exactly, so w'' + 2k w = g for every g",
+                    scope, Strength.PROOF)
+
+
+def check_res_green(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:res-green: every solution of eq:res_osc is w_h + int_0^t K(t, s)[p(s) + 2kA cos(omega s)] ds with the
+    judged kernel K (printed sin(omega(t-s)), without the factor 1/omega).
 
     Paper: stmt:res-green (ex:resonance).
     """
-    printed = green_residual(sp.Integer(1))
-    corrected = green_residual(1 / OMEGA)
-    misprint = not is_zero(printed) and is_zero(corrected)
     g = sp.Function("g")
     w = sp.Symbol("w(t)")
-    integral = sp.Integral(sp.sin(OMEGA * (T - S)) * g(S), (S, 0, T))
-    return Verdict(
-        status=Status.MISPRINT if misprint else (Status.HOLDS if is_zero(printed) else Status.FAILS),
-        scope="symbolic k > 0, generic forcing g(s) = p(s) + 2kA cos(omega s) (Leibniz rule under the integral)",
-        evidence=(f"as printed, w'' + 2k w - g = {printed} (zero only if omega = sqrt(2k) = 1); with the factor "
-                  "1/sqrt(2k) the residual is 0") if misprint else f"printed residual {printed}, corrected {corrected}",
-        printed=latex_eq(w, sp.Symbol("w_h") + integral),
-        corrected=latex_eq(w, sp.Symbol("w_h") + integral / OMEGA),
-        consequences=("stmt:res-integral's use and the two-sided bound inherit the missing 1/sqrt(2k); "
-                      "eq:unboundedplus/minus survive since (kA - alpha)/sqrt(2k) > 0."),
-    )
+    return judge(statement, ("kernel",), lambda v: decide_green(v["kernel"]),
+                 latex=lambda v: latex_eq(w, sp.Symbol("w_h") + sp.Integral(v["kernel"] * g(S), (S, 0, T))),
+                 tolerance="none: exact (sympy)",
+                 consequences=("stmt:res-integral's use and the two-sided bound inherit the missing 1/sqrt(2k); "
+                               "eq:unboundedplus/minus survive since (kA - alpha)/sqrt(2k) > 0."))
 
 
 def resonance_integral(arg_of_cos: Callable[[sp.Expr], sp.Expr]) -> sp.Expr:
@@ -182,27 +214,30 @@ def resonance_integral(arg_of_cos: Callable[[sp.Expr], sp.Expr]) -> sp.Expr:
     return integrate_trig(sp.sin(OMEGA * (T - S)) * sp.cos(arg_of_cos(S)))
 
 
-def check_res_integral(cfg: RunConfig) -> Verdict:
-    """stmt:res-integral: int_0^t sin(omega(t-s)) cos(omega t) ds = t/2 sin(omega t) (printed).
+def decide_integral(factor: sp.Expr, value: sp.Expr) -> Decision:
+    """Is int_0^t sin(omega(t-s)) factor(s, t) ds = value(t) for every t and k > 0?  Exact (sympy integrate).
+
+    Paper: stmt:res-integral.
+    """
+    scope = "symbolic k > 0, t"
+    integral = integrate_trig(sp.sin(OMEGA * (T - S)) * factor)
+    if integral.has(sp.Integral):
+        return Decision(None, f"sympy cannot integrate sin(omega(t-s)) {factor}", scope, Strength.PROOF)
+    ok, wit = zero_or_witness(sp.expand_trig(integral - value), _points("k", "t"))
+    if ok is None:
+        return Decision(None, f"sympy cannot simplify {integral} - ({value}) (numerically 0)", scope, Strength.PROOF)
+    return Decision(ok, f"the integral is {integral}" + ("" if ok else f", not {value}"), scope, Strength.PROOF, wit)
+
+
+def check_res_integral(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:res-integral: int_0^t sin(omega(t-s)) factor ds = value (printed factor cos(omega t), value t/2 sin(omega t)).
 
     Paper: stmt:res-integral (ex:resonance).
     """
-    target = T / 2 * sp.sin(OMEGA * T)
-    as_printed = integrate_trig(sp.sin(OMEGA * (T - S)) * sp.cos(OMEGA * T))
-    intended = resonance_integral(lambda s: OMEGA * s)
-    printed_ok = is_zero(sp.expand_trig(as_printed - target))
-    intended_ok = is_zero(sp.expand_trig(intended - target))
-    lhs_p = sp.Integral(sp.sin(OMEGA * (T - S)) * sp.cos(OMEGA * T), (S, 0, T))
-    lhs_c = sp.Integral(sp.sin(OMEGA * (T - S)) * sp.cos(OMEGA * S), (S, 0, T))
-    return Verdict(
-        status=Status.MISPRINT if (not printed_ok and intended_ok) else (Status.HOLDS if printed_ok else Status.FAILS),
-        scope="symbolic k > 0, t",
-        evidence=(f"as printed the integral is {as_printed} != t/2 sin(omega t); with cos(omega s) it is "
-                  f"{intended} = t/2 sin(omega t)"),
-        printed=latex_eq(lhs_p, target),
-        corrected=latex_eq(lhs_c, target),
-        consequences="only the argument is misprinted; the bound and eq:unboundedplus/minus use the intended form.",
-    )
+    return judge(statement, ("factor", "value"), lambda v: decide_integral(v["factor"], v["value"]),
+                 latex=lambda v: latex_eq(sp.Integral(sp.sin(OMEGA * (T - S)) * v["factor"], (S, 0, T)), v["value"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="only the argument is misprinted; the bound and eq:unboundedplus/minus use the intended form.")
 
 
 def bound_violation(k: sp.Expr, amp: sp.Expr, alpha: sp.Expr, prefactor: sp.Expr) -> sp.Expr:
@@ -225,41 +260,63 @@ def corrected_bound_holds() -> bool:
     return is_zero(sp.expand_trig(part - K * AMP * T * sp.sin(OMEGA * T) / OMEGA))
 
 
-def check_res_bound(cfg: RunConfig) -> Verdict:
-    """The two-sided bound (-alpha + kA sin(omega t)) t + w_h <= w <= (alpha + kA sin(omega t)) t + w_h (printed).
+def _bound_points() -> list[dict]:
+    """Admissible (k, A, alpha in (0, kA)) and times t >= 0 (peaks, troughs and others) for witnesses."""
+    k, A, al, t = (SYMBOLS[x] for x in ("k", "A", "alpha", "t"))
+    pts = []
+    for kv, Av, av in ((2, 3, 1), (2, 3, 5), (sp.Rational(1, 2), 1, sp.Rational(1, 4)), (8, 1, 4)):
+        om = sp.sqrt(2 * kv)
+        times = [(2 * h + sp.Rational(1, 2)) * sp.pi / om for h in (0, 1, 3)]
+        times += [tt + sp.pi / om for tt in times] + [sp.Integer(1), sp.Rational(5, 2)]
+        pts += [{k: kv, A: Av, al: av, t: tv} for tv in times]
+    return pts
+
+
+def decide_res_bound(lower: sp.Expr, upper: sp.Expr) -> Decision:
+    """Is lower(t) <= w(t) - w_h(t) <= upper(t) for t >= 0, every solution of eq:res_osc with |p| <= alpha?
+
+    True when the judged bounds contain [exact - alpha t/omega, exact + alpha t/omega], exact = (kA t/omega)
+    sin(omega t): w - w_h - exact = (1/omega) int_0^t sin(omega(t-s)) p(s) ds (stmt:res-green corrected), of
+    modulus <= alpha t/omega. False when F = 0 (admissible: (A1)-(A3), (A4*), eq:bound for every alpha in
+    (0, kA)), whose w - w_h is exactly ``exact``, leaves the bounds at some admissible (k, A, alpha, t).
+
+    Paper: the two-sided bound of ex:resonance (stmt:res-integral).
+    """
+    k, A, al, t = (SYMBOLS[x] for x in ("k", "A", "alpha", "t"))
+    tau = sp.Symbol("tau", positive=True)          # t >= 0 (t = 0 is the trivial 0 <= 0)
+    om = sp.sqrt(2 * k)
+    if not corrected_bound_holds():
+        return Decision(False, "the Green's-function identity behind the bound failed", "", Strength.PROOF)
+    exact = k * A * t * sp.sin(om * t) / om
+    slack = al * t / om
+    scope = "symbolic k, A, alpha > 0, t > 0 for the bound; F = 0 at admissible (k, A, alpha, t) for a counterexample"
+    contains = [sign_or_witness((exact - slack - lower).subs(t, tau), [], strict=False)[0],
+                sign_or_witness((upper - exact - slack).subs(t, tau), [], strict=False)[0]]
+    if all(contains):
+        return Decision(True, "the bounds contain (kA t/omega) sin(omega t) -+ alpha t/omega, the range of w - w_h "
+                        "when |p| <= alpha (w - w_h - (kA t/omega) sin(omega t) = (1/omega) int sin(omega(t-s)) p(s) ds)",
+                        scope, Strength.PROOF)
+    for side, gap in (("lower", exact - lower), ("upper", upper - exact)):
+        ok, wit = sign_or_witness(gap, _bound_points(), strict=False)
+        if ok is False:
+            return Decision(False, f"with F = 0 (admissible), w - w_h = (kA t/omega) sin(omega t) leaves the {side} bound "
+                            f"(by {-wit['value']:.6g} at {', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')})",
+                            scope, Strength.PROOF, {"side": side, "solution": "F = 0, p = 0", **wit})
+    return Decision(None, "the bounds neither contain (kA t/omega) sin(omega t) -+ alpha t/omega nor exclude the F = 0 "
+                    "solution at the sampled (k, A, alpha, t)", scope, Strength.PROOF)
+
+
+def check_res_bound(cfg: RunConfig, statement: Judged) -> Verdict:
+    """The two-sided bound lower(t) + w_h <= w <= upper(t) + w_h (printed (-+alpha + kA sin(omega t)) t, without 1/omega).
 
     Paper: ex:resonance (the inequality after stmt:res-integral), from eq:bound.
     """
-    # a concrete admissible case: F = 0 satisfies (A1)-(A3), (A4*), eq:bound for every alpha in (0, kA)
-    k, amp, alpha = sp.Integer(2), sp.Integer(3), sp.Integer(1)
-    printed_gap = bound_violation(k, amp, alpha, sp.Integer(1))
-    corrected_gap = bound_violation(k, amp, alpha, 1 / sp.sqrt(2 * k))
-    corrected_general = corrected_bound_holds()
-    # also the paper's own alpha = 5 pi/4 + pi^2/8 for k = 2, A = 3: the p = 0 case then satisfies the
-    # printed bound, so the failure needs a smaller admissible alpha
-    paper_alpha = 5 * sp.pi / 4 + sp.pi ** 2 / 8
-    paper_case = bound_violation(k, amp, paper_alpha, sp.Integer(1))
-    printed_fails = bool(printed_gap.is_positive)
-    corrected_ok = bool(corrected_gap.is_nonpositive) and corrected_general
-    status = (Status.MISPRINT if printed_fails and corrected_ok else
-              Status.HOLDS if not printed_fails and corrected_ok else Status.FAILS)
-    sn = sp.sin(OMEGA * T)
-    wh = sp.Symbol("w_h")
-    return Verdict(
-        status=status,
-        scope="symbolic k, A for the corrected bound; concrete k = 2, A = 3, alpha = 1, F = 0 for the counterexample",
-        evidence=(f"with F = 0 (admissible), w = (kA t/omega) sin(omega t); at t = pi/(2 omega) the printed lower bound "
-                  f"exceeds w by {printed_gap} > 0; with the factor 1/omega the bound holds (gap {corrected_gap}), "
-                  "since w - w_h - kA t sin(omega t)/omega = (1/omega) int sin(omega(t-s)) p(s) ds, |p| <= alpha. "
-                  f"(For the paper's alpha = 5pi/4 + pi^2/8 the same case gives {sp.N(paper_case, 6)} <= 0: the "
-                  "printed bound then happens to hold there.)"),
-        printed=sp.latex(sp.LessThan((-sp.Symbol(r"\alpha") + K * AMP * sn) * T + wh, sp.Symbol("w(t)"))) + r",\ "
-        + sp.latex(sp.LessThan(sp.Symbol("w(t)"), (sp.Symbol(r"\alpha") + K * AMP * sn) * T + wh)),
-        corrected=sp.latex(sp.LessThan((-sp.Symbol(r"\alpha") + K * AMP * sn) * T / OMEGA + wh, sp.Symbol("w(t)")))
-        + r",\ " + sp.latex(sp.LessThan(sp.Symbol("w(t)"), (sp.Symbol(r"\alpha") + K * AMP * sn) * T / OMEGA + wh)),
-        consequences="eq:unboundedplus/minus survive: (kA - alpha) t_h / sqrt(2k) -> +infinity (see stmt:res-th).",
-        details={"printed_gap": float(printed_gap), "corrected_gap": float(corrected_gap)},
-    )
+    w, wh = sp.Symbol("w(t)"), sp.Symbol("w_h")
+    return judge(statement, ("lower", "upper"), lambda v: decide_res_bound(v["lower"], v["upper"]),
+                 latex=lambda v: sp.latex(sp.LessThan(v["lower"] + wh, w)) + r",\ "
+                 + sp.latex(sp.LessThan(w, v["upper"] + wh)),
+                 tolerance="none: exact (sympy); a counterexample is evaluated at 40 digits",
+                 consequences="eq:unboundedplus/minus survive: (kA - alpha) t_h / sqrt(2k) -> +infinity (see stmt:res-th).")
 
 
 def sup_abs_friction() -> tuple[sp.Expr, sp.Expr]:

@@ -26,10 +26,14 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 #: fully symbolic symmetric A_sh up to this n (the identities are linear in A_sh; beyond, seeded integers)
@@ -191,8 +195,9 @@ def check_1card(cfg: RunConfig) -> Verdict:
     bad = [n for n in n_range(cfg) if one_card_residual(n, stiffness_for(n, rng)) != 0]
     return Verdict(
         status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"general n (1^T A = (P 1)^T A_sh P = 0, 1^T l = (P 1)^T A_sh L = 0) and {n_scope(cfg)} with "
-              "generic F_i(t, v_i) (viscous: F_i = mu_i v_i)",
+        scope=f"{n_scope(cfg)} with generic F_i(t, v_i) (viscous: F_i = mu_i v_i); the internal forces cancel "
+              "since 1^T A = (P 1)^T A_sh P and P 1 = 0, computed for each n (no symbolic-n form of P)",
+        strength=Strength.FINITE,
         evidence="sum_i m_i x_i'' = -sum_i F_i(t, x_i') exactly" if not bad else f"fails for n = {bad}",
         printed=latex_eq(sp.Symbol(r"\ddot{\bar x}"), sp.Symbol(r"-\frac{1}{M}\sum_i \mu_i(t)\dot x_i")),
         consequences="eq:linearsol, prop:incomp and eq:1card_bis use it; they survive.",
@@ -257,31 +262,60 @@ def r_bound_counterexample(strict: bool) -> tuple[bool, sp.Expr]:
     return (diff.is_positive if strict else diff.is_nonnegative), diff
 
 
-def check_r_bound(cfg: RunConfig) -> Verdict:
-    """r(t) = (1/M) sum mu_i(t) > n mu/M (printed strict); (A4) gives mu_i >= mu only, so only '>=' follows.
+def relation_holds(rel: str, diff: sp.Expr, points: list[dict]) -> tuple[bool | None, dict]:
+    """Does ``diff <rel> 0`` hold for every value of its symbols (their assumptions)?  As
+    :func:`sign_or_witness`: True, (False, witness) or (None, {})."""
+    if rel == "=":
+        return zero_or_witness(diff, points)
+    sign = 1 if rel in (">", ">=") else -1
+    return sign_or_witness(sign * diff, points, strict=rel in (">", "<"))
+
+
+def decide_r_bound(cfg: RunConfig, rel: str, bound: sp.Expr) -> Decision:
+    """Is r = (1/M) sum mu_i <rel> bound(n, mu_hat, M) for every admissible viscous friction?
+
+    Viscous friction satisfies (A4) with constant mu_hat iff every mu_i(t) >= mu_hat: mu_i = mu_hat + d_i,
+    d_i >= 0, is every admissible value. Exact, symbolic masses, for each n of the n-range.
+
+    Paper: stmt:r-bound.
+    """
+    nn, mu, M = SYMBOLS["n"], SYMBOLS["mu_hat"], SYMBOLS["M"]
+    scope = f"{n_scope(cfg)}, symbolic masses m_i and mu_hat, mu_i = mu_hat + d_i with symbolic d_i >= 0"
+    undecided = []
+    for n in n_range(cfg):
+        m = masses(n)
+        d = sp.symbols(f"d1:{n + 1}", nonnegative=True)
+        total = sum(m)
+        diff = sp.together(sum(mu + di for di in d) / total - bound.subs({nn: n, M: total}))
+        points = [{**{mi: mv for mi, mv in zip(m, ms)}, **{di: dv for di, dv in zip(d, ds)}, mu: muv}
+                  for ms in ((1,) * n, tuple(range(1, n + 1)))
+                  for ds in ((0,) * n, (1,) + (0,) * (n - 1), (10,) * n) for muv in (1, sp.Rational(1, 10))]
+        ok, wit = relation_holds(rel, diff, points)
+        if ok is False:
+            return Decision(False, f"r - bound = {sp.factor(diff)} is not {rel} 0 for n = {n} at "
+                            f"{', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')} (mu_i = mu_hat + d_i "
+                            "satisfies (A4))", scope, Strength.FINITE, {"n": n, **wit})
+        if ok is None:
+            undecided.append(n)
+    if undecided:
+        return Decision(None, f"sympy cannot decide r - bound {rel} 0 for n = {undecided}", scope, Strength.FINITE)
+    return Decision(True, f"r - bound {rel} 0 for every d_i >= 0 (exact, symbolic masses)", scope, Strength.FINITE)
+
+
+def check_r_bound(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:r-bound: r(t) = (1/M) sum mu_i(t) <relation> lower_bound (printed '>' n mu_hat/M); (A4) gives
+    mu_i >= mu_hat only, so only '>=' follows.
 
     Paper: the definition of r(t) before eq:linearsol, and r = tr V / M before prop:incomp.
     """
-    strict_ok, diff = r_bound_counterexample(strict=True)
-    weak_ok, _ = r_bound_counterexample(strict=False)
-    # the weak bound in general: mu_i = mu + d_i with d_i >= 0
-    d = sp.symbols("d1:4", nonnegative=True)
-    m = masses(3)
-    mu = sp.Symbol("mu", positive=True)
-    general = sp.simplify(sum(mu + di for di in d) / sum(m) - 3 * mu / sum(m)).is_nonnegative
-    misprint = (not strict_ok) and weak_ok and general
-    r, M, n = sp.Symbol("r"), sp.Symbol("M", positive=True), sp.Symbol("n", positive=True)
-    muh = sp.Symbol(r"\hat\mu", positive=True)
-    return Verdict(
-        status=Status.MISPRINT if misprint else (Status.HOLDS if strict_ok else Status.FAILS),
-        scope="symbolic masses and mu, n = 3 (the argument is the same for every n)",
-        evidence=(f"mu_i = mu for all i satisfies (A4) and gives r - n mu/M = {diff}: the strict '>' fails; "
-                  "mu_i = mu + d_i, d_i >= 0 gives r - n mu/M = sum d_i/M >= 0"),
-        printed=sp.latex(sp.StrictGreaterThan(r, n * muh / M)),
-        corrected=sp.latex(sp.GreaterThan(r, n * muh / M)),
-        consequences="nothing downstream needs strictness: eq:linearsol and prop:incomp need only r > 0, "
-                     "which follows from r >= n mu/M > 0.",
-    )
+    r = sp.Symbol("r")
+    rels = {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "<": sp.StrictLessThan, "<=": sp.LessThan, "=": sp.Eq}
+    return judge(statement, ("relation", "lower_bound"),
+                 lambda v: decide_r_bound(cfg, v["relation"], v["lower_bound"]),
+                 latex=lambda v: sp.latex(rels[v["relation"]](r, v["lower_bound"], evaluate=False)),
+                 tolerance="none: exact (sympy assumptions on symbolic masses and d_i >= 0)",
+                 consequences="nothing downstream needs strictness: eq:linearsol and prop:incomp need only r > 0, "
+                              "which follows from r >= n mu/M > 0.")
 
 
 def check_incomp(cfg: RunConfig) -> Verdict:
@@ -348,12 +382,23 @@ def example_derived() -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(rhs[0]), sp.expand(rhs[1])
 
 
+def example_forcing(system: tuple[sp.Expr, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
+    """The forcing terms of a system in the state symbols: its value at x = x' = 0."""
+    zero = {x: 0 for x in STATE}
+    return tuple(sp.expand(e.xreplace(zero)) for e in system)
+
+
+def example_with_forcing(forcing: tuple[sp.Expr, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
+    """eqcrawl with ex:linear's data, its forcing terms replaced by ``forcing`` (the judged parts)."""
+    der = example_derived()
+    return tuple(sp.expand(e - f0 + f) for e, f0, f in zip(der, example_forcing(der), forcing))
+
+
 def example_printed() -> tuple[sp.Expr, sp.Expr]:
-    """eq:example as printed, in the state symbols."""
-    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
-    s, c = sp.sin(2 * sp.pi * T), sp.cos(2 * sp.pi * T)
-    printed = (-(2 + s) * x1.diff(T) - x1 + x2 + 5 * c, -(2 - s) * x2.diff(T) + x1 - x2 - 5 * c)
-    return tuple(_as_state_expr(e) for e in printed)
+    """eq:example as printed, in the state symbols: the registry's printed forcing parts (the terms in x, x'
+    are eqcrawl's with ex:linear's data, which the paper prints correctly)."""
+    st = Judged(paper_statement("eq:example"))
+    return example_with_forcing((st.value("forcing_1"), st.value("forcing_2")))
 
 
 def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Expr],
@@ -372,34 +417,47 @@ def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Ex
     return is_zero(sp.expand_trig(sp.expand(ydd - tgt)))
 
 
-def check_example(cfg: RunConfig) -> Verdict:
-    """eq:example as printed vs eqcrawl with ex:linear's data; the misprinted sign only flips the mean velocity.
+def decide_example(forcing: tuple[sp.Expr, sp.Expr]) -> Decision:
+    """Are the judged forcing terms those of eqcrawl with ex:linear's data?  Exact, from the model ex_linear().
+
+    Paper: eq:example.
+    """
+    der = example_derived()
+    target = example_forcing(der)
+    scope = "exact, from the model ex_linear() (m = 1, A_sh = 1, mu = 2 +- sin 2 pi t, L_1 = 5 cos 2 pi t)"
+    t = SYMBOLS["t"]
+    points = [{t: tv} for tv in (sp.Rational(1, 8), sp.Rational(1, 3), sp.Rational(7, 10))]
+    for i, (f, f0) in enumerate(zip(forcing, target), start=1):
+        ok, wit = zero_or_witness(f - f0, points)
+        if ok is False:
+            # y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system onto those of the judged one?
+            relates = maps_solutions(der, example_with_forcing(forcing), -sp.Matrix([[0, 1], [1, 0]]), sp.Rational(1, 2))
+            return Decision(False, f"equation {i}: forcing {f}, but eqcrawl with the data gives {f0}; y(t) = -(x2, x1)"
+                            f"(t + 1/2) maps solutions of the data system to solutions of the judged one: {relates} (if "
+                            "True, the slip flips only the sign of the mean velocity)", scope, Strength.PROOF,
+                            {"equation": i, **wit})
+        if ok is None:
+            return Decision(None, f"sympy cannot simplify the forcing of equation {i}, {f} - ({f0}) (numerically 0)",
+                            scope, Strength.PROOF)
+    return Decision(True, f"the forcing terms are eqcrawl's with ex:linear's data: {target[0]}, {target[1]}", scope,
+                    Strength.PROOF)
+
+
+def check_example(cfg: RunConfig, statement: Judged) -> Verdict:
+    """eq:example's forcing terms vs eqcrawl with ex:linear's data; the misprinted sign only flips the mean velocity.
 
     Paper: eq:example (ex:linear).
     """
-    der, pr = example_derived(), example_printed()
-    diffs = [sp.simplify(a - b) for a, b in zip(pr, der)]
-    corrected = tuple(sp.expand(d) for d in der)
-    half = sp.Rational(1, 2)
-    # y = -(x2, x1)(t + 1/2) maps solutions of the data system onto solutions of the printed one
-    relates = maps_solutions(der, pr, -sp.Matrix([[0, 1], [1, 0]]), half)
-    ok_sign = any(not is_zero(d) for d in diffs)
-    x1dd = sp.Symbol(r"\ddot x_1")
-    return Verdict(
-        status=Status.MISPRINT if ok_sign and relates else (Status.HOLDS if not ok_sign else Status.FAILS),
-        scope="exact, from the model ex_linear() (m = 1, A_sh = 1, mu = 2 +- sin 2 pi t, L_1 = 5 cos 2 pi t)",
-        evidence=(f"printed - derived = {diffs}: the forcing signs are flipped (+5cos in the x1 equation should be "
-                  "-5cos, -5cos in the x2 equation +5cos); the printed system is what L_1 = -5cos 2 pi t gives. "
-                  f"y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system to solutions of the printed one: "
-                  f"{relates}; it maps the barycentre velocity u to -u(t + 1/2), so the misprint flips only the sign "
-                  "of the mean velocity (same shape cycle up to z -> z(t + 1/2), same speed)"),
-        printed=latex_eq(x1dd, _display(pr[0])) + r",\ " + latex_eq(sp.Symbol(r"\ddot x_2"), _display(pr[1])),
-        corrected=latex_eq(x1dd, _display(corrected[0])) + r",\ " + latex_eq(sp.Symbol(r"\ddot x_2"),
-                                                                              _display(corrected[1])),
-        consequences=("fig:linear was presumably simulated from one of the two forms; the sign of the limit mean "
-                      "velocity in stmt:ex-linear-competent depends on which; its modulus and competence do not."),
-        details={"printed_minus_derived": [str(d) for d in diffs]},
-    )
+    x1dd, x2dd = sp.Symbol(r"\ddot x_1"), sp.Symbol(r"\ddot x_2")
+
+    def latex(v) -> str:
+        sys_ = example_with_forcing((v["forcing_1"], v["forcing_2"]))
+        return latex_eq(x1dd, _display(sys_[0])) + r",\ " + latex_eq(x2dd, _display(sys_[1]))
+    return judge(statement, ("forcing_1", "forcing_2"), lambda v: decide_example((v["forcing_1"], v["forcing_2"])),
+                 latex=latex, tolerance="none: exact (sympy)",
+                 consequences=("fig:linear was presumably simulated from one of the two forms; the sign of the limit "
+                               "mean velocity in stmt:ex-linear-competent depends on which; its modulus and competence "
+                               "do not."))
 
 
 def check_ex_linear_half_period(cfg: RunConfig) -> Verdict:
