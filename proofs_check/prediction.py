@@ -37,10 +37,11 @@ from proofs_check.config import DEFAULT_SEED
 from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.gait import CycleSummary, cycle_summary, fitted_rate
 from proofs_check.hypotheses import HypothesesReport, applicable_theorems, check_hypotheses
+from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS
 from proofs_check.model import CrawlerModel
 from proofs_check.results import to_json_value
-from proofs_check.dynamics.periodic import DEFAULT_TOL, newton_shooting
-from proofs_check.dynamics.simulate import simulate
+from proofs_check.dynamics.periodic import DEFAULT_TOL, DENSE_MAX_N, newton_shooting
+from proofs_check.dynamics.simulate import BLOWUP_NORM, BlowUp, simulate
 
 #: forward solutions tested for attraction, and shooting starts tested for uniqueness (the brief's 3)
 ATTRACTION_STARTS = 3
@@ -257,9 +258,14 @@ class HorizonRun:
     slope_per_period: float | None = None
     window_ratio: float | None = None
     final_max_abs_v: float | None = None
+    #: how the right-hand side was treated when it is not the model's own ("" = as given), e.g. the
+    #: smoothing of sign(v) for a law outside hyp:A1
+    treatment: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"periods": self.periods, "start": list(self.start), "start_is": self.start_is}
+        if self.treatment:
+            out["treatment"] = self.treatment
         if not self.completed:
             out.update(completed=False, reason=self.reason, trend=self.trend)
             return out
@@ -274,7 +280,7 @@ class HorizonRun:
                    trend=d["trend"], reason=d.get("reason", ""),
                    max_abs_z_per_period=tuple(_float(x) for x in d.get("max_abs_z_per_period", ())),
                    slope_per_period=_float(d.get("slope_per_period")), window_ratio=_float(d.get("window_ratio")),
-                   final_max_abs_v=_float(d.get("final_max_abs_v")))
+                   final_max_abs_v=_float(d.get("final_max_abs_v")), treatment=d.get("treatment", ""))
 
 
 #: the value of ``confirmed`` / ``observed``: True, False (the computed dynamics contradict), None (undetermined)
@@ -395,18 +401,24 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, st
     Paper: th:Massera_red (every solution converges to the cycle), th:attractor_viscous (exponentially).
     """
     expected = -math.log(rho) / model.T if rho is not None and 0.0 < rho < 1.0 else None
+    cap = _attraction_periods_cap(model)
     runs = []
     for y0 in starts:
         d0 = float(np.max(np.abs(y0 - eta_star)))
         if rho is not None and 0.0 < rho < 1.0:
             periods = math.ceil(math.log(ATTRACTION_TARGET / d0) / math.log(rho))
-            periods = min(MAX_ATTRACTION_PERIODS, max(MIN_ATTRACTION_PERIODS, periods))
+            periods = min(cap, max(MIN_ATTRACTION_PERIODS, periods))
         else:
-            periods = MAX_ATTRACTION_PERIODS
+            periods = cap
         times = model.T * np.arange(periods + 1)
         head = {"start": tuple(y0.tolist()), "periods": periods, "initial_distance": d0}
         try:
-            tr = simulate(model, y0, (0.0, float(times[-1])), coords="reduced", t_eval=times)
+            tr = simulate(model, y0, (0.0, float(times[-1])), coords="reduced", t_eval=times, scale=_scale(model, y0))
+        except BlowUp as exc:
+            # computed dynamics, not a numerical failure: this solution does not approach the cycle
+            runs.append(AttractionRun(**head, completed=True, converged=False, reason=exc.one_line(),
+                                      final_distance=BLOWUP_NORM, distances=(d0,)))
+            continue
         except IntegrationError as exc:
             runs.append(AttractionRun(**head, completed=False, converged=False, reason=exc.one_line()))
             continue
@@ -419,10 +431,16 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, st
                                   final_distance=float(dist[-1]), distances=tuple(dist.tolist()), fitted_rate=rate,
                                   rate_agrees=(None if rate is None or expected is None
                                                else bool(abs(rate - expected) <= RATE_RTOL * expected))))
-    # a run that failed to integrate neither confirms nor contradicts attraction
-    if any(r.completed and not r.converged for r in runs):
-        all_ok: bool | None = False
-    elif any(not r.completed for r in runs):
+    # a run that failed to integrate neither confirms nor contradicts attraction; nor does one cut short
+    # by the period bound while still approaching the cycle (slow contraction, e.g. rho = 1 - 1e-4)
+    def cut_short(r: AttractionRun) -> bool:
+        return (r.completed and not r.converged and r.periods >= cap and r.fitted_rate is not None
+                and r.fitted_rate > 0 and r.final_distance is not None and r.final_distance < r.initial_distance)
+
+    all_ok: bool | None
+    if any(r.completed and not r.converged and not cut_short(r) for r in runs):
+        all_ok = False
+    elif any(not r.completed or cut_short(r) for r in runs):
         all_ok = None
     else:
         all_ok = True
@@ -435,6 +453,11 @@ def _uniqueness(model: CrawlerModel, eta_star: np.ndarray, starts: list[np.ndarr
 
     Paper: th:Massera_red (uniqueness of the periodic solution follows from the attraction).
     """
+    if model.n > DENSE_MAX_N:
+        return Uniqueness(computed=False, starts=0, unique=None,
+                          reason=f"not computed: n = {model.n} > {DENSE_MAX_N}, and dense shooting integrates "
+                                 f"(2n-1)^2 = {(2 * model.n - 1) ** 2} variational states per period (the memory "
+                                 "and time bound of the uniqueness test)")
     runs = []
     unique: bool | None = True
     for y0 in starts:
@@ -454,8 +477,10 @@ def _uniqueness(model: CrawlerModel, eta_star: np.ndarray, starts: list[np.ndarr
     return Uniqueness(computed=True, starts=len(starts), unique=unique, runs=tuple(runs))
 
 
-def _horizon(model: CrawlerModel) -> HorizonRun:
+def _horizon(model: CrawlerModel, treatment: str = "") -> HorizonRun:
     """HORIZON_PERIODS periods of eq:reduced from the model's initial state: max |z| per period, trend.
+
+    ``treatment`` says how ``model``'s friction was altered (e.g. sign smoothed), "" when it is the user's.
 
     Paper: th:glob_existence (forward existence), ex:resonance (unbounded shape).
     """
@@ -465,9 +490,13 @@ def _horizon(model: CrawlerModel) -> HorizonRun:
     head = {"periods": HORIZON_PERIODS, "start": tuple(y0.tolist()),
             "start_is": "model initial state" if model.initial is not None else "rest state (zero)"}
     try:
-        tr = simulate(model, y0, (0.0, float(ts[-1])), coords="reduced", t_eval=ts)
+        tr = simulate(model, y0, (0.0, float(ts[-1])), coords="reduced", t_eval=ts, scale=_scale(model, y0))
+    except BlowUp as exc:
+        return HorizonRun(**head, completed=False, reason=f"solutions grow like e^({exc.rate:.4g} t): {exc.one_line()}",
+                          trend="blow-up", treatment=treatment)
     except IntegrationError as exc:
-        return HorizonRun(**head, completed=False, reason=exc.one_line(), trend="blow-up or integration failure")
+        return HorizonRun(**head, completed=False, reason=exc.one_line(), trend="blow-up or integration failure",
+                          treatment=treatment)
     zmax = np.max(np.abs(tr.z), axis=0)
     per = [float(np.max(zmax[j * GROWTH_SAMPLES:(j + 1) * GROWTH_SAMPLES + 1])) for j in range(HORIZON_PERIODS)]
     per_arr = np.array(per)
@@ -479,7 +508,7 @@ def _horizon(model: CrawlerModel) -> HorizonRun:
     ratio = last / first if first > 0 else (math.inf if last > 0 else 1.0)
     return HorizonRun(**head, completed=True, max_abs_z_per_period=tuple(per), slope_per_period=slope,
                       window_ratio=ratio, trend="growing" if ratio > GROWTH_FACTOR else "bounded",
-                      final_max_abs_v=float(np.max(np.abs(tr.v[:, -1]))))
+                      final_max_abs_v=float(np.max(np.abs(tr.v[:, -1]))), treatment=treatment)
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -529,6 +558,8 @@ def _observe(tid: str, cycle: CycleSummary, attraction: Attraction, uniqueness: 
         return None, f"undetermined: the forward integration failed for a numerical reason: {horizon.reason}"
     if tid in _UNCONDITIONAL_ATTRACTOR:
         if not cycle.found:
+            if horizon.trend == "blow-up":
+                return False, f"no periodic solution found and the horizon run blows up ({horizon.reason}): {cycle.reason}"
             if horizon.completed and horizon.trend == "growing":
                 # computed dynamics, not a numerical failure: the shape keeps growing (cf. ex:resonance)
                 return False, (f"no periodic solution found and the horizon run grows (max |z| over the last "
@@ -571,7 +602,11 @@ def _theorem_entries(applicable: list[dict[str, Any]], cycle: CycleSummary, attr
         predicts = entry["predicts"]
         if tid in _CONDITIONAL_ATTRACTOR + _UNCONDITIONAL_ATTRACTOR:
             predicts = ATTRACTOR_PREDICTION + f" ({entry['predicts']})"
-        if entry["applies"] == "yes":
+        if entry["applies"] == "yes" and observed is False and horizon.trend == "blow-up":
+            # the hypotheses exclude unbounded growth: a run past the bound is a numerical failure here
+            confirmed, why = None, ("undetermined: the horizon run exceeded the growth bound, which the hypotheses "
+                                    f"exclude, so the numerics failed ({horizon.reason})")
+        elif entry["applies"] == "yes":
             confirmed, why = observed, evidence
         else:
             missing = ", ".join(entry["missing"])
@@ -601,6 +636,121 @@ def _tolerances(tol: float) -> dict[str, str]:
     }
 
 
+# ---------------------------------------------------------------------------------------------------
+# what the dynamics may compute for a model outside the hypotheses
+
+
+#: width of the smoothing sign(g) -> tanh(g / SMOOTHING_EPS) of discontinuous laws in forward runs:
+#: a velocity scale far below the models' (|v| ~ 0.1-1) and a slope 1/eps = 100 that DOP853 still
+#: resolves at ~100 steps per unit time
+SMOOTHING_EPS = 1e-2
+#: the attraction runs integrate at most this many block-periods (n x periods): 200 periods for
+#: n <= 5, 40 periods at n = 1000 (each period of a 1000-block chain costs ~50 ms)
+ATTRACTION_WORK = 40_000
+
+
+def _attraction_periods_cap(model: CrawlerModel) -> int:
+    """Periods of one attraction run at most: MAX_ATTRACTION_PERIODS, fewer for long chains (ATTRACTION_WORK)."""
+    return max(MIN_ATTRACTION_PERIODS, min(MAX_ATTRACTION_PERIODS, ATTRACTION_WORK // model.n))
+
+
+def _scale(model: CrawlerModel, y0: np.ndarray) -> float:
+    """The size of the forcing and of the start: the blow-up test is relative to it (amplitude 1e299 is not growth)."""
+    try:
+        with np.errstate(all="ignore"):
+            L = max(float(np.max(np.abs(model.L(t)))) for t in np.linspace(0.0, model.T, 9))
+    except (ValueError, TypeError, ArithmeticError):
+        L = 1.0
+    size = max(1.0, L if math.isfinite(L) else 1.0, float(np.max(np.abs(y0))) if y0.size else 1.0)
+    return size
+
+
+@dataclass(frozen=True)
+class DynamicsScope:
+    """What the numerics may compute for a model, read off the per-law checks of hyp:A1 and hyp:A2.
+
+    ``cycle`` False: no T-periodic solution is sought (``cycle_reason`` says why: F not T-periodic, or
+    not locally Lipschitz so that the period map is not differentiable and Newton / Floquet do not
+    apply). ``forward_model`` is the model the forward runs integrate: the model itself, or with each
+    sign(g) replaced by tanh(g / SMOOTHING_EPS) (and Heaviside likewise) when a jump is the only
+    obstacle, stated in ``treatment``.
+
+    Paper: hyp:A1, hyp:A2 (what the existence theory and the numerics need).
+    """
+
+    cycle: bool
+    cycle_reason: str
+    forward_model: CrawlerModel
+    treatment: str = ""
+
+
+def _smoothed(expr: Any) -> Any:
+    import sympy as sp
+
+    return expr.replace(sp.sign, lambda g: sp.tanh(g / sp.Float(SMOOTHING_EPS))) \
+        .replace(sp.Heaviside, lambda g, *_: (1 + sp.tanh(g / sp.Float(SMOOTHING_EPS))) / 2)
+
+
+def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
+    """Which dynamics can be computed honestly for ``model`` (see :class:`DynamicsScope`).
+
+    Paper: hyp:A1, hyp:A2.
+    """
+    import dataclasses
+
+    from proofs_check.friction import FrictionLaw
+    from proofs_check.hypotheses.model import law_facts
+    from proofs_check.results import Status
+
+    distinct = list(dict.fromkeys(law.expr for law in model.friction))
+    for j, expr in enumerate(distinct):
+        if j >= MAX_DISTINCT_LAWS:  # the remaining laws are not checked
+            break
+        per = law_facts(expr, model.period).periodicity
+        if per.status is Status.FAILS:
+            return DynamicsScope(False, f"F = {expr} is not T-periodic in t (hyp:A1 fails: {per.evidence}): the "
+                                        "period map is not one fixed map, there is no T-periodic gait to seek",
+                                 model)
+    rough = []
+    for expr in distinct[:MAX_DISTINCT_LAWS]:
+        facts = law_facts(expr, model.period)
+        for finding in (facts.continuity, facts.local_lipschitz):
+            if finding.status is Status.FAILS:
+                rough.append((expr, finding))
+                break
+    if not rough:
+        return DynamicsScope(True, "", model)
+    expr, finding = rough[0]
+    reason = (f"F = {expr} is not locally Lipschitz in v (hyp:A1/hyp:A2 fail: {finding.evidence}): the period map "
+              "is not differentiable, so Newton shooting, harmonic balance and Floquet multipliers do not apply")
+    import sympy as sp
+
+    jumps_only = all(e.has(sp.sign, sp.Heaviside) for e, _ in rough)
+    if jumps_only:
+        smooth = [_smoothed(law.expr) for law in model.friction]
+        if all(law_facts(e, model.period).continuity.status is Status.HOLDS for e in dict.fromkeys(smooth)):
+            fm = dataclasses.replace(model, friction=tuple(FrictionLaw(e) for e in smooth))
+            return DynamicsScope(False, reason, fm,
+                                 f"smoothed: sign(g) replaced by tanh(g/{SMOOTHING_EPS:g}) (and Heaviside(g) by "
+                                 f"(1 + tanh(g/{SMOOTHING_EPS:g}))/2) in the forward run; a regularisation of the "
+                                 "discontinuous law, not the law itself")
+    return DynamicsScope(False, reason, model,
+                         "as given: the forward run integrates the law where it is defined and stops where it is not")
+
+
+def gated_cycle_summary(model: CrawlerModel, *, tol: float = DEFAULT_TOL,
+                        scope: DynamicsScope | None = None) -> CycleSummary:
+    """The cycle of ``model`` (``cycle_summary``), or found = False with the reason when none can be
+    sought (F not T-periodic, or not locally Lipschitz: :func:`dynamics_scope`).
+
+    Paper: hyp:A1, hyp:A2, th:Massera_red.
+    """
+    scope = dynamics_scope(model) if scope is None else scope
+    if not scope.cycle:
+        return CycleSummary(model=model.name, n=model.n, period=model.T, found=False, reason=scope.cycle_reason)
+    return cycle_summary(model, tol=tol)
+
+
 def predict_and_confirm(model: CrawlerModel, *, tol: float = DEFAULT_TOL, seed: int = DEFAULT_SEED) -> Prediction:
     """Hypotheses, applicable results, and the numerical confirmation of each prediction for ``model``.
 
@@ -611,9 +761,10 @@ def predict_and_confirm(model: CrawlerModel, *, tol: float = DEFAULT_TOL, seed: 
     """
     report = check_hypotheses(model)
     applicable = applicable_theorems(model, report)
-    cycle = cycle_summary(model, tol=tol)
+    scope = dynamics_scope(model)
+    cycle = gated_cycle_summary(model, tol=tol, scope=scope)
     rng = np.random.default_rng(seed)
-    horizon = _horizon(model)
+    horizon = _horizon(scope.forward_model, scope.treatment)
     if cycle.found:
         assert cycle.state0 is not None
         eta_star = cycle.state0.array()

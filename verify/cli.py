@@ -41,6 +41,11 @@ EPILOG = """examples:
 
 #: most rows `verify simulate` prints (a million rows is ~100 MB of CSV; more is a mistake, not a plot)
 MAX_SIMULATE_SAMPLES = 1_000_000
+#: most periods `verify simulate` integrates: ~10 s for the paper's models (each period ~1 ms of
+#: DOP853 steps); the integrator's own work budget (MAX_RHS_EVALUATIONS) bounds stiffer models
+MAX_SIMULATE_PERIODS = 10_000
+#: most friction laws `verify explore resonance` tries: each law is a ~1 s integration and shooting
+MAX_EXPLORE_BUDGET = 500
 
 
 class ExitCode(enum.IntEnum):
@@ -399,6 +404,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from proofs_check.dynamics.simulate import simulate
 
     model = load_model(args.model)
+    if args.periods > MAX_SIMULATE_PERIODS:
+        raise MasseraCheckError(f"--periods {args.periods:g} periods of integration exceed the limit of "
+                                f"{MAX_SIMULATE_PERIODS} periods", fix=f"use --periods <= {MAX_SIMULATE_PERIODS}")
     horizon = args.periods * model.T
     count = int(round(args.periods * args.samples)) + 1
     if count > MAX_SIMULATE_SAMPLES:
@@ -418,11 +426,11 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
 
 def _cmd_cycle(args: argparse.Namespace) -> int:
-    from proofs_check.dynamics.gait import cycle_summary
     from proofs_check.modelfile import load_model
+    from proofs_check.prediction import gated_cycle_summary
 
     model = load_model(args.model)
-    summary = cycle_summary(model, tol=args.tol)
+    summary = gated_cycle_summary(model, tol=args.tol)  # found = False, with the reason, outside hyp:A1/A2
     if args.json:
         print(json.dumps({"model": model.name, "cycle": summary.to_dict()}, indent=2, sort_keys=True))
         return ExitCode.OK
@@ -433,8 +441,13 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
 def _cmd_certify(args: argparse.Namespace) -> int:
     from proofs_check.certified.linear import certify
     from proofs_check.modelfile import load_model
+    from proofs_check.prediction import dynamics_scope
 
     model = load_model(args.model)
+    scope = dynamics_scope(model)
+    if not scope.cycle:  # no T-periodic state exists to certify (F not T-periodic, or not Lipschitz)
+        raise MasseraCheckError(f"no certificate for {model.name}: {scope.cycle_reason}",
+                                fix="certify needs T-periodic, locally Lipschitz viscous friction (hyp:A1, hyp:A2)")
     cert = certify(model).to_dict()
     if args.json:
         print(json.dumps(cert, indent=2, sort_keys=True))
@@ -461,6 +474,9 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 def _cmd_explore(args: argparse.Namespace) -> int:
     from proofs_check.explore import explore_resonance
 
+    if args.budget > MAX_EXPLORE_BUDGET:
+        raise MasseraCheckError(f"--budget {args.budget} friction laws exceed the limit of {MAX_EXPLORE_BUDGET} "
+                                "friction laws (each costs about a second)", fix=f"use --budget <= {MAX_EXPLORE_BUDGET}")
     result = explore_resonance(budget=args.budget, seed=args.seed)
     if args.json:
         print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))

@@ -28,9 +28,12 @@ from __future__ import annotations
 
 import heapq
 import math
+import time
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+import numpy as np
 import sympy as sp
 from flint import arb, fmpq
 
@@ -96,6 +99,10 @@ def _mul_bounds(x: float, y: float) -> tuple[float, float]:
     return round_down(p), round_up(p)
 
 
+class NotANumber(ArithmeticError):
+    """An endpoint evaluated to NaN: the expression is not defined (as a real) on the box."""
+
+
 class Interval:
     """The closed interval [lo, hi], lo <= hi, endpoints floats (possibly infinite)."""
 
@@ -104,7 +111,11 @@ class Interval:
     def __init__(self, lo: float, hi: float | None = None) -> None:
         self.lo = float(lo)
         self.hi = float(lo if hi is None else hi)
-        assert self.lo <= self.hi, (self.lo, self.hi)
+        if not self.lo <= self.hi:
+            if self.lo != self.lo or self.hi != self.hi:
+                # an endpoint computation left the reals (e.g. 0 ** -1/2 in arb): not an enclosure
+                raise NotANumber(f"interval endpoint NaN: ({self.lo}, {self.hi})")
+            raise AssertionError((self.lo, self.hi))
 
     def __repr__(self) -> str:
         return f"Interval({self.lo!r}, {self.hi!r})"
@@ -241,6 +252,8 @@ def _real_pow(x: Interval, r: fmpq, flags: Flags) -> Interval:
     if x.lo < 0 or (x.lo == 0 and r < 0):
         flags.defined = False
         x = Interval(0.0, x.hi)
+    if r < 0 and x.hi == 0:  # only the point 0, where x**r (r < 0) is not defined
+        return Interval(0.0, INF)
     e = arb(r)
     if r > 0:
         lo = 0.0 if x.lo == 0 else _lo(arb(x.lo) ** e)
@@ -317,7 +330,10 @@ def _heaviside(x: Interval, flags: Flags) -> Interval:
 def constant_interval(c: sp.Expr) -> Interval:
     """A sound enclosure of a sympy constant (number, pi, E, or a constant expression)."""
     node = _compile(sp.sympify(c))
-    return node((Interval(0.0), Interval(0.0)), Flags())
+    try:
+        return node((Interval(0.0), Interval(0.0)), Flags())
+    except NotANumber:
+        raise UnsupportedExpression(f"the undefined constant {c}") from None
 
 
 def _number(c: sp.Expr) -> Interval:
@@ -363,7 +379,10 @@ def _compile(e: sp.Expr) -> Node:
         # a constant expression such as sqrt(2) or cos(1): evaluate once
         inner = _compile_structure(e)
         fl = Flags()
-        val = inner((Interval(0.0), Interval(0.0)), fl)
+        try:
+            val = inner((Interval(0.0), Interval(0.0)), fl)
+        except NotANumber:
+            fl.defined = False
         if not fl.defined:
             raise UnsupportedExpression(f"the undefined constant {e}")
         return lambda env, flags: val
@@ -491,9 +510,16 @@ class Enclosure:
     def __call__(self, t: Interval, v: Interval) -> tuple[Interval, Flags]:
         flags = Flags()
         env = (t, v)
-        val = self.nodes[0](env, flags)
+        try:
+            val = self.nodes[0](env, flags)
+        except NotANumber:
+            flags.defined = False
+            return Interval.whole(), flags
         for node in self.nodes[1:]:
-            other = node(env, Flags())
+            try:
+                other = node(env, Flags())
+            except NotANumber:
+                continue
             lo, hi = max(val.lo, other.lo), min(val.hi, other.hi)
             if lo <= hi:
                 val = Interval(lo, hi)
@@ -604,12 +630,13 @@ def _can_split_v(b: Box, min_v: float) -> bool:
 
 
 def minimize(f: Enclosure, boxes: list[Box], *, tol: float, max_boxes: int, min_t: float, min_v: float,
-             use_t: bool = True, use_v: bool = True) -> Minimum:
+             use_t: bool = True, use_v: bool = True, deadline: float | None = None) -> Minimum:
     """Best-first branch and bound: a certified lower bound of inf f over the union of ``boxes``.
 
     Each box is split in t or v (whichever raises the children's smaller lower bound more); the box
     with the smallest lower bound is refined first; point values at box centres give the upper
-    bound. Stops when upper - lower <= tol, or after ``max_boxes`` evaluations.
+    bound. Stops when upper - lower <= tol, after ``max_boxes`` evaluations, or at ``deadline`` (a
+    ``time.monotonic()`` value; the result is then as sound, only less tight, ``converged`` False).
     """
     heap: list[tuple[float, int, Box]] = []
     leaves: list[tuple[float, Box, Flags]] = []
@@ -648,15 +675,21 @@ def minimize(f: Enclosure, boxes: list[Box], *, tol: float, max_boxes: int, min_
             return (min(max(p[0], lo_t), hi_t) if use_t else best_pt[0], min(max(p[1], lo_v), hi_v) if use_v else best_pt[1])
 
         def value(p):
+            if not all(math.isfinite(c) for c in p):  # the simplex left the reals (infinite values)
+                return INF
             val, fl = f.at(*clip(p))
             return val.mid if fl.defined and math.isfinite(val.mid) else INF
 
         start = best_pt
         scale = (max(1e-3 * t_scale, 1e-12), max(1e-3 * max(1.0, abs(start[1])), 1e-12))
         simplex = [start, (start[0] + scale[0], start[1]), (start[0], start[1] + scale[1])]
-        res = local_min(value, start, method="Nelder-Mead",
-                        options={"maxfev": 200, "initial_simplex": simplex, "xatol": 1e-14, "fatol": 0.0})
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore")  # inf - inf in the simplex arithmetic: handled by value()
+            res = local_min(value, start, method="Nelder-Mead",
+                            options={"maxfev": 200, "initial_simplex": simplex, "xatol": 1e-14, "fatol": 0.0})
         cand = tuple(float(c) for c in clip(res.x))
+        if not all(math.isfinite(c) for c in cand):
+            return
         val, fl = f.at(*cand)
         if fl.defined and val.hi < best_up:
             best_up, best_pt = val.hi, cand
@@ -668,7 +701,7 @@ def minimize(f: Enclosure, boxes: list[Box], *, tol: float, max_boxes: int, min_
         if best_up - lo <= tol:
             converged = True
             break
-        if count >= max_boxes:
+        if count >= max_boxes or (deadline is not None and time.monotonic() > deadline):
             break
         if count >= next_polish:
             polish()
@@ -730,11 +763,13 @@ class Cover:
 
 
 def cover(ok: Callable[[Box], bool], boxes: list[Box], *, max_boxes: int, min_t: float, min_v: float,
-          t_scale: float, v_scale: float, use_t: bool = True, use_v: bool = True) -> Cover:
+          t_scale: float, v_scale: float, use_t: bool = True, use_v: bool = True,
+          deadline: float | None = None) -> Cover:
     """Subdivide ``boxes`` until ``ok`` certifies every piece, down to the minimum widths.
 
     ``ok(box)`` must be sound: True only if the property holds on the whole box. Pieces that reach
-    the minimum widths (or that remain when ``max_boxes`` is spent) are returned as unresolved.
+    the minimum widths (or that remain when ``max_boxes`` or the ``deadline`` is spent) are returned as
+    unresolved.
     """
     stack = list(boxes)
     unresolved: list[Box] = []
@@ -744,7 +779,7 @@ def cover(ok: Callable[[Box], bool], boxes: list[Box], *, max_boxes: int, min_t:
         count += 1
         if ok(b):
             continue
-        if count >= max_boxes:
+        if count >= max_boxes or (deadline is not None and time.monotonic() > deadline):
             unresolved.append(b)
             unresolved.extend(stack)
             break

@@ -110,8 +110,10 @@ class CertifiedGait:
 def viscous_coefficients(model: CrawlerModel) -> tuple[sp.Expr, ...]:
     """mu_1(t), ..., mu_n(t) of eq:viscous, or ModelError for a non-viscous law."""
     out = []
+    from proofs_check.dynamics.simulate import law_is_viscous
+
     for i, law in enumerate(model.friction):
-        if not law.is_viscous:
+        if not law_is_viscous(law):
             raise ModelError(f"friction[{i}] = {law.expr} of model {model.name}: certify handles viscous friction "
                              "(eq:viscous) only, F_i(t, v) = mu_i(t) v",
                              fix="use the numeric Floquet checks for nonlinear friction laws")

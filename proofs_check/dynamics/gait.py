@@ -284,7 +284,11 @@ def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary
     if residual is None:
         # harmonic balance: its residual is the BVP's; the period map's is one O(n) integration away
         # (it does not bound the error: that is error_estimate, the Newton correction)
-        residual = float(np.max(np.abs(period_map(model, orbit.state0) - orbit.state0)))
+        try:
+            residual = float(np.max(np.abs(period_map(model, orbit.state0) - orbit.state0)))
+        except IntegrationError as exc:
+            return CycleSummary(**head, found=False, reason="harmonic balance converged, but the period map at its "
+                                f"state could not be integrated to confirm it: {exc.one_line()}")
     found = dict(found=True, reason="", method=orbit.method,
                  state0=CycleState(tuple(orbit.z0(n).tolist()), tuple(orbit.v0(n).tolist())),
                  residual=residual, error_estimate=orbit.error_estimate, iterations=orbit.iterations,
@@ -303,7 +307,11 @@ def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary
         g = float(orbit.details["velocity_drift"]) * model.T
         gt = dict(geometric_phase=g, mean_velocity=g / model.T)
     else:
-        ga = gait(model, orbit)
+        try:
+            ga = gait(model, orbit)
+        except IntegrationError as exc:
+            return CycleSummary(**head, found=False, reason=f"cycle found ({orbit.method}) but its gait could not be "
+                                f"reconstructed: {exc.one_line()}")
         gt = dict(geometric_phase=ga.geometric_phase, mean_velocity=ga.mean_velocity,
                   relative_periodicity=RelativePeriodicity(ga.translation_spread, ga.velocity_defect))
     return CycleSummary(**head, **found, **flo, **gt)

@@ -332,6 +332,13 @@ def _preconditioner(hb: _HB, D: np.ndarray):
     n = model.n
     m = model.m
     Dbar = np.mean(D, axis=1)
+    if not (np.all(np.isfinite(Dbar)) and float(np.sum(Dbar)) > 0):
+        # the averaged chain needs positive mean damping (what hyp:A4 guarantees); without it the
+        # zero-frequency block is singular and the preconditioner does not exist
+        raise IntegrationError(f"harmonic balance for {model.name}: the mean friction slope sum_i mean_t dF_i/dv = "
+                               f"{float(np.sum(Dbar)):.3g} is not > 0 along the iterate, so the averaged-chain "
+                               "preconditioner is singular", fix="harmonic balance needs strongly monotone friction "
+                               "(hyp:A4); use method='shooting'")
     dA, off = _banded_A(model)
     bands = []
     for q in range(1, K + 1):
@@ -410,6 +417,9 @@ def _gmres_right(A, M, b: np.ndarray, *, rtol: float, atol: float, maxiter: int)
             H[i, j] = _dot(V[i], w)
             w = w - H[i, j] * V[i]
         H[j + 1, j] = _norm(w)
+        if not np.all(np.isfinite(H[: j + 2, : j + 1])):
+            raise IntegrationError(f"harmonic balance: the Krylov basis became non-finite at step {j + 1}",
+                                   fix="the friction law is singular or grows too fast along the iterate")
         y, *_ = np.linalg.lstsq(H[: j + 2, : j + 1], e1[: j + 2], rcond=None)
         res = float(np.linalg.norm(H[: j + 2, : j + 1] @ y - e1[: j + 2]))
         if res <= target or H[j + 1, j] <= 1e-300:
@@ -434,12 +444,17 @@ def _hb_newton(hb: _HB, p: np.ndarray, c: float, *, tol: float, max_iter: int) -
     force_scale = 1.0 + float(np.max(np.abs(hb.ell)))
     for it in range(1, max_iter + 1):
         v = hb.velocity(p, c)
-        R = hb.residual(p, c)
+        with np.errstate(all="ignore"):
+            R = hb.residual(p, c)
+            D = hb.dF(v)
         phase = float(np.mean(p[0]))
         Rvec = np.concatenate([R.ravel(), [phase]])
         rnorm = float(np.max(np.abs(Rvec)))
+        if not (np.all(np.isfinite(Rvec)) and np.all(np.isfinite(D))):
+            raise IntegrationError(f"harmonic balance for {model.name}: the friction law is not finite along the "
+                                   f"iterate at Newton step {it} (|v| up to {float(np.max(np.abs(v))):.3g})",
+                                   fix="the law is singular or undefined there (hyp:A1)")
         history.append(rnorm)
-        D = hb.dF(v)
 
         iw = 1j * hb.omega
 

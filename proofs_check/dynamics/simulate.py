@@ -11,6 +11,7 @@ Paper: eq:2n_system, eq:reduced, eq:linear (the variational system of eq:reduced
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
@@ -38,6 +39,50 @@ DEFAULT_ATOL = 1e-12
 VARIATIONAL_RTOL = 1e-10
 
 Method = Literal["DOP853", "RK45", "Radau", "BDF", "LSODA"]
+
+#: |y|_inf at which a forward integration stops as a blow-up: far above every bounded solution of the
+#: models here (|y| < 1e3) and far below overflow, so the growth rate can still be measured
+BLOWUP_NORM = 1e8
+#: right-hand-side evaluations of one integration at most: ~10 s of pure-Python rhs for small n; the
+#: paper's runs need far fewer (a period of ex:linear ~1e3); a chattering discontinuous law or a period
+#: 1e6 times the oscillation scale needs billions and is stopped here with this limit in the message
+MAX_RHS_EVALUATIONS = 500_000
+
+
+class BlowUp(IntegrationError):
+    """The solution left every bound (|y|_inf >= BLOWUP_NORM): no bounded solution from this start.
+
+    ``rate`` is the fitted exponential growth rate (|y| ~ e^{rate t}), ``t`` the time it was reached.
+    """
+
+    fix = "the solutions grow without bound: no bounded or periodic solution is reachable from this start"
+
+    def __init__(self, message: str, *, rate: float, t: float) -> None:
+        super().__init__(message)
+        self.rate = rate
+        self.t = t
+
+
+class WorkBudgetSpent(IntegrationError):
+    """An integration needed more than MAX_RHS_EVALUATIONS right-hand-side evaluations."""
+
+    fix = ("the system is too stiff, discontinuous or long for this integrator: shorten the horizon, or check the "
+           "friction law (a sign(v) law chatters at v = 0) and the time scales (period against sqrt(m/k))")
+
+
+class _Stop(Exception):
+    pass
+
+
+def _growth_rate(t: np.ndarray, norms: np.ndarray) -> float:
+    """The exponential rate of |y|(t) over the second half of the samples (least squares on log|y|)."""
+    ok = norms > 0
+    t, norms = t[ok], norms[ok]
+    if len(t) < 2 or t[-1] <= t[0]:
+        return math.inf
+    half = len(t) // 2
+    tt, ln = t[half:] if len(t) - half >= 2 else t, np.log(norms[half:] if len(t) - half >= 2 else norms)
+    return float(np.polyfit(tt, ln, 1)[0]) if len(tt) >= 2 and tt[-1] > tt[0] else math.inf
 
 
 @dataclass(frozen=True)
@@ -82,21 +127,63 @@ class Trajectory:
 def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_span: tuple[float, float], *,
               what: str, method: Method = DEFAULT_METHOD, rtol: float | np.ndarray = DEFAULT_RTOL,
               atol: float | np.ndarray = DEFAULT_ATOL,
-              t_eval: np.ndarray | None = None, dense_output: bool = False, max_step: float = np.inf):
-    """``solve_ivp`` that raises on failure; ``what`` names the computation in the error message."""
+              t_eval: np.ndarray | None = None, dense_output: bool = False, max_step: float = np.inf,
+              max_evaluations: int = MAX_RHS_EVALUATIONS, max_norm_components: int | None = None,
+              scale: float = 1.0):
+    """``solve_ivp`` that raises on failure; ``what`` names the computation in the error message.
+
+    Bounded work: more than ``max_evaluations`` right-hand-side evaluations raise WorkBudgetSpent; a
+    state with |y|_inf >= BLOWUP_NORM * max(1, scale, |y0|_inf) (over the first ``max_norm_components``
+    components, default all; ``scale`` is the size of the forcing) raises BlowUp with the fitted growth rate; a right-hand side that cannot be evaluated (a friction
+    law undefined where the solution goes) raises IntegrationError.
+    """
     from scipy.integrate import solve_ivp  # deferred: see the TYPE_CHECKING import above
 
     y0 = np.asarray(y0, dtype=float)
     if not np.all(np.isfinite(y0)):
         raise IntegrationError(f"{what}: initial state is not finite ({y0[:6]}...)",
                                fix="start from a finite state")
-    with np.errstate(over="raise", invalid="raise"):
+    calls = 0
+    # growth history (t, |y|_inf) sampled along the way, for the rate of a blow-up
+    hist_t: list[float] = []
+    hist_n: list[float] = []
+    blown: list[float] = []
+    norm_of = slice(None) if max_norm_components is None else slice(0, max_norm_components)
+    bound = BLOWUP_NORM * max(1.0, float(scale), float(np.max(np.abs(y0[norm_of]))) if y0.size else 1.0)
+
+    def counted(t, y):
+        nonlocal calls
+        calls += 1
+        if calls > max_evaluations:
+            raise _Stop("budget")
+        if calls % 16 == 1:
+            size = float(np.max(np.abs(y[norm_of])))
+            hist_t.append(float(t))
+            hist_n.append(size)
+            if size >= bound:
+                blown.append(float(t))
+                raise _Stop("blowup")
+        return fun(t, y)
+
+    with np.errstate(over="raise", invalid="raise", divide="raise"):
         try:
-            res = solve_ivp(fun, t_span, y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
+            res = solve_ivp(counted, t_span, y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
                             dense_output=dense_output, max_step=max_step)
         except FloatingPointError as exc:
             raise IntegrationError(f"{what}: overflow or invalid value on t in {t_span} ({exc}); method {method}, "
                                    f"rtol {np.min(rtol):g}, atol {np.min(atol):g}") from exc
+        except (ZeroDivisionError, OverflowError, ValueError) as exc:
+            raise IntegrationError(f"{what}: the right-hand side cannot be evaluated ({type(exc).__name__}: {exc}) "
+                                   f"on t in {t_span}", fix="the friction law is not defined at the states reached "
+                                   "(hyp:A1): start elsewhere or change the law") from exc
+        except _Stop as stop:
+            if str(stop) == "blowup":
+                rate = _growth_rate(np.array(hist_t), np.array(hist_n))
+                raise BlowUp(f"{what}: the solution grows without bound, |y| reached {bound:.3g} at t = "
+                             f"{blown[0]:.6g}; it grows like e^({rate:.4g} t)", rate=rate, t=blown[0]) from None
+            raise WorkBudgetSpent(f"{what}: more than {max_evaluations} right-hand-side evaluations (the limit of one "
+                                  f"integration) before t = {hist_t[-1] if hist_t else t_span[0]:.6g} of {t_span}") \
+                from None
     if not res.success:
         t_fail = res.t[-1] if res.t.size else t_span[0]
         raise IntegrationError(f"{what}: solve_ivp failed at t = {t_fail:.6g} of {t_span}: {res.message} "
@@ -109,8 +196,11 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
 def simulate(model: CrawlerModel, y0: np.ndarray, t_span: tuple[float, float], *,
              coords: Literal["reduced", "full"] = "reduced", method: Method = DEFAULT_METHOD,
              rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL, t_eval: np.ndarray | None = None,
-             dense_output: bool = False) -> Trajectory:
+             dense_output: bool = False, scale: float = 1.0) -> Trajectory:
     """Integrate eq:reduced (``coords="reduced"``, y0 = (z, v)) or eq:2n_system (y0 = (x, v)).
+
+    Bounded work (see :func:`integrate`): BlowUp past BLOWUP_NORM * max(1, ``scale``, |y0|), WorkBudgetSpent
+    past MAX_RHS_EVALUATIONS.
 
     Paper: eq:reduced, eq:2n_system.
     """
@@ -121,7 +211,7 @@ def simulate(model: CrawlerModel, y0: np.ndarray, t_span: tuple[float, float], *
         raise IntegrationError(f"initial state has shape {y0.shape}; the {coords} system of {model.name} needs "
                                f"({expect},)", fix="give (z, v) for reduced, (x, v) for full coordinates")
     res = integrate(rhs, y0, t_span, what=f"{coords} system of {model.name}", method=method, rtol=rtol,
-                    atol=atol, t_eval=t_eval, dense_output=dense_output)
+                    atol=atol, t_eval=t_eval, dense_output=dense_output, scale=scale)
     return Trajectory(t=res.t, y=res.y, n=model.n, coords=coords, nfev=res.nfev, sol=res.sol)
 
 
@@ -175,8 +265,30 @@ def is_linear(model: CrawlerModel) -> bool:
     """True when every friction law is viscous (eq:viscous), so eq:reduced is affine (eq:linear).
 
     Cached per model: the test is a sympy simplification (milliseconds), the callers are hot loops.
+    Each distinct law is tested once, by :func:`law_is_viscous` (bounded work).
     """
-    return all(law.is_viscous for law in model.friction)
+    return all(law_is_viscous(law) for law in dict.fromkeys(model.friction))
+
+
+#: ``FrictionLaw.is_viscous`` (a sympy simplify, unbounded on large laws) is only asked for laws up
+#: to this many operations; a larger law is viscous only if its second v-derivative vanishes structurally
+VISCOUS_SIMPLIFY_MAX_OPS = 60
+
+
+def law_is_viscous(law) -> bool:
+    """F = mu(t) v (eq:viscous), decided with bounded work: structural zeros of d^2F/dv^2 and F(t, 0)
+    first, ``law.is_viscous`` (simplify) only for small laws; False means "not shown viscous"."""
+    import sympy as sp
+
+    from proofs_check.symbols import V as V_SYM
+
+    d2 = sp.diff(law.expr, V_SYM, 2)
+    f0 = law.expr.subs(V_SYM, 0)
+    if d2 == 0 and f0 == 0:
+        return True
+    if sp.count_ops(law.expr) > VISCOUS_SIMPLIFY_MAX_OPS:
+        return False
+    return law.is_viscous
 
 
 def apply_reduced_jacobian(model: CrawlerModel, t: float, v: np.ndarray, W: np.ndarray,
@@ -297,7 +409,7 @@ def integrate_variational(model: CrawlerModel, y0: np.ndarray, T: float, *,
     rt = np.where(tol_vec > 0, rtol, max(var_rtol, rtol))
     at = np.where(tol_vec > 0, atol, max(var_rtol, atol))
     res = integrate(fun, Y0, (0.0, T), what=f"variational equations of {model.name}", method=method,
-                    rtol=rt, atol=at)
+                    rtol=rt, atol=at, max_norm_components=d)
     YT = res.y[:, -1]
     return VariationalResult(final=YT[:d], monodromy=YT[d: d + d * c].reshape(d, c),
                              trace_integral=float(YT[-1]), nfev=res.nfev)

@@ -25,6 +25,7 @@ Paper: hyp:A1, hyp:A2, hyp:A3, hyp:A4, hyp:Dfric, hyp:stiffbody.
 from __future__ import annotations
 
 import math
+import time
 import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -39,6 +40,7 @@ from proofs_check.certified.interval import (
     domain_boxes, minimize,
 )
 from proofs_check.friction import FrictionLaw
+from proofs_check.hypotheses.budget import BudgetSpent, node_count, small_enough, sympy_call
 from proofs_check.results import Status
 from proofs_check.symbols import T, V
 
@@ -62,8 +64,20 @@ WITNESS_MU = 1e-3
 #: sympy's simplify is only tried on expressions up to this many operations: on laws such as
 #: exp(-10^8 sin(pi t)^2) v it expands without end (memory grows by gigabytes)
 SIMPLIFY_MAX_OPS = 60
+#: wall-clock safety net of one check of one law (one cached property): the box budgets below bound
+#: the work deterministically; this only stops a check whose single box evaluations are pathological
+CHECK_SECONDS = 20.0
+#: enclosure size (nodes) up to which the full box budgets apply; a larger expression gets budgets
+#: scaled down in proportion (each box evaluation costs in proportion to the size), floor MIN_BOX_BUDGET
+BOX_BUDGET_NODES = 80
+MIN_BOX_BUDGET = 400
 
 _HOLDS, _FAILS, _UNDET = Status.HOLDS, Status.FAILS, Status.UNDETERMINED
+
+#: the evidence of the structural certificate (:func:`structurally_lipschitz`)
+STRUCTURAL_TEXT = ("F is built from +, *, non-negative integer powers and exp, sin, cos, tanh, sinh, cosh, atan, "
+                   "abs only, each defined and locally Lipschitz on R: F is continuous on R x R and Lipschitz in v on "
+                   "every compact, uniformly in t (structural certificate)")
 
 
 @dataclass(frozen=True)
@@ -99,17 +113,70 @@ def is_zero(expr: sp.Expr, *, trig: bool = False) -> bool:
     """True when ``expr`` = 0 identically: structurally, after expand, or by simplify on small expressions.
 
     ``trig`` also tries ``expand_trig`` first (periodicity differences such as sin(2 pi (t + 1)) - sin(2 pi t)).
-    Expressions past SIMPLIFY_MAX_OPS operations only get a cheap expand, so False means "not shown",
-    never "non-zero".
+    Expressions past SIMPLIFY_MAX_OPS operations only get a cheap expand, and past MAX_SYMPY_NODES
+    nodes not even that; every step runs under the budgets of :mod:`.budget`. So False means "not
+    shown", never "non-zero".
     """
     expr = sp.sympify(expr)
     if expr == 0:
         return True
+    if not small_enough(expr):
+        return False
+    try:
+        if sp.count_ops(expr) > SIMPLIFY_MAX_OPS:
+            return sympy_call(sp.expand, expr, power_exp=False, power_base=False) == 0
+        if sympy_call(sp.expand, expr) == 0:
+            return True
+        return (trig and sympy_call(lambda e: sp.simplify(sp.expand_trig(e)), expr) == 0) \
+            or sympy_call(sp.simplify, expr) == 0
+    except BudgetSpent:
+        return False
+
+
+def simplified(expr: sp.Expr) -> sp.Expr:
+    """``simplify(expr)`` for small expressions within the budget, else ``expr`` unchanged (for values and messages)."""
     if sp.count_ops(expr) > SIMPLIFY_MAX_OPS:
-        return sp.expand(expr, power_exp=False, power_base=False) == 0
-    if sp.expand(expr) == 0:
-        return True
-    return (trig and sp.simplify(sp.expand_trig(expr)) == 0) or sp.simplify(expr) == 0
+        return expr
+    try:
+        return sympy_call(sp.simplify, expr)
+    except BudgetSpent:
+        return expr
+
+
+def budget_limit(expr: sp.Expr, *args) -> sp.Expr | None:
+    """``sp.limit(expr, *args)`` within the budgets, None when sympy cannot decide or the budget is spent."""
+    try:
+        return sympy_call(sp.limit, expr, *args)
+    except (BudgetSpent, NotImplementedError, ValueError, TypeError, RecursionError):
+        return None
+
+
+#: the functions that are locally Lipschitz (indeed C^inf except Abs) on the whole real line
+_LIPSCHITZ_FUNCS = (sp.exp, sp.sin, sp.cos, sp.tanh, sp.sinh, sp.cosh, sp.atan, sp.Abs)
+
+
+def structurally_lipschitz(expr: sp.Expr) -> bool:
+    """True when ``expr`` is built from numbers, t, v, +, *, powers with exponent a non-negative integer
+    (or base a positive constant) and exp, sin, cos, tanh, sinh, cosh, atan, abs.
+
+    Each of these is defined and locally Lipschitz on all of R (resp. R^2), and sums, products and
+    compositions of locally Lipschitz functions are locally Lipschitz: such an F is continuous on
+    R x R and Lipschitz in v on every compact, uniformly in t in [0, T]. A certificate that needs
+    no floating-point evaluation (exp(exp(exp(exp(v)))) overflows every float enclosure).
+    """
+    for e in sp.preorder_traversal(expr):
+        if e.is_Number:
+            if not e.is_finite or not e.is_real:
+                return False
+        elif e.is_Symbol or e in (sp.pi, sp.E) or e.is_Add or e.is_Mul:
+            continue
+        elif e.is_Pow:
+            base, ex = e.args
+            if not ((ex.is_Integer and ex >= 0) or (not base.free_symbols and base.is_positive)):
+                return False
+        elif not isinstance(e, _LIPSCHITZ_FUNCS):
+            return False
+    return True
 
 
 def _strip_delta(expr: sp.Expr) -> sp.Expr:
@@ -126,6 +193,15 @@ def _defined_on(enc: Enclosure) -> Callable[[Box], bool]:
         return fl.defined and (not bounded_box or (math.isfinite(val.lo) and math.isfinite(val.hi)))
 
     return defined
+
+
+def box_budget(base: int, expr: sp.Expr) -> int:
+    """``base`` boxes for expressions up to BOX_BUDGET_NODES nodes, scaled down in proportion beyond
+    (one box evaluation costs in proportion to the size), at least MIN_BOX_BUDGET: bounded work per law."""
+    nodes = node_count(expr, 100 * BOX_BUDGET_NODES)
+    if nodes <= BOX_BUDGET_NODES:
+        return base
+    return max(MIN_BOX_BUDGET, base * BOX_BUDGET_NODES // nodes)
 
 
 class LawFacts:
@@ -169,15 +245,17 @@ class LawFacts:
             if expr.has(V) else [Box(Interval(0.0, self.t_hi if expr.has(T) else 0.0), Interval(0.0))]
 
     def _cover(self, ok, expr: sp.Expr) -> Cover:
-        return cover(ok, self._boxes(expr), max_boxes=COVER_BOXES, min_t=MIN_WIDTH * max(self.t_hi, 1.0),
-                     min_v=MIN_WIDTH, t_scale=max(self.t_hi, 1e-300), v_scale=2 * TAIL_R,
-                     use_t=expr.has(T), use_v=expr.has(V))
+        return cover(ok, self._boxes(expr), max_boxes=box_budget(COVER_BOXES, expr),
+                     min_t=MIN_WIDTH * max(self.t_hi, 1.0), min_v=MIN_WIDTH, t_scale=max(self.t_hi, 1e-300),
+                     v_scale=2 * TAIL_R, use_t=expr.has(T), use_v=expr.has(V),
+                     deadline=time.monotonic() + CHECK_SECONDS)
 
     def infimum(self, enc: Enclosure, tol: float = BNB_TOL) -> Minimum:
         """A certified enclosure of inf ``enc`` over [0, T] x R (tails included): branch and bound."""
         e = enc.expr
-        return minimize(enc, self._boxes(e), tol=tol, max_boxes=MAX_BOXES, min_t=MIN_WIDTH * max(self.t_hi, 1.0),
-                        min_v=MIN_WIDTH, use_t=e.has(T), use_v=e.has(V))
+        return minimize(enc, self._boxes(e), tol=tol, max_boxes=box_budget(MAX_BOXES, e),
+                        min_t=MIN_WIDTH * max(self.t_hi, 1.0), min_v=MIN_WIDTH, use_t=e.has(T), use_v=e.has(V),
+                        deadline=time.monotonic() + CHECK_SECONDS)
 
     def _samples(self, expr: sp.Expr) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """expr on the sampling grid: t shape (K,), v shape (J,), values shape (K, J)."""
@@ -225,15 +303,43 @@ class LawFacts:
         defined = _defined_on(enc)
         cov = self._cover(defined, self.F)
         if not cov.complete:
+            undefined = self._undefined_point(cov.unresolved)
+            if undefined is not None:
+                return undefined
+            if structurally_lipschitz(self.F):
+                return LawFinding(_HOLDS, STRUCTURAL_TEXT + " (floating-point enclosures overflow on some boxes, "
+                                  "so the interval cover was not used)")
             b = cov.unresolved[0]
-            t0, v0 = sp.Rational(b.t.mid), sp.Rational(0 if b.v.contains(0.0) else b.v.mid)
-            val = self.F.subs({T: t0, V: v0})
-            val = sp.simplify(val) if sp.count_ops(val) <= SIMPLIFY_MAX_OPS else val
-            if val.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or val.is_real is False:
-                return LawFinding(_FAILS, f"F is undefined at (t, v) = ({t0}, {v0}): F = {val}",
-                                  {"t": float(t0), "v": float(v0)})
             return LawFinding(_UNDET, f"F could not be certified defined and finite on the box {b.as_dict()}")
         return self._sign_jumps()
+
+    def _undefined_point(self, boxes) -> LawFinding | None:
+        """A point of one of ``boxes`` where F is not defined as a real number (a certified failure of hyp:A1).
+
+        Candidates: v = 0 and the box centres, snapped to simple rationals, evaluated exactly by sympy
+        (a division by zero gives zoo, a root or log of a negative a non-real value); a point where
+        the interval enclosure of F is certainly non-finite also counts.
+        """
+        seen = set()
+        for b in list(boxes)[:8]:
+            for v in ((0.0,) if b.v.contains(0.0) else ()) + (b.v.mid, b.v.lo, b.v.hi):
+                if not math.isfinite(v):
+                    continue
+                t0, v0 = sp.Rational(b.t.mid).limit_denominator(10**6), sp.Rational(v).limit_denominator(10**6)
+                if (t0, v0) in seen:
+                    continue
+                seen.add((t0, v0))
+                try:
+                    val = sympy_call(lambda: self.F.subs({T: t0, V: v0}), size_of=self.F)
+                except BudgetSpent:
+                    continue
+                val = simplified(val)
+                if val.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or val.is_real is False:
+                    why = "a division by zero" if val.has(sp.zoo) else \
+                        ("a non-real value" if val.is_real is False else "not a real number")
+                    return LawFinding(_FAILS, f"F is not defined at (t, v) = ({t0}, {v0}): F = {val} ({why})",
+                                      {"t": float(t0), "v": float(v0)})
+        return None
 
     def _sign_jumps(self) -> LawFinding:
         """Continuity across the zero sets of the arguments of sign/Heaviside, symbolically."""
@@ -247,8 +353,8 @@ class LawFacts:
             FS = self.F.xreplace({s: S})
             values = (1, -1, 0) if s.func is sp.sign else (1, 0, sp.Rational(1, 2))
             try:
-                roots = sp.solveset(g, V, sp.S.Reals)
-            except (NotImplementedError, ValueError, TypeError):
+                roots = sympy_call(sp.solveset, g, V, sp.S.Reals)
+            except (BudgetSpent, NotImplementedError, ValueError, TypeError):
                 roots = None
             if not isinstance(roots, sp.FiniteSet):
                 return LawFinding(_UNDET, f"the zero set of {g} in v is not a finite set sympy can list: continuity of "
@@ -257,9 +363,12 @@ class LawFacts:
                 jumps = [(FS.subs(S, values[0]) - FS.subs(S, w)).subs(V, r) for w in values[1:]]
                 if all(is_zero(j) for j in jumps):
                     continue
-                jumps = [sp.simplify(j) if sp.count_ops(j) <= SIMPLIFY_MAX_OPS else j for j in jumps]
+                jumps = [simplified(j) for j in jumps]
                 jump = jumps[0] if jumps[0] != 0 else jumps[1]
-                wit = self._nonzero_in_t(jump)
+                try:
+                    wit = self._nonzero_in_t(jump)
+                except UnsupportedExpression:
+                    wit = None
                 if wit is not None:
                     t0, enc_val = wit
                     return LawFinding(_FAILS, f"{s} jumps at v = {r}: F(t, {r}+) - F(t, {r}-) = {jump} != 0",
@@ -267,6 +376,7 @@ class LawFacts:
                 return LawFinding(_UNDET, f"jump {jump} of F across {g} = 0 not certified non-zero")
         return LawFinding(_HOLDS, "F is certified defined and finite on every box of [0,T] x R (interval cover) and "
                                   "continuous across every zero of a sign argument (one-sided values agree symbolically)")
+
 
     def _nonzero_in_t(self, expr: sp.Expr) -> tuple[float, list[float]] | None:
         """A t (with a neighbourhood of positive measure) where expr(t) is certified non-zero."""
@@ -302,15 +412,14 @@ class LawFacts:
                                           "bounded box of [0,T] x R (interval cover), and F is continuous")
             return LawFinding(_UNDET,
                               "dF/dv is locally bounded but the continuity of F is undetermined: " + cont.evidence)
+        if cont.status is _HOLDS and structurally_lipschitz(self.F):
+            return LawFinding(_HOLDS, STRUCTURAL_TEXT + " (the interval cover of dF/dv was not complete)")
         b = cov.unresolved[0]
         t0 = sp.Rational(b.t.mid)
         v0 = sp.Integer(0) if b.v.contains(0.0) else sp.Rational(b.v.mid)
         q = (self.F.subs(T, t0) - self.F.subs({T: t0, V: v0})) / (V - v0)
         for side in ("+", "-"):
-            try:
-                lim = sp.limit(sp.Abs(q), V, v0, side)
-            except (NotImplementedError, ValueError, TypeError):
-                continue
+            lim = budget_limit(sp.Abs(q), V, v0, side)
             if lim == sp.oo:
                 return LawFinding(_FAILS, f"|F(t,v) - F(t,{v0})| / |v - {v0}| -> oo as v -> {v0}{side} at t = {t0} "
                                           "(sympy limit): no Lipschitz constant on a compact containing it",
@@ -327,7 +436,7 @@ class LawFacts:
         f0 = self.F.subs(V, 0)
         if is_zero(f0):
             return LawFinding(_HOLDS, "F(t, 0) simplifies to 0")
-        if f0.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        if f0.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or f0.is_real is False:
             return LawFinding(_FAILS, f"F(t, 0) = {f0} is undefined, not 0", {"t": 0.0, "v": 0.0})
         try:
             wit = self._nonzero_in_t(f0)
@@ -372,9 +481,13 @@ class LawFacts:
         finite = np.where(np.isfinite(vals), vals, np.inf)
         k, j = np.unravel_index(int(np.argmin(finite)), finite.shape)
         if finite[k, j] < 0:
-            wit = self._pair_witness(float(ts[k]), float(vs[j]), 0.0)
-            if wit is not None:
-                return self._fails_decreasing(wit)
+            # the witness nearest v = 0 among the decreasing samples (the most telling one), then the minimum
+            neg_k, neg_j = np.nonzero(finite < 0)
+            near = int(np.argmin(np.abs(vs[neg_j])))
+            for kk, jj in dict.fromkeys(((int(neg_k[near]), int(neg_j[near])), (int(k), int(j)))):
+                wit = self._pair_witness(float(ts[kk]), float(vs[jj]), 0.0)
+                if wit is not None:
+                    return self._fails_decreasing(wit)
         # 2. certified branch and bound for inf dF/dv
         m = self.infimum(enc)
         consts = {"mu_hat_lower": m.lower, "mu_hat_upper": m.upper, "argmin": list(m.argmin), "boxes": m.boxes}
@@ -420,11 +533,8 @@ class LawFacts:
 
     def _limit_at_infinity(self) -> tuple[str, sp.Expr] | None:
         for side, target in (("+", sp.oo), ("-", -sp.oo)):
-            try:
-                lim = sp.limit(self.D, V, target)
-            except (NotImplementedError, ValueError, TypeError):
-                continue
-            if lim.free_symbols or lim.has(sp.AccumBounds):
+            lim = budget_limit(self.D, V, target)
+            if lim is None or lim.free_symbols or lim.has(sp.AccumBounds):
                 continue
             if lim.is_real and lim.is_nonpositive:
                 return side, lim
@@ -447,10 +557,15 @@ class LawFacts:
         v_cands = [sp.Rational(round(v0 * q), q) for q in (1, 2, 4, 8, 10)]
         for ts in dict.fromkeys(t_cands):
             for vs in dict.fromkeys(v_cands):
+                if not small_enough(self.D):
+                    return None
                 if any(a.args[0].subs({T: ts, V: vs}) == 0 for a in self.D.atoms(sp.sign, sp.Heaviside)):
                     continue  # dF/dv jumps there: a single value says nothing about a.e.
-                val = self.D.subs({T: ts, V: vs})
-                val = sp.simplify(val) if sp.count_ops(val) <= SIMPLIFY_MAX_OPS else val
+                try:
+                    val = sympy_call(lambda: self.D.subs({T: ts, V: vs}), size_of=self.D)
+                except BudgetSpent:
+                    return None
+                val = simplified(val)
                 if val.is_real and val.is_nonpositive:
                     return ts, vs, val
         return None
@@ -467,7 +582,10 @@ class LawFacts:
         except UnsupportedExpression as exc:
             return LawFinding(_UNDET, f"no interval form: {exc}")
         mean_value = self.zero_at_rest.status is _HOLDS and self.local_lipschitz.status is _HOLDS
-        denc = self.D_enc if mean_value else None
+        try:
+            denc = self.D_enc if mean_value else None
+        except UnsupportedExpression:
+            denc = None
 
         def ok(b: Box) -> bool:
             val, fl = fenc(b.t, b.v)
@@ -535,16 +653,20 @@ class LawFacts:
         consts = {"C_f_upper": upper, "C_f_lower": lower, "argmax": [t0, v0], "boxes": m.boxes}
         if math.isfinite(upper):
             return LawFinding(_HOLDS, f"certified C_f = sup |dF/dv| in [{fmt(lower)}, {fmt(upper)}]", constants=consts)
-        return LawFinding(_UNDET, "sup |dF/dv| could not be bounded (unbounded enclosure on a tail box)",
-                          constants=consts)
+        # a better certified lower bound of the ess sup: |dF/dv| on small boxes around v = +-2^e
+        for e in range(0, 64, 3):
+            for v in (2.0 ** e, -(2.0 ** e)):
+                h = 1e-9 * abs(v)
+                val, fl = neg(Interval(0.0), Interval(v - h, v + h))
+                if fl.defined and -val.hi > consts["C_f_lower"]:
+                    consts.update(C_f_lower=-val.hi, argmax=[0.0, v])
+        return LawFinding(_UNDET, "sup |dF/dv| could not be bounded (unbounded enclosure on a tail box); certified "
+                                  f"C_f >= {fmt(consts['C_f_lower'])}", constants=consts)
 
     def _unbounded_slope(self, neg: Enclosure) -> LawFinding | None:
         """|dF/dv| -> oo as v -> +-oo (sympy limit, with t free): no global Lipschitz constant."""
         for target, v in ((sp.oo, 1e6), (-sp.oo, -1e6)):
-            try:
-                lim = sp.limit(sp.Abs(self.D), V, target)
-            except (NotImplementedError, ValueError, TypeError):
-                continue
+            lim = budget_limit(sp.Abs(self.D), V, target)
             if lim == sp.oo:
                 val, fl = neg(Interval(0.0), Interval(v * (1 - 1e-9), v * (1 + 1e-9)))
                 return LawFinding(_FAILS, f"|dF/dv| -> oo as v -> {target} (sympy limit): no global Lipschitz constant",

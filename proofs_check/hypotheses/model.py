@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -28,13 +29,12 @@ from proofs_check.certified.interval import (
     INF, Box, Interval, UnsupportedExpression, compile_expr, constant_interval, cover, round_down, round_up,
 )
 from proofs_check.friction import FrictionLaw
-from proofs_check.hypotheses.laws import (
-    BNB_TOL, MIN_WIDTH, SIMPLIFY_MAX_OPS, LawFacts, LawFinding, fmt, is_zero,
-)
+from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS, BudgetSpent, sympy_call
+from proofs_check.hypotheses.laws import BNB_TOL, MIN_WIDTH, LawFacts, LawFinding, fmt, is_zero, simplified
 from proofs_check.model import CrawlerModel
 from proofs_check.paper import theorem_needs
 from proofs_check.results import Method, Status, Verdict, json_value, to_json_value
-from proofs_check.symbols import T, V
+from proofs_check.symbols import I_SYM, N_SYM, T, V
 
 _HOLDS, _FAILS, _UNDET = Status.HOLDS, Status.FAILS, Status.UNDETERMINED
 
@@ -168,15 +168,45 @@ def _stiffness_bracket(model: CrawlerModel) -> tuple[Interval, str]:
     return Interval(-INF, INF), "lambda_min(A_sh) could not be bracketed"
 
 
+@lru_cache(maxsize=256)
+def law_facts(expr: sp.Expr, period: sp.Expr) -> LawFacts:
+    """The (cached) facts of one distinct law: check_hypotheses and applicable_theorems share them."""
+    return LawFacts(FrictionLaw(expr), period)
+
+
+class _Unchecked:
+    """Stands for a law past MAX_DISTINCT_LAWS: every finding is undetermined ("not checked")."""
+
+    def __init__(self, expr: sp.Expr, distinct: int) -> None:
+        self.F = expr
+        self.finding = LawFinding(_UNDET, f"not checked: the model has {distinct} distinct friction laws, more than "
+                                          f"the limit of {MAX_DISTINCT_LAWS} checked per model (each may take seconds)")
+
+    def __getattr__(self, name: str) -> LawFinding:
+        if name in ("periodicity", "continuity", "local_lipschitz", "zero_at_rest", "monotonicity", "dissipative",
+                    "lipschitz_sup"):
+            return self.finding
+        raise AttributeError(name)
+
+
+def _per_law(model: CrawlerModel) -> list[tuple[int, Any]]:
+    """(block index, facts) for every block: the first MAX_DISTINCT_LAWS distinct laws are checked, the
+    rest stand as unchecked (each distinct law is checked once, whatever the number of blocks using it)."""
+    distinct = list(dict.fromkeys(law.expr for law in model.friction))
+    facts: dict[sp.Expr, Any] = {}
+    for j, expr in enumerate(distinct):
+        facts[expr] = law_facts(expr, model.period) if j < MAX_DISTINCT_LAWS else _Unchecked(expr, len(distinct))
+    return [(i, facts[law.expr]) for i, law in enumerate(model.friction)]
+
+
 def check_hypotheses(model: CrawlerModel) -> HypothesesReport:
     """The verdict on each hypothesis of the paper for ``model``.
 
+    Each distinct friction law is checked once (cached), at most MAX_DISTINCT_LAWS of them per model.
+
     Paper: hyp:A1, hyp:A2, hyp:A3, hyp:A4, hyp:Dfric, hyp:A5, eq:viscous, hyp:stiffbody.
     """
-    facts: dict[sp.Expr, LawFacts] = {}
-    for law in model.friction:
-        facts.setdefault(law.expr, LawFacts(law, model.period))
-    per_law = [(i, facts[law.expr]) for i, law in enumerate(model.friction)]
+    per_law = _per_law(model)
     scope = f"model {model.name}, n = {model.n}, t in [0, T], v in R"
     cert_tol = (f"certified: outward-rounded interval arithmetic (arb for transcendental functions); boxes down "
                 f"to relative width {MIN_WIDTH:g}; branch-and-bound gap {BNB_TOL:g}")
@@ -224,34 +254,119 @@ def _a4_verdict(model, per_law, scope, tol) -> HypothesisVerdict:
                                     f"dF_i/dv; best point value {fmt(min(uppers))})")
 
 
+#: links of a rest-length template checked one by one when the continuum check (i in [1, n-1]) does
+#: not decide: each link costs a sympy substitution (~0.05 s for trigonometric templates)
+A5_PER_LINK_MAX = 60
+
+
+def _rest_length_items(model: CrawlerModel) -> list[tuple[str, sp.Expr, bool]]:
+    """(name, L, is_template) to check for hyp:A5: the template once (i left symbolic), else each
+    distinct L_i once (a list of 1000 equal entries costs one check)."""
+    if model.rest_length_template is not None:
+        return [("L_i (template, i = 1..n-1)", model.rest_length_template.subs(N_SYM, model.n), True)]
+    first: dict[sp.Expr, int] = {}
+    for j, L in enumerate(model.rest_length_exprs):
+        first.setdefault(L, j)
+    return [(f"L_{j + 1}", L, False) for L, j in first.items()]
+
+
+def _pole_witness(L: sp.Expr, boxes, period: sp.Expr, n: int, template: bool) -> dict[str, Any] | None:
+    """A point (t, link) of ``boxes`` where L is exactly undefined (sympy: a division by zero, zoo)."""
+    for b in list(boxes)[:10]:
+        t_cands = [period * sp.Rational(round(b.t.mid / float(period) * q), q) for q in (1, 2, 3, 4, 6, 8, 12, 24)]
+        links = sorted({min(max(round(x), 1), n - 1) for x in (b.v.lo, b.v.mid, b.v.hi)}) if template else [None]
+        for i in links:
+            Li = L.subs(I_SYM, i) if i is not None else L
+            for t0 in dict.fromkeys(t_cands):
+                try:
+                    val = sympy_call(lambda: Li.subs(T, t0), size_of=Li)
+                except BudgetSpent:
+                    continue
+                if val.has(sp.zoo, sp.nan) or val.is_real is False:
+                    return {"t": float(t0), "v": 0.0, **({"link": i} if i is not None else {}), "value": str(val)}
+    return None
+
+
+def _bounded(L: sp.Expr, t_hi: float, links: tuple[float, float] | None):
+    """Interval cover certifying L finite on [0, T] (x the link continuum [1, n-1] for a template):
+    (complete, unresolved boxes). The link index i is relaxed to a real in [1, n-1] (sound: bounded on
+    the continuum implies bounded at the integers)."""
+    expr = L.subs(I_SYM, V) if links is not None else L
+    enc = compile_expr(expr, rewrite=False)
+
+    def finite(b: Box) -> bool:
+        val, fl = enc(b.t, b.v)
+        return fl.defined and math.isfinite(val.lo) and math.isfinite(val.hi)
+
+    v = Interval(*links) if links is not None else Interval(0.0)
+    cov = cover(finite, [Box(Interval(0.0, t_hi), v)], max_boxes=2000, min_t=1e-9 * t_hi,
+                min_v=1e-9 if links is not None else 1.0, t_scale=t_hi, v_scale=max(v.width, 1.0),
+                use_v=links is not None)
+    return cov.complete, cov.unresolved
+
+
 def _a5_verdict(model: CrawlerModel, k_int: Interval, k_how: str) -> HypothesisVerdict:
-    """hyp:A5: A_sh positive definite (k bracketed), each L_i T-periodic and bounded on [0, T]."""
+    """hyp:A5: A_sh positive definite (k bracketed), each L_i T-periodic and bounded on [0, T].
+
+    A template L_i(t) (an expression in t, i, n) is decided once for all links: T-periodicity with i
+    symbolic, boundedness by an interval cover of [0, T] x [1, n-1] (i relaxed to a real); where that
+    does not decide, the links of the undecided boxes are checked exactly (a pole at one link fails,
+    with the link as witness) and, for at most A5_PER_LINK_MAX links, every link on its own.
+    """
     scope = f"model {model.name}, n = {model.n}"
     consts = {"k_lower": k_int.lo, "k_upper": k_int.hi}
     if not k_int.lo > 0:
         return HypothesisVerdict(id="hyp:A5", status=_UNDET, method=Method.CERTIFIED, scope=scope, evidence=k_how,
                                  constants=consts)
     t_hi = constant_interval(model.period).hi
-    for j, L in enumerate(model.rest_length_exprs):
-        periodic = is_zero(L.subs(T, T + model.period) - L, trig=True)
+
+    def verdict(status: Status, evidence: str, witness: dict[str, Any] | None = None) -> HypothesisVerdict:
+        return HypothesisVerdict(id="hyp:A5", status=status, method=Method.CERTIFIED, scope=scope, evidence=evidence,
+                                 witness=witness or {}, constants=consts)
+
+    for name, L, template in _rest_length_items(model):
+        diff = L.subs(T, T + model.period) - L
+        periodic = is_zero(diff, trig=True)
+        if not periodic:
+            try:
+                enc = compile_expr(diff.subs(I_SYM, 1) if template else diff, rewrite=False)
+                for t in np.linspace(0.0, float(model.period), 17):
+                    val, fl = enc.at(float(t), 0.0)
+                    if fl.defined and (val.lo > 0 or val.hi < 0):
+                        return verdict(_FAILS, f"{name} = {L} is not T-periodic: L(t+T) - L(t) in [{fmt(val.lo)}, "
+                                               f"{fmt(val.hi)}] != 0 at t = {fmt(float(t))}", {"t": float(t), "v": 0.0})
+            except UnsupportedExpression:
+                pass
+        links = (1.0, float(model.n - 1)) if template else None
         try:
-            enc = compile_expr(L, rewrite=False)
-
-            def finite(b: Box, enc=enc) -> bool:
-                val, fl = enc(b.t, b.v)
-                return fl.defined and math.isfinite(val.lo) and math.isfinite(val.hi)
-
-            bounded = cover(finite, [Box(Interval(0.0, t_hi), Interval(0.0))], max_boxes=2000,
-                            min_t=1e-9 * t_hi, min_v=1.0, t_scale=t_hi, v_scale=1.0, use_v=False).complete
+            bounded, unresolved = _bounded(L, t_hi, links)
         except UnsupportedExpression:
-            bounded = False
+            bounded, unresolved = False, ()
+        if not bounded and unresolved:
+            pole = _pole_witness(L, unresolved, model.period, model.n, template)
+            if pole is not None:
+                where = f" at link i = {pole['link']}" if "link" in pole else ""
+                return verdict(_FAILS, f"{name} = {L} is not bounded{where}: L = {pole['value']} at t = {fmt(pole['t'])} "
+                                       "(a pole: L is not in L^infinity([0, T]))", pole)
+        if not bounded and template and model.n - 1 <= A5_PER_LINK_MAX:
+            try:
+                bounded = all(_bounded(L.subs(I_SYM, i), t_hi, None)[0] for i in range(1, model.n))
+            except UnsupportedExpression:
+                bounded = False
         if not (periodic and bounded):
-            why = "periodicity not symbolic (the model's validation checked it on a grid)" if not periodic \
-                else "boundedness on [0, T] not certified"
-            return HypothesisVerdict(id="hyp:A5", status=_UNDET, method=Method.CERTIFIED, scope=scope,
-                                     evidence=f"L_{j + 1} = {L}: {why}", constants=consts)
-    ev = (f"A_sh symmetric positive definite with lambda_min in [{fmt(k_int.lo)}, {fmt(k_int.hi)}] ({k_how}); "
-          f"each L_i is T-periodic (symbolic) and bounded on [0, T] (interval cover)")
+            if not periodic:
+                why = "T-periodicity not shown symbolically within the budget (the model's validation: " \
+                      f"{'; '.join(model.validation.values()) or 'none recorded'})"
+            elif template and model.n - 1 > A5_PER_LINK_MAX:
+                why = (f"boundedness on [0, T] x [1, n-1] (i relaxed to a real) not certified, and the per-link check "
+                       f"is limited to {A5_PER_LINK_MAX} links")
+            else:
+                why = "boundedness on [0, T] not certified"
+            return verdict(_UNDET, f"{name} = {L}: {why}")
+    how = ("the template once: T-periodic with i symbolic, bounded on [0, T] x [1, n-1] (interval cover, i relaxed "
+           "to a real)") if model.rest_length_template is not None else \
+        "each L_i is T-periodic (symbolic) and bounded on [0, T] (interval cover)"
+    ev = (f"A_sh symmetric positive definite with lambda_min in [{fmt(k_int.lo)}, {fmt(k_int.hi)}] ({k_how}); {how}")
     return HypothesisVerdict(id="hyp:A5", status=_HOLDS, method=Method.CERTIFIED, scope=scope, evidence=ev,
                              printed=sp.latex(sp.Matrix(model.rest_length_exprs).T) if model.n <= 13 else "",
                              constants=consts)
@@ -269,16 +384,30 @@ def _viscous_part(f: LawFacts) -> LawFinding:
     F = f.F
     mu = _viscous_coefficient(F)
     if mu is None:
-        for t in (0.0, 0.37 * float(f.period)):
-            for v in (1.0, 2.0, -1.0, 0.5):
-                val, fl = compile_expr(F - V * F.subs(V, 1), rewrite=False).at(t, v)
-                if fl.defined and (val.lo > 0 or val.hi < 0):
-                    return LawFinding(_FAILS, f"F = {F} is not mu(t) v: F(t, v) - v F(t, 1) in [{fmt(val.lo)}, "
-                                              f"{fmt(val.hi)}] != 0", {"t": t, "v": v})
+        # F = mu(t) v means F(t, v) = (v / w) F(t, w) for every w != 0; a reference w where F is defined
+        for w in (1, 2, -1, 3, 1001, 10**6):
+            ref = F.subs(V, w)
+            if ref.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or ref.is_real is False:
+                continue
+            try:
+                enc = compile_expr(F - V * ref / w, rewrite=False)
+            except UnsupportedExpression:
+                continue
+            for t in (0.0, 0.37 * float(f.period)):
+                for v in (1.0, 2.0, -1.0, 0.5, 1500.0):
+                    val, fl = enc.at(t, v)
+                    if fl.defined and (val.lo > 0 or val.hi < 0):
+                        ref_text = "v F(t, 1)" if w == 1 else f"(v/{w}) F(t, {w})"
+                        return LawFinding(_FAILS, f"F = {F} is not mu(t) v: F(t, v) - {ref_text} in "
+                                                  f"[{fmt(val.lo)}, {fmt(val.hi)}] != 0", {"t": t, "v": v})
         return LawFinding(_UNDET, f"F = {F} is not symbolically mu(t) v, and no certified deviation was found")
-    m = f.infimum(compile_expr(mu))
+    try:
+        mu_enc, neg_enc = compile_expr(mu), compile_expr(-mu)
+    except UnsupportedExpression as exc:
+        return LawFinding(_UNDET, f"mu(t) = {mu} has no interval form: {exc}")
+    m = f.infimum(mu_enc)
     consts = {"mu_min_lower": m.lower, "mu_min_upper": m.upper, "constant": not mu.has(T)}
-    top = f.infimum(compile_expr(-mu))
+    top = f.infimum(neg_enc)
     consts["mu_max_upper"] = -top.lower
     if not math.isfinite(-top.lower):
         return LawFinding(_UNDET, f"mu(t) = {mu} not certified bounded", constants=consts)
@@ -290,10 +419,10 @@ def _viscous_part(f: LawFacts) -> LawFinding:
     if f.periodicity.status is not _HOLDS:
         return LawFinding(f.periodicity.status, f.periodicity.evidence, f.periodicity.witness, consts)
     try:
-        mn = sp.minimum(mu, T, sp.Interval(0, f.period))
+        mn = sympy_call(sp.minimum, mu, T, sp.Interval(0, f.period))
         if mn.is_real and mn.is_nonnegative:
             return LawFinding(_HOLDS, f"mu(t) = {mu} has minimum {mn} >= 0 (sympy) on [0, T]", constants=consts)
-    except (NotImplementedError, ValueError, TypeError):
+    except (BudgetSpent, NotImplementedError, ValueError, TypeError):
         pass
     return LawFinding(_UNDET, f"mu(t) = {mu}: min in [{fmt(m.lower)}, {fmt(m.upper)}], sign not decided",
                       constants=consts)
@@ -301,8 +430,10 @@ def _viscous_part(f: LawFacts) -> LawFinding:
 
 def _viscous_verdict(model, per_law, scope, tol) -> HypothesisVerdict:
     """eq:viscous over the blocks, with whether every coefficient is constant (prop:incomp)."""
-    parts = [(i, _and(_viscous_part(f), f.periodicity)) for i, f in per_law]
-    constant = all(_viscous_coefficient(f.F) is not None and not f.F.has(T) for _, f in per_law)
+    parts = [(i, f.finding if isinstance(f, _Unchecked) else _and(_viscous_part(f), f.periodicity))
+             for i, f in per_law]
+    distinct = list(dict.fromkeys(f.F for _, f in per_law))
+    constant = all(_viscous_coefficient(F) is not None and not F.has(T) for F in distinct)
     return _combine_laws("eq:viscous", Method.CERTIFIED, parts, scope=scope, tolerance=tol,
                          constants={"constant_coefficients": constant},
                          printed=_printed_laws(model, lambda e: sp.Eq(sp.diff(e, V, 2), 0)))
@@ -351,6 +482,10 @@ def _a6_verdicts(model, per_law, k_int: Interval, scope, tol) -> list[Hypothesis
             consts = consts | {"C_f_upper": cf_up, "C_f_lower": cf_lo}
             if c.status is _FAILS:
                 p = c
+            elif c.status is _UNDET and cf_lo >= thr.hi:
+                t0, v0 = c.constants.get("argmax", [0.0, 0.0])
+                p = LawFinding(_FAILS, f"C_f >= {fmt(cf_lo)} >= {fmt(thr.hi)} >= {thr_tex} ({label} threshold; certified "
+                                       f"lower bound of sup |dF/dv|)", {"t": t0, "v": v0, "|df/dv|": cf_lo})
             elif c.status is _UNDET:
                 p = c
             elif cf_up < thr.lo:
@@ -371,7 +506,7 @@ def _a6_verdicts(model, per_law, k_int: Interval, scope, tol) -> list[Hypothesis
 
 def _law_difference(i: int, d: sp.Expr, period: float) -> LawFinding:
     """F_{i+1} - F_1 = d, not identically 0: a certified non-zero value as the witness of unequal laws."""
-    d = sp.simplify(d) if sp.count_ops(d) <= SIMPLIFY_MAX_OPS else d  # for the message only
+    d = simplified(d)  # for the message only
     try:
         enc = compile_expr(d, rewrite=False)
         for t in np.linspace(0.0, period, 9):
@@ -391,10 +526,7 @@ def _law_difference(i: int, d: sp.Expr, period: float) -> LawFinding:
 
 def _global_lipschitz(model: CrawlerModel) -> Status:
     """All F_i globally Lipschitz in v uniformly in t (cor:contrazione_lip takes C_F = the largest C_f)."""
-    statuses = []
-    for law in dict.fromkeys(l.expr for l in model.friction):
-        f = LawFacts(FrictionLaw(law), model.period)
-        statuses.append(f.lipschitz_sup.status)
+    statuses = [f.lipschitz_sup.status for f in dict.fromkeys(f for _, f in _per_law(model))]
     if _FAILS in statuses:
         return _FAILS
     return _HOLDS if all(s is _HOLDS for s in statuses) else _UNDET

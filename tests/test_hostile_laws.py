@@ -1,0 +1,207 @@
+"""Laws outside the hypotheses get verdicts, never tracebacks; bounded work; no gait where none exists.
+
+Each input of issue 17 (Coulomb friction, singular and complex-valued laws, anti-damping, a law that
+is not T-periodic, towers and long sums) is checked through the library (the verdict of each of
+(A1)-(A4), (A4*) with its witness) and, for a handful, through ``python -m verify`` in a subprocess
+with a timeout: exit 0 or 2, no traceback, bounded time.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from proofs_check.friction import FrictionLaw
+from proofs_check.hypotheses import check_hypotheses
+from proofs_check.hypotheses.budget import BudgetSpent, sympy_call
+from proofs_check.hypotheses.laws import LawFacts
+from proofs_check.model import CrawlerModel
+from proofs_check.prediction import dynamics_scope, gated_cycle_summary
+from proofs_check.results import Status
+from proofs_check.symbols import T, V
+
+ROOT = Path(__file__).resolve().parents[1]
+HOLDS, FAILS, UNDET = Status.HOLDS, Status.FAILS, Status.UNDETERMINED
+#: a subprocess run of `verify model` on a hostile law: seconds at most (measured 2-9 s on 2 cores)
+CLI_TIMEOUT = 60
+
+
+def two_blocks(law: str, name: str = "hostile") -> CrawlerModel:
+    """n = 2, m = 1, k = 1, L = 0.3 sin(2 pi t), T = 1, friction ``law`` on both blocks."""
+    expr = sp.sympify(law, locals={"t": T, "v": V})
+    return CrawlerModel(name=name, period=sp.Integer(1), masses=(sp.Integer(1), sp.Integer(1)),
+                        stiffness=sp.Integer(1), friction=(FrictionLaw(expr), FrictionLaw(expr)),
+                        rest_lengths=(sp.Rational(3, 10) * sp.sin(2 * sp.pi * T),))
+
+
+def model_file(tmp_path: Path, law: str, **extra: str) -> Path:
+    fields = {"name": '"hostile"', "period": "1", "masses": "[1, 1]", "stiffness": "1",
+              "rest_lengths": '["0.3*sin(2*pi*t)"]', "friction": f'"{law}"'} | extra
+    path = tmp_path / "model.toml"
+    path.write_text("".join(f"{k} = {v}\n" for k, v in fields.items()))
+    return path
+
+
+def run_cli(*args: str) -> tuple[subprocess.CompletedProcess, float]:
+    start = time.monotonic()
+    proc = subprocess.run([sys.executable, "-m", "verify", *args], capture_output=True, text=True, cwd=ROOT,
+                          timeout=CLI_TIMEOUT, env=os.environ | {"PYTHONWARNINGS": "ignore"})
+    return proc, time.monotonic() - start
+
+
+# (law, expected statuses of A1, A2, A3, A4, Dfric; None = not asserted)
+VERDICTS = [
+    # Coulomb friction: not continuous in v (Caratheodory needs continuity for a.e. t), not monotone strongly
+    ("sign(v)", FAILS, FAILS, HOLDS, FAILS, HOLDS),
+    # continuous, Lipschitz, F(t, 0) = 0, but decreasing for v < 0: (A4) and (A4*) fail
+    ("abs(v)", HOLDS, HOLDS, HOLDS, FAILS, FAILS),
+    ("log(v)", FAILS, FAILS, FAILS, FAILS, None),
+    ("1/v", FAILS, FAILS, FAILS, FAILS, None),
+    ("sqrt(v)", FAILS, FAILS, HOLDS, FAILS, None),
+    ("v/(v-1)", FAILS, FAILS, HOLDS, FAILS, None),
+    ("sqrt(v-1000)", FAILS, FAILS, FAILS, None, None),
+    # anti-damping: regular, but neither strongly monotone nor dissipative
+    ("-v", HOLDS, HOLDS, HOLDS, FAILS, FAILS),
+    ("v + sign(v)", FAILS, FAILS, HOLDS, None, HOLDS),
+    # not T-periodic in t: (A1) fails
+    ("t*v", FAILS, HOLDS, HOLDS, FAILS, None),
+    # a tower: smooth (structural certificate, every float enclosure overflows), F(t, 0) != 0
+    ("exp(exp(exp(exp(v))))", HOLDS, HOLDS, FAILS, FAILS, FAILS),
+]
+
+
+@pytest.mark.parametrize("law, a1, a2, a3, a4, dfric", VERDICTS, ids=[v[0] for v in VERDICTS])
+def test_verdicts_of_laws_outside_the_hypotheses(law, a1, a2, a3, a4, dfric) -> None:
+    report = check_hypotheses(two_blocks(law))
+    for hid, want in (("hyp:A1", a1), ("hyp:A2", a2), ("hyp:A3", a3), ("hyp:A4", a4), ("hyp:Dfric", dfric)):
+        verdict = report[hid]
+        if want is not None:
+            assert verdict.status is want, (law, hid, verdict.evidence)
+        if verdict.status is FAILS:
+            assert verdict.witness and "block" in verdict.witness, (law, hid)
+
+
+def test_sign_witness_is_the_jump_at_zero() -> None:
+    a1 = check_hypotheses(two_blocks("sign(v)"))["hyp:A1"]
+    assert a1.witness["v"] == 0.0 and "jumps at v = 0" in a1.evidence
+
+
+def test_pole_witness_is_the_pole() -> None:
+    a1 = check_hypotheses(two_blocks("v/(v-1)"))["hyp:A1"]
+    assert a1.witness["v"] == 1.0 and "division by zero" in a1.evidence
+
+
+def test_anti_damping_witness_is_a_decreasing_pair() -> None:
+    a4 = check_hypotheses(two_blocks("-v"))["hyp:A4"]
+    assert {"t", "v", "w"} <= set(a4.witness) and a4.witness["v"] < a4.witness["w"]
+
+
+def test_long_sum_is_decided_within_the_budget() -> None:
+    law = " + ".join(f"sin({k}*v + {k}*t)*tanh(v)" for k in range(1, 41))
+    start = time.monotonic()
+    report = check_hypotheses(two_blocks(law))
+    assert time.monotonic() - start < 30.0
+    assert report.status("hyp:A1") is FAILS  # sin(k v + k t) is 2 pi-periodic, not 1-periodic
+    assert report.status("hyp:A4") is FAILS
+
+
+def test_a_sympy_step_past_the_size_limit_is_refused_before_any_work() -> None:
+    big = sp.Add(*[sp.sin(k * V) for k in range(1, 400)])
+    with pytest.raises(BudgetSpent, match="nodes"):
+        sympy_call(sp.simplify, big)
+
+
+def test_a_slow_sympy_step_is_stopped_by_the_time_budget() -> None:
+    def slow(_):
+        time.sleep(5)
+
+    start = time.monotonic()
+    with pytest.raises(BudgetSpent, match="budget"):
+        sympy_call(slow, sp.Integer(1), seconds=0.2)
+    assert time.monotonic() - start < 2.0
+
+
+def test_distinct_laws_are_checked_once_and_bounded_in_number() -> None:
+    n = 40
+    laws = tuple(FrictionLaw((1 + sp.Rational(j, n)) * V) for j in range(n))
+    model = CrawlerModel(name="many", period=sp.Integer(1), masses=(sp.Integer(1),) * n, stiffness=sp.Integer(1),
+                         friction=laws, rest_lengths=(sp.Integer(0),) * (n - 1))
+    report = check_hypotheses(model)
+    assert report.status("hyp:A4") is UNDET and "limit of" in report["hyp:A4"].evidence
+
+
+def test_no_gait_for_a_law_that_is_not_periodic() -> None:
+    model = two_blocks("t*v")
+    scope = dynamics_scope(model)
+    assert not scope.cycle and "not T-periodic" in scope.cycle_reason
+    summary = gated_cycle_summary(model)
+    assert summary.found is False and "not T-periodic" in summary.reason
+
+
+def test_coulomb_friction_gets_a_smoothed_forward_run_stated_as_such() -> None:
+    scope = dynamics_scope(two_blocks("sign(v)"))
+    assert not scope.cycle and "tanh" in scope.treatment
+    assert not scope.forward_model.friction[0].expr.has(sp.sign)
+
+
+def test_a_periodic_regular_law_is_not_gated() -> None:
+    assert dynamics_scope(two_blocks("v + v**3")).cycle
+
+
+def test_sqrt_enclosure_at_zero_does_not_crash() -> None:
+    facts = LawFacts(FrictionLaw(sp.sqrt(V)), sp.Integer(1))
+    assert facts.monotonicity.status in (FAILS, UNDET)
+
+
+# ---------------------------------------------------------------------- through the CLI
+
+
+@pytest.mark.parametrize("law", ["sign(v)", "1/v", "sqrt(v)", "-v", "t*v"])
+def test_verify_model_gives_a_verdict_not_a_traceback(tmp_path: Path, law: str) -> None:
+    proc, seconds = run_cli("model", str(model_file(tmp_path, law)), "--json")
+    assert proc.returncode in (0, 2), proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert seconds < CLI_TIMEOUT
+    if proc.returncode == 0:
+        data = json.loads(proc.stdout)
+        assert any(v["status"] == "fails" for v in data["hypotheses"].values())
+        if law == "t*v":
+            assert data["cycle"]["found"] is False and "not T-periodic" in data["cycle"]["reason"]
+            assert data["hypotheses"]["hyp:A1"]["status"] == "fails"
+
+
+def test_certify_refuses_a_system_without_a_periodic_state(tmp_path: Path) -> None:
+    proc, _ = run_cli("certify", str(model_file(tmp_path, "t*v")))
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "not T-periodic" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("args, limit", [
+    (("simulate", "paper:ex-linear", "--periods", "999999", "--samples", "1"), "10000 periods"),
+    (("explore", "resonance", "--budget", str(10**9)), "500 friction laws"),
+])
+def test_numeric_commands_have_up_front_bounds(args, limit: str) -> None:
+    proc, seconds = run_cli(*args)
+    assert proc.returncode == 2 and limit in proc.stderr and "Traceback" not in proc.stderr
+    assert seconds < 20
+
+
+@pytest.mark.parametrize("extra", [
+    {"masses": "[1e-300, 1]", "rest_lengths": '["1e299*sin(2*pi*t)"]'},
+    {"stiffness": "1e299"},
+], ids=["tiny-mass-huge-amplitude", "huge-stiffness"])
+def test_overflowing_integrations_are_undetermined_not_false(tmp_path: Path, extra: dict) -> None:
+    proc, seconds = run_cli("model", str(model_file(tmp_path, "v", **extra)), "--json")
+    assert proc.returncode in (0, 2) and "Traceback" not in proc.stderr
+    assert seconds < 30
+    if proc.returncode == 0:
+        for t in json.loads(proc.stdout)["theorems"]:
+            if t["applies"] == "yes":
+                assert t["confirmed"] is not False, t
