@@ -137,3 +137,16 @@ def test_cycle_text_and_json_agree(capsys):
     code, out_json, _ = run(["cycle", "paper:ex-linear", "--json"], capsys)
     cycle = json.loads(out_json)["cycle"]
     assert cycle["found"] is True and f"{cycle['spectral_radius']:.12g}" in out
+
+
+def test_paper_option_names_labels_that_moved_appeared_or_vanished(tmp_path, capsys) -> None:
+    """verify --paper PATH compares a version of the paper with the index the checks were written for."""
+    from proofs_check.paper.index import shipped_index
+
+    source = "\n".join(f"\\label{{{x.label}}}" for x in shipped_index().labels if x.label != "eq:dotV")
+    path = tmp_path / "paper.tex"
+    path.write_text(source + "\n\\label{eq:new}\n", encoding="utf-8")
+    assert cli.main(["--paper", str(path), "claims", "--list"]) == 0
+    err = capsys.readouterr().err
+    assert "vanished: eq:dotV" in err and "appeared: eq:new" in err and "moved: th:Massera_red" in err
+    assert cli.main(["--paper", str(tmp_path / "missing.tex"), "claims", "--list"]) == 2

@@ -82,6 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
                      "by default it is compiled when pdflatex is installed")
     pdf.add_argument("--no-pdf", action="store_true", help="do not compile reports/report.pdf")
     parser.add_argument("--no-figures", action="store_true", help="do not draw the figures")
+    parser.add_argument("--paper", type=Path, metavar="PATH", help="a version of the paper's LaTeX source: name "
+                        "the labels that moved, appeared or vanished against the index the checks were written for")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
 
     p = sub.add_parser("claims", parents=[common], help="run selected claims", epilog=EPILOG,
@@ -194,6 +196,8 @@ def main(argv: list[str] | None = None) -> int:
     cfg = RunConfig(seed=args.seed, thorough=args.thorough)
     try:
         _check_paths(args)
+        if getattr(args, "paper", None) is not None:
+            _compare_paper(args.paper)
         if args.command is None:
             return _cmd_all(args, cfg, argv)
         if args.command == "claims":
@@ -242,6 +246,26 @@ class _CheckCrash(Exception):
         super().__init__(claim_id)
         self.claim_id = claim_id
         self.text = text
+
+
+def _compare_paper(path: Path) -> None:
+    """Print, on stderr, how the labels of the paper at ``path`` differ from the shipped index."""
+    from proofs_check.paper.index import index_paper, shipped_index
+    from verify.paperindex import compare
+
+    if not path.is_file():
+        raise MasseraCheckError(f"--paper {path}: not a file", fix="give the paper's LaTeX source")
+    new = index_paper(path.read_text(encoding="utf-8", errors="replace"))
+    diff = compare(shipped_index(), new)
+    for line in diff:
+        sys.stderr.write(f"paper: {line}\n")
+    if diff:
+        sys.stderr.write(f"paper: {len(diff)} labels differ from the version the checks were written for; "
+                         "the verdicts below are for that version\n")
+    elif new.sha256 != shipped_index().sha256:
+        sys.stderr.write("paper: the labels agree with the checked version; the text differs elsewhere\n")
+    else:
+        sys.stderr.write("paper: the same source as the checked version\n")
 
 
 def _revision(spec: str) -> dict:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import platform
+from pathlib import Path
 from collections.abc import Callable
 from importlib import metadata as importlib_metadata
 
@@ -44,9 +45,30 @@ def default_tolerances() -> dict[str, float]:
     }
 
 
+def tool_commit() -> str:
+    """The git commit of the checkout massera-check runs from ("+dirty" with uncommitted changes), or
+    "unknown" outside a git checkout (an installed package)."""
+    import subprocess
+
+    root = Path(__file__).resolve().parents[1]
+    try:
+        head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
+                              timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10, check=True).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head + ("+dirty" if dirty else "")
+
+
 def run_metadata(cfg: RunConfig, command: list[str]) -> dict[str, object]:
-    """The metadata block: versions, seed, budgets, default tolerances, platform and the command line."""
+    """The metadata block: versions and commit, the sha256 of the paper checked against, seed, budgets,
+    default tolerances, platform and the command line."""
+    from proofs_check.paper.index import shipped_index
+
     return {
+        "tool_commit": tool_commit(),
+        "paper_sha256": shipped_index().sha256,
         "versions": package_versions(),
         "tolerances": default_tolerances(),
         "seed": cfg.seed,
