@@ -19,10 +19,9 @@ from proofs_check.certified.linear import certify
 from proofs_check.certified.arbexpr import ball_dict, compile_ball, eval_constant, exact_arb, working_precision
 from proofs_check.checks.certified.bound import attractor_verdict, check_attractor_viscous_certified, check_stiffbody_certified, stiffbody_verdict
 from proofs_check.checks.certified.resonance import alpha_verdict, check_res_alpha_certified
-from proofs_check.checks.certified.stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified, delta_verdict, eig_verdict
+from proofs_check.checks.certified.stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified, delta_verdict
 from proofs_check.checks.certified.viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified, competent_verdict, ex_linear_liouville_formula, liouville_verdict
-from proofs_check.certified.constants import (EIG_CORRECTED, EIG_PRINTED, J_SYM, N_SYM_LOCAL, STIFF_CORRECTED,
-                                              certify_spectrum, count_below)
+from proofs_check.certified.constants import certify_spectrum, count_below, is_eigenvalue
 from proofs_check.certified.linear import max_radius, spectral_radius_bound
 from proofs_check.certified.taylor import LinearSystem, fundamental_matrix
 from proofs_check.config import RunConfig
@@ -30,6 +29,8 @@ from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
 from proofs_check.examples import ex_linear, ex_resonance
+from proofs_check.paper import statement
+from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status
 from proofs_check.symbols import T
 
@@ -310,12 +311,23 @@ def test_attractor_verdict_fails_for_expanding_model() -> None:
 
 
 # ------------------------------------------------------------------ Section 7 constants
-def test_spectrum_counts_and_printed_centres_fail() -> None:
+def _judged(claim_id: str, **texts: str) -> Judged:
+    j = Judged(statement(claim_id))
+    return j.with_texts("test", texts) if texts else j
+
+
+def test_spectrum_counts_and_enclosures() -> None:
     with working_precision():
         for n in (2, 3, 7, 50):
-            assert certify_spectrum(n) is not None
-        printed = [eval_constant(EIG_PRINTED.subs({J_SYM: j, N_SYM_LOCAL: 6})) for j in range(1, 6)]
-        assert certify_spectrum(6, printed) is None
+            cert = certify_spectrum(n)
+            assert cert is not None and len(cert.intervals) == n - 1
+            # disjoint, increasing, each of width 2^-60
+            assert all(hi < lo2 for (_, hi), (lo2, _) in zip(cert.intervals, cert.intervals[1:]))
+            assert all(float((hi - lo).mid()) == pytest.approx(2.0 ** -60, rel=1e-12, abs=0) for lo, hi in cert.intervals)
+        # the printed values 2 - 2cos(j pi/(n-1)) are not eigenvalues: n = 6, j = 1 lies outside every enclosure
+        printed = Judged(statement("stmt:eig-PPT")).printed("eigenvalue")
+        value = eval_constant(printed.subs({SYMBOLS["j"]: 1, SYMBOLS["n"]: 6}))
+        assert certify_spectrum(6).excludes(value)
         assert count_below([arb(2)], [], arb(3)) == 1 and count_below([arb(2)], [], arb(2)) is None
 
 
@@ -324,36 +336,51 @@ def test_spectrum_agrees_with_numpy() -> None:
         G = np.diag(2.0 * np.ones(n - 1)) - np.diag(np.ones(n - 2), 1) - np.diag(np.ones(n - 2), -1)
         ev = np.sort(np.linalg.eigvalsh(G))
         np.testing.assert_allclose(ev, 2 - 2 * np.cos(np.arange(1, n) * np.pi / n), rtol=0, atol=1e-12)
+        cert = certify_spectrum(n)
+        mids = [float(cert.ball(j).mid()) for j in range(1, n)]
+        np.testing.assert_allclose(mids, ev, rtol=0, atol=1e-12)
+
+
+def test_exact_eigenvalue() -> None:
+    assert is_eigenvalue(2 - 2 * sp.cos(sp.pi / 7), 7, 1)
+    assert not is_eigenvalue(2 - 2 * sp.cos(sp.pi / 6), 7, 1)
+    assert not is_eigenvalue(2 - 2 * sp.cos(sp.pi / 7), 7, 2)   # an eigenvalue, but not the second one
 
 
 def test_eig_PPT_printed_is_misprint_and_corrected_holds() -> None:
-    v = check_eig_PPT_certified(RunConfig())
+    v = check_eig_PPT_certified(RunConfig(), _judged("stmt:eig-PPT"))
     assert v.status is Status.MISPRINT and v.corrected
-    assert eig_verdict(range(2, 12), printed=EIG_CORRECTED).status is Status.HOLDS
-    wrong = 2 - 2 * sp.cos(J_SYM * sp.pi / (N_SYM_LOCAL + 1))
-    assert eig_verdict(range(2, 6), corrected=wrong).status is Status.UNDETERMINED
+    assert check_eig_PPT_certified(RunConfig(), _judged("stmt:eig-PPT", eigenvalue="2 - 2*cos(j*pi/n)")).status \
+        is Status.HOLDS
+    wrong = check_eig_PPT_certified(RunConfig(), _judged("stmt:eig-PPT", eigenvalue="2 - 2*cos(j*pi/(n + 1))"))
+    assert wrong.status is Status.FAILS and wrong.details["counterexample"]["n"] == 2
 
 
 def test_lambda_min_B_misprint() -> None:
-    assert check_lambda_min_B_certified(RunConfig()).status is Status.MISPRINT
+    assert check_lambda_min_B_certified(RunConfig(), _judged("stmt:lambda-min-B")).status is Status.MISPRINT
 
 
 def test_stiffbody_threshold() -> None:
-    v = check_stiffbody_certified(RunConfig())
+    v = check_stiffbody_certified(RunConfig(), _judged("hyp:stiffbody"))
     assert v.status is Status.MISPRINT
-    assert v.details["ex_linear"]["printed_threshold"]["mid"] == pytest.approx(8, rel=0, abs=1e-15)
-    assert v.details["ex_linear"]["corrected_threshold"]["mid"] == pytest.approx(4, rel=0, abs=1e-15)
-    assert stiffbody_verdict(range(2, 10), printed=STIFF_CORRECTED).status is Status.HOLDS
+    assert v.details["ex_linear"]["threshold"]["mid"] == pytest.approx(8, rel=0, abs=1e-15)
+    assert v.details["ex_linear"]["needed"]["mid"] == pytest.approx(4, rel=0, abs=1e-15)
+    corrected = _judged("hyp:stiffbody", threshold="4*k*(1 - cos(pi/n))")
+    assert stiffbody_verdict(range(2, 10), corrected).status is Status.HOLDS
 
 
 def test_delta_cond() -> None:
-    v = check_delta_cond_certified(RunConfig())
+    v = check_delta_cond_certified(RunConfig(), _judged("eq:delta_cond"))
     assert v.status is Status.HOLDS
-    assert v.details["delta_sup"]["mid"] == pytest.approx(0.4, rel=0, abs=1e-15)
-    # C_f = 5 >= 4k(1 - cos(pi/2)) = 4: the |z|^2 coefficient of eq:dotV is >= 0
-    assert delta_verdict(2, sp.Integer(1), sp.Integer(1), sp.Integer(1), sp.Integer(5), "C_f = 5").status is Status.FAILS
+    assert v.details["first_instance"]["delta_sup"]["mid"] == pytest.approx(0.4, rel=0, abs=1e-15)
+    one = lambda **c: ({"n": 2, "k": sp.Integer(1), "m": sp.Integer(1), "mu_hat": sp.Integer(1), "C_f": sp.Integer(3)} | c,)
+    # C_f = 5 >= 4k(1 - cos(pi/2)) = 4: eq:delta_cond's conclusions hold, but the |z|^2 coefficient of eq:dotV
+    # is >= 0, so these constants violate (A6) and the proof needs it separately
+    v5 = delta_verdict(_judged("eq:delta_cond"), one(C_f=sp.Integer(5)), "C_f = 5")
+    assert v5.status is Status.HOLDS and v5.details["first_instance"]["dotV_z_coeff"]["mid"] > 0
     # mu_hat = 0 (ex:resonance violates A4): the delta interval is empty
-    assert delta_verdict(2, sp.Integer(2), sp.Integer(1), sp.Integer(0), sp.Integer(1), "mu_hat = 0").status is Status.FAILS
+    v0 = delta_verdict(_judged("eq:delta_cond"), one(k=sp.Integer(2), mu_hat=sp.Integer(0), C_f=sp.Integer(1)), "mu_hat = 0")
+    assert v0.status is Status.FAILS and "no admissible delta" in v0.details["counterexample"]["why"]
 
 
 def test_res_alpha() -> None:

@@ -5,11 +5,17 @@ import sympy as sp
 from proofs_check.config import RunConfig
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import is_zero
-from proofs_check.checks.symbolic.bound import check_stiffbody, printed_threshold, proof_threshold
-from proofs_check.checks.symbolic.stiff import K, MBAR, PPT, beta_corrected, beta_printed, beta_works, check_1card_bis, check_baric_bound, check_baric_dissip, check_delta_cond, check_dotV, check_stiff_beta, check_vsteep, check_z_second_order, delta_bounds_imply_positivity, dotV_majorant, lambda_min_kI, printed_dotV, psi_dot_identity_residual, schur_identity_holds, vdot_last_lines_residual, z_second_order_residual
+from proofs_check.checks.symbolic.bound import check_stiffbody, proof_threshold
+from proofs_check.checks.symbolic.stiff import K, MBAR, PPT, check_1card_bis, check_baric_bound, check_baric_dissip, check_delta_cond, check_dotV, check_stiff_beta, check_vsteep, check_z_second_order, decide_stiff_times, dotV_majorant, lambda_min_kI, pair_bounds_positivity, printed_dotV, psi_dot_identity_residual, schur_identity_holds, vdot_last_lines_residual, z_second_order_residual
+from proofs_check.paper import statement
+from proofs_check.paper.statement import Judged
 
 
-CFG = RunConfig()
+CFG = RunConfig(n_max=6)
+
+
+def judged(claim_id: str) -> Judged:
+    return Judged(statement(claim_id))
 
 
 def test_z_second_order():
@@ -19,11 +25,17 @@ def test_z_second_order():
 
 
 def test_delta_cond():
-    assert check_delta_cond(CFG).status is Status.HOLDS
+    assert check_delta_cond(CFG, judged("eq:delta_cond")).status is Status.HOLDS
+    # eq:Vcoerc rests on the same check: it judges the paper's eq:delta_cond
+    assert check_delta_cond(CFG, judged("eq:Vcoerc")).status is Status.HOLDS
     assert schur_identity_holds(2)
-    # bounds four times too large no longer imply positivity by the product test
-    big = lambda n: [2 * K, 4 * K ** 2 / MBAR * (1 - sp.cos(sp.pi / n))]
-    assert not delta_bounds_imply_positivity(big, lambda_min_kI)
+    n = sp.Symbol("n", integer=True, positive=True)
+    k2lam = K ** 2 * lambda_min_kI(n)
+    # the printed second and third bounds imply positivity by the product test
+    assert pair_bounds_positivity((K / 2, K ** 2 / MBAR * (1 - sp.cos(sp.pi / n))), k2lam) is not None
+    # bounds four times too large no longer do
+    big = (2 * K, 4 * K ** 2 / MBAR * (1 - sp.cos(sp.pi / n)))
+    assert pair_bounds_positivity(big, k2lam) is None
 
 
 def test_dotV():
@@ -39,20 +51,27 @@ def test_vsteep_gap():
 
 
 def test_stiffbody_misprint():
-    v = check_stiffbody(CFG)
+    v = check_stiffbody(CFG, judged("hyp:stiffbody"))
     assert v.status is Status.MISPRINT
     n, k = sp.Symbol("n", integer=True, positive=True), sp.Symbol("k", positive=True)
+    printed_threshold = judged("hyp:stiffbody").printed("threshold")
     # with the misprinted spectrum the derived threshold would coincide with the printed one
-    from_printed = proof_threshold(k, n, lam_min=lambda n: 2 - 2 * sp.cos(sp.pi / (n - 1)))
-    assert sp.simplify(from_printed - printed_threshold(k, n)) == 0
-    assert sp.simplify(proof_threshold(k, n) - printed_threshold(k, n)) != 0
+    misprinted_eig = judged("stmt:eig-PPT").printed("eigenvalue").subs({sp.Symbol("j", integer=True, positive=True): 1})
+    from_printed = proof_threshold(k, n, lam_min=lambda nn: misprinted_eig.subs(n, nn))
+    assert sp.simplify(from_printed - printed_threshold) == 0
+    assert sp.simplify(proof_threshold(k, n) - printed_threshold) != 0
 
 
 def test_barycentre_part():
     assert check_1card_bis(CFG).status is Status.HOLDS
     assert check_baric_dissip(CFG).status is Status.HOLDS
     assert check_baric_bound(CFG).status is Status.HOLDS
-    v = check_stiff_beta(CFG)
+    v = check_stiff_beta(CFG, judged("stmt:stiff-beta"))
     assert v.status is Status.MISPRINT
-    assert not beta_works(beta_printed)[0] and beta_works(beta_corrected)[0]
-    assert not beta_works(lambda m, c2, u, mu: 2 * beta_corrected(m, c2, u, mu))[0]
+    times = judged("stmt:stiff-beta")
+    beta_p, t0_p, beta_c, t0_c = times.printed("beta"), times.printed("t0"), times.corrected("beta"), times.corrected("t0")
+    assert decide_stiff_times(beta_p, t0_c).holds is False and decide_stiff_times(beta_c, t0_c).holds is True
+    # too short a time does not bring |u| down to c2 + 1; a longer one does (|u| cannot cross c2 + 1 upwards)
+    assert decide_stiff_times(beta_c / 2, t0_c).holds is False
+    assert decide_stiff_times(2 * beta_c, t0_c).holds is True
+    assert decide_stiff_times(beta_c, t0_p).holds is False

@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "5. Existence of a limit relative-periodic behaviour"
@@ -29,6 +29,9 @@ STATEMENTS: tuple[Statement, ...] = (
         id="hyp:stiffbody", kind=Kind.HYPOTHESIS, section=SECTION, title="(A6) Equal blocks and a stiff body",
         printed=(r"$m_1=\cdots= m_n\eqqcolon \bar{m}$, $F_1=\dots=F_n\eqqcolon f$, $f$ $C_f$-Lipschitz in $u$ "
                  r"uniformly in $t$, with $C_f<4k(1-\cos\frac{\pi}{n-1})$, $k>0$ the minimum eigenvalue of $\Ash$"),
+        # the claim: C_f < threshold is what the proof of lemma:stiff_dissip (eq:dotV) needs
+        parts=(Part("threshold", "4*k*(1 - cos(pi/(n - 1)))", ("k", "n"), line=617,
+                    corrected="4*k*(1 - cos(pi/n))"),),
     ),
     Statement(
         id="th:attractor_stiff", kind=Kind.THEOREM, section=SECTION, title="Attractor for a stiff body",

@@ -8,6 +8,9 @@ from proofs_check.results import Kind
 
 SECTION = "7. Proof of Lemma lemma:stiff_dissip"
 
+#: the constants a bound on delta of eq:delta_cond may involve
+_DELTA_SYMBOLS = ("mu_hat", "k", "m", "C_f", "n")
+
 STATEMENTS: tuple[Statement, ...] = (
     Statement(
         id="eq:z_second_order", kind=Kind.EQUATION, section=SECTION, title="The second-order shape equation",
@@ -22,6 +25,11 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\frac{\pi}{n})\right\},\quad \VV(z,\dot{z})= \frac{\norm{\dot{z}}^2}{2}+\frac{1}{2}\scal{\B z}{z}+"
                  r"\frac{\delta}{k} \scal{z}{\dot{z}}"),
         uses=("eq:z_second_order",),
+        # the claim: every delta below the three bounds makes V positive definite (A_sh = k I) and
+        # eq:dotV's first coefficient negative
+        parts=(Part("bound1", "2*mu_hat*k/(2*m + C_f)", _DELTA_SYMBOLS, line=793),
+               Part("bound2", "k/2", _DELTA_SYMBOLS, line=793),
+               Part("bound3", "k**2/m*(1 - cos(pi/n))", _DELTA_SYMBOLS, line=793)),
     ),
     Statement(
         id="stmt:eig-PPT", kind=Kind.STATEMENT, section=SECTION, title="The eigenvalues of PP^T",
@@ -34,6 +42,9 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\lambda_\mathrm{min}(\B)\geq 2\frac{k}{\bar{m}}\left(1-\cos\frac{\pi}{n-1}\right)>0,\qquad \B\coloneqq"
                  r" \frac{1}{\bar{m}}P P^\top\Ash"),
         uses=("stmt:eig-PPT",),
+        # the claim: lambda_min(B) >= lower_bound > 0 for every n >= 2, m > 0 and SPD A_sh with smallest eigenvalue k
+        parts=(Part("lower_bound", "2*k/m*(1 - cos(pi/(n - 1)))", ("k", "m", "n"), line=795,
+                    corrected="2*k/m*(1 - cos(pi/n))"),),
     ),
     Statement(
         id="eq:Vcoerc", kind=Kind.EQUATION, section=SECTION, title="V is coercive",
@@ -73,5 +84,10 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"t_0\coloneqq\tilde t_0+\frac{\bar{m} (c_2+1-\abs{u(\tilde t_0)}) }{\hat\mu}\ \text{if } "
                  r"\abs{u(\tilde t_0)}> c_2+1"),
         uses=("eq:baric_dissip",),
+        # u stands for |u(t)| in beta and for |u(t~0)| in t0, where |u| > c2 + 1
+        parts=(Part("beta", "m*(c2 + 1 - u)/mu_hat", ("m", "mu_hat", "c2", "u"), line=852,
+                    corrected="m*(u - c2 - 1)/mu_hat"),
+               Part("t0", "t0_tilde + m*(c2 + 1 - u)/mu_hat", ("t0_tilde", "m", "mu_hat", "c2", "u"), line=858,
+                    corrected="t0_tilde + m*(u - c2 - 1)/mu_hat")),
     ),
 )

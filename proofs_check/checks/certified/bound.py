@@ -10,13 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
-from proofs_check.certified.constants import (
-    K_SYM,
-    N_SYM_LOCAL,
-    STIFF_CORRECTED,
-    STIFF_PRINTED,
-    stiff_constants,
-)
+from proofs_check.certified.constants import certify_spectrum
 from proofs_check.certified.linear import CertifiedGait
 from proofs_check.checks.certified.common import (
     EX_LINEAR_CONSTANTS,
@@ -25,10 +19,15 @@ from proofs_check.checks.certified.common import (
     gait_details,
     spectral_n_range,
 )
+from proofs_check.checks.certified.stiff import KM_SAMPLES, SPECTRUM_TOLERANCE, compare_with_lambda_min
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.bound import proof_threshold
 from proofs_check.config import RunConfig
+from proofs_check.errors import ExpressionError
 from proofs_check.examples import viscous_two_block
 from proofs_check.hypotheses import check_hypotheses
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
@@ -60,49 +59,88 @@ def check_attractor_viscous_certified(cfg: RunConfig) -> Verdict:
     return attractor_verdict(certified_ex_linear())
 
 
-def stiffbody_verdict(ns: range, printed: sp.Expr = STIFF_PRINTED, corrected: sp.Expr = STIFF_CORRECTED) -> Verdict:
-    """hyp:stiffbody: the printed threshold vs 2 m lambda_min(B), the value eq:dotV needs, for A_sh = k I."""
-    larger, equal = [], []
-    per_n = {}
+def decide_threshold_certified(ns: range, threshold: sp.Expr) -> Decision:
+    """Is threshold(k, n) <= 2 m lambda_min(B) = proof_threshold, with lambda_1(P P^T) certified from the matrix?
+
+    A smaller threshold is a stronger hypothesis, still sufficient. When threshold/k does not involve k
+    (sympy), k = 1 covers every k > 0; otherwise k in {1/4, 1, 4} is sampled.
+
+    Paper: hyp:stiffbody, eq:dotV.
+    """
+    k, n = SYMBOLS["k"], SYMBOLS["n"]
+    lam1 = sp.Symbol("lambda_1", positive=True)
+    per_lambda = sp.cancel(proof_threshold(k, n, lam_min=lambda _n: lam1) / lam1)   # the proof needs C_f < this * lambda_1
+    unit = sp.cancel(threshold / per_lambda)                                       # compared with lambda_1
+    scale_free = k not in unit.free_symbols
+    ks = (sp.Integer(1),) if scale_free else KM_SAMPLES
+    where = f"n = {ns.start}..{ns.stop - 1}"
+    scope = (f"A_sh = k I, every k > 0 (thresholds scale with k), {where}" if scale_free
+             else f"A_sh = k I, k in {{1/4, 1, 4}}, {where}")
+    strength = Strength.FINITE if scale_free else Strength.INSTANCE
+    bad, unknown, equal = [], [], []
     with working_precision():
-        for n in ns:
-            c = stiff_constants(n, sp.Integer(1), sp.Integer(1), sp.Integer(1), sp.Integer(0))
-            need = 2 * c.m * c.lambda_min_B        # C_f < 2 m lambda_min(B) makes eq:dotV's |z|^2 coefficient < 0
-            pb = eval_constant(printed.subs({K_SYM: 1, N_SYM_LOCAL: n}))
-            cb = eval_constant(corrected.subs({K_SYM: 1, N_SYM_LOCAL: n}))
-            if pb > need:
-                larger.append(n)
-            if cb.overlaps(need):
-                equal.append(n)
-            per_n[n] = {"printed": ball_dict(pb), "needed": ball_dict(need)}
-        ex = stiff_constants(**EX_LINEAR_CONSTANTS)
-    example = {"n": 2, "k": 1, "m": 1, "C_f": 3, "printed_threshold": ball_dict(ex.stiff_printed),
-               "corrected_threshold": ball_dict(ex.stiff_corrected)}
-    scope = f"A_sh = k I (k = 1; thresholds scale with k), n = {ns.start}..{ns.stop - 1}; ex:linear's constants"
+        for nn in ns:
+            cert = certify_spectrum(nn)
+            if cert is None:
+                unknown.append(nn)
+                continue
+            for kk in ks:
+                s = compare_with_lambda_min(unit.subs({k: kk, n: nn}), cert)
+                if s is not None and s < 0:
+                    need = eval_constant(per_lambda.subs(k, kk)) * cert.lambda_min
+                    bad.append({"n": nn, "k": kk, "threshold": ball_dict(eval_constant(threshold.subs({k: kk, n: nn}))),
+                                "needed": ball_dict(need)})
+                    break
+                if s is None:
+                    unknown.append(nn)
+                elif s == 0:
+                    equal.append(nn)
+    rule = "eq:dotV's |z|^2 coefficient (delta/k)(C_f/(2m) - lambda_min(B)) is negative iff C_f < 2 m lambda_min(B)"
+    if bad:
+        c, fails = bad[0], [b["n"] for b in bad]
+        which = "every n" if len(bad) == len(ns) else f"n = {fails}"
+        return Decision(False, f"{rule}; the threshold exceeds the certified 2 m lambda_min(B) for {which} (n = {c['n']}, "
+                        f"k = {c['k']}: {c['threshold']['mid']:.6g} vs {c['needed']['mid']:.6g}), so a C_f between "
+                        "the two satisfies the judged (A6) while the coefficient is >= 0 and the proof of "
+                        "lemma:stiff_dissip stops", scope, Strength.PROOF, {**c, "fails_for_n": fails})
+    if unknown:
+        return Decision(None, f"the threshold could not be compared with the certified 2 m lambda_min(B) for n = "
+                        f"{sorted(set(unknown))}", scope, strength)
+    eq = "" if not equal else ("; equal to it (shown exactly) for every n" if len(set(equal)) == len(ns)
+                               else f"; equal to it (shown exactly) for n = {sorted(set(equal))}")
+    return Decision(True, f"{rule}; the threshold is <= the certified 2 m lambda_min(B) for every n{eq}", scope, strength)
+
+
+def stiffbody_verdict(ns: range, statement: Judged) -> Verdict:
+    """hyp:stiffbody judged for n in ``ns``; ``details`` also hold the judged threshold at ex:linear's constants."""
+    k, n = SYMBOLS["k"], SYMBOLS["n"]
+    threshold = statement.value("threshold")
+    with working_precision():
+        ex = EX_LINEAR_CONSTANTS
+        cert = certify_spectrum(ex["n"])
+        at = {k: ex["k"], n: ex["n"]}
+        lam1 = sp.Symbol("lambda_1", positive=True)
+        per_lambda = sp.cancel(proof_threshold(k, n, lam_min=lambda _n: lam1) / lam1).subs(k, ex["k"])
+        try:
+            t_ball = ball_dict(eval_constant(threshold.subs(at)))
+        except ExpressionError:
+            t_ball = None
+        example = {"n": ex["n"], "k": ex["k"], "m": ex["m"], "C_f": ex["C_f"], "threshold": t_ball,
+                   "needed": ball_dict(eval_constant(per_lambda) * cert.lambda_min)}
     cf = sp.Symbol("C_f")
-    if len(larger) == len(ns) and len(equal) == len(ns):
-        return Verdict(Status.MISPRINT, scope,
-                       "the printed threshold 4k(1 - cos(pi/(n-1))) exceeds 2 m lambda_min(B) = 4k(1 - cos(pi/n)) for "
-                       f"every n (n = {ns.start}: {per_n[ns.start]['printed']['mid']:.6g}k vs "
-                       f"{per_n[ns.start]['needed']['mid']:.6g}k), so a C_f between the two satisfies the printed (A6) while the "
-                       "|z|^2 coefficient of eq:dotV, (delta/k)(C_f/(2m) - lambda_min), is >= 0 and the proof of "
-                       "lemma:stiff_dissip stops; with the corrected threshold it is negative. ex:linear's constants "
-                       f"(C_f = 3) satisfy both ({float(ex.stiff_corrected.mid()):g} and "
-                       f"{float(ex.stiff_printed.mid()):g})",
-                       tolerance=TOLERANCE, printed=sp.latex(sp.Lt(cf, printed)), corrected=sp.latex(sp.Lt(cf, corrected)),
-                       consequences=("lemma:stiff_dissip and th:attractor_stiff hold under the corrected (A6) "
-                                     "C_f < 4k(1 - cos(pi/n)), which is stronger than the printed one"),
-                       details={"per_n": per_n, "ex_linear": example})
-    if len(equal) == len(ns):
-        return Verdict(Status.HOLDS, scope, "the threshold equals 2 m lambda_min(B) for every n", tolerance=TOLERANCE,
-                       printed=sp.latex(sp.Lt(cf, printed)), details={"per_n": per_n, "ex_linear": example})
-    return Verdict(Status.UNDETERMINED, scope, f"printed > needed for n = {larger}; corrected = needed for n = {equal}",
-                   tolerance=TOLERANCE, details={"per_n": per_n})
+    return judge(statement, ("threshold",), lambda v: decide_threshold_certified(ns, v["threshold"]),
+                 latex=lambda v: sp.latex(sp.Lt(cf, v["threshold"])), tolerance=SPECTRUM_TOLERANCE,
+                 consequences=("lemma:stiff_dissip and th:attractor_stiff hold under the corrected (A6) "
+                               "C_f < 4k(1 - cos(pi/n)), which is stronger than the printed one"),
+                 details={"ex_linear": example})
 
 
-def check_stiffbody_certified(cfg: RunConfig) -> Verdict:
-    """hyp:stiffbody: printed vs corrected threshold, certified for n = 2..50 and ex:linear's constants."""
-    return stiffbody_verdict(spectral_n_range(cfg))
+def check_stiffbody_certified(cfg: RunConfig, statement: Judged) -> Verdict:
+    """hyp:stiffbody: the judged threshold against the certified 2 m lambda_min(B), n = 2..50 (A_sh = k I).
+
+    Paper: hyp:stiffbody.
+    """
+    return stiffbody_verdict(spectral_n_range(cfg), statement)
 
 
 def check_viscous_remarks(cfg: RunConfig) -> Verdict:

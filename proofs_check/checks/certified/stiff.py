@@ -1,137 +1,338 @@
 """Certified checks of Section 7 (sec:stiff): the spectrum of PP^T, lambda_min(B), the bounds on delta.
 
-Ball arithmetic (python-flint/Arb); each verdict states the working precision.
+Ball arithmetic (python-flint/Arb); each verdict states the working precision. The spectrum of P P^T
+is certified from the matrix alone (certified/constants.py: Sturm counts and bisection); the
+statement's formulas, as judged, are then compared with it.
 
 Paper: stmt:eig-PPT, stmt:lambda-min-B, eq:delta_cond.
 """
 
 from __future__ import annotations
 
-import sympy as sp
+import dataclasses
+import itertools
+from collections.abc import Mapping
 
-from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
-from proofs_check.certified.constants import (
-    EIG_CORRECTED,
-    EIG_PRINTED,
-    J_SYM,
-    K_SYM,
-    N_SYM_LOCAL,
-    compare_spectrum,
-    stiff_constants,
-)
+import sympy as sp
+from flint import arb
+
+from proofs_check.certified.arbexpr import ball_dict, compile_ball_multi, eval_constant, working_precision
+from proofs_check.certified.constants import EIG_BITS, SpectrumCertificate, certify_spectrum, is_eigenvalue
 from proofs_check.checks.certified.common import (
     EX_LINEAR_CONSTANTS,
     TOLERANCE,
     spectral_n_range,
 )
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.stiff import CF, MU, constant_sign, delta_statement, first_coefficient
 from proofs_check.config import RunConfig
-from proofs_check.results import Status, Verdict
+from proofs_check.errors import ExpressionError
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Strength, Verdict
+
+SPECTRUM_TOLERANCE = (f"none: Sturm counts (Sylvester inertia of P P^T - x I in 128-bit ball arithmetic) isolate each "
+                      f"eigenvalue in an interval of width 2^-{EIG_BITS}, found by bisecting the Gershgorin interval "
+                      "of the matrix alone; equality with an eigenvalue is shown exactly (minimal polynomial dividing "
+                      "det(xI - P P^T))")
 
 
-def eig_verdict(ns: range, printed: sp.Expr = EIG_PRINTED, corrected: sp.Expr = EIG_CORRECTED) -> Verdict:
-    """stmt:eig-PPT: certify the spectrum of P P^T from ``corrected``, test ``printed`` against it."""
-    comps = [compare_spectrum(n, printed, corrected) for n in ns]
-    scope = f"n = {ns.start}..{ns.stop - 1}, j = 1..n-1"
-    details = {"per_n": {c.n: {"printed_excluded": list(c.printed_excluded),
-                               "printed_contained": list(c.printed_contained),
-                               "lambda_min": ball_dict(c.lambda_min) if c.lambda_min is not None else None}
-                      for c in comps}}
-    tol = ("none: Sylvester-inertia counts of P P^T - x I in 128-bit ball arithmetic at x = c_j -+ 2^-80 prove one "
-           "eigenvalue in each interval; a value outside all intervals is not an eigenvalue")
-    if not all(c.corrected_all_contained for c in comps):
-        bad = [c.n for c in comps if not c.corrected_all_contained]
-        return Verdict(Status.UNDETERMINED, scope, f"the corrected formula could not be certified for n = {bad}",
-                       tolerance=tol, printed=sp.latex(printed), details=details)
-    wrong = [c.n for c in comps if c.printed_excluded]
-    if not wrong:
-        if all(len(c.printed_contained) == c.n - 1 for c in comps):
-            return Verdict(Status.HOLDS, scope, "every printed value lies in a certified eigenvalue enclosure",
-                           tolerance=tol, printed=sp.latex(printed), details=details)
-        return Verdict(Status.UNDETERMINED, scope, "some printed values are neither contained nor excluded",
-                       tolerance=tol, printed=sp.latex(printed), details=details)
-    n0 = wrong[0]
-    lam0 = ball_dict(comps[0].lambda_min)["mid"]
-    with working_precision():
-        p0 = float(eval_constant(printed.subs({J_SYM: 1, N_SYM_LOCAL: n0})).mid())
-    every = "every" if len(wrong) == len(comps) else f"{len(wrong)} of {len(comps)}"
-    return Verdict(Status.MISPRINT, scope,
-                   f"for {every} n in {ns.start}..{ns.stop - 1} the printed values are certified not to be "
-                   f"eigenvalues (e.g. n = {n0}: smallest eigenvalue {lam0:.15g}, printed j = 1 value {p0:.15g}); "
-                   "the corrected values enclose all n-1 eigenvalues (each in a certified interval of width 2^-79)",
-                   tolerance=tol, printed=sp.latex(printed), corrected=sp.latex(corrected),
-                   consequences=("stmt:lambda-min-B and hyp:stiffbody inherit the misprint (pi/(n-1) -> pi/n); they "
-                                 "survive with the corrected constants; eq:delta_cond already uses pi/n"),
-                   details=details)
+def _range_text(ns: range) -> str:
+    return f"n = {ns.start}..{ns.stop - 1}"
 
 
-def check_eig_PPT_certified(cfg: RunConfig) -> Verdict:
-    """stmt:eig-PPT: the eigenvalues of P P^T for n = 2..50, printed vs corrected formula."""
-    return eig_verdict(spectral_n_range(cfg))
+def _interval_dict(cert: SpectrumCertificate, j: int) -> dict[str, float]:
+    lo, hi = cert.intervals[j - 1]
+    return {"j": j, "lo": float(lo.mid()), "hi": float(hi.mid())}
 
 
-def check_lambda_min_B_certified(cfg: RunConfig) -> Verdict:
-    """stmt:lambda-min-B: lambda_min(B) >= 2(k/m)(1 - cos(pi/(n-1))) for B = (k/m) P P^T (A_sh = k I).
+# ---------------------------------------------------------------------- stmt:eig-PPT
+def _spectrum_at(f, cert: SpectrumCertificate) -> tuple[bool | None, dict]:
+    """Are the values f(j, n), j = 1..n-1, in distinct enclosures of the certified spectrum?"""
+    n = cert.n
+    values = [f((arb(j), arb(n))) for j in range(1, n)]
+    if not all(v.is_finite() for v in values):
+        return None, {}
+    for j, v in enumerate(values, start=1):
+        if cert.excludes(v):
+            near = cert.nearest(float(v.mid()))
+            return False, {"n": n, "j": j, "value": ball_dict(v), "nearest_enclosure": _interval_dict(cert, near),
+                           "why": "the value is certified outside every eigenvalue enclosure"}
+    where = [cert.locate(v) for v in values]
+    if None in where:
+        return None, {}
+    if len(set(where)) == n - 1:
+        return True, {}
+    missed = min(set(range(1, n)) - set(where))
+    return False, {"n": n, "missed_eigenvalue": _interval_dict(cert, missed), "values_enclosures": where,
+                   "why": "two values share one enclosure, so an eigenvalue (certified different from every value) "
+                          "is missing"}
 
-    With k/m = 1 (both sides scale with k/m): the certified lambda_min(P P^T) lies below the printed
-    bound for every n, so the inequality is false as printed; the corrected 2(1 - cos(pi/n)) is the
-    certified smallest eigenvalue.
+
+def decide_spectrum(ns: range, formula: sp.Expr) -> Decision:
+    """Are {formula(j, n) : j = 1..n-1} the eigenvalues of P P^T for n in ``ns``, to 2^-EIG_BITS?
+
+    Holds when each value lies in its own certified enclosure; fails when a value is certified outside
+    every enclosure, or two values share one (then an eigenvalue is missed).
+
+    Paper: stmt:eig-PPT.
     """
-    ns = spectral_n_range(cfg)
-    printed = 2 * (1 - sp.cos(sp.pi / (N_SYM_LOCAL - 1)))
-    corrected = 2 * (1 - sp.cos(sp.pi / N_SYM_LOCAL))
-    below, contained = [], []
+    scope = f"{_range_text(ns)}, j = 1..n-1, certified to 2^-{EIG_BITS}"
+    try:
+        f = compile_ball_multi(formula, (SYMBOLS["j"], SYMBOLS["n"]), where="stmt:eig-PPT.eigenvalue")
+    except ExpressionError as exc:
+        return Decision(None, f"the formula cannot be evaluated in ball arithmetic ({exc.one_line()})", scope,
+                        Strength.FINITE)
+    bad, unknown, lam_min = [], [], {}
     with working_precision():
         for n in ns:
-            lam = compare_spectrum(n).lambda_min
-            assert lam is not None, "the spectrum of P P^T is certified for every n (stmt:eig-PPT)"
-            pb = eval_constant(printed.subs(N_SYM_LOCAL, n))
-            cb = eval_constant(corrected.subs(N_SYM_LOCAL, n))
-            if lam < pb:
-                below.append(n)
-            if cb.overlaps(lam):
-                contained.append(n)
+            cert = certify_spectrum(n)
+            if cert is None:
+                unknown.append(n)
+                continue
+            if n in (ns.start, ns.stop - 1):
+                lam_min[n] = ball_dict(cert.lambda_min)
+            ok, cex = _spectrum_at(f, cert)
+            if ok is False:
+                bad.append(cex)
+            elif ok is None:
+                unknown.append(n)
+    if bad:
+        c = bad[0]
+        every = "every" if len(bad) == len(ns) else f"{len(bad)} of {len(ns)}"
+        shown = (f"j = {c['j']} gives {c['value']['mid']:.15g}, nearest enclosure lambda_{c['nearest_enclosure']['j']} "
+                 f"in [{c['nearest_enclosure']['lo']:.15g}, {c['nearest_enclosure']['hi']:.15g}]") if "j" in c else c["why"]
+        return Decision(False, f"for {every} n in {ns.start}..{ns.stop - 1} the values are not the spectrum (e.g. n = "
+                        f"{c['n']}: {shown})", scope, Strength.PROOF,
+                        {**c, "fails_for_n": [b["n"] for b in bad], "lambda_min": lam_min})
+    if unknown:
+        return Decision(None, f"some values are neither in an enclosure nor outside all of them for n = {unknown}",
+                        scope, Strength.FINITE)
+    return Decision(True, f"for every n each of the n-1 values lies in its own certified eigenvalue enclosure (width "
+                    f"2^-{EIG_BITS}; the enclosures come from the matrix, not from a formula)", scope, Strength.FINITE)
+
+
+def check_eig_PPT_certified(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:eig-PPT: the judged formula lambda_j(j, n) against the certified spectrum of P P^T, n = 2..50.
+
+    Paper: stmt:eig-PPT.
+    """
+    lam = sp.Symbol(r"\lambda_j")
+    return judge(statement, ("eigenvalue",), lambda v: decide_spectrum(spectral_n_range(cfg), v["eigenvalue"]),
+                 latex=lambda v: sp.latex(sp.Eq(lam, v["eigenvalue"])), tolerance=SPECTRUM_TOLERANCE,
+                 consequences=("stmt:lambda-min-B and hyp:stiffbody inherit the misprint (pi/(n-1) -> pi/n); they "
+                               "survive with the corrected constants; eq:delta_cond already uses pi/n"))
+
+
+# ---------------------------------------------------------------------- comparisons with lambda_1
+def compare_with_lambda_min(value: sp.Expr, cert: SpectrumCertificate) -> int | None:
+    """For an exact constant: 1 if value < lambda_1(P P^T), 0 if equal, -1 if greater, None if undecided.
+
+    Certified: balls against lambda_1's enclosure; inside the enclosure, equality is shown exactly.
+    """
+    try:
+        ball = eval_constant(value)
+    except ExpressionError:
+        return None
+    lo, hi = cert.intervals[0]
+    if ball < lo:
+        return 1
+    if ball > hi:
+        return -1
+    if lo < ball and ball < hi and is_eigenvalue(value, cert.n, 1):
+        return 0
+    return None
+
+
+def ball_sign(value: sp.Expr) -> int | None:
+    """The sign of an exact constant: certified by a ball, or exactly 0 (constant_sign) when the ball holds 0."""
+    try:
+        ball = eval_constant(value)
+    except ExpressionError:
+        return None
+    if ball > 0:
+        return 1
+    if ball < 0:
+        return -1
+    return constant_sign(value)
+
+
+# ---------------------------------------------------------------------- stmt:lambda-min-B
+#: sample values of k and m for a bound that is not k/m times a function of n (exact in binary)
+KM_SAMPLES = (sp.Rational(1, 4), sp.Integer(1), sp.Integer(4))
+
+
+def decide_lambda_bound_certified(ns: range, bound: sp.Expr) -> Decision:
+    """Is 0 < bound(k, m, n) <= lambda_min(B) = (k/m) lambda_1(P P^T) (A_sh = k I, the extremal case)?
+
+    With lambda_1 certified from the matrix. When bound m/k does not involve k, m (sympy), k = m = 1
+    covers every k, m > 0; otherwise a few (k, m) are sampled.
+
+    Paper: stmt:lambda-min-B.
+    """
+    k, m, n = SYMBOLS["k"], SYMBOLS["m"], SYMBOLS["n"]
+    unit = sp.cancel(bound * m / k)               # the bound in units of k/m
+    scale_free = not unit.free_symbols & {k, m}
+    points = [(sp.Integer(1), sp.Integer(1))] if scale_free else list(itertools.product(KM_SAMPLES, repeat=2))
+    extremal = "A_sh = k I (extremal: lambda_min(P P^T A_sh) >= k lambda_min(P P^T) for SPD A_sh)"
+    scope = (f"{extremal}, every k, m > 0 (the bound is k/m times a function of n), {_range_text(ns)}" if scale_free
+             else f"{extremal}, (k, m) in {{1/4, 1, 4}}^2, {_range_text(ns)}")
+    strength = Strength.FINITE if scale_free else Strength.INSTANCE
+    bad, unknown, equal = [], [], []
+    with working_precision():
+        for nn in ns:
+            cert = certify_spectrum(nn)
+            if cert is None:
+                unknown.append(nn)
+                continue
+            for kk, mm in points:
+                x = unit.subs({k: kk, m: mm, n: nn})
+                below, sign = compare_with_lambda_min(x, cert), ball_sign(x)
+                if (below is not None and below < 0) or (sign is not None and sign <= 0):
+                    bad.append({"n": nn, "k": kk, "m": mm, "bound_over_k_m": ball_dict(eval_constant(x)),
+                                "lambda_min_PPT": ball_dict(cert.lambda_min),
+                                "why": "bound > lambda_min(B)" if below is not None and below < 0 else "bound <= 0"})
+                    break
+                if below is None or sign is None:
+                    unknown.append(nn)
+                elif below == 0:
+                    equal.append(nn)
+    if bad:
+        c, fails = bad[0], [b["n"] for b in bad]
+        which = f"every n in {ns.start}..{ns.stop - 1}" if len(fails) == len(ns) else f"n = {fails}"
+        return Decision(False, f"for {which} the certified lambda_min(B) = (k/m) lambda_1(P P^T) is "
+                        f"below the bound (n = {c['n']}: lambda_1 = {c['lambda_min_PPT']['mid']:.15g}, bound m/k = "
+                        f"{c['bound_over_k_m']['mid']:.15g}; {c['why']})", scope, Strength.PROOF,
+                        {**c, "fails_for_n": fails})
+    if unknown:
+        return Decision(None, f"the bound could not be compared with the certified lambda_min(B) for n = "
+                        f"{sorted(set(unknown))}", scope, strength)
+    eq = "" if not equal else ("; with equality (shown exactly) for every n" if len(set(equal)) == len(ns)
+                               else f"; with equality (shown exactly) for n = {sorted(set(equal))}")
+    return Decision(True, f"for every n, 0 < bound <= the certified lambda_min(B) = (k/m) lambda_1(P P^T){eq}", scope,
+                    strength)
+
+
+def check_lambda_min_B_certified(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:lambda-min-B: lambda_min(B) >= the judged lower_bound(k, m, n) > 0, B = (k/m) P P^T (A_sh = k I).
+
+    Paper: stmt:lambda-min-B.
+    """
     lhs = sp.Symbol(r"\lambda_{\min}")
-    scope = f"A_sh = k I, equal masses, n = {ns.start}..{ns.stop - 1}"
-    if len(below) == len(ns) and len(contained) == len(ns):
-        return Verdict(Status.MISPRINT, scope,
-                       "for every n the certified lambda_min(B) = (k/m)(2 - 2cos(pi/n)) lies strictly below the printed "
-                       "lower bound 2(k/m)(1 - cos(pi/(n-1))); the corrected bound holds with equality",
-                       tolerance=TOLERANCE, printed=sp.latex(sp.Ge(lhs, K_SYM * printed)),
-                       corrected=sp.latex(sp.Ge(lhs, K_SYM * corrected)),
-                       consequences="eq:Vcoerc and eq:dotV use lambda_min > 0 only, which survives; hyp:stiffbody's "
-                                    "threshold must use the corrected value", details={"n_below": below})
-    return Verdict(Status.UNDETERMINED, scope, f"printed bound exceeded for n = {below}, corrected contained for "
-                   f"n = {contained}", tolerance=TOLERANCE)
+    return judge(statement, ("lower_bound",),
+                 lambda v: decide_lambda_bound_certified(spectral_n_range(cfg), v["lower_bound"]),
+                 latex=lambda v: sp.latex(sp.Ge(lhs, v["lower_bound"])), tolerance=SPECTRUM_TOLERANCE,
+                 consequences="eq:Vcoerc and eq:dotV use lambda_min > 0 only, which survives; hyp:stiffbody's "
+                              "threshold must use the corrected value")
 
 
-def delta_verdict(n: int, k: sp.Expr, m: sp.Expr, mu_hat: sp.Expr, C_f: sp.Expr, label: str) -> Verdict:
-    """eq:delta_cond for one set of constants: the interval (0, delta_sup) is nonempty and at delta_sup
-    V is positive definite and both quadratic coefficients of eq:dotV are <= 0 (< 0 below delta_sup)."""
-    c = stiff_constants(n, k, m, mu_hat, C_f)
-    details = {"delta_bounds": [ball_dict(b) for b in c.delta_bounds], "delta_sup": ball_dict(c.delta_sup),
-               "lambda_min_B": ball_dict(c.lambda_min_B), "coercive_margin": ball_dict(c.coercive_margin),
-               "dotV_z_coeff": ball_dict(c.dotV_z_coeff), "dotV_zdot_coeff_at_sup": ball_dict(c.dotV_zdot_coeff),
-               "stiff_printed": ball_dict(c.stiff_printed), "stiff_corrected": ball_dict(c.stiff_corrected)}
-    ok = (c.delta_sup > 0 and c.coercive_margin > 0 and c.dotV_z_coeff < 0
-          and not c.dotV_zdot_coeff > 0)
-    d = details["delta_sup"]
-    scope = f"{label}: n = {n}, k = {k}, m = {m}, mu_hat = {mu_hat}, C_f = {C_f}, A_sh = k I"
-    delta = sp.Symbol(r"\delta")
-    kk, mm, mh, cf, nn = sp.symbols(r"k \bar{m} \hat{\mu} C_f n", positive=True)
-    printed = sp.latex(sp.And(sp.Lt(0, delta), sp.Lt(delta, sp.Min(2 * mh * kk / (2 * mm + cf), kk / 2,
-                                                              kk ** 2 / mm * (1 - sp.cos(sp.pi / nn))))))
-    if ok:
-        return Verdict(Status.HOLDS, scope,
-                       f"certified: delta_sup = {d['mid']:.6g} > 0; at delta_sup lambda_min(B) - (delta/k)^2 > 0 "
-                       "(V positive definite) and the |z|^2 and |z'|^2 coefficients of eq:dotV are < 0 and <= 0 "
-                       "(< 0 for every admissible delta)", tolerance=TOLERANCE, printed=printed, details=details)
-    return Verdict(Status.FAILS, scope, "for these constants no admissible delta makes eq:dotV's quadratic part "
-                   "negative definite (see details)", tolerance=TOLERANCE, printed=printed, details=details)
+# ---------------------------------------------------------------------- eq:delta_cond
+#: constant sets at which eq:delta_cond is certified besides ex:linear's: powers of 4 (exact in binary),
+#: chosen so that each of the three bounds is the smallest somewhere, with n from 2 to 50
+DELTA_GRID = {"n": (2, 3, 5, 12, 50), "k": (sp.Rational(1, 4), 1, 4),
+              "m": (sp.Rational(1, 16), sp.Rational(1, 4), 1, 4, 16), "mu_hat": (sp.Rational(1, 16), 1, 16),
+              "C_f": (0, 3)}
 
 
-def check_delta_cond_certified(cfg: RunConfig) -> Verdict:
-    """eq:delta_cond evaluated for ex:linear's constants (n = 2, k = 1, m = 1, mu_hat = 1, C_f = 3).
+def delta_grid() -> tuple[dict[str, sp.Expr], ...]:
+    """Every constant set of DELTA_GRID, as exact sympy numbers."""
+    keys = tuple(DELTA_GRID)
+    return tuple({key: (v if key == "n" else sp.sympify(v)) for key, v in zip(keys, vals)}
+                 for vals in itertools.product(*(DELTA_GRID[key] for key in keys)))
+
+
+def _delta_instance(bounds: tuple[sp.Expr, ...], c: Mapping[str, sp.Expr], first) -> tuple[bool | None, dict]:
+    """eq:delta_cond's conclusions at one constant set: (decided, facts).
+
+    With M = min(bounds): M > 0 (an admissible delta exists); some b_i with b_i^2 <= k^2 lambda_min(B)
+    (so delta^2/k^2 < lambda_min(B): V > 0 by Schur); some b_i with eq:dotV's first coefficient <= 0
+    at delta = b_i (it is increasing in delta, so negative for every delta < M).
+    """
+    syms = {s: SYMBOLS[s] for s in ("k", "m", "mu_hat", "C_f", "n")}
+    at = {syms[key]: v for key, v in c.items()}
+    cert = certify_spectrum(int(c["n"]))
+    if cert is None:
+        return None, {}
+    bs = [b.subs(at) for b in bounds]
+    k3_over_m = c["k"] ** 3 / c["m"]
+    signs = [ball_sign(b) for b in bs]
+    # V: b^2 <= k^2 lambda_min(B) = (k^3/m) lambda_1  <=>  b^2 m/k^3 <= lambda_1
+    v_ok = [compare_with_lambda_min(b ** 2 / k3_over_m, cert) for b in bs]
+    f_ok = [ball_sign(-first.subs(at).subs(SYMBOLS["delta"], b)) for b in bs]
+    facts = {"bounds": [ball_dict(eval_constant(b)) for b in bs], "lambda_min_B": ball_dict(cert.lambda_min * eval_constant(c["k"] / c["m"])),
+             "dotV_z_coeff": ball_dict(eval_constant(c["C_f"] / (2 * c["m"])) - cert.lambda_min * eval_constant(c["k"] / c["m"]))}
+    with working_precision():
+        facts["delta_sup"] = ball_dict(min((eval_constant(b) for b in bs), key=lambda x: float(x.mid())))
+    if any(s is not None and s <= 0 for s in signs):
+        return False, {**facts, "why": "no admissible delta: a bound is <= 0"}
+    if all(v is not None and v < 0 for v in v_ok):
+        return False, {**facts, "why": "every bound b has (b/k)^2 > lambda_min(B): V is not positive definite near "
+                                       "delta = min of the bounds"}
+    if all(f is not None and f < 0 for f in f_ok):
+        return False, {**facts, "why": "eq:dotV's first coefficient is > 0 at every bound, so near delta = min"}
+    if all(s == 1 for s in signs) and any(v is not None and v >= 0 for v in v_ok) and any(f is not None and f >= 0 for f in f_ok):
+        return True, facts
+    return None, facts
+
+
+def decide_delta_certified(bounds: tuple[sp.Expr, ...], instances: tuple[Mapping[str, sp.Expr], ...],
+                           label: str) -> tuple[Decision, dict]:
+    """eq:delta_cond's conclusions at each constant set of ``instances`` (certified); also the facts of
+    the first set, for the report.
+
+    Paper: eq:delta_cond, eq:Vcoerc, eq:dotV.
+    """
+    first = first_coefficient(delta=SYMBOLS["delta"]).xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]})
+    scope = f"A_sh = k I; {label}"
+    bad, unknown, facts0 = [], [], {}
+    with working_precision():
+        for i, c in enumerate(instances):
+            ok, facts = _delta_instance(bounds, c, first)
+            if i == 0:
+                facts0 = facts
+            if ok is False:
+                bad.append({**{key: v for key, v in c.items()}, **facts})
+                break                       # one certified counterexample settles it
+            if ok is None:
+                unknown.append(dict(c))
+    if bad:
+        c = bad[0]
+        return Decision(False, f"at n = {c['n']}, k = {c['k']}, m = {c['m']}, mu_hat = {c['mu_hat']}, C_f = {c['C_f']}: "
+                        f"{c['why']}", scope, Strength.PROOF, c), facts0
+    if unknown:
+        return Decision(None, f"{len(unknown)} constant sets could not be decided (e.g. {unknown[0]})", scope,
+                        Strength.INSTANCE), facts0
+    d = facts0.get("delta_sup", {}).get("mid", float("nan"))
+    return Decision(True, f"certified at every constant set: the bounds are > 0; one bound b has (b/k)^2 <= lambda_min(B) "
+                    "(V positive definite for delta below it, Schur) and one makes eq:dotV's first coefficient <= 0 "
+                    f"(< 0 for every smaller delta); at the first set delta_sup = {d:.6g}", scope,
+                    Strength.INSTANCE), facts0
+
+
+def delta_verdict(statement: Judged, instances: tuple[Mapping[str, sp.Expr], ...], label: str) -> Verdict:
+    """eq:delta_cond judged at the constant sets ``instances`` (the first is reported in ``details``)."""
+    statement = delta_statement(statement)
+    parts = ("bound1", "bound2", "bound3")
+    facts: dict = {}
+
+    def decide(v: Mapping[str, sp.Expr]) -> Decision:
+        d, f = decide_delta_certified(tuple(v[p] for p in parts), instances, label)
+        facts.setdefault("first_instance", {**{key: val for key, val in instances[0].items()}, **f})
+        return d
+
+    verdict = judge(statement, parts, decide,
+                    latex=lambda v: sp.latex(sp.And(sp.Lt(0, sp.Symbol(r"\delta")), sp.Lt(sp.Symbol(r"\delta"), sp.Min(
+                        *(v[p] for p in parts), evaluate=False)))), tolerance=TOLERANCE)
+    return dataclasses.replace(verdict, details={**verdict.details, **facts})
+
+
+def check_delta_cond_certified(cfg: RunConfig, statement: Judged) -> Verdict:
+    """eq:delta_cond certified at ex:linear's constants (n = 2, k = m = mu_hat = 1, C_f = 3) and DELTA_GRID.
 
     ex:linear is used for its constants only: its two friction laws differ, so it is not an (A6) model.
+
+    Paper: eq:delta_cond.
     """
-    return delta_verdict(label="ex:linear's constants (not an (A6) model: F_1 != F_2)", **EX_LINEAR_CONSTANTS)
+    instances = (EX_LINEAR_CONSTANTS,) + delta_grid()
+    label = (f"ex:linear's constants (not an (A6) model: F_1 != F_2) and {len(instances) - 1} constant sets "
+             f"(n in {DELTA_GRID['n']}, k, m, mu_hat powers of 4, C_f in {DELTA_GRID['C_f']})")
+    return delta_verdict(statement, instances, label)

@@ -10,19 +10,25 @@ from collections.abc import Callable
 import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.stiff import (
     CF,
     DELTA,
     LAM,
     MBAR,
     MU,
+    SAMPLES,
+    SIMPLIFY_MAX_OPS,
     K,
+    at_most,
     first_coefficient,
+    proved_nonnegative,
     true_eig,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
-from proofs_check.results import Status, Verdict
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status, Strength, Verdict
 
 
 def check_initialvalue(cfg: RunConfig) -> Verdict:
@@ -44,11 +50,6 @@ def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam
 
 
 # ---------------------------------------------------------------------- hyp:stiffbody
-def printed_threshold(k: sp.Expr, n: sp.Expr) -> sp.Expr:
-    """(A6) as printed: C_f < 4k(1 - cos(pi/(n-1)))."""
-    return 4 * k * (1 - sp.cos(sp.pi / (n - 1)))
-
-
 def proof_threshold(k: sp.Expr, n: sp.Expr, lam_min: Callable[[sp.Expr], sp.Expr] = lambda n: true_eig(1, n)) -> sp.Expr:
     """The threshold the proof needs: second coefficient of eq:dotV < 0 <=> C_f < 2 m lambda_min(B),
     lambda_min(B) = (k/m) lambda_min(P P^T) for A_sh = k I."""
@@ -57,47 +58,87 @@ def proof_threshold(k: sp.Expr, n: sp.Expr, lam_min: Callable[[sp.Expr], sp.Expr
     return sp.simplify(c[0]).subs(K, k)
 
 
-def check_stiffbody(cfg: RunConfig) -> Verdict:
-    """hyp:stiffbody: the exact threshold from eq:dotV's coefficients vs the printed C_f < 4k(1 - cos(pi/(n-1))).
+def _threshold_at(threshold: sp.Expr, needed: sp.Expr, n: int) -> tuple[bool | None, dict]:
+    """Is threshold(k, n) <= needed(k, n) for every k > 0 at this n?  (decided, counterexample at k)"""
+    k = SYMBOLS["k"]
+    t, need = threshold.subs(SYMBOLS["n"], n), needed.subs(SYMBOLS["n"], n)
+    ratio = sp.cancel(t / need)
+    if ratio.free_symbols and proved_nonnegative(need - t):
+        return True, {}
+    unknown = False
+    for kk in ([sp.Integer(1)] if not ratio.free_symbols else SAMPLES):
+        s = at_most(t.subs(k, kk), need.subs(k, kk))
+        if s is not None and s < 0:
+            tv, nv = t.subs(k, kk), need.subs(k, kk)
+            between = (tv + nv) / 2            # satisfies the judged (A6), violates the proof's requirement
+            coeff = second_coefficient(lam=true_eig(sp.Integer(1), sp.Integer(n))).subs({K: kk, MBAR: 1, CF: between})
+            return False, {"n": n, "k": kk, "threshold": tv, "needed": nv, "C_f_between": between,
+                           "second_coefficient_over_delta": sp.nsimplify(coeff / DELTA)}
+        unknown = unknown or s is None
+    return (None if unknown or ratio.free_symbols else True), {}
+
+
+def decide_threshold(cfg: RunConfig, threshold: sp.Expr) -> Decision:
+    """Is C_f < threshold(k, n) enough for the proof, i.e. threshold <= 2 m lambda_min(B) = proof_threshold
+    for every n >= 2, k > 0 (A_sh = k I)?  A smaller threshold is a stronger hypothesis, still sufficient.
+
+    Exact for n = 2..N; for general n when threshold = r proof_threshold with r(n) <= 1 proved by sympy.
 
     Paper: hyp:stiffbody, eq:dotV, stmt:eig-PPT.
     """
-    n = sp.Symbol("n", integer=True, positive=True)
-    k = sp.Symbol("k", positive=True)
-    derived = proof_threshold(k, n)
-    formula_ok = is_zero(sp.expand_trig(derived - 4 * k * (1 - sp.cos(sp.pi / n))))
+    n, k = SYMBOLS["n"], SYMBOLS["k"]
+    needed = proof_threshold(k, n)
     # the second coefficient is negative iff C_f < 2 m lambda (delta/k > 0 factors out)
     sign_rule = sp.factor(second_coefficient()) == sp.factor(DELTA / K * (CF - 2 * MBAR * LAM) / (2 * MBAR))
-    per_n = {}
-    bad = []
+    scope = f"{n_scope(cfg)} exactly (all k > 0, m = 1: the thresholds do not involve m); A_sh = k I"
+    if not sign_rule:
+        return Decision(None, "eq:dotV's second coefficient does not factor as (delta/k)(C_f - 2 m lambda)/(2m)",
+                        scope, Strength.FINITE)
+    bad, unknown = [], []
     for nn in n_range(cfg):
-        pr = printed_threshold(sp.Integer(1), sp.Integer(nn))
-        de = derived.subs({k: 1, n: nn})
-        if not sp.simplify(pr - de).is_positive:
-            bad.append(nn)
-        mid = (pr + de) / 2                    # satisfies printed (A6), violates the proof's requirement
-        coeff = second_coefficient(lam=true_eig(sp.Integer(1), sp.Integer(nn))).subs({K: 1, MBAR: 1, CF: mid})
-        if not sp.simplify(coeff / DELTA).is_positive:
-            bad.append(nn)
-        per_n[nn] = {"printed": float(pr), "needed": float(de), "C_f_between": float(mid)}
-    misprint = formula_ok and sign_rule and not bad
-    return Verdict(
-        status=Status.MISPRINT if misprint else Status.FAILS,
-        scope=f"general n (threshold solved symbolically) and {n_scope(cfg)} exactly (k = 1, m = 1); A_sh = k I",
-        evidence=("eq:dotV's second coefficient (delta/k)(C_f/(2m) - lambda_min) is negative iff C_f < 2 m lambda_min(B) "
-                  "= 4k(1 - cos(pi/n)); the printed 4k(1 - cos(pi/(n-1))) is larger for every n (it uses the misprinted "
-                  "spectrum, stmt:eig-PPT). For k = 1: "
-                  + ", ".join(f"n={nn}: C_f = {v['C_f_between']:.4g} satisfies printed (A6) (< {v['printed']:.4g}) "
-                              f"but not C_f < {v['needed']:.4g}" for nn, v in list(per_n.items())[:3]) + ", ...")
-        if misprint else f"formula {formula_ok}, sign rule {sign_rule}, failures at n = {bad}",
-        printed=sp.latex(sp.StrictLessThan(CF, printed_threshold(k, n))),
-        corrected=sp.latex(sp.StrictLessThan(CF, 4 * k * (1 - sp.cos(sp.pi / n)))),
-        consequences=("with the printed (A6) the proof of lemma:stiff_dissip (eq:dotV's coefficients) does not cover "
-                      "4k(1-cos(pi/n)) <= C_f < 4k(1-cos(pi/(n-1))); th:attractor_stiff is proven under the corrected "
-                      "(A6). weakest.check_weakest_stiff shows a better Young weight removes the stiffness condition "
-                      "altogether, so th:attractor_stiff survives even under the printed (A6) (for A_sh = k I)."),
-        details={"per_n": {str(k_): v for k_, v in per_n.items()}},
-    )
+        ok, cex = _threshold_at(threshold, needed, nn)
+        if ok is False:
+            bad.append(cex)
+        elif ok is None:
+            unknown.append(nn)
+    rule = (f"eq:dotV's second coefficient (delta/k)(C_f/(2m) - lambda_min) is negative iff C_f < 2 m lambda_min(B) "
+            f"= {needed}")
+    if bad:
+        shown = ", ".join(f"n={c['n']}: C_f = {float(c['C_f_between']):.4g} satisfies the judged (A6) (< "
+                          f"{float(c['threshold']):.4g}) but not C_f < {float(c['needed']):.4g}" for c in bad[:3])
+        return Decision(False, f"{rule}; the judged threshold is larger for n = {[c['n'] for c in bad]} (k = "
+                        f"{bad[0]['k']}: {shown}{', ...' if len(bad) > 3 else ''})", scope, Strength.PROOF,
+                        {**bad[0], "fails_for_n": [c["n"] for c in bad],
+                         "per_n": {str(c["n"]): {"threshold": float(c["threshold"]), "needed": float(c["needed"]),
+                                                 "C_f_between": float(c["C_f_between"])} for c in bad}})
+    if unknown:
+        return Decision(None, f"sympy cannot compare the threshold with 2 m lambda_min(B) for n = {unknown}", scope,
+                        Strength.FINITE)
+    ratio = sp.cancel(threshold / needed)
+    ratio = sp.simplify(ratio) if sp.count_ops(ratio) <= SIMPLIFY_MAX_OPS else ratio
+    if not ratio.free_symbols - {n} and proved_nonnegative(1 - ratio) is True:
+        return Decision(True, f"{rule}; the threshold is r times it with r = {ratio} <= 1 for every n, so C_f below "
+                        "it makes the coefficient negative", f"general n (threshold solved symbolically) and {scope}",
+                        Strength.PROOF)
+    return Decision(True, f"{rule}; the threshold is <= it exactly for {n_scope(cfg)} (no general-n argument for "
+                    "this form)", scope, Strength.FINITE)
+
+
+def check_stiffbody(cfg: RunConfig, statement: Judged) -> Verdict:
+    """hyp:stiffbody: C_f < the judged threshold(k, n) is what eq:dotV's second coefficient needs.
+
+    The paper prints 4k(1 - cos(pi/(n-1))); the proof needs C_f < 2 m lambda_min(B) = 4k(1 - cos(pi/n)).
+
+    Paper: hyp:stiffbody, eq:dotV, stmt:eig-PPT.
+    """
+    return judge(statement, ("threshold",), lambda v: decide_threshold(cfg, v["threshold"]),
+                 latex=lambda v: sp.latex(sp.StrictLessThan(sp.Symbol("C_f"), v["threshold"])),
+                 tolerance="none: exact (sympy)",
+                 consequences=("with the printed (A6) the proof of lemma:stiff_dissip (eq:dotV's coefficients) does not "
+                               "cover 4k(1-cos(pi/n)) <= C_f < 4k(1-cos(pi/(n-1))); th:attractor_stiff is proven under "
+                               "the corrected (A6). weakest.check_weakest_stiff shows a better Young weight removes the "
+                               "stiffness condition altogether, so th:attractor_stiff survives even under the printed "
+                               "(A6) (for A_sh = k I)."))
 
 
 def quadratic_part(delta: sp.Expr = DELTA) -> sp.Matrix:

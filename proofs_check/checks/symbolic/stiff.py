@@ -6,6 +6,7 @@ eq:1card_bis, eq:baric_dissip, stmt:stiff-beta, eq:baric_bound, lemma:stiff_diss
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections.abc import Callable
 
@@ -28,10 +29,9 @@ from proofs_check.checks.symbolic.algebra import (
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.paper import statement
+from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
-from proofs_check.results import Strength
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 #: a formula for the j-th eigenvalue of P P^T as a function of (j, n)
@@ -55,7 +55,7 @@ MP_TOL = mpmath.mpf("1e-30")
 def true_eig(j: sp.Expr, n: sp.Expr) -> sp.Expr:
     """The j-th eigenvalue of P P^T: stmt:eig-PPT's recorded correction, which check_eig_PPT verifies
     (for general n), read from the registry rather than written here again."""
-    p = statement("stmt:eig-PPT").part("eigenvalue")
+    p = paper_statement("stmt:eig-PPT").part("eigenvalue")
     return p.parse(p.corrected).subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n})
 
 
@@ -184,28 +184,86 @@ def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
                                "threshold are too large; eq:delta_cond's third bound already uses cos(pi/n)."))
 
 
+# ---------------------------------------------------------------------- deciding inequalities
+#: exact sample values of a positive constant, where a statement that sympy cannot decide is searched
+#: for a counterexample: powers of 4 from 1/64 to 64 (exact, so a hit is a certain counterexample)
+SAMPLES = tuple(sp.Rational(4) ** e for e in range(-3, 4))
+
+
+#: sympy's simplify is tried only on expressions up to this size: on constants such as
+#: (1 - cos(pi/9))/(1 - cos(pi/10)) it can run for minutes, and constants are signed numerically
+SIMPLIFY_MAX_OPS = 40
+
+
+def constant_sign(expr: sp.Expr) -> int | None:
+    """The sign (-1, 0, 1) of an exact real constant, or None when it cannot be decided.
+
+    A value at least 10^-(DIGITS/2) from 0 at DIGITS digits (sympy's evalf tracks its accuracy) is
+    signed; a smaller one must simplify to exactly 0.
+    """
+    expr = sp.sympify(expr)
+    if expr.is_Rational:
+        return int(sp.sign(expr))
+    try:
+        v = sp.N(expr, DIGITS)
+    except (TypeError, ValueError):
+        return None
+    if not (v.is_Number and v.is_real):
+        return None
+    if abs(v) > sp.Float(10) ** (-DIGITS // 2):
+        return 1 if v > 0 else -1
+    return 0 if is_zero(expr) else None
+
+
+def proved_nonnegative(expr: sp.Expr) -> bool | None:
+    """True when sympy proves ``expr`` >= 0 for every value of its symbols (after cancel and factor),
+    False when it proves it negative for every value, None otherwise."""
+    e = sp.factor(sp.cancel(expr))     # no simplify: slow on these expressions, and rarely decisive
+    if e.is_nonnegative:
+        return True
+    if e.is_negative:
+        return False
+    return None
+
+
+def at_most_one(ratio: sp.Expr) -> bool:
+    """True when ``ratio`` <= 1 is proved: exactly for a constant, by sympy for every value of its symbols."""
+    if not ratio.free_symbols:
+        s = constant_sign(1 - ratio)
+        return s is not None and s >= 0
+    return proved_nonnegative(1 - ratio) is True
+
+
+def at_most(value: sp.Expr, truth: sp.Expr) -> int | None:
+    """For constants: 1 if value < truth, 0 if equal, -1 if value > truth, None if undecided."""
+    return constant_sign(truth - value)
+
+
+def sample_points(symbols: tuple[sp.Symbol, ...]) -> list[dict[sp.Symbol, sp.Expr]]:
+    """Every assignment of SAMPLES to ``symbols`` (7^len points; used for 1-2 symbols)."""
+    points: list[dict[sp.Symbol, sp.Expr]] = [{}]
+    for s in symbols:
+        points = [{**p, s: v} for p in points for v in SAMPLES]
+    return points
+
+
 # ---------------------------------------------------------------------- lambda_min(B)
-def printed_lambda_bound(k: sp.Expr, m: sp.Expr, n: sp.Expr) -> sp.Expr:
-    """The printed lower bound 2 (k/m)(1 - cos(pi/(n-1))) on lambda_min(B)."""
-    return 2 * k / m * (1 - sp.cos(sp.pi / (n - 1)))
+def lambda_min_kI(n: sp.Expr) -> sp.Expr:
+    """lambda_min(B) for A_sh = k I: (k/m) lambda_1(P P^T), lambda_1 from stmt:eig-PPT's verified correction."""
+    return SYMBOLS["k"] / SYMBOLS["m"] * true_eig(sp.Integer(1), n)
 
 
-def corrected_lambda_bound(k: sp.Expr, m: sp.Expr, n: sp.Expr) -> sp.Expr:
-    """The corrected bound 2 (k/m)(1 - cos(pi/n)) (equality for A_sh = k I)."""
-    return 2 * k / m * (1 - sp.cos(sp.pi / n))
-
-
-def lambda_bound_holds(bound: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr], n: int,
-                       Ash: sp.Matrix | None = None, m: sp.Expr = sp.Integer(1)) -> bool:
+def lambda_bound_holds(bound: sp.Expr, n: int, Ash: sp.Matrix | None = None, m: sp.Expr = sp.Integer(1)) -> bool:
     """True when every eigenvalue of B = P P^T A_sh / m is >= bound(k, m, n), k = min eig A_sh.
 
-    A_sh = None means A_sh = I (k = 1): then lambda_min(B) = true_eig(1, n)/m exactly and the test is
-    exact; for a matrix A_sh it runs in mpmath at MP_DIGITS digits with tolerance MP_TOL.
+    ``bound`` is an expression in the paper's k, m, n. A_sh = None means A_sh = I (k = 1): then
+    lambda_min(B) = lambda_min_kI exactly and the test is exact; for a matrix A_sh it runs in mpmath
+    at MP_DIGITS digits with tolerance MP_TOL.
     """
+    k_, m_, n_ = SYMBOLS["k"], SYMBOLS["m"], SYMBOLS["n"]
     if Ash is None:
-        lam_min = true_eig(sp.Integer(1), sp.Integer(n)) / m
-        diff = lam_min - bound(sp.Integer(1), m, sp.Integer(n))
-        return bool(sp.N(diff, DIGITS) >= -sp.Float(10) ** (-DIGITS + 5))
+        s = at_most(bound.subs({k_: 1, m_: m, n_: n}), lambda_min_kI(n).subs({k_: 1, m_: m}))
+        return s is not None and s >= 0
     with mpmath.workdps(MP_DIGITS):
         A = mpmath.matrix(Ash.tolist())
         k = min(mpmath.eigsy(A)[0])
@@ -213,8 +271,74 @@ def lambda_bound_holds(bound: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr], n:
         ev = mpmath.eig(B, left=False, right=False)
         ev = ev[0] if isinstance(ev, tuple) else ev
         lam_min = min(mpmath.re(e) for e in ev)
-        b = mpmath.mpf(str(sp.N(bound(sp.Integer(1), m, sp.Integer(n)), MP_DIGITS))) * k
+        b = sp.lambdify(k_, bound.subs({m_: m, n_: n}), "mpmath")(k)
         return bool(lam_min >= b - MP_TOL)
+
+
+def _lambda_bound_at(bound: sp.Expr, n: int) -> tuple[bool | None, dict]:
+    """Is 0 < bound(k, m, n) <= lambda_min(B) for every k, m > 0 at this n?  (decided, counterexample)"""
+    k, m = SYMBOLS["k"], SYMBOLS["m"]
+    b, lam = bound.subs(SYMBOLS["n"], n), lambda_min_kI(sp.Integer(n))
+    ratio = sp.cancel(b / lam)
+    points = [{k: 1, m: 1}] if not ratio.free_symbols else sample_points((k, m))
+    if ratio.free_symbols and proved_nonnegative(lam - b) and b.is_positive:
+        return True, {}
+    unknown = False
+    for pt in points:
+        up, pos = at_most(b.subs(pt), lam.subs(pt)), constant_sign(b.subs(pt))
+        if (up is not None and up < 0) or (pos is not None and pos <= 0):
+            return False, {"n": n, "k": pt[k], "m": pt[m], "lambda_min_B": lam.subs(pt), "bound": b.subs(pt),
+                           "why": "bound > lambda_min(B)" if up is not None and up < 0 else "bound <= 0"}
+        unknown = unknown or up is None or pos is None
+    return (None if unknown or ratio.free_symbols else True), {}
+
+
+def decide_lambda_bound(cfg: RunConfig, bound: sp.Expr) -> Decision:
+    """Is lambda_min(B) >= bound(k, m, n) > 0 for every n >= 2, m > 0 and SPD A_sh with min eig k?
+
+    For A_sh = k I, lambda_min(B) = (k/m) lambda_1(P P^T) (stmt:eig-PPT); that case is extremal, since
+    P P^T A_sh is similar to A_sh^(1/2) P P^T A_sh^(1/2), whose eigenvalues are >= k lambda_1. Exact for
+    n = 2..N; for general n when bound = r (k/m) lambda_1 with 0 < r(n) <= 1 proved by sympy; and, as
+    evidence, seeded SPD integer A_sh (mpmath).
+
+    Paper: stmt:lambda-min-B.
+    """
+    n = SYMBOLS["n"]
+    bad, unknown = [], []
+    for nn in n_range(cfg):
+        ok, cex = _lambda_bound_at(bound, nn)
+        if ok is False:
+            bad.append(cex)
+        elif ok is None:
+            unknown.append(nn)
+    scope = f"A_sh = k I exactly for {n_scope(cfg)}"
+    if bad:
+        c = bad[0]
+        return Decision(False, f"the bound fails for n = {[b['n'] for b in bad]}: at n = {c['n']}, k = {c['k']}, "
+                        f"m = {c['m']}, lambda_min(B) = {sp.N(c['lambda_min_B'], 6)} but the bound is "
+                        f"{sp.N(c['bound'], 6)} ({c['why']}; A_sh = kI attains lambda_min(B) = (k/m)(2 - 2cos(pi/n)))",
+                        scope, Strength.PROOF, {**c, "fails_for_n": [b["n"] for b in bad]})
+    if unknown:
+        return Decision(None, f"sympy cannot compare the bound with lambda_min(B) for n = {unknown}", scope,
+                        Strength.FINITE)
+    rng = random.Random(cfg.seed)
+    spd_bad = [nn for nn in n_range(cfg)
+               if not lambda_bound_holds(bound, nn, spd_integer_matrix(nn - 1, rng), sp.Integer(3))]
+    if spd_bad:
+        return Decision(False, f"the bound exceeds lambda_min(B) for a seeded SPD A_sh (m = 3) at n = {spd_bad}",
+                        scope + f"; seeded SPD A_sh (mpmath {MP_DIGITS} digits)", Strength.EVIDENCE,
+                        {"n": spd_bad[0], "fails_for_n": spd_bad})
+    ratio = sp.cancel(bound / lambda_min_kI(n))
+    ratio = sp.simplify(ratio) if sp.count_ops(ratio) <= SIMPLIFY_MAX_OPS else ratio
+    general = not ratio.free_symbols - {n} and bool(ratio.is_positive) and proved_nonnegative(1 - ratio) is True
+    spd = (f"seeded SPD integer A_sh, m = 3 (mpmath {MP_DIGITS} digits) for {n_scope(cfg)}; general A_sh: "
+           "lambda_min(P P^T A_sh) >= lambda_min(P P^T) k since P P^T A_sh is similar to A_sh^(1/2) P P^T A_sh^(1/2)")
+    if general:
+        return Decision(True, f"the bound is r (k/m) lambda_min(P P^T) with r = {ratio}, 0 < r <= 1 for every n "
+                        f"(lambda_min(B) = (k/m)(2 - 2cos(pi/n)) for A_sh = kI, the extremal case){'' if ratio != 1 else ', with equality for A_sh = kI'}; "
+                        "also for seeded non-scalar SPD A_sh", f"general n and {scope}; {spd}", Strength.PROOF)
+    return Decision(True, f"0 < bound <= lambda_min(B) exactly for {n_scope(cfg)} (no general-n argument for this "
+                    "form); also for seeded non-scalar SPD A_sh", f"{scope}; {spd}", Strength.FINITE)
 
 
 def quadratic_form_counterexample() -> tuple[sp.Matrix, sp.Matrix, sp.Expr, sp.Expr]:
@@ -226,37 +350,20 @@ def quadratic_form_counterexample() -> tuple[sp.Matrix, sp.Matrix, sp.Expr, sp.E
     return Ash, z, q, lam_min
 
 
-def check_lambda_min_B(cfg: RunConfig) -> Verdict:
-    """stmt:lambda-min-B, the bound: lambda_min(B) >= 2(k/m)(1 - cos(pi/(n-1))) (printed).
+def check_lambda_min_B(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:lambda-min-B, the bound: lambda_min(B) >= the judged lower_bound(k, m, n) > 0.
+
+    The paper prints 2(k/m)(1 - cos(pi/(n-1))); A_sh = k I gives lambda_min(B) = 2(k/m)(1 - cos(pi/n)).
 
     Paper: stmt:lambda-min-B (Section 7, after eq:delta_cond).
     """
-    rng = random.Random(cfg.seed)
-    printed_bad = [n for n in n_range(cfg) if not lambda_bound_holds(printed_lambda_bound, n)]
-    corrected_bad = [n for n in n_range(cfg) if not lambda_bound_holds(corrected_lambda_bound, n)]
-    spd_bad = [n for n in n_range(cfg)
-               if not lambda_bound_holds(corrected_lambda_bound, n, spd_integer_matrix(n - 1, rng), sp.Integer(3))]
-    k, m, n = sp.symbols("k m n", positive=True)
     lam = sp.Symbol(r"\lambda_{\min}")
-    misprint = bool(printed_bad) and not corrected_bad and not spd_bad
-    return Verdict(
-        status=Status.MISPRINT if misprint else (Status.HOLDS if not printed_bad else Status.FAILS),
-        scope=(f"A_sh = k I exactly for {n_scope(cfg)}; seeded SPD integer A_sh, m = 3 (mpmath {MP_DIGITS} digits) for "
-               f"{n_scope(cfg)}; general n: lambda_min(P P^T A_sh) >= lambda_min(P P^T) k since P P^T A_sh is "
-               "similar to A_sh^(1/2) P P^T A_sh^(1/2)"),
-        evidence=(f"as printed the bound fails for n = {printed_bad}: A_sh = kI gives lambda_min(B) = 2(k/m)(1-cos(pi/n)) "
-                  "< 2(k/m)(1-cos(pi/(n-1))); the corrected bound holds, with equality for A_sh = kI, and as an "
-                  "eigenvalue bound also for non-scalar SPD A_sh (k = min eig A_sh)")
-        if misprint else f"printed fails for {printed_bad}, corrected for {corrected_bad}, SPD for {spd_bad}",
-        tolerance=f"non-scalar A_sh: mpmath eigenvalues at {MP_DIGITS} digits, slack {MP_TOL} (rounding ~1e-38); "
-                  "A_sh = kI: exact",
-        printed=sp.latex(sp.GreaterThan(lam, printed_lambda_bound(k, m, n))),
-        corrected=sp.latex(sp.GreaterThan(lam, corrected_lambda_bound(k, m, n))),
-        consequences=("hyp:stiffbody's threshold is derived from it (too large by the same shift); eq:delta_cond's third "
-                      "bound already uses cos(pi/n) and is consistent with the corrected value; see also "
-                      "check_B_symmetry for the use of lambda_min as a bound on <Bz,z>."),
-        details={"printed_fails_for_n": printed_bad},
-    )
+    return judge(statement, ("lower_bound",), lambda v: decide_lambda_bound(cfg, v["lower_bound"]),
+                 latex=lambda v: sp.latex(sp.GreaterThan(lam, v["lower_bound"])),
+                 tolerance=f"A_sh = kI: exact; non-scalar A_sh: mpmath eigenvalues at {MP_DIGITS} digits, slack {MP_TOL}",
+                 consequences=("hyp:stiffbody's threshold is derived from it (too large by the same shift); eq:delta_cond's "
+                               "third bound already uses cos(pi/n) and is consistent with the corrected value; see also "
+                               "check_B_symmetry for the use of lambda_min as a bound on <Bz,z>."))
 
 
 def check_B_symmetry(cfg: RunConfig) -> Verdict:
@@ -362,29 +469,123 @@ def schur_identity_holds(q: int = 2) -> bool:
     return is_zero(E.T * G * E - target)
 
 
-def delta_bounds_imply_positivity(bounds: Callable[[sp.Expr], list[sp.Expr]],
-                                  lam_min: Callable[[sp.Expr], sp.Expr]) -> bool:
-    """True when delta < every bound in bounds(n) implies delta^2/k^2 < lam_min(n), for every n >= 2.
+def pair_bounds_positivity(bounds: tuple[sp.Expr, ...], k2lam: sp.Expr) -> tuple[int, int] | None:
+    """A pair (i, j) of bounds with b_i b_j <= k^2 lambda_min(B) proved by sympy, or None.
 
-    delta < b1 and delta < b2 give delta^2 < b1 b2, so it suffices that b1 b2 / (k^2 lam_min) <= 1.
-    cos(pi/n) = 1 - e with e in (0, 1] for n >= 2; sympy decides the sign with e positive. (When the
-    sufficient test fails, the bounds may still imply positivity; tests then use concrete values.)
+    delta < b_i and delta < b_j give delta^2 < b_i b_j, so such a pair makes V positive definite
+    (Schur: G > 0 iff lambda_min(B) > (delta/k)^2). For symbolic n, cos(pi/n) = 1 - e with e > 0.
     """
-    n = sp.Symbol("n", integer=True, positive=True)
-    b = bounds(n)
     e = sp.Symbol("e", positive=True)
-    ratio = sp.simplify((b[0] * b[1] / K ** 2 / lam_min(n)).subs(sp.cos(sp.pi / n), 1 - e))
-    return bool(sp.simplify(ratio - 1).is_nonpositive)
+    cos_n = sp.cos(sp.pi / SYMBOLS["n"])
+    for i in range(len(bounds)):
+        for j in range(i, len(bounds)):
+            if at_most_one(sp.cancel((bounds[i] * bounds[j] / k2lam).subs(cos_n, 1 - e))):
+                return i, j
+    return None
 
 
-def printed_delta_bounds(n: sp.Expr) -> list[sp.Expr]:
-    """The second and third bounds of eq:delta_cond: k/2 and (k^2/m)(1 - cos(pi/n))."""
-    return [K / 2, K ** 2 / MBAR * (1 - sp.cos(sp.pi / n))]
+def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
+    """The index of a bound proved <= the root of eq:dotV's first coefficient (so delta below it makes
+    the coefficient negative), or None."""
+    for i, b in enumerate(bounds):
+        if at_most_one(sp.cancel(b / root)):
+            return i
+    return None
 
 
-def lambda_min_kI(n: sp.Expr) -> sp.Expr:
-    """lambda_min(B) for A_sh = k I: (k/m)(2 - 2cos(pi/n))."""
-    return K / MBAR * true_eig(1, n)
+def _positive(b: sp.Expr) -> bool:
+    e = sp.Symbol("e", positive=True)
+    b = sp.factor(sp.cancel(b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)))
+    return bool(b.is_positive) or (not b.free_symbols and constant_sign(b) == 1)
+
+
+def delta_lemmas() -> tuple[bool, sp.Expr]:
+    """The method's two lemmas, and the root of eq:dotV's first coefficient in the paper's symbols.
+
+    Schur: V > 0 iff B - (delta/k)^2 I > 0; the first coefficient is increasing in delta with one root.
+    """
+    thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
+    ok = schur_identity_holds(2) and schur_identity_holds(3) and len(thr) == 1 \
+        and bool(sp.diff(first_coefficient(), DELTA).is_positive)
+    root = thr[0].xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]}) if thr else sp.nan
+    return ok, root
+
+
+def _delta_counterexample(bounds: tuple[sp.Expr, ...], n: int, k2lam: sp.Expr, root: sp.Expr) -> dict | None:
+    """A point (k, m, mu_hat, C_f) where delta just below min(bounds) breaks a conclusion (exact), or None.
+
+    Searched on a grid in mpmath at 30 digits; a hit is confirmed exactly (constant_sign).
+    """
+    k, m, mu, cf = (SYMBOLS[s] for s in ("k", "m", "mu_hat", "C_f"))
+    syms = (k, m, mu, cf)
+    exprs = [b.subs(SYMBOLS["n"], n) for b in bounds] + [k2lam.subs(SYMBOLS["n"], n), root]
+    f = sp.lambdify(syms, exprs, "mpmath")
+    grid = [(kk, mm, uu, cc) for kk in SAMPLES[2:5] for mm in SAMPLES for uu in SAMPLES[1::2] for cc in (0, 1, 16)]
+    with mpmath.workdps(30):
+        for pt in grid:
+            *bs, k2l, r = f(*(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in pt))
+            M = min(bs)
+            if not (M <= 0 or M * M > k2l or M > r):
+                continue
+            at = dict(zip(syms, pt))
+            Me = sp.Min(*(b.subs(at) for b in exprs[:3]))
+            checks = {"no admissible delta (min of the bounds <= 0)": constant_sign(Me),
+                      "V not positive definite: (delta/k)^2 > lambda_min(B) near delta = min": constant_sign(exprs[3].subs(at) - Me ** 2),
+                      "eq:dotV's first coefficient > 0 near delta = min": constant_sign(exprs[4].subs(at) - Me)}
+            why = [w for w, s in checks.items() if s is not None and (s < 0 or (s == 0 and w.startswith("no")))]
+            if why:
+                return {"n": n, "k": pt[0], "m": pt[1], "mu_hat": pt[2], "C_f": pt[3], "min_bound": Me,
+                        "lambda_min_B_k2": exprs[3].subs(at), "first_root": exprs[4].subs(at), "why": why[0]}
+    return None
+
+
+def decide_delta_bounds(cfg: RunConfig, bounds: tuple[sp.Expr, ...]) -> Decision:
+    """Does every delta with 0 < delta < min(bounds) make V positive definite (A_sh = k I) and eq:dotV's
+    first coefficient -mu/m + (delta/k)(1 + C_f/(2m)) negative, for all k, m, mu_hat > 0, C_f >= 0, n >= 2?
+
+    Sufficient tests (sympy): every bound > 0; a pair with b_i b_j <= k^2 lambda_min(B); a bound <= the
+    first coefficient's root. For symbolic n first, then for each n = 2..N; where they do not decide,
+    a grid of constants is searched for a counterexample; none found means undetermined, never fails.
+
+    Paper: eq:delta_cond, eq:Vcoerc.
+    """
+    ok, root = delta_lemmas()
+    scope_g = "general n (Schur complement for q = 2, 3 symbolic; bound algebra with c = cos(pi/n)); A_sh = k I"
+    if not ok:
+        return Decision(None, "the Schur-complement or first-coefficient lemma did not verify", scope_g, Strength.PROOF)
+    n = SYMBOLS["n"]
+    k2lam = SYMBOLS["k"] ** 2 * lambda_min_kI(n)
+    pair, first = pair_bounds_positivity(bounds, k2lam), first_bound(bounds, root)
+    names = ("bound1", "bound2", "bound3")
+    if all(_positive(b) for b in bounds) and pair is not None and first is not None:
+        return Decision(True, f"V > 0 iff (delta/k)^2 < lambda_min(B) (Schur); {names[pair[0]]} * {names[pair[1]]} <= "
+                        f"k^2 lambda_min(B) = (k^3/m)(2 - 2cos(pi/n)) for every n, so delta^2/k^2 < lambda_min(B); "
+                        f"{names[first]} <= {root}, the root of eq:dotV's first coefficient, which is increasing "
+                        "in delta. (For non-scalar A_sh, V can fail to be positive definite: see stmt:lambda-min-B.)",
+                        scope_g, Strength.PROOF)
+    bad, unknown = [], []
+    for nn in n_range(cfg):
+        bs = tuple(b.subs(n, nn) for b in bounds)
+        kl = k2lam.subs(n, nn)
+        if all(_positive(b) for b in bs) and pair_bounds_positivity(bs, kl) is not None \
+                and first_bound(bs, root) is not None:
+            continue
+        cex = _delta_counterexample(bounds, nn, k2lam, root)
+        (bad if cex else unknown).append(cex or nn)
+        if cex:
+            break                       # one exact counterexample settles it
+    scope = f"{n_scope(cfg)} exactly, all k, m, mu_hat > 0, C_f >= 0; A_sh = k I"
+    if bad:
+        c = bad[0]
+        return Decision(False, f"at n = {c['n']}, k = {c['k']}, m = {c['m']}, "
+                        f"mu_hat = {c['mu_hat']}, C_f = {c['C_f']} (min of the bounds {sp.N(c['min_bound'], 6)}): "
+                        f"{c['why']}", scope, Strength.PROOF, c)
+    if unknown:
+        return Decision(None, f"the sufficient tests do not decide n = {unknown}, and no counterexample was found on "
+                        "the grid of constants", scope, Strength.FINITE)
+    return Decision(True, f"for each n = 2..{n_range(cfg).stop - 1}: every bound > 0, a pair of bounds with b_i b_j <= "
+                    "k^2 lambda_min(B) (so V > 0 by Schur), and a bound <= the root of eq:dotV's first coefficient; "
+                    "no general-n argument for this form", scope, Strength.FINITE)
 
 
 def first_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1)) -> sp.Expr:
@@ -392,42 +593,27 @@ def first_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1)) -> s
     return -MU / MBAR + delta / K * (1 + CF / (2 * MBAR * eps))
 
 
-def check_delta_cond(cfg: RunConfig) -> Verdict:
-    """eq:delta_cond: the bounds make V positive definite (A_sh = k I) and the first makes eq:dotV's first
-    coefficient negative.
+def delta_statement(statement: Judged) -> Judged:
+    """The statement of eq:delta_cond that check_delta_cond judges: its own, or (when the check runs for
+    eq:Vcoerc, which rests on it) the paper's eq:delta_cond."""
+    if statement.statement.id == "eq:delta_cond":
+        return statement
+    return Judged(paper_statement("eq:delta_cond"))
+
+
+def check_delta_cond(cfg: RunConfig, statement: Judged) -> Verdict:
+    """eq:delta_cond: every delta below the judged bound1, bound2, bound3 makes V positive definite
+    (A_sh = k I) and eq:dotV's first coefficient negative.
 
     Paper: eq:delta_cond, eq:Vcoerc.
     """
-    schur = schur_identity_holds(2) and schur_identity_holds(3)
-    implied = delta_bounds_imply_positivity(printed_delta_bounds, lambda_min_kI)
-    # first bound: -mu/m + delta/k (1 + C_f/(2m)) < 0  <=>  delta < 2 mu k / (2m + C_f)
-    thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
-    first_ok = len(thr) == 1 and is_zero(thr[0] - 2 * MU * K / (2 * MBAR + CF)) and \
-        sp.diff(first_coefficient(), DELTA).is_positive
-    # concrete: at delta = min of the bounds, G is positive definite for A_sh = k I, n = 2..N (k = 1, m = 1)
-    bad = []
-    for n in n_range(cfg):
-        PPT(n)                       # k = m = 1
-        bnds = [b.subs({K: 1, MBAR: 1, MU: 1, CF: 1}) for b in printed_delta_bounds(sp.Integer(n))]
-        d = sp.Min(*bnds)
-        lam = true_eig(sp.Integer(1), sp.Integer(n))
-        # Schur: G > 0 iff lambda_min(B) > d^2; exact comparison of algebraic numbers by sympy
-        if not sp.simplify(lam - d ** 2).is_positive:
-            bad.append(n)
-    ok = schur and implied and first_ok and not bad
-    n = sp.Symbol("n", integer=True, positive=True)
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (Schur complement for q = 2, 3 symbolic; bound algebra with c = cos(pi/n)) and "
-              f"{n_scope(cfg)} exactly at delta = min of the bounds (A_sh = I, m = 1); A_sh = k I",
-        evidence=("V > 0 iff delta^2/k^2 < lambda_min(B) (Schur); the printed bounds give delta^2/k^2 < "
-                  "(k/(2m))(1 - cos(pi/n)) = lambda_min/4; the first bound is exactly eq:dotV's first coefficient "
-                  "< 0. (For non-scalar A_sh, V can fail to be positive definite: see stmt:lambda-min-B.)")
-        if ok else f"schur {schur}, implied {implied}, first {first_ok}, concrete failures {bad}",
-        printed=sp.latex(sp.StrictLessThan(DELTA, sp.Min(2 * MU * K / (2 * MBAR + CF), *printed_delta_bounds(n)),
-                                           evaluate=False)),
-        consequences="eq:Vcoerc holds for A_sh = k I (and A_sh commuting with P P^T).",
-    )
+    statement = delta_statement(statement)
+    parts = ("bound1", "bound2", "bound3")
+    return judge(statement, parts, lambda v: decide_delta_bounds(cfg, tuple(v[p] for p in parts)),
+                 latex=lambda v: sp.latex(sp.StrictLessThan(sp.Symbol(r"\delta"), sp.Min(*(v[p] for p in parts),
+                                                                                    evaluate=False), evaluate=False)),
+                 tolerance="none: exact (sympy) for the sufficient tests; counterexamples are confirmed exactly",
+                 consequences="eq:Vcoerc holds for A_sh = k I (and A_sh commuting with P P^T).")
 
 
 # ---------------------------------------------------------------------- V' and eq:dotV
@@ -632,54 +818,83 @@ def check_baric_dissip(cfg: RunConfig) -> Verdict:
     )
 
 
-def beta_printed(m: sp.Expr, c2: sp.Expr, absu: sp.Expr, mu: sp.Expr) -> sp.Expr:
-    """The printed beta = m (c2 + 1 - |u(t)|)/mu."""
-    return m * (c2 + 1 - absu) / mu
+def needed_time() -> sp.Expr:
+    """The time after which decay at the rate of eq:baric_dissip (mu_hat/m) has brought |u| = u down to
+    c2 + 1: the least beta with u - (mu_hat/m) beta <= c2 + 1."""
+    s = sp.Symbol("s", real=True)
+    u, m, mu, c2 = (SYMBOLS[x] for x in ("u", "m", "mu_hat", "c2"))
+    (sol,) = sp.solve(sp.Eq(u - mu / m * s, c2 + 1), s)
+    return sol
 
 
-def beta_corrected(m: sp.Expr, c2: sp.Expr, absu: sp.Expr, mu: sp.Expr) -> sp.Expr:
-    """The corrected beta = m (|u(t)| - c2 - 1)/mu."""
-    return m * (absu - c2 - 1) / mu
+def _time_gap(name: str, gap: sp.Expr) -> tuple[bool | None, dict]:
+    """Is ``gap`` (the judged time minus the needed one, with u = c2 + 1 + p) >= 0 for all constants?"""
+    ok = proved_nonnegative(gap)
+    if ok:
+        return True, {}
+    syms = sorted(gap.free_symbols, key=str)
+    first = {s: (3 if s.name == "p" else 1) for s in syms}     # m = mu_hat = c2 = 1, |u| = 5 (t~0 = 1)
+    points = [first] + ([dict(zip(syms, vals)) for vals in itertools.product(SAMPLES[1::2], repeat=len(syms))]
+                        if len(syms) <= 5 else [])
+    for pt in points:
+        s = constant_sign(gap.subs(pt))
+        if s is not None and s < 0:
+            return False, {"part": name, **{str(k): v for k, v in pt.items()}, "gap": gap.subs(pt)}
+    return (False, {"part": name}) if ok is False else (None, {})
 
 
-def beta_works(beta: Callable[[sp.Expr, sp.Expr, sp.Expr, sp.Expr], sp.Expr]) -> tuple[bool, sp.Expr]:
-    """Is beta > 0 and does decay at rate mu/m over time beta bring |u| from |u(t)| > c2+1 down to c2 + 1?"""
-    c2, p = sp.symbols("c2 p", positive=True)
-    absu = c2 + 1 + p
-    b = beta(MBAR, c2, absu, MU)
-    after = absu - MU / MBAR * b
-    concrete = b.subs({MBAR: 1, MU: 1, c2: 1, p: 3})
-    return bool(sp.simplify(b).is_positive and sp.simplify(after - (c2 + 1)) == 0), concrete
+def decide_stiff_times(beta: sp.Expr, t0: sp.Expr) -> Decision:
+    """Is |u(t + beta)| <= c2 + 1 with beta > 0, and |u(t)| <= c2 + 1 from t0 > t~0 on, for every
+    |u| > c2 + 1 and m, mu_hat, c2 > 0, t~0 >= 0?
+
+    By eq:baric_dissip |u| decreases at a rate > mu_hat/m while above c2 + 1 and cannot cross c2 + 1
+    upwards, so a time works iff it is >= needed_time() (sharp for rates close to mu_hat/m), which
+    is > 0. The parts are compared with it symbolically, with |u| = c2 + 1 + p, p > 0.
+
+    Paper: stmt:stiff-beta, eq:baric_bound.
+    """
+    p = sp.Symbol("p", positive=True)
+    at = {SYMBOLS["u"]: SYMBOLS["c2"] + 1 + p}
+    need = needed_time().subs(at)
+    gaps = {"beta": sp.expand(beta.subs(at) - need), "t0": sp.expand((t0 - SYMBOLS["t0_tilde"]).subs(at) - need)}
+    results = {name: _time_gap(name, g) for name, g in gaps.items()}
+    scope = "symbolic m, mu_hat, c2 > 0, |u| = c2 + 1 + p (p > 0), t~0 >= 0"
+    failed = [cex for ok, cex in results.values() if ok is False]
+    if failed:
+        c = failed[0]
+        return Decision(False, f"{c['part']} is shorter than the m(|u| - c2 - 1)/mu_hat that decay at rate mu_hat/m "
+                        f"needs to reach c2 + 1 (|u| = c2 + 1 + p; at {', '.join(f'{k} = {v}' for k, v in c.items() if k not in ('part', 'gap'))}: "
+                        f"short by {-c['gap'] if 'gap' in c else '?'}); a negative beta contradicts 'beta > 0', a t0 < t~0 "
+                        "'t0 > t~0'", scope, Strength.PROOF, c)
+    if any(ok is None for ok, _ in results.values()):
+        undecided = [name for name, (ok, _) in results.items() if ok is None]
+        return Decision(None, f"sympy cannot compare {undecided} with m(|u| - c2 - 1)/mu_hat", scope, Strength.PROOF)
+    return Decision(True, f"beta - m(|u| - c2 - 1)/mu_hat = {sp.factor(gaps['beta'])} >= 0 and (t0 - t~0) - "
+                    f"m(|u(t~0)| - c2 - 1)/mu_hat = {sp.factor(gaps['t0'])} >= 0: decay at rate mu_hat/m "
+                    "(eq:baric_dissip) brings |u| to c2 + 1 within beta, and beta > 0", scope, Strength.PROOF)
 
 
-def check_stiff_beta(cfg: RunConfig) -> Verdict:
-    """stmt:stiff-beta: beta = m(c2 + 1 - |u(t)|)/mu > 0 (printed) and the matching t0.
+def check_stiff_beta(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:stiff-beta: |u(t + beta)| <= c2 + 1 with the judged beta > 0, and the judged t0.
+
+    The paper prints beta = m(c2 + 1 - |u(t)|)/mu_hat, negative where |u(t)| > c2 + 1 (same slip in t0).
 
     Paper: stmt:stiff-beta (end of lemma:stiff_dissip's proof).
     """
-    ok_p, conc_p = beta_works(beta_printed)
-    ok_c, conc_c = beta_works(beta_corrected)
-    m, c2, u, mu = sp.symbols(r"\bar{m} c_2 |u(t)| \hat\mu", positive=True)
-    misprint = not ok_p and ok_c
-    return Verdict(
-        status=Status.MISPRINT if misprint else (Status.HOLDS if ok_p else Status.FAILS),
-        scope="symbolic m, mu, c2, |u(t)| = c2 + 1 + p (p > 0); concrete m = mu = c2 = 1, |u(t)| = 5",
-        evidence=(f"printed beta at m = mu = c2 = 1, |u(t)| = 5 is {conc_p} < 0, contradicting 'beta > 0'; "
-                  f"beta = m(|u(t)| - c2 - 1)/mu = {conc_c} > 0 and |u(t)| - (mu/m) beta = c2 + 1 exactly; the same "
-                  "sign slip is in t0 (printed t0 < t~0)"),
-        printed=latex_eq(sp.Symbol(r"\beta"), beta_printed(m, c2, u, mu)),
-        corrected=latex_eq(sp.Symbol(r"\beta"), beta_corrected(m, c2, u, mu)) + r",\ t_0 = \tilde t_0 + "
-        + sp.latex(beta_corrected(m, c2, sp.Abs(sp.Function("u")(sp.Symbol(r"\tilde t_0"))), mu)),
-        consequences="eq:baric_bound holds with the corrected t0; lemma:stiff_dissip survives.",
-    )
+    beta, t0 = sp.Symbol(r"\beta"), sp.Symbol("t_0")
+    return judge(statement, ("beta", "t0"), lambda v: decide_stiff_times(v["beta"], v["t0"]),
+                 latex=lambda v: latex_eq(beta, v["beta"]) + r",\ " + latex_eq(t0, v["t0"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:baric_bound holds with the corrected t0; lemma:stiff_dissip survives.")
 
 
 def check_baric_bound(cfg: RunConfig) -> Verdict:
-    """eq:baric_bound: |u(t)| <= c2 + 1 for t >= t0 (with the corrected t0).
+    """eq:baric_bound: |u(t)| <= c2 + 1 for t >= t0, with stmt:stiff-beta's recorded (verified) correction of t0.
 
     Paper: eq:baric_bound.
     """
-    ok_c, _ = beta_works(beta_corrected)
+    times = Judged(paper_statement("stmt:stiff-beta"))
+    ok_c = decide_stiff_times(times.corrected("beta"), times.corrected("t0")).holds is True
     margin = baric_dissip_margin()
     ok = ok_c and bool(margin.is_positive)
     return Verdict(
@@ -687,7 +902,7 @@ def check_baric_bound(cfg: RunConfig) -> Verdict:
         scope="symbolic constants (comparison argument with rate mu/m)",
         evidence=("by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross c2 + 1 upwards; "
                   "so |u| <= c2 + 1 from t~0 + m(|u(t~0)| - c2 - 1)/mu on (stmt:stiff-beta's corrected t0)")
-        if ok else "corrected beta or eq:baric_dissip failed",
+        if ok else "corrected t0 or eq:baric_dissip failed",
         printed=sp.latex(sp.LessThan(sp.Symbol("|u(t)|"), sp.Symbol("c_2") + 1)),
         consequences="the compact set K~ x [-c2-1, c2+1] of lemma:stiff_dissip.",
     )
