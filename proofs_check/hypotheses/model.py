@@ -32,7 +32,8 @@ from proofs_check.friction import FrictionLaw
 from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS, BudgetSpent, sympy_call
 from proofs_check.hypotheses.laws import BNB_TOL, MIN_WIDTH, LawFacts, LawFinding, fmt, is_zero, simplified
 from proofs_check.model import CrawlerModel
-from proofs_check.paper import theorem_needs
+from proofs_check.paper import statement, theorem_needs
+from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Method, Status, Verdict, json_value, to_json_value
 from proofs_check.symbols import I_SYM, N_SYM, T, V
 
@@ -444,12 +445,15 @@ def _a6_verdicts(model, per_law, k_int: Interval, scope, tol) -> list[Hypothesis
     n = model.n
     k_lo, k_hi = k_int.lo, k_int.hi
     thresholds = {}
-    k_sym = sp.Symbol("k")
-    for label, denom in (("printed", n - 1), ("corrected", n)):
+    part = statement("hyp:stiffbody").part("threshold")  # the paper's threshold and its verified correction
+    k_sym, n_sym = SYMBOLS["k"], SYMBOLS["n"]
+    for label, text in (("printed", part.printed), ("corrected", part.corrected)):
+        expr = part.parse(text)
+        per_k = sp.simplify(expr / k_sym)
+        assert not per_k.has(k_sym), f"hyp:stiffbody's {label} threshold is not linear in k: {expr}"
         # cos left unevaluated: sympy would expand cos(pi/60) into nested radicals
-        cos = sp.cos(sp.pi / denom, evaluate=False)
-        c = constant_interval(4 * (1 - cos))
-        thresholds[label] = (Interval(k_lo, k_hi) * c, 4 * k_sym * (1 - cos))
+        factor = per_k.subs(n_sym, sp.Integer(n)).replace(sp.cos, lambda a: sp.cos(a, evaluate=False))
+        thresholds[label] = (Interval(k_lo, k_hi) * constant_interval(factor), (k_sym * factor))
     consts = {"k_lower": k_lo, "k_upper": k_hi,
               "threshold_printed": [thresholds["printed"][0].lo, thresholds["printed"][0].hi],
               "threshold_corrected": [thresholds["corrected"][0].lo, thresholds["corrected"][0].hi]}
