@@ -1,10 +1,16 @@
-"""Each numeric check passes on the paper's statement and detects a deliberately altered one.
+"""Each numeric check passes on the paper's statement and never says "holds" on a negative control.
 
 The alterations are made through the checks' keyword-only knobs (a model outside the hypotheses, a
-wrong rate, a wrong shift, a wrong sign); the registry calls every check with the defaults only.
+wrong rate, a wrong shift, a wrong sign); the registry calls every check with the defaults only. Every
+check has a control *model* on which its conclusion is false (unbounded: ex:resonance; no attractor:
+negative friction; two attracting fixed points or none: a law violating (A4); blow-up: F = -v^3), except
+the identities lemma:reconst and def:relativeperiodic on a computed cycle, which no model falsifies:
+their control is the altered statement. A `fails` carries its counterexample in ``details``.
 """
 
 from __future__ import annotations
+
+import re
 
 import pytest
 import sympy as sp
@@ -16,8 +22,8 @@ from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import constant_viscous, ex_linear, ex_nonresonant, ex_resonance
-from proofs_check.results import Status
+from proofs_check.examples import constant_viscous, ex_linear, ex_nonresonant, ex_resonance, viscous_two_block
+from proofs_check.results import Status, Strength
 from proofs_check.symbols import T, V
 
 CFG = RunConfig()
@@ -48,6 +54,16 @@ def assert_verdict(v: Verdict, status: Status) -> None:
         assert v.tolerance, "a numeric check states its tolerance"
 
 
+def negative_viscous() -> CrawlerModel:
+    """Two blocks with friction -v/5: viscous, but every solution grows (rho = e^{1/5}): no attractor."""
+    return viscous_two_block(-sp.Rational(1, 5))
+
+
+def unsymmetric_two_block() -> CrawlerModel:
+    """Both blocks with mu(t) = 2 + sin 2 pi t: ex:linear's half-period swap symmetry is broken."""
+    return viscous_two_block(2 + sp.sin(2 * sp.pi * T))
+
+
 CASES = [
     # (check, expected on the paper, altering knobs, expected when altered)
     ("check_contraction", Status.HOLDS, {"models": (anti_monotone_chain(),)}, Status.FAILS),
@@ -67,17 +83,76 @@ CASES = [
     ("check_reconstruction", Status.HOLDS, {"sign": -1}, Status.FAILS),
     ("check_relative_periodic", Status.HOLDS, {"periodic": True}, Status.FAILS),
     ("check_glob_existence", Status.HOLDS, {"models": (blow_up_model(),)}, Status.FAILS),
+    ("check_weaker_A6_numeric", Status.HOLDS, {"model": ex_resonance()}, Status.FAILS),
 ]
+
+#: further control models (name, knobs, verdict), for the checks whose CASES alteration is a statement
+#: knob, and second controls of other kinds (two fixed points, blow-up)
+MODEL_CONTROLS = [
+    ("check_massera_red", {"models": (anti_monotone_chain(),)}, Status.FAILS),        # two fixed points
+    ("check_massera_loc", {"models": (anti_monotone_chain(),)}, Status.FAILS),        # no convergence
+    ("check_attractor_viscous", {"models": (negative_viscous(),)}, Status.FAILS),     # no attractor
+    ("check_ex_linear", {"model": negative_viscous()}, Status.FAILS),
+    ("check_ex_linear_half_period", {"models": (unsymmetric_two_block(),)}, Status.FAILS),
+    ("check_weaker_A6_numeric", {"model": blow_up_model()}, Status.UNDETERMINED),   # not followable
+]
+#: checks whose conclusion is an identity on a computed cycle: no model falsifies it, the control is
+#: the altered statement of CASES
+IDENTITIES = {"check_reconstruction", "check_relative_periodic"}
+#: check_resonance_bound judges the printed bound of ex:resonance's own solutions (numeric/resonance.py,
+#: owned elsewhere): its control is the altered bound (alpha_scale), it takes no model
+STATEMENT_ONLY = {"check_resonance_bound"}
+#: checks in numeric/resonance.py (another module's owner): their counterexample details are not pinned here
+RESONANCE_MODULE = {name for name in dir(resonance) if name.startswith("check_")}
 
 
 @pytest.mark.parametrize("name,expected,_knobs,_altered", CASES, ids=[c[0] for c in CASES])
 def test_check_on_the_paper(name, expected, _knobs, _altered):
-    assert_verdict(NUMERIC_CHECKS[name](CFG), expected)
+    v = NUMERIC_CHECKS[name](CFG)
+    assert_verdict(v, expected)
+    if name not in RESONANCE_MODULE:
+        # floating-point runs on named models: evidence, and the scope says how many models
+        assert v.strength is Strength.EVIDENCE
+        assert re.match(r"(the cycles of )?\d+ models?: ", v.scope), v.scope
+
+
+def assert_counterexample(name: str, v: Verdict) -> None:
+    """A `fails` names the model, the initial state and the measured quantity in details["counterexample"]."""
+    if name in RESONANCE_MODULE:
+        return
+    cx = v.details["counterexample"]
+    assert isinstance(cx["model"], str) and cx["model"] in v.evidence + v.scope, cx
+    assert cx["initial_state"], cx
+    assert set(cx) - {"model", "initial_state"}, cx
 
 
 @pytest.mark.parametrize("name,_expected,knobs,altered", CASES, ids=[c[0] for c in CASES])
 def test_check_detects_altered_statement(name, _expected, knobs, altered):
-    assert_verdict(NUMERIC_CHECKS[name](CFG, **knobs), altered)
+    v = NUMERIC_CHECKS[name](CFG, **knobs)
+    assert_verdict(v, altered)
+    if altered is Status.FAILS:
+        assert_counterexample(name, v)
+
+
+def _control_id(case) -> str:
+    name, knobs, _ = case
+    value = next(iter(knobs.values()))
+    return f"{name}[{(value[0] if isinstance(value, tuple) else value).name}]"
+
+
+@pytest.mark.parametrize("name,knobs,expected", MODEL_CONTROLS, ids=[_control_id(c) for c in MODEL_CONTROLS])
+def test_check_never_holds_on_a_control_model(name, knobs, expected):
+    v = NUMERIC_CHECKS[name](CFG, **knobs)
+    assert_verdict(v, expected)
+    assert v.strength is Strength.EVIDENCE
+    if expected is Status.FAILS:
+        assert_counterexample(name, v)
+
+
+def test_every_check_has_a_control_model():
+    model_knobs = {"model", "models", "forcing"}
+    with_model = {c[0] for c in CASES if set(c[2]) & model_knobs} | {c[0] for c in MODEL_CONTROLS}
+    assert set(NUMERIC_CHECKS) - with_model == IDENTITIES | STATEMENT_ONLY
 
 
 def test_resonance_bound_misprint_carries_sympy_latex():
@@ -93,10 +168,8 @@ def test_stiff_thresholds_corrected_is_the_eigenvalue_bound():
 
 
 def test_every_check_is_listed():
-    listed = {c[0] for c in CASES}
-    defined = set(NUMERIC_CHECKS)
-    # check_weaker_A6_numeric has no knob: its model and its control are tested in test_properties.py
-    assert listed | {"check_weaker_A6_numeric"} == defined
+    assert {c[0] for c in CASES} == set(NUMERIC_CHECKS)
+
 
 
 def test_details_are_json_ready():

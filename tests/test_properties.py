@@ -1,4 +1,5 @@
-"""The property checks: they pass where the theorems hold and say "fails" on altered statements."""
+"""The property checks: they pass where the theorems hold, never say "holds" on a model where the
+conclusion is false (negative controls), count undecided examples, and say "fails" with a counterexample."""
 
 from __future__ import annotations
 
@@ -8,19 +9,27 @@ import sympy as sp
 from hypothesis import strategies as st
 
 from proofs_check.checks.numeric.bound import check_weaker_A6_numeric
-from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS, check_prop_stiff_dissipative, check_prop_viscous, dissipativity_excess
+from proofs_check.checks.properties.bound import (
+    DISSIPATIVITY_EXCESS,
+    DISSIPATIVITY_GROWTH,
+    check_prop_stiff_dissipative,
+    check_prop_viscous,
+    dissipativity,
+    growth_exponent,
+)
 from proofs_check.checks.properties.massera import check_prop_contraction, contraction_margin
 from proofs_check.checks.properties.model import check_prop_energy, energy_identity_defect
-from proofs_check.checks.properties.runner import PropertyFailure, property_verdict, run_property
+from proofs_check.checks.properties.runner import DECIDED_FRACTION, PropertyFailure, property_verdict, run_property
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV, dotV_terms
 from proofs_check.checks.properties.viscous import check_prop_incomp
-from proofs_check.examples import weak_stiff_model
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL, RunConfig
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import ex_linear, ex_resonance, viscous_two_block, weak_stiff_model
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import ex_linear
-from proofs_check.results import Status
+from proofs_check.results import Status, Strength
 from proofs_check.symbols import T
+from test_numeric_checks import anti_monotone_chain, blow_up_model
 
 SMALL = RunConfig(examples=3)
 
@@ -76,9 +85,30 @@ def test_energy_identity_defect_small_and_altered_identity_fails():
     assert energy_identity_defect(model, y0, 2.0, load_sign=-1.0) > 1e-3
 
 
-def test_dissipativity_excess_small_for_a_stiff_model():
+def test_dissipativity_of_a_stiff_model():
     model = chain(viscous(2 + sp.sin(2 * sp.pi * T)), n=3, k=sp.Integer(10))
-    assert dissipativity_excess(model) <= DISSIPATIVITY_EXCESS
+    found = dissipativity(model)
+    assert found.dissipative and found.growth <= DISSIPATIVITY_GROWTH and found.excess <= DISSIPATIVITY_EXCESS
+    # the far start's window maxima decay to the near start's (one set)
+    assert found.window_maxima[-1][0] >= 100.0 * (1 - 1e-12)  # the first window holds the start
+    assert found.window_maxima[-1][-1] == pytest.approx(found.window_maxima[0][-1], rel=DISSIPATIVITY_EXCESS, abs=0)
+
+
+def test_growth_exponent_recovers_power_laws():
+    t = np.arange(1, 25) * 2.0
+    assert growth_exponent(3.0 + 0 * t, 2.0) == pytest.approx(0.0, rel=0, abs=1e-12)
+    assert growth_exponent(5 * t, 2.0) == pytest.approx(1.0, rel=1e-12, abs=0)
+    assert growth_exponent(np.sqrt(t), 2.0) == pytest.approx(0.5, rel=1e-12, abs=0)
+    assert growth_exponent(7.0 + np.exp(-t), 2.0) == pytest.approx(0.0, rel=0, abs=1e-6)
+
+
+def test_dissipativity_detects_the_resonant_growth_of_ex_resonance():
+    # ex:resonance: the paper proves the solutions unbounded; they grow ~ t, and the two starts grow
+    # alike (the old measure, the far start's excess alone, was 0.047 < 0.05 here: "dissipative")
+    found = dissipativity(ex_resonance())
+    assert not found.bounded and not found.dissipative
+    assert found.growth == pytest.approx(1.0, rel=0.1, abs=0)
+    assert "growing" in found.reason and found.details()["initial_states"]
 
 
 def test_run_property_records_the_shrunk_counterexample():
@@ -91,15 +121,66 @@ def test_run_property_records_the_shrunk_counterexample():
     assert run.failure is not None and run.failure.info == {"x": 10}  # shrunk to the boundary
     verdict = property_verdict(run, scope="s", holds="h {worst}", tolerance="t", what="w")
     assert verdict.status is Status.FAILS and "x = 10" in verdict.evidence
+    assert verdict.details["counterexample"] == {"x": 10} and verdict.strength is Strength.EVIDENCE
+    # the shrinking re-runs are not drawn examples
+    assert verdict.details["drawn"] == verdict.details["decided"] and verdict.details["shrink_runs"] >= 1
 
 
-@pytest.mark.parametrize("check", [check_prop_contraction, check_prop_stiff_dotV,
-                                   check_prop_viscous, check_prop_incomp,
-                                   check_prop_energy, check_prop_stiff_dissipative])
+PROPERTY_CHECKS = [check_prop_contraction, check_prop_stiff_dotV, check_prop_viscous, check_prop_incomp,
+                   check_prop_energy, check_prop_stiff_dissipative]
+
+
+@pytest.mark.parametrize("check", PROPERTY_CHECKS, ids=lambda c: c.__name__)
 def test_property_checks_hold_on_drawn_models(check):
     verdict = check(SMALL)
     assert verdict.status is Status.HOLDS, verdict.evidence
-    assert verdict.details["examples"] >= 1 and verdict.tolerance
+    assert verdict.strength is Strength.EVIDENCE and verdict.tolerance
+    d = verdict.details
+    assert d["drawn"] >= 1 and d["decided"] + d["undecided"] == d["drawn"] and d["examples"] == d["decided"]
+    assert d["decided"] >= DECIDED_FRACTION * d["drawn"]
+    assert f"{d['drawn']} drawn model" in verdict.scope and f"{d['drawn']} drawn" in verdict.evidence
+
+
+def _anti_viscous_stiff_chain() -> tuple[CrawlerModel, float, float]:
+    # F = -v/2 violates (A4); eq:dotV asserted with mu_hat = 1/2, C_f = 1/2 (the law's |slope|)
+    return chain(viscous(-sp.Rational(1, 2)), n=3, k=sp.Integer(10)), 0.5, 0.5
+
+
+#: (check, control knobs, the verdict on the control): each control is a model where the check's
+#: conclusion is false; "undetermined" where the control's solutions cannot be followed (blow-up)
+CONTROLS = [
+    (check_prop_contraction, {"models": (anti_monotone_chain(),)}, Status.FAILS),    # (A4) fails: E grows
+    (check_prop_stiff_dotV, {"models": (_anti_viscous_stiff_chain(),)}, Status.FAILS),
+    (check_prop_viscous, {"models": (viscous_two_block(-sp.Rational(1, 5)),)}, Status.FAILS),  # no attractor
+    (check_prop_incomp, {"models": (ex_linear(),)}, Status.FAILS),                   # competent: g* != 0
+    (check_prop_energy, {"models": (blow_up_model(),)}, Status.UNDETERMINED),        # blow-up: no solution
+    (check_prop_stiff_dissipative, {"models": (ex_resonance(),)}, Status.FAILS),     # unbounded (~t)
+    (check_prop_stiff_dissipative, {"models": (blow_up_model(),)}, Status.UNDETERMINED),
+]
+
+
+def _control_id(case) -> str:
+    check, knobs, _ = case
+    first = knobs["models"][0]
+    return f"{check.__name__}[{(first[0] if isinstance(first, tuple) else first).name}]"
+
+
+@pytest.mark.parametrize("check,knobs,expected", CONTROLS, ids=[_control_id(c) for c in CONTROLS])
+def test_property_checks_never_hold_on_a_negative_control(check, knobs, expected):
+    verdict = check(SMALL, **knobs)
+    assert verdict.status is expected, (verdict.status, verdict.evidence)
+    assert verdict.strength is Strength.EVIDENCE and "given models" in verdict.scope
+    if expected is Status.FAILS:
+        cx = verdict.details["counterexample"]
+        assert cx["model"]["name"] in verdict.evidence and cx["initial_state"] is not None
+        measured = set(cx) - {"model", "initial_state", "z", "xdot", "t", "start_b", "delta", "C_f", "mu_hat"}
+        assert measured, cx  # the measured quantity that broke the claim
+    else:
+        assert verdict.details["undecided"] > (1 - DECIDED_FRACTION) * verdict.details["drawn"]
+
+
+def test_every_property_check_has_a_negative_control():
+    assert {c for c, _, _ in CONTROLS} == set(PROPERTY_CHECKS)
 
 
 def test_property_checks_are_reproducible():
@@ -108,30 +189,59 @@ def test_property_checks_are_reproducible():
     assert a.details == b.details and a.evidence == b.evidence
 
 
-def test_dissipativity_excess_large_without_dissipation():
-    # friction -v/20 pumps energy in: the far start stays far, the excess does not shrink
-    model = chain(viscous(-sp.Rational(1, 20)), n=2, k=sp.Integer(10))
-    assert dissipativity_excess(model, max_periods=20) > DISSIPATIVITY_EXCESS
+def test_dissipativity_detects_exponential_growth_and_blow_up():
+    # friction -v/20 pumps energy in: the window maxima grow exponentially
+    found = dissipativity(chain(viscous(-sp.Rational(1, 20)), n=2, k=sp.Integer(10)))
+    assert not found.bounded and found.growth > 1
+    with pytest.raises(IntegrationError):  # F = -v^3 blows up: undecided, never "dissipative"
+        dissipativity(blow_up_model())
+
+
+def _verdict(body, examples: int = 30):
+    run = run_property(st.integers(0, 100), body, examples=examples, seed=2)
+    return run, property_verdict(run, scope="s", holds="h {worst}", tolerance="t", what="w")
 
 
 def test_undecidable_examples_are_counted_not_crashed():
-    from proofs_check.errors import IntegrationError
-
-    def body(x: int) -> float:
+    def half(x: int) -> float:
         if x % 2:
             raise IntegrationError("integration failed")
         return 0.0
 
-    run = run_property(st.integers(0, 100), body, examples=30, seed=2)
+    run, verdict = _verdict(half)
     assert run.failure is None and run.undecided and run.examples >= 1
-    verdict = property_verdict(run, scope="s", holds="h {worst}", tolerance="t", what="w")
-    assert verdict.status is Status.HOLDS and "undecided" in verdict.evidence
+    # about half undecided: not enough decided for "holds"
+    assert verdict.status is Status.UNDETERMINED and "90%" in verdict.evidence
+    d = verdict.details
+    assert d["drawn"] == d["decided"] + d["undecided"] and d["undecided"] == len(run.undecided) > 0
+    assert f"{d['decided']} of {d['drawn']}" in verdict.evidence and verdict.strength is Strength.EVIDENCE
 
     def never(x: int) -> float:
         raise IntegrationError("integration failed")
 
-    none = run_property(st.integers(0, 100), never, examples=5, seed=2)
-    assert property_verdict(none, scope="s", holds="h", tolerance="t", what="w").status is Status.UNDETERMINED
+    _, none = _verdict(never, examples=5)
+    assert none.status is Status.UNDETERMINED and none.details["decided"] == 0
+
+
+def test_a_few_undecided_examples_still_allow_holds():
+    calls = []
+
+    def rare(x: int) -> float:
+        calls.append(x)
+        if len(calls) == 1:
+            raise IntegrationError("integration failed")
+        return 0.0
+
+    run, verdict = _verdict(rare, examples=60)
+    assert len(run.undecided) == 1 and run.decided >= DECIDED_FRACTION * run.drawn
+    assert verdict.status is Status.HOLDS
+    assert f"{run.drawn} drawn, {run.decided} decided, {len(run.undecided)} undecided" in verdict.evidence
+
+
+def test_a_margin_that_cannot_be_computed_is_undecided():
+    run, verdict = _verdict(lambda x: float("nan") if x % 3 else 0.0)
+    assert run.undecided and all("could not be computed" in r for r in run.undecided)
+    assert verdict.status is Status.UNDETERMINED
 
 
 def test_weaker_A6_model_violates_A6_yet_is_dissipative():

@@ -5,19 +5,21 @@ Paper: th:attractor_viscous, th:attractor_stiff, hyp:stiffbody.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import sympy as sp
 
 from proofs_check.checks.numeric.cycles import (
     SAME_CYCLE_ATOL,
+    counted,
+    counterexample,
     paper_cycle,
     random_states,
+    without_cycle,
 )
 from proofs_check.checks.properties.bound import (
     DISSIPATIVITY_EXCESS,
-    dissipativity_excess,
+    DISSIPATIVITY_GROWTH,
+    dissipativity,
 )
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.floquet import floquet
@@ -32,43 +34,52 @@ from proofs_check.examples import (
 )
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
-def check_attractor_viscous(cfg: RunConfig, *, rate_factor: float = 1.0) -> Verdict:
+def check_attractor_viscous(cfg: RunConfig, *, rate_factor: float = 1.0,
+                            models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """th:attractor_viscous: multipliers inside the unit circle, exponential convergence at rate -log(rho)/T.
 
-    ``rate_factor`` scales the predicted rate (1 for the theorem; a test alters it).
+    ``rate_factor`` scales the predicted rate (1 for the theorem; a test alters it); ``models`` (default
+    ex:linear and constant-viscous chains n = 3, 5) lets a test feed a viscous model with no attractor.
 
     Paper: th:attractor_viscous, eq:linear.
     """
     periods = 18
     rows = []
-    ok = True
+    failures: list[dict] = []
     rng = np.random.default_rng(cfg.seed + 2)
-    for model in (ex_linear(), constant_viscous(3), constant_viscous(5)):
+    for model in ((ex_linear(), constant_viscous(3), constant_viscous(5)) if models is None else models):
         orbit = paper_cycle(model)
         fl = floquet(model, orbit)
         n = model.n
         y0 = np.concatenate([rng.standard_normal(n) * 3.0, rng.standard_normal(n) * 3.0])
         conv = convergence(model, orbit, y0, periods)
-        rel = abs(conv.rate - rate_factor * fl.rate) / (rate_factor * fl.rate)
+        rel = abs(conv.rate - rate_factor * fl.rate) / abs(rate_factor * fl.rate)
         good = fl.spectral_radius < 1.0 and rel <= 0.15
-        ok &= good
         rows.append({"model": model.name, "spectral_radius": fl.spectral_radius, "predicted_rate": fl.rate,
                      "fitted_rate": conv.rate, "relative_difference": rel,
                      "liouville_discrepancy": fl.liouville.discrepancy if fl.liouville else None})
+        if not good:
+            failures.append(counterexample(model, y0, spectral_radius=fl.spectral_radius, predicted_rate=fl.rate,
+                                           claimed_rate=rate_factor * fl.rate, fitted_rate=conv.rate,
+                                           relative_difference=rel,
+                                           final_distance=float(max(conv.shape[-1], conv.velocity[-1]))))
+    ok = not failures
     return Verdict(
         Status.HOLDS if ok else Status.FAILS,
-        scope="ex:linear and constant-viscous chains n = 3, 5 (linear case, all multipliers computed)",
-        evidence=("rho = " + ", ".join(f"{r['spectral_radius']:.4g}" for r in rows) + " < 1; fitted rates "
-                  + ", ".join(f"{r['fitted_rate']:.4g}" for r in rows) + " vs predicted "
-                  + ", ".join(f"{r['predicted_rate']:.4g}" for r in rows)),
+        scope=f"{counted(r['model'] for r in rows)} (linear case, all multipliers computed)",
+        evidence=("rho = " + ", ".join(f"{r['spectral_radius']:.4g}" for r in rows) + (" < 1" if ok else "")
+                  + "; fitted rates " + ", ".join(f"{r['fitted_rate']:.4g}" for r in rows) + " vs predicted "
+                  + ", ".join(f"{r['predicted_rate']:.4g}" for r in rows)
+                  + ("" if ok else f"; fails on {failures[0]['model']}")),
         tolerance=("fitted rate within 15% of -log(rho)/T: the max-norm of a sum of modes decays as rho^j times a "
                    "bounded oscillating factor (complex multipliers), which moves a fitted slope over ~15 periods "
                    "by a few percent; Liouville discrepancy <= 1e-6"),
-        details={"models": rows})
+        strength=Strength.EVIDENCE,
+        details={"models": rows, **({"counterexample": failures[0]} if failures else {})})
 
 
 def stiff_thresholds(n: int, k: float) -> dict:
@@ -111,56 +122,108 @@ def check_attractor_stiff(cfg: RunConfig, *, model: CrawlerModel | None = None) 
                "corrected_A6": bool(C_f < th["corrected"]), "printed_A6": bool(C_f < th["printed"])}
         try:
             base = paper_cycle(mdl)
-            spread = max(float(np.max(np.abs(newton_shooting(mdl, initial=y0).state0 - base.state0)))
-                         for y0 in random_states(rng, mdl, starts, 4.0))
+            gaps = [(float(np.max(np.abs(newton_shooting(mdl, initial=y0).state0 - base.state0))), y0)
+                    for y0 in random_states(rng, mdl, starts, 4.0)]
+            spread, worst_start = max(gaps, key=lambda g: g[0])
             rho = floquet(mdl, base).spectral_radius
             row.update(fixed_point_spread=spread, spectral_radius=rho,
                        attractor_found=bool(spread <= SAME_CYCLE_ATOL and rho < 1))
+            if not row["attractor_found"]:
+                row["counterexample"] = counterexample(
+                    mdl, worst_start if spread > SAME_CYCLE_ATOL else base.state0, fixed_point_spread=spread,
+                    spectral_radius=rho, first_cycle=base.state0.tolist())
         except IntegrationError as exc:
             row.update(attractor_found=False, reason=exc.one_line())
+            if label == "main":
+                refuted, info = without_cycle(mdl, exc.one_line())
+                row["counterexample" if refuted else "no_cycle"] = info
         rows.append(row)
     m0, gap = rows
+    scope = (f"1 model: {m0['model']} (C_f = {m0['C_f']:.3g} < 4k(1 - cos(pi/n)) = {m0['corrected']:.4g}: corrected "
+             "(A6) holds); a second between the thresholds recorded")
     if not m0["corrected_A6"]:
         return Verdict(Status.UNDETERMINED, scope=m0["model"],
                        evidence=f"the model does not satisfy the corrected (A6): C_f = {m0['C_f']:.4g} >= {m0['corrected']:.4g}",
-                       details={"cases": rows})
+                       strength=Strength.EVIDENCE, details={"cases": rows})
     ok = m0["attractor_found"]
+    if not ok and "counterexample" not in m0:
+        return Verdict(Status.UNDETERMINED, scope,
+                       f"no cycle found on {m0['model']}, and its solutions are not measured unbounded: {m0['reason']}",
+                       strength=Strength.EVIDENCE, details={"cases": rows})
     return Verdict(
         Status.HOLDS if ok else Status.FAILS,
-        scope=f"{m0['model']} (C_f = {m0['C_f']:.3g} < 4k(1 - cos(pi/n)) = {m0['corrected']:.4g}: corrected (A6) holds)",
+        scope=scope,
         evidence=((f"one attracting cycle from {starts} starts (spread {m0['fixed_point_spread']:.2g}, rho = "
-                   f"{m0['spectral_radius']:.4g})") if ok else f"no attracting cycle: {m0.get('reason', m0)}")
+                   f"{m0['spectral_radius']:.4g})") if ok else
+                  f"no attracting cycle on {m0['model']}: " + (
+                      f"its solutions grow (exponent {m0['counterexample']['growth_exponent']:.3g})"
+                      if "growth_exponent" in m0.get("counterexample", {}) else
+                      f"fixed-point spread {m0.get('fixed_point_spread', float('nan')):.3g}, rho = "
+                      f"{m0.get('spectral_radius', float('nan')):.4g}"))
         + (f"; between thresholds (k = 2: corrected {gap['corrected']:.4g} < C_f = {gap['C_f']:.3g} < printed "
            f"{gap['printed']:.4g}) an attractor is found too ({gap['attractor_found']})"),
         tolerance=(f"fixed points equal to {SAME_CYCLE_ATOL:g}; multipliers from a Liouville-checked monodromy; C_f "
                    "as sup |f_v| on a grid (the laws' sup is at v = 0, on the grid)"),
         consequences=("the theorem is checked under the corrected hyp:stiffbody (pi/n); with the printed pi/(n-1) "
                       "the proof's bound lambda_min(B) >= 2k(1 - cos(pi/(n-1)))/m is false, the theorem is not refuted"),
-        details={"cases": rows})
+        strength=Strength.EVIDENCE,
+        details={"cases": rows, **({} if ok else {"counterexample": m0["counterexample"]})})
 
 
 # ----------------------------------------------------------------------------- weaker (A6)
-def check_weaker_A6_numeric(cfg: RunConfig) -> Verdict:
+def check_weaker_A6_numeric(cfg: RunConfig, *, model: CrawlerModel | None = None) -> Verdict:
     """The weakened (A6) in action: lemma:stiff_dissip's and th:attractor_stiff's conclusions on a model
     with C_f = 13 > 4 k (1 - cos(pi/(n-1))) = 4, which violates (A6) as printed and as corrected.
+
+    Dissipativity is measured by :func:`dissipativity` (the solutions' window maxima stop growing and
+    enter one set); the attractor by a cycle with spectral radius < 1. ``model`` replaces the weak-stiff
+    model (a test passes the unbounded ex:resonance).
 
     Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (issue: are the hypotheses needed?).
     """
     from proofs_check.dynamics.floquet import floquet
     from proofs_check.dynamics.periodic import find_cycle
 
-    model = weak_stiff_model()
-    excess = dissipativity_excess(model)
-    orbit = find_cycle(model)
-    rho = floquet(model, orbit).spectral_radius
-    thresholds = (4 * (1 - math.cos(math.pi / 2)), 4 * (1 - math.cos(math.pi / 3)))
-    ok = excess <= DISSIPATIVITY_EXCESS and rho < 1
-    return Verdict(Status.HOLDS if ok else Status.FAILS,
-                   "one model: n = 3, A_sh = I, f = 8v + tanh(v/0.1)/2 (C_f = 13; printed threshold "
-                   f"{thresholds[0]:.3g}, corrected {thresholds[1]:.3g})",
-                   f"dissipative (far start's late excess {excess:.2e} <= {DISSIPATIVITY_EXCESS}) and an "
-                   f"attracting cycle (rho = {rho:.4f} < 1), although (A6) fails both as printed and corrected: the "
-                   "stiffness bound is not needed for the conclusion, as check_weakest_stiff proves",
-                   tolerance=f"excess <= {DISSIPATIVITY_EXCESS} (see check_prop_stiff_dissipative); cycle to "
-                             "1e-10 with Liouville-checked monodromy",
-                   details={"excess": excess, "spectral_radius": rho, "C_f": 13.0})
+    model = weak_stiff_model() if model is None else model
+    C_f = _lipschitz_on_grid(model.friction[0], model.T)
+    row: dict = {"model": model.name, "n": model.n, "C_f": C_f}
+    if model.k_scalar is not None:
+        th = stiff_thresholds(model.n, float(model.k_scalar))
+        row.update(k=float(model.k_scalar), printed_threshold=th["printed"], corrected_threshold=th["corrected"])
+    scope = (f"1 model: {model.name} (n = {model.n}, C_f = {C_f:.3g}"
+             + (f"; printed threshold {row['printed_threshold']:.3g}, corrected {row['corrected_threshold']:.3g}"
+                if "k" in row else "") + ")")
+    tolerance = (f"growth exponent of the window maxima <= {DISSIPATIVITY_GROWTH} and far-start excess <= "
+                 f"{DISSIPATIVITY_EXCESS} (see check_prop_stiff_dissipative); cycle to 1e-10 with "
+                 "Liouville-checked monodromy, rho < 1 strictly")
+    try:
+        found = dissipativity(model)
+    except IntegrationError as exc:
+        return Verdict(Status.UNDETERMINED, scope, f"dissipativity could not be decided: {exc.one_line()}",
+                       tolerance=tolerance, strength=Strength.EVIDENCE, details=row)
+    row.update(growth_exponent=found.growth, excess=found.excess, dissipativity_periods=found.periods)
+    if not found.dissipative:
+        return Verdict(Status.FAILS, scope,
+                       f"not dissipative: {found.reason} (growth exponent {found.growth:.3g}, excess {found.excess:.3g})",
+                       tolerance=tolerance, strength=Strength.EVIDENCE,
+                       details={**row, "dissipativity": found.details(), "counterexample": found.counterexample()})
+    try:
+        orbit = find_cycle(model)
+        rho = floquet(model, orbit).spectral_radius
+    except IntegrationError as exc:
+        return Verdict(Status.UNDETERMINED, scope, f"dissipative (growth exponent {found.growth:.2e}), but no cycle "
+                       f"was found: {exc.one_line()}", tolerance=tolerance, strength=Strength.EVIDENCE, details=row)
+    row.update(spectral_radius=rho)
+    if not rho < 1:
+        return Verdict(Status.FAILS, scope, f"the cycle is not attracting: rho = {rho:.6g} >= 1",
+                       tolerance=tolerance, strength=Strength.EVIDENCE,
+                       details={**row, "counterexample": {"model": model.name, "initial_state": list(orbit.state0),
+                                                          "spectral_radius": rho}})
+    below = "k" in row and C_f >= row["printed_threshold"] and C_f >= row["corrected_threshold"]
+    return Verdict(Status.HOLDS, scope,
+                   f"dissipative (window maxima stop growing: growth exponent {found.growth:.2e} <= "
+                   f"{DISSIPATIVITY_GROWTH}; far start's excess {found.excess:.2e} <= {DISSIPATIVITY_EXCESS}) and an "
+                   f"attracting cycle (rho = {rho:.4f} < 1)"
+                   + (", although (A6) fails both as printed and corrected: the stiffness bound is not needed for "
+                      "the conclusion, as check_weakest_stiff proves" if below else ""),
+                   tolerance=tolerance, strength=Strength.EVIDENCE, details=row)

@@ -32,3 +32,37 @@ def paper_cycle(model: CrawlerModel) -> PeriodicOrbit:
 
 def random_states(rng: np.random.Generator, model: CrawlerModel, count: int, scale: float) -> list[np.ndarray]:
     return [scale * rng.standard_normal(2 * model.n - 1) for _ in range(count)]
+
+
+def counterexample(model: CrawlerModel | str, initial_state, **measured) -> dict:
+    """The ``counterexample`` entry of a failing numeric verdict's details: the model's name, the initial
+    state the failing solution started from (or the sampled point), and the measured quantities."""
+    name = model if isinstance(model, str) else model.name
+    state = None if initial_state is None else [float(x) for x in np.ravel(initial_state)]
+    return {"model": name, "initial_state": state, **measured}
+
+
+def counted(names) -> str:
+    """'2 models: a, b' (the start of a numeric check's scope)."""
+    names = list(names)
+    return f"{len(names)} model{'' if len(names) == 1 else 's'}: {', '.join(names)}"
+
+
+def without_cycle(model: CrawlerModel, reason: str) -> tuple[bool, dict]:
+    """What a failed cycle search on ``model`` means: (True, counterexample) when the solutions are
+    unbounded (then there is no cycle to find: a counterexample to the claim of an attractor), (False,
+    row) when they stay bounded or that cannot be decided (the search failed, nothing is refuted).
+
+    Measured by the dissipativity check's growth exponent (properties.bound.dissipativity).
+    """
+    from proofs_check.checks.properties.bound import dissipativity
+    from proofs_check.errors import IntegrationError
+
+    row: dict = {"model": model.name, "no_cycle": reason}
+    try:
+        found = dissipativity(model)
+    except IntegrationError as exc:
+        return False, {**row, "dissipativity": exc.one_line()}
+    if not found.bounded:
+        return True, {**found.counterexample(), "no_cycle": reason}
+    return False, {**row, "growth_exponent": found.growth, "bounded": True}

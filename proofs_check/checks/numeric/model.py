@@ -7,12 +7,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from proofs_check.checks.numeric.cycles import counted, counterexample
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import EX_RESONANCE_INITIAL, ex_nonresonant, ex_resonance
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 
 
 def check_glob_existence(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
@@ -31,7 +32,7 @@ def check_glob_existence(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | N
         try:
             tr = simulate(model, y0, (0.0, t_end), coords="full", t_eval=ts, rtol=1e-10, atol=1e-10)
         except IntegrationError as exc:
-            rows.append({"model": model.name, "error": exc.one_line()})
+            rows.append({"model": model.name, "error": exc.one_line(), "initial_state": y0.tolist()})
             ok = False
             continue
         kin = 0.5 * np.sum(model.m[:, None] * tr.v**2, axis=0)
@@ -45,11 +46,24 @@ def check_glob_existence(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | N
         ok &= good
         rows.append({"model": model.name, "t_end": t_end, "max_kinetic": float(np.max(kin)),
                      "max_shape": float(np.max(np.abs(z))), "C_hat": Chat, "log_margin_to_gronwall": margin})
+        if not good:
+            rows[-1]["initial_state"] = y0.tolist()
+    details: dict = {"models": rows}
+    if not ok:
+        bad = next(r for r in rows if "error" in r or r["log_margin_to_gronwall"] <= 0)
+        details["counterexample"] = counterexample(
+            bad["model"], bad["initial_state"], **({"integration_failed": bad["error"]} if "error" in bad else
+                                                   {"log_margin_to_gronwall": bad["log_margin_to_gronwall"],
+                                                    "max_kinetic": bad["max_kinetic"]}))
     return Verdict(
         Status.HOLDS if ok else Status.FAILS,
-        scope=f"{', '.join(r['model'] for r in rows)} over [0, {t_end:g}] (ex:resonance's energy grows)",
+        scope=f"{counted(r['model'] for r in rows)} over [0, {t_end:g}] (ex:resonance's energy grows)",
         evidence=("solutions exist on the whole horizon; kinetic energy (max " + ", ".join(
             f"{r.get('max_kinetic', float('nan')):.4g}" for r in rows) + ") below the Gronwall bound (log margin >= "
-            f"{min(r.get('log_margin_to_gronwall', -1.0) for r in rows):.3g})"),
+            f"{min(r.get('log_margin_to_gronwall', -1.0) for r in rows):.3g})") if ok else
+        (f"the solution of {details['counterexample']['model']} from the recorded start "
+         + ("does not exist on the whole horizon: " + details["counterexample"]["integration_failed"]
+            if "integration_failed" in details["counterexample"] else
+            f"exceeds the Gronwall bound (log margin {details['counterexample']['log_margin_to_gronwall']:.3g})")),
         tolerance="integration at rtol 1e-10 (the bound is many orders above the energy; only blow-up would matter)",
-        details={"models": rows})
+        strength=Strength.EVIDENCE, details=details)

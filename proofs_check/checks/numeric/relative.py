@@ -8,13 +8,13 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import quad
 
-from proofs_check.checks.numeric.cycles import RELPER_ATOL, paper_cycle
+from proofs_check.checks.numeric.cycles import RELPER_ATOL, counted, counterexample, paper_cycle
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.floquet import floquet, full_floquet
 from proofs_check.dynamics.gait import cycle_initial_full, gait
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.examples import cubic_chain, ex_linear, ex_nonresonant
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 
 
 def check_reconstruction(cfg: RunConfig, *, sign: int = 1) -> Verdict:
@@ -43,15 +43,21 @@ def check_reconstruction(cfg: RunConfig, *, sign: int = 1) -> Verdict:
         good = sol_defect <= 1e-9 and phase_defect <= 1e-9
         ok &= good
         rows.append({"model": model.name, "reconstruction_vs_full_solution": sol_defect, "g_quadrature": g_quad,
-                     "x(T)-x(0)-g*1": phase_defect})
+                     "x(T)-x(0)-g*1": phase_defect, "initial_state": cycle_initial_full(model, orbit).tolist()})
+    details: dict = {"models": rows}
+    if not ok:
+        bad = max(rows, key=lambda r: max(r["reconstruction_vs_full_solution"], r["x(T)-x(0)-g*1"]))
+        details["counterexample"] = counterexample(bad["model"], bad["initial_state"],
+                                                   reconstruction_vs_full_solution=bad["reconstruction_vs_full_solution"],
+                                                   phase_defect=bad["x(T)-x(0)-g*1"])
     return Verdict(
         Status.HOLDS if ok else Status.FAILS,
-        scope="cubic-chain-3 and ex:linear cycles",
+        scope=f"the cycles of {counted(r['model'] for r in rows)}",
         evidence=(f"reconstructed x agrees with an independent integration of eq:2n_system to "
                   f"{max(r['reconstruction_vs_full_solution'] for r in rows):.2g}; x(T) - x(0) = g* 1 to "
                   f"{max(r['x(T)-x(0)-g*1'] for r in rows):.2g}"),
         tolerance="1e-9: both integrations at rtol 1e-12 and quad to 1e-13 over one period",
-        details={"models": rows})
+        strength=Strength.EVIDENCE, details=details)
 
 
 def check_relative_periodic(cfg: RunConfig, *, periodic: bool = False) -> Verdict:
@@ -71,15 +77,26 @@ def check_relative_periodic(cfg: RunConfig, *, periodic: bool = False) -> Verdic
         spread = ga.translation_spread if not periodic else ga.translation_spread + abs(ga.geometric_phase)
         rows.append({"model": model.name, "g": ga.geometric_phase, "translation_spread": spread,
                      "velocity_defect": ga.velocity_defect, "full_multiplier_1_distance": one,
-                     "reduced_multiplier_1_distance": red})
-    ok = all(r["translation_spread"] <= RELPER_ATOL and r["velocity_defect"] <= RELPER_ATOL
-             and r["full_multiplier_1_distance"] <= 1e-9 for r in rows)
+                     "reduced_multiplier_1_distance": red, "initial_state": cycle_initial_full(model, orbit).tolist()})
+
+    def good(r: dict) -> bool:
+        return (r["translation_spread"] <= RELPER_ATOL and r["velocity_defect"] <= RELPER_ATOL
+                and r["full_multiplier_1_distance"] <= 1e-9)
+
+    ok = all(good(r) for r in rows)
+    details: dict = {"models": rows}
+    if not ok:
+        bad = next(r for r in rows if not good(r))
+        details["counterexample"] = counterexample(bad["model"], bad["initial_state"], g=bad["g"],
+                                                   translation_spread=bad["translation_spread"],
+                                                   velocity_defect=bad["velocity_defect"],
+                                                   full_multiplier_1_distance=bad["full_multiplier_1_distance"])
     return Verdict(
         Status.HOLDS if ok else Status.FAILS,
-        scope="cycles of ex:linear, cubic-chain-3, the non-resonant example",
+        scope=f"the cycles of {counted(r['model'] for r in rows)}",
         evidence=(f"x(T) - x(0) = g 1 to {max(r['translation_spread'] for r in rows):.2g}, v(T) = v(0) to "
                   f"{max(r['velocity_defect'] for r in rows):.2g}; the full monodromy has the multiplier 1 (to "
                   f"{max(r['full_multiplier_1_distance'] for r in rows):.1g}), the reduced one not (>= "
                   f"{min(r['reduced_multiplier_1_distance'] for r in rows):.3g})"),
         tolerance=f"{RELPER_ATOL:g}: cycle to 1e-10 carried over one period by the flow at rtol 1e-12",
-        details={"models": rows})
+        strength=Strength.EVIDENCE, details=details)

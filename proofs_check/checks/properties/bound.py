@@ -6,6 +6,9 @@ Paper: th:attractor_viscous, th:attractor_stiff, lemma:stiff_dissip.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
 
 import numpy as np
 import sympy as sp
@@ -19,78 +22,192 @@ from proofs_check.checks.properties.runner import (
     drawn_states,
     property_verdict,
     run_property,
+    with_models,
 )
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.simulate import simulate
+from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Verdict
 
-
-def dissipativity_excess(model: CrawlerModel, *, chunk: int = 10, max_periods: int = 600) -> float:
-    """How much larger a solution from a far start ends than one from near rest, relative to 1 + size.
-
-    Under lemma:stiff_dissip both end in one compact set (and by th:contrazione on one cycle), so the
-    far start's excess of late size, (far - near) / (1 + near), decays to 0. The two solutions are
-    continued ``chunk`` periods at a time until the excess is below DISSIPATIVITY_EXCESS; it is
-    returned as soon as it is, or when it stops shrinking (a real counterexample: unbounded, or a
-    second attractor). A still-shrinking excess at ``max_periods`` is undecidable here and raises
-    IntegrationError (the property runner counts the example as undecided).
-    """
-    from proofs_check.errors import IntegrationError
-
-    n = model.n
-    d = 2 * n - 1
-    states = [np.full(d, scale / math.sqrt(d)) for scale in (1.0, 100.0)]
-    previous = math.inf
-    t0 = 0.0
-    for _ in range(max_periods // chunk):
-        ts = np.linspace(t0, t0 + chunk * model.T, chunk * SAMPLES + 1)
-        late = ts >= ts[-1] - 2 * model.T
-        sizes = []
-        for j, y0 in enumerate(states):
-            tr = simulate(model, y0, (ts[0], ts[-1]), t_eval=ts, rtol=1e-9, atol=1e-9, method="LSODA")
-            states[j] = tr.final
-            sizes.append(float(np.max(np.linalg.norm(tr.y[:, late], axis=0))))
-        t0 = ts[-1]
-        excess = max(0.0, sizes[1] - sizes[0]) / (1.0 + sizes[0])
-        if excess <= DISSIPATIVITY_EXCESS or excess >= 0.95 * previous:
-            return excess
-        previous = excess
-    raise IntegrationError(f"{model.name}: the far start's excess ({excess:.3g}) was still shrinking after "
-                           f"{max_periods} periods", fix="a slower transient than this check can follow")
-
-
-#: the far start's late size may exceed the near start's by this much, relative to 1 + size, before
-#: the excess counts as gone (both converge to one cycle, th:contrazione)
+# ----------------------------------------------------------------------------- dissipativity
+#: one window, in periods: the window maxima of |(z, v)| of a solution on (or near) a cycle are constant
+DISSIPATIVITY_WINDOW = 2
+#: windows at the first checkpoint; the horizon is then doubled at each checkpoint up to max_periods
+DISSIPATIVITY_MIN_WINDOWS = 12
+#: largest growth exponent p of the window maxima (M_j ~ t_j^p, fitted over the second half of the
+#: horizon) that still counts as "stopped growing": a solution converging to a bounded set has p -> 0
+#: (or p < 0 while it decays); resonant growth ~ t (ex:resonance) has p ~ 1, sqrt(t) growth p ~ 1/2,
+#: exponential growth p ~ rate * t; the window maxima of the stiff models' solutions are flat to 1e-6
+DISSIPATIVITY_GROWTH = 0.1
+#: the far start's last window maximum may exceed the near start's by this much, relative to 1 + size,
+#: before the two count as ending in different sets (both converge to one cycle, th:contrazione)
 DISSIPATIVITY_EXCESS = 0.05
+#: the two starts, by the norm of (z, v) (along the diagonal): near rest, and far away
+DISSIPATIVITY_STARTS = (1.0, 100.0)
 
 
-def check_prop_stiff_dissipative(cfg: RunConfig) -> Verdict:
-    """lemma:stiff_dissip's conclusion on drawn stiff models, general SPD A_sh included.
+@dataclass(frozen=True)
+class Dissipativity:
+    """The outcome of :func:`dissipativity` on one model.
+
+    ``growth`` is the largest fitted exponent p over the starts (window maxima ~ t^p over the second
+    half of the horizon); ``excess`` is (M_far - M_near)^+ / (1 + M_near) for the last window's maxima;
+    ``bounded`` is growth <= DISSIPATIVITY_GROWTH, ``one_set`` is excess <= DISSIPATIVITY_EXCESS.
+    """
+
+    model: str
+    bounded: bool
+    one_set: bool
+    growth: float
+    growths: tuple[float, ...]
+    excess: float
+    periods: int
+    starts: tuple[tuple[float, ...], ...]
+    window_maxima: tuple[tuple[float, ...], ...]
+    reason: str
+
+    @property
+    def dissipative(self) -> bool:
+        return self.bounded and self.one_set
+
+    def details(self) -> dict[str, Any]:
+        """The counterexample's or the evidence's numbers (JSON-ready; window maxima thinned to 12)."""
+        def thin(ms: tuple[float, ...]) -> list[float]:
+            step = max(1, len(ms) // 12)
+            return [float(x) for x in ms[::step]]
+
+        return {"model": self.model, "growth_exponent": self.growth, "growth_exponents": list(self.growths),
+                "excess": self.excess, "periods": self.periods, "window_periods": DISSIPATIVITY_WINDOW,
+                "initial_states": [list(s) for s in self.starts],
+                "window_maxima": [thin(m) for m in self.window_maxima], "reason": self.reason}
+
+
+    def counterexample(self) -> dict[str, Any]:
+        """The start that refutes dissipativity (the fastest-growing one; the far one when the two starts
+        end apart) with the measured growth exponent, excess and its window maxima."""
+        worst = int(np.argmax(self.growths)) if not self.bounded else len(self.starts) - 1
+        step = max(1, len(self.window_maxima[worst]) // 12)
+        return {"model": self.model, "initial_state": list(self.starts[worst]), "growth_exponent": self.growths[worst],
+                "excess": self.excess, "periods": self.periods, "window_periods": DISSIPATIVITY_WINDOW,
+                "window_maxima": [float(x) for x in self.window_maxima[worst][::step]], "reason": self.reason}
+
+
+def growth_exponent(maxima: np.ndarray, window_time: float) -> float:
+    """The least-squares slope p of log M_j against log t_j over the second half of the windows, where
+    M_j is the maximum of |(z, v)| over window j and t_j = j * window_time its end: M ~ t^p."""
+    j = np.arange(1, len(maxima) + 1)
+    half = len(maxima) // 2
+    logs = np.log(np.maximum(maxima[half:], 1e-300))
+    return float(np.polyfit(np.log(j[half:] * window_time), logs, 1)[0])
+
+
+@lru_cache(maxsize=32)
+def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
+                  starts: tuple[float, ...] = DISSIPATIVITY_STARTS) -> Dissipativity:
+    """Point dissipativity (lemma:stiff_dissip) of one model, from the solutions' own growth.
+
+    Solutions of eq:reduced from starts of norm ``starts`` (near rest, far away) are followed in windows
+    of DISSIPATIVITY_WINDOW periods; M_j is the max of |(z, v)| over window j. At checkpoints of 12, 24,
+    48, ... windows the growth exponent of each start's window maxima (:func:`growth_exponent`) and the
+    far start's excess over the near start are measured. Decided:
+
+    - dissipative: every growth exponent <= DISSIPATIVITY_GROWTH and excess <= DISSIPATIVITY_EXCESS
+      (the solutions stopped growing and entered one bounded set);
+    - unbounded (a counterexample to lemma:stiff_dissip): the growth exponent exceeds the tolerance at
+      two successive checkpoints without halving (growth ~ t^p with p > 0 does not fade; a bounded
+      transient's exponent does);
+    - two sets (a counterexample to th:attractor_stiff's one attractor): bounded, but the excess above
+      its tolerance stopped shrinking (less than 5 % smaller after the horizon doubled).
+
+    Otherwise the horizon doubles; still undecided at ``max_periods`` (or an integration failure, as at
+    a blow-up) raises IntegrationError: the property runner counts the example as undecided. A decided
+    outcome is computed once per model and process (several checks measure the same models).
+    """
+    d = 2 * model.n - 1
+    y0s = [np.full(d, scale / math.sqrt(d)) for scale in starts]
+    states = [y.copy() for y in y0s]
+    maxima: list[list[float]] = [[] for _ in starts]
+    t0, windows, target = 0.0, 0, DISSIPATIVITY_MIN_WINDOWS
+    previous_growth = previous_excess = None
+    wt = DISSIPATIVITY_WINDOW * model.T
+    while target * DISSIPATIVITY_WINDOW <= max_periods:
+        new = target - windows
+        ts = np.linspace(t0, t0 + new * wt, new * DISSIPATIVITY_WINDOW * SAMPLES + 1)
+        for i, y in enumerate(states):
+            tr = simulate(model, y, (ts[0], ts[-1]), t_eval=ts, rtol=1e-9, atol=1e-9, method="LSODA")
+            norms = np.linalg.norm(tr.y, axis=0)
+            per = DISSIPATIVITY_WINDOW * SAMPLES
+            maxima[i].extend(float(np.max(norms[w * per: (w + 1) * per + 1])) for w in range(new))
+            states[i] = tr.final
+        t0, windows = ts[-1], target
+        growths = tuple(growth_exponent(np.array(m), wt) for m in maxima)
+        growth = max(growths)
+        near, far = maxima[0][-1], maxima[-1][-1]
+        excess = max(0.0, far - near) / (1.0 + near)
+
+        def outcome(bounded: bool, one_set: bool, reason: str) -> Dissipativity:
+            return Dissipativity(model=model.name, bounded=bounded, one_set=one_set, growth=growth, growths=growths,
+                                 excess=excess, periods=windows * DISSIPATIVITY_WINDOW,
+                                 starts=tuple(tuple(float(x) for x in y) for y in y0s),
+                                 window_maxima=tuple(tuple(m) for m in maxima), reason=reason)
+
+        if growth <= DISSIPATIVITY_GROWTH and excess <= DISSIPATIVITY_EXCESS:
+            return outcome(True, True, "the window maxima stopped growing and both starts ended in one set")
+        if (growth > DISSIPATIVITY_GROWTH and previous_growth is not None and previous_growth > DISSIPATIVITY_GROWTH
+                and growth >= 0.5 * previous_growth):
+            return outcome(False, excess <= DISSIPATIVITY_EXCESS,
+                           f"the window maxima keep growing like t^{growth:.3g} (exponent {previous_growth:.3g} "
+                           f"at half the horizon)")
+        if growth <= DISSIPATIVITY_GROWTH and previous_excess is not None and excess >= 0.95 * previous_excess:
+            return outcome(True, False, f"bounded, but the far start stays apart: excess {excess:.3g} "
+                                        f"(was {previous_excess:.3g} at half the horizon)")
+        previous_growth, previous_excess = growth, excess
+        target *= 2
+    raise IntegrationError(f"{model.name}: dissipativity undecided after {windows * DISSIPATIVITY_WINDOW} periods "
+                           f"(growth exponent {growth:.3g}, excess {excess:.3g}, both still shrinking)",
+                           fix="a slower transient than this check can follow")
+
+
+def check_prop_stiff_dissipative(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
+    """lemma:stiff_dissip's conclusion on drawn stiff models, general SPD A_sh included: the solutions
+    stop growing (growth exponent of their window maxima) and enter one bounded set.
+
+    ``models`` replaces the drawn stiff models (a test passes controls: the unbounded ex:resonance).
 
     Paper: lemma:stiff_dissip, th:attractor_stiff.
     """
-    def body(drawn: tuple[CrawlerModel, sp.Rational]) -> float:
+    def body(drawn: tuple[CrawlerModel, Any]) -> float:
         model, _lip = drawn
-        excess = dissipativity_excess(model)
-        if not excess <= DISSIPATIVITY_EXCESS:
-            raise PropertyFailure(f"a start of size 100 ends larger than one of size 1 by {excess:.3g} (1 + size)",
-                                  {"model": describe_model(model), "excess": excess})
-        return excess
+        found = dissipativity(model)
+        if not found.dissipative:
+            raise PropertyFailure(f"{model.name} is not dissipative: {found.reason} (growth exponent "
+                                  f"{found.growth:.3g}, excess {found.excess:.3g})",
+                                  {**found.counterexample(), "model": describe_model(model)})
+        return found.growth
 
-    run = run_property(strat.stiff_models_with_lipschitz(max_n=5), body, examples=cfg.budget(6, 150), seed=cfg.seed)
-    return property_verdict(run, scope="drawn stiff models (corrected (A6); scalar and general SPD A_sh), n = 2..5",
-                    holds="solutions from starts of size 1 and 100 end in the same bounded set: largest excess of "
-                          "the far start's late size {worst:.2e} (relative to 1 + size)",
-                    tolerance=f"excess <= {DISSIPATIVITY_EXCESS}, reached while it shrinks chunk by chunk (a stalled "
-                              "excess above it is a counterexample); integrator LSODA, rtol 1e-9",
+    strategy = (strat.stiff_models_with_lipschitz(max_n=5) if models is None
+                else with_models(models, st.just(sp.nan)))
+    run = run_property(strategy, body, examples=cfg.budget(6, 150), seed=cfg.seed)
+    scope = ("drawn stiff models (corrected (A6); scalar and general SPD A_sh), n = 2..5" if models is None
+             else "given models " + ", ".join(m.name for m in models))
+    return property_verdict(run, scope=scope + f", starts of norm {DISSIPATIVITY_STARTS[0]:g} and "
+                                               f"{DISSIPATIVITY_STARTS[-1]:g}",
+                    holds="the solutions stop growing and end in one bounded set: largest growth exponent of "
+                          "the window maxima {worst:.2e} (M ~ t^p)",
+                    tolerance=(f"growth exponent p <= {DISSIPATIVITY_GROWTH} (fitted over the second half of the "
+                               f"horizon, windows of {DISSIPATIVITY_WINDOW} periods; linear growth has p ~ 1) and the "
+                               f"far start's last window maximum within {DISSIPATIVITY_EXCESS} (1 + near) of the near "
+                               "start's; horizon doubled from 24 periods while undecided; LSODA, rtol 1e-9"),
                     what="lemma:stiff_dissip")
 
 
 # ----------------------------------------------------------------------------- viscous
-def check_prop_viscous(cfg: RunConfig) -> Verdict:
+def check_prop_viscous(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """th:attractor_viscous on drawn viscous models: Floquet multipliers inside the unit circle and
     a forward solution converging to the cycle at the rate the spectral radius predicts.
+
+    ``models`` replaces the drawn viscous models (a test passes one with negative friction).
 
     Paper: th:attractor_viscous, eq:linear_homogeneous.
     """
@@ -102,15 +219,22 @@ def check_prop_viscous(cfg: RunConfig) -> Verdict:
         orbit = solve_linear(model)
         fl = floquet(model, orbit)
         if not fl.spectral_radius < 1:
-            raise PropertyFailure(f"spectral radius {fl.spectral_radius:.6g} >= 1", {"model": describe_model(model)})
+            raise PropertyFailure(f"spectral radius {fl.spectral_radius:.6g} >= 1 on {model.name}",
+                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                                   "spectral_radius": fl.spectral_radius,
+                                   "multipliers": [abs(complex(x)) for x in fl.multipliers]})
         if fl.liouville is not None and not fl.liouville.ok:
-            raise PropertyFailure(f"Liouville's formula violated by {fl.liouville.discrepancy:.3g}",
-                                  {"model": describe_model(model)})
+            raise PropertyFailure(f"Liouville's formula violated by {fl.liouville.discrepancy:.3g} on {model.name}",
+                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                                   "liouville_discrepancy": fl.liouville.discrepancy})
         return fl.spectral_radius
 
-    strategy = st.tuples(strat.viscous_models(max_n=6 if cfg.thorough else 5), drawn_states(2.0))
+    base = strat.viscous_models(max_n=6 if cfg.thorough else 5) if models is None else st.sampled_from(models)
+    strategy = st.tuples(base, drawn_states(2.0))
     run = run_property(strategy, body, examples=cfg.budget(10, 300), seed=cfg.seed)
-    return property_verdict(run, scope="drawn viscous models (mu_i(t) >= mu_hat > 0), n = 2..5",
+    scope = ("drawn viscous models (mu_i(t) >= mu_hat > 0), n = 2..5" if models is None
+             else "given models " + ", ".join(m.name for m in models))
+    return property_verdict(run, scope=scope,
                     holds="every monodromy has spectral radius < 1 (largest {worst:.6f}) and satisfies Liouville's "
                           "formula, so convergence to the unique cycle is exponential",
                     tolerance="spectral radius < 1 strictly; Liouville discrepancy within the floquet module's "

@@ -17,6 +17,7 @@ from proofs_check.checks.properties.runner import (
     drawn_states,
     property_verdict,
     run_property,
+    with_models,
 )
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL
 from proofs_check.config import RunConfig
@@ -37,8 +38,10 @@ def contraction_margin(model: CrawlerModel, ya0: np.ndarray, yb0: np.ndarray, pe
     return float(np.max(np.diff(E)) / E[0]), float(E[-1] / E[0])
 
 
-def check_prop_contraction(cfg: RunConfig) -> Verdict:
+def check_prop_contraction(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """th:contrazione: along pairs of solutions of drawn (A1)-(A5) models, E is non-increasing.
+
+    ``models`` replaces the drawn models (a test passes a law violating (A4), F = -v/2 + v^3).
 
     Paper: th:contrazione, eq:dotEb.
     """
@@ -55,13 +58,16 @@ def check_prop_contraction(cfg: RunConfig) -> Verdict:
         ratios.append(ratio)
         if increase > E_INCREASE_RTOL:
             raise PropertyFailure(f"E increased by {increase:.3g} E(0) on {model.name}",
-                                  {"model": describe_model(model), "start_a": sa[:d].tolist(), "start_b": sb.tolist(),
+                                  {"model": describe_model(model), "initial_state": sa[:d].tolist(), "start_b": sb.tolist(),
                                    "relative_increase": increase})
         return increase
 
-    strategy = st.tuples(strat.crawler_models(max_n=5 if cfg.thorough else 4), drawn_states(2.0), drawn_states(2.0))
+    strategy = (st.tuples(strat.crawler_models(max_n=5 if cfg.thorough else 4), drawn_states(2.0), drawn_states(2.0))
+                if models is None else with_models(models, drawn_states(2.0), drawn_states(2.0)))
     run = run_property(strategy, body, examples=cfg.budget(8, 200), seed=cfg.seed)
-    verdict = property_verdict(run, scope="drawn (A1)-(A5) models, n = 2..4, 2 solutions each, 4 periods",
+    drawn = ("drawn (A1)-(A5) models, n = 2..4" if models is None
+             else "given models " + ", ".join(m.name for m in models))
+    verdict = property_verdict(run, scope=f"{drawn}, 2 solutions each, 4 periods",
                        holds="E non-increasing along every pair; largest change between samples "
                              "{worst:.2e} E(0) (negative: a decrease); median E(4T)/E(0) = " + f"{np.median(ratios) if ratios else float('nan'):.3g}",
                        tolerance=f"relative increase <= {E_INCREASE_RTOL:g} between samples (integrator rtol "

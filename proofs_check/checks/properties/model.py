@@ -16,6 +16,7 @@ from proofs_check.checks.properties.runner import (
     drawn_states,
     property_verdict,
     run_property,
+    with_models,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel, apply_P
@@ -52,8 +53,11 @@ def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float, *,
     return abs(lhs - rhs_val) / (1 + abs(lhs) + abs(rhs_val))
 
 
-def check_prop_energy(cfg: RunConfig) -> Verdict:
+def check_prop_energy(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """The energy identity of th:glob_existence's proof along solutions of drawn models.
+
+    ``models`` replaces the drawn models (a test passes the blow-up law F = -v^3, on which most solutions
+    do not live 3 periods: those examples are undecided, and so is the check).
 
     Paper: th:glob_existence (Appendix A).
     """
@@ -62,12 +66,17 @@ def check_prop_energy(cfg: RunConfig) -> Verdict:
         y0 = s[: 2 * model.n]
         defect = energy_identity_defect(model, y0, 3 * model.T)
         if defect > 1e-7:
-            raise PropertyFailure(f"energy identity defect {defect:.3g}", {"model": describe_model(model), "y0": y0.tolist()})
+            raise PropertyFailure(f"energy identity defect {defect:.3g} on {model.name}",
+                                  {"model": describe_model(model), "initial_state": y0.tolist(), "t_end": 3 * model.T,
+                                   "relative_defect": defect})
         return defect
 
-    strategy = st.tuples(strat.crawler_models(max_n=4), drawn_states(2.0))
+    strategy = (st.tuples(strat.crawler_models(max_n=4), drawn_states(2.0)) if models is None
+                else with_models(models, drawn_states(2.0)))
     run = run_property(strategy, body, examples=cfg.budget(8, 200), seed=cfg.seed)
-    return property_verdict(run, scope="drawn (A1)-(A5) models, n = 2..4, 3 periods",
+    drawn = ("drawn (A1)-(A5) models, n = 2..4" if models is None
+             else "given models " + ", ".join(m.name for m in models))
+    return property_verdict(run, scope=f"{drawn}, 3 periods",
                     holds="the energy identity holds along every solution: largest relative defect {worst:.2e}",
                     tolerance="relative defect <= 1e-7 (integrals carried in the ODE at rtol 1e-10)",
                     what="th:glob_existence")

@@ -17,6 +17,7 @@ from proofs_check.checks.properties.runner import (
     describe_model,
     property_verdict,
     run_property,
+    with_models,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
@@ -64,8 +65,13 @@ def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: floa
     return float(vdot), float(quad + linear)
 
 
-def check_prop_stiff_dotV(cfg: RunConfig) -> Verdict:
+def check_prop_stiff_dotV(cfg: RunConfig, *,
+                          models: tuple[tuple[CrawlerModel, float, float], ...] | None = None) -> Verdict:
     """eq:dotV at sampled states of drawn stiff models, and dissipativity (lemma:stiff_dissip).
+
+    ``models`` replaces the drawn models by (model, mu_hat, C_f): equal masses, A_sh = k I, and the
+    constants eq:dotV is asserted with (a test passes F = -v/2, which violates (A4), asserted with
+    mu_hat = 1/2).
 
     Paper: lemma:stiff_dissip, eq:dotV, eq:delta_cond.
     """
@@ -87,15 +93,21 @@ def check_prop_stiff_dotV(cfg: RunConfig) -> Verdict:
             slack = (vdot - rhs) / (1 + abs(rhs))
             worst = max(worst, slack)
             if slack > 1e-9:
-                raise PropertyFailure(f"V' = {vdot:.6g} exceeds the bound {rhs:.6g} of eq:dotV",
-                                      {"model": describe_model(model), "t": t, "z": z.tolist(), "xdot": xdot.tolist(),
-                                       "delta": delta, "C_f": lip, "mu_hat": mu})
+                raise PropertyFailure(f"V' = {vdot:.6g} exceeds the bound {rhs:.6g} of eq:dotV on {model.name}",
+                                      {"model": describe_model(model), "t": t, "initial_state": [*z.tolist(), *xdot.tolist()],
+                                       "z": z.tolist(), "xdot": xdot.tolist(), "V_dot": vdot, "bound": rhs,
+                                       "relative_slack": slack, "delta": delta, "C_f": lip, "mu_hat": mu})
         return worst
 
-    strategy = st.tuples(_scalar_stiff_models(), st.just(np.zeros(1)))
+    if models is None:
+        strategy = st.tuples(_scalar_stiff_models(), st.just(np.zeros(1)))
+        drawn = "drawn stiff models (corrected (A6), A_sh = k I, n = 2..6)"
+    else:
+        given = tuple((mdl, float(mu), float(C_f), float(mdl.k_scalar)) for mdl, mu, C_f in models)
+        strategy = with_models(given, st.just(np.zeros(1)))
+        drawn = "given models " + ", ".join(f"{mdl.name} (mu_hat = {mu:g}, C_f = {C_f:g})" for mdl, mu, C_f, _ in given)
     run = run_property(strategy, body, examples=cfg.budget(15, 300), seed=cfg.seed)
-    return property_verdict(run, scope="drawn stiff models (corrected (A6), A_sh = k I, n = 2..6), 50 random states "
-                               "each over 4 decades of amplitude",
+    return property_verdict(run, scope=f"{drawn}, 50 random states each over 4 decades of amplitude",
                     holds="V' <= the bound of eq:dotV at every sampled state; largest relative slack {worst:.2e} "
                           "(negative: the bound held with room)",
                     tolerance="V' - bound <= 1e-9 (1 + |bound|): exact arithmetic up to double rounding",

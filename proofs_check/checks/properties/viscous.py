@@ -35,8 +35,10 @@ def _constant_viscous_models(draw) -> CrawlerModel:
                         rest_lengths=draw(strat.rest_lengths(n, period)))
 
 
-def check_prop_incomp(cfg: RunConfig) -> Verdict:
+def check_prop_incomp(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """prop:incomp on drawn constant-viscous models: the cycle's geometric phase vanishes.
+
+    ``models`` replaces the drawn models (a test passes ex:linear, time-dependent and competent).
 
     Paper: prop:incomp.
     """
@@ -49,12 +51,16 @@ def check_prop_incomp(cfg: RunConfig) -> Verdict:
         scale = float(np.max(np.abs(orbit.state0))) * model.T + 1e-300
         rel = abs(g.geometric_phase) / scale
         if rel > 1e-8:
-            raise PropertyFailure(f"geometric phase {g.geometric_phase:.3g} is not 0 (relative {rel:.2g})",
-                                  {"model": describe_model(model), "geometric_phase": g.geometric_phase})
+            raise PropertyFailure(f"geometric phase {g.geometric_phase:.3g} is not 0 (relative {rel:.2g}) on {model.name}",
+                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                                   "geometric_phase": g.geometric_phase, "relative_phase": rel})
         return rel
 
-    run = run_property(_constant_viscous_models(), body, examples=cfg.budget(10, 300), seed=cfg.seed)
-    return property_verdict(run, scope="drawn constant viscous models, n = 2..6",
+    strategy = _constant_viscous_models() if models is None else st.sampled_from(models)
+    run = run_property(strategy, body, examples=cfg.budget(10, 300), seed=cfg.seed)
+    drawn = ("drawn constant viscous models, n = 2..6" if models is None
+             else "given models " + ", ".join(m.name for m in models))
+    return property_verdict(run, scope=drawn,
                     holds="geometric phase of the limit cycle vanishes on every model: largest |g*|/(T |eta*|) = {worst:.2e}",
                     tolerance="|g*| <= 1e-8 T |eta*|_inf: the cycle and its reconstruction are computed at rtol 1e-12",
                     what="prop:incomp")
