@@ -10,6 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, combine
+from proofs_check.paper.findings import summarize
 from verify.report import FigureRef, Report
 
 t, v, mu, k, x = sp.symbols("t v mu k x", real=True)
@@ -112,6 +113,6 @@ def sample_report() -> Report:
         "tolerances": {"integrator_rtol": 1e-10, "integrator_atol": 1e-12},
         "versions": {"massera-check": "0.1.0", "numpy": "2.4.0", "sympy": "1.14.0"},
     }
-    return Report(title="massera-check: Gidoni & Margheri, a Massera-type theorem",
-                  results=(mass, prose_claim, aenergy, dote, contraction, resonance, open_claim, unchecked),
-                  figures=figures, metadata=metadata)
+    results = (mass, prose_claim, aenergy, dote, contraction, resonance, open_claim, unchecked)
+    return Report(title="massera-check: Gidoni & Margheri, a Massera-type theorem", results=results,
+                  figures=figures, metadata=metadata, findings=summarize(results))

@@ -39,8 +39,8 @@ def test_outline_order() -> None:
     report = sample_report()
     text = render_markdown(report)
     assert text.startswith(f"# {escape(report.title)}\n")
-    heads = [text.index(h) for h in ("| Claim | Kind | Status | Methods | Scope |", "## Findings", "## Claims",
-                                     "## Figures", "## Metadata")]
+    heads = [text.index(h) for h in ("## Findings at a glance", "| Claim | Kind | Status | Methods | Scope |",
+                                     "## Findings\n", "## Claims", "## Figures", "## Metadata")]
     assert heads == sorted(heads)
     # claims in registry order, each with its anchor
     positions = [text.index(f'<a id="claim-{c.id.replace(":", "-")}"></a>') for c in report.results]

@@ -29,7 +29,7 @@ def package_versions() -> dict[str, str]:
 
 def default_tolerances() -> dict[str, float]:
     """The numerical defaults the checks use unless a check states its own (each check also does)."""
-    from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS
+    from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS, DISSIPATIVITY_GROWTH
     from proofs_check.checks.properties.runner import PROPERTY_RTOL
     from proofs_check.config import PROPERTY_E_INCREASE_RTOL
     from proofs_check.dynamics import periodic, simulate
@@ -42,6 +42,7 @@ def default_tolerances() -> dict[str, float]:
         "property_integrator_rtol": PROPERTY_RTOL,
         "property_E_increase_rtol": PROPERTY_E_INCREASE_RTOL,
         "property_dissipativity_excess": DISSIPATIVITY_EXCESS,
+        "property_dissipativity_growth_exponent": DISSIPATIVITY_GROWTH,
     }
 
 

@@ -119,7 +119,10 @@ def place(claim_id: str) -> tuple[int, str]:
     entry = shipped_index().get(claim_id)
     if entry is not None:
         return entry.line, entry.number
-    st = statement(claim_id)
+    try:
+        st = statement(claim_id)
+    except KeyError:  # a claim the paper does not state (a test's, a user's)
+        return 0, ""
     lines = [p.line for p in st.parts if p.line]
     return (min(lines) if lines else 0), ""
 
@@ -149,7 +152,7 @@ def summarize(results) -> tuple[Finding, ...]:
     for s in statements():
         for u in s.uses:
             users.setdefault(u, set()).add(s.id)
-    order = [s.id for s in statements()]
+    order = [s.id for s in statements()] + [r.id for r in results if r.id not in {s.id for s in statements()}]
 
     def verdict(ids: tuple[str, ...]) -> str:
         worst = max((found[i] for i in ids), key=lambda r: ("undetermined", "holds", "gap", "misprint", "fails")
