@@ -173,6 +173,9 @@ def test_every_check_is_listed():
 
 
 def test_details_are_json_ready():
+    """Details survive a JSON round trip unchanged (they go into claims.json) and are not empty."""
     import json
     for name in ("check_ex_linear_half_period", "check_incomp", "check_reconstruction", "check_relative_periodic"):
-        json.dumps(NUMERIC_CHECKS[name](CFG).details)
+        details = NUMERIC_CHECKS[name](CFG).details
+        assert details, name
+        assert json.loads(json.dumps(details, allow_nan=False)) == details, name
