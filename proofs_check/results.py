@@ -212,7 +212,7 @@ class ClaimResult:
     strength: Strength | None = None
     #: the checks that could not decide (shown beside the verdict)
     undecided: tuple[str, ...] = ()
-    #: the claims with a gap that this one rests on, through ``uses`` (transitively)
+    #: the claims this one rests on through ``uses`` (transitively) that have a gap, or a major misprint
     conditional_on: tuple[str, ...] = ()
     #: which statement was judged: "paper" (as printed) or the file of a revision (verify claims --with)
     statement: str = "paper"

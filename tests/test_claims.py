@@ -94,3 +94,12 @@ def test_claim_status_comes_from_its_checks():
     assert [c.passed for c in result.checks] == [True, False]
     empty = Claim("x:none", Kind.STATEMENT, "s", "t", "p").run(RunConfig())
     assert empty.status is Status.UNDETERMINED and empty.reason == "no check implemented"
+
+
+def test_a_result_resting_on_a_gap_or_a_major_misprint_is_conditional_on_it() -> None:
+    """th:attractor_stiff rests on lemma:stiff_dissip (a gap) and on (A6) (a misprint whose correction
+    changes the hypothesis); eq:dotE rests on neither."""
+    results = {r.id: r for r in registry.run_claims([registry.get("th:attractor_stiff"), registry.get("eq:dotE")],
+                                                     RunConfig(n_max=6))}
+    assert {"lemma:stiff_dissip", "hyp:stiffbody"} <= set(results["th:attractor_stiff"].conditional_on)
+    assert results["eq:dotE"].conditional_on == ()

@@ -24,6 +24,7 @@ from proofs_check.claims.registry import Claim
 from proofs_check.config import RunConfig
 from proofs_check.errors import UnknownClaimError
 from proofs_check.paper import SECTIONS
+from proofs_check.paper.findings import assessment
 from proofs_check.paper.statement import Judged
 from proofs_check.results import ClaimResult, Status
 
@@ -69,8 +70,8 @@ def run_claims(selected: Iterable[Claim], cfg: RunConfig,
     """Run the checks of each selected claim, in order; ``progress(i, total, claim)`` before each.
 
     ``revision`` maps claim ids to the statement to judge instead of the printed one (``verify claims
-    --with``). Each result's ``conditional_on`` names the claims with a gap that it rests on through
-    ``uses`` (transitively); the claims it rests on are run too where the selection leaves them out,
+    --with``). Each result's ``conditional_on`` names the claims it rests on through ``uses``
+    (transitively) that have a gap, or a misprint whose correction changes what may be used; the claims it rests on are run too where the selection leaves them out,
     so that a gap is found whatever was selected. A check shared by several claims runs once per call
     (``cache``, fresh unless given): nothing is kept between calls.
     """
@@ -87,7 +88,13 @@ def run_claims(selected: Iterable[Claim], cfg: RunConfig,
     for dep in sorted(set().union(*(rests_on(c.id) for c in claims)) - set(status), key=ids().index):
         status[dep] = by_id[dep].run(cfg, cache, revision.get(dep)).status
     return [dataclasses.replace(r, conditional_on=tuple(d for d in sorted(rests_on(r.id), key=ids().index)
-                                                        if status.get(d) is Status.GAP)) for r in out]
+                                                        if _undermines(d, status.get(d)))) for r in out]
+
+
+def _undermines(claim_id: str, status: Status | None) -> bool:
+    """A claim that what rests on it is conditional on: a gap, or a misprint whose correction changes what
+    later claims may use (a ``major`` finding: a hypothesis or a conclusion changes, paper.findings)."""
+    return status is Status.GAP or (status is Status.MISPRINT and assessment(claim_id).severity == "major")
 
 
 @cache

@@ -104,7 +104,7 @@ def _standing(claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str] | Non
         facts.append("undecided: " + ", ".join(w.code(u) for u in claim.undecided))
     if claim.conditional_on:
         ids = [w.link(anchors[u], u) if anchors and u in anchors else w.code(u) for u in claim.conditional_on]
-        facts.append("conditional on " + ", ".join(ids) + " (a gap)")
+        facts.append("conditional on " + ", ".join(ids) + " (a gap, or a misprint whose correction changes what may be used)")
     return facts
 
 

@@ -34,7 +34,7 @@ def format_table(results: list[ClaimResult]) -> str:
         if r.statement != "paper":
             extra.append(f"judged: {r.statement}")
         if r.conditional_on:
-            extra.append("conditional on " + ", ".join(r.conditional_on) + " (gap)")
+            extra.append("conditional on " + ", ".join(r.conditional_on) + " (a gap or a major misprint)")
         if r.undecided:
             extra.append("undecided: " + ", ".join(r.undecided))
         if extra:
