@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import pytest
@@ -103,3 +104,22 @@ def test_a_result_resting_on_a_gap_or_a_major_misprint_is_conditional_on_it() ->
                                                      RunConfig(n_max=6))}
     assert {"lemma:stiff_dissip", "hyp:stiffbody"} <= set(results["th:attractor_stiff"].conditional_on)
     assert results["eq:dotE"].conditional_on == ()
+
+
+def test_no_consequence_says_a_gap_or_a_failure_survives() -> None:
+    """A check's "what it affects" never says that a claim survives which another check finds to be a gap
+    or false (checked on the committed reports/claims.json, which the README's main command writes)."""
+    import json
+
+    data = json.loads((Path(__file__).resolve().parents[1] / "reports" / "claims.json").read_text(encoding="utf-8"))
+    status = {c["id"]: c["status"] for c in data["claims"]}
+    bad = []
+    for claim in data["claims"]:
+        for check in claim["checks"]:
+            for sentence in re.split(r"(?<=[.;])\s+", check["consequences"]):
+                if "surviv" not in sentence:
+                    continue
+                for cid, st in status.items():
+                    if st in ("gap", "fails") and re.search(r"(?<![\w:])" + re.escape(cid) + r"(?!\w)", sentence):
+                        bad.append(f"{claim['id']}/{check['name']}: {cid} ({st}) in {sentence!r}")
+    assert not bad, bad

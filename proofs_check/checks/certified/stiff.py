@@ -221,7 +221,8 @@ def check_lambda_min_B_certified(cfg: RunConfig, statement: Judged) -> Verdict:
     return judge(statement, ("lower_bound",),
                  lambda v: decide_lambda_bound_certified(spectral_n_range(cfg), v["lower_bound"]),
                  latex=lambda v: sp.latex(sp.Ge(lhs, v["lower_bound"])), tolerance=SPECTRUM_TOLERANCE,
-                 consequences="eq:Vcoerc and eq:dotV use lambda_min > 0 only, which survives; hyp:stiffbody's "
+                 consequences="eq:Vcoerc and eq:dotV need only lambda_min(B) > 0 from this bound, which the "
+                              "corrected bound gives (their gap, B not symmetric, is separate); hyp:stiffbody's "
                               "threshold must use the corrected value")
 
 

@@ -747,7 +747,8 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
         printed=r"K_1=\{(z,\theta)\colon \dot{\mathcal V}(z,\theta)\ge -1\}",
         corrected=r"K_1=\{(z,\theta)\colon W(\|z\|,\|\theta\|)\ge -1\},\ " + sp.latex(
             sp.Eq(sp.Symbol("W"), _norms(printed_dotV()))),
-        consequences="lemma:stiff_dissip survives with K_1 defined through the majorant of eq:dotV.",
+        consequences=("this step of lemma:stiff_dissip is repaired by defining K_1 through the majorant of eq:dotV; "
+                      "the lemma's other gap (A_sh must commute with P P^T, check_B_symmetry) remains."),
     )
 
 
@@ -885,7 +886,8 @@ def check_stiff_beta(cfg: RunConfig, statement: Judged) -> Verdict:
     return judge(statement, ("beta", "t0"), lambda v: decide_stiff_times(v["beta"], v["t0"]),
                  latex=lambda v: latex_eq(beta, v["beta"]) + r",\ " + latex_eq(t0, v["t0"]),
                  tolerance="none: exact (sympy)",
-                 consequences="eq:baric_bound holds with the corrected t0; lemma:stiff_dissip survives.")
+                 consequences=("eq:baric_bound holds with the corrected t0: this step of lemma:stiff_dissip is "
+                               "repaired (the lemma's gap, A_sh commuting with P P^T, is separate)."))
 
 
 def check_baric_bound(cfg: RunConfig) -> Verdict:
