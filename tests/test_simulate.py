@@ -96,3 +96,18 @@ def test_viscous_shortcut_matches_model():
             y = rng.standard_normal(2 * model.n - 1)
             np.testing.assert_allclose(rhs(t, y), model.reduced_rhs(t, y), rtol=1e-14, atol=1e-14)
             np.testing.assert_allclose(mu(t), model.dF(t, y[model.n - 1:]), rtol=1e-14, atol=1e-14)
+
+
+def test_stiff_model_is_integrated_implicitly_with_the_same_result():
+    # F = v + 20 tanh(500 v): slope 10^4 at v = 0, so T max F_v / m = 10^4 > STIFF_RATIO
+    from proofs_check.dynamics.periodic import period_map
+    from proofs_check.dynamics.simulate import STIFF_RATIO, integrate, integration_method, stiffness_ratio
+
+    law = FrictionLaw(V + 20 * sp.tanh(500 * V))
+    model = CrawlerModel(name="steep", period=sp.Integer(1), masses=(sp.Integer(1),) * 2, stiffness=sp.Integer(1),
+                         friction=(law,) * 2, rest_lengths=(sp.cos(2 * sp.pi * T),))
+    assert stiffness_ratio(model) > STIFF_RATIO and integration_method(model) == "Radau"
+    explicit = integrate(model.reduced_rhs, np.zeros(3), (0.0, 1.0), what="explicit", method="DOP853").y[:, -1]
+    np.testing.assert_allclose(period_map(model, np.zeros(3)), explicit, rtol=0, atol=1e-12)
+    var = integrate_variational(model, np.zeros(3), 1.0)
+    np.testing.assert_allclose(var.final, explicit, rtol=0, atol=1e-12)

@@ -3,7 +3,9 @@
 Every monodromy is checked against Liouville's formula det Phi(T) = exp(int_0^T tr A~(t) dt), with
 tr A~ = -sum_i F_i,v(t, v_i)/m_i integrated alongside the variational equations; a mismatch beyond
 liouville_tolerance (in log|det|) raises IntegrationError, so no multiplier from an inaccurate monodromy
-is ever reported. For long chains the dense monodromy is out of reach: the spectral radius is then
+is ever reported. Where the check cannot be informative in double precision (det Phi below what the
+entries resolve, as under strong damping) it is skipped and the reason is the result's ``note``;
+constant-coefficient viscous models take their multipliers exactly, e^{lambda(J) T}. For long chains the dense monodromy is out of reach: the spectral radius is then
 estimated by Arnoldi iteration (ARPACK) on the matrix-free action w -> Phi(T) w, one period of the
 variational equations per product, and reported as an estimate with its residual.
 
@@ -16,27 +18,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 import numpy as np
 
-from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
 from proofs_check.dynamics.periodic import PeriodicOrbit
-from proofs_check.dynamics.simulate import integrate_variational, liouville_tolerance
+from proofs_check.dynamics.simulate import (EXPM_ACCURACY, VARIATIONAL_RTOL, Liouville, constant_jacobian,  # noqa: F401 (re-export)
+                                            integrate_variational, is_time_invariant_linear, liouville_check)
 
 #: Arnoldi steps (monodromy products) of the matrix-free spectral radius estimate for long chains
 ARNOLDI_STEPS = 12
-
-
-@dataclass(frozen=True)
-class Liouville:
-    """log|det Phi(T)| against int_0^T tr A~ (Liouville's formula), and whether they agree."""
-
-    log_det: float
-    trace_integral: float
-    discrepancy: float
-    ok: bool
-
-    def to_dict(self) -> dict:
-        return {"log_abs_det": self.log_det, "trace_integral": self.trace_integral,
-                "discrepancy": self.discrepancy, "tolerance": liouville_tolerance(self.trace_integral), "ok": self.ok}
 
 
 @dataclass(frozen=True)
@@ -51,33 +39,38 @@ class FloquetResult:
     note: str = ""
 
 
-def liouville_check(monodromy: np.ndarray, trace_integral: float, *, what: str = "monodromy") -> Liouville:
-    """Compare log|det Phi| with int tr A~; raise IntegrationError when they disagree."""
-    sign, logdet = np.linalg.slogdet(monodromy)
-    disc = abs(float(logdet) - trace_integral)
-    tol = liouville_tolerance(trace_integral)
-    ok = bool(sign != 0 and disc <= tol)
-    if not ok:
-        raise IntegrationError(f"{what}: Liouville's formula fails, log|det Phi(T)| = {logdet:.12g} but "
-                               f"int_0^T tr A~ = {trace_integral:.12g} (difference {disc:.3g} > {tol:.3g})",
-                               fix="the monodromy is inaccurate: tighten the integration tolerance")
-    return Liouville(float(logdet), trace_integral, disc, ok)
-
-
-def _from_monodromy(Phi: np.ndarray, trace_integral: float, T: float, what: str) -> FloquetResult:
-    lv = liouville_check(Phi, trace_integral, what=what)
-    mult = np.linalg.eigvals(Phi)
+def _from_monodromy(Phi: np.ndarray, trace_integral: float, T: float, what: str, *,
+                    entry_accuracy: float = VARIATIONAL_RTOL, exponents: np.ndarray | None = None) -> FloquetResult:
+    """Multipliers of ``Phi``, checked by Liouville's formula (skipped, with the reason in ``note``,
+    where it cannot be informative). ``exponents``: the eigenvalues of a constant J, whose
+    exponentials e^{lambda T} are the multipliers exactly (even those far below |Phi|'s rounding)."""
+    lv = liouville_check(Phi, trace_integral, what=what, entry_accuracy=entry_accuracy)
+    mult = np.exp(exponents * T) if exponents is not None else np.linalg.eigvals(Phi)
     mult = mult[np.argsort(-np.abs(mult), kind="stable")]
     rho = float(np.abs(mult[0]))
     rate = -np.log(rho) / T if rho > 0 else np.inf
-    return FloquetResult(mult, rho, float(rate), lv, True)
+    note = lv.reason
+    if exponents is None and not lv.informative:
+        note += ("; the multipliers below ~{:.0e} |Phi| are at the entries' rounding (rho is not)"
+                 .format(entry_accuracy))
+    return FloquetResult(mult, rho, float(rate), lv, True, note)
 
 
 def floquet(model: CrawlerModel, orbit: PeriodicOrbit) -> FloquetResult:
     """Multipliers of eq:reduced linearised at the cycle (dense; Arnoldi estimate for long chains).
 
+    Constant-coefficient viscous models: the multipliers are e^{lambda T} for the eigenvalues lambda of
+    the constant J (exact; the monodromy expm(J T) for Liouville's check).
+
     Paper: th:attractor_viscous, eq:linear_homogeneous.
     """
+    what = f"reduced monodromy of {model.name}"
+    if 2 * model.n - 1 <= 2 * 60 and is_time_invariant_linear(model):
+        import scipy.linalg as sla
+
+        J = constant_jacobian(model)
+        return _from_monodromy(sla.expm(J * model.T), float(np.trace(J)) * model.T, model.T, what,
+                               entry_accuracy=EXPM_ACCURACY, exponents=np.linalg.eigvals(J))
     if orbit.monodromy is not None and orbit.trace_integral is not None:
         Phi, tr = orbit.monodromy, orbit.trace_integral
         # the shooting's monodromy is taken at the last Newton iterate, within error_estimate of the
@@ -85,10 +78,10 @@ def floquet(model: CrawlerModel, orbit: PeriodicOrbit) -> FloquetResult:
         if orbit.error_estimate > 1e-8:
             var = integrate_variational(model, orbit.state0, model.T)
             Phi, tr = var.monodromy, var.trace_integral
-        return _from_monodromy(Phi, tr, model.T, f"reduced monodromy of {model.name}")
+        return _from_monodromy(Phi, tr, model.T, what)
     if 2 * model.n - 1 <= 2 * 60:
         var = integrate_variational(model, orbit.state0, model.T)
-        return _from_monodromy(var.monodromy, var.trace_integral, model.T, f"reduced monodromy of {model.name}")
+        return _from_monodromy(var.monodromy, var.trace_integral, model.T, what)
     return spectral_radius_estimate(model, orbit)
 
 

@@ -189,6 +189,8 @@ class CycleSummary:
     ``multipliers_complete`` (False for a harmonic-balance estimate of long chains), ``liouville``
     (the Liouville-formula check as data, or None). Gait: ``geometric_phase`` g*, ``mean_velocity``
     g*/T, ``relative_periodicity`` (None when g* is read off the harmonic balance's drift).
+    ``warnings``: checks that could not be informative (e.g. Liouville's formula under strong damping),
+    reported beside a found cycle; they never turn it into ``found = False``.
 
     :meth:`to_dict` is the JSON of ``verify cycle --json``: the keys present are those of the case.
 
@@ -216,6 +218,7 @@ class CycleSummary:
     geometric_phase: float | None = None
     mean_velocity: float | None = None
     relative_periodicity: RelativePeriodicity | None = None
+    warnings: tuple[str, ...] = ()
 
     @property
     def floquet_computed(self) -> bool:
@@ -244,6 +247,8 @@ class CycleSummary:
         out.update(geometric_phase=self.geometric_phase, mean_velocity=self.mean_velocity)
         if self.relative_periodicity is not None:
             out["relative_periodicity"] = self.relative_periodicity.to_dict()
+        if self.warnings:
+            out["warnings"] = list(self.warnings)
         return out
 
     @classmethod
@@ -263,7 +268,8 @@ class CycleSummary:
                    multipliers_complete=data.get("multipliers_complete"), floquet_note=data.get("floquet_note", ""),
                    liouville=data.get("liouville"), geometric_phase=data.get("geometric_phase"),
                    mean_velocity=data.get("mean_velocity"),
-                   relative_periodicity=None if rp is None else RelativePeriodicity(**rp))
+                   relative_periodicity=None if rp is None else RelativePeriodicity(**rp),
+                   warnings=tuple(data.get("warnings", ())))
 
 
 def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary:
@@ -300,8 +306,11 @@ def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary
         flo = dict(floquet_multipliers=tuple(complex(z) for z in fl.multipliers), spectral_radius=fl.spectral_radius,
                    rate=fl.rate, multipliers_complete=fl.exact, floquet_note=fl.note,
                    liouville=fl.liouville.to_dict() if fl.liouville else None)
+        skipped = (fl.liouville.reason,) if fl.liouville is not None and not fl.liouville.informative else ()
     except IntegrationError as exc:
         flo = dict(floquet_note=exc.one_line())
+        skipped = ()
+    found["warnings"] = tuple(dict.fromkeys(orbit.warnings + skipped))
     if orbit.method == "harmonic" and n > GAIT_INTEGRATION_MAX_N:
         # x* = c t 1 + p(t) with p periodic, so g* = c T exactly (def:relativeperiodic)
         g = float(orbit.details["velocity_drift"]) * model.T

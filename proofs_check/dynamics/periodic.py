@@ -36,7 +36,9 @@ import scipy.linalg as sla
 
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
-from proofs_check.dynamics.simulate import fast_reduced_rhs, integrate, integrate_variational, is_linear
+from proofs_check.dynamics.simulate import (fast_reduced_rhs, integrate, integrate_variational, is_linear,
+                                            integration_method, is_time_invariant_linear, lti_monodromy,
+                                            reduced_jacobian_fn)
 
 #: default accuracy of the cycle's initial state (max norm), the brief's 1e-10
 DEFAULT_TOL = 1e-10
@@ -75,7 +77,8 @@ class PeriodicOrbit:
     ``state0`` shape (2n-1,) is (z*(0), v*(0)); ``residual`` = |phi_T(state0) - state0|_inf (None for
     the harmonic solver, whose residual is the BVP's, ``bvp_residual``); ``error_estimate`` is the
     Newton-correction estimate of |state0 - eta*|_inf; ``monodromy`` is Phi(T) (dense, small n only)
-    with ``trace_integral`` = int_0^T tr A~ for Liouville's formula.
+    with ``trace_integral`` = int_0^T tr A~ for Liouville's formula. ``warnings``: what could not be
+    checked (e.g. Liouville's formula where it cannot be informative), reported beside the cycle.
     """
 
     model_name: str
@@ -90,6 +93,7 @@ class PeriodicOrbit:
     warm_periods: int = 0
     history: tuple[float, ...] = ()
     details: dict = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()
 
     def z0(self, n: int) -> np.ndarray:
         """z*(0), shape (n-1,)."""
@@ -110,7 +114,7 @@ def period_map(model: CrawlerModel, eta0: np.ndarray, *, periods: int = 1, rtol:
     rhs = fast_reduced_rhs(model)
     for _ in range(periods):
         res = integrate(rhs, eta, (0.0, model.T), what=f"period map of {model.name}",
-                        rtol=rtol, atol=atol)
+                        rtol=rtol, atol=atol, method=integration_method(model), jac=reduced_jacobian_fn(model))
         eta = res.y[:, -1]
         if np.max(np.abs(eta)) > DIVERGENCE:
             raise IntegrationError(f"period map of {model.name}: |eta| = {np.max(np.abs(eta)):.3g} exceeds "
@@ -157,12 +161,17 @@ def find_cycle(model: CrawlerModel, *, initial: np.ndarray | None = None, tol: f
 def solve_linear(model: CrawlerModel, *, tol: float = DEFAULT_TOL) -> PeriodicOrbit:
     """Viscous case: solve (I - Phi(T)) eta0 = p, p = phi_T(0), then one refinement step.
 
+    Constant coefficients (F_i = mu_i v): Phi(T) = expm(J T), exact up to rounding, so strong damping
+    (multipliers far below the variational equations' resolution) costs nothing in accuracy; else the
+    monodromy is integrated. The error estimate is the refinement step |(I - Phi)^{-1} G|.
+
     Paper: th:attractor_viscous, eq:linear.
     """
     assert is_linear(model), "solve_linear needs viscous friction (eq:viscous)"
     d = 2 * model.n - 1
-    var = integrate_variational(model, np.zeros(d), model.T)
-    liouville = var.require_liouville(f"linear cycle of {model.name}")
+    what = f"linear cycle of {model.name}"
+    var = lti_monodromy(model) if is_time_invariant_linear(model) else integrate_variational(model, np.zeros(d), model.T)
+    liouville = var.liouville(what)
     Phi, p = var.monodromy, var.final
     ImP = np.eye(d) - Phi
     lu = sla.lu_factor(ImP)
@@ -174,11 +183,19 @@ def solve_linear(model: CrawlerModel, *, tol: float = DEFAULT_TOL) -> PeriodicOr
     # error is the integration error of G amplified by |(I - Phi)^{-1}|, which |corr| bounds above
     err = float(np.max(np.abs(corr)))
     if not err <= tol:
-        raise IntegrationError(f"linear cycle of {model.name}: Newton correction {err:.3g} > tol {tol:g}",
+        raise IntegrationError(f"{what}: Newton correction {err:.3g} > tol {tol:g} after one refinement",
                                fix="tighten the integration tolerance or check that (A4) holds")
     return PeriodicOrbit(model.name, model.T, eta, float(np.max(np.abs(G))), err, 1, "linear", Phi,
                          var.trace_integral, history=(float(np.max(np.abs(G))),),
-                         details={"liouville_discrepancy": liouville})
+                         details=_liouville_details(liouville), warnings=_liouville_warnings(liouville))
+
+
+def _liouville_details(lv) -> dict:
+    return {"liouville_discrepancy": lv.discrepancy if lv.informative else None}
+
+
+def _liouville_warnings(lv) -> tuple[str, ...]:
+    return () if lv.informative else (lv.reason,)
 
 
 def newton_shooting(model: CrawlerModel, *, initial: np.ndarray | None = None, tol: float = DEFAULT_TOL,
@@ -229,12 +246,12 @@ def newton_shooting(model: CrawlerModel, *, initial: np.ndarray | None = None, t
                                    fix="the cycle is not isolated; check (A4) and (A5)") from exc
         step_norm = float(np.max(np.abs(step)))
         if step_norm <= tol:
-            liouville = var.require_liouville(f"shooting for {model.name}")
+            liouville = var.liouville(f"shooting for {model.name}")
             eta = eta + step
             resid = float(np.max(np.abs(period_map(model, eta) - eta)))
             return PeriodicOrbit(model.name, model.T, eta, resid, step_norm, it, "shooting", var.monodromy,
-                                 var.trace_integral, warm, tuple(history),
-                                 details={"liouville_discrepancy": liouville})
+                                 var.trace_integral, warm, tuple(history), details=_liouville_details(liouville),
+                                 warnings=_liouville_warnings(liouville))
         # the full step is tried with the variational equations, so that accepting it costs nothing extra
         trial = eta + step
         try:

@@ -39,6 +39,20 @@ DEFAULT_ATOL = 1e-12
 VARIATIONAL_RTOL = 1e-10
 
 Method = Literal["DOP853", "RK45", "Radau", "BDF", "LSODA"]
+IMPLICIT_METHODS = ("Radau", "BDF")
+
+#: stiffness ratio T max_{t, v} F_v(t, v) / m (the fastest friction decay, in periods) above which
+#: eq:reduced is integrated with Radau: DOP853's stability bound |h lambda| <~ 6 then forces
+#: > STIFF_RATIO / 6 ~ 300 steps per period, more than it needs for 1e-12 on the models here, and
+#: measured: F = v + 20 tanh(500 v), one period, DOP853 26,858 evaluations (0.65 s) against Radau's
+#: 1,779 (0.09 s) with the same result to 1e-15; F = 1000 v: 0.41 s against 0.33 s
+STIFF_RATIO = 2000.0
+#: velocities on which F_v is sampled for that ratio, in units of the forcing's velocity scale
+#: max|L| / T (steep laws such as tanh(v/eps) are steepest at v = 0, which the grid contains)
+STIFF_SAMPLE_V = np.linspace(-4.0, 4.0, 161)
+STIFF_SAMPLE_T = 8
+#: largest reduced system integrated implicitly (Radau factors the (d + d c)-dimensional Jacobian)
+STIFF_MAX_D = 2 * 20 - 1
 
 #: |y|_inf at which a forward integration stops as a blow-up: far above every bounded solution of the
 #: models here (|y| < 1e3) and far below overflow, so the growth rate can still be measured
@@ -129,13 +143,15 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
               atol: float | np.ndarray = DEFAULT_ATOL,
               t_eval: np.ndarray | None = None, dense_output: bool = False, max_step: float = np.inf,
               max_evaluations: int = MAX_RHS_EVALUATIONS, max_norm_components: int | None = None,
-              scale: float = 1.0):
+              scale: float = 1.0, jac: Callable | None = None):
     """``solve_ivp`` that raises on failure; ``what`` names the computation in the error message.
 
     Bounded work: more than ``max_evaluations`` right-hand-side evaluations raise WorkBudgetSpent; a
     state with |y|_inf >= BLOWUP_NORM * max(1, scale, |y0|_inf) (over the first ``max_norm_components``
     components, default all; ``scale`` is the size of the forcing) raises BlowUp with the fitted growth rate; a right-hand side that cannot be evaluated (a friction
-    law undefined where the solution goes) raises IntegrationError.
+    law undefined where the solution goes) raises IntegrationError. Implicit methods (Radau, BDF)
+    take a scalar tolerance (the smallest given) and ``jac``, the Jacobian of ``fun`` (may be
+    approximate: it only drives their Newton iteration).
     """
     from scipy.integrate import solve_ivp  # deferred: see the TYPE_CHECKING import above
 
@@ -165,10 +181,16 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
                 raise _Stop("blowup")
         return fun(t, y)
 
+    extra = {}
+    if method in IMPLICIT_METHODS:
+        # scipy's Radau/BDF accept only a scalar rtol
+        rtol, atol = float(np.min(rtol)), float(np.min(atol))
+        if jac is not None:
+            extra["jac"] = jac
     with np.errstate(over="raise", invalid="raise", divide="raise"):
         try:
             res = solve_ivp(counted, t_span, y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
-                            dense_output=dense_output, max_step=max_step)
+                            dense_output=dense_output, max_step=max_step, **extra)
         except FloatingPointError as exc:
             raise IntegrationError(f"{what}: overflow or invalid value on t in {t_span} ({exc}); method {method}, "
                                    f"rtol {np.min(rtol):g}, atol {np.min(atol):g}") from exc
@@ -242,6 +264,38 @@ def viscous_coefficients(model: CrawlerModel) -> Callable[[float], np.ndarray]:
     return lambda t: np.array(fn(t), dtype=float)
 
 
+@lru_cache(maxsize=128)
+def stiffness_ratio(model: CrawlerModel) -> float:
+    """T max F_v(t, v) / m over a sample grid: the fastest friction decay rate times the period.
+
+    Sampled at STIFF_SAMPLE_T times and velocities STIFF_SAMPLE_V * (1 + max|L| / T); an estimate to
+    choose the integrator, not a bound.
+    """
+    Ts = model.T
+    scale = 1.0 + float(np.max(np.abs(model.L(0.0)))) / Ts
+    v = STIFF_SAMPLE_V * scale
+    worst = 0.0
+    for law, m in dict.fromkeys(zip(model.friction, model.m.tolist())):
+        for t in np.linspace(0.0, Ts, STIFF_SAMPLE_T, endpoint=False):
+            with np.errstate(all="ignore"):
+                dv = np.asarray(law.dv(float(t), v), dtype=float)
+            if np.any(np.isfinite(dv)):
+                worst = max(worst, float(np.nanmax(np.abs(dv))) / m)
+    return worst * Ts
+
+
+def integration_method(model: CrawlerModel) -> Method:
+    """Radau for stiff short chains (:data:`STIFF_RATIO`), else DOP853 (:data:`DEFAULT_METHOD`)."""
+    if 2 * model.n - 1 <= STIFF_MAX_D and stiffness_ratio(model) > STIFF_RATIO:
+        return "Radau"
+    return DEFAULT_METHOD
+
+
+def reduced_jacobian_fn(model: CrawlerModel) -> Callable[[float, np.ndarray], np.ndarray] | None:
+    """``jac`` for :func:`integrate` of eq:reduced with ``integration_method(model)`` (None if explicit)."""
+    return model.reduced_jacobian if integration_method(model) in IMPLICIT_METHODS else None
+
+
 def fast_reduced_rhs(model: CrawlerModel) -> Callable[[float, np.ndarray], np.ndarray]:
     """eq:reduced's right-hand side, with the viscous shortcut F = mu(t) v where it applies."""
     if not is_linear(model):
@@ -268,6 +322,46 @@ def is_linear(model: CrawlerModel) -> bool:
     Each distinct law is tested once, by :func:`law_is_viscous` (bounded work).
     """
     return all(law_is_viscous(law) for law in dict.fromkeys(model.friction))
+
+
+@lru_cache(maxsize=128)
+def is_time_invariant_linear(model: CrawlerModel) -> bool:
+    """True when every law is viscous with a constant coefficient (F_i = mu_i v): eq:reduced is then
+    y' = J y + b(t) with J constant, and Phi(T) = expm(J T) exactly."""
+    if not is_linear(model):
+        return False
+    import sympy as sp
+
+    from proofs_check.symbols import T as T_SYM, V as V_SYM
+    return all(T_SYM not in sp.diff(law.expr, V_SYM).free_symbols for law in dict.fromkeys(model.friction))
+
+
+#: relative accuracy of scipy's expm (Pade with scaling and squaring: a few ulps of |Phi| per entry)
+EXPM_ACCURACY = 1e-14
+
+
+def constant_jacobian(model: CrawlerModel) -> np.ndarray:
+    """J of eq:reduced for a time-invariant viscous model (dense, shape (2n-1, 2n-1))."""
+    assert is_time_invariant_linear(model)
+    return model.reduced_jacobian(0.0, np.zeros(2 * model.n - 1))
+
+
+def lti_monodromy(model: CrawlerModel) -> VariationalResult:
+    """Phi(T) = expm(J T) and int_0^T tr J = T tr J of a time-invariant viscous model, without
+    integration (``final`` is the state from eta0 = 0, phi_T(0), integrated: the forcing is not
+    constant). Exact up to expm's rounding even where the variational equations lose the smallest
+    multipliers (strong damping).
+
+    Paper: eq:linear, eq:linear_homogeneous.
+    """
+    import scipy.linalg as sla
+
+    J = constant_jacobian(model)
+    d = J.shape[0]
+    res = integrate(fast_reduced_rhs(model), np.zeros(d), (0.0, model.T), what=f"period map of {model.name}",
+                    method=integration_method(model), jac=reduced_jacobian_fn(model))
+    return VariationalResult(final=res.y[:, -1], monodromy=sla.expm(J * model.T),
+                             trace_integral=float(np.trace(J)) * model.T, nfev=res.nfev, entry_accuracy=EXPM_ACCURACY)
 
 
 #: ``FrictionLaw.is_viscous`` (a sympy simplify, unbounded on large laws) is only asked for laws up
@@ -332,6 +426,65 @@ def liouville_tolerance(trace_integral: float) -> float:
 
 
 @dataclass(frozen=True)
+class Liouville:
+    """log|det Phi(T)| against int_0^T tr A~ (Liouville's formula), and whether they agree.
+
+    ``informative`` False: det Phi(T) is below what the monodromy's entries resolve, so log|det Phi|
+    carries an error (``sensitivity``, first order) larger than the tolerance and the check can
+    neither confirm nor refute the monodromy in double precision; ``reason`` says so, and ``ok`` is
+    True in the sense that no inconsistency was found (the check was skipped, not passed).
+    """
+
+    log_det: float
+    trace_integral: float
+    discrepancy: float
+    ok: bool
+    informative: bool = True
+    sensitivity: float = 0.0
+    reason: str = ""
+
+    def to_dict(self) -> dict:
+        out = {"log_abs_det": self.log_det, "trace_integral": self.trace_integral,
+               "discrepancy": self.discrepancy, "tolerance": liouville_tolerance(self.trace_integral), "ok": self.ok}
+        if not self.informative:
+            out["skipped"] = self.reason
+        return out
+
+
+def liouville_check(monodromy: np.ndarray, trace_integral: float, *, what: str = "monodromy",
+                    entry_accuracy: float = VARIATIONAL_RTOL) -> Liouville:
+    """Compare log|det Phi| with int tr A~; raise IntegrationError when they disagree and the
+    comparison is informative.
+
+    ``entry_accuracy``: the relative accuracy of Phi's entries (of max |Phi_ij|, the integration
+    tolerance of the columns). To first order a perturbation dPhi moves log|det Phi| by
+    tr(Phi^{-1} dPhi), at most d |Phi^{-1}|_2 |dPhi|_max; when that exceeds the tolerance (strong
+    damping: the smallest multipliers sit at the entries' rounding, e.g. det Phi ~ e^-75) the check is
+    skipped with the reason instead of discarding a correct monodromy.
+
+    Paper: eq:linear_homogeneous (Liouville's formula).
+    """
+    d = monodromy.shape[0]
+    sign, logdet = np.linalg.slogdet(monodromy)
+    disc = abs(float(logdet) - trace_integral) if sign != 0 else float("inf")
+    tol = liouville_tolerance(trace_integral)
+    sv = np.linalg.svd(monodromy, compute_uv=False)
+    scale = max(1.0, float(np.max(np.abs(monodromy))))
+    sens = d * entry_accuracy * scale / float(sv[-1]) if sv[-1] > 0 else float("inf")
+    if not sens <= tol:
+        reason = (f"Liouville's check skipped: det Phi(T) = e^({trace_integral:.4g}) is below what the monodromy's "
+                  f"entries resolve (smallest singular value {float(sv[-1]):.2g} against entry accuracy "
+                  f"{entry_accuracy * scale:.1g}, so log|det Phi(T)| is uncertain by ~{sens:.2g} > {tol:.2g}); it "
+                  "cannot be informative in double precision")
+        return Liouville(float(logdet), trace_integral, disc, True, False, sens, reason)
+    if not disc <= tol:
+        raise IntegrationError(f"{what}: Liouville's formula fails, log|det Phi(T)| = {logdet:.12g} but "
+                               f"int_0^T tr A~ = {trace_integral:.12g} (difference {disc:.3g} > {tol:.3g})",
+                               fix="the monodromy is inaccurate: tighten the integration tolerance")
+    return Liouville(float(logdet), trace_integral, disc, True, True, sens)
+
+
+@dataclass(frozen=True)
 class VariationalResult:
     """The state at t0 + T and the monodromy Phi(T) (d x c), with int_0^T tr J dt (Liouville)."""
 
@@ -339,32 +492,26 @@ class VariationalResult:
     monodromy: np.ndarray
     trace_integral: float
     nfev: int
+    #: relative accuracy of the monodromy's entries (the columns' integration tolerance, or expm's)
+    entry_accuracy: float = VARIATIONAL_RTOL
 
-    def liouville_discrepancy(self) -> float:
-        """|log|det Phi(T)| - int_0^T tr A~| for a full (square) monodromy; inf if det Phi = 0."""
+    def liouville(self, what: str) -> Liouville:
+        """Liouville's check of a full (square) monodromy (:func:`liouville_check`)."""
         assert self.monodromy.shape[0] == self.monodromy.shape[1], "Liouville needs the full monodromy"
-        sign, logdet = np.linalg.slogdet(self.monodromy)
-        return float(abs(logdet - self.trace_integral)) if sign != 0 else float("inf")
-
-    def require_liouville(self, what: str) -> float:
-        """The discrepancy, or IntegrationError when it exceeds liouville_tolerance (every computed monodromy)."""
-        disc = self.liouville_discrepancy()
-        tol = liouville_tolerance(self.trace_integral)
-        if not disc <= tol:
-            raise IntegrationError(f"{what}: Liouville's formula fails, |log|det Phi(T)| - int_0^T tr A~| = {disc:.3g} "
-                                   f"> {tol:.3g}", fix="the monodromy is inaccurate: tighten the integration tolerance")
-        return disc
+        return liouville_check(self.monodromy, self.trace_integral, what=what, entry_accuracy=self.entry_accuracy)
 
 
 def integrate_variational(model: CrawlerModel, y0: np.ndarray, T: float, *,
                           coords: Literal["reduced", "full"] = "reduced", directions: np.ndarray | None = None,
-                          method: Method = DEFAULT_METHOD, rtol: float = DEFAULT_RTOL,
+                          method: Method | None = None, rtol: float = DEFAULT_RTOL,
                           atol: float = DEFAULT_ATOL, var_rtol: float = VARIATIONAL_RTOL) -> VariationalResult:
     """Integrate the state with the variational equations dW/dt = J(t, y(t)) W over [0, T].
 
     ``directions`` (shape (d, c), default the identity) are the initial columns of W; the trace of J,
     -sum_i F_i,v(t, v_i)/m_i (the same in both coordinates), is integrated as one extra component so
     that Liouville's formula det Phi(T) = exp(int_0^T tr J) can be checked on every monodromy.
+    ``method`` None: :func:`integration_method` (Radau for stiff short chains, with the
+    block-diagonal Jacobian diag(J, J (x) I_c, 0), which neglects only the second-order term).
 
     Paper: eq:linear, eq:linear_homogeneous.
     """
@@ -408,8 +555,17 @@ def integrate_variational(model: CrawlerModel, y0: np.ndarray, T: float, *,
     tol_vec = np.concatenate([np.full(d, 1.0), np.full(d * c, 0.0), [1.0]])
     rt = np.where(tol_vec > 0, rtol, max(var_rtol, rtol))
     at = np.where(tol_vec > 0, atol, max(var_rtol, atol))
+    if method is None:
+        method = integration_method(model) if coords == "reduced" else DEFAULT_METHOD
+    jac = None
+    if method in IMPLICIT_METHODS:
+        from scipy import sparse
+
+        def jac(t: float, Y: np.ndarray):
+            J = model.reduced_jacobian(t, Y[:d])
+            return sparse.block_diag([J, sparse.kron(J, sparse.eye(c)), sparse.csr_matrix((1, 1))], format="csc")
     res = integrate(fun, Y0, (0.0, T), what=f"variational equations of {model.name}", method=method,
-                    rtol=rt, atol=at, max_norm_components=d)
+                    rtol=rt, atol=at, max_norm_components=d, jac=jac)
     YT = res.y[:, -1]
     return VariationalResult(final=YT[:d], monodromy=YT[d: d + d * c].reshape(d, c),
-                             trace_integral=float(YT[-1]), nfev=res.nfev)
+                             trace_integral=float(YT[-1]), nfev=res.nfev, entry_accuracy=max(var_rtol, rtol))

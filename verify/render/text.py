@@ -105,6 +105,7 @@ def format_cycle(cycle: CycleSummary) -> str:
         lines.append(f"  multipliers      {shown}{' ...' if len(mult) > 8 else ''}")
     if cycle.floquet_note:
         lines.append(f"  note             {cycle.floquet_note}")
+    lines += [f"  warning          {w}" for w in cycle.warnings if w not in cycle.floquet_note]
     return "\n".join(lines)
 
 
