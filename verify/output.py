@@ -161,6 +161,10 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
                        ("report.tex", render_latex(report))):
         written.append(write_file(out, name, text))
+    from verify.render.blueprint import write_blueprint, write_blueprint_figures
+    written.append(write_blueprint(report, out))
+    if figures:
+        written += write_blueprint_figures(report, out / "figures")
     if pdf:
         from verify.pdf import build_pdf
         written.append(build_pdf(out / "report.tex"))
