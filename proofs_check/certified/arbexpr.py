@@ -39,6 +39,14 @@ ALLOWED = ("Add", "Mul", "Pow (integer exponent; rational exponent on positive c
 
 _UNARY = {sp.sin: "sin", sp.cos: "cos", sp.exp: "exp", sp.sinh: "sinh", sp.cosh: "cosh"}
 
+#: the further nodes accepted on the real axis (``real_analytic=True``): analytic on the real points
+#: where they are finite, but with poles or branch cuts near it, so a Cauchy estimate on a complex
+#: disc could be wrong; the nonlinear integrator (nonlinear.py) needs only real balls and real
+#: series, where a branch point or pole in the ball gives a non-finite value (nan), never a wrong one
+REAL_ANALYTIC = ("atan", "tanh", "tan", "log", "sqrt and other rational powers of non-constant bases")
+
+_UNARY_REAL = {sp.atan: "atan", sp.tanh: "tanh", sp.tan: "tan", sp.log: "log"}
+
 
 @contextlib.contextmanager
 def working_precision(bits: int = CERTIFIED_PREC, cap: int | None = None) -> Iterator[None]:
@@ -85,15 +93,19 @@ def compile_ball(expr: sp.Expr, var: sp.Symbol, *, where: str = "coefficient") -
     return _Compiler((var,), where, expr).build(expr)
 
 
-def compile_ball_multi(expr: sp.Expr, variables: tuple[sp.Symbol, ...], *,
-                       where: str = "right-hand side") -> Callable[[tuple[Ball, ...]], Ball]:
-    """As :func:`compile_ball`, for several variables: the function takes a tuple of balls/series."""
+def compile_ball_multi(expr: sp.Expr, variables: tuple[sp.Symbol, ...], *, where: str = "right-hand side",
+                       real_analytic: bool = False) -> Callable[[tuple[Ball, ...]], Ball]:
+    """As :func:`compile_ball`, for several variables: the function takes a tuple of balls/series.
+
+    ``real_analytic=True`` also accepts :data:`REAL_ANALYTIC` (atan, tanh, tan, log, sqrt): for real
+    balls and real series only (never acb), where a singularity inside the ball gives nan.
+    """
     expr = sp.sympify(expr)
     extra = expr.free_symbols - set(variables)
     if extra:
         raise ExpressionError(f"{where} = {expr}: depends on {sorted(map(str, extra))}; allowed: "
                               f"{', '.join(map(str, variables))}")
-    return _Compiler(tuple(variables), where, expr).build(expr)
+    return _Compiler(tuple(variables), where, expr, real_analytic=real_analytic).build(expr)
 
 
 def eval_constant(expr: sp.Expr, *, where: str = "constant") -> arb:
@@ -107,12 +119,15 @@ def eval_constant(expr: sp.Expr, *, where: str = "constant") -> arb:
 class _Compiler:
     """Builds closures bottom-up; one variable: f(x), several: f((x_0, x_1, ...))."""
 
-    def __init__(self, variables: tuple[sp.Symbol, ...], where: str, whole: sp.Expr) -> None:
+    def __init__(self, variables: tuple[sp.Symbol, ...], where: str, whole: sp.Expr, *,
+                 real_analytic: bool = False) -> None:
         self.variables, self.where, self.whole = variables, where, whole
+        self.real_analytic = real_analytic
 
     def fail(self, node: sp.Expr) -> ExpressionError:
+        allowed = ALLOWED + REAL_ANALYTIC if self.real_analytic else ALLOWED
         return ExpressionError(f"{self.where} = {self.whole}: the node {type(node).__name__} ({node}) is outside "
-                               f"the certified whitelist", fix=f"certified evaluation supports {', '.join(ALLOWED)}")
+                               f"the certified whitelist", fix=f"certified evaluation supports {', '.join(allowed)}")
 
     def build(self, node: sp.Expr) -> BallFn:
         if node in self.variables:
@@ -153,6 +168,11 @@ class _Compiler:
             if isinstance(node, fn):
                 inner = self.build(node.args[0])
                 return lambda x, _n=name, _i=inner: _apply(_n, _i(x))
+        if self.real_analytic:
+            for fn, name in _UNARY_REAL.items():
+                if isinstance(node, fn):
+                    inner = self.build(node.args[0])
+                    return lambda x, _n=name, _i=inner: _apply(_n, _i(x))
         raise self.fail(node)
 
     def power(self, node: sp.Pow) -> BallFn:
@@ -168,11 +188,38 @@ class _Compiler:
                 raise ExpressionError(f"{self.where} = {self.whole}: {base} to the power {ex} needs a positive base")
             b, e = self.build(base), ex
             return lambda x: b(x) ** exact_arb(e)
+        if ex.is_Rational and self.real_analytic:
+            b, p, q = self.build(base), int(ex.p), int(ex.q)
+            if q == 2:  # sqrt: exact for balls and series; sqrt of a ball reaching 0 or below is nan
+                return lambda x: b(x).sqrt() ** p if p > 0 else 1 / (b(x).sqrt() ** (-p))
+            return lambda x: _positive_power(b(x), exact_arb(ex))
         raise self.fail(node)
 
 
 def _apply(name: str, value: Ball) -> Ball:
+    if isinstance(value, arb_series) and name in ("sinh", "cosh", "tanh"):
+        return _hyperbolic_series(name, value)  # arb_series has exp but not these three
     return getattr(value, name)()
+
+
+def _hyperbolic_series(name: str, s: arb_series) -> arb_series:
+    if name == "tanh":
+        return 1 - 2 / ((s * 2).exp() + 1)
+    e = s.exp()
+    inv = 1 / e
+    return (e - inv) / 2 if name == "sinh" else (e + inv) / 2
+
+
+def _positive_power(value: Ball, exponent: arb) -> Ball:
+    """value ** exponent for a positive base; nan where the base ball reaches 0 or below."""
+    if isinstance(value, arb_series):
+        c0 = value.coeffs()[0] if value.coeffs() else arb(0)
+        if not c0 > 0:
+            return value * arb("nan")
+        return (value.log() * exponent).exp()
+    if isinstance(value, arb) and not value > 0:
+        return arb("nan")
+    return value ** exponent
 
 
 def ball_dict(x: arb) -> dict[str, float]:

@@ -3,7 +3,10 @@
 Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.massera`.
 """
 
-from proofs_check.checks.certified.massera import check_cubic_periodic_orbit_certified
+from proofs_check.checks.certified.massera import (
+    check_cubic_periodic_orbit_certified,
+    check_massera_red_instance_certified,
+)
 from proofs_check.checks.numeric.massera import (
     check_contraction,
     check_contraction_lip,
@@ -22,7 +25,8 @@ from proofs_check.checks.symbolic.massera import (
 from proofs_check.claims.registry import Check, certified, numeric, prop, symbolic
 
 CHECKS: dict[str, tuple[Check, ...]] = {
-    'th:Massera_red': (certified(check_cubic_periodic_orbit_certified), numeric(check_massera_red),),
+    'th:Massera_red': (certified(check_cubic_periodic_orbit_certified), numeric(check_massera_red),
+                       certified(check_massera_red_instance_certified),),
     'cor:Massera_loc': (numeric(check_massera_loc), symbolic(check_massera_loc_space),),
     'th:contrazione': (numeric(check_contraction), prop(check_prop_contraction),),
     'eq:convform': (numeric(check_contraction),),

@@ -3,7 +3,7 @@
 Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.resonance`.
 """
 
-from proofs_check.checks.certified.resonance import check_res_alpha_certified
+from proofs_check.checks.certified.resonance import check_nonresonant_certified, check_res_alpha_certified
 from proofs_check.checks.numeric.resonance import (
     check_nonresonant,
     check_resonance_bound,
@@ -33,6 +33,6 @@ CHECKS: dict[str, tuple[Check, ...]] = {
     'stmt:res-integral': (symbolic(check_res_integral), symbolic(check_res_bound), numeric(check_resonance_bound),),
     'stmt:res-th': (symbolic(check_res_th),),
     'stmt:res-alpha': (symbolic(check_res_alpha), certified(check_res_alpha_certified),),
-    'stmt:nonresonant': (numeric(check_nonresonant),),
+    'stmt:nonresonant': (numeric(check_nonresonant), certified(check_nonresonant_certified),),
     'rem:displacement': (symbolic(check_displacement),),
 }
