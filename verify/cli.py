@@ -464,6 +464,9 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
 
 def _cmd_certify(args: argparse.Namespace) -> int:
     from proofs_check.certified.linear import certify
+    from proofs_check.certified.nonlinear import krawczyk_periodic_orbit, non_analytic_reason
+    from proofs_check.checks.certified.massera import theorem_instance
+    from proofs_check.dynamics.simulate import law_is_viscous
     from proofs_check.modelfile import load_model
     from proofs_check.prediction import dynamics_scope
 
@@ -471,12 +474,35 @@ def _cmd_certify(args: argparse.Namespace) -> int:
     scope = dynamics_scope(model)
     if not scope.cycle:  # no T-periodic state exists to certify (F not T-periodic, or not Lipschitz)
         raise MasseraCheckError(f"no certificate for {model.name}: {scope.cycle_reason}",
-                                fix="certify needs T-periodic, locally Lipschitz viscous friction (hyp:A1, hyp:A2)")
-    cert = certify(model).to_dict()
+                                fix="certify needs T-periodic, locally Lipschitz friction (hyp:A1, hyp:A2)")
+    viscous = all(law_is_viscous(law) for law in model.friction)
+    reason = None if viscous else non_analytic_reason(model)
+    if reason:  # a kink: Taylor's theorem does not apply, so nothing is certified (a result, not an error)
+        cert = {"model": model.name, "status": "undetermined", "reason": reason, "proved": f"nothing: {reason}"}
+    elif viscous:
+        cert = certify(model).to_dict()
+        cert["proved"] = ("the unique T-periodic state of the linear system eq:linear lies in state0; spectral radius "
+                          f"of the monodromy <= {cert['spectral_radius']['mid'] + cert['spectral_radius']['rad']:.6g}")
+    else:
+        orbit = krawczyk_periodic_orbit(model)
+        cert = orbit.to_dict()
+    if cert.get("status") != "undetermined" and (viscous or orbit.proved):
+        cert["consequence"] = theorem_instance(model)
     if args.json:
         print(json.dumps(cert, indent=2, sort_keys=True))
         return ExitCode.OK
-    print(text.format_certificate(model.name, cert))
+    if viscous:
+        print(text.format_certificate(model.name, cert))
+    else:  # the nonlinear certificate has no det Phi(T) line; its balls in the same format
+        print(f"certified gait of {model.name} (Krawczyk, ball arithmetic, python-flint/Arb): {cert['status']}")
+        for key in ("spectral_radius", "geometric_phase", "mean_velocity"):
+            if key in cert:
+                print(f"  {key.replace('_', ' '):<18} {cert[key]['mid']:.15g} +- {cert[key]['rad']:.2e}")
+    print(f"  proved: {cert['proved']}")
+    if cert.get("consequence"):
+        c = cert["consequence"]
+        how = f" ({c['strength']}, {c['scope']})" if c["applies"] else ""
+        print(f"  consequence{how}: {c['consequence']}")
     return ExitCode.OK
 
 
