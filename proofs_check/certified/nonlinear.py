@@ -57,6 +57,9 @@ POINT_ORDER = 16
 #: h L well below 1; the box flow's Jacobian widths shrink with h, the point flow is tight anyway
 STEP_LIPSCHITZ_BOX = 0.1
 STEP_LIPSCHITZ_POINT = 0.25
+#: the point flow's steps are doubled (at most POINT_DOUBLINGS times) until its radius is <= POINT_TARGET
+POINT_TARGET = 1e-13
+POINT_DOUBLINGS = 4
 #: fewest steps per period
 MIN_STEPS = 8
 #: inflation of the Picard candidate box (relative, plus absolute)
@@ -358,6 +361,12 @@ def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float | None = None,
             return cb, flow(system, cb, period, steps=point_steps, order=point_order, variational=False)[0]
 
         c, pc = point(c_float)
+        for _ in range(POINT_DOUBLINGS):
+            # h L bounds the real growth, not the complex singularities (tanh, atan) that slow the series
+            if max_radius(pc) <= POINT_TARGET:
+                break
+            point_steps *= 2
+            c, pc = point(c_float)
         if not given:
             # quasi-Newton on the certified midpoints: the scipy centre (~1e-11) to the point flow's accuracy
             Cf = np.linalg.inv(numerical_monodromy(model, c_float) - np.eye(d))
