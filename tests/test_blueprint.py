@@ -183,6 +183,16 @@ def test_the_figure_has_a_legend_and_the_pdf_no_clock(tmp_path: Path) -> None:
     assert page == tmp_path / "blueprint.html" and page.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
 
 
+@needs_dot
+def test_verify_writes_the_page_beside_the_reports(tmp_path: Path) -> None:
+    from proofs_check.config import RunConfig
+    from verify import output
+
+    written = output.write_reports(list(graded_report().results), RunConfig(), ["all"], out=tmp_path, figures=False)
+    assert tmp_path / "blueprint.html" in written
+    assert (tmp_path / "blueprint.html").read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+
+
 def _verdict(hid: str, status: Status) -> HypothesisVerdict:
     witness = {"t": 0.0} if status is Status.FAILS else {}
     return HypothesisVerdict(id=hid, status=status, method=Method.SYMBOLIC, scope="this model", evidence="made up",

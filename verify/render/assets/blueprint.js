@@ -56,13 +56,12 @@
 
   function show(c) {
     panel.textContent = "";
-    var verdict = el("p", {}, [el("span", {"class": "verdict status-" + c.status}, [c.status]),
+    var verdict = el("p", {"class": "verdict-line"}, [el("span", {"class": "verdict status-" + c.status}, [c.status]),
       c.strength ? " (" + c.strength + ")" : "", ", scope: " + c.scope]);
     panel.appendChild(el("h2", {}, [el("span", {"class": "claim-id"}, [c.id]), ": " + c.title]));
     panel.appendChild(el("p", {"class": "place"}, [c.kind + "; " + place(c) + "; section " + c.section]));
     panel.appendChild(el("h3", {}, ["Verdict"]));
     panel.appendChild(verdict);
-    verdict.setAttribute("class", "verdict-line");
     if (c.statement !== "paper") panel.appendChild(el("p", {}, ["judged: the statement of " + c.statement]));
     if (c.reason) panel.appendChild(el("p", {"class": "reason"}, [c.reason]));
     if (c.undecided.length) panel.appendChild(el("p", {}, ["undecided checks: " + c.undecided.join(", ")]));
