@@ -46,11 +46,13 @@ def test_deterministic_ascii_and_free_of_timestamps() -> None:
 
 def test_outline_order() -> None:
     tex = render_latex(sample_report())
-    heads = [tex.index(h) for h in (r"\section*{Summary}", r"\section*{Findings}", r"\section*{Claims}",
-                                    r"\section*{Figures}", r"\section*{Metadata}", r"\end{document}")]
+    heads = [tex.index(h) for h in (r"\section*{Findings at a glance}", r"\section*{Findings}", r"\section*{Claims}",
+                                    r"\section*{Figures}", r"\section*{Metadata}", r"\appendix",
+                                    r"\end{document}")]
     assert heads == sorted(heads)
-    labels = [tex.index(rf"\label{{claim-{c.id.replace(':', '-')}}}") for c in sample_report().results]
-    assert labels == sorted(labels)
+    for suffix in ("", "-details"):  # the claim's line, then its entry in the appendix, in registry order
+        labels = [tex.index(rf"\label{{claim-{c.id.replace(':', '-')}{suffix}}}") for c in sample_report().results]
+        assert labels == sorted(labels)
 
 
 @pytest.mark.parametrize("raw, escaped", [
@@ -98,7 +100,7 @@ def test_plausible_math(tex: str, ok: bool) -> None:
 def _compile(tex: str, workdir: pathlib.Path) -> pathlib.Path:
     path = workdir / "report.tex"
     path.write_text(tex, encoding="ascii")
-    return build_pdf(path)
+    return build_pdf(path, keep_log=True)
 
 
 @needs_pdflatex
@@ -115,6 +117,28 @@ def test_sample_report_compiles_with_figures(tmp_path: pathlib.Path) -> None:
     log = (tmp_path / "report.log").read_text(encoding="latin-1")
     assert "not found: run the report command" not in log
     assert "LaTeX Warning: Reference" not in log, "a \\hyperref to a missing label"
+
+
+@needs_pdflatex
+def test_pdf_has_bookmarks_per_section_and_claim(tmp_path: pathlib.Path) -> None:
+    """hyperref writes one \\BOOKMARK line per bookmark into report.out: the parts of the report,
+    each finding, each section of the paper, each claim (its line and its appendix entry)."""
+    import subprocess
+
+    report = sample_report()
+    (tmp_path / "report.tex").write_text(render_latex(report), encoding="ascii")
+    for _ in range(2):
+        subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "report.tex"], cwd=tmp_path,
+                       capture_output=True, check=True, timeout=120)
+    marks = re.findall(r"\\BOOKMARK \[(\d)\]\[-\]\{bm-([^}.]+)", (tmp_path / "report.out").read_text(encoding="latin-1"))
+    names = [name for _, name in marks]
+    for part in ("glance", "findings", "claims", "metadata", "appendix"):
+        assert part in names
+    for claim in report.results:
+        slug = re.sub(r"[^A-Za-z0-9-]", "-", f"claim-{claim.id.replace(':', '-')}")
+        assert slug in names and slug + "-details" in names, claim.id
+    assert sum(name.startswith("finding-") for name in names) == len(report.findings)
+    assert {lvl for lvl, _ in marks} == {"0", "1", "2"}
 
 
 @needs_pdflatex

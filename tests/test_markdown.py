@@ -11,6 +11,7 @@ import pytest
 import sympy as sp
 
 from proofs_check.results import CheckResult, Method, Status
+from proofs_check.paper.findings import summarize
 from sample_report import sample_report
 from verify.render.markdown import display_math, escape, formula, render_markdown
 from verify.report import Report
@@ -39,25 +40,26 @@ def test_outline_order() -> None:
     report = sample_report()
     text = render_markdown(report)
     assert text.startswith(f"# {escape(report.title)}\n")
-    heads = [text.index(h) for h in ("## Findings at a glance", "| Claim | Kind | Status | Methods | Scope |",
+    heads = [text.index(h) for h in ("## Findings at a glance", "| Severity | Finding |",
                                      "## Findings\n", "## Claims", "## Figures", "## Metadata")]
     assert heads == sorted(heads)
-    # claims in registry order, each with its anchor
-    positions = [text.index(f'<a id="claim-{c.id.replace(":", "-")}"></a>') for c in report.results]
+    # claims in registry order, each with its anchor, its line the summary of a folded block
+    positions = [text.index(f'<details><summary><a id="claim-{c.id.replace(":", "-")}"></a>') for c in report.results]
     assert positions == sorted(positions)
-    # one summary row per claim
-    assert len(re.findall(r"^\| \[`", text, flags=re.M)) == len(report.results)
+    assert text.count("<details>") == text.count("</details>") == len(report.results)
 
 
 def test_findings_list_every_claim_that_does_not_hold_worst_first() -> None:
     report = sample_report()
     text = render_markdown(report)
-    findings = text[text.index("## Findings"):text.index("## Claims")]
-    heads = re.findall(r"^### `([^`]+)`.*\((\w+)\)$", findings, flags=re.M)
-    assert [h[0] for h in heads] == ["ex:resonance", "eq:dotE", "th:contrazione", "stmt:nonresonant", "stmt:psi-bound"]
-    assert {h[0] for h in heads} == {c.id for c in report.results if c.status is not Status.HOLDS}
-    misprint = findings[findings.index("### `eq:dotE`"):findings.index("### `th:contrazione`")]
-    assert "**Corrected statement.**" in misprint and r"\max\left(m_{1}, m_{2}\right)" in misprint
+    findings = text[text.index("## Findings\n"):text.index("## Claims")]
+    heads = re.findall(r'^### <a id="finding-([^"]+)"></a>(\w+): ', findings, flags=re.M)
+    assert [h[0] for h in heads] == [f.id.replace(":", "-") for f in report.findings]
+    entries = re.findall(r"^\[`([^`]+)`\]\(#claim-[^)]+\)[^:]*: \*\*(\w+)\*\*", findings, flags=re.M)
+    assert {e[0] for e in entries} == {c.id for c in report.results if c.status is not Status.HOLDS}
+    misprint = findings[findings.index('<a id="finding-eq-dotE">'):]
+    misprint = misprint[:misprint.index("### ", 4)]
+    assert "**Corrected.**" in misprint and r"\max\left(m_{1}, m_{2}\right)" in misprint
     assert "th:contrazione survives" in misprint  # the check's consequences
     assert "used by [`th:contrazione`](#claim-th-contrazione)" in misprint  # the reverse of `uses`
 
@@ -70,8 +72,10 @@ def test_an_altered_report_changes_the_findings() -> None:
     altered = Report(title=report.title, results=(dataclasses.replace(first, status=Status.FAILS, checks=(bad_check,)),)
                      + report.results[1:], figures=report.figures, metadata=report.metadata)
     text = render_markdown(altered)
-    findings = text[text.index("## Findings"):text.index("## Claims")]
-    assert "### `eq:massmatrix`" in findings and "counterexample m = (1, -1)" in findings
+    altered = dataclasses.replace(altered, findings=summarize(altered.results))
+    text = render_markdown(altered)
+    findings = text[text.index("## Findings\n"):text.index("## Claims")]
+    assert "[`eq:massmatrix`](#claim-eq-massmatrix)" in findings and "Counterexample m = (1, -1)" in findings
     assert text != render_markdown(report)
 
 
@@ -104,9 +108,14 @@ def test_table_cells_escape_pipes() -> None:
     report = sample_report()
     check = CheckResult(name="c", method=Method.NUMERIC, status=Status.HOLDS, scope="|x| < 1", evidence="ok")
     claim = dataclasses.replace(report.results[0], checks=(check,))
-    text = render_markdown(Report(title="t", results=(claim,)))
-    row = next(line for line in text.splitlines() if line.startswith("| [`eq:massmatrix`]"))
-    assert row.count("|") - row.count(r"\|") == 6  # five columns, pipes of the scope escaped
+    report = Report(title="t", results=(dataclasses.replace(claim, status=Status.FAILS, title="M < N | 1"),))
+    report = dataclasses.replace(report, findings=summarize(report.results))
+    text = render_markdown(report)
+    row = next(line for line in text.splitlines() if line.startswith("| **major** |"))
+    assert row.count("|") - row.count(r"\|") == 7  # six columns, pipes escaped
+    summary = next(line for line in text.splitlines() if line.startswith("<details><summary>"))
+    assert "M &lt; N | 1" in summary  # HTML in the summary, where Markdown is not read
+    assert r"\|x\| \< 1" in text  # the scope, escaped Markdown in the check's line
 
 
 # ------------------------------------------------------------------ texsource

@@ -64,7 +64,7 @@ def test_content(linear_report) -> None:
     assert str(out) not in md and str(out) not in (out / "report.tex").read_text(encoding="utf-8")
     data = json.loads((out / "model.json").read_text(encoding="utf-8"))
     assert data["prediction"] == pred.to_dict()
-    assert set(data["metadata"]) == {"versions", "seed"}
+    assert set(data["metadata"]) == {"versions", "seed", "tool_commit", "paper_sha256"}
 
 
 def test_renderers_deterministic(linear_report) -> None:

@@ -47,6 +47,18 @@ def test_builds_reproducibly(tmp_path: pathlib.Path) -> None:
 
 
 @needs_pdflatex
+def test_a_successful_build_leaves_only_the_pdf(tmp_path: pathlib.Path) -> None:
+    tex = tmp_path / "report.tex"
+    tex.write_text(MINIMAL.replace("Hello", "\\undefinedmacro Hello"), encoding="ascii")
+    with pytest.raises(MasseraCheckError):
+        build_pdf(tex)
+    assert (tmp_path / "report.log").is_file()  # the failed build's log is kept, for its error
+    tex.write_text(MINIMAL, encoding="ascii")
+    build_pdf(tex)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["report.pdf", "report.tex"]
+
+
+@needs_pdflatex
 def test_latex_error_reports_the_first_error_line(tmp_path: pathlib.Path) -> None:
     tex = tmp_path / "report.tex"
     tex.write_text(MINIMAL.replace("Hello", "\\undefinedmacro Hello"), encoding="ascii")
@@ -71,4 +83,6 @@ def test_outputs_never_follow_a_planted_symlink(tmp_path: pathlib.Path) -> None:
     pdf_path = build_pdf(tex)
     assert victim.read_text(encoding="ascii") == "precious"
     assert pdf_path.read_bytes().startswith(b"%PDF") and not pdf_path.is_symlink()
-    assert sorted(p.name for p in out.iterdir()) == ["report.log", "report.pdf", "report.tex"]  # no .aux/.out
+    # the planted report.log is left alone (a successful build keeps no log), and no .aux/.out is left
+    assert sorted(p.name for p in out.iterdir()) == ["report.log", "report.pdf", "report.tex"]
+    assert (out / "report.log").is_symlink()

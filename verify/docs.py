@@ -38,13 +38,17 @@ def claims_table(tests_dir: Path) -> str:
 
 
 def findings_list(claims_json: dict) -> str:
-    """A bullet list of the claims that are not ``holds`` in a rendered reports/claims.json."""
+    """The findings of a rendered reports/claims.json as a bullet list, worst first, as REPORT.md's
+    first table has them: severity, the claim (or the chain of claims), verdict, place, why (whole)."""
+    from proofs_check.paper.findings import summarize
+    from proofs_check.results import ClaimResult
+
+    found = summarize([ClaimResult.from_dict(c) for c in claims_json["claims"]])
     lines = []
-    for claim in claims_json["claims"]:
-        if claim["status"] != "holds":
-            reason = " ".join(claim.get("reason", "").split())
-            reason = reason if len(reason) <= 160 else reason[:157] + "..."
-            lines.append(f"- `{claim['id']}` **{claim['status']}** ({claim['title']}): {reason}")
+    for f in found:
+        what = f"`{f.claims[0]}`" if len(f.claims) == 1 else f"{f.title}: " + " -> ".join(f"`{c}`" for c in f.claims)
+        where = f", {f.where}" if f.where else ""
+        lines.append(f"- **{f.severity}** {what} ({f.verdict}{where}): {f.why}.")
     return "\n".join(lines) if lines else "- none: every claim holds as printed"
 
 

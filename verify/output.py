@@ -15,11 +15,12 @@ import tempfile
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from proofs_check.paper.index import shipped_index
 from proofs_check.config import RunConfig
 from proofs_check.errors import MasseraCheckError
 from proofs_check.results import ClaimResult
 from verify.report import FigureRef, Report
-from verify.run import package_versions, run_metadata
+from verify.run import package_versions, run_metadata, tool_commit
 
 if TYPE_CHECKING:  # only for the hints: importing them would load the dynamics before a claims run
     from proofs_check.model import CrawlerModel
@@ -195,7 +196,8 @@ def model_report_data(model: CrawlerModel, prediction: Prediction,
         "model": desc,
         "prediction": prediction.to_dict(),
         "figures": [{"label": f.label, "stem": f.stem, "title": f.title, "caption": f.caption} for f in figures],
-        "metadata": {"versions": package_versions(), "seed": prediction.seed},
+        "metadata": {"versions": package_versions(), "seed": prediction.seed, "tool_commit": tool_commit(),
+                     "paper_sha256": shipped_index().sha256},
     }
 
 

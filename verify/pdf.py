@@ -35,8 +35,9 @@ def _first_error(log: str) -> str:
     return "no error line in the log"
 
 
-def build_pdf(tex_path: pathlib.Path) -> pathlib.Path:
-    """Compile ``tex_path`` with pdflatex (two passes) and return the path of the PDF beside it.
+def build_pdf(tex_path: pathlib.Path, *, keep_log: bool = False) -> pathlib.Path:
+    """Compile ``tex_path`` with pdflatex (two passes) and return the path of the PDF beside it; the
+    log is kept beside it only on an error, or with ``keep_log``.
 
     Raises MasseraCheckError when pdflatex is missing (naming the packages to install), times out,
     or reports a LaTeX error (with the first error line of the log).
@@ -49,7 +50,7 @@ def build_pdf(tex_path: pathlib.Path) -> pathlib.Path:
         raise MasseraCheckError(f"{tex_path}: no such LaTeX file", fix="render the report first ('verify report')")
     workdir = tex_path.resolve().parent
     # pdflatex writes .aux/.log/.out/.pdf into a fresh private directory (where no link can have been
-    # planted), and only the .pdf and the .log are then renamed into workdir with os.replace, which
+    # planted), and only the .pdf (or, on an error, the .log) is then renamed into workdir with os.replace, which
     # replaces a symlink at the target instead of writing through it. The name is fixed (not random)
     # because pdfTeX hashes the output path into the PDF's /ID: two builds must be identical.
     build = workdir / BUILD_DIR
@@ -77,8 +78,12 @@ def build_pdf(tex_path: pathlib.Path) -> pathlib.Path:
                 log = log_path.read_text(encoding="latin-1") if log_path.is_file() else proc.stdout.decode("latin-1")
                 raise MasseraCheckError(f"pdflatex failed on {tex_path.name}: {_first_error(log)}",
                                         fix=f"see {log_path}")
-        _keep(build, workdir, tex_path.stem + ".log")
         _keep(build, workdir, tex_path.stem + ".pdf")
+        stale = workdir / (tex_path.stem + ".log")  # a successful build leaves no by-product, not even
+        if keep_log:  # the log of an earlier failed one
+            _keep(build, workdir, tex_path.stem + ".log")
+        elif stale.is_file() and not stale.is_symlink():
+            stale.unlink()
     finally:
         shutil.rmtree(build, ignore_errors=True)
     pdf = workdir / (tex_path.stem + ".pdf")

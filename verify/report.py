@@ -15,13 +15,18 @@ class FigureRef:
     """A figure written by the CLI: paths relative to the report's directory, without extension.
 
     ``stem`` e.g. ``"figures/fig-linear"``: the PNG is ``stem + ".png"``, the PDF ``stem + ".pdf"``.
-    ``label`` is the paper's label the figure reproduces (``fig:linear``) or a new id.
+    ``label`` is the paper's label the figure reproduces (``fig:linear``) or a new id; ``claim`` the
+    claim it illustrates (the report places the figure in that claim's section; "" at the end);
+    ``animation`` the path of an animated GIF the figure is the poster of ("" for none), relative to
+    the report's directory like ``stem``.
     """
 
     label: str
     stem: str
     title: str
     caption: str
+    claim: str = ""
+    animation: str = ""
 
 
 @dataclass(frozen=True)

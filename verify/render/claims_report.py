@@ -1,17 +1,26 @@
-"""The claims report, walked once: title, summary, findings, claims by section, figures, metadata.
+"""The claims report, walked once: findings first, then the claims by section (with their figures),
+the metadata, and the checks in detail.
 
 :func:`render_claims` goes through a :class:`~verify.report.Report` in the order of
 :mod:`verify.render.outline` and asks a :class:`ClaimsWriter` for each piece, so REPORT.md and report.tex
 share one skeleton (what a finding, a claim and a check show, and in which order) and differ only in
 their writers (:class:`verify.render.markdown.MarkdownWriter`, :class:`verify.render.latex.LatexWriter`).
-Pure: same report, same text.
+
+What a referee reads first: the findings table (severity, paper place, verdict and strength, why,
+what it affects), then one entry per finding (a chain of related claims is one entry), each claim with
+its printed and corrected statement and what was verified. Below it every claim has one line
+(verdict, strength, scope, place); its statement and checks fold away (Markdown ``<details>``) or go to
+the appendix (LaTeX). A check shared by several claims, or already shown in a finding, is written once
+and referred to afterwards. Pure: same report, same text.
 """
 
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from typing import Protocol
 
+from proofs_check.paper.findings import Finding
 from proofs_check.results import CheckResult, ClaimResult, Status
 
 from verify.render import outline
@@ -19,6 +28,19 @@ from verify.report import FigureRef, Report
 
 #: what a report without findings says in their place
 NO_FINDINGS = "Every claim holds as printed, within the scope of its checks."
+
+
+@dataclass(frozen=True)
+class ClaimLine:
+    """The one line a claim gets in the claims section: ``place`` ("(7.4), line 797"), ``verdict``
+    ("holds - proof"), ``scope``, and the prose facts that follow (conditional on, undecided)."""
+
+    claim: ClaimResult
+    anchor: str
+    place: str
+    verdict: str
+    scope: str
+    facts: tuple[str, ...]
 
 
 class ClaimsWriter(Protocol):
@@ -34,6 +56,9 @@ class ClaimsWriter(Protocol):
     def formula(self, field: str) -> str:
         """A printed/corrected statement as a block ("" for an empty field)."""
 
+    def inline_formula(self, field: str) -> str:
+        """A printed/corrected statement within a line ("" for an empty field)."""
+
     def code(self, text: str) -> str:
         """An identifier (claim id, check name) in typewriter type."""
 
@@ -43,6 +68,9 @@ class ClaimsWriter(Protocol):
     def link(self, anchor: str, claim_id: str) -> str:
         """A link to the entry of claim ``claim_id`` (whose target is ``anchor``)."""
 
+    def ref(self, anchor: str, text: str) -> str:
+        """A link with a plain-text label to any target of the report."""
+
     def label(self, text: str) -> str:
         """A bold run-in label ("Printed.")."""
 
@@ -51,77 +79,84 @@ class ClaimsWriter(Protocol):
 
     def begin(self, title: str) -> list[str]: ...
 
-    def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
-        """The summary: ``sentence``, then a table of (link, kind, status, methods, scope) rows."""
-
     def findings_table(self, sentence: str, rows: list[tuple[str, str, str, str, str, str]]) -> list[str]:
         """The findings first: ``sentence``, then (severity, finding, where, verdict, why, affects) rows."""
 
     def section(self, title: str) -> list[str]:
-        """A part of the report: Findings, Claims, Figures, Metadata."""
+        """A part of the report: Findings, Claims, Metadata."""
 
     def subsection(self, title: str) -> list[str]:
         """A section of the paper, within Claims."""
 
-    def finding_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        """The heading of a finding and the meaning of its status, with a link to the full entry."""
+    def finding_heading(self, finding: Finding, anchor: str) -> list[str]:
+        """The heading of one finding (a claim or a chain), carrying the link target ``anchor``."""
 
     def bullets(self, items: list[str]) -> list[str]: ...
 
-    def claim_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        """The heading of a claim's entry, carrying its link target ``anchor``."""
-
-    def check_heading(self, index: int, name: str) -> list[str]: ...
-
-    def fields(self, rows: list[tuple[str, str]]) -> list[str]:
-        """A list of (name, value) pairs."""
+    def claim_entry(self, line: ClaimLine, body: list[str]) -> tuple[list[str], list[str]]:
+        """A claim's line and its folded ``body`` (statement, checks): (lines in the claims section,
+        lines of the appendix)."""
 
     def figure(self, fig: FigureRef) -> list[str]: ...
 
     def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
         """The metadata table of (dotted key, formatted value) rows (never empty)."""
 
+    def appendix(self, lines: list[str]) -> list[str]:
+        """The appendix that holds the claims' bodies ([] where they were folded in place)."""
+
     def end(self) -> list[str]: ...
 
 
-def _summary(report: Report, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
-    counts = ", ".join(f"{n} {s.value}" for s, n in outline.status_counts(report))
-    sentence = f"{len(report.results)} claims checked: {counts}." if report.results else "No claims were checked."
-    rows = [(w.link(anchors[c.id], c.id), c.kind.value, c.status,
-             (", ".join(outline.claim_methods(c)) or "none") + (f"; {c.strength.value}" if c.strength else ""),
-             w.text(outline.claim_scope(c))) for c in report.results]
-    return w.summary(sentence, rows)
+def _place(claim: ClaimResult) -> str:
+    parts = [claim.number] if claim.number else []
+    if claim.line:
+        parts.append(f"line {claim.line}")
+    return ", ".join(parts)
 
 
-def _standing(claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str] | None = None) -> list[str]:
-    """How strong the verdict is, what stayed undecided, and the gaps it rests on (as facts)."""
+def _verdict(claim: ClaimResult) -> str:
+    return claim.status.value + (f" - {claim.strength.value}" if claim.strength else "")
+
+
+def finding_anchor(finding: Finding) -> str:
+    """The link target of a finding's entry (``finding-stiff-body``)."""
+    return "finding-" + outline.anchor(finding.id).removeprefix("claim-")
+
+
+def _standing(claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
+    """What stayed undecided, the gaps it rests on, which statement was judged (as facts)."""
     facts = []
-    if claim.strength:
-        facts.append(f"strength: {claim.strength.value}")
     if claim.statement != "paper":
         facts.append(f"statement judged: {w.escape(claim.statement)}")
+    if claim.conditional_on:
+        ids = [w.link(anchors[u], u) if u in anchors else w.code(u) for u in claim.conditional_on]
+        facts.append("conditional on " + _and(ids) + " (a gap, or a misprint whose correction changes what may be used)")
     if claim.undecided:
         facts.append("undecided: " + ", ".join(w.code(u) for u in claim.undecided))
-    if claim.conditional_on:
-        ids = [w.link(anchors[u], u) if anchors and u in anchors else w.code(u) for u in claim.conditional_on]
-        facts.append("conditional on " + ", ".join(ids) + " (a gap, or a misprint whose correction changes what may be used)")
     return facts
 
 
+def _sentence(text: str) -> str:
+    """``text`` as the start of a sentence: first letter capitalised unless it begins an identifier
+    (``cor:contrazione_lip``, ``mu_i``) or a symbol."""
+    text = text.strip()
+    first = text.split(" ", 1)[0]
+    if not text or not text[0].islower() or any(ch in first for ch in ":_()=") or len(first) == 1:
+        return text
+    return text[0].upper() + text[1:]
+
+
+def _and(items: list[str]) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1] if items else ""
+
+
 def _findings_table(report: Report, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
-    strengths: dict[str, int] = {}
-    for c in report.results:
-        if c.status is Status.HOLDS and c.strength:
-            strengths[c.strength.value] = strengths.get(c.strength.value, 0) + 1
-    held = sum(strengths.values())
-    by = ", ".join(f"{n} by {s}" for s, n in sorted(strengths.items(), key=lambda kv: -kv[1]))
-    severities = [f.severity for f in report.findings]
-    counted = ", ".join(f"{severities.count(s)} {s}" for s in ("major", "minor", "typo") if s in severities)
-    sentence = (f"{len(report.results)} claims: {held} hold ({by}); {len(report.findings)} findings ({counted})."
-                if report.results else "No claims were checked.")
+    sentence = outline.counts_sentence(report.results, report.findings)
     rows = []
     for f in report.findings:
-        title = w.link(anchors[f.claims[0]], f.claims[0]) if len(f.claims) == 1 else w.escape(f.title)
+        title = w.ref(finding_anchor(f), f.title) if len(f.claims) > 1 else w.link(anchors[f.claims[0]], f.claims[0])
         if len(f.claims) > 1:
             title += ": " + " -> ".join(w.link(anchors[c], c) for c in f.claims)
         rows.append((f.severity, title, w.escape(f.where) or "-", f.verdict, w.escape(f.why),
@@ -129,90 +164,158 @@ def _findings_table(report: Report, w: ClaimsWriter, anchors: dict[str, str]) ->
     return w.findings_table(sentence, rows)
 
 
-def _finding(report: Report, claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
-    lines = w.finding_heading(claim, anchors[claim.id])
-    standing = _standing(claim, w, anchors)
-    if standing:
-        lines += ["; ".join(standing).capitalize() + ".", ""]
-    lines += [w.label("Printed."), "", w.formula(claim.printed) or "(no statement recorded)", ""]
-    items = [f"{w.code(check.name)} ({check.method.value}, {check.status.value}): {w.text(check.evidence)}"
-             for check in outline.finding_checks(claim)]
-    if not claim.checks:
-        items.append(w.text(claim.reason or "no check implemented"))
-    lines += [w.label("What is true.")] + w.bullets(items)
-    if claim.corrected:
-        lines += [w.label("Corrected statement."), "", w.formula(claim.corrected), ""]
-    affects = [w.text(a) for a in outline.claim_consequences(claim)]
-    users = outline.used_by(report, claim.id)
-    if users:
-        affects.append("used by " + ", ".join(w.link(anchors[u], u) for u in users))
-    lines += [f"{w.label('What it affects.')} {'; '.join(affects) or 'no later claim uses it'}.", ""]
+class _Seen:
+    """What the report has written, and where: a check in full once (in the claims section), its
+    evidence once (in a finding, or with the check)."""
+
+    def __init__(self) -> None:
+        self.checks: dict[tuple[str, str], tuple[str, str]] = {}
+        self.evidence: dict[str, tuple[str, str]] = {}
+
+    def check(self, check: CheckResult, anchor: str, place: str) -> tuple[str, str] | None:
+        """None the first time ``check`` is met (it is recorded at ``anchor``), else where it was."""
+        key = (check.name, check.evidence)
+        if key in self.checks:
+            return self.checks[key]
+        self.checks[key] = (anchor, place)
+        return None
+
+    def evidence_at(self, evidence: str, anchor: str, place: str) -> tuple[str, str] | None:
+        """None the first time a piece of evidence is met (recorded at ``anchor``), else where it was."""
+        if evidence in self.evidence:
+            return self.evidence[evidence]
+        self.evidence[evidence] = (anchor, place)
+        return None
+
+
+def _affects(report: Report, claim: ClaimResult, w: ClaimsWriter, anchors: dict[str, str]) -> str:
+    """What a finding affects, as one sentence: the consequence stated by the check that carries the
+    finding (the first that states one), then the claims that use it."""
+    consequence = next((c.consequences for c in outline.finding_checks(claim) if c.consequences), "")
+    users = [w.link(anchors[u], u) for u in outline.used_by(report, claim.id)]
+    used = f"it is used by {_and(users)}" if users else "no later claim uses it"
+    if not consequence:
+        return _sentence(used) + "."
+    return w.text(_sentence(consequence.rstrip().rstrip("."))) + f"; {used}."
+
+
+def _finding(report: Report, finding: Finding, w: ClaimsWriter, anchors: dict[str, str], seen: _Seen) -> list[str]:
+    by_id = {c.id: c for c in report.results}
+    anchor = finding_anchor(finding)
+    lines = w.finding_heading(finding, anchor)
+    lines += [f"{w.label('Why.')} {w.escape(_sentence(finding.why))}.", ""]
+    for cid in finding.claims:
+        claim = by_id[cid]
+        head = f"{w.link(anchors[cid], cid)}" + (f" ({w.escape(_place(claim))})" if _place(claim) else "")
+        head += f": {w.status(claim.status)} - {claim.strength.value}" if claim.strength else f": {w.status(claim.status)}"
+        facts = _standing(claim, w, anchors)
+        items = []
+        if claim.printed:
+            items.append(f"{w.label('Printed.')} {w.inline_formula(claim.printed)}")
+        if claim.corrected:
+            items.append(f"{w.label('Corrected.')} {w.inline_formula(claim.corrected)}")
+        true = []
+        for check in outline.finding_checks(claim):
+            earlier = seen.evidence_at(check.evidence, anchor, cid)
+            shown = w.text(_sentence(check.evidence.rstrip().rstrip("."))) if earlier is None \
+                else f"as shown for {w.link(earlier[0], earlier[1])}"
+            true.append(f"{shown} ({check.method.value}, {check.strength.value}).")
+        if not claim.checks:
+            true.append(w.text(_sentence(claim.reason or "no check implemented")) + ".")
+        items.append(f"{w.label('What is true.')} " + " ".join(true))
+        items.append(f"{w.label('What it affects.')} {_affects(report, claim, w, anchors)}")
+        lines += [head + ("; " + "; ".join(facts) if facts else "") + "."] + w.bullets(items)
     return lines
 
 
-def _check(index: int, check: CheckResult, w: ClaimsWriter) -> list[str]:
-    rows = [("Method", check.method.value), ("Status", w.status(check.status)), ("Strength", check.strength.value),
-            ("Scope", w.text(check.scope))]
+def _check_line(check: CheckResult, w: ClaimsWriter, anchor: str, seen: _Seen, place: str) -> str:
+    head = f"{w.code(check.name)} ({check.method.value}; {w.status(check.status)}, {check.strength.value})"
+    earlier = seen.check(check, anchor, place)
+    if earlier is not None:
+        return f"{head}: as under {w.link(earlier[0], earlier[1])}."
+    shown = seen.evidence_at(check.evidence, anchor, place)
+    evidence = w.text(check.evidence) if shown is None else f"the evidence shown for {w.link(shown[0], shown[1])}"
+    parts = [f"{head}, {w.text(check.scope)}: {evidence}" + ("" if evidence.rstrip().endswith(".") else ".")]
     if check.tolerance:
-        rows.append(("Tolerance", w.text(check.tolerance)))
-    rows.append(("Evidence", w.text(check.evidence)))
+        parts.append(f"Tolerance: {w.text(check.tolerance)}.")
+    if check.printed:
+        parts.append(f"Checked as printed: {w.inline_formula(check.printed)}.")
+    if check.corrected:
+        parts.append(f"Corrected: {w.inline_formula(check.corrected)}.")
     if check.consequences:
-        rows.append(("Consequences", w.text(check.consequences)))
-    if check.details:
-        rows.append(("Details", "; ".join(f"{w.detail_key(k)} = {w.escape(v)}" for k, v in outline.flatten(check.details))))
-    lines = w.check_heading(index, check.name) + w.fields(rows)
-    for label, field in (("Checked as printed", check.printed), ("Corrected", check.corrected)):
-        if field:
-            lines += [f"{label}:", "", w.formula(field), ""]
-    return lines
+        parts.append(f"Consequences: {w.text(check.consequences)}")
+    rows = outline.flatten(check.details)
+    if rows:
+        parts.append("Details: " + "; ".join(f"{w.detail_key(k)} = {w.escape(v)}" for k, v in rows) + ".")
+    return " ".join(parts)
 
 
-def _claim(claim: ClaimResult, w: ClaimsWriter, anchor: str) -> list[str]:
-    facts = [f"Kind: {claim.kind.value}", f"status: {w.status(claim.status)}"] + _standing(claim, w)
-    if claim.line:
-        facts.insert(1, "paper: " + w.escape(f"line {claim.line}" + (f", {claim.number}" if claim.number else "")))
+def _claim(claim: ClaimResult, w: ClaimsWriter, anchor: str, anchors: dict[str, str], seen: _Seen,
+           in_finding: bool) -> tuple[list[str], list[str]]:
+    facts = tuple(_standing(claim, w, anchors))
+    line = ClaimLine(claim, anchor, _place(claim), _verdict(claim), outline.claim_scope(claim), facts)
+    items: list[str] = []
+    if claim.printed and not in_finding:
+        items.append(f"{w.label('Printed.')} {w.inline_formula(claim.printed)}")
+    if claim.corrected and not in_finding:
+        items.append(f"{w.label('Corrected.')} {w.inline_formula(claim.corrected)}")
     if claim.uses:
-        facts.append("uses: " + ", ".join(w.code(u) for u in claim.uses))
-    lines = w.claim_heading(claim, anchor)
-    lines += ["; ".join(facts) + ".", "", "Printed:", "", w.formula(claim.printed) or "(no statement recorded)", ""]
-    if claim.reason:
-        lines += [f"Reason: {w.text(claim.reason)}", ""]
-    if claim.corrected:
-        lines += ["Corrected:", "", w.formula(claim.corrected), ""]
+        items.append(f"{w.label('Uses.')} " + ", ".join(w.link(anchors[u], u) if u in anchors else w.code(u)
+                                                        for u in claim.uses) + ".")
     if not claim.checks:
-        lines += ["No check is implemented for this claim.", ""]
-    for k, check in enumerate(claim.checks, start=1):
-        lines += _check(k, check, w)
-    return lines
+        items.append(w.text(claim.reason or "No check is implemented for this claim."))
+    items += [_check_line(c, w, anchor, seen, claim.id) for c in claim.checks]
+    return w.claim_entry(line, w.bullets(items))
+
+
+def _figures_by_section(report: Report) -> tuple[dict[str, list[FigureRef]], list[FigureRef]]:
+    """The figures placed after the section of the claim they illustrate (``FigureRef.claim``), and
+    those without a claim of the report (shown at the end)."""
+    section_of = {c.id: c.section for c in report.results}
+    placed: dict[str, list[FigureRef]] = {}
+    rest: list[FigureRef] = []
+    for fig in report.figures:
+        if fig.claim in section_of:
+            placed.setdefault(section_of[fig.claim], []).append(fig)
+        else:
+            rest.append(fig)
+    return placed, rest
 
 
 def render_claims(report: Report, w: ClaimsWriter) -> str:
     """The whole claims report in ``w``'s format (deterministic: same report, same text).
 
-    Order: title, summary table, findings (worst first), one entry per claim in registry order grouped
-    by the paper's sections, figures, metadata (:mod:`verify.render.outline`).
+    Order: title, findings table, one entry per finding (worst first), one line per claim in registry
+    order grouped by the paper's sections with their figures, metadata, the appendix of check bodies.
     """
     anchors = outline.anchors(report)
+    seen = _Seen()
     lines = w.begin(report.title)
     lines += _findings_table(report, w, anchors) + [""]
-    lines += _summary(report, w, anchors) + [""]
     lines += w.section("Findings")
-    found = outline.findings(report)
-    if not found:
+    if not report.findings:
         lines += [NO_FINDINGS, ""]
-    for claim in found:
-        lines += _finding(report, claim, w, anchors)
+    in_finding = {cid for f in report.findings for cid in f.claims}
+    for finding in report.findings:
+        lines += _finding(report, finding, w, anchors, seen)
     lines += w.section("Claims")
+    placed, rest = _figures_by_section(report)
+    appendix: list[str] = []
     for section in outline.sections(report):
         lines += w.subsection(section.title) if section.title else []
         for claim in section.claims:
-            lines += _claim(claim, w, anchors[claim.id])
-    if report.figures:
+            main, extra = _claim(claim, w, anchors[claim.id], anchors, seen, claim.id in in_finding)
+            lines += main
+            appendix += extra
+        for fig in placed.get(section.title, []):
+            lines += w.figure(fig)
+    if rest:
         lines += w.section("Figures")
-        for fig in report.figures:
+        for fig in rest:
             lines += w.figure(fig)
     lines += w.section("Metadata")
     rows = outline.flatten(report.metadata)
     lines += w.metadata(rows) if rows else ["No metadata recorded."]
+    lines += w.appendix(appendix)
     lines += w.end()
     return re.sub(r"\n{3,}", "\n\n", "\n".join(lines)).strip() + "\n"

@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import re
 
-from proofs_check.results import ClaimResult, Status
+from proofs_check.paper.findings import Finding
+from proofs_check.results import Status
 
 from verify.render import outline
-from verify.render.claims_report import render_claims
+from verify.render.claims_report import ClaimLine, render_claims
 from verify.report import FigureRef, Report
 from verify.render.tex.check import KNOWN_TEXT_COMMANDS, known_commands, plausible_math, text_symbols_ok
 from verify.render.tex.source import PAPER_MACROS, ascii_latex, braces_balanced, classify, dollar_positions, neutralise_refs
@@ -163,7 +164,7 @@ def preamble(title: str) -> str:
         r"\usepackage{array,booktabs,longtable}",
         r"\usepackage{graphicx}",
         r"\usepackage{xcolor}",
-        r"\usepackage[hidelinks]{hyperref}",
+        r"\usepackage[hidelinks,bookmarks=true,bookmarksopen=true,bookmarksopenlevel=0]{hyperref}",
         "% dsfont (the paper's \\mathds{1}) is in texlive-fonts-extra; without it, blackboard bold",
         r"\IfFileExists{dsfont.sty}{\usepackage{dsfont}}{}",
         r"\providecommand{\mathds}[1]{\mathbb{#1}}",
@@ -200,16 +201,43 @@ def _link(anchor: str, claim_id: str) -> str:
     return rf"\hyperref[{anchor}]{{{_tt(claim_id)}}}"
 
 
+def inline_formula(field: str) -> str:
+    """A printed/corrected field within a line: inline math, a LaTeX sentence, or escaped prose."""
+    kind = classify(field)
+    if kind == "math":
+        return inline_math(field)
+    return formula(field)
+
+
+def bookmark_text(field: str) -> str:
+    """Plain ASCII for a PDF bookmark: math and commands dropped, ``_`` escaped (PDF strings take no
+    markup, and hyperref warns on any)."""
+    plain = re.sub(r"\\[A-Za-z]+|[{}$^\\~#%&]", "", ascii_latex(field, math_wrap=lambda cmd: "", text_wrap=lambda w: w))
+    return " ".join(plain.replace("_", r"\_").split())
+
+
+def _bookmark(level: int, title: str, name: str) -> str:
+    r"""A PDF bookmark (``\pdfbookmark``) at this point; ``name`` made a safe destination name."""
+    return rf"\pdfbookmark[{level}]{{{bookmark_text(title) or 'untitled'}}}{{bm-{re.sub(r'[^A-Za-z0-9-]', '-', name)}}}"
+
+
 class LatexWriter:
-    """The pieces of the claims report as LaTeX (see :class:`ClaimsWriter`)."""
+    """The pieces of the claims report as LaTeX (see :class:`ClaimsWriter`).
+
+    A claim's line stays in the claims section; its statement and checks go to the appendix, where
+    each claim has a bookmark and a label (``<anchor>-details``)."""
 
     text = staticmethod(text)
     escape = staticmethod(escape)
     formula = staticmethod(formula)
+    inline_formula = staticmethod(inline_formula)
     code = staticmethod(_tt)
     status = staticmethod(_status)
     link = staticmethod(_link)
     detail_key = staticmethod(_tt)
+
+    def ref(self, anchor: str, text_: str) -> str:
+        return rf"\hyperref[{anchor}]{{{escape(text_)}}}"
 
     def label(self, text: str) -> str:
         return rf"\textbf{{{text}}}"
@@ -218,7 +246,7 @@ class LatexWriter:
         return [preamble(title), r"\begin{document}", r"\maketitle", ""]
 
     def findings_table(self, sentence: str, rows: list[tuple[str, str, str, str, str, str]]) -> list[str]:
-        lines = [r"\section*{Findings at a glance}", text(sentence), ""]
+        lines = [r"\section*{Findings at a glance}", _bookmark(0, "Findings at a glance", "glance"), text(sentence), ""]
         if rows:
             lines += [r"\begingroup\small",
                       r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{1.2cm}>{\raggedright\arraybackslash}p{4.2cm}"
@@ -231,43 +259,33 @@ class LatexWriter:
             lines += [r"\end{longtable}", r"\endgroup"]
         return lines
 
-    def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
-        lines = [r"\section*{Summary}", sentence, "",
-                 # \small and these widths: bold 'undetermined' and 'proposition' fit, the sum fits the page
-                 r"\begingroup\small",
-                 r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{3.3cm}>{\raggedright\arraybackslash}p{2.1cm}"
-                 r">{\raggedright\arraybackslash}p{2.6cm}>{\raggedright\arraybackslash}p{2.2cm}"
-                 r">{\raggedright\arraybackslash}p{4.4cm}@{}}",
-                 r"\toprule Claim & Kind & Status & Methods & Scope\\ \midrule \endhead",
-                 r"\bottomrule \endlastfoot"]
-        lines += [rf"{link} & {kind} & {_status(status)} & {methods} & {scope} \\"
-                  for link, kind, status, methods, scope in rows]
-        return lines + [r"\end{longtable}", r"\endgroup"]
-
     def section(self, title: str) -> list[str]:
-        # report.tex's layout (pinned by tests/golden/report.tex): a blank line after the parts that
-        # open with prose or figures, none before the first finding or the metadata table
-        return [rf"\section*{{{title}}}"] + ([""] if title in ("Claims", "Figures") else [])
+        return [rf"\section*{{{title}}}", _bookmark(0, title, title.lower().replace(" ", "-")), ""]
 
     def subsection(self, title: str) -> list[str]:
-        return [rf"\subsection*{{{text(title)}}}", ""]
+        return [rf"\subsection*{{{text(title)}}}", _bookmark(1, title, "sec-" + title.split(".")[0].strip()), ""]
 
-    def finding_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        return [rf"\subsection*{{{_tt(claim.id)}: {text(claim.title)}}}",
-                rf"{_status(claim.status)}: {escape(outline.STATUS_MEANING[claim.status])}. "
-                rf"Full entry: {_link(anchor, claim.id)}.", ""]
+    def finding_heading(self, finding: Finding, anchor: str) -> list[str]:
+        where = f"; {escape(finding.where)}" if finding.where else ""
+        return [rf"\subsection*{{{escape(finding.severity)}: {text(finding.title)}}}",
+                _bookmark(1, f"{finding.severity}: {finding.title}", anchor) + rf"\label{{{anchor}}}",
+                rf"Verdict: {escape(finding.verdict)}{where}.", ""]
 
     def bullets(self, items: list[str]) -> list[str]:
         return [r"\begin{itemize}", *(rf"\item {item}" for item in items), r"\end{itemize}"]
 
-    def claim_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        return [rf"\subsubsection*{{{_tt(claim.id)}: {text(claim.title)}}}", rf"\phantomsection\label{{{anchor}}}"]
-
-    def check_heading(self, index: int, name: str) -> list[str]:
-        return [rf"\paragraph*{{Check {index}: {_tt(name)}}}"]
-
-    def fields(self, rows: list[tuple[str, str]]) -> list[str]:
-        return [r"\begin{description}", *(rf"\item[{name}] {value}" for name, value in rows), r"\end{description}"]
+    def claim_entry(self, line: ClaimLine, body: list[str]) -> tuple[list[str], list[str]]:
+        c = line.claim
+        place = f" ({escape(line.place)})" if line.place else ""
+        facts = ("; " + "; ".join(line.facts)) if line.facts else ""
+        main = [_bookmark(2, c.id, line.anchor) + rf"\phantomsection\label{{{line.anchor}}}"
+                rf"\hyperref[{line.anchor}-details]{{{_tt(c.id)}}}{place} {text(c.title)}: "
+                rf"{_status(c.status)}{escape(line.verdict.removeprefix(c.status.value))}; {text(line.scope)}{facts}.", ""]
+        details = [rf"\subsection*{{{_tt(c.id)}: {text(c.title)}}}",
+                   _bookmark(1, c.id, line.anchor + "-details") + rf"\label{{{line.anchor}-details}}",
+                   rf"{_status(c.status)}{escape(line.verdict.removeprefix(c.status.value))}{place}. "
+                   rf"In the claims section: {_link(line.anchor, c.id)}.", "", *body]
+        return main, details
 
     def figure(self, fig: FigureRef) -> list[str]:
         path = f"{fig.stem}.pdf"
@@ -282,6 +300,14 @@ class LatexWriter:
         return [r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{4.5cm}>{\raggedright\arraybackslash}p{10.5cm}@{}}",
                 r"\toprule Key & Value\\ \midrule \endhead", r"\bottomrule \endlastfoot",
                 *(rf"{_tt(k)} & {escape(v)} \\" for k, v in rows), r"\end{longtable}"]
+
+    def appendix(self, lines: list[str]) -> list[str]:
+        if not lines:
+            return []
+        return ["", r"\clearpage", r"\appendix", r"\section*{Appendix: the claims in detail}",
+                _bookmark(0, "Appendix: the claims in detail", "appendix"),
+                "Each claim's statement as printed (and corrected), what it uses, and every check: method, "
+                "verdict, strength, scope, evidence, tolerance and details.", "", *lines]
 
     def end(self) -> list[str]:
         return ["", r"\end{document}"]

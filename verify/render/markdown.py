@@ -8,13 +8,15 @@ code spans, since the report has none of the paper's labels.
 
 from __future__ import annotations
 
+import html
 import re
 import unicodedata
 
-from proofs_check.results import ClaimResult, Status
+from proofs_check.paper.findings import Finding
+from proofs_check.results import Status
 
 from verify.render import outline
-from verify.render.claims_report import render_claims
+from verify.render.claims_report import ClaimLine, render_claims
 from verify.report import FigureRef, Report
 from verify.render.tex.source import braces_balanced, classify, dollar_positions, expand_macros, neutralise_refs
 
@@ -151,12 +153,28 @@ def _cell(value: str) -> str:
     return value.replace("|", "\\|") if value else " "
 
 
+def inline_formula(field: str) -> str:
+    """A printed/corrected field within a line: inline math, a LaTeX sentence, or escaped prose."""
+    kind = classify(field)
+    if kind == "math":
+        return inline_math(field)
+    return formula(field)
+
+
+def _html_text(field: str) -> str:
+    """A prose field as plain HTML text (for a ``<summary>``, where Markdown is not read)."""
+    return html.escape(" ".join(field.replace("$", "").replace("\\", "").split()), quote=False)
+
+
 class MarkdownWriter:
-    """The pieces of the claims report as GitHub-flavoured Markdown (see :class:`ClaimsWriter`)."""
+    """The pieces of the claims report as GitHub-flavoured Markdown (see :class:`ClaimsWriter`).
+
+    A claim's line is the ``<summary>`` of a ``<details>`` block that folds its statement and checks."""
 
     text = staticmethod(text)
     escape = staticmethod(escape)
     formula = staticmethod(formula)
+    inline_formula = staticmethod(inline_formula)
     code = staticmethod(_code)
 
     def status(self, status: Status) -> str:
@@ -164,6 +182,9 @@ class MarkdownWriter:
 
     def link(self, anchor: str, claim_id: str) -> str:
         return f"[{_code(claim_id)}](#{anchor})"
+
+    def ref(self, anchor: str, text: str) -> str:
+        return f"[{escape(text)}](#{anchor})"
 
     def label(self, text: str) -> str:
         return f"**{text}**"
@@ -182,42 +203,42 @@ class MarkdownWriter:
                       for sev, what, where, verdict, why, affects in rows]
         return lines
 
-    def summary(self, sentence: str, rows: list[tuple[str, str, Status, str, str]]) -> list[str]:
-        lines = [sentence, "", "| Claim | Kind | Status | Methods | Scope |", "|---|---|---|---|---|"]
-        for link, kind, status, methods, scope in rows:
-            shown = status.value if status is Status.HOLDS else self.status(status)
-            lines.append(f"| {link} | {kind} | {shown} | {methods} | {_cell(scope)} |")
-        return lines
-
     def section(self, title: str) -> list[str]:
         return [f"## {title}", ""]
 
     def subsection(self, title: str) -> list[str]:
         return [f"### {text(title)}", ""]
 
-    def finding_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        return [f"### {_code(claim.id)}: {text(claim.title)} ({claim.status.value})", "",
-                f"{self.status(claim.status)}: {outline.STATUS_MEANING[claim.status]}. [Full entry](#{anchor}).", ""]
+    def finding_heading(self, finding: Finding, anchor: str) -> list[str]:
+        return [f'### <a id="{anchor}"></a>{finding.severity}: {text(finding.title)}', "",
+                f"Verdict: {escape(finding.verdict)}; {escape(finding.where)}." if finding.where
+                else f"Verdict: {escape(finding.verdict)}.", ""]
 
     def bullets(self, items: list[str]) -> list[str]:
         return ["", *(f"- {item}" for item in items), ""]
 
-    def claim_heading(self, claim: ClaimResult, anchor: str) -> list[str]:
-        return [f'<a id="{anchor}"></a>', "", f"#### {_code(claim.id)}: {text(claim.title)}", ""]
-
-    def check_heading(self, index: int, name: str) -> list[str]:
-        return [f"##### Check {index}: {_code(name)}", ""]
-
-    def fields(self, rows: list[tuple[str, str]]) -> list[str]:
-        return [f"- {name}: {value}" for name, value in rows] + [""]
+    def claim_entry(self, line: ClaimLine, body: list[str]) -> tuple[list[str], list[str]]:
+        c = line.claim
+        place = f" ({html.escape(line.place)})" if line.place else ""
+        mark = " (conditional)" if c.conditional_on else ""
+        summary = (f'<details><summary><a id="{line.anchor}"></a><code>{html.escape(c.id)}</code>{place} '
+                   f"{_html_text(c.title)}: <b>{html.escape(line.verdict)}</b>{mark}</summary>")
+        facts = ["; ".join(line.facts)[:1].upper() + "; ".join(line.facts)[1:] + ".", ""] if line.facts else []
+        return [summary, "", *facts, *body, "</details>", ""], []
 
     def figure(self, fig: FigureRef) -> list[str]:
         alt = " ".join(re.sub(r"[\[\]$`\\]", "", fig.title).split())
-        return [f"### {text(fig.title)} ({_code(fig.label)})", "", f"![{alt}]({fig.stem}.png)", "",
-                f"*{text(fig.caption)}*" if fig.caption else "", ""]
+        lines = [f"#### {text(fig.title)} ({_code(fig.label)})", "", f"![{alt}]({fig.stem}.png)", "",
+                 f"*{text(fig.caption)}*" if fig.caption else "", ""]
+        if fig.animation:
+            lines += [f"The animation: [{escape(fig.animation.rsplit('/', 1)[-1])}]({fig.animation}).", ""]
+        return lines
 
     def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
         return ["| Key | Value |", "|---|---|"] + [f"| {_code(k)} | {_cell(escape(v))} |" for k, v in rows]
+
+    def appendix(self, lines: list[str]) -> list[str]:
+        return []
 
     def end(self) -> list[str]:
         return []

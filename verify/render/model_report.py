@@ -157,11 +157,56 @@ def _prose_rows(rows: list[list[str]]) -> list[list[Cell]]:
     return [[("prose", c) for c in row] for row in rows]
 
 
+def _list(items: list[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1] if items else ""
+
+
+def conclusion(data: dict[str, Any]) -> str:
+    """The report's opening paragraph: which hypotheses hold, what the published results give for
+    this model, how fast the computed gait moves, what is certified."""
+    pred = Prediction.from_dict(data["prediction"])
+    verdicts = pred.hypotheses.verdicts
+    held = [v.id for v in verdicts if v.status.value == "holds"]
+    failed = [v.id for v in verdicts if v.status.value in ("fails", "misprint", "gap")]
+    open_ = [v.id for v in verdicts if v.status.value == "undetermined"]
+    parts = [f"This model satisfies {_list(held)}" if held else "This model satisfies none of the hypotheses checked"]
+    if failed:
+        parts[-1] += f" but not {_list(failed)}"
+    if open_:
+        parts[-1] += f"; {_list(open_)} could not be decided"
+    applies = [t for t in pred.theorems if t.applies == "yes"]
+    if applies:
+        said = []
+        for t in applies:
+            how = {True: "confirmed by the computed dynamics", False: "contradicted by the computed dynamics",
+                   None: "not decided numerically"}[t.confirmed]
+            gap = " (its published proof does not cover this model: " + t.proof_gap + ")" if t.proof_gap else ""
+            said.append(f"{t.id} ({t.predicts}; {how}){gap}")
+        parts.append("the published results give " + _list(said))
+    else:
+        parts.append("no published result of the paper applies to it")
+    cycle = pred.cycle
+    if cycle.found:
+        parts.append(f"the computed gait advances {_num(cycle.geometric_phase)} per period (mean velocity "
+                     f"{_num(cycle.mean_velocity)}), with spectral radius {_num(cycle.spectral_radius)}")
+    else:
+        parts.append("no periodic gait was found: " + cycle.reason.rstrip("."))
+    cert = data.get("certificate")
+    if cert and cert.get("status") not in (None, "undetermined"):
+        parts.append("certified (ball arithmetic): " + str(cert.get("proved", "")).rstrip("."))
+    elif cert:
+        parts.append("nothing is certified: " + str(cert.get("reason", cert.get("proved", ""))).rstrip("."))
+    else:
+        parts.append("nothing is certified here (verify model FILE --report DIR --certify adds a certificate)")
+    return "; ".join(parts) + "."
+
+
 def render_model(data: dict[str, Any], w: ModelWriter) -> str:
     """The model report in ``w``'s format: model, reduced system, hypotheses, results and their
     confirmation, limit cycle, attraction and uniqueness, horizon run, figures, tolerances, metadata."""
     m, pred = data["model"], Prediction.from_dict(data["prediction"])
     lines = w.begin(f"Model report: {m['name']}")
+    lines += w.paragraph([Strong("Conclusion. "), conclusion(data)])
     if m.get("description"):
         lines += [w.prose(m["description"]), ""]
     lines += w.section("Model")
@@ -218,8 +263,9 @@ def render_model(data: dict[str, Any], w: ModelWriter) -> str:
     lines += w.table([Column("quantity", "3cm"), Column("tolerance", "12cm")],
                      [[("key", k), ("prose", v)] for k, v in sorted(pred.tolerances.items())])
     lines += w.section("Metadata")
-    meta: list[list[Cell]] = [[("key", f"versions.{k}"), ("key", str(v))]
-                              for k, v in sorted(data["metadata"]["versions"].items())]
+    meta: list[list[Cell]] = [[("key", k), ("key", str(data["metadata"][k]))]
+                              for k in ("tool_commit", "paper_sha256") if k in data["metadata"]]
+    meta += [[("key", f"versions.{k}"), ("key", str(v))] for k, v in sorted(data["metadata"]["versions"].items())]
     meta.append([("raw", "seed"), ("raw", str(data["metadata"]["seed"]))])
     lines += w.table([Column("key", "5cm"), Column("value", "10cm")], meta)
     lines += w.end()

@@ -9,10 +9,11 @@ formats and two runs agree.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from proofs_check.paper.findings import Finding
 from proofs_check.results import CheckResult, ClaimResult, Method, Status
 
 from verify.report import Report
@@ -41,7 +42,7 @@ STATUS_MEANING: dict[Status, str] = {
 def format_number(x: float | int) -> str:
     """A number in the report's one format (integers exactly, floats with FLOAT_FORMAT)."""
     if isinstance(x, bool):
-        return "true" if x else "false"
+        return "yes" if x else "no"
     if isinstance(x, int):
         return str(x)
     x = float(x)
@@ -53,13 +54,23 @@ def format_number(x: float | int) -> str:
 
 
 def format_value(value: Any) -> str:
-    """A metadata or details value as one line: numbers formatted, lists and mappings flattened."""
-    if value is None:
+    """A metadata or details value as one line: numbers formatted, a ball ``{mid, rad}`` as
+    ``mid +- rad``, a complex ``{re, im}`` as ``a + bi``, lists and mappings flattened, empty values
+    as ``none``."""
+    if value is None or (isinstance(value, (str, list, tuple, Mapping)) and not value):
         return "none"
     if isinstance(value, (bool, int, float)):
         return format_number(value)
     if isinstance(value, str):
         return value
+    if isinstance(value, Mapping) and set(value) == {"mid", "rad"}:
+        return f"{format_value(value['mid'])} +- {format_value(value['rad'])}"
+    if isinstance(value, Mapping) and set(value) == {"re", "im"}:
+        im = value["im"]
+        if isinstance(im, Mapping) or isinstance(value["re"], Mapping):
+            return f"({format_value(value['re'])}) + ({format_value(im)})i"
+        sign = "-" if float(im) < 0 else "+"
+        return f"{format_number(value['re'])} {sign} {format_number(abs(float(im)))}i"
     if isinstance(value, Mapping):
         return ", ".join(f"{k}: {format_value(v)}" for k, v in sorted(value.items(), key=lambda kv: str(kv[0])))
     if isinstance(value, (list, tuple)):
@@ -121,6 +132,25 @@ def status_counts(report: Report) -> list[tuple[Status, int]]:
     """How many claims have each status, in the order of :class:`Status`, zero counts left out."""
     counts = [(s, sum(c.status is s for c in report.results)) for s in Status]
     return [(s, n) for s, n in counts if n]
+
+
+def counts_sentence(results: Sequence[ClaimResult], found: Sequence[Finding]) -> str:
+    """The first sentence of every report: how many claims, how many hold and by what strength, the
+    other verdicts, how many findings of each severity."""
+    if not results:
+        return "No claims were checked."
+    strengths: dict[str, int] = {}
+    for c in results:
+        if c.status is Status.HOLDS and c.strength:
+            strengths[c.strength.value] = strengths.get(c.strength.value, 0) + 1
+    held = sum(c.status is Status.HOLDS for c in results)
+    by = ", ".join(f"{n} by {s}" for s, n in sorted(strengths.items(), key=lambda kv: (-kv[1], kv[0])))
+    others = ", ".join(f"{n} {s.value}" for s in Status if s is not Status.HOLDS
+                       for n in [sum(c.status is s for c in results)] if n)
+    severities = [f.severity for f in found]
+    counted = ", ".join(f"{severities.count(s)} {s}" for s in ("major", "minor", "typo") if s in severities)
+    return (f"{len(results)} claims: {held} hold" + (f" ({by})" if by else "") + (f", {others}" if others else "")
+            + f"; {len(found)} findings" + (f" ({counted})" if counted else "") + ".")
 
 
 @dataclass(frozen=True)

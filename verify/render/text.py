@@ -53,6 +53,35 @@ def format_table(results: list[ClaimResult]) -> str:
     return "\n".join(lines)
 
 
+def format_findings(results: list[ClaimResult]) -> str:
+    """What a terminal shows first after a run: the counts sentence and one line per finding
+    (severity, finding, where in the paper, verdict), worst first, as in REPORT.md's first table."""
+    from proofs_check.paper.findings import summarize
+    from verify.render.outline import counts_sentence
+
+    found = summarize(results)
+    lines = [counts_sentence(results, found)]
+    if not found:
+        return lines[0]
+    rows = [(f.severity, f.claims[0] if len(f.claims) == 1 else f"{f.id} chain: {f.claims[0]} ... {f.claims[-1]} "
+             f"({len(f.claims)} claims)", f.verdict, _clip(f.where, "; ", 40) or "-") for f in found]
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    lines += ["", "findings (worst first; details in reports/REPORT.md):"]
+    lines += [f"  {a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}".rstrip() for a, b, c, d in rows]
+    return "\n".join(lines)
+
+
+def _clip(text: str, sep: str, limit: int) -> str:
+    """The items of ``text`` (separated by ``sep``) that fit in ``limit`` characters, then ", ..."
+    when some were left out: never cut inside an item."""
+    items, out = text.split(sep), []
+    for item in items:
+        if out and len(sep.join(out + [item])) > limit:
+            return sep.join(out) + sep + "..."
+        out.append(item)
+    return sep.join(out)
+
+
 def _one_line(text: str, limit: int) -> str:
     text = " ".join(text.split())
     return text if len(text) <= limit else text[: limit - 3] + "..."

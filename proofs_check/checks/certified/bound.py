@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from proofs_check.prose import said
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
 from proofs_check.certified.constants import certify_spectrum
 from proofs_check.certified.linear import CertifiedGait
@@ -165,6 +166,6 @@ def check_viscous_remarks(cfg: RunConfig) -> Verdict:
         return Verdict(Status.UNDETERMINED, scope, "the checker could not decide: " + undecided[0].evidence)
     status = Status.HOLDS if auto and iff else Status.FAILS
     return Verdict(status, scope,
-                   f"(A1)-(A3) and eq:viscous hold for both laws: {auto}; (A4) holds with certified mu_hat = "
-                   f"{mu_hat} = min mu for the first and fails for the second (min mu = 0): {iff}",
+                   f"(A1)-(A3) and eq:viscous hold for both laws: {said(auto)}; (A4) holds with certified mu_hat = "
+                   f"{mu_hat} = min mu for the first and fails for the second (min mu = 0): {said(iff)}",
                    tolerance="certified lower bound of inf dF/dv compared with min mu to 1e-9")

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from proofs_check.prose import said
 from proofs_check.checks.numeric.cycles import (
     SAME_CYCLE_ATOL,
     counted,
@@ -161,7 +162,7 @@ def check_attractor_stiff(cfg: RunConfig, *, model: CrawlerModel | None = None) 
                       f"fixed-point spread {m0.get('fixed_point_spread', float('nan')):.3g}, rho = "
                       f"{m0.get('spectral_radius', float('nan')):.4g}"))
         + (f"; between thresholds (k = 2: corrected {gap['corrected']:.4g} < C_f = {gap['C_f']:.3g} < printed "
-           f"{gap['printed']:.4g}) an attractor is found too ({gap['attractor_found']})"),
+           f"{gap['printed']:.4g}) an attractor is {said(gap['attractor_found'], 'found there too', 'not found there')}"),
         tolerance=(f"fixed points equal to {SAME_CYCLE_ATOL:g}; multipliers from a Liouville-checked monodromy; C_f "
                    "as sup |f_v| on a grid (the laws' sup is at v = 0, on the grid)"),
         consequences=("the theorem is checked under the corrected hyp:stiffbody (pi/n); with the printed pi/(n-1) "
@@ -225,5 +226,5 @@ def check_weaker_A6_numeric(cfg: RunConfig, *, model: CrawlerModel | None = None
                    f"{DISSIPATIVITY_GROWTH}; far start's excess {found.excess:.2e} <= {DISSIPATIVITY_EXCESS}) and an "
                    f"attracting cycle (rho = {rho:.4f} < 1)"
                    + (", although (A6) fails both as printed and corrected: the stiffness bound is not needed for "
-                      "the conclusion, as check_weakest_stiff proves" if below else ""),
+                      "the conclusion, as the weakest-hypothesis check of hyp:stiffbody proves" if below else ""),
                    tolerance=tolerance, strength=Strength.EVIDENCE, details=row)

@@ -9,6 +9,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.stiff import (
@@ -41,7 +42,7 @@ def check_initialvalue(cfg: RunConfig) -> Verdict:
     general = sp.simplify((nn - 1) + nn - (2 * nn - 1)) == 0
     return Verdict(Status.HOLDS if ok and general else Status.FAILS, "general n and " + n_scope(cfg),
                    "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
-                   printed=sp.latex(sp.Eq((nn - 1) + nn, 2 * nn - 1)))
+                   printed=sp.latex(sp.Eq((nn - 1) + nn, 2 * nn - 1, evaluate=False)))
 
 
 def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam: sp.Expr = LAM) -> sp.Expr:
@@ -136,9 +137,9 @@ def check_stiffbody(cfg: RunConfig, statement: Judged) -> Verdict:
                  tolerance="none: exact (sympy)",
                  consequences=("with the printed (A6) the proof of lemma:stiff_dissip (eq:dotV's coefficients) does not "
                                "cover 4k(1-cos(pi/n)) <= C_f < 4k(1-cos(pi/(n-1))); th:attractor_stiff is proven under "
-                               "the corrected (A6). weakest.check_weakest_stiff shows a better Young weight removes the "
-                               "stiffness condition altogether, so th:attractor_stiff survives even under the printed "
-                               "(A6) (for A_sh = k I)."))
+                               "the corrected (A6). A better Young weight removes the stiffness condition altogether (the "
+                               "weakest-hypothesis check of hyp:stiffbody), so for A_sh = k I th:attractor_stiff "
+                               "survives even under the printed (A6)."))
 
 
 def quadratic_part(delta: sp.Expr = DELTA) -> sp.Matrix:
@@ -195,9 +196,9 @@ def check_weakest_stiff(cfg: RunConfig) -> Verdict:
         scope=f"symbolic mu, lambda, k, m, C_f > 0 (any n; lambda = lambda_min(B) > 0, B symmetric); {n_scope(cfg)} "
               "for the printed-weight thresholds",
         evidence=("the quadratic part of V''s majorant is negative definite iff 0 < delta < "
-                  f"{window} (exact), a nonempty window for every C_f; equivalently Young with weight "
+                  f"{tex(window)} (exact), a nonempty window for every C_f; equivalently Young with weight "
                   f"eps = m lambda/C_f and delta = half the first coefficient's root makes both eq:dotV coefficients "
-                  f"negative. The printed weight eps = 1 is what imposes C_f < {printed_cond} (= 4k(1-cos(pi/n)) for "
+                  f"negative. The printed weight eps = 1 is what imposes C_f < {tex(printed_cond)} (= 4k(1-cos(pi/n)) for "
                   "A_sh = kI). So the stiffness bound of (A6) can be dropped: any globally Lipschitz, strongly "
                   "monotone common law f works (with V positive definite for delta < k sqrt(lambda) as well)")
         if ok else f"window {window_ok}, half {half_ok}, young {young_ok}",

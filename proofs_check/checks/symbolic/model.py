@@ -11,6 +11,7 @@ from dataclasses import replace
 
 import sympy as sp
 
+from proofs_check.prose import said, tex
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
     friction_functions,
@@ -113,8 +114,8 @@ def check_aenergy(cfg: RunConfig) -> Verdict:
         strength=Strength.FINITE,
         evidence=("grad_x 1/2<A_sh(Px-L),Px-L> = P^T A_sh P x - P^T A_sh L exactly; <Ax,x> = <A_sh Px,Px> "
                   "so A is PSD; rank n-1 and kernel span(1) for every n. Note: the printed reason 'PSD since "
-                  "it has rank n-1' is not an inference (diag(1,-1,0) has rank 2 = n-1 and a negative "
-                  f"eigenvalue: {non_sequitur}); PSD follows from <Ax,x> = <A_sh Px,Px> >= 0."
+                  "it has rank n-1' is not an inference (diag(1,-1,0) has rank 2 = n-1 and "
+                  f"{said(non_sequitur, 'a negative eigenvalue', 'no negative eigenvalue')}); PSD follows from <Ax,x> = <A_sh Px,Px> >= 0."
                   if ok else f"failed: {bad}, general-n gradient {general}, P 1 = 0 {kernel_ones}"),
         printed=printed,
         consequences="eq:2n_system, eq:reduced and every later use of A x - l rest on this; all survive.",
@@ -302,7 +303,7 @@ def norm_axioms_counterexample(norm: Callable[[sp.Matrix, sp.Matrix], sp.Expr], 
     x = sp.Matrix(sp.symbols(f"y1:{n + 1}", real=True))
     c = sp.Symbol("c", real=True)
     if not is_zero(norm(Mm, c * x) - sp.Abs(c) * norm(Mm, x)):
-        return f"homogeneity: ||c x|| - |c| ||x|| = {sp.factor(norm(Mm, c * x) - sp.Abs(c) * norm(Mm, x))}"
+        return f"homogeneity: ||c x|| - |c| ||x|| = {tex(sp.factor(norm(Mm, c * x) - sp.Abs(c) * norm(Mm, x)))}"
     e1 = sp.Matrix([1] + [0] * (n - 1))
     gap = sp.simplify(norm(Mm, 2 * e1) - 2 * norm(Mm, e1))
     if gap.is_positive:
@@ -400,7 +401,7 @@ def _judge_norm(cfg: RunConfig, statement: Judged, weight: str, name: str, conse
         d = decide_norm(cfg, v["norm"], weight)
         usage = energy_reading(v["norm"])
         return replace(d, evidence=f"{d.evidence}; with this norm E = 1/2||Px-L||^2_{{A_sh}} has eq:Aenergy's "
-                       f"gradient A x - l: {usage}")
+                       f"gradient A x - l: {said(usage)}")
     form = sp.Symbol(rf"\langle {name} x, x\rangle")
     lhs = sp.Symbol(rf"\|x\|_{{{name}}}")
     return judge(statement, ("norm",), decide,
@@ -447,7 +448,7 @@ def check_massmatrix(cfg: RunConfig) -> Verdict:
     return Verdict(status, n_scope(cfg), "<M x, x> = sum m_i x_i^2 is a positive definite form exactly when all "
                    "m_i > 0 (the same test rejects negative masses)",
                    printed=latex_eq(sp.Symbol(r"\mathbb{M}"), sp.Function("diag")(sp.Symbol("m_1"), sp.Symbol(r"\dots"),
-                                                                                sp.Symbol("m_n"))) + r",\ " + sp.latex(m > 0))
+                                                                                sp.Symbol("m_n"))) + r",\ " + sp.latex(sp.StrictGreaterThan(m, 0, evaluate=False)))
 
 
 def monotone_sum_residual(n: int) -> sp.Expr:

@@ -11,6 +11,7 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
+from proofs_check.prose import said, tex
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero,
@@ -352,9 +353,9 @@ def check_res_alpha(cfg: RunConfig) -> Verdict:
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
         scope="exact (sympy interval of monotonicity; rational bound pi < 22/7)",
-        evidence=(f"F ranges over ({lo}, {hi}); sup|F| = {sp.simplify(sup_abs)}, so |F1| + |F2| < {printed_alpha} = alpha; "
-                  f"alpha < {bound} < 6 = kA; F(0) = 0 and v F(v) > 0 for v != 0") if ok
-        else f"sup|F| doubled = {alpha} vs printed {printed_alpha}, below 6: {below}",
+        evidence=(f"F ranges over ({tex(lo)}, {tex(hi)}); sup|F| = {tex(sp.simplify(sup_abs))}, so |F1| + |F2| < "
+                  f"{tex(printed_alpha)} = alpha; alpha < {tex(bound)} < 6 = kA; F(0) = 0 and v F(v) > 0 for v != 0") if ok
+        else f"sup|F| doubled = {tex(alpha)} vs printed {tex(printed_alpha)}, below 6: {said(bool(below))}",
         printed=sp.latex(sp.Eq(sp.Symbol(r"\alpha"), printed_alpha)),
         consequences="fig:resonance's parameters satisfy eq:bound; the example applies to them.",
     )

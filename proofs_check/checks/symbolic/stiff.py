@@ -13,6 +13,7 @@ from collections.abc import Callable
 import mpmath
 import sympy as sp
 
+from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import (
     failing_n,
     functions_of_t,
@@ -362,8 +363,8 @@ def check_lambda_min_B(cfg: RunConfig, statement: Judged) -> Verdict:
                  latex=lambda v: sp.latex(sp.GreaterThan(lam, v["lower_bound"])),
                  tolerance=f"A_sh = kI: exact; non-scalar A_sh: mpmath eigenvalues at {MP_DIGITS} digits, slack {MP_TOL}",
                  consequences=("hyp:stiffbody's threshold is derived from it (too large by the same shift); eq:delta_cond's "
-                               "third bound already uses cos(pi/n) and is consistent with the corrected value; see also "
-                               "check_B_symmetry for the use of lambda_min as a bound on <Bz,z>."))
+                               "third bound already uses cos(pi/n) and is consistent with the corrected value. Using lambda_min as a "
+                               "bound on <Bz,z> also needs B symmetric, which is eq:Vcoerc's gap."))
 
 
 def check_B_symmetry(cfg: RunConfig) -> Verdict:
@@ -387,7 +388,7 @@ def check_B_symmetry(cfg: RunConfig) -> Verdict:
         status=Status.GAP if gap else Status.HOLDS,
         scope=f"explicit SPD counterexample, n = 3, exact; A_sh = k I commutes with P P^T for {n_scope(cfg)}",
         evidence=(f"for A_sh = {Ash.tolist()} (SPD) and z = e_2, m<Bz,z> = {q} < 0 although m lambda_min(B) = "
-                  f"{sp.nsimplify(lam_min)} > 0, and d/dt <Bz,z>/2 - <Bz,z'> = {chain_rule_gap} != 0; then "
+                  f"{tex(sp.nsimplify(lam_min))} > 0, and d/dt <Bz,z>/2 - <Bz,z'> = {tex(chain_rule_gap)} != 0; then "
                   "V(z, 0) = <Bz,z>/2 < 0, so eq:Vcoerc fails. The proof needs A_sh P P^T = P P^T A_sh (e.g. "
                   "A_sh = k I), or V rebuilt on the A_sh-inner product, in which B is self-adjoint")
         if gap else "no counterexample found",
@@ -446,8 +447,8 @@ def check_z_second_order(cfg: RunConfig) -> Verdict:
         evidence="P applied to eqcrawl gives exactly the printed Psi and B" if not bad else f"mismatch for n = {bad}",
         printed=latex_eq(notation()["zdd"], notation()["Psi"] - notation()["B"] * (notation()["z"] - notation()["L"]))
         + r",\ " + latex_eq(notation()["B"], notation()["P"] * notation()["P"].T * notation()["Ash"] / MBAR),
-        consequences="V, eq:dotV and weakest.py use it; with unequal masses Psi is not a function of differences "
-                     "(see weakest.check_equal_masses_needed).",
+        consequences="V, eq:dotV and the weakest-hypothesis checks use it; with unequal masses Psi is not a function of differences "
+                     "(the equal-masses check of hyp:stiffbody).",
     )
 
 
@@ -739,16 +740,16 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
     return Verdict(
         status=status,
         scope="n = 2, f(u) = u + sin(u)/2 (satisfies (A1)-(A4) and (A6)'s Lipschitz bound), exact; symbolic majorant",
-        evidence=(f"Psi at x' = (0,1) and (1,2) (same z' = 1) differ by {sp.simplify(psi_a - psi_b)} != 0, so "
+        evidence=(f"Psi at x' = (0,1) and (1,2) (same z' = 1) differ by {tex(sp.simplify(psi_a - psi_b))} != 0, so "
                   "V'(z, theta) is not a function of (z, theta) and K_1 = {V' >= -1} is not defined as written; "
                   "replacing V' by the majorant W of eq:dotV (a function of ||z||, ||theta|| only) repairs it: "
-                  f"W -> -infinity, {{W >= -1}} lies in the ball of radius {R}, and V' <= W gives forward invariance "
+                  f"W -> -infinity, {{W >= -1}} lies in the ball of radius {tex(R)}, and V' <= W gives forward invariance "
                   "of {V <= M_1} and the entry time t~0"),
         printed=r"K_1=\{(z,\theta)\colon \dot{\mathcal V}(z,\theta)\ge -1\}",
         corrected=r"K_1=\{(z,\theta)\colon W(\|z\|,\|\theta\|)\ge -1\},\ " + sp.latex(
             sp.Eq(sp.Symbol("W"), _norms(printed_dotV()))),
         consequences=("this step of lemma:stiff_dissip is repaired by defining K_1 through the majorant of eq:dotV; "
-                      "the lemma's other gap (A_sh must commute with P P^T, check_B_symmetry) remains."),
+                      "the lemma's other gap (A_sh must commute with P P^T, eq:Vcoerc) remains."),
     )
 
 

@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
     functions_of_t,
@@ -432,14 +433,16 @@ def decide_example(forcing: tuple[sp.Expr, sp.Expr]) -> Decision:
         if ok is False:
             # y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system onto those of the judged one?
             relates = maps_solutions(der, example_with_forcing(forcing), -sp.Matrix([[0, 1], [1, 0]]), sp.Rational(1, 2))
-            return Decision(False, f"equation {i}: forcing {f}, but eqcrawl with the data gives {f0}; y(t) = -(x2, x1)"
-                            f"(t + 1/2) maps solutions of the data system to solutions of the judged one: {relates} (if "
-                            "True, the slip flips only the sign of the mean velocity)", scope, Strength.PROOF,
+            maps = ("maps solutions of the data system to solutions of the judged one, so the slip flips only the "
+                    "sign of the mean velocity" if relates else "does not map solutions of the data system to "
+                    "solutions of the judged one")
+            return Decision(False, f"equation {i}: forcing {tex(f)}, but eqcrawl with the data gives {tex(f0)}; "
+                            f"y(t) = -(x2, x1)(t + 1/2) {maps}", scope, Strength.PROOF,
                             {"equation": i, **wit})
         if ok is None:
             return Decision(None, f"sympy cannot simplify the forcing of equation {i}, {f} - ({f0}) (numerically 0)",
                             scope, Strength.PROOF)
-    return Decision(True, f"the forcing terms are eqcrawl's with ex:linear's data: {target[0]}, {target[1]}", scope,
+    return Decision(True, f"the forcing terms are eqcrawl's with ex:linear's data: {tex(target[0])}, {tex(target[1])}", scope,
                     Strength.PROOF)
 
 
