@@ -34,11 +34,11 @@ import os
 import re
 import shutil
 import subprocess
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from proofs_check.errors import MasseraCheckError
 from proofs_check.results import ClaimResult, Kind, Status, Strength
@@ -46,6 +46,10 @@ from proofs_check.results import ClaimResult, Kind, Status, Strength
 from verify.render import outline
 from verify.render.tex.source import classify, dollar_positions, expand_macros, neutralise_refs
 from verify.report import Report
+
+if TYPE_CHECKING:  # only for the hints: importing them would load the dynamics
+    from proofs_check.hypotheses.model import HypothesesReport
+    from proofs_check.prediction import TheoremPrediction
 
 #: Graphviz node shape of each kind of claim (Lean blueprints: boxes for definitions, ovals for results)
 SHAPES: dict[Kind, str] = {
@@ -231,8 +235,10 @@ def node_style(kind: Kind | None, status: Status | None, fill: FillKind, shape: 
 
 
 def _graph_header(name: str) -> list[str]:
-    return [f"digraph {_q(name)} {{",
-            f"  graph {_attrs(rankdir='TB', newrank='true', nodesep='0.25', ranksep='0.45', fontname=FONT, fontsize='13', labeljust='l', bgcolor='white', pad='0.2')};",
+    """The opening of a graph: top to bottom, one font, grey edges."""
+    graph = _attrs(rankdir="TB", newrank="true", nodesep="0.25", ranksep="0.45", fontname=FONT, fontsize="13",
+                   labeljust="l", bgcolor="white", pad="0.2")
+    return [f"digraph {_q(name)} {{", f"  graph {graph};",
             f"  node {_attrs(fontname=FONT, fontsize='10', margin='0.08,0.04')};",
             f"  edge {_attrs(color='#8c959f', arrowsize='0.6', penwidth='1')};"]
 
@@ -516,7 +522,8 @@ class ModelNode:
     label: str
 
 
-def model_blueprint(hypotheses: Any, theorems: Sequence[Any]) -> tuple[tuple[ModelNode, ...], tuple[tuple[str, str], ...]]:
+def model_blueprint(hypotheses: HypothesesReport, theorems: Sequence[TheoremPrediction]
+                    ) -> tuple[tuple[ModelNode, ...], tuple[tuple[str, str], ...]]:
     """The results of the paper for one model and the hypotheses they need, as (nodes, edges).
 
     ``hypotheses`` a :class:`~proofs_check.hypotheses.model.HypothesesReport` (its verdicts name the
@@ -555,7 +562,7 @@ def model_blueprint(hypotheses: Any, theorems: Sequence[Any]) -> tuple[tuple[Mod
     return tuple(hyps + nodes), tuple(edges)
 
 
-def model_to_dot(hypotheses: Any, theorems: Sequence[Any]) -> str:
+def model_to_dot(hypotheses: HypothesesReport, theorems: Sequence[TheoremPrediction]) -> str:
     """A model's graph in Graphviz's language: the hypotheses in one row above the results."""
     nodes, edges = model_blueprint(hypotheses, theorems)
     lines = _graph_header("model blueprint")
@@ -610,7 +617,7 @@ def write_blueprint_figures(report: Report, figures_dir: Path) -> tuple[Path, Pa
     return _write_figure(to_dot(blueprint(report), legend=True), figures_dir, "blueprint")
 
 
-def write_model_blueprint_figures(hypotheses: Any, theorems: Sequence[Any], figures_dir: Path,
+def write_model_blueprint_figures(hypotheses: HypothesesReport, theorems: Sequence[TheoremPrediction], figures_dir: Path,
                                   name: str = "blueprint-model") -> tuple[Path, Path]:
     """Write ``figures_dir``/``name``.pdf and .svg, the model's graph (:func:`model_blueprint`);
     returns (pdf, svg). Caption: :data:`MODEL_BLUEPRINT_CAPTION`."""
