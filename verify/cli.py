@@ -360,6 +360,8 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
     results = _run_selected(_select([]), cfg, args.quiet)
+    print(text.format_findings(results))
+    print()
     print(text.format_table(results))
     import shutil
 
@@ -467,6 +469,7 @@ def _cmd_certify(args: argparse.Namespace) -> int:
     from proofs_check.certified.nonlinear import krawczyk_periodic_orbit, non_analytic_reason
     from proofs_check.checks.certified.massera import theorem_instance
     from proofs_check.dynamics.simulate import law_is_viscous
+    from proofs_check.errors import IntegrationError
     from proofs_check.modelfile import load_model
     from proofs_check.prediction import dynamics_scope
 
@@ -484,8 +487,12 @@ def _cmd_certify(args: argparse.Namespace) -> int:
         cert["proved"] = ("the unique T-periodic state of the linear system eq:linear lies in state0; spectral radius "
                           f"of the monodromy <= {cert['spectral_radius']['mid'] + cert['spectral_radius']['rad']:.6g}")
     else:
-        orbit = krawczyk_periodic_orbit(model)
-        cert = orbit.to_dict()
+        try:
+            orbit = krawczyk_periodic_orbit(model)
+            cert = orbit.to_dict()
+        except IntegrationError as exc:  # no a-priori enclosure: nothing certified, which is a result
+            cert = {"model": model.name, "status": "undetermined", "reason": exc.one_line(),
+                    "proved": f"nothing: {exc.one_line()}"}
     if cert.get("status") != "undetermined" and (viscous or orbit.proved):
         cert["consequence"] = theorem_instance(model)
     if args.json:
