@@ -360,8 +360,6 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
     results = _run_selected(_select([]), cfg, args.quiet)
-    print(text.format_findings(results))
-    print()
     print(text.format_table(results))
     import shutil
 
