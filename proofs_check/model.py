@@ -20,6 +20,7 @@ import numpy as np
 import sympy as sp
 
 from proofs_check.errors import ModelError
+from proofs_check.expressions import ExpressionFamily, ExpressionList
 from proofs_check.friction import FrictionLaw
 from proofs_check.symbols import I_SYM, N_SYM, T, V
 
@@ -168,7 +169,21 @@ class CrawlerModel:
         if len(self.rest_lengths) != n - 1:
             raise ModelError(f"rest_lengths has {len(self.rest_lengths)} entries for {n} blocks: give n-1 = {n - 1} "
                              "expressions in t (hyp:A5)")
-        for i, L in enumerate(self.rest_lengths):
+        if isinstance(self.rest_lengths, ExpressionList):
+            # families of generated per-link lists: decided once per family, members one by one only
+            # where the family's frequency test does not settle them
+            for fam in self.rest_lengths.families:
+                extra = fam.template.free_symbols - {T, *fam.params}
+                if extra:
+                    i = int(fam.members[0])
+                    raise ModelError(f"rest_lengths[{i}] = {self.rest_lengths[i]} uses {sorted(map(str, extra))}: "
+                                     "rest lengths depend on t only")
+                for i, how in _check_periodic_family(fam, self.period, period).items():
+                    self._validation[f"rest_lengths[{i}]"] = how
+            items = self.rest_lengths.singles.items()
+        else:
+            items = enumerate(self.rest_lengths)
+        for i, L in items:
             extra = sp.sympify(L).free_symbols - {T}
             if extra:
                 raise ModelError(f"rest_lengths[{i}] = {L} uses {sorted(map(str, extra))}: rest lengths depend on t only")
@@ -283,6 +298,8 @@ class CrawlerModel:
 
     @cached_property
     def _L_fn(self):
+        if isinstance(self.rest_lengths, ExpressionList):
+            return self.rest_lengths.numeric((T,))
         if self.rest_length_template is not None:
             fn = sp.lambdify((T, I_SYM, N_SYM), self.rest_length_template, modules="numpy")
             idx = np.arange(1, self.n, dtype=float)
@@ -456,6 +473,73 @@ def _periodic_by_frequencies(expr: sp.Expr, period: sp.Expr) -> bool:
             base = sp.pi if isinstance(node, sp.tan) else 2 * sp.pi
             if (a * period / base).is_integer is not True:
                 return False
+            continue
+        if node == T or not node.args:
+            return False
+        stack.extend(node.args)
+    return True
+
+
+def _check_periodic_family(fam: ExpressionFamily, period: sp.Expr, per: float) -> dict[int, str]:
+    """:func:`_check_periodic` for every member of a family of rest lengths, mostly at once.
+
+    The frequency test runs on the template: each frequency a(p) of t (inside sin, cos, tan) gives
+    q(p) = a T / (2 pi) (pi for tan), decided EXACTLY (sympy, exact literals) once per distinct value
+    of the literals q depends on; a template without tan, log or non-integer/negative powers has no
+    pole, and the members are evaluated on the grid of PERIODICITY_GRID points (one vectorised call)
+    to see that they are finite. Members not settled so (t outside a trig function, a possible pole,
+    a frequency that is not a multiple) are checked one by one by :func:`_check_periodic`, whose
+    errors name them. Returns how each member was decided.
+
+    Paper: hyp:A5.
+    """
+    n_mem = len(fam.members)
+    settled = np.ones(n_mem, dtype=bool)
+    if _singular_parts(fam.template):
+        settled[:] = False
+    freqs = []
+    for node in sp.preorder_traversal(fam.template):
+        if isinstance(node, (sp.sin, sp.cos, sp.tan)) and T in node.free_symbols:
+            a = sp.diff(node.args[0], T)
+            if T in a.free_symbols:
+                settled[:] = False
+                break
+            freqs.append(a * period / (sp.pi if isinstance(node, sp.tan) else 2 * sp.pi))
+    if not _t_only_in_trig(fam.template):
+        settled[:] = False
+    for q in freqs if settled.any() else ():
+        used = [k for k, p in enumerate(fam.params) if p in q.free_symbols]
+        verdict: dict[tuple, bool] = {}
+        for j in range(n_mem):
+            if not settled[j]:
+                continue
+            key = tuple(fam.exact[j][k] for k in used)
+            if key not in verdict:
+                val = q.xreplace({fam.params[k]: sp.Rational(v.numerator, v.denominator) for k, v in zip(used, key)})
+                verdict[key] = bool(val.is_integer)
+            settled[j] = verdict[key]
+    if settled.any():
+        ts = np.linspace(0.0, per, PERIODICITY_GRID)
+        fn = fam.numeric((T,))
+        with np.errstate(all="ignore"):
+            vals = np.stack([fn(t) for t in ts])
+        settled &= np.all(np.isfinite(vals), axis=0)
+    out = {}
+    how_family = "T-periodic: frequency test (family of one template); bounded: no pole possible (structural)"
+    for j, i in enumerate(fam.members.tolist()):
+        if settled[j]:
+            out[i] = how_family
+        else:
+            out[i] = _check_periodic(fam.member(j), period, per, f"rest_lengths[{i}]")
+    return out
+
+
+def _t_only_in_trig(expr: sp.Expr) -> bool:
+    """True when every occurrence of t is inside a sin, cos or tan (the frequency test's structure)."""
+    stack = [expr]
+    while stack:
+        node = stack.pop()
+        if T not in node.free_symbols or isinstance(node, (sp.sin, sp.cos, sp.tan)):
             continue
         if node == T or not node.args:
             return False

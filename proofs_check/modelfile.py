@@ -16,15 +16,17 @@ from typing import Any
 import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
-from proofs_check.expressions import parse_constant, parse_expression, show
+from proofs_check.expressions import parse_constant, parse_expression, parse_expression_list, show
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel, InitialState
 from proofs_check.examples import BUILTIN_MODELS
 
-#: largest model file read (a hand-written model is a few hundred bytes; a 1000-block one ~100 kB)
-MAX_FILE_BYTES = 2_000_000
-#: largest chain accepted from a file (the dynamics engine is sized for this; see benchmarks/)
-MAX_BLOCKS = 20_000
+#: largest model file read (a hand-written model is a few hundred bytes; a generated 100,000-block
+#: one with an explicit per-link list of rest lengths ~5 MB)
+MAX_FILE_BYTES = 16_000_000
+#: largest chain accepted from a file: the harmonic-balance engine is O(n) in time and memory and
+#: measured at n = 100,000 (benchmarks/bench_cycle.py)
+MAX_BLOCKS = 200_000
 
 KNOWN_KEYS = {"name", "description", "period", "masses", "stiffness", "rest_lengths", "friction", "initial"}
 
@@ -162,7 +164,8 @@ def _rest_lengths(raw: Any, n: int) -> tuple[tuple[sp.Expr, ...], sp.Expr | None
     if len(raw) != n - 1:  # before parsing: a file may hold 10^5 of them
         raise ModelError(f"rest_lengths has {len(raw)} entries for {n} blocks: give n-1 = {n - 1} expressions in t "
                          "(hyp:A5)")
-    return tuple(parse_expression(e, variables=("t",), where=f"rest_lengths[{i}]") for i, e in enumerate(raw)), None
+    # one template per family of entries equal up to their numbers (a generated per-link list)
+    return parse_expression_list(raw, variables=("t",), where="rest_lengths"), None
 
 
 def _friction(raw: Any, n: int) -> tuple[FrictionLaw, ...]:

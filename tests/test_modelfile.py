@@ -349,3 +349,38 @@ def test_same_model_comparison_detects_a_difference(tmp_path: Path) -> None:
 @pytest.mark.parametrize("name", sorted(BUILTIN_MODELS))
 def test_builtin_names_load(name: str) -> None:
     assert load_model(name).name == name
+
+
+def test_explicit_1000_link_file_is_the_template_model(tmp_path):
+    # a generated file: one rest length per link, equal up to their numbers, as a script writes them
+    n = 1000
+    common = (f'period = 1\nmasses = [{", ".join(["1"] * n)}]\nstiffness = 10\n'
+              'friction = "(1 + 0.5*sin(2*pi*t))*v + 0.3*v**3"\n')
+    explicit = tmp_path / "explicit.toml"
+    explicit.write_text(common + "rest_lengths = [" + ", ".join(f'"0.2*sin(2*pi*t - 2*pi*{i}/{n})"'
+                                                              for i in range(1, n)) + "]\n")
+    template = tmp_path / "template.toml"
+    template.write_text(common + 'rest_lengths = "0.2*sin(2*pi*t - 2*pi*i/n)"\n')
+    import time
+    t0 = time.perf_counter()
+    a = load_model(explicit)
+    load_time = time.perf_counter() - t0
+    b = load_model(template)
+    assert a.n == b.n and a.masses == b.masses and a.stiffness == b.stiffness and a.friction == b.friction
+    for t in (0.0, 0.137, 0.5, 0.91):
+        np.testing.assert_allclose(a.L(t), b.L(t), rtol=0, atol=1e-15)
+    # the members are the exact expressions of the template's links, built on demand
+    from proofs_check.symbols import I_SYM, N_SYM
+    for i in (0, 499, 998):
+        assert sp.simplify(a.rest_lengths[i] - b.rest_length_template.subs({I_SYM: i + 1, N_SYM: n})) == 0
+    assert all("frequency test" in a.validation[f"rest_lengths[{i}]"] for i in range(n - 1))
+    assert load_time < 5.0  # O(n) with one template: ~0.4 s here, against ~25 s parsing each link with sympy
+
+
+def test_a_family_member_that_is_not_periodic_is_named(tmp_path):
+    texts = [f'"0.2*sin(2*pi*t - {i}/7)"' for i in range(1, 9)] + ['"0.2*sin(3*t - 1/7)"']
+    f = tmp_path / "bad.toml"
+    f.write_text('period = 1\nmasses = [' + ", ".join(["1"] * 10) + ']\nstiffness = 1\nfriction = "v"\n'
+                 f'rest_lengths = [{", ".join(texts)}]\n')
+    with pytest.raises(ModelError, match=r"rest_lengths\[8\].*not T-periodic"):
+        load_model(f)
