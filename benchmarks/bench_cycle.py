@@ -11,6 +11,18 @@ Usage::
     python benchmarks/bench_cycle.py              # all figures; n = 10,000 included (~ 10 s)
     python benchmarks/bench_cycle.py --quick      # skip n = 10,000 and the cost-exponent sweep
     python benchmarks/bench_cycle.py --brute-100  # also run the n = 100 baseline (~ 15 s)
+    python benchmarks/bench_cycle.py --files      # only the model-file table (issue 13): `verify cycle`
+                                                  # as a subprocess, n = 2 ... 100,000, both file forms
+    python benchmarks/bench_cycle.py --files --max-n 10000   # the same without n = 100,000
+
+The file table writes the chain as a model file in both forms (an explicit per-link list of n-1
+rest-length expressions, as a generating script writes it, and the one-line template in i and n),
+runs ``verify cycle FILE --json`` in a fresh process (wall time includes interpreter start-up and
+imports) and reads its peak memory from the child's rusage. Its baseline is brute force measured in
+the same run: the cost of one period of forward integration (DOP853, rtol = atol = 1e-12) on the
+same model times the periods needed for 1e-10, log(1e-10 / |eta*|) / log(rho), with rho from the
+cycle's own Floquet estimate. The cost exponent is the least-squares slope of log(wall - start-up)
+against log n over n = 1000 ... max n (start-up: the wall time of n = 2).
 
 Chain of the brief: m = 1, k = 10, f = (1 + 0.5 sin 2 pi t) v + 0.3 v^3, L_i = 0.2 sin(2 pi t - 2 pi i/n), T = 1.
 """
@@ -111,11 +123,87 @@ def subprocess_wall(n: int) -> tuple[float, str]:
     return time.perf_counter() - t0, out.stdout.strip()
 
 
+#: chain sizes of the model-file table (issue 13)
+FILE_NS = (2, 10, 100, 1000, 10_000, 100_000)
+FRICTION_TEXT = "(1 + 0.5*sin(2*pi*t))*v + 0.3*v**3"
+
+
+def write_chain_file(directory: Path, n: int, form: str) -> Path:
+    """The benchmark chain as a model file: ``form`` "explicit" (n-1 rest-length texts) or "template"."""
+    lines = [f'name = "chain-{n}-{form}"', "period = 1", f'masses = [{", ".join(["1"] * n)}]', "stiffness = 10",
+             f'friction = "{FRICTION_TEXT}"']
+    if form == "template":
+        lines.append('rest_lengths = "0.2*sin(2*pi*t - 2*pi*i/n)"')
+    else:
+        lines.append("rest_lengths = [" + ", ".join(f'"0.2*sin(2*pi*t - 2*pi*{i}/{n})"' for i in range(1, n)) + "]")
+    path = directory / f"chain-{n}-{form}.toml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def run_verify_cycle(path: Path) -> tuple[float, float, dict]:
+    """Wall seconds, peak resident memory (MB) and the JSON of ``verify cycle PATH --json`` in a fresh process."""
+    import json
+    import os
+    import tempfile
+
+    cmd = [sys.executable, "-m", "verify", "cycle", str(path), "--json"]
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        t0 = time.perf_counter()
+        proc = subprocess.Popen(cmd, stdout=out, stderr=err, cwd=ROOT)
+        _, status, usage = os.wait4(proc.pid, 0)  # this child's own rusage (ru_maxrss in kB on Linux)
+        wall = time.perf_counter() - t0
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        err.seek(0)
+        if proc.returncode != 0:
+            raise RuntimeError(f"verify cycle {path.name} failed ({proc.returncode}): {err.read().decode()[-400:]}")
+        return wall, usage.ru_maxrss / 1024.0, json.loads(out.read())["cycle"]
+
+
+def file_table(max_n: int) -> None:
+    """Issue 13's table: `verify cycle` on both file forms against brute force, and the cost exponent."""
+    import tempfile
+
+    print("\n## `verify cycle` on model files (fresh process: wall incl. start-up), against brute force\n")
+    print("| n | form | wall (s) | peak memory (MB) | method | error estimate | rho | "
+          "brute force (estimated) | ratio |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    walls: dict[str, list[tuple[int, float]]] = {"explicit": [], "template": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in (k for k in FILE_NS if k <= max_n):
+            model = chain(n)
+            d = 2 * n - 1
+            model.reduced_rhs(0.0, np.zeros(d))
+            cpp = cost_per_period(model, np.zeros(d), periods=1 if n >= 10_000 else 3)
+            for form in ("explicit", "template"):
+                wall, peak, cyc = run_verify_cycle(write_chain_file(Path(tmp), n, form))
+                walls[form].append((n, wall))
+                rho = cyc.get("spectral_radius")
+                state = np.array(cyc["state0"]["z"] + cyc["state0"]["v"])
+                periods = periods_needed(rho, float(np.max(np.abs(state)))) if rho else float("nan")
+                brute = periods * cpp
+                print(f"| {n} | {form} | {wall:.2f} | {peak:.0f} | {cyc['method']} | {cyc['error_estimate']:.1e} | "
+                      f"{rho:.8f} | {periods:.0f} periods x {cpp * 1e3:.1f} ms = {brute:.3g} s | {brute / wall:.2g}x |")
+    start_up = walls["template"][0][1] if walls["template"][0][0] == 2 else 0.0
+    for form, pts in walls.items():
+        big = [(n, w - start_up) for n, w in pts if n >= 1000 and w > start_up]
+        if len(big) >= 2:
+            slope = np.polyfit(np.log([n for n, _ in big]), np.log([w for _, w in big]), 1)[0]
+            print(f"\ncost exponent ({form}, n = {big[0][0]} .. {big[-1][0]}, wall minus the n = 2 start-up "
+                  f"{start_up:.2f} s): {slope:.2f} (target <= 1.15)")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="skip n = 10,000 and the cost-exponent sweep")
     ap.add_argument("--brute-100", action="store_true", help="run the n = 100 baseline instead of estimating it")
+    ap.add_argument("--files", action="store_true", help="only the model-file table (verify cycle, both forms)")
+    ap.add_argument("--max-n", type=int, default=max(FILE_NS), help="largest n of the model-file table")
     args = ap.parse_args(argv)
+    if args.files:
+        file_table(args.max_n)
+        return 0
 
     print(f"# limit cycle to {TOL:g}: proofs_check.dynamics.periodic vs brute-force forward integration\n")
     print("| case | baseline | ours | ratio | notes |")
@@ -190,6 +278,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"| {n} | {t:.3f} | {o.details['nodes']} | {o.iterations} | {o.details['krylov']} |")
         slope = np.polyfit(np.log(ns), np.log(ts), 1)[0]
         print(f"\ncost exponent over n = 100..10,000: {slope:.2f} (goal <= 1.2)")
+        file_table(args.max_n)
     return 0
 
 

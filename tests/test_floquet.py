@@ -72,6 +72,9 @@ def test_arnoldi_estimate_matches_dense_radius():
     est = spectral_radius_estimate(model, orbit, krylov=16)
     assert not est.exact
     assert est.spectral_radius == pytest.approx(dense, rel=1e-8)
+    # the adaptive default stops early; its error estimate covers its distance to the dense rho
+    quick = spectral_radius_estimate(model, orbit)
+    assert abs(quick.spectral_radius - dense) <= quick.error_estimate
 
 
 def test_averaged_chain_radius_is_exact_for_constant_chain():
