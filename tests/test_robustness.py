@@ -139,3 +139,12 @@ def test_strongly_damped_multipliers_are_exact():
     fl = floquet(model, find_cycle(model))
     lam = np.array([-3 + np.sqrt(7), -3 - np.sqrt(7), -6.0])
     np.testing.assert_allclose(np.sort(np.abs(fl.multipliers)), np.sort(np.exp(2 * np.pi * lam)), rtol=1e-10, atol=0)
+
+
+def test_massera_prediction_is_confirmed_under_strong_damping():
+    # issue 13: the discarded cycle made th:Massera_red "not confirmed" on a model where it plainly holds
+    from proofs_check.prediction import predict_and_confirm
+
+    pred = predict_and_confirm(MODELS["strong-damping-n2"]())
+    confirmed = {t.id: t.confirmed for t in pred.theorems}
+    assert confirmed["th:Massera_red"] is True and confirmed["th:attractor_viscous"] is True
