@@ -115,4 +115,6 @@ def sample_report() -> Report:
     }
     results = (mass, prose_claim, aenergy, dote, contraction, resonance, open_claim, unchecked)
     return Report(title="massera-check: Gidoni & Margheri, a Massera-type theorem", results=results,
-                  figures=figures, metadata=metadata, findings=summarize(results))
+                  figures=figures, metadata=metadata, findings=summarize(results),
+                  blueprint=FigureRef(label="blueprint", stem="figures/blueprint", title="Blueprint of the claims",
+                                      caption="Each claim and what it uses; colour by verdict."))

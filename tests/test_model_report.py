@@ -108,3 +108,49 @@ def test_long_chain_general_form_and_escaping(linear_report, tmp_path: Path) -> 
     _require_pdflatex()
     (tmp_path / "report.tex").write_text(tex, encoding="utf-8")
     assert build_pdf(tmp_path / "report.tex").is_file()
+
+
+def test_the_report_opens_with_its_conclusion(linear_report) -> None:
+    """The first paragraph says which hypotheses hold, which results apply and were confirmed, how
+    fast the gait moves, and that nothing is certified without --certify."""
+    out, _, _, pred = linear_report
+    md = (out / "REPORT.md").read_text(encoding="utf-8")
+    first = md.split("\n\n")[1]
+    assert first.startswith("**Conclusion.** This model satisfies hyp:A1")
+    assert "th:attractor\\_viscous" in first and "confirmed by the computed dynamics" in first
+    assert "0.1903399 per period" in first
+    assert "nothing is certified here" in first
+    assert "not hyp:stiffbody" in first  # ex:linear's masses are equal but its friction laws differ
+
+
+def test_conclusion_follows_the_prediction(linear_report) -> None:
+    """A prediction whose cycle was not found, or whose theorems do not apply, changes the sentence."""
+    import dataclasses
+
+    from proofs_check.dynamics.gait import CycleSummary
+    from verify.output import model_report_data
+    from verify.render.model_report import conclusion
+
+    _, _, model, pred = linear_report
+    none_apply = dataclasses.replace(pred, theorems=tuple(dataclasses.replace(t, applies="no") for t in pred.theorems),
+                                     cycle=CycleSummary(model=model.name, n=2, period=1.0, found=False,
+                                                        reason="its solutions grow like t"))
+    text = conclusion(model_report_data(model, none_apply))
+    assert "no published result of the paper applies to it" in text and "its solutions grow like t" in text
+    assert "0.1903399" not in text
+
+
+def test_certify_adds_the_certificate(tmp_path: Path) -> None:
+    """--certify: the certified balls in their own section, the conclusion says what was proved, the
+    consequence (th:Massera_red instance) is stated; a successful PDF build leaves no log."""
+    from verify.cli import main
+
+    assert main(["model", "paper:ex-linear", "--report", str(tmp_path), "--certify"]) == 0
+    md = (tmp_path / "REPORT.md").read_text(encoding="utf-8")
+    assert "certified (ball arithmetic): the unique T-periodic state" in md.split("\n\n")[1]
+    section = md[md.index("## Certificate"):md.index("## Attraction")]
+    assert "0.1903399 +- " in section and "th:Massera\\_red with the certified orbit" in section
+    data = json.loads((tmp_path / "model.json").read_text(encoding="utf-8"))
+    assert data["certificate"]["status"] == "proved" and data["metadata"]["tool_commit"]
+    if shutil.which("pdflatex"):
+        assert (tmp_path / "report.pdf").is_file() and not (tmp_path / "report.log").exists()

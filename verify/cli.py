@@ -107,13 +107,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--report", type=_dir_arg, metavar="DIR", help="write REPORT.md, report.tex (and .pdf), model.json, figures")
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the cycle's fixed point (default 1e-10)")
     p.add_argument("--data-only", action="store_true", help="only load, validate and describe (no dynamics)")
+    p.add_argument("--certify", action="store_true",
+                   help="also certify the gait in ball arithmetic (verify certify) and put it in the report")
 
     p = sub.add_parser("cycle", parents=[common], help="the limit cycle: state, multipliers, geometric phase")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the fixed point (default 1e-10)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
-    p = sub.add_parser("certify", parents=[common], help="certified enclosures (viscous models, ball arithmetic)")
+    p = sub.add_parser("certify", parents=[common], help="certified gait: periodic state, phase, spectral radius (ball arithmetic)")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
     p.add_argument("--json", action="store_true", help="print JSON")
 
@@ -360,6 +362,8 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
     results = _run_selected(_select([]), cfg, args.quiet)
+    print(text.format_findings(results))
+    print()
     print(text.format_table(results))
     import shutil
 
@@ -412,7 +416,13 @@ def _cmd_model(args: argparse.Namespace) -> int:
         assert prediction is not None or not args.data_only
         if prediction is None:
             raise MasseraCheckError("--report needs the dynamics", fix="drop --data-only")
-        for path in write_model_report(model, prediction, args.report, pdf=shutil.which("pdflatex") is not None):
+        cert = None
+        if args.certify:
+            from verify.certificate import certificate
+
+            cert = certificate(model)
+        for path in write_model_report(model, prediction, args.report, pdf=shutil.which("pdflatex") is not None,
+                                       certificate=cert):
             sys.stderr.write(f"wrote {path}\n")
     if args.json:
         print(json.dumps(info, indent=2, sort_keys=True, allow_nan=False, default=str))
@@ -463,36 +473,12 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
 
 
 def _cmd_certify(args: argparse.Namespace) -> int:
-    from proofs_check.certified.linear import certify
-    from proofs_check.certified.nonlinear import krawczyk_periodic_orbit, non_analytic_reason
-    from proofs_check.checks.certified.massera import theorem_instance
-    from proofs_check.dynamics.simulate import law_is_viscous
-    from proofs_check.errors import IntegrationError
     from proofs_check.modelfile import load_model
-    from proofs_check.prediction import dynamics_scope
+    from verify.certificate import certificate
 
     model = load_model(args.model)
-    scope = dynamics_scope(model)
-    if not scope.cycle:  # no T-periodic state exists to certify (F not T-periodic, or not Lipschitz)
-        raise MasseraCheckError(f"no certificate for {model.name}: {scope.cycle_reason}",
-                                fix="certify needs T-periodic, locally Lipschitz friction (hyp:A1, hyp:A2)")
-    viscous = all(law_is_viscous(law) for law in model.friction)
-    reason = None if viscous else non_analytic_reason(model)
-    if reason:  # a kink: Taylor's theorem does not apply, so nothing is certified (a result, not an error)
-        cert = {"model": model.name, "status": "undetermined", "reason": reason, "proved": f"nothing: {reason}"}
-    elif viscous:
-        cert = certify(model).to_dict()
-        cert["proved"] = ("the unique T-periodic state of the linear system eq:linear lies in state0; spectral radius "
-                          f"of the monodromy <= {cert['spectral_radius']['mid'] + cert['spectral_radius']['rad']:.6g}")
-    else:
-        try:
-            orbit = krawczyk_periodic_orbit(model)
-            cert = orbit.to_dict()
-        except IntegrationError as exc:  # no a-priori enclosure: nothing certified, which is a result
-            cert = {"model": model.name, "status": "undetermined", "reason": exc.one_line(),
-                    "proved": f"nothing: {exc.one_line()}"}
-    if cert.get("status") != "undetermined" and (viscous or orbit.proved):
-        cert["consequence"] = theorem_instance(model)
+    cert = certificate(model)
+    viscous = cert.pop("viscous")
     if args.json:
         print(json.dumps(cert, indent=2, sort_keys=True))
         return ExitCode.OK

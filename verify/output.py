@@ -156,13 +156,16 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     figs = paper_figures(out) if figures else ()
     from proofs_check.paper.findings import summarize
 
+    from verify.render.blueprint import BLUEPRINT_CAPTION, write_blueprint, write_blueprint_figures
+
+    graph = FigureRef(label="blueprint", stem="figures/blueprint", title="Blueprint of the paper's claims",
+                      caption=BLUEPRINT_CAPTION)
     report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=run_metadata(cfg, argv),
-                    findings=summarize(results))
+                    findings=summarize(results), blueprint=graph)
     written = []
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
                        ("report.tex", render_latex(report))):
         written.append(write_file(out, name, text))
-    from verify.render.blueprint import write_blueprint, write_blueprint_figures
     written.append(write_blueprint(report, out))
     if figures:
         written += write_blueprint_figures(report, out / "figures")
@@ -185,14 +188,16 @@ def paper_figures(out: Path) -> tuple[FigureRef, ...]:
 
 
 def model_report_data(model: CrawlerModel, prediction: Prediction,
-                      figures: list[FigureRef] | tuple[FigureRef, ...] = ()) -> dict[str, Any]:
+                      figures: list[FigureRef] | tuple[FigureRef, ...] = (),
+                      certificate: dict[str, Any] | None = None) -> dict[str, Any]:
     """Everything the per-model report shows, as JSON data (model.json is this dict): the model's
     description (``reduced_system`` left out: the report shows the LaTeX forms), the prediction, the
     figures and a metadata block with versions and the seed."""
     from proofs_check.description import describe_model
 
     desc = {k: v for k, v in describe_model(model).items() if k != "reduced_system"}
-    return {
+    extra = {"certificate": {k: v for k, v in certificate.items() if k != "viscous"}} if certificate else {}
+    return {**extra,
         "model": desc,
         "prediction": prediction.to_dict(),
         "figures": [{"label": f.label, "stem": f.stem, "title": f.title, "caption": f.caption} for f in figures],
@@ -201,7 +206,8 @@ def model_report_data(model: CrawlerModel, prediction: Prediction,
     }
 
 
-def write_model_report(model: CrawlerModel, prediction: Prediction, out_dir: Path, *, pdf: bool = False) -> list[Path]:
+def write_model_report(model: CrawlerModel, prediction: Prediction, out_dir: Path, *, pdf: bool = False,
+                       certificate: dict[str, Any] | None = None) -> list[Path]:
     """Write out_dir/REPORT.md, report.tex, model.json and figures/ (and report.pdf with ``pdf``).
 
     Returns the paths written (figures as their PNG and PDF files).
@@ -219,7 +225,7 @@ def write_model_report(model: CrawlerModel, prediction: Prediction, out_dir: Pat
         (private / "figures").mkdir()
         figures = write_figures(model, prediction, private / "figures", private)
         _move_tree(private / "figures", out_dir / "figures")
-    data = model_report_data(model, prediction, figures)
+    data = model_report_data(model, prediction, figures, certificate)
     written = []
     for name, text in (("REPORT.md", render_model_markdown(data)), ("report.tex", render_model_latex(data)),
                        ("model.json", json.dumps(data, sort_keys=True, indent=2, allow_nan=False) + "\n")):

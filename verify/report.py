@@ -43,3 +43,5 @@ class Report:
     metadata: dict[str, Any] = field(default_factory=dict)
     #: the findings table, worst first (proofs_check.paper.findings.summarize of ``results``)
     findings: tuple[Finding, ...] = ()
+    #: the dependency graph of the claims (``stem``.pdf and .svg beside ``blueprint.html``), or None
+    blueprint: FigureRef | None = None

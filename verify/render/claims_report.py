@@ -99,6 +99,9 @@ class ClaimsWriter(Protocol):
 
     def figure(self, fig: FigureRef) -> list[str]: ...
 
+    def blueprint(self, fig: FigureRef) -> list[str]:
+        """Where the dependency graph of the claims is (blueprint.html, the figure ``fig``)."""
+
     def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
         """The metadata table of (dotted key, formatted value) rows (never empty)."""
 
@@ -292,6 +295,8 @@ def render_claims(report: Report, w: ClaimsWriter) -> str:
     seen = _Seen()
     lines = w.begin(report.title)
     lines += _findings_table(report, w, anchors) + [""]
+    if report.blueprint is not None:
+        lines += w.blueprint(report.blueprint)
     lines += w.section("Findings")
     if not report.findings:
         lines += [NO_FINDINGS, ""]

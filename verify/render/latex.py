@@ -296,6 +296,14 @@ class LatexWriter:
                 rf"\caption{{\textbf{{{text(fig.title)}}} ({_tt(fig.label)}). {text(fig.caption)}}}",
                 r"\end{figure}", ""]
 
+    def blueprint(self, fig: FigureRef) -> list[str]:
+        path = f"{fig.stem}.pdf"
+        return [r"\begin{figure}[p]", r"\centering",
+                rf"\IfFileExists{{{path}}}{{\includegraphics[width=\linewidth,height=0.85\textheight,keepaspectratio]"
+                rf"{{{path}}}}}{{\fbox{{Figure file {_tt(path)} not found: run the report command.}}}}",
+                rf"\caption{{\textbf{{{text(fig.title)}}}. {text(fig.caption)} Interactive: {_tt('blueprint.html')} "
+                r"beside this report.}", r"\end{figure}", ""]
+
     def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
         return [r"\begin{longtable}{@{}>{\raggedright\arraybackslash}p{4.5cm}>{\raggedright\arraybackslash}p{10.5cm}@{}}",
                 r"\toprule Key & Value\\ \midrule \endhead", r"\bottomrule \endlastfoot",
@@ -343,7 +351,7 @@ class ModelLatexWriter:
         return [text("".join(p.text if isinstance(p, outline.Strong) else p for p in parts)), ""]
 
     def section(self, title: str, ref: str = "") -> list[str]:
-        head = rf"\section*{{{title}" + (rf" (\texttt{{{ref}}})" if ref else "") + "}"
+        head = rf"\section*{{{title}" + (rf" (\texttt{{{escape(ref)}}})" if ref else "") + "}"
         return [head, ""] if title == "Figures" else [head]
 
     def _cell(self, cell: outline.Cell) -> str:

@@ -234,6 +234,11 @@ class MarkdownWriter:
             lines += [f"The animation: [{escape(fig.animation.rsplit('/', 1)[-1])}]({fig.animation}).", ""]
         return lines
 
+    def blueprint(self, fig: FigureRef) -> list[str]:
+        return [f"**Blueprint.** Every claim and what it uses, as a graph: [blueprint.html](blueprint.html) "
+                f"(open it in a browser, offline; click a claim for its statement and verdict; filter the findings) "
+                f"and [{fig.stem}.svg]({fig.stem}.svg). {text(fig.caption)}", ""]
+
     def metadata(self, rows: list[tuple[str, str]]) -> list[str]:
         return ["| Key | Value |", "|---|---|"] + [f"| {_code(k)} | {_cell(escape(v))} |" for k, v in rows]
 

@@ -157,6 +157,17 @@ def _prose_rows(rows: list[list[str]]) -> list[list[Cell]]:
     return [[("prose", c) for c in row] for row in rows]
 
 
+def _balls(value: Any) -> str:
+    """A ball ``{mid, rad}`` as ``mid +- rad``; lists and mappings of balls item by item."""
+    if isinstance(value, dict) and {"mid", "rad"} <= set(value):
+        return f"{_num(value['mid'])} +- {outline.format_number(value['rad'])}"
+    if isinstance(value, dict):
+        return "; ".join(f"{k} = {_balls(value[k])}" for k in sorted(value))
+    if isinstance(value, list):
+        return "(" + ", ".join(_balls(v) for v in value) + ")"
+    return _num(value)
+
+
 def _list(items: list[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1] if items else ""
 
@@ -176,13 +187,18 @@ def conclusion(data: dict[str, Any]) -> str:
         parts[-1] += f"; {_list(open_)} could not be decided"
     applies = [t for t in pred.theorems if t.applies == "yes"]
     if applies:
-        said = []
-        for t in applies:
-            how = {True: "confirmed by the computed dynamics", False: "contradicted by the computed dynamics",
-                   None: "not decided numerically"}[t.confirmed]
-            gap = " (its published proof does not cover this model: " + t.proof_gap + ")" if t.proof_gap else ""
-            said.append(f"{t.id} ({t.predicts}; {how}){gap}")
-        parts.append("the published results give " + _list(said))
+        groups = {True: "confirmed by the computed dynamics", False: "contradicted by the computed dynamics",
+                  None: "not decided numerically"}
+        said = [f"{_list([t.id for t in applies if t.confirmed is flag])} ({how})"
+                for flag, how in groups.items() if any(t.confirmed is flag for t in applies)]
+        parts.append("the published results that apply are " + "; ".join(said))
+        gaps = [t.id for t in applies if t.proof_gap]
+        if gaps:
+            parts.append(f"the published proof of {_list(gaps)} has a gap this model falls into, so there the "
+                         "computed dynamics are evidence, not the theorem")
+        main = next((t for t in applies if t.id == "th:Massera_red"), None)
+        if main is not None:
+            parts.append(f"th:Massera_red predicts {main.predicts}")
     else:
         parts.append("no published result of the paper applies to it")
     cycle = pred.cycle
@@ -206,7 +222,7 @@ def render_model(data: dict[str, Any], w: ModelWriter) -> str:
     confirmation, limit cycle, attraction and uniqueness, horizon run, figures, tolerances, metadata."""
     m, pred = data["model"], Prediction.from_dict(data["prediction"])
     lines = w.begin(f"Model report: {m['name']}")
-    lines += w.paragraph([Strong("Conclusion. "), conclusion(data)])
+    lines += w.paragraph([Strong("Conclusion."), " " + conclusion(data)])
     if m.get("description"):
         lines += [w.prose(m["description"]), ""]
     lines += w.section("Model")
@@ -231,6 +247,18 @@ def render_model(data: dict[str, Any], w: ModelWriter) -> str:
                          _prose_rows([list(r) for r in _cycle_rows(cycle)]))
     else:
         lines += w.paragraph(["No periodic solution found: " + cycle.reason])
+    cert = data.get("certificate")
+    if cert:
+        lines += w.section("Certificate", ref="th:Massera_red")
+        rows = [[("prose", "status"), ("prose", str(cert.get("status", "")))],
+                [("prose", "proved"), ("prose", str(cert.get("proved", "")))]]
+        for key in ("state0", "geometric_phase", "mean_velocity", "spectral_radius"):
+            if key in cert:
+                rows.append([("prose", key.replace("_", " ")), ("prose", _balls(cert[key]))])
+        consequence = cert.get("consequence")
+        if isinstance(consequence, dict) and consequence.get("consequence"):
+            rows.append([("prose", "consequence"), ("prose", str(consequence["consequence"]))])
+        lines += w.table([Column("quantity", "4cm"), Column("enclosure (ball arithmetic)", "11cm")], rows)
     att, uni = pred.attraction, pred.uniqueness
     lines += w.section("Attraction and uniqueness")
     if att.computed:
