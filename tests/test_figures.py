@@ -14,7 +14,7 @@ import pytest
 import sympy as sp
 from PIL import Image
 
-from proofs_check import claims
+from proofs_check import paper
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import cycle_summary
 from proofs_check.dynamics.periodic import find_cycle
@@ -196,7 +196,7 @@ def test_stroboscopic_map_converges_for_ex_linear() -> None:
 
 
 def test_every_figure_claim_is_a_registered_claim() -> None:
-    known = set(claims.ids())
+    known = {st.id for st in paper.statements()}  # the registry's printed statements, one per claim
     assert set(paper_figures.FIGURE_CLAIMS.values()) <= known
     assert paper_figures.FIGURE_CLAIMS["fig:multipliers-linear"] == "th:attractor_viscous"
     assert paper_figures.FIGURE_CLAIMS["fig:stroboscopic-linear"] == "th:Massera_red"
