@@ -283,6 +283,9 @@ def combine(checks: tuple[CheckResult, ...]) -> Combined:
     strength = min((c.strength for c in deciding), key=STRENGTH_ORDER.index)
     if undecided:
         strength = STRENGTH_ORDER[min(STRENGTH_ORDER.index(strength) + 1, len(STRENGTH_ORDER) - 1)]
-    corrected = next((c.corrected for c in deciding if c.corrected), "")
+    # every distinct correction of the deciding checks (a claim may be misprinted in two formulas);
+    # displayed formulas join in one display, a LaTeX sentence (with $) is kept alone
+    forms = list(dict.fromkeys(c.corrected for c in deciding if c.corrected))
+    corrected = r";\qquad ".join(forms) if forms and not any("$" in f for f in forms) else (forms[0] if forms else "")
     reason = worst.evidence if worst.status is not Status.HOLDS else ""
     return Combined(worst.status, reason, corrected, strength, undecided)

@@ -104,7 +104,8 @@ def sample_report() -> Report:
         FigureRef(label="fig:linear", stem="figures/fig-linear", title="Example ex:linear",
                   caption="Shape $z(t)$ and barycentre velocity of three solutions (orange solid, violet dash-dotted, green dashed)."),
         FigureRef(label="fig:convergence", stem="figures/fig-convergence", title="Convergence",
-                  caption="E(t) between pairs of solutions, semilog scale; the dashed line is the bound of eq:dotE."),
+                  caption="E(t) between pairs of solutions, semilog scale; the dashed line is the bound of eq:dotE.",
+                  animation="figures/gait.gif"),
     )
     metadata = {
         "command": "verify report --out reports --seed 20261213",

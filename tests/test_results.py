@@ -107,3 +107,16 @@ def test_invariants_of_a_check_result() -> None:
 def test_status_values_are_the_report_vocabulary() -> None:
     assert [s.value for s in ORDER] == ["undetermined", "holds", "gap", "misprint", "fails"]
     assert {m.value for m in Method} == {"symbolic", "numeric", "property", "certified"}
+
+
+def test_combine_keeps_every_correction_of_the_deciding_checks() -> None:
+    """stmt:res-integral is misprinted in its integral and in its bound: the claim's corrected statement
+    carries both; a correction of a check that did not decide (here the holding one) is left out."""
+    a = CheckResult(name="a", method=Method.SYMBOLIC, status=Status.MISPRINT, scope="s", evidence="e1", corrected="x = 1")
+    b = CheckResult(name="b", method=Method.SYMBOLIC, status=Status.MISPRINT, scope="s", evidence="e2", corrected="y = 2")
+    c = CheckResult(name="c", method=Method.SYMBOLIC, status=Status.HOLDS, scope="s", evidence="e3", corrected="z = 3")
+    assert combine((a, b, c)).corrected == r"x = 1;\qquad y = 2"
+    assert combine((a, a, c)).corrected == "x = 1"
+    sentence = CheckResult(name="d", method=Method.SYMBOLIC, status=Status.MISPRINT, scope="s", evidence="e",
+                           corrected="valid for $x > 0$")
+    assert combine((sentence, b)).corrected == "valid for $x > 0$"

@@ -293,7 +293,8 @@ class LatexWriter:
         return [r"\begin{figure}[htbp]", r"\centering",
                 rf"\IfFileExists{{{path}}}{{\includegraphics[width=\linewidth,height=0.42\textheight,"
                 rf"keepaspectratio]{{{path}}}}}{{{missing}}}",
-                rf"\caption{{\textbf{{{text(fig.title)}}} ({_tt(fig.label)}). {text(fig.caption)}}}",
+                rf"\caption{{\textbf{{{text(fig.title)}}} ({_tt(fig.label)}). {text(fig.caption)}"
+                + (rf" The animation: {_tt(fig.animation)} beside this report." if fig.animation else "") + "}",
                 r"\end{figure}", ""]
 
     def blueprint(self, fig: FigureRef) -> list[str]:

@@ -201,7 +201,9 @@ def classify(text: str) -> FieldKind:
         return "empty"
     if dollar_positions(s) or "\\(" in s:
         return "latex"
-    return "prose" if english_words(s) else "math"
+    if english_words(s):  # a sentence of the paper with references but no formula is LaTeX text too
+        return "latex" if re.search(r"\\(?:eq|auto|c|C)?ref\{|\\cite|~", s) else "prose"
+    return "math"
 
 
 # ------------------------------------------------------------------ references into the paper
