@@ -491,7 +491,7 @@ def render_html(report: Report) -> str:
         "<body>",
         '<header><h1>Blueprint of the paper\'s claims</h1>',
         f'<p class="summary">{len(bp.nodes)} claims ({html.escape(counts)}), {len(bp.edges)} uses; '
-        f"{findings} findings affect {sum(n.affected for n in bp.nodes)} claims. Click a claim for its "
+        f"{findings} claims that do not hold as printed affect {sum(n.affected for n in bp.nodes)} claims. Click a claim for its "
         "statement, verdict and evidence.</p>",
         '<div class="controls"><label><input type="checkbox" id="findings-filter"> show only the findings and '
         'what they affect</label> <button type="button" id="zoom-out" title="zoom out">&minus;</button>'

@@ -145,12 +145,13 @@
   }
   document.getElementById("zoom-in").addEventListener("click", function () { zoom(factor * 1.25); });
   document.getElementById("zoom-out").addEventListener("click", function () { zoom(factor / 1.25); });
-  document.getElementById("zoom-fit").addEventListener("click", function () {
+  function fit() {
     var pane = document.getElementById("graph").clientWidth - 16;
-    zoom(pane / (width * 4 / 3));
-  });
+    if (pane > 0) zoom(pane / (width * 4 / 3));
+  }
+  document.getElementById("zoom-fit").addEventListener("click", fit);
 
   var start = location.hash.slice(1);
   var first = data.claims.filter(function (c) { return c.key === start; })[0];
-  if (first) select(first.id, true);
+  if (first) select(first.id, true); else fit();  /* the whole graph first, unless a claim is asked for */
 }());
