@@ -82,6 +82,9 @@ def build_parser() -> argparse.ArgumentParser:
                      "by default it is compiled when pdflatex is installed")
     pdf.add_argument("--no-pdf", action="store_true", help="do not compile reports/report.pdf")
     parser.add_argument("--no-figures", action="store_true", help="do not draw the figures")
+    parser.add_argument("--jobs", type=_positive_int, default=None, metavar="N",
+                        help="run independent claims in N processes (default: the CPU count); the results are "
+                             "those of a serial run")
     parser.add_argument("--paper", type=Path, metavar="PATH", help="a version of the paper's LaTeX source: name "
                         "the labels that moved, appeared or vanished against the index the checks were written for")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
@@ -92,6 +95,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON instead of the table")
     p.add_argument("--list", action="store_true", help="list the claim ids and exit")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
+    p.add_argument("--jobs", type=_positive_int, default=1, metavar="N",
+                   help="run independent claims in N processes (default 1); the results are those of a serial run")
     p.add_argument("--with", dest="revision", metavar="FILE", help="judge the statements of FILE (TOML: "
                    "[claim-id] tables of part = \"expression\"; 'corrected' for every recorded correction) "
                    "instead of the printed ones")
@@ -297,13 +302,27 @@ def _cmd_statements(args: argparse.Namespace) -> int:
     return ExitCode.OK
 
 
-def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: dict | None = None) -> list[ClaimResult]:
-    from verify.run import run
+def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: dict | None = None,
+                  jobs: int = 1) -> list[ClaimResult]:
+    from verify.run import ClaimCrash, run, run_parallel
 
     start = time.monotonic()
     width = max(len(c.id) for c in selected)
 
     live = not quiet and sys.stderr.isatty()  # a redrawn status line only on a terminal
+    if jobs > 1:
+        def done(n: int, total: int) -> None:
+            if live:
+                sys.stderr.write(f"\r[{n:>3}/{total} groups of claims, {jobs} processes]  {time.monotonic() - start:6.1f}s")
+                sys.stderr.flush()
+        try:
+            results = run_parallel(selected, cfg, jobs, revision=revision, done=done)
+        except ClaimCrash as crash:
+            raise _CheckCrash(crash.claim_id, crash.trace) from None
+        if not quiet:
+            sys.stderr.write(("\r" if live else "") + f"{len(results)} claims checked in {time.monotonic() - start:.1f}s "
+                             f"({jobs} processes)" + (" " * width if live else "") + "\n")
+        return results
 
     def progress(i: int, total: int, claim: Claim) -> None:
         if live:
@@ -350,7 +369,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
         return ExitCode.OK
     revision = _revision(args.revision) if args.revision else None
     selected = _select(args.ids) if args.ids or revision is None else _select(sorted(revision))
-    results = _run_selected(selected, cfg, args.quiet, revision)
+    results = _run_selected(selected, cfg, args.quiet, revision, jobs=args.jobs)
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
@@ -361,7 +380,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
 def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
-    results = _run_selected(_select([]), cfg, args.quiet)
+    results = _run_selected(_select([]), cfg, args.quiet, jobs=args.jobs or os.cpu_count() or 1)
     print(text.format_findings(results))
     print()
     print(text.format_table(results))

@@ -86,3 +86,69 @@ def run(selected: list[Claim], cfg: RunConfig, progress: Callable[[int, int, Cla
     """Run the selected claims in the order given (``cache`` shares checks within one run; ``revision``:
     claim id -> the statement to judge instead of the printed one)."""
     return registry.run_claims(selected, cfg, progress, cache, revision=revision)
+
+
+class ClaimCrash(Exception):
+    """A check crashed in a worker of :func:`run_parallel` (a bug): the claim and the traceback."""
+
+    def __init__(self, claim_id: str, trace: str) -> None:
+        super().__init__(claim_id)
+        self.claim_id, self.trace = claim_id, trace
+
+
+def _run_group(ids: list[str], cfg: RunConfig, revision: dict | None) -> list[tuple[str, str, object]]:
+    """A worker's part of :func:`run_parallel`: the claims of one sharing group with one cache, each as
+    (id, "ok", result), (id, "error", (message, fix)) for a MasseraCheckError, or (id, "crash", traceback)."""
+    import traceback
+
+    from proofs_check.errors import MasseraCheckError
+
+    out: list[tuple[str, str, object]] = []
+    cache: dict = {}
+    for cid in ids:
+        try:
+            out.append((cid, "ok", registry.run_claims([registry.get(cid)], cfg, cache=cache, revision=revision,
+                                                       resolve=False)[0]))
+        except MasseraCheckError as exc:
+            out.append((cid, "error", (str(exc), exc.fix)))
+        except Exception:  # noqa: BLE001 - a crash is a bug: the parent reports it with its traceback
+            out.append((cid, "crash", traceback.format_exc()))
+    return out
+
+
+def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dict | None = None,
+                 done: Callable[[int, int], None] | None = None) -> list[ClaimResult]:
+    """The selected claims run in ``jobs`` processes: claims that share a check go to one process
+    (:func:`proofs_check.claims.sharing_groups`), so every check runs once as in a serial run, and
+    the results, in the order given, equal a serial run's (every check is deterministic: seeded
+    draws, fixed tolerances). ``done(finished, total)`` after each group; ``conditional_on`` is set
+    from all results. The first claim (in the order given) whose check failed raises: a
+    MasseraCheckError as it is, a crash as :class:`ClaimCrash`.
+    """
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    from proofs_check.errors import MasseraCheckError
+
+    groups = registry.sharing_groups(selected)
+    if jobs <= 1 or len(groups) <= 1:
+        return run(selected, cfg, revision=revision)
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["verify.run"])  # the workers fork from a process that imported the registry
+    finished: dict[str, tuple[str, object]] = {}
+    # the groups with the most checks first, so that no long group starts last
+    order = sorted(range(len(groups)), key=lambda k: -sum(len(c.checks) for c in groups[k]))
+    with ProcessPoolExecutor(max_workers=min(jobs, len(groups)), mp_context=ctx) as pool:
+        futures = [pool.submit(_run_group, [c.id for c in groups[k]], cfg, revision) for k in order]
+        for n, future in enumerate(as_completed(futures), start=1):
+            finished.update({cid: (kind, payload) for cid, kind, payload in future.result()})
+            if done is not None:
+                done(n, len(futures))
+    for claim in selected:
+        kind, payload = finished[claim.id]
+        if kind == "error":
+            message, fix = payload  # type: ignore[misc]
+            raise MasseraCheckError(message, fix=fix)
+        if kind == "crash":
+            raise ClaimCrash(claim.id, str(payload))
+    return registry.with_conditions([finished[c.id][1] for c in selected], cfg, revision=revision)  # type: ignore[misc]

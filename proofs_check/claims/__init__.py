@@ -66,8 +66,10 @@ def get(claim_id: str) -> Claim:
 
 def run_claims(selected: Iterable[Claim], cfg: RunConfig,
                progress: Callable[[int, int, Claim], None] | None = None,
-               cache: dict | None = None, revision: Mapping[str, Judged] | None = None) -> list[ClaimResult]:
+               cache: dict | None = None, revision: Mapping[str, Judged] | None = None,
+               resolve: bool = True) -> list[ClaimResult]:
     """Run the checks of each selected claim, in order; ``progress(i, total, claim)`` before each.
+    ``resolve`` False leaves ``conditional_on`` unset (:func:`with_conditions` sets it afterwards).
 
     ``revision`` maps claim ids to the statement to judge instead of the printed one (``verify claims
     --with``). Each result's ``conditional_on`` names the claims it rests on through ``uses``
@@ -78,17 +80,49 @@ def run_claims(selected: Iterable[Claim], cfg: RunConfig,
     claims = list(selected)
     cache = {} if cache is None else cache
     revision = revision or {}
-    _, by_id = _registry()
     out = []
     for i, claim in enumerate(claims):
         if progress is not None:
             progress(i, len(claims), claim)
         out.append(claim.run(cfg, cache, revision.get(claim.id)))
-    status = {r.id: r.status for r in out}
-    for dep in sorted(set().union(*(rests_on(c.id) for c in claims)) - set(status), key=ids().index):
+    return with_conditions(out, cfg, cache, revision) if resolve else out
+
+
+def with_conditions(results: list[ClaimResult], cfg: RunConfig, cache: dict | None = None,
+                    revision: Mapping[str, Judged] | None = None) -> list[ClaimResult]:
+    """``results`` with ``conditional_on`` set: the claims each rests on through ``uses`` that have a
+    gap or a major misprint, the claims not among ``results`` run first (with ``cache``)."""
+    cache = {} if cache is None else cache
+    revision = revision or {}
+    _, by_id = _registry()
+    status = {r.id: r.status for r in results}
+    for dep in sorted(set().union(*(rests_on(r.id) for r in results)) - set(status), key=ids().index):
         status[dep] = by_id[dep].run(cfg, cache, revision.get(dep)).status
     return [dataclasses.replace(r, conditional_on=tuple(d for d in sorted(rests_on(r.id), key=ids().index)
-                                                        if _undermines(d, status.get(d)))) for r in out]
+                                                        if _undermines(d, status.get(d)))) for r in results]
+
+
+def sharing_groups(selected: Iterable[Claim]) -> list[list[Claim]]:
+    """The selected claims grouped so that claims sharing a check are in one group (which then runs
+    the check once), each group in the order given, groups in the order of their first claim."""
+    claims = list(selected)
+    parent = list(range(len(claims)))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    owner: dict[object, int] = {}
+    for i, claim in enumerate(claims):
+        for check in claim.checks:
+            j = owner.setdefault(check.fn, i)
+            parent[find(i)] = find(j)
+    groups: dict[int, list[Claim]] = {}
+    for i, claim in enumerate(claims):
+        groups.setdefault(find(i), []).append(claim)
+    return sorted(groups.values(), key=lambda g: claims.index(g[0]))
 
 
 def _undermines(claim_id: str, status: Status | None) -> bool:
