@@ -82,7 +82,8 @@ CONSTANTS: dict[str, sp.Expr] = {"pi": sp.pi, "E": sp.E}
 _BINARY = {ast.Add: sp.Add, ast.Sub: None, ast.Mult: sp.Mul, ast.Div: None, ast.Pow: sp.Pow}
 
 
-def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), where: str = "expression") -> sp.Expr:
+def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), where: str = "expression",
+                     parameters: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
     """Parse a whitelisted arithmetic expression into a sympy expression.
 
     Parameters
@@ -93,6 +94,9 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
         the variable names allowed here (a subset of ``t``, ``v``, ``i``, ``n``); constants use ``()``.
     where:
         the field the text came from, e.g. ``"friction[0]"``, named in every error.
+    parameters:
+        a model file's ``[parameters]`` names and their symbols (validated by the caller not to
+        shadow a variable, function or constant); the caller substitutes their values.
 
     Raises
     ------
@@ -105,10 +109,11 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
         raise ExpressionError(f"{where} = {show(text)}: must be a number or an expression string")
     if isinstance(text, (int, float)):
         return _number(text, where)
-    key = (text, allowed)
+    params = dict(parameters or {})
+    key = (text, allowed, tuple(params.items()))
     if key in _PARSED:  # equal texts are parsed once (only successes are kept, so errors name their field)
         return _PARSED[key]
-    expr = _parse_text(text, allowed, where)
+    expr = _parse_text(text, allowed, where, params)
     if len(_PARSED) < PARSE_CACHE_SIZE:
         _PARSED[key] = expr
     return expr
@@ -117,10 +122,11 @@ def parse_expression(text: object, *, variables: Iterable[str] = ("t", "v"), whe
 #: parsed expressions kept by (text, allowed variables): generated model files repeat the same law
 #: or rest length thousands of times, and sympy's construction costs ~1-20 ms per expression
 PARSE_CACHE_SIZE = 8192
-_PARSED: dict[tuple[str, tuple[str, ...]], sp.Expr] = {}
+_PARSED: dict[tuple[str, tuple[str, ...], tuple], sp.Expr] = {}
 
 
-def _parse_text(text: str, allowed: tuple[str, ...], where: str) -> sp.Expr:
+def _parse_text(text: str, allowed: tuple[str, ...], where: str,
+                parameters: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
     text = text.lstrip("\ufeff")  # a byte-order mark pasted from an editor is not part of the formula
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"{where}: expression of {len(text)} characters exceeds the limit of {MAX_LENGTH}")
@@ -134,7 +140,7 @@ def _parse_text(text: str, allowed: tuple[str, ...], where: str) -> sp.Expr:
     except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
         hint = " (use ** for powers)" if "^" in text else ""
         raise ExpressionError(f"{where} = {_short(text)}: not a valid expression{hint}") from exc
-    return _build_checked(tree.body, allowed, where, text)
+    return _build_checked(tree.body, allowed, where, text, parameters)
 
 
 def _build_checked(body: ast.AST, allowed: tuple[str, ...], where: str, text: str,
@@ -264,7 +270,8 @@ class ExpressionList(Sequence):
 FAMILY_MIN_MEMBERS = 4
 
 
-def parse_expression_list(texts: Sequence[object], *, variables: Iterable[str], where: str) -> ExpressionList:
+def parse_expression_list(texts: Sequence[object], *, variables: Iterable[str], where: str,
+                          parameters: Mapping[str, sp.Symbol] | None = None) -> ExpressionList:
     """Parse ``texts`` (``where[i]`` names entry i in errors) into an :class:`ExpressionList`.
 
     Entries that are the same expression up to their numeric literals (as a script writes one per
@@ -273,15 +280,17 @@ def parse_expression_list(texts: Sequence[object], *, variables: Iterable[str], 
     :func:`parse_expression`. Literals in an exponent, zeros and integers too large for a float stay
     part of the shared tree, so the limits on degrees and the refusal of a division by zero apply
     to the template as to any expression; the members' values are checked on a grid by the model
-    (finite and real, :func:`proofs_check.model._check_periodic_family`).
+    (finite and real, :func:`proofs_check.model._check_periodic_family`). ``parameters`` as in
+    :func:`parse_expression` (their names stay names in every template).
     """
     allowed = tuple(variables)
+    params = dict(parameters or {})
     groups: dict[str, tuple[ast.AST, list[int], list[list]]] = {}
     singles: dict[int, sp.Expr] = {}
     for i, text in enumerate(texts):
         parsed = _skeleton(text) if isinstance(text, str) and len(text) <= MAX_LENGTH else None
         if parsed is None:
-            singles[i] = parse_expression(text, variables=allowed, where=f"{where}[{i}]")
+            singles[i] = parse_expression(text, variables=allowed, where=f"{where}[{i}]", parameters=params)
             continue
         key, tree, lits = parsed
         entry = groups.setdefault(key, (tree, [], []))
@@ -291,18 +300,18 @@ def parse_expression_list(texts: Sequence[object], *, variables: Iterable[str], 
     for tree, members, lits in groups.values():
         first = members[0]
         # the first member is parsed in full: its errors are the family's structural errors
-        parse_expression(texts[first], variables=allowed, where=f"{where}[{first}]")
+        parse_expression(texts[first], variables=allowed, where=f"{where}[{first}]", parameters=params)
         if len(members) < FAMILY_MIN_MEMBERS or not lits[0]:
             for i in members:
-                singles[i] = parse_expression(texts[i], variables=allowed, where=f"{where}[{i}]")
+                singles[i] = parse_expression(texts[i], variables=allowed, where=f"{where}[{i}]", parameters=params)
             continue
         k = len(lits[0])
-        params = tuple(sp.Symbol(f"_p{j}", real=True) for j in range(k))
+        lit_syms = tuple(sp.Symbol(f"_p{j}", real=True) for j in range(k))
         template = _build_checked(tree, allowed, f"{where}[{first}]", str(texts[first]),
-                                  {f"_p{j}": params[j] for j in range(k)})
+                                  {**params, **{f"_p{j}": lit_syms[j] for j in range(k)}})
         exact = tuple(tuple(row) for row in lits)
         values = np.array([[float(x) for x in row] for row in lits], dtype=float)
-        families.append(ExpressionFamily(template, params, values, exact, np.array(members)))
+        families.append(ExpressionFamily(template, lit_syms, values, exact, np.array(members)))
     return ExpressionList(len(texts), tuple(families), singles)
 
 
@@ -363,9 +372,9 @@ def parse_statement(text: str, symbols: Mapping[str, sp.Expr], *, where: str) ->
     return _Builder((), where, text, symbols).build(tree.body, 0)
 
 
-def parse_constant(text: object, *, where: str) -> sp.Expr:
-    """Parse a constant (a number or an expression without variables, e.g. ``"2*pi"``)."""
-    return parse_expression(text, variables=(), where=where)
+def parse_constant(text: object, *, where: str, parameters: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
+    """Parse a constant (a number or an expression without variables, e.g. ``"2*pi"``, or in ``parameters``)."""
+    return parse_expression(text, variables=(), where=where, parameters=parameters)
 
 
 def measure_expression(expr: sp.Expr, *, where: str, text: str = "") -> None:

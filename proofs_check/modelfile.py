@@ -3,20 +3,32 @@
 Every expression goes through :mod:`proofs_check.expressions` (a whitelist parser); numbers may be
 given as numbers or constant expressions such as ``"2*pi"``. Errors name the file, the field, the
 value and the rule.
+
+An optional ``[parameters]`` table (``A = 5``, ``w = "2*pi"``) names constants that every later
+parameter, expression and numeric field may use (``period = "2*pi/w"``). A file is parsed once into
+a :class:`ModelFamily`; :meth:`ModelFamily.at` substitutes values (``--set A=3``, a sweep's grid).
 """
 
 from __future__ import annotations
 
+import ast
+import dataclasses
+import keyword
+import math
 import os
+import re
 import stat
 import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
-from proofs_check.expressions import parse_constant, parse_expression, parse_expression_list, show
+from proofs_check.expressions import (CONSTANTS, FUNCTIONS, MAX_MAGNITUDE, VARIABLES, ExpressionList,
+                                      parse_constant, parse_expression, parse_expression_list, show)
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel, InitialState
 from proofs_check.examples import BUILTIN_MODELS
@@ -28,17 +40,42 @@ MAX_FILE_BYTES = 16_000_000
 #: measured at n = 100,000 (benchmarks/bench_cycle.py)
 MAX_BLOCKS = 200_000
 
-KNOWN_KEYS = {"name", "description", "period", "masses", "stiffness", "rest_lengths", "friction", "initial"}
+KNOWN_KEYS = {"name", "description", "period", "masses", "stiffness", "rest_lengths", "friction", "initial",
+              "parameters"}
+#: most entries of a [parameters] table (a model has a handful; a sweep varies one or two)
+MAX_PARAMETERS = 100
+#: a parameter name: a letter, then letters, digits, underscores (no leading '_': the parser's own
+#: placeholders are _p0, _p1, ...; no dunder names)
+_PARAMETER_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}")
 
 
-def load_model(source: str | Path) -> CrawlerModel:
-    """A model from a file path or a built-in name (``paper:ex-linear``, ``paper:ex-resonance``, ...)."""
+def load_model(source: str | Path, overrides: Mapping[str, float | str] | None = None) -> CrawlerModel:
+    """A model from a file path or a built-in name (``paper:ex-linear``, ``paper:ex-resonance``, ...).
+
+    ``overrides`` replaces values of the file's ``[parameters]`` (``{"A": 3}``, ``{"w": "4*pi"}``);
+    an unknown name is a ModelError.
+    """
+    text = str(source)
+    if text.startswith("paper:") and not overrides:
+        if text not in BUILTIN_MODELS:
+            names = ", ".join(sorted(BUILTIN_MODELS))
+            raise ModelError(f"unknown built-in model '{text}'", fix=f"built-in names are {names}")
+        return BUILTIN_MODELS[text]()
+    return model_family(source).at(**dict(overrides or {}))
+
+
+def model_family(source: str | Path) -> ModelFamily:
+    """The family of models of a file with ``[parameters]`` (a file without is a family of one).
+
+    Parsed once; ``family.parameters`` holds the defaults in file order and ``family.at(A=3)``
+    builds the model at other values by substitution.
+    """
     text = str(source)
     if text.startswith("paper:"):
         if text not in BUILTIN_MODELS:
             names = ", ".join(sorted(BUILTIN_MODELS))
             raise ModelError(f"unknown built-in model '{text}'", fix=f"built-in names are {names}")
-        return BUILTIN_MODELS[text]()
+        return ModelFamily(label=text, builtin=text)
     path = Path(source)
     raw = _read_model_file(text, path)
     if raw.startswith(b"\xef\xbb\xbf"):
@@ -60,7 +97,7 @@ def load_model(source: str | Path) -> CrawlerModel:
         raise ModelError(f"{path}: not a usable TOML file ({what})",
                          fix="numbers in a model file stay below 1e300 in magnitude") from None
     try:
-        return model_from_dict(data, default_name=path.stem)
+        return family_from_dict(data, default_name=path.stem, label=str(path))
     except (ModelError, ExpressionError) as exc:
         raise type(exc)(f"{path}: {exc}", fix=exc.fix) from None
 
@@ -97,7 +134,14 @@ def _read_model_file(text: str, path: Path) -> bytes:
 
 
 def model_from_dict(data: dict[str, Any], *, default_name: str = "model") -> CrawlerModel:
-    """Build and validate a model from the parsed TOML table."""
+    """Build and validate a model from the parsed TOML table (at its parameters' defaults)."""
+    return family_from_dict(data, default_name=default_name).at()
+
+
+def family_from_dict(data: dict[str, Any], *, default_name: str = "model", label: str = "") -> ModelFamily:
+    """Parse the TOML table once into a :class:`ModelFamily` (validated at its defaults)."""
+    if not isinstance(data, dict):
+        raise ModelError(f"model = {show(data)}: must be a TOML table")
     unknown = sorted(set(data) - KNOWN_KEYS)
     if unknown:
         raise ModelError(f"unknown field(s) {unknown}", fix=f"the fields are {sorted(KNOWN_KEYS)}")
@@ -116,22 +160,214 @@ def model_from_dict(data: dict[str, Any], *, default_name: str = "model") -> Cra
                          fix="give at least two masses")
     if len(masses_raw) > MAX_BLOCKS:
         raise ModelError(f"masses has {len(masses_raw)} entries: at most {MAX_BLOCKS} blocks are supported")
-    masses = tuple(parse_constant(m, where=f"masses[{i}]") for i, m in enumerate(masses_raw))
+    symbols, definitions = _parameters(data.get("parameters"))
+    masses = tuple(parse_constant(m, where=f"masses[{i}]", parameters=symbols) for i, m in enumerate(masses_raw))
     n = len(masses)
-    period = parse_constant(data["period"], where="period")
-    stiffness = _stiffness(data["stiffness"], n)
-    rest, template = _rest_lengths(data["rest_lengths"], n)
-    friction = _friction(data["friction"], n)
-    initial = _initial(data.get("initial"))
+    period = parse_constant(data["period"], where="period", parameters=symbols)
+    stiffness = _stiffness(data["stiffness"], n, symbols)
+    rest, template = _rest_lengths(data["rest_lengths"], n, symbols)
+    friction = _friction(data["friction"], n, symbols)
+    initial = _initial(data.get("initial"), symbols)
     description = data.get("description", "")
     if not isinstance(description, str):
         raise ModelError(f"description = {show(description)}: must be a string")
-    return CrawlerModel(name=name, period=period, masses=masses, stiffness=stiffness, friction=friction,
-                        rest_lengths=rest, rest_length_template=template, initial=initial,
-                        description=description)
+    fields = dict(name=name, period=period, masses=masses, stiffness=stiffness, friction=friction,
+                  rest_lengths=rest, rest_length_template=template, initial=initial, description=description)
+    family = ModelFamily(label=label, fields=fields, symbols=symbols, definitions=definitions)
+    family._default = family.at()  # validated once at the defaults, and cached
+    return family
 
 
-def _stiffness(raw: Any, n: int) -> sp.Expr | sp.ImmutableMatrix:
+# ---------------------------------------------------------------------------------------------------
+# [parameters] and families of models
+
+
+def _parameters(raw: Any) -> tuple[dict[str, sp.Symbol], dict[str, sp.Expr]]:
+    """The parameter symbols and their definitions (each in the parameters above it), in file order."""
+    if raw is None:
+        return {}, {}
+    if not isinstance(raw, dict):
+        raise ModelError(f"parameters = {show(raw)}: must be a table of name = number or expression",
+                         fix='write [parameters] with lines such as A = 5 and w = "2*pi"')
+    if len(raw) > MAX_PARAMETERS:
+        raise ModelError(f"parameters has {len(raw)} entries, over the limit of {MAX_PARAMETERS}")
+    symbols: dict[str, sp.Symbol] = {}
+    definitions: dict[str, sp.Expr] = {}
+    names = list(raw)
+    for k, name in enumerate(names):
+        check_parameter_name(name)
+        value = raw[name]
+        later = _names_used(value) & set(names[k:])
+        if later:
+            used = ", ".join(sorted(later))
+            raise ModelError(f"parameters.{name} = {show(value)} uses {used}, not defined above it: a parameter "
+                             "may use only the parameters before it (no cycles)",
+                             fix="order the [parameters] table so every name is defined before it is used")
+        definitions[name] = parse_constant(value, where=f"parameters.{name}", parameters=symbols)
+        symbols[name] = sp.Symbol(name, real=True)
+    return symbols, definitions
+
+
+def check_parameter_name(name: object) -> None:
+    """Refuse a parameter name that is not an identifier or shadows a variable, function or constant."""
+    if not isinstance(name, str) or not _PARAMETER_NAME.fullmatch(name) or keyword.iskeyword(name):
+        raise ModelError(f"parameter name {show(name)}: must be a letter followed by letters, digits or '_' "
+                         "(at most 32 characters)", fix="rename the parameter, e.g. A, w, k_1")
+    for kind, table in (("variable", VARIABLES), ("function", FUNCTIONS), ("constant", CONSTANTS)):
+        if name in table:
+            raise ModelError(f"parameter name '{name}' shadows the {kind} '{name}' of the expression language",
+                             fix="rename the parameter (t, v, i, n, the functions and pi, E are reserved)")
+
+
+def definitions_values(symbols: Mapping[str, sp.Symbol], values: Mapping[str, sp.Expr]) -> dict[sp.Symbol, sp.Expr]:
+    """The substitution {symbol: value} for the parameters with a value."""
+    return {symbols[k]: v for k, v in values.items() if k in symbols}
+
+
+def _names_used(value: Any) -> set[str]:
+    if not isinstance(value, str):
+        return set()
+    try:
+        tree = ast.parse(value.lstrip("\ufeff").strip(), mode="eval")
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return set()  # the parser reports why
+    return {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
+
+
+def _value(expr: sp.Expr, where: str, raw: Any) -> sp.Expr:
+    """A parameter's value: a finite real constant (kept exact)."""
+    try:
+        num = complex(sp.N(expr, 17))
+    except (TypeError, ValueError, OverflowError):
+        raise ModelError(f"{where} = {show(raw)}: not a finite real number") from None
+    if num.imag != 0 or not math.isfinite(num.real) or abs(num.real) > float(MAX_MAGNITUDE):
+        raise ModelError(f"{where} = {show(raw)}: must be a finite real number (got {num.real if not num.imag else num})")
+    return expr
+
+
+@dataclass(eq=False)
+class ModelFamily:
+    """The models of one file, one per value of its ``[parameters]``: parsed once, substituted per call.
+
+    ``parameters`` holds the default values (floats, file order). ``at(A=3, w="4*pi")`` gives the
+    model with those values (numbers, or expression strings in the earlier parameters and pi, E);
+    parameters defined from an overridden one follow it unless overridden themselves.
+    """
+
+    label: str
+    fields: dict[str, Any] = dataclasses.field(default_factory=dict)
+    symbols: dict[str, sp.Symbol] = dataclasses.field(default_factory=dict)
+    definitions: dict[str, sp.Expr] = dataclasses.field(default_factory=dict)
+    builtin: str = ""
+    _default: CrawlerModel | None = dataclasses.field(default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        self._laws: dict[sp.Expr, FrictionLaw] = {}
+        self.defaults = self.values()  # checks every definition's value (finite, real) once
+
+    @property
+    def parameters(self) -> dict[str, float]:
+        """The default value of each parameter, in file order."""
+        return {k: float(v) for k, v in self.defaults.items()}
+
+    def values(self, **overrides: float | str) -> dict[str, sp.Expr]:
+        """Exact values of every parameter with ``overrides`` applied (the others follow their definitions)."""
+        unknown = sorted(set(overrides) - set(self.symbols))
+        if unknown:
+            known = ", ".join(self.symbols) or "none"
+            raise ModelError(f"{self._prefix()}unknown parameter(s) {', '.join(unknown)} (parameters of this model: "
+                             f"{known})", fix="use a name of the file's [parameters] table")
+        out: dict[str, sp.Expr] = {}
+        earlier: dict[str, sp.Symbol] = {}
+        for name, sym in self.symbols.items():
+            where = f"{self._prefix()}parameter {name}"
+            if name in overrides:
+                raw = overrides[name]
+                if isinstance(raw, str) and _names_used(raw) & (set(self.symbols) - set(earlier)):
+                    raise ModelError(f"{where} = {show(raw)}: may use only the parameters before it "
+                                     f"({', '.join(earlier) or 'none'})")
+                try:
+                    expr = parse_constant(raw, where=where, parameters=earlier)
+                except ExpressionError as exc:
+                    raise ExpressionError(str(exc), fix="give a number or a constant expression such as 2*pi") from None
+            else:
+                expr = self.definitions[name]
+            out[name] = _value(expr.xreplace(definitions_values(earlier, out)), where, overrides.get(name, expr))
+            earlier[name] = sym
+        return out
+
+    def at(self, **overrides: float | str) -> CrawlerModel:
+        """The model at the defaults with ``overrides`` applied."""
+        if self.builtin:
+            if overrides:
+                self.values(**overrides)  # raises: a built-in model has no parameters
+            return BUILTIN_MODELS[self.builtin]()
+        if not overrides and self._default is not None:
+            return self._default
+        values = self.values(**overrides) if overrides or self._default is not None else self.defaults
+        subs = definitions_values(self.symbols, values)
+        try:
+            return _substitute_model(self.fields, subs, self._laws)
+        except (ModelError, ExpressionError) as exc:
+            shown = ", ".join(f"{k} = {show(v)}" for k, v in overrides.items())
+            raise type(exc)(f"{self._prefix()}{exc}" + (f" (at {shown})" if shown else ""), fix=exc.fix) from None
+
+    def _prefix(self) -> str:
+        return f"{self.label}: " if self.label else ""
+
+
+def _substitute_model(fields: Mapping[str, Any], subs: dict[sp.Symbol, sp.Expr],
+                      laws: dict[sp.Expr, FrictionLaw]) -> CrawlerModel:
+    """The CrawlerModel of parsed ``fields`` with the parameter values ``subs`` substituted.
+
+    ``laws`` caches FrictionLaw objects by expression, so equal laws stay one object (compiled once,
+    grouped in one vectorised call) within a model and across the models of a family.
+    """
+    if subs:
+        put = lambda e, where: _checked(e.xreplace(subs), where)  # noqa: E731
+    else:
+        put = lambda e, where: e  # noqa: E731
+    masses = tuple(put(m, f"masses[{i}]") for i, m in enumerate(fields["masses"]))
+    stiffness = fields["stiffness"]
+    stiffness = (sp.ImmutableMatrix(stiffness.applyfunc(lambda e: put(e, "stiffness")))
+                 if isinstance(stiffness, sp.MatrixBase) else put(stiffness, "stiffness"))
+    rest = fields["rest_lengths"]
+    if isinstance(rest, ExpressionList):
+        fams = tuple(dataclasses.replace(f, template=put(f.template, "rest_lengths")) for f in rest.families)
+        rest = ExpressionList(len(rest), fams, {i: put(e, f"rest_lengths[{i}]") for i, e in rest.singles.items()})
+    else:
+        rest = tuple(put(e, f"rest_lengths[{i}]") for i, e in enumerate(rest))
+    template = fields["rest_length_template"]
+    if len(laws) > 64:  # a long sweep of a parameterised law: keep the cache small
+        laws.clear()
+    friction = []
+    for i, law in enumerate(fields["friction"]):
+        expr = put(law, f"friction[{i}]")
+        if expr not in laws:
+            laws[expr] = FrictionLaw(expr)
+        friction.append(laws[expr])
+    initial = fields["initial"]
+    if initial is not None:
+        initial = InitialState(x=tuple(float(put(e, f"initial.x[{i}]")) for i, e in enumerate(initial[0])),
+                               v=tuple(float(put(e, f"initial.v[{i}]")) for i, e in enumerate(initial[1])))
+    return CrawlerModel(name=fields["name"], period=put(fields["period"], "period"), masses=masses,
+                        stiffness=stiffness, friction=tuple(friction), rest_lengths=rest,
+                        rest_length_template=None if template is None else put(template, "rest_lengths"),
+                        initial=initial, description=fields["description"])
+
+
+def _checked(expr: sp.Expr, where: str) -> sp.Expr:
+    """Refuse a substituted expression that became infinite, undefined or complex (``1/(A-5)`` at A = 5)."""
+    if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        raise ExpressionError(f"{where} = {expr}: infinite or undefined at these parameter values",
+                              fix="choose parameter values where every expression is finite")
+    if expr.has(sp.I):
+        raise ExpressionError(f"{where} = {expr}: complex at these parameter values; model quantities are real",
+                              fix="choose parameter values where every expression is real")
+    return expr
+
+
+def _stiffness(raw: Any, n: int, params: Mapping[str, sp.Symbol]) -> sp.Expr | sp.ImmutableMatrix:
     if isinstance(raw, list):
         # the shape is checked before any entry is parsed: a file may hold 10^6 of them
         wrong_size = f"stiffness is {len(raw)}x{len(raw)} for {n} blocks: A_sh must be {n - 1}x{n - 1} (hyp:A5)"
@@ -143,45 +379,47 @@ def _stiffness(raw: Any, n: int) -> sp.Expr | sp.ImmutableMatrix:
                                  f"{n - 1}x{n - 1} matrix (hyp:A5)")
             if len(raw) != n - 1:
                 raise ModelError(wrong_size)
-            rows = [[parse_constant(e, where=f"stiffness[{i}][{j}]") for j, e in enumerate(r)] for i, r in enumerate(raw)]
+            rows = [[parse_constant(e, where=f"stiffness[{i}][{j}]", parameters=params) for j, e in enumerate(r)] for i, r in enumerate(raw)]
             return sp.ImmutableMatrix(rows)
         if raw and not any(isinstance(r, list) for r in raw):
             if len(raw) != n - 1:
                 raise ModelError(wrong_size)
             # a flat list: the link constants k_1..k_{n-1}, A_sh = diag(k)
-            ks = [parse_constant(e, where=f"stiffness[{i}]") for i, e in enumerate(raw)]
+            ks = [parse_constant(e, where=f"stiffness[{i}]", parameters=params) for i, e in enumerate(raw)]
             return sp.ImmutableMatrix(sp.diag(*ks))
         raise ModelError(f"stiffness = {show(raw)}: give a number k, a list of n-1 link constants, or a list of rows (hyp:A5)")
-    return parse_constant(raw, where="stiffness")
+    return parse_constant(raw, where="stiffness", parameters=params)
 
 
-def _rest_lengths(raw: Any, n: int) -> tuple[tuple[sp.Expr, ...], sp.Expr | None]:
+def _rest_lengths(raw: Any, n: int, params: Mapping[str, sp.Symbol]) -> tuple[tuple[sp.Expr, ...], sp.Expr | None]:
     if isinstance(raw, str):
         # one template for every link, in t, i (the link index 1..n-1) and n
-        return (), parse_expression(raw, variables=("t", "i", "n"), where="rest_lengths")
+        return (), parse_expression(raw, variables=("t", "i", "n"), where="rest_lengths", parameters=params)
     if not isinstance(raw, list) or not raw:
         raise ModelError(f"rest_lengths = {show(raw)}: must be a list of n-1 expressions in t (hyp:A5)")
     if len(raw) != n - 1:  # before parsing: a file may hold 10^5 of them
         raise ModelError(f"rest_lengths has {len(raw)} entries for {n} blocks: give n-1 = {n - 1} expressions in t "
                          "(hyp:A5)")
     # one template per family of entries equal up to their numbers (a generated per-link list)
-    return parse_expression_list(raw, variables=("t",), where="rest_lengths"), None
+    return parse_expression_list(raw, variables=("t",), where="rest_lengths", parameters=params), None
 
 
-def _friction(raw: Any, n: int) -> tuple[FrictionLaw, ...]:
+def _friction(raw: Any, n: int, params: Mapping[str, sp.Symbol]) -> tuple[sp.Expr, ...]:
+    """The n friction laws as expressions in t, v and the parameters (FrictionLaw once substituted)."""
     if isinstance(raw, str):
-        law = FrictionLaw(parse_expression(raw, variables=("t", "v"), where="friction"))
-        return (law,) * n
+        return (parse_expression(raw, variables=("t", "v"), where="friction", parameters=params),) * n
     if not isinstance(raw, list) or not raw:
         raise ModelError(f"friction = {show(raw)}: give one expression in t, v for all blocks or a list of n (hyp:A1)")
     if len(raw) == 1:
-        return (FrictionLaw(parse_expression(raw[0], variables=("t", "v"), where="friction[0]")),) * n
+        return (parse_expression(raw[0], variables=("t", "v"), where="friction[0]", parameters=params),) * n
     if len(raw) != n:
         raise ModelError(f"friction has {len(raw)} laws for {n} blocks: give n laws or one for all (hyp:A1)")
-    return tuple(FrictionLaw(parse_expression(e, variables=("t", "v"), where=f"friction[{i}]")) for i, e in enumerate(raw))
+    return tuple(parse_expression(e, variables=("t", "v"), where=f"friction[{i}]", parameters=params)
+                 for i, e in enumerate(raw))
 
 
-def _initial(raw: Any) -> InitialState | None:
+def _initial(raw: Any, params: Mapping[str, sp.Symbol]) -> tuple[tuple[sp.Expr, ...], tuple[sp.Expr, ...]] | None:
+    """(x, v) of the optional initial state as constant expressions (floats once substituted)."""
     if raw is None:
         return None
     if not isinstance(raw, dict) or set(raw) - {"x", "v"} or not {"x", "v"} <= set(raw):
@@ -193,5 +431,5 @@ def _initial(raw: Any) -> InitialState | None:
             raise ModelError(f"initial.{key} = {show(lst)}: must be a list of n numbers")
         if len(lst) > MAX_BLOCKS:
             raise ModelError(f"initial.{key} has {len(lst)} entries: at most {MAX_BLOCKS} blocks are supported")
-        vals[key] = tuple(float(parse_constant(e, where=f"initial.{key}[{i}]")) for i, e in enumerate(lst))
-    return InitialState(x=vals["x"], v=vals["v"])
+        vals[key] = tuple(parse_constant(e, where=f"initial.{key}[{i}]", parameters=params) for i, e in enumerate(lst))
+    return vals["x"], vals["v"]
