@@ -247,11 +247,12 @@ def test_the_model_graph_colours_results_by_what_the_model_shows() -> None:
 
 
 @needs_dot
-def test_the_model_graph_is_written_as_pdf_and_svg(tmp_path: Path) -> None:
-    pdf, svg = bp.write_model_blueprint_figures(*model_inputs(), tmp_path)
+def test_the_model_graph_is_written_as_pdf_svg_and_png(tmp_path: Path) -> None:
+    pdf, svg, png = bp.write_model_blueprint_figures(*model_inputs(), tmp_path)
     assert pdf.read_bytes().startswith(b"%PDF") and _ids(Kind.THEOREM, 1)[0] in svg.read_text(encoding="utf-8")
+    assert png.read_bytes().startswith(b"\x89PNG")
     again = bp.write_model_blueprint_figures(*model_inputs(), tmp_path / "again")
-    assert [p.read_bytes() for p in again] == [pdf.read_bytes(), svg.read_bytes()]
+    assert [p.read_bytes() for p in again] == [pdf.read_bytes(), svg.read_bytes(), png.read_bytes()]
 
 
 # ------------------------------------------------------------------ in a real browser

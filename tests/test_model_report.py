@@ -154,3 +154,13 @@ def test_certify_adds_the_certificate(tmp_path: Path) -> None:
     assert data["certificate"]["status"] == "proved" and data["metadata"]["tool_commit"]
     if shutil.which("pdflatex"):
         assert (tmp_path / "report.pdf").is_file() and not (tmp_path / "report.log").exists()
+
+
+def test_the_model_report_shows_the_graph_of_its_results(linear_report) -> None:
+    """The small blueprint (results and the hypotheses they need, coloured by the model's verdicts)
+    is a figure of the model report, as PNG (REPORT.md), PDF (report.tex) and SVG."""
+    out, written, _, _ = linear_report
+    for ext in ("png", "pdf", "svg"):
+        assert (out / "figures" / f"blueprint-model.{ext}").stat().st_size > 1000
+    md = (out / "REPORT.md").read_text(encoding="utf-8")
+    assert "![The paper's results for paper:ex-linear](figures/blueprint-model.png)" in md

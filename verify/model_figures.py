@@ -61,4 +61,9 @@ def write_figures(model: CrawlerModel, pred: Prediction, fig_dir: Path, root: Pa
                               caption=("The first shape component z_1 against its velocity v_2 - v_1 for the drawn "
                                        "solutions" + ("; black: the cycle." if data.cycle_shape is not None else ".")),
                               root=root))
+    from verify.render.blueprint import MODEL_BLUEPRINT_CAPTION, write_model_blueprint_figures
+
+    write_model_blueprint_figures(pred.hypotheses, pred.theorems, fig_dir, name="blueprint-model")
+    refs.append(FigureRef(label="blueprint-model", stem=f"{fig_dir.relative_to(root).as_posix()}/blueprint-model",
+                          title=f"The paper's results for {name}", caption=MODEL_BLUEPRINT_CAPTION))
     return refs

@@ -355,6 +355,11 @@ def layout_pdf(source: str) -> bytes:
     return re.sub(rb"/CreationDate \((D:[^)]*)\)", fixed, pdf)
 
 
+def layout_png(source: str, dpi: int = 110) -> bytes:
+    """``dot``'s PNG of ``source`` at ``dpi`` (for REPORT.md, which shows PNGs; cairo writes no date)."""
+    return _run_dot(f"{source.rstrip().removesuffix('}')}  graph [dpi={dpi}];\n}}\n", "png")
+
+
 _SVG_PROLOG = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
 
 
@@ -618,7 +623,8 @@ def write_blueprint_figures(report: Report, figures_dir: Path) -> tuple[Path, Pa
 
 
 def write_model_blueprint_figures(hypotheses: HypothesesReport, theorems: Sequence[TheoremPrediction], figures_dir: Path,
-                                  name: str = "blueprint-model") -> tuple[Path, Path]:
-    """Write ``figures_dir``/``name``.pdf and .svg, the model's graph (:func:`model_blueprint`);
-    returns (pdf, svg). Caption: :data:`MODEL_BLUEPRINT_CAPTION`."""
-    return _write_figure(model_to_dot(hypotheses, theorems), figures_dir, name)
+                                  name: str = "blueprint-model") -> tuple[Path, Path, Path]:
+    """Write ``figures_dir``/``name``.pdf, .svg and .png, the model's graph (:func:`model_blueprint`);
+    returns (pdf, svg, png). Caption: :data:`MODEL_BLUEPRINT_CAPTION`."""
+    source = model_to_dot(hypotheses, theorems)
+    return (*_write_figure(source, figures_dir, name), _write(figures_dir, f"{name}.png", layout_png(source)))
