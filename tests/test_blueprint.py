@@ -193,6 +193,19 @@ def test_verify_writes_the_page_beside_the_reports(tmp_path: Path) -> None:
     assert (tmp_path / "blueprint.html").read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
 
 
+def test_without_graphviz_the_reports_are_written_without_the_blueprint(tmp_path: Path,
+                                                                        monkeypatch: pytest.MonkeyPatch) -> None:
+    """A user's machine without dot: REPORT.md and the rest are written, no blueprint and no link to one."""
+    from proofs_check.config import RunConfig
+    from verify import output
+
+    real = shutil.which
+    monkeypatch.setattr(output.shutil, "which", lambda name: None if name == "dot" else real(name))
+    written = output.write_reports(list(graded_report().results), RunConfig(), ["all"], out=tmp_path, figures=False)
+    assert tmp_path / "REPORT.md" in written and not (tmp_path / "blueprint.html").exists()
+    assert "blueprint.html" not in (tmp_path / "REPORT.md").read_text(encoding="utf-8")
+
+
 def _verdict(hid: str, status: Status) -> HypothesisVerdict:
     witness = {"t": 0.0} if status is Status.FAILS else {}
     return HypothesisVerdict(id=hid, status=status, method=Method.SYMBOLIC, scope="this model", evidence="made up",

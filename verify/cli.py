@@ -15,18 +15,20 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 # The matrices here are small (dimension ~2n); BLAS threads only contend on the 2 cores the checks
 # run on (measured: a 3e4-long dot product took ~5 ms threaded under load). Set before numpy loads.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-from proofs_check.claims.registry import Claim  # noqa: E402 - after the settings
-from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402
+from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402 - after the settings
 from proofs_check.errors import MasseraCheckError  # noqa: E402
 from proofs_check.results import ClaimResult, Status  # noqa: E402
 from verify.render import text  # noqa: E402
+
+if TYPE_CHECKING:  # the registry imports every check (sympy-heavy, ~1 s): only the commands that run claims load it
+    from proofs_check.claims.registry import Claim
 
 EPILOG = """examples:
   verify                                  run every claim, print the table, write reports/
@@ -108,6 +110,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("model", parents=[common], help="check a model: data, hypotheses (A1)-(A6), theorems, limit cycle")
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
+    _add_set(p)
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--report", type=_dir_arg, metavar="DIR", help="write REPORT.md, report.tex (and .pdf), model.json, figures")
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the cycle's fixed point (default 1e-10)")
@@ -117,11 +120,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("cycle", parents=[common], help="the limit cycle: state, multipliers, geometric phase")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
+    _add_set(p)
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on the fixed point (default 1e-10)")
     p.add_argument("--json", action="store_true", help="print JSON")
 
     p = sub.add_parser("certify", parents=[common], help="certified gait: periodic state, phase, spectral radius (ball arithmetic)")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
+    _add_set(p)
     p.add_argument("--json", action="store_true", help="print JSON")
 
     p = sub.add_parser("demo", parents=[common], help="teaching demos that walk through the paper's results")
@@ -137,12 +142,46 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("simulate", parents=[common], help="integrate a model and print the trajectory")
     p.add_argument("model", help="a model file (TOML) or a built-in name")
+    _add_set(p)
     p.add_argument("--periods", type=_positive_float, required=True, help="how many periods T to integrate")
     p.add_argument("--samples", type=_positive_int, default=20, help="output samples per period (default 20)")
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print JSON")
     fmt.add_argument("--csv", action="store_true", help="print CSV")
+
+    p = sub.add_parser("sweep", parents=[common], help="the limit gait on a grid of one or two model parameters")
+    p.add_argument("model", help="a model file (TOML) with a [parameters] table")
+    _add_set(p)
+    p.add_argument("--param", action="append", required=True, metavar="NAME=START:STOP:COUNT",
+                   help="a swept parameter (once or twice), e.g. A=0:10:11")
+    fmt = p.add_mutually_exclusive_group()
+    fmt.add_argument("--json", action="store_true", help="print JSON")
+    fmt.add_argument("--csv", action="store_true", help="print CSV, one row per point")
+    p.add_argument("--plot", type=Path, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
+    p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on each fixed point (default 1e-10)")
+    p.add_argument("--jobs", type=_positive_int, default=None, metavar="N",
+                   help="local worker processes (default: the CPU count)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask distributed cluster (tcp://host:8786)")
     return parser
+
+
+def _add_set(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", dest="set",
+                   help="override a parameter of the model file's [parameters] (repeatable)")
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, float | str]:
+    """--set NAME=VALUE pairs (VALUE a number or a constant expression such as 2*pi)."""
+    out: dict[str, float | str] = {}
+    for item in getattr(args, "set", None) or []:
+        name, eq, value = item.partition("=")
+        if not eq or not name.strip() or not value.strip():
+            raise MasseraCheckError(f"--set {item!r}: not of the form NAME=VALUE", fix="write e.g. --set A=3")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            out[name.strip()] = value.strip()  # an expression: the safe parser judges it
+    return out
 
 
 def _positive_float(text: str) -> float:
@@ -223,6 +262,8 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_demo(args)
         if args.command == "explore":
             return _cmd_explore(args)
+        if args.command == "sweep":
+            return _cmd_sweep(args)
         raise AssertionError(args.command)  # argparse admits only the commands above
     except MasseraCheckError as exc:
         sys.stderr.write(f"verify: error: {exc.one_line()}\n")
@@ -390,6 +431,9 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     if not pdf and not args.no_pdf:
         sys.stderr.write("note: pdflatex not found, reports/report.pdf not built (install: apt-get install "
                          "texlive-latex-base texlive-latex-recommended texlive-latex-extra)\n")
+    if shutil.which("dot") is None:
+        sys.stderr.write("note: Graphviz's dot not found, reports/blueprint.html and the blueprint figure not "
+                         "written (install: apt-get install graphviz)\n")
     written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf)
     for path in written:
         sys.stderr.write(f"wrote {path}\n")
@@ -420,7 +464,7 @@ def model_json(model: Any, prediction: Any | None) -> dict[str, Any]:
 def _cmd_model(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
 
-    model = load_model(args.model)
+    model = load_model(args.model, _overrides(args))
     prediction = None
     if not args.data_only:
         from proofs_check.prediction import predict_and_confirm
@@ -456,7 +500,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
     from proofs_check.dynamics.simulate import simulate
 
-    model = load_model(args.model)
+    model = load_model(args.model, _overrides(args))
     if args.periods > MAX_SIMULATE_PERIODS:
         raise MasseraCheckError(f"--periods {args.periods:g} periods of integration exceed the limit of "
                                 f"{MAX_SIMULATE_PERIODS} periods", fix=f"use --periods <= {MAX_SIMULATE_PERIODS}")
@@ -482,7 +526,7 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
     from proofs_check.prediction import gated_cycle_summary
 
-    model = load_model(args.model)
+    model = load_model(args.model, _overrides(args))
     summary = gated_cycle_summary(model, tol=args.tol)  # found = False, with the reason, outside hyp:A1/A2
     if args.json:
         print(json.dumps({"model": model.name, "cycle": summary.to_dict()}, indent=2, sort_keys=True))
@@ -495,7 +539,7 @@ def _cmd_certify(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import load_model
     from verify.certificate import certificate
 
-    model = load_model(args.model)
+    model = load_model(args.model, _overrides(args))
     cert = certificate(model)
     viscous = cert.pop("viscous")
     if args.json:
@@ -514,6 +558,55 @@ def _cmd_certify(args: argparse.Namespace) -> int:
         how = f" ({c['strength']}, {c['scope']})" if c["applies"] else ""
         print(f"  consequence{how}: {c['consequence']}")
     return ExitCode.OK
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from proofs_check.modelfile import model_family
+    from proofs_check.sweep import default_jobs, parse_axis, run_sweep
+
+    axes = [parse_axis(p) for p in args.param]
+    family = model_family(args.model)
+    overrides = _overrides(args)
+    family.values(**overrides)  # an unknown name or a bad value fails here, before any work
+    live = not args.quiet and sys.stderr.isatty()
+    start = time.monotonic()
+
+    def progress(done: int, total: int) -> None:
+        elapsed = time.monotonic() - start
+        left = elapsed / done * (total - done) if done else float("nan")
+        sys.stderr.write(f"\r[{done:>5}/{total} points]  {elapsed:7.1f}s elapsed, ~{left:7.1f}s left ")
+        sys.stderr.flush()
+
+    sweep = run_sweep(family, axes, fixed=overrides, tol=args.tol, jobs=args.jobs or default_jobs(),
+                      scheduler=args.scheduler, progress=progress if live else None)
+    if live:
+        sys.stderr.write("\n")
+    if args.plot is not None:
+        from verify.sweep_figures import save_sweep_plot
+
+        for path in save_sweep_plot(sweep, args.plot):
+            sys.stderr.write(f"wrote {path}\n")
+    if args.json:
+        print(json.dumps(sweep.to_dict(), indent=1, sort_keys=False, allow_nan=False, default=str))
+    else:
+        print(_sweep_table(sweep, "," if args.csv else " "))
+    return ExitCode.OK
+
+
+def _sweep_table(sweep: Any, sep: str) -> str:
+    """One row per point: the parameters, found, g*/T, rho, method, the varying/shaded verdicts, the
+    theorems that apply (';'-joined) and the reason of a point without a cycle."""
+    hyps = list(dict.fromkeys(h for p in sweep.points for h in p.hypotheses))
+    head = [a.name for a in sweep.axes] + ["found", "mean_velocity", "spectral_radius", "method", *hyps,
+                                           "theorems", "reason"]
+    num = lambda x: "" if x is None else f"{x:.15g}"  # noqa: E731
+    rows = [sep.join(head)]
+    for p in sweep.points:
+        cells = [num(p.parameters[a.name]) for a in sweep.axes] + [str(p.found).lower(), num(p.mean_velocity),
+                 num(p.spectral_radius), p.method or "", *(p.hypotheses.get(h, "") for h in hyps),
+                 ";".join(p.theorems), p.reason.replace(sep, ";") if sep == "," else p.reason.replace(" ", "_")]
+        rows.append(sep.join(cells))
+    return "\n".join(rows)
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:

@@ -61,8 +61,12 @@ def write_figures(model: CrawlerModel, pred: Prediction, fig_dir: Path, root: Pa
                               caption=("The first shape component z_1 against its velocity v_2 - v_1 for the drawn "
                                        "solutions" + ("; black: the cycle." if data.cycle_shape is not None else ".")),
                               root=root))
+    import shutil
+
     from verify.render.blueprint import MODEL_BLUEPRINT_CAPTION, write_model_blueprint_figures
 
+    if shutil.which("dot") is None:  # Graphviz is optional for a model report (the CI installs it)
+        return refs
     write_model_blueprint_figures(pred.hypotheses, pred.theorems, fig_dir, name="blueprint-model")
     refs.append(FigureRef(label="blueprint-model", stem=f"{fig_dir.relative_to(root).as_posix()}/blueprint-model",
                           title=f"The paper's results for {name}", caption=MODEL_BLUEPRINT_CAPTION))

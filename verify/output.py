@@ -158,17 +158,20 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
 
     from verify.render.blueprint import BLUEPRINT_CAPTION, write_blueprint, write_blueprint_figures
 
+    # the blueprint needs Graphviz's dot; without it (a user's machine) the reports are written without
+    # it, as report.pdf is without pdflatex, and the CLI says so
     graph = FigureRef(label="blueprint", stem="figures/blueprint", title="Blueprint of the paper's claims",
-                      caption=BLUEPRINT_CAPTION)
+                      caption=BLUEPRINT_CAPTION) if shutil.which("dot") else None
     report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=run_metadata(cfg, argv),
                     findings=summarize(results), blueprint=graph)
     written = []
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
                        ("report.tex", render_latex(report))):
         written.append(write_file(out, name, text))
-    written.append(write_blueprint(report, out))
-    if figures:
-        written += write_blueprint_figures(report, out / "figures")
+    if graph is not None:
+        written.append(write_blueprint(report, out))
+        if figures:
+            written += write_blueprint_figures(report, out / "figures")
     if pdf:
         from verify.pdf import build_pdf
         written.append(build_pdf(out / "report.tex"))
