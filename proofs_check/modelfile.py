@@ -315,6 +315,13 @@ class ModelFamily:
     def _prefix(self) -> str:
         return f"{self.label}: " if self.label else ""
 
+    def __getstate__(self) -> dict[str, Any]:
+        # sent to worker processes (sweeps): the compiled laws and the cached model hold lambdified
+        # functions, which do not pickle; a worker rebuilds them on first use
+        state = dict(self.__dict__)
+        state["_laws"], state["_default"] = {}, None
+        return state
+
 
 def _substitute_model(fields: Mapping[str, Any], subs: dict[sp.Symbol, sp.Expr],
                       laws: dict[sp.Expr, FrictionLaw]) -> CrawlerModel:
