@@ -15,18 +15,20 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 # The matrices here are small (dimension ~2n); BLAS threads only contend on the 2 cores the checks
 # run on (measured: a 3e4-long dot product took ~5 ms threaded under load). Set before numpy loads.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
-from proofs_check.claims.registry import Claim  # noqa: E402 - after the settings
-from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402
+from proofs_check.config import DEFAULT_SEED, RunConfig  # noqa: E402 - after the settings
 from proofs_check.errors import MasseraCheckError  # noqa: E402
 from proofs_check.results import ClaimResult, Status  # noqa: E402
 from verify.render import text  # noqa: E402
+
+if TYPE_CHECKING:  # the registry imports every check (sympy-heavy, ~1 s): only the commands that run claims load it
+    from proofs_check.claims.registry import Claim
 
 EPILOG = """examples:
   verify                                  run every claim, print the table, write reports/
@@ -429,6 +431,9 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     if not pdf and not args.no_pdf:
         sys.stderr.write("note: pdflatex not found, reports/report.pdf not built (install: apt-get install "
                          "texlive-latex-base texlive-latex-recommended texlive-latex-extra)\n")
+    if shutil.which("dot") is None:
+        sys.stderr.write("note: Graphviz's dot not found, reports/blueprint.html and the blueprint figure not "
+                         "written (install: apt-get install graphviz)\n")
     written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf)
     for path in written:
         sys.stderr.write(f"wrote {path}\n")
