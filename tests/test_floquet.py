@@ -89,3 +89,24 @@ def test_averaged_chain_radius_is_exact_for_constant_chain():
                          rest_length_template=sp.sin(2 * sp.pi * T - 2 * sp.pi * I_SYM / N_SYM) / 5)
     fl = floquet(model, find_cycle(model))
     assert averaged_chain_radius(model, 1.0) == pytest.approx(fl.spectral_radius, rel=1e-9)
+
+
+def test_tangent_flow_matches_the_variational_equations():
+    # the RK4 tangent products along the harmonic-balance cycle are Phi(T) w of the variational
+    # equations integrated with the state (DOP853), to their Richardson error estimate
+    from proofs_check.dynamics.floquet import TANGENT_START_STEPS, TangentFlow
+    from proofs_check.dynamics.simulate import integrate_variational
+    model = cubic_chain(30, k=5)
+    orbit = find_cycle(model)
+    assert orbit.method == "harmonic"
+    d = 2 * model.n - 1
+    w = np.random.default_rng(1).standard_normal(d)
+    flow = TangentFlow(model, orbit, TANGENT_START_STEPS)
+    fast = flow.apply(w)
+    err = flow.error(w, fast)
+    ref = integrate_variational(model, orbit.state0, model.T, directions=w.reshape(d, 1)).monodromy[:, 0]
+    scale = float(np.max(np.abs(ref)))
+    assert err <= 1e-7  # a random direction has the chain's fastest modes (Krylov vectors ~1e-12 .. 1e-8)
+    assert float(np.max(np.abs(fast - ref))) <= 10 * err * scale + 1e-9 * scale
+    est = spectral_radius_estimate(model, orbit)
+    assert "RK4 tangent products" in est.note

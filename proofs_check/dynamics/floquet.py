@@ -7,7 +7,9 @@ is ever reported. Where the check cannot be informative in double precision (det
 entries resolve, as under strong damping) it is skipped and the reason is the result's ``note``;
 constant-coefficient viscous models take their multipliers exactly, e^{lambda(J) T}. For long chains the dense monodromy is out of reach: the spectral radius is then
 estimated by Arnoldi iteration (ARPACK) on the matrix-free action w -> Phi(T) w, one period of the
-variational equations per product, and reported as an estimate with its residual.
+variational equations per product (along a harmonic-balance cycle: RK4 on the tangent equation alone,
+the cycle's D(t) tabulated from its Fourier series, :class:`TangentFlow`), and reported as an estimate
+with its residual and the products' Richardson error.
 
 Paper: th:attractor_viscous (multipliers inside the unit circle, exponential convergence), eq:linear_homogeneous,
 eq:symmetryaction (the multiplier 1 of the full system).
@@ -30,6 +32,16 @@ ARNOLDI_STEPS = 12
 #: value after 3 products agrees with the one after 12 to 1e-9), each a period of the variational
 #: equations of one direction, O(n)
 ARNOLDI_RTOL = 1e-10
+#: RK4 steps per period of the tangent products along a harmonic-balance cycle to start with: at the
+#: benchmark chain's fastest frequency sqrt(4 k/m) ~ 6.3 / T, h w ~ 0.05 and RK4's relative error
+#: over a period ~1e-12 (measured: 3e-12 at n = 1000); doubled until the Richardson estimate is <= TANGENT_RTOL
+TANGENT_START_STEPS = 128
+TANGENT_MAX_STEPS = 4096
+#: relative accuracy of a tangent product: two orders below the Ritz residuals of long chains
+#: (1e-6 .. 1e-8), so the products never dominate rho's error estimate
+TANGENT_RTOL = 1e-10
+#: memory of the tabulated D(t) (n x 2 steps floats) at most: 256 MB stops the doubling at n = 100,000
+TANGENT_TABLE_BYTES = 256 * 2**20
 
 
 @dataclass(frozen=True)
@@ -119,6 +131,86 @@ def _slow_mode(model: CrawlerModel) -> np.ndarray:
     return np.random.default_rng(0).standard_normal(2 * n - 1)
 
 
+class TangentFlow:
+    """w -> Phi(T) w along a harmonic-balance cycle: classical RK4 on the tangent equation alone.
+
+    The cycle is known as a trigonometric polynomial (x* = c t 1 + p(t), ``orbit.details["hb_nodes"]``),
+    so its velocity v*(t) = c + p'(t), and with it D(t) = diag F_v(t, v*(t)) / m, is tabulated once on
+    a grid of 2 ``steps`` points by spectral interpolation (one FFT) and one vectorised evaluation of
+    F_v per grid time; the state is never integrated again and the product is O(n) per step with no
+    friction evaluation. The tangent equation of eq:reduced is s' = P u, u' = -(P^T A_sh s + D u)/m.
+    :meth:`error` is the Richardson estimate |Phi_h w - Phi_2h w| / 15 of RK4's error (order 4).
+
+    Paper: eq:linear (the variational system of eq:reduced), def:relativeperiodic.
+    """
+
+    def __init__(self, model: CrawlerModel, orbit: PeriodicOrbit, steps: int) -> None:
+        p = np.asarray(orbit.details["hb_nodes"], dtype=float)
+        c = float(orbit.details["velocity_drift"])
+        n, N = p.shape
+        steps = max(int(steps), N)  # the grid must resolve every mode of p
+        grid = 2 * steps
+        ph = np.fft.rfft(p, axis=1)
+        omega = 2.0 * np.pi * np.arange(ph.shape[1]) / model.T
+        padded = np.zeros((n, grid // 2 + 1), dtype=complex)
+        padded[:, : ph.shape[1]] = ph * (1j * omega) * (grid / N)
+        v = c + np.fft.irfft(padded, n=grid, axis=1).T  # (grid, n): each time's row contiguous
+        times = np.arange(grid) * model.T / grid
+        inv_m = 1.0 / model.m
+        self.Dm = np.empty((grid, n))
+        for j, tj in enumerate(times):
+            self.Dm[j] = model.dF(tj, v[j]) * inv_m
+        assert model.scalar_stiffness  # harmonic balance's cycles only
+        self.k_m = model.k_scalar * inv_m
+        self.model, self.n, self.steps = model, n, steps
+
+    def _f(self, j: int, s: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        # P^T s written out (no concatenation): (P^T s)_1 = -s_1, (P^T s)_i = s_{i-1} - s_i, (P^T s)_n = s_{n-1}
+        pts = np.empty(self.n)
+        pts[0] = -s[0]
+        np.subtract(s[:-1], s[1:], out=pts[1:-1])
+        pts[-1] = s[-1]
+        return u[1:] - u[:-1], -(self.k_m * pts + self.Dm[j] * u)
+
+    def apply(self, w: np.ndarray, *, stride: int = 1) -> np.ndarray:
+        """Phi(T) w, w shape (2n-1,), with ``steps / stride`` RK4 steps."""
+        n = self.n
+        s, u = w[: n - 1].astype(float), w[n - 1:].astype(float)
+        steps = self.steps // stride
+        h = self.model.T / steps
+        f = self._f
+        grid = 2 * self.steps
+        for i in range(steps):
+            j0, j1, j2 = (2 * i * stride) % grid, (2 * i * stride + stride) % grid, (2 * i * stride + 2 * stride) % grid
+            a_s, a_u = f(j0, s, u)
+            b_s, b_u = f(j1, s + 0.5 * h * a_s, u + 0.5 * h * a_u)
+            c_s, c_u = f(j1, s + 0.5 * h * b_s, u + 0.5 * h * b_u)
+            d_s, d_u = f(j2, s + h * c_s, u + h * c_u)
+            s = s + (h / 6.0) * (a_s + 2.0 * (b_s + c_s) + d_s)
+            u = u + (h / 6.0) * (a_u + 2.0 * (b_u + c_u) + d_u)
+        return np.concatenate([s, u])
+
+    def error(self, w: np.ndarray, fine: np.ndarray) -> float:
+        """Richardson estimate of the relative error of ``fine`` = apply(w) (max norm)."""
+        coarse = self.apply(w, stride=2)
+        return float(np.max(np.abs(fine - coarse))) / 15.0 / max(float(np.max(np.abs(fine))), 1e-300)
+
+
+def _tangent_flow(model: CrawlerModel, orbit: PeriodicOrbit,
+                  start: np.ndarray) -> tuple[TangentFlow, float, np.ndarray]:
+    """A TangentFlow whose RK4 error on ``start`` is <= TANGENT_RTOL (steps doubled from
+    TANGENT_START_STEPS while the table of D fits TANGENT_TABLE_BYTES), that error and Phi(T) start."""
+    steps = TANGENT_START_STEPS
+    while True:
+        flow = TangentFlow(model, orbit, steps)
+        fine = flow.apply(start)
+        err = flow.error(start, fine)
+        bigger = 2 * flow.steps * 2 * flow.n * 8 <= TANGENT_TABLE_BYTES and 2 * flow.steps <= TANGENT_MAX_STEPS
+        if err <= TANGENT_RTOL or not bigger:
+            return flow, err, fine
+        steps = 2 * flow.steps
+
+
 def spectral_radius_estimate(model: CrawlerModel, orbit: PeriodicOrbit, *, krylov: int = ARNOLDI_STEPS) -> FloquetResult:
     """rho(Phi(T)) by a short Arnoldi iteration on the matrix-free action w -> Phi(T) w (long chains).
 
@@ -133,14 +225,27 @@ def spectral_radius_estimate(model: CrawlerModel, orbit: PeriodicOrbit, *, krylo
     multipliers the start vector misses them and the value is a lower estimate.
     """
     d = 2 * model.n - 1
+    q = _slow_mode(model)
+    q = q / np.linalg.norm(q)
+    product_error = 0.0
+    flow = None
+    if orbit.method == "harmonic" and "hb_nodes" in orbit.details:
+        # along the trigonometric cycle: RK4 on the tangent equation alone (TangentFlow), ~10x cheaper
+        # than a period of the state and its variational equations at the state's 1e-12
+        flow, product_error, first = _tangent_flow(model, orbit, q)
+        how = f"RK4 tangent products along the harmonic-balance cycle, {flow.steps} steps, error {product_error:.1g}"
 
-    def matvec(w: np.ndarray) -> np.ndarray:
-        return integrate_variational(model, orbit.state0, model.T, directions=w.reshape(d, 1)).monodromy[:, 0]
+        def matvec(w: np.ndarray) -> np.ndarray:
+            return first if np.array_equal(w, q) else flow.apply(w)  # the first product is done
+    else:
+        how = "variational equations"
+
+        def matvec(w: np.ndarray) -> np.ndarray:
+            return integrate_variational(model, orbit.state0, model.T, directions=w.reshape(d, 1)).monodromy[:, 0]
 
     Q = np.zeros((d, krylov + 1))
     H = np.zeros((krylov + 1, krylov))
-    q = _slow_mode(model)
-    Q[:, 0] = q / np.linalg.norm(q)
+    Q[:, 0] = q
     m = krylov
     theta, change = 0j, np.inf
     vecs = np.ones((1, 1))
@@ -160,13 +265,17 @@ def spectral_radius_estimate(model: CrawlerModel, orbit: PeriodicOrbit, *, krylo
         if H[j + 1, j] < 1e-14 or (j >= 1 and change <= ARNOLDI_RTOL * abs(theta)):
             break
         Q[:, j + 1] = w / H[j + 1, j]
+    if flow is not None and m > 1:
+        # the later Krylov vectors carry faster components than the start: their product's error too
+        product_error = max(product_error, flow.error(Q[:, m - 1], flow.apply(Q[:, m - 1])))
+        how = f"RK4 tangent products along the harmonic-balance cycle, {flow.steps} steps, error {product_error:.1g}"
     resid = float(abs(H[m, m - 1] * vecs[m - 1, top]) / np.linalg.norm(vecs[:, top]))
     rho = float(abs(theta))
-    note = (f"Arnoldi estimate of rho only ({m} monodromy products from the averaged chain's slowest mode; last "
-            f"change of the Ritz value {change:.2g}, Ritz residual {resid:.2g}); the {d} multipliers are not all "
+    note = (f"Arnoldi estimate of rho only ({m} monodromy products ({how}) from the averaged chain's slowest mode; "
+            f"last change of the Ritz value {change:.2g}, Ritz residual {resid:.2g}); the {d} multipliers are not all "
             "computed")
     return FloquetResult(np.array([theta]), rho, float(-np.log(rho) / model.T), None, False, note,
-                         error_estimate=max(change, resid))
+                         error_estimate=max(change, resid, product_error * rho))
 
 
 def averaged_chain_radius(model: CrawlerModel, mu_bar: float) -> float:

@@ -17,7 +17,7 @@ import numpy as np
 from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.dynamics.periodic import DEFAULT_TOL, PeriodicOrbit, find_cycle, period_map
+from proofs_check.dynamics.periodic import DEFAULT_TOL, PeriodicOrbit, find_cycle, period_residual
 from proofs_check.dynamics.simulate import Trajectory, simulate
 
 #: samples per period of reconstructed trajectories handed to figures and checks
@@ -287,11 +287,13 @@ def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary
         return CycleSummary(**head, found=False, reason=exc.one_line())
     n = model.n
     residual = orbit.residual
+    check = None
     if residual is None:
         # harmonic balance: its residual is the BVP's; the period map's is one O(n) integration away
-        # (it does not bound the error: that is error_estimate, the Newton correction)
+        # (it does not bound the error: that is error_estimate, the Newton correction), integrated to
+        # a tenth of tol (period_residual), not to the 1e-12 of period_map
         try:
-            residual = float(np.max(np.abs(period_map(model, orbit.state0) - orbit.state0)))
+            residual, check = period_residual(model, orbit.state0, tol=tol)
         except IntegrationError as exc:
             return CycleSummary(**head, found=False, reason="harmonic balance converged, but the period map at its "
                                 f"state could not be integrated to confirm it: {exc.one_line()}")
@@ -300,7 +302,7 @@ def cycle_summary(model: CrawlerModel, tol: float = DEFAULT_TOL) -> CycleSummary
                  residual=residual, error_estimate=orbit.error_estimate, iterations=orbit.iterations,
                  warm_periods=orbit.warm_periods,
                  solver=({k: v for k, v in orbit.details.items() if not isinstance(v, np.ndarray)}
-                         if orbit.details else None))
+                         | ({"period_check": check} if check else {}) if orbit.details else None))
     try:
         fl = floquet(model, orbit)
         flo = dict(floquet_multipliers=tuple(complex(z) for z in fl.multipliers), spectral_radius=fl.spectral_radius,

@@ -67,6 +67,9 @@ HB_MAX_K = 512
 #: Krylov iterations per Newton step at most (measured: 3-6 with the block preconditioner, any n)
 HB_MAX_KRYLOV = 60
 
+#: the period-map check of a harmonic-balance cycle integrates to this fraction of the cycle's tol
+PERIOD_CHECK_FRACTION = 0.1
+
 Solver = Literal["auto", "linear", "shooting", "harmonic"]
 
 
@@ -121,6 +124,20 @@ def period_map(model: CrawlerModel, eta0: np.ndarray, *, periods: int = 1, rtol:
                                    f"{DIVERGENCE:g}; the reduced dynamics appears unbounded (cf. ex:resonance)",
                                    fix="no periodic attractor can be found from this start")
     return eta
+
+
+def period_residual(model: CrawlerModel, eta: np.ndarray, *, tol: float) -> tuple[float, dict]:
+    """|phi_T(eta) - eta|_inf by one forward period at a tolerance matched to ``tol`` (the check of a
+    harmonic-balance cycle), and how it was integrated.
+
+    DOP853 at rtol = atol = PERIOD_CHECK_FRACTION * tol (but not below the 1e-12 of :func:`period_map`):
+    the residual only has to confirm a cycle whose error the Newton correction already bounds by tol.
+    (A fixed-step RK4 check was measured: 2048 steps per period for 1e-11 on the benchmark chain, ~25x
+    DOP853's evaluations.)
+    """
+    rt = max(PERIOD_CHECK_FRACTION * tol, 1e-12)
+    resid = float(np.max(np.abs(period_map(model, eta, rtol=rt, atol=rt) - eta)))
+    return resid, {"method": "DOP853", "rtol": rt}
 
 
 def find_cycle(model: CrawlerModel, *, initial: np.ndarray | None = None, tol: float = DEFAULT_TOL,
@@ -575,4 +592,7 @@ def harmonic_balance(model: CrawlerModel, *, tol: float = DEFAULT_TOL, max_iter:
                          details={"nodes": hb.N, "krylov": total["krylov"], "spectral_tail": tail,
                                   "truncation_estimate": trunc, "newton_correction": diag["correction"],
                                   "velocity_drift": c, "bvp_residual": diag["history"][-1],
-                                  "resolution_change": change if np.isfinite(change) else None})
+                                  "resolution_change": change if np.isfinite(change) else None,
+                                  # the cycle itself, p at the nodes (shape (n, N)): floquet interpolates
+                                  # v*(t) = c + p'(t) from it instead of integrating the state again
+                                  "hb_nodes": p})
