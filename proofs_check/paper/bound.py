@@ -53,5 +53,7 @@ STATEMENTS: tuple[Statement, ...] = (
     Statement(
         id="eq:initialvalue", kind=Kind.DEFINITION, section=SECTION, title="The initial value",
         printed=r"(z(0),v(0))=(z_0,v_0)\in \R^{2n-1}",
+        # the dimension of the reduced state (z, v)
+        parts=(Part("dimension", "2*n - 1", ("n",), line=631),),
     ),
 )

@@ -33,6 +33,28 @@ SYMBOLS: dict[str, sp.Symbol] = {
     "s": sp.Symbol("s", real=True),
     "c2": sp.Symbol("c_2", positive=True),
     "u": sp.Symbol("u", real=True),
+    # Section 4's two solutions (z, v), (zeta, w): the squared norms and inner products E and psi are made of
+    "nv": sp.Symbol(r"\|v-w\|^2", nonnegative=True),
+    "nv_M": sp.Symbol(r"\|v-w\|_{\mathbb{M}}^2", nonnegative=True),
+    "nz_A": sp.Symbol(r"\|z-\zeta\|_{\mathbb{A}_{sh}}^2", nonnegative=True),
+    "ip_Mdv": sp.Symbol(r"\langle\mathbb{M}(\dot v-\dot w),v-w\rangle", real=True),
+    "ip_Adz": sp.Symbol(r"\langle\mathbb{A}_{sh}(z-\zeta),\dot z-\dot\zeta\rangle", real=True),
+    "ip_F": sp.Symbol(r"\langle F(t,v)-F(t,w),v-w\rangle", real=True),
+    "ip_PA": sp.Symbol(r"\langle P^\top\mathbb{A}_{sh}(z-\zeta),v-w\rangle", real=True),
+    "m_i": sp.Symbol("m_i", positive=True),                 # the mass of block i (eq:conv_integral)
+    "C_M": sp.Symbol(r"C_{\mathbb{M}}", positive=True),   # ||x||^2 >= C_M ||x||_M^2 (eq:dotEb)
+    "dvdot_i": sp.Symbol(r"(\dot v_i-\dot w_i)", real=True),
+    "dF_i": sp.Symbol(r"(F_i(v_i)-F_i(w_i))", real=True),
+    "cpl_i": sp.Symbol(r"e_i^\top P^\top\mathbb{A}_{sh}(z-\zeta)", real=True),
+    "Lambda_K": sp.Symbol(r"\Lambda_K", positive=True),    # the Lipschitz constant of F on K (A2)
+    "epsilon": sp.Symbol(r"\epsilon", positive=True),
+    "c": sp.Symbol("c", positive=True),                     # the bound on |z_i' - zeta_i'| (eq:integral_est)
+    "d0": sp.Symbol(r"|z_i(t_h)-\zeta_i(t_h)|", positive=True),
+    # Section 7: eq:z_second_order's rows, eq:dotV's lambda_min, eq:1card_bis's sum
+    "f_i": sp.Symbol(r"f(t,\dot x_i)", real=True), "f_next": sp.Symbol(r"f(t,\dot x_{i+1})", real=True),
+    "PPA_i": sp.Symbol(r"(PP^\top\mathbb{A}_{sh}(z-L))_i", real=True),
+    "lambda_min": sp.Symbol(r"\lambda_{\min}", positive=True),   # the smallest eigenvalue of B
+    "sum_f": sp.Symbol(r"\sum_i f(t,u+\dot\alpha_i)", real=True),
     "q": sp.Symbol("q", nonnegative=True),                  # a quadratic form <W x, x>, W SPD (a norm's square)
     "C0": sp.Symbol("C_0", positive=True),                  # the appendix's C_0 (energy at t_0)
     "Chat": sp.Symbol(r"\widehat{C}", positive=True),      # the appendix's C^ = C* ||l||_oo

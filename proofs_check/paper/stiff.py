@@ -11,6 +11,9 @@ SECTION = "7. Proof of Lemma lemma:stiff_dissip"
 #: the constants a bound on delta of eq:delta_cond may involve
 _DELTA_SYMBOLS = ("mu_hat", "k", "m", "C_f", "n")
 
+#: the constants eq:dotV's coefficients may involve
+_DOTV_SYMBOLS = ("mu_hat", "m", "delta", "k", "C_f", "lambda_min")
+
 STATEMENTS: tuple[Statement, ...] = (
     Statement(
         id="eq:z_second_order", kind=Kind.EQUATION, section=SECTION, title="The second-order shape equation",
@@ -18,6 +21,9 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"f(t,\dot x_n)\end{pmatrix}-\frac{1}{\bar{m}}P P^\top\Ash (z-L(t))\eqqcolon\Psi(t,\dot x)-\B "
                  r"(z-L(t))"),
         uses=("eqcrawl", "hyp:stiffbody"),
+        # row i: z_i'' = Psi_i - (B (z - L))_i with B = P P^T A_sh / m; B_term is (B (z - L))_i
+        parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m"), line=770),
+               Part("B_term", "PPA_i/m", ("PPA_i", "m"), line=784)),
     ),
     Statement(
         id="eq:delta_cond", kind=Kind.STATEMENT, section=SECTION, title="The bounds on delta make V positive definite",
@@ -57,6 +63,9 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\right)\right]\norm{\dot z}^2 +\frac{\delta}{k}\left(\frac{C_f}{2\bar{m}}-\lambda_\mathrm{min}\right)"
                  r"\norm{z}^2 +c_1(\norm{\dot z}+ \norm{z})"),
         uses=("eq:z_second_order", "hyp:A4", "hyp:stiffbody", "stmt:lambda-min-B"),
+        # the coefficients of ||z'||^2 and ||z||^2 (the linear term c_1(||z'|| + ||z||) has no formula)
+        parts=(Part("coef_dz", "-mu_hat/m + delta/k*(1 + C_f/(2*m))", _DOTV_SYMBOLS, line=820),
+               Part("coef_z", "delta/k*(C_f/(2*m) - lambda_min)", _DOTV_SYMBOLS, line=820)),
     ),
     Statement(
         id="eq:Vsteep", kind=Kind.EQUATION, section=SECTION, title="V decreases steeply far away",
@@ -67,16 +76,22 @@ STATEMENTS: tuple[Statement, ...] = (
         id="eq:1card_bis", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation for equal blocks",
         printed=r"\dot u= -\frac{1}{n\bar{m}}\sum_{i=1}^n f(t,u+\dot\alpha_i)",
         uses=("eq:baric_decomp", "hyp:stiffbody"),
+        parts=(Part("rhs", "-sum_f/(n*m)", ("sum_f", "n", "m"), line=839),),
     ),
     Statement(
         id="eq:baric_bound", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity enters a bounded set",
         printed=r"\abs{u(t)}=\abs{\dot{\bar{x}}(t)}\leq c_2+1 \qquad\text{for every $t\geq t_0$}",
         uses=("eq:baric_dissip", "stmt:stiff-beta"),
+        # |u(t)| <= bound for t >= t0
+        parts=(Part("bound", "c2 + 1", ("c2",), line=844),),
     ),
     Statement(
         id="eq:baric_dissip", kind=Kind.EQUATION, section=SECTION, title="The barycentre velocity decays",
         printed=r"\frac{\dd \abs{u(t)}}{\dd t}<-\frac{\hat \mu}{\bar{m}}\qquad\text{when $\abs{u(t)}\geq c_2+1$}",
         uses=("eq:1card_bis", "hyp:A3", "hyp:A4"),
+        # d|u|/dt < rate when |u| >= threshold (with |alpha_i'| < c2)
+        parts=(Part("rate", "-mu_hat/m", ("mu_hat", "m", "c2"), line=849),
+               Part("threshold", "c2 + 1", ("c2",), line=849)),
     ),
     Statement(
         id="stmt:stiff-beta", kind=Kind.STATEMENT, section=SECTION, title="The time beta and t_0",

@@ -12,42 +12,43 @@ import sympy as sp
 from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.stiff import (
-    CF,
-    DELTA,
-    LAM,
-    MBAR,
-    MU,
-    SAMPLES,
-    SIMPLIFY_MAX_OPS,
-    K,
-    at_most,
-    first_coefficient,
-    proved_nonnegative,
-    true_eig,
-)
+from proofs_check.checks.symbolic.inequalities import SAMPLES, SIMPLIFY_MAX_OPS, at_most, proved_nonnegative
+from proofs_check.checks.symbolic.stiff import CF, DELTA, LAM, MBAR, MU, K, first_coefficient, second_coefficient, true_eig
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
+from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status, Strength, Verdict
 
 
-def check_initialvalue(cfg: RunConfig) -> Verdict:
+def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
+    """Is R^dim the space of the reduced state (z, v)?  z = P x has as many components as P has rows, v
+    has n: exact for every n of the range, and for general n (P is (n-1) x n).
+
+    Paper: eq:initialvalue, eq:reduced.
+    """
+    n = SYMBOLS["n"]
+    for nn in n_range(cfg):
+        true = projection_matrix(nn).shape[0] + nn
+        if not is_zero(dim.subs(n, nn) - true):
+            return Decision(False, f"(z, v) has {true} components for n = {nn}, not {dim.subs(n, nn)}",
+                            n_scope(cfg), Strength.FINITE, {"n": nn, "components": true, "judged": str(dim.subs(n, nn))})
+    if not is_zero((n - 1) + n - dim):
+        return Decision(True, f"the dimension is right for {n_scope(cfg)} (no general-n identity)", n_scope(cfg),
+                        Strength.FINITE)
+    return Decision(True, "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
+                    "general n and " + n_scope(cfg), Strength.PROOF)
+
+
+def check_initialvalue(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:initialvalue: the reduced state (z, v) has (n-1) + n = 2n-1 components, matching R^{2n-1}.
 
     Paper: eq:initialvalue, eq:reduced.
     """
-    ok = all(projection_matrix(n).shape[0] + n == 2 * n - 1 for n in n_range(cfg))
-    nn = sp.Symbol("n", integer=True, positive=True)
-    general = sp.simplify((nn - 1) + nn - (2 * nn - 1)) == 0
-    return Verdict(Status.HOLDS if ok and general else Status.FAILS, "general n and " + n_scope(cfg),
-                   "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
-                   printed=sp.latex(sp.Eq((nn - 1) + nn, 2 * nn - 1, evaluate=False)))
-
-
-def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam: sp.Expr = LAM) -> sp.Expr:
-    """The coefficient of ||z||^2 in eq:dotV (Young weight eps; printed eps = 1)."""
-    return delta / K * (CF * eps / (2 * MBAR) - lam)
+    j = statement if statement is not None else Judged(paper_statement("eq:initialvalue"))
+    return judge(j, ("dimension",), lambda v: decide_dimension(cfg, v["dimension"]),
+                 latex=lambda v: r"(z_0, v_0) \in \mathbb{R}^{" + sp.latex(v["dimension"]) + "}",
+                 tolerance="none: exact")
 
 
 # ---------------------------------------------------------------------- hyp:stiffbody

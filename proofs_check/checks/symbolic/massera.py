@@ -6,6 +6,8 @@ cor:contrazione_lip, cor:Massera_loc.
 
 from __future__ import annotations
 
+import functools
+import itertools
 import random
 import re
 
@@ -19,17 +21,19 @@ from proofs_check.checks.symbolic.algebra import (
     masses,
     n_range,
     n_scope,
-    notation,
     paper_l,
     spd_integer_matrix,
     stiffness_for,
+    symmetric_symbols,
 )
 from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
 from proofs_check.checks.symbolic.model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
-from proofs_check.paper.statement import SYMBOLS, Judged
-from proofs_check.results import Status, Strength, Verdict
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged, Statement
+from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
 
 #: largest n with a fully symbolic symmetric A_sh in these checks (beyond, a seeded SPD integer A_sh;
@@ -99,42 +103,149 @@ def deriv1_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
     return sp.expand(R)
 
 
-def check_dotE(cfg: RunConfig) -> Verdict:
-    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb: E' = -<F(t,v) - F(t,w), v - w> <= -mu ||v-w||^2 <= -mu C_M ||v-w||_M^2.
+#: the claims check_dotE judges together (their parts have distinct names), eq:defE's E first
+DOTE_CLAIMS = ("eq:defE", "eq:dotE", "eq:deriv1", "eq:dotEb")
+
+
+def group_judged(statement: Judged | None, ids: tuple[str, ...]) -> Judged:
+    """One statement made of the parts of the claims ``ids``, judged as ``statement`` gives its own
+    parts (the paper's for the others): a check shared by several claims judges all of their formulas,
+    so its verdict is the same whichever of them it runs for."""
+    stmts = [paper_statement(i) for i in ids]
+    first = stmts[0]
+    combined = Statement(first.id, first.kind, first.section, first.title, first.printed,
+                         parts=tuple(p for s in stmts for p in s.parts))
+    if statement is None or statement.statement.id not in ids:
+        return Judged(combined)
+    return Judged(combined, statement.source, dict(statement.texts))
+
+
+@functools.lru_cache(maxsize=64)
+def two_solution_scalars(n: int, seed: int) -> dict:
+    """The squared norms and inner products of two solutions of eq:reduced for n blocks, as explicit
+    expressions in the states (generic F_i, symbolic masses, A_sh from stiffness_for).
+
+    Keys are the names of SYMBOLS; also "dE_dnv" and "dE_dnz": d(nv_M)/dt and d(nz_A)/dt along the flow.
+    """
+    Ash = stiffness_for(n, random.Random(seed * 1000 + n))
+    s = two_solutions(n, Ash)
+    dv, dz = s["v"] - s["w"], s["z"] - s["zeta"]
+    ip = lambda a, b: sp.expand((a.T * b)[0, 0])
+    Mdv = ip(dv, s["M"] * (s["vdot"] - s["wdot"]))
+    return {"nv": ip(dv, dv), "nv_M": ip(dv, s["M"] * dv), "nz_A": ip(dz, Ash * dz), "ip_Mdv": Mdv,
+            "ip_F": ip(dv, s["Fv"] - s["Fw"]), "ip_PA": ip(dv, s["P"].T * Ash * dz),
+            "ip_Adz": ip(Ash * dz, s["P"] * dv), "d_nv_M": 2 * Mdv, "d_nz_A": 2 * ip(Ash * dz, s["P"] * dv)}
+
+
+def _explicit(expr: sp.Expr, sc: dict) -> sp.Expr:
+    """``expr`` in the SYMBOLS of the two-solution quantities, with each replaced by its explicit value."""
+    return expr.xreplace({SYMBOLS[k]: v for k, v in sc.items() if k in SYMBOLS})
+
+
+def derivative_along(expr: sp.Expr, sc: dict) -> sp.Expr:
+    """d/dt of ``expr`` (a function of nv_M and nz_A) along two solutions, by the chain rule, explicit."""
+    a, b = SYMBOLS["nv_M"], SYMBOLS["nz_A"]
+    return _explicit(sp.diff(expr, a), sc) * sc["d_nv_M"] + _explicit(sp.diff(expr, b), sc) * sc["d_nz_A"]
+
+
+def dotE_chain_rule_part(n: int, E: sp.Expr, dotE: sp.Expr) -> sp.Expr:
+    """d/dt E(t) minus the judged eq:dotE, on generic functions of t (E in nv_M, nz_A; dotE in ip_Mdv, ip_Adz)."""
+    Mm = sp.diag(*masses(n))
+    Ash = symmetric_symbols(n - 1)
+    dv = functions_of_t("v", n) - functions_of_t("w", n)
+    dz = functions_of_t("z", n - 1) - functions_of_t("zeta", n - 1)
+    val = {"nv_M": (dv.T * Mm * dv)[0, 0], "nz_A": (dz.T * Ash * dz)[0, 0],
+           "ip_Mdv": (dv.diff(T).T * Mm * dv)[0, 0], "ip_Adz": ((Ash * dz).T * dz.diff(T))[0, 0]}
+    sub = {SYMBOLS[k]: v for k, v in val.items()}
+    return sp.expand(sp.diff(E.xreplace(sub), T) - dotE.xreplace(sub))
+
+
+def _norm_equivalence_points() -> tuple[dict, list[dict]]:
+    """nv, nv_M, C_M for two components x with masses m_i = m_max/(1 + h_i) <= m_max and C_M = 1/m_max, and
+    exact sample points of (m_max, h, x, mu_hat)."""
+    mmax = sp.Symbol("m_max", positive=True)
+    h = sp.symbols("h1:3", nonnegative=True)
+    x = sp.symbols("x1:3", real=True)
+    mi = [mmax / (1 + hi) for hi in h]
+    sub = {SYMBOLS["nv"]: x[0] ** 2 + x[1] ** 2, SYMBOLS["nv_M"]: mi[0] * x[0] ** 2 + mi[1] * x[1] ** 2,
+           SYMBOLS["C_M"]: 1 / mmax}
+    pts = [{mmax: mm, h[0]: h0, h[1]: 0, x[0]: 1, x[1]: x1, SYMBOLS["mu_hat"]: mu}
+           for mm in SAMPLES for h0 in (0, 1) for x1 in (0, 1) for mu in (1, 4)]
+    return sub, pts
+
+
+def _a4_points(extra: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Symbol, list[dict]]:
+    """The slack s >= 0 of (A4) (<F(v)-F(w), v-w> = mu_hat ||v-w||^2 + s) and sample points with
+    ||v-w||^2 > 0 (where <P^T A_sh (z-zeta), v-w> takes any value, z - zeta being free), s = 0
+    (F = mu_hat v attains (A4))."""
+    s = sp.Symbol("s_A4", nonnegative=True)
+    syms = [SYMBOLS[x] for x in ("nv", "mu_hat", "C_M", "nv_M")] + list(extra)
+    pts = []
+    for vals in itertools.product(SAMPLES[::3], SAMPLES[::3], SAMPLES[::3], SAMPLES[::3],
+                                  *([(0,) + SAMPLES[::3] + tuple(-v for v in SAMPLES[::3])] * len(extra))):
+        pts.append({s: 0, **dict(zip(syms, vals))})
+    return s, pts
+
+
+def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
+    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity exactly for every n of the range
+    (eq:dotE's chain rule on generic functions of t for n <= CHAIN_RULE_MAX_N), each inequality of the
+    chain for every admissible value ((A4) is sharp for F = mu_hat v; C_M = 1/max m_i).
 
     Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
     """
-    rng = random.Random(cfg.seed)
-    bad = []
+    scope = (f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "
+             "states, generic F_i(t, v_i), L_i(t), symbolic masses; "
+             f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
+             "C_M = 1/max m_i (norm equivalence, coefficientwise)")
+    s, pts = _a4_points((SYMBOLS["ip_PA"],))
+    a4 = {SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s}
+    ok1, w1 = nonnegative_or_witness((v["first_bound"] - v["value"]).xreplace(a4), pts)
+    sub, npts = _norm_equivalence_points()
+    ok2, w2 = nonnegative_or_witness((v["second_bound"] - v["first_bound"]).xreplace(sub), npts)
+    links = [("E' = value <= first_bound under (A4) (sharp for F = mu_hat v)", ok1, w1),
+             ("first_bound <= second_bound with C_M = 1/max m_i", ok2, w2)]
+    undecided = [name for name, ok, _ in links if ok is None]
+    for name, ok, w in links:
+        if ok is False:
+            return Decision(False, f"the link {name} is false at {w}", scope, Strength.PROOF, {"link": name, **w})
     for n in n_range(cfg):
-        Ash = stiffness_for(n, rng)
-        checks = [("eq:deriv1", deriv1_residual(n, Ash)), ("eq:dotEb", dotE_residual(n, Ash))]
+        sc = two_solution_scalars(n, cfg.seed)
+        checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", sc["ip_Mdv"] - _explicit(v["kinetic"], sc)),
+                  ("eq:defE/eq:dotEb: E' along two solutions - value", derivative_along(v["E"], sc) - _explicit(v["value"], sc))]
         if n <= CHAIN_RULE_MAX_N:
-            checks.append(("eq:dotE", dotE_chain_rule_residual(n, Ash)))
+            checks.append(("eq:dotE: d/dt E - dotE", dotE_chain_rule_part(n, v["E"], v["dotE"])))
         for name, res in checks:
-            if not is_zero(res):
-                bad.append(f"{name} n={n}")
-    # second inequality of eq:dotEb: ||x||^2 >= C_M <M x, x> with C_M = 1/max m_i: the difference is
-    # sum (1 - m_i/m_max) x_i^2 with every coefficient >= 0
-    mmax = sp.Symbol("m_max", positive=True)
-    gaps = sp.symbols("g1:4", nonnegative=True)          # m_i = m_max - g_i <= m_max
-    coeffs = [sp.simplify(1 - (mmax - g) / mmax) for g in gaps]
-    norm_equiv = all(c.is_nonnegative for c in coeffs)
-    ok = not bad and norm_equiv
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=(f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "
-               "states, generic F_i(t, v_i), L_i(t), symbolic masses; "
-               f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
-               "C_M = 1/max m_i (norm equivalence, coefficientwise)"),
-        evidence=("eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
-                  "coupling terms cancel (<P^T y, u> = <y, P u>), so E' = -<F(v)-F(w), v-w> exactly; (A4) and "
-                  "||x||^2 >= <Mx,x>/max m_i give the two inequalities") if ok else f"failed: {bad}",
-        printed=latex_eq(sp.Symbol(r"\dot E"), -(notation()["v"] - notation()["w"]).T
-                         * (notation()["F"] - notation()["Fw"])),
-        consequences="stmt:psi-bound and eq:convelo use it; they survive (with the square-root reading of ||.||_M).",
-        details={"failures": bad},
-    )
+            ok, w = zero_or_term(res)
+            if ok is False:
+                return Decision(False, f"{name} is not 0 for n = {n} (term {w['term']}, coefficient "
+                                f"{w['coefficient']})", scope, Strength.FINITE, {"n": n, "identity": name, **w})
+            if ok is None:
+                undecided.append(f"{name} (n = {n})")
+    if undecided:
+        return Decision(None, f"sympy cannot decide {undecided}", scope, Strength.FINITE)
+    return Decision(True, "eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
+                    "coupling terms cancel (<P^T y, u> = <y, P u>), so E' is the judged value exactly; (A4) and "
+                    "||x||^2 >= <Mx,x>/max m_i give the two inequalities", scope, Strength.FINITE)
+
+
+def check_dotE(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb: E' = -<F(t,v) - F(t,w), v - w> <= -mu ||v-w||^2 <= -mu C_M ||v-w||_M^2.
+
+    Judges the parts of the four claims (``statement``'s own as given, the others as printed; the
+    paper's eq:defE when None).
+
+    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    j = group_judged(statement, DOTE_CLAIMS)
+    E, dE = sp.Symbol("E"), sp.Symbol(r"\dot E")
+    return judge(j, ("E", "dotE", "kinetic", "value", "first_bound", "second_bound"), lambda v: decide_dotE(cfg, v),
+                 latex=lambda v: (latex_eq(E, v["E"]) + r",\ " + latex_eq(dE, v["dotE"]) + r",\ "
+                                  + latex_eq(SYMBOLS["ip_Mdv"], v["kinetic"]) + r",\ "
+                                  + sp.latex(dE) + " = " + sp.latex(v["value"]) + r" \le " + sp.latex(v["first_bound"])
+                                  + r" \le " + sp.latex(v["second_bound"])),
+                 tolerance="none: exact (sympy)",
+                 consequences="stmt:psi-bound and eq:convelo use it; they survive (with the square-root reading of ||.||_M).")
 
 
 def psi_remainder(n: int, Ash: sp.Matrix, factor: sp.Expr = sp.Integer(2)) -> sp.Matrix:
@@ -153,22 +264,49 @@ def psi_remainder(n: int, Ash: sp.Matrix, factor: sp.Expr = sp.Integer(2)) -> sp
     return sp.expand(psidot_vec - majorant_vec - rest_vec)
 
 
-def check_psi_bound(cfg: RunConfig) -> Verdict:
+def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
+    """psi' <= majorant along two solutions under (A4)?  psi' is computed by the chain rule for every n of
+    the range and must be 2 psi_a (-<F(v)-F(w), v-w> - <P^T A_sh(z-zeta), v-w>), psi_a = d psi/d||v-w||_M^2;
+    then majorant - psi' >= 0 is decided for every admissible value ((A4) sharp for F = mu_hat v; the
+    coupling <P^T A_sh(z-zeta), v-w> takes any value when v != w, z - zeta being free).
+
+    Paper: stmt:psi-bound.
+    """
+    scope = f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M"
+    if psi.free_symbols - {SYMBOLS["nv_M"], SYMBOLS["mu_hat"], SYMBOLS["C_M"]}:
+        return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", scope,
+                        Strength.FINITE)
+    psi_a = sp.diff(psi, SYMBOLS["nv_M"])
+    abstract = 2 * psi_a * (-SYMBOLS["ip_F"] - SYMBOLS["ip_PA"])
+    for n in n_range(cfg):
+        sc = two_solution_scalars(n, cfg.seed)
+        ok, w = zero_or_term(derivative_along(psi, sc) - _explicit(abstract, sc))
+        if ok is not True:
+            return Decision(None, f"psi' does not reduce to 2 psi_a(-<dF, dv> - <P^T A dz, dv>) for n = {n}", scope,
+                            Strength.FINITE)
+    s, pts = _a4_points((SYMBOLS["ip_PA"],))
+    slack = (majorant - abstract).xreplace({SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s})
+    ok, w = nonnegative_or_witness(slack, pts)
+    if ok is False:
+        return Decision(False, f"psi' = {abstract} exceeds the majorant for F = mu_hat v (sharp (A4)) at {w}", scope,
+                        Strength.FINITE, {"F": "mu_hat v", **w})
+    if ok is None:
+        return Decision(None, f"sympy cannot sign majorant - psi' = {slack}", scope, Strength.FINITE)
+    return Decision(True, f"psi' = {abstract} exactly; majorant - psi' = {sp.factor(slack)} >= 0 by (A4) "
+                    "(<F(v)-F(w), v-w> = mu ||v-w||^2 + s, s >= 0)", scope, Strength.FINITE)
+
+
+def check_psi_bound(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """stmt:psi-bound: psi' <= -2 mu C_M <P^T A_sh (z - zeta), v - w> for psi = mu C_M ||v - w||_M^2.
 
     Paper: stmt:psi-bound (proof of th:contrazione).
     """
-    rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if not is_zero(psi_remainder(n, stiffness_for(n, rng)))]
-    ok = not bad
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M",
-        evidence=("psi' = -2 mu C_M <P^T A_sh(z-zeta), v-w> - 2 mu C_M <F(v)-F(w), v-w> exactly; the second "
-                  "term is <= -2 mu^2 C_M ||v-w||^2 <= 0 by (A4)") if ok else f"psi' split fails for n = {bad}",
-        printed=_printed_psi(),
-        consequences="the bound psi' <= B and the Rouche-Habets-Laloy theorem give eq:convelo; it survives.",
-    )
+    j = statement if statement is not None else Judged(paper_statement("stmt:psi-bound"))
+    return judge(j, ("psi", "majorant"), lambda v: decide_psi(cfg, v["psi"], v["majorant"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\psi"), v["psi"]) + r",\ " + sp.latex(sp.Symbol(r"\dot\psi"))
+                 + r" \le " + sp.latex(v["majorant"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="the bound psi' <= B and the Rouche-Habets-Laloy theorem give eq:convelo; it survives.")
 
 
 def conv_integral_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
@@ -189,97 +327,144 @@ def rank_PT_Ash(n: int, Ash: sp.Matrix) -> int:
     return (projection_matrix(n).T * Ash).rank()
 
 
-def check_conv_integral(cfg: RunConfig) -> Verdict:
-    """eq:conv_integral, the rank argument and eq:F_estimate's chain.
+#: the claims check_conv_integral judges (eq:doublereduced and eq:shape_comp_conv have no formula part)
+CONV_CLAIMS = ("eq:conv_integral", "eq:F_estimate")
 
-    Paper: eq:conv_integral, eq:F_estimate (proof of th:contrazione).
-    """
-    rng = random.Random(cfg.seed)
-    bad = []
-    for n in n_range(cfg):
-        Ash = stiffness_for(n, rng)
-        if not is_zero(conv_integral_residual(n, Ash)):
-            bad.append(f"conv_integral n={n}")
-        if rank_PT_Ash(n, spd_integer_matrix(n - 1, rng)) != n - 1:
-            bad.append(f"rank n={n}")
-    # P^T injective (so P^T A_sh has rank n - 1 for every invertible A_sh), from the model's P for each n
-    injective = [n for n in n_range(cfg) if projection_matrix(n).T.nullspace()]
-    forced = not injective
-    # eq:F_estimate's chain, from the integrated component identity: e_i^T P^T A_sh Theta = -(int_t^{t+a} m_i d'
-    # + I_F), d = v_i - w_i and I_F = int (F_i(v_i) - F_i(w_i)); each term bounded (|d| < eps at both ends,
-    # |I_F| <= a Lambda_K eps), the sum of |coefficient| x bound is the majorant
-    mi, a, Lam, eps = sp.symbols("m_i alpha Lambda_K epsilon", positive=True)
+
+@functools.lru_cache(maxsize=32)
+def component_difference(n: int, seed: int) -> tuple[sp.Matrix, dict]:
+    """(second - fourth line of eq:doublereduced, the meaning of each component's symbols), v' and w' free."""
+    s = two_solutions(n, stiffness_for(n, random.Random(seed * 1000 + n)))
+    P, l = s["P"], s["l"]
+    vd = sp.Matrix(sp.symbols(f"vdot1:{n + 1}"))   # v', w' as free symbols: the identity is algebraic
+    wd = sp.Matrix(sp.symbols(f"wdot1:{n + 1}"))
+    line2 = s["M"] * vd + s["Fv"] + P.T * s["Ash"] * s["z"] - l
+    line4 = s["M"] * wd + s["Fw"] + P.T * s["Ash"] * s["zeta"] - l
+    cpl = P.T * s["Ash"] * (s["z"] - s["zeta"])
+    rows = [{"m_i": s["m"][i], "dvdot_i": vd[i] - wd[i], "dF_i": s["Fv"][i] - s["Fw"][i], "cpl_i": cpl[i]}
+            for i in range(n)]
+    return line2 - line4, {"rows": rows}
+
+
+def f_estimate_derived(friction_bound: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """What the estimates give: (int_t^{t+alpha} Lambda_K epsilon ds, the sum of |coefficient| x bound of the
+    integrated component identity e_i^T P^T A_sh Theta = -(m_i [v_i - w_i]_t^{t+alpha} + I_F), with
+    |v_i - w_i| < epsilon at both ends and |I_F| <= the judged friction_bound)."""
+    mi, a, Lam, eps = (SYMBOLS[x] for x in ("m_i", "alpha", "Lambda_K", "epsilon"))
     s_ = sp.Symbol("s", real=True)
+    friction = sp.integrate(Lam * eps, (s_, T, T + a))
     d, IF = sp.Function("d"), sp.Symbol("I_F")
     identity = sp.expand(sp.integrate(mi * sp.diff(d(s_), s_), (s_, T, T + a)) + IF)
-    bounds = {d(T + a): eps, d(T): eps, IF: a * Lam * eps}
+    bounds = {d(T + a): eps, d(T): eps, IF: friction_bound}
     coeffs = {atom: identity.coeff(atom) for atom in bounds}
-    fund = is_zero(identity - sum(c * atom for atom, c in coeffs.items()))   # every term is bounded
-    derived = sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
-    chain = is_zero(derived - (2 * mi + a * Lam) * eps)
-    ok = not bad and forced and chain and fund
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=(f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity of "
-               "P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain"),
-        strength=Strength.FINITE,
-        evidence=("component i of the difference of the two copies of eq:reduced is the printed integrand (l "
-                  "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
-                  "P^T A_sh Theta -> 0 forces Theta -> 0); the three bounds add to (2 m_i + alpha Lambda_K) eps")
-        if ok else f"failed: {bad}, P^T not injective for n = {injective}, chain {chain} (majorant {derived}), "
-                   f"fundamental theorem {fund}",
-        printed=sp.latex(sp.LessThan(sp.Symbol(r"|e_i^\top P^\top\mathbb{A}_{sh}\Theta(t)|"),
-                                     (2 * mi + a * Lam) * eps)),
-        consequences="eq:shape_comp_conv and eq:convform follow; they survive.",
-        details={"failures": bad, "PT_not_injective": injective},
-    )
+    assert is_zero(identity - sum(c * atom for atom, c in coeffs.items()))   # every term is bounded
+    return sp.expand(friction), sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
 
 
-def check_integral_est(cfg: RunConfig) -> Verdict:
+def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
+    """eq:conv_integral's integrand (every component, every n of the range), the rank of P^T A_sh, and
+    eq:F_estimate's two bounds (each at least what the estimates give, which they attain).
+
+    Paper: eq:conv_integral, eq:F_estimate.
+    """
+    scope = (f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity of "
+             "P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain")
+    friction, coupling = f_estimate_derived(v["friction_bound"])
+    for name, judged, derived in (("friction_bound", v["friction_bound"], friction),
+                                  ("coupling_bound", v["coupling_bound"], coupling)):
+        ok, w = nonnegative_or_witness(judged - derived)
+        if ok is False:
+            return Decision(False, f"eq:F_estimate's {name} is below {derived}, which the estimates attain (|v_i - w_i| "
+                            f"= epsilon of opposite signs at t, t + alpha, |F_i(v_i) - F_i(w_i)| = Lambda_K epsilon), at {w}",
+                            scope, Strength.PROOF, {"part": name, "attained": str(derived), **w})
+        if ok is None:
+            return Decision(None, f"sympy cannot compare {name} with {derived}", scope, Strength.FINITE)
+    rng = random.Random(cfg.seed)
+    for n in n_range(cfg):
+        diff, meaning = component_difference(n, cfg.seed)
+        for i, row in enumerate(meaning["rows"]):
+            ok, w = zero_or_term(diff[i] - v["integrand"].xreplace({SYMBOLS[k]: x for k, x in row.items()}))
+            if ok is not True:
+                return Decision(False if ok is False else None, f"component {i + 1} of the difference of the two copies "
+                                f"is not the judged integrand for n = {n} ({w})", scope, Strength.FINITE,
+                                {"n": n, "i": i + 1, **w})
+        if rank_PT_Ash(n, spd_integer_matrix(n - 1, rng)) != n - 1:
+            return Decision(False, f"P^T A_sh has rank < n - 1 for n = {n}", scope, Strength.FINITE, {"n": n})
+    injective = [n for n in n_range(cfg) if projection_matrix(n).T.nullspace()]
+    if injective:
+        return Decision(False, f"P^T is not injective for n = {injective}: P^T A_sh Theta -> 0 does not force Theta -> 0",
+                        scope, Strength.FINITE, {"PT_not_injective": injective})
+    return Decision(True, "component i of the difference of the two copies of eq:reduced is the judged integrand (l "
+                    "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
+                    f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant",
+                    scope, Strength.FINITE)
+
+
+def check_conv_integral(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:conv_integral, the rank argument and eq:F_estimate's chain (the paper's eq:conv_integral when None).
+
+    Paper: eq:conv_integral, eq:F_estimate, eq:doublereduced, eq:shape_comp_conv (proof of th:contrazione).
+    """
+    j = group_judged(statement, CONV_CLAIMS)
+    injective = [n for n in n_range(cfg) if projection_matrix(n).T.nullspace()]
+    theta = sp.Symbol(r"|e_i^\top P^\top\mathbb{A}_{sh}\Theta(t)|")
+    return judge(j, ("integrand", "friction_bound", "coupling_bound"), lambda v: decide_conv_integral(cfg, v),
+                 latex=lambda v: (r"0=\int_t^{t+\alpha}\left[" + sp.latex(v["integrand"]) + r"\right]ds,\ "
+                                  + sp.latex(sp.LessThan(sp.Symbol(r"\int_t^{t+\alpha}|F_i(v_i)-F_i(w_i)|"),
+                                                         v["friction_bound"])) + r",\ "
+                                  + sp.latex(sp.LessThan(theta, v["coupling_bound"]))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:shape_comp_conv and eq:convform follow; they survive.",
+                 details={"PT_not_injective": injective})
+
+
+def decide_integral_est(alpha_max: sp.Expr, lower: sp.Expr) -> Decision:
+    """eq:integral_est with 0 < alpha < alpha_max and the judged lower bound: lower <= int (d0 - c(s - t_h)) ds
+    (|z_i' - zeta_i'| < c), and lower > alpha delta/2 for every such alpha when d0 = |z_i - zeta_i|(t_h) > delta.
+
+    Paper: eq:integral_est.
+    """
+    s, th = sp.Symbol("s", real=True), sp.Symbol("t_h", real=True)
+    a, c, d0, delta = (SYMBOLS[x] for x in ("alpha", "c", "d0", "delta"))
+    p, r = sp.symbols("p r", positive=True)
+    scope = "symbolic c, delta > 0, |z_i - zeta_i|(t_h) = delta + p (p > 0), alpha = alpha_max/(1 + r), r > 0"
+    integral = sp.expand(sp.integrate(d0 - c * (s - th), (s, th, th + a)))
+    ok1, w1 = nonnegative_or_witness(sp.expand(integral - lower))
+    if ok1 is False:
+        return Decision(False, f"the lower bound exceeds the integral of |d(t_h)| - c(s - t_h), {integral}, "
+                        f"which |z_i - zeta_i| can attain, at {w1}", scope, Strength.PROOF, {"part": "lower", **w1})
+    at = {a: alpha_max / (1 + r), d0: delta + p}
+    margin = sp.cancel(((lower - a * delta / 2) / a).xreplace(at))
+    ok2, w2 = nonnegative_or_witness(margin)
+    if ok2 is False:
+        return Decision(False, f"(lower - alpha delta/2)/alpha = {margin} is negative at {w2} (alpha = alpha_max/(1 + r))",
+                        scope, Strength.PROOF, {"part": "alpha_max", **w2})
+    if ok1 is None or ok2 is None:
+        return Decision(None, f"sympy cannot sign {integral - lower if ok1 is None else margin}", scope, Strength.PROOF)
+    return Decision(True, f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to {integral} >= the lower bound; "
+                    f"(lower - alpha delta/2)/alpha = {sp.factor(margin)} > 0 for every 0 < alpha < alpha_max",
+                    scope, Strength.PROOF)
+
+
+def check_integral_est(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:integral_est: int_{t_h}^{t_h+alpha} |z_i - zeta_i| > alpha(|z_i - zeta_i|(t_h) - c alpha/2) > alpha delta/2
     for 0 < alpha < delta/c.
 
     Paper: eq:integral_est (proof of th:contrazione).
     """
-    ok, detail = integral_est_holds(sp.Integer(1))
-    c, delta, a = sp.symbols("c delta alpha", positive=True)
-    d0 = sp.Abs(sp.Function("d_i")(sp.Symbol("t_h")))      # d_i = z_i - zeta_i
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="symbolic c, delta > 0, |z_i - zeta_i|(t_h) = delta + p (p > 0), alpha = q delta/c with 0 < q < 1",
-        evidence=(f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to alpha(|d(t_h)| - c alpha/2); {detail} > 0 "
-                  "for 0 < q < 1 (for alpha up to 2 delta/c it can be negative)") if ok else f"fails: {detail}",
-        printed=sp.latex(a * (d0 - c * a / 2)) + r" > " + sp.latex(a * (delta - delta / 2)),
-        consequences="the contradiction with eq:shape_comp_conv, hence eq:convform; survives.",
-    )
+    j = statement if statement is not None else Judged(paper_statement("eq:integral_est"))
+    return judge(j, ("alpha_max", "lower"), lambda v: decide_integral_est(v["alpha_max"], v["lower"]),
+                 latex=lambda v: (sp.latex(sp.StrictLessThan(SYMBOLS["alpha"], v["alpha_max"])) + r",\ "
+                                  + sp.latex(v["lower"]) + r" > " + sp.latex(SYMBOLS["alpha"] * SYMBOLS["delta"] / 2)),
+                 tolerance="none: exact (sympy)",
+                 consequences="the contradiction with eq:shape_comp_conv, hence eq:convform; survives.")
 
 
 def integral_est_holds(alpha_fraction_max: sp.Expr) -> tuple[bool, str]:
-    """eq:integral_est with alpha < alpha_fraction_max * delta / c (printed: 1).
-
-    |z_i - zeta_i|(s) >= |d_0| - c (s - t_h) (|(z_i - zeta_i)'| < c), so the integral over
-    [t_h, t_h + alpha] is >= alpha(|d_0| - c alpha/2); with |d_0| = delta + p (p > 0) and
-    alpha = q delta/c, 0 < q < alpha_fraction_max, the margin over alpha delta/2 must be positive.
-    """
-    s, th = sp.symbols("s t_h", real=True)
-    c, delta, p, q = sp.symbols("c delta p q", positive=True)
-    alpha = q * delta / c
-    d0 = delta + p
-    lower = sp.integrate(d0 - c * (s - th), (s, th, th + alpha))
-    first = sp.simplify(lower - alpha * (d0 - c * alpha / 2)) == 0
-    margin = sp.factor(sp.expand(alpha * (d0 - c * alpha / 2) - alpha * (delta - delta / 2)))
-    # q ranges over (0, alpha_fraction_max): the margin is positive for every such q iff at the worst end
-    worst = sp.simplify(margin.subs(q, alpha_fraction_max) / alpha.subs(q, alpha_fraction_max))
-    positive = sp.simplify(worst.subs(p, 0)) >= 0 and sp.diff(worst, p).is_positive
-    return bool(first and positive), f"alpha(|d|-c alpha/2) - alpha delta/2 = {margin}"
-
-
-def _printed_psi() -> str:
-    """stmt:psi-bound rendered from matrix symbols."""
-    N = notation()
-    mu, CM = sp.Symbol(r"\hat\mu"), sp.Symbol("C_{\\mathbb{M}}")
-    rhs = -2 * mu * CM * (N["v"] - N["w"]).T * N["P"].T * N["Ash"] * (N["z"] - N["zeta"])
-    return sp.latex(sp.Symbol(r"\dot\psi")) + r" \le " + sp.latex(rhs)
+    """eq:integral_est with alpha < alpha_fraction_max * delta / c and the printed lower bound (printed: 1)."""
+    lower = Judged(paper_statement("eq:integral_est")).printed("lower")
+    d = decide_integral_est(alpha_fraction_max * SYMBOLS["delta"] / SYMBOLS["c"], lower)
+    return d.holds is True, d.evidence
 
 
 t = sp.Symbol("t", real=True)

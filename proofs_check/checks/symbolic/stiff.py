@@ -6,6 +6,7 @@ eq:1card_bis, eq:baric_dissip, stmt:stiff-beta, eq:baric_bound, lemma:stiff_diss
 
 from __future__ import annotations
 
+import functools
 import itertools
 import random
 from collections.abc import Callable
@@ -15,17 +16,27 @@ import sympy as sp
 
 from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import (
-    failing_n,
     functions_of_t,
     is_zero,
     latex_eq,
     n_range,
     n_scope,
-    notation,
     paper_A,
     paper_l,
     spd_integer_matrix,
     symmetric_symbols,
+)
+from proofs_check.checks.symbolic.inequalities import (
+    DIGITS,
+    SAMPLES,
+    SIMPLIFY_MAX_OPS,
+    at_most,
+    at_most_one,
+    constant_sign,
+    nonnegative_or_witness,
+    proved_nonnegative,
+    sample_points,
+    zero_or_term,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
@@ -37,11 +48,6 @@ from proofs_check.symbols import T
 
 #: a formula for the j-th eigenvalue of P P^T as a function of (j, n)
 EigFormula = Callable[[sp.Expr, sp.Expr], sp.Expr]
-
-
-#: working precision (digits) of the distinctness test of candidate eigenvalues; candidates differ by
-#: at least 2 - 2cos(pi/n) - (2 - 2cos(0)) ~ pi^2/n^2 > 1e-3 for n <= 100, far above 1e-40
-DIGITS = 50
 
 
 #: mpmath precision (digits) and tolerance of the lambda_min(B) bound with non-scalar A_sh: the
@@ -183,69 +189,6 @@ def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
                  consequences=("stmt:lambda-min-B, hyp:stiffbody and eq:dotV depend on lambda_min(P P^T), which is "
                                "2 - 2cos(pi/n) < 2 - 2cos(pi/(n-1)): the printed lambda_min bound and the printed (A6) "
                                "threshold are too large; eq:delta_cond's third bound already uses cos(pi/n)."))
-
-
-# ---------------------------------------------------------------------- deciding inequalities
-#: exact sample values of a positive constant, where a statement that sympy cannot decide is searched
-#: for a counterexample: powers of 4 from 1/64 to 64 (exact, so a hit is a certain counterexample)
-SAMPLES = tuple(sp.Rational(4) ** e for e in range(-3, 4))
-
-
-#: sympy's simplify is tried only on expressions up to this size: on constants such as
-#: (1 - cos(pi/9))/(1 - cos(pi/10)) it can run for minutes, and constants are signed numerically
-SIMPLIFY_MAX_OPS = 40
-
-
-def constant_sign(expr: sp.Expr) -> int | None:
-    """The sign (-1, 0, 1) of an exact real constant, or None when it cannot be decided.
-
-    A value at least 10^-(DIGITS/2) from 0 at DIGITS digits (sympy's evalf tracks its accuracy) is
-    signed; a smaller one must simplify to exactly 0.
-    """
-    expr = sp.sympify(expr)
-    if expr.is_Rational:
-        return int(sp.sign(expr))
-    try:
-        v = sp.N(expr, DIGITS)
-    except (TypeError, ValueError):
-        return None
-    if not (v.is_Number and v.is_real):
-        return None
-    if abs(v) > sp.Float(10) ** (-DIGITS // 2):
-        return 1 if v > 0 else -1
-    return 0 if is_zero(expr) else None
-
-
-def proved_nonnegative(expr: sp.Expr) -> bool | None:
-    """True when sympy proves ``expr`` >= 0 for every value of its symbols (after cancel and factor),
-    False when it proves it negative for every value, None otherwise."""
-    e = sp.factor(sp.cancel(expr))     # no simplify: slow on these expressions, and rarely decisive
-    if e.is_nonnegative:
-        return True
-    if e.is_negative:
-        return False
-    return None
-
-
-def at_most_one(ratio: sp.Expr) -> bool:
-    """True when ``ratio`` <= 1 is proved: exactly for a constant, by sympy for every value of its symbols."""
-    if not ratio.free_symbols:
-        s = constant_sign(1 - ratio)
-        return s is not None and s >= 0
-    return proved_nonnegative(1 - ratio) is True
-
-
-def at_most(value: sp.Expr, truth: sp.Expr) -> int | None:
-    """For constants: 1 if value < truth, 0 if equal, -1 if value > truth, None if undecided."""
-    return constant_sign(truth - value)
-
-
-def sample_points(symbols: tuple[sp.Symbol, ...]) -> list[dict[sp.Symbol, sp.Expr]]:
-    """Every assignment of SAMPLES to ``symbols`` (7^len points; used for 1-2 symbols)."""
-    points: list[dict[sp.Symbol, sp.Expr]] = [{}]
-    for s in symbols:
-        points = [{**p, s: v} for p in points for v in SAMPLES]
-    return points
 
 
 # ---------------------------------------------------------------------- lambda_min(B)
@@ -421,35 +364,61 @@ def f_of(u: sp.Expr) -> sp.Expr:
 
 
 # ---------------------------------------------------------------------- eq:z_second_order
-def z_second_order_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
-    """P x'' - (Psi(t, x') - B (z - L)) with x'' from eqcrawl, equal masses m and equal laws f."""
+def z_second_order_rows(n: int, Ash: sp.Matrix) -> tuple[sp.Matrix, list[dict]]:
+    """P x'' with x'' from eqcrawl (equal masses m, equal laws f), and per row i the values of f_i, f_next
+    and PPA_i = (P P^T A_sh (z - L))_i."""
     P = projection_matrix(n)
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     xd = sp.Matrix(sp.symbols(f"xd1:{n + 1}", real=True))
     L = functions_of_t("L", n - 1)
     F = sp.Matrix([f_of(xi) for xi in xd])
     xdd = (-F - paper_A(Ash) * x + paper_l(Ash, L)) / MBAR
-    Psi = sp.Matrix([(f_of(xd[i]) - f_of(xd[i + 1])) / MBAR for i in range(n - 1)])
-    B = P * P.T * Ash / MBAR
-    return sp.expand(P * xdd - (Psi - B * (P * x - L)))
+    ppa = P * P.T * Ash * (P * x - L)
+    rows = [{"f_i": f_of(xd[i]), "f_next": f_of(xd[i + 1]), "PPA_i": ppa[i], "m": MBAR} for i in range(n - 1)]
+    return sp.expand(P * xdd), rows
 
 
-def check_z_second_order(cfg: RunConfig) -> Verdict:
-    """eq:z_second_order: z'' = Psi(t, x') - B (z - L(t)), B = P P^T A_sh / m.
+def z_second_order_residual(n: int, Ash: sp.Matrix, psi: sp.Expr | None = None, b_term: sp.Expr | None = None
+                            ) -> sp.Matrix:
+    """P x'' - (Psi_i - B_term_i) row by row, Psi and B_term eq:z_second_order's judged parts (default: printed)."""
+    j = Judged(paper_statement("eq:z_second_order"))
+    psi = j.printed("Psi") if psi is None else psi
+    b_term = j.printed("B_term") if b_term is None else b_term
+    pxdd, rows = z_second_order_rows(n, Ash)
+    sub = lambda e, r: e.xreplace({SYMBOLS[k]: v for k, v in r.items()})
+    return sp.expand(pxdd - sp.Matrix([sub(psi, r) - sub(b_term, r) for r in rows]))
+
+
+def decide_z_second_order(cfg: RunConfig, psi: sp.Expr, b_term: sp.Expr) -> Decision:
+    """Is row i of P x'' equal to Psi_i - B_term_i for every n of the range (exact)?
 
     Paper: eq:z_second_order.
     """
-    bad = failing_n(cfg, z_second_order_residual)
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"{n_scope(cfg)}, equal masses, generic common law f(t, u), general symmetric A_sh for n <= "
-              f"{SYMBOLIC_ASH_MAX_N} (seeded SPD integer A_sh above)",
-        evidence="P applied to eqcrawl gives exactly the printed Psi and B" if not bad else f"mismatch for n = {bad}",
-        printed=latex_eq(notation()["zdd"], notation()["Psi"] - notation()["B"] * (notation()["z"] - notation()["L"]))
-        + r",\ " + latex_eq(notation()["B"], notation()["P"] * notation()["P"].T * notation()["Ash"] / MBAR),
-        consequences="V, eq:dotV and the weakest-hypothesis checks use it; with unequal masses Psi is not a function of differences "
-                     "(the equal-masses check of hyp:stiffbody).",
-    )
+    scope = (f"{n_scope(cfg)}, equal masses, generic common law f(t, u), general symmetric A_sh for n <= "
+             f"{SYMBOLIC_ASH_MAX_N} (seeded SPD integer A_sh above)")
+    rng = random.Random(cfg.seed)
+    for n in n_range(cfg):
+        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
+        res = z_second_order_residual(n, Ash, psi, b_term)
+        for i, r in enumerate(res):
+            ok, w = zero_or_term(r)
+            if ok is not True:
+                return Decision(False if ok is False else None, f"row {i + 1} of P x'' minus (Psi - B(z - L)) is not 0 "
+                                f"for n = {n} ({w})", scope, Strength.FINITE, {"n": n, "row": i + 1, **w})
+    return Decision(True, "P applied to eqcrawl gives exactly the judged Psi and B", scope, Strength.FINITE)
+
+
+def check_z_second_order(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:z_second_order: z'' = Psi(t, x') - B (z - L(t)), B = P P^T A_sh / m, row by row.
+
+    Paper: eq:z_second_order.
+    """
+    j = statement if statement is not None else Judged(paper_statement("eq:z_second_order"))
+    zdd = sp.Symbol(r"\ddot z_i")
+    return judge(j, ("Psi", "B_term"), lambda v: decide_z_second_order(cfg, v["Psi"], v["B_term"]),
+                 latex=lambda v: latex_eq(zdd, v["Psi"] - v["B_term"]), tolerance="none: exact (sympy)",
+                 consequences="V, eq:dotV and the weakest-hypothesis checks use it; with unequal masses Psi is not a "
+                              "function of differences (the equal-masses check of hyp:stiffbody).")
 
 
 # ---------------------------------------------------------------------- V and eq:delta_cond
@@ -590,8 +559,13 @@ def decide_delta_bounds(cfg: RunConfig, bounds: tuple[sp.Expr, ...]) -> Decision
 
 
 def first_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1)) -> sp.Expr:
-    """The coefficient of ||z'||^2 in eq:dotV (Young weight eps; printed eps = 1)."""
-    return -MU / MBAR + delta / K * (1 + CF / (2 * MBAR * eps))
+    """The coefficient of ||z'||^2 that the term estimates of eq:dotV give (Young weight eps; the paper's eps = 1)."""
+    return sp.expand(dotV_majorant(eps)).coeff(Y, 2).subs(DELTA, delta)
+
+
+def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam: sp.Expr = LAM) -> sp.Expr:
+    """The coefficient of ||z||^2 that the term estimates of eq:dotV give (Young weight eps; the paper's eps = 1)."""
+    return sp.expand(dotV_majorant(eps)).coeff(X, 2).subs({DELTA: delta, LAM: lam})
 
 
 def delta_statement(statement: Judged) -> Judged:
@@ -672,19 +646,43 @@ def _norms(expr: sp.Expr) -> sp.Expr:
     return expr.xreplace({X: sp.Symbol(r"\|z\|"), Y: sp.Symbol(r"\|\dot z\|")})
 
 
+#: the paper's symbols of eq:dotV's parts -> this module's
+_DOTV_NAMES = {SYMBOLS["mu_hat"]: MU, SYMBOLS["m"]: MBAR, SYMBOLS["delta"]: DELTA, SYMBOLS["k"]: K, SYMBOLS["C_f"]: CF,
+               SYMBOLS["lambda_min"]: LAM}
+
+
+def dotV_coefficients(statement: Judged | None = None) -> tuple[sp.Expr, sp.Expr]:
+    """eq:dotV's judged coefficients of ||z'||^2 and ||z||^2 (default: as printed), in this module's symbols."""
+    j = statement if statement is not None else Judged(paper_statement("eq:dotV"))
+    return tuple(j.value(p).xreplace(_DOTV_NAMES) for p in ("coef_dz", "coef_z"))
+
+
 def printed_dotV() -> sp.Expr:
-    """The right-hand side of eq:dotV as printed."""
-    return ((-MU / MBAR + DELTA / K * (1 + CF / (2 * MBAR))) * Y ** 2 + DELTA / K * (CF / (2 * MBAR) - LAM) * X ** 2
-            + C1 * (Y + X))
+    """The right-hand side of eq:dotV as printed (its coefficients from the registry)."""
+    a, b = dotV_coefficients()
+    return a * Y ** 2 + b * X ** 2 + C1 * (Y + X)
 
 
-def check_dotV(cfg: RunConfig) -> Verdict:
-    """The computation of V' (the three printed lines), the term estimates and eq:dotV.
+def dotV_attained() -> tuple[sp.Expr, sp.Expr]:
+    """Coefficients V' attains, for n = 2, L = 0 and f = mu u (which satisfies (A3), (A4) with equality):
+    at z = 0 (the ||z'||^2 coefficient) and at z' = 0, x' = 0 (the ||z||^2 one), from the printed last
+    line of V' (vdot_last_lines_residual verifies it). No bound of eq:dotV's form can have smaller ones."""
+    zs, zds = sp.symbols("zs zds", real=True)
+    lam = LAM                                      # n = 2: B = 2k/m is its own smallest eigenvalue
+    psi = -MU / MBAR * zds                         # (f(x_1') - f(x_2'))/m with f = mu u and z' = x_1' - x_2'
+    vdot = lambda z, zd, ps: ps * zd + DELTA / K * zd ** 2 + DELTA / K * z * ps - DELTA / K * lam * z ** 2
+    return (sp.expand(vdot(0, zds, psi) / zds ** 2), sp.expand(vdot(zs, 0, 0) / zs ** 2))
 
-    Paper: eq:dotV and the align* before it (lemma:stiff_dissip's proof).
-    """
+
+def dotV_derivation_failures(cfg: RunConfig) -> list[str]:
+    """The steps of V''s computation and term estimates that fail (none: the derivation is right)."""
+    return list(_dotV_derivation_failures(n_range(cfg).stop - 1))
+
+
+@functools.lru_cache(maxsize=4)
+def _dotV_derivation_failures(n_top: int) -> tuple[str, ...]:
     bad = []
-    for n in n_range(cfg):
+    for n in range(2, n_top + 1):
         B = K * PPT(n) / MBAR                    # A_sh = k I: B symmetric
         if vdot_last_lines_residual(n, symmetric_symbols(n - 1, "b") if n <= 5 else B) != 0:
             bad.append(f"last lines n={n}")
@@ -697,25 +695,55 @@ def check_dotV(cfg: RunConfig) -> Verdict:
     scalar_A4 = sp.expand((f_of(w + h) - f_of(w)) * h - (f_of(w + h) - f_of(w)) * ((w + h) - w)) == 0
     # Young: (C_f/m) X Y <= (C_f/(2m))(X^2 + Y^2) since the difference is (C_f/(2m))(X - Y)^2
     young = sp.factor(CF / (2 * MBAR) * (X ** 2 + Y ** 2) - CF / MBAR * X * Y) == CF * (X - Y) ** 2 / (2 * MBAR)
-    assembled = is_zero(dotV_majorant() - printed_dotV())
     # the first line needs B symmetric: with the non-commuting SPD A_sh of stmt:lambda-min-B it fails
     Bns = PPT(3) * sp.Matrix([[10, 3], [3, 1]]) / MBAR
     nonsym = vdot_first_line_residual(3, Bns) != 0
-    ok = not bad and scalar_A4 and young and assembled and nonsym
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=(f"{n_scope(cfg)} for the substitution of z'' (symbolic symmetric B for n <= 5, B = k P P^T/m above) "
-               f"and the <Psi,z'> identity; the chain rule (first line) on generic functions for n <= {CHAIN_RULE_MAX_N}; "
-               "symbolic constants for the assembly; A_sh = k I"),
-        evidence=("the three printed lines agree exactly; <Psi,z'> = -(1/m) sum (f(x'_{i+1})-f(x'_i))(x'_{i+1}-x'_i) "
-                  "<= -(mu/m)||z'||^2 by (A4) in one coordinate; Cauchy-Schwarz with |f(a)-f(b)| <= C_f|a-b| and "
-                  "Young (difference (C_f/2m)(X-Y)^2) give <Psi,z> <= (C_f/2m)(X^2+Y^2); collecting gives exactly "
-                  "the printed eq:dotV. The first line uses d/dt <Bz,z>/2 = <Bz,z'>, false for non-symmetric B "
-                  "(residual nonzero for a non-commuting SPD A_sh: see stmt:lambda-min-B)")
-        if ok else f"failed: {bad}, A4-scalar {scalar_A4}, young {young}, assembled {assembled}, nonsym {nonsym}",
-        printed=sp.latex(sp.LessThan(sp.Symbol(r"\dot{\mathcal V}"), _norms(printed_dotV()))),
-        consequences="eq:Vsteep, hyp:stiffbody's threshold and lemma:stiff_dissip rest on it.",
-    )
+    return tuple(bad + [name for name, ok in (("scalar (A4)", scalar_A4), ("Young", young),
+                                              ("non-symmetric B detected", nonsym)) if not ok])
+
+
+def decide_dotV(cfg: RunConfig, coef_dz: sp.Expr, coef_z: sp.Expr) -> Decision:
+    """Is each judged coefficient at least what the term estimates give (then the bound holds), and is
+    neither below what V' attains (then it is false)?  Between the two: undetermined.
+
+    Paper: eq:dotV.
+    """
+    scope = (f"{n_scope(cfg)} for the substitution of z'' (symbolic symmetric B for n <= 5, B = k P P^T/m above) "
+             f"and the <Psi,z'> identity; the chain rule (first line) on generic functions for n <= {CHAIN_RULE_MAX_N}; "
+             "symbolic constants for the assembly; A_sh = k I")
+    bad = dotV_derivation_failures(cfg)
+    if bad:
+        return Decision(None, f"the derivation of V' did not verify: {bad}", scope, Strength.FINITE)
+    derived = (first_coefficient(), second_coefficient())
+    attained = dotV_attained()
+    for name, judged, d, att in zip(("coef_dz", "coef_z"), (coef_dz, coef_z), derived, attained):
+        ok, w = nonnegative_or_witness(judged - att)
+        if ok is False:
+            return Decision(False, f"{name} is below {att}, the coefficient V' attains for n = 2, f = mu u, L = 0 (at "
+                            f"z = 0, resp. z' = 0), at {w}", scope, Strength.FINITE, {"part": name, "attained": str(att), **w})
+        ok, w = nonnegative_or_witness(judged - d)
+        if ok is not True:
+            return Decision(None, f"{name} is not shown >= {d}, what the term estimates give", scope, Strength.FINITE)
+    return Decision(True, "the three printed lines agree exactly; <Psi,z'> = -(1/m) sum (f(x'_{i+1})-f(x'_i))(x'_{i+1}-x'_i) "
+                    "<= -(mu/m)||z'||^2 by (A4) in one coordinate; Cauchy-Schwarz with |f(a)-f(b)| <= C_f|a-b| and "
+                    "Young (difference (C_f/2m)(X-Y)^2) give <Psi,z> <= (C_f/2m)(X^2+Y^2); collecting gives "
+                    f"coefficients {derived[0]} and {derived[1]}, at most the judged ones. The first line uses "
+                    "d/dt <Bz,z>/2 = <Bz,z'>, false for non-symmetric B (residual nonzero for a non-commuting SPD "
+                    "A_sh: see stmt:lambda-min-B)", scope, Strength.FINITE)
+
+
+def check_dotV(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """The computation of V' (the three printed lines), the term estimates and eq:dotV's two coefficients.
+
+    Paper: eq:dotV and the align* before it (lemma:stiff_dissip's proof).
+    """
+    j = statement if statement is not None else Judged(paper_statement("eq:dotV"))
+    return judge(j, ("coef_dz", "coef_z"),
+                 lambda v: decide_dotV(cfg, v["coef_dz"].xreplace(_DOTV_NAMES), v["coef_z"].xreplace(_DOTV_NAMES)),
+                 latex=lambda v: sp.latex(sp.LessThan(sp.Symbol(r"\dot{\mathcal V}"), _norms(
+                     v["coef_dz"] * Y ** 2 + v["coef_z"] * X ** 2 + C1 * (Y + X)))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:Vsteep, hyp:stiffbody's threshold and lemma:stiff_dissip rest on it.")
 
 
 def check_vsteep(cfg: RunConfig) -> Verdict:
@@ -754,8 +782,9 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
 
 
 # ---------------------------------------------------------------------- barycentre part
-def one_card_bis_residual(n: int) -> sp.Expr:
-    """u' + (1/(n m)) sum f(t, u + alpha_i') with u' = (1/M) sum m x_i'' (eq:1card), x' = u 1 + alpha', equal masses."""
+def one_card_bis_residual(n: int, rhs: sp.Expr | None = None) -> sp.Expr:
+    """u' - rhs with u' = (1/M) sum m x_i'' (eq:1card), x' = u 1 + alpha', equal masses; rhs eq:1card_bis's
+    judged right-hand side in sum_f = sum f(t, u + alpha_i'), n, m (default: as printed)."""
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     a = sp.Matrix(sp.symbols(f"ad1:{n + 1}", real=True))
     u = sp.Symbol("u", real=True)
@@ -764,60 +793,96 @@ def one_card_bis_residual(n: int) -> sp.Expr:
     L = functions_of_t("L", n - 1)
     xdd = (-sp.Matrix([f_of(v) for v in xd]) - paper_A(Ash) * x + paper_l(Ash, L)) / MBAR
     udot = sum(MBAR * xdd[i] for i in range(n)) / (n * MBAR)
-    return sp.expand(udot + sum(f_of(u + a[i]) for i in range(n)) / (n * MBAR))
+    rhs = Judged(paper_statement("eq:1card_bis")).printed("rhs") if rhs is None else rhs
+    judged = rhs.xreplace({SYMBOLS["sum_f"]: sum(f_of(u + a[i]) for i in range(n)), SYMBOLS["n"]: n, SYMBOLS["m"]: MBAR})
+    return sp.expand(udot - judged)
 
 
-def baric_dissip_margin() -> sp.Expr:
-    """The slack of eq:baric_dissip; it must be positive.
+def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None = None) -> sp.Expr:
+    """The slack of eq:baric_dissip (rate minus the bound the derivation gives); it must be positive.
 
-    Write sigma = sign(u), |u| = c2 + 1 + p (p >= 0) and sigma alpha_i' = -c2 + q_i (q_i > 0, from
-    |alpha_i'| < c2). Then sigma (u + alpha_i') = |u| + sigma alpha_i' > 1, and f(s) >= mu s for s >= 0,
-    f(s) <= mu s for s <= 0 ((A3) + (A4)) give d|u|/dt = sigma u' <= -(mu/(n m)) sum (|u| + sigma alpha_i').
-    Both signs of u are the same algebra in these variables. Returned: -mu/m minus that bound.
+    Write sigma = sign(u), |u| = threshold + p (p >= 0) and sigma alpha_i' = -c2 + q_i (q_i > 0, from
+    |alpha_i'| < c2). Then sigma (u + alpha_i') = |u| + sigma alpha_i', and f(s) >= mu s for s >= 0,
+    f(s) <= mu s for s <= 0 ((A3) + (A4)) give d|u|/dt = sigma u' <= -(mu/(n m)) sum (|u| + sigma alpha_i'),
+    with equality for f = mu u. Both signs of u are the same algebra in these variables. ``rate`` and
+    ``threshold`` in the paper's symbols (default: as printed).
     """
+    j = Judged(paper_statement("eq:baric_dissip"))
+    rate = j.printed("rate") if rate is None else rate
+    threshold = j.printed("threshold") if threshold is None else threshold
     n = 3
-    c2, p = sp.symbols("c2 p", nonnegative=True)
+    c2, p = SYMBOLS["c2"], sp.Symbol("p", nonnegative=True)
     q = sp.symbols("q1:4", positive=True)          # sign alpha_i' = -c2 + q_i, q_i in (0, 2 c2)
-    absu = c2 + 1 + p
-    s_terms = [absu + (-c2 + qi) for qi in q]    # |u| + sign alpha_i' = sign (u + alpha_i') > 1 > 0
-    bound = -MU / (n * MBAR) * sum(s_terms)      # >= sign u' ... upper bound of d|u|/dt
-    return sp.simplify(-MU / MBAR - bound)       # must be > 0: bound < -mu/m
+    absu = threshold + p
+    s_terms = [absu + (-c2 + qi) for qi in q]    # |u| + sign alpha_i' = sign (u + alpha_i')
+    bound = -MU / (n * MBAR) * sum(s_terms)      # an upper bound of d|u|/dt
+    return sp.factor(sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound))   # must be > 0: bound < rate
 
 
-def check_1card_bis(cfg: RunConfig) -> Verdict:
+def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
+    """Is d|u|/dt < rate whenever |u| >= threshold (|alpha_i'| < c2)?  The derivation's bound is attained
+    by f = mu u, so a nonpositive slack at an admissible point is a counterexample.
+
+    Paper: eq:baric_dissip.
+    """
+    margin = baric_dissip_margin(rate, threshold)
+    scope = "symbolic c2, p = |u| - threshold >= 0, q_i = c2 + sign(u) alpha_i' > 0, n = 3 (same for every n); both signs of u"
+    # f(s) >= mu s for s > 0: (A4) with w = 0 and (A3) f(0) = 0 give f(s) s >= mu s^2
+    s = sp.Symbol("s", positive=True)
+    if sp.simplify((MU * s ** 2) / s - MU * s) != 0:
+        return Decision(None, "f(s) >= mu s did not follow from (A3), (A4)", scope, Strength.FINITE)
+    if margin.is_positive:
+        return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum sign(u)(u + alpha_i'), and rate minus it is {margin} > 0",
+                        scope, Strength.FINITE)
+    syms = sorted(margin.free_symbols, key=str)
+    small = sp.Rational(1, 64)
+    pts = [dict(zip(syms, vals)) for vals in itertools.product(
+        *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
+    for pt in pts:
+        sign = constant_sign(margin.subs(pt))
+        if sign is not None and sign <= 0:
+            w = {str(k): v for k, v in pt.items()}
+            return Decision(False, f"rate - bound = {margin} is {margin.subs(pt)} <= 0 at {w} (f = mu u attains the "
+                            "bound)", scope, Strength.FINITE, {**w, "slack": margin.subs(pt)})
+    return Decision(None, f"sympy cannot sign rate - bound = {margin}", scope, Strength.FINITE)
+
+
+def decide_1card_bis(cfg: RunConfig, rhs: sp.Expr) -> Decision:
+    """Is u' = rhs for every n of the range (exact, generic f)?
+
+    Paper: eq:1card_bis.
+    """
+    scope = f"{n_scope(cfg)}, generic f(t, u), seeded SPD integer A_sh, symbolic m"
+    for n in n_range(cfg):
+        ok, w = zero_or_term(one_card_bis_residual(n, rhs))
+        if ok is not True:
+            return Decision(False if ok is False else None, f"u' - rhs is not 0 for n = {n} ({w})", scope,
+                            Strength.FINITE, {"n": n, **w})
+    return Decision(True, "summing eqcrawl (internal forces cancel) with x_i' = u + alpha_i' gives the judged "
+                    "right-hand side exactly", scope, Strength.FINITE)
+
+
+def check_1card_bis(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:1card_bis: u' = -(1/(n m)) sum f(t, u + alpha_i') for equal masses.
 
     Paper: eq:1card_bis.
     """
-    bad = [n for n in n_range(cfg) if one_card_bis_residual(n) != 0]
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"{n_scope(cfg)}, generic f(t, u), seeded SPD integer A_sh, symbolic m",
-        evidence="summing eqcrawl (internal forces cancel) with x_i' = u + alpha_i' gives eq:1card_bis exactly"
-        if not bad else f"fails for n = {bad}",
-        printed=latex_eq(sp.Symbol(r"\dot u"), sp.Symbol(r"-\frac{1}{n\bar m}\sum_i f(t, u + \dot\alpha_i)")),
-        consequences="eq:baric_dissip uses it.",
-    )
+    j = statement if statement is not None else Judged(paper_statement("eq:1card_bis"))
+    return judge(j, ("rhs",), lambda v: decide_1card_bis(cfg, v["rhs"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot u"), v["rhs"]), tolerance="none: exact (sympy)",
+                 consequences="eq:baric_dissip uses it.")
 
 
-def check_baric_dissip(cfg: RunConfig) -> Verdict:
+def check_baric_dissip(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:baric_dissip: d|u|/dt < -mu/m when |u| >= c2 + 1 (|alpha_i'| < c2), from f(s) >= mu s for s >= 0.
 
     Paper: eq:baric_dissip.
     """
-    margin = baric_dissip_margin()
-    # f(s) >= mu s for s > 0: (A4) with w = 0 and (A3) f(0) = 0 gives f(s) s >= mu s^2
-    s = sp.Symbol("s", positive=True)
-    from_A4 = sp.simplify((MU * s ** 2) / s - MU * s) == 0
-    ok = bool(margin.is_positive) and from_A4
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="symbolic c2, p = |u| - c2 - 1 >= 0, q_i = c2 + sign(u) alpha_i' > 0, n = 3 (same for every n); both signs of u",
-        evidence=f"sign(u)(u + alpha_i') > 1, so d|u|/dt <= -(mu/(n m)) sum (...) and -mu/m minus it is {margin} > 0"
-        if ok else f"margin {margin}",
-        printed=sp.latex(sp.StrictLessThan(sp.Symbol(r"\frac{d|u|}{dt}"), -MU / MBAR)),
-        consequences="stmt:stiff-beta and eq:baric_bound use it.",
-    )
+    j = statement if statement is not None else Judged(paper_statement("eq:baric_dissip"))
+    return judge(j, ("rate", "threshold"), lambda v: decide_baric_dissip(v["rate"], v["threshold"]),
+                 latex=lambda v: sp.latex(sp.StrictLessThan(sp.Symbol(r"\frac{d|u|}{dt}"), v["rate"])) + r"\ \text{when } "
+                 + sp.latex(sp.GreaterThan(sp.Symbol("|u|"), v["threshold"])),
+                 tolerance="none: exact (sympy)", consequences="stmt:stiff-beta and eq:baric_bound use it.")
 
 
 def needed_time() -> sp.Expr:
@@ -891,21 +956,37 @@ def check_stiff_beta(cfg: RunConfig, statement: Judged) -> Verdict:
                                "repaired (the lemma's gap, A_sh commuting with P P^T, is separate)."))
 
 
-def check_baric_bound(cfg: RunConfig) -> Verdict:
+def decide_baric_bound(bound: sp.Expr) -> Decision:
+    """Is |u(t)| <= bound for t >= t0?  By the comparison argument (eq:baric_dissip, stmt:stiff-beta's
+    corrected t0) |u| <= c2 + 1 from t0 on, so a bound >= c2 + 1 holds; a bound < 0 somewhere is false
+    (|u| >= 0); in between the argument does not decide.
+
+    Paper: eq:baric_bound.
+    """
+    scope = "symbolic constants (comparison argument with rate mu/m)"
+    times = Judged(paper_statement("stmt:stiff-beta"))
+    if decide_stiff_times(times.corrected("beta"), times.corrected("t0")).holds is not True \
+            or not baric_dissip_margin().is_positive:
+        return Decision(None, "stmt:stiff-beta's corrected t0 or eq:baric_dissip did not verify", scope, Strength.PROOF)
+    ok, w = nonnegative_or_witness(bound)
+    if ok is False:
+        return Decision(False, f"the bound is negative at {w}, but |u| >= 0", scope, Strength.PROOF, w)
+    ok, w = nonnegative_or_witness(bound - (SYMBOLS["c2"] + 1))
+    if ok is True:
+        return Decision(True, "by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross "
+                        "c2 + 1 upwards; so |u| <= c2 + 1 <= bound from t~0 + m(|u(t~0)| - c2 - 1)/mu on "
+                        "(stmt:stiff-beta's corrected t0)", scope, Strength.PROOF)
+    return Decision(None, f"the comparison argument gives |u| <= c2 + 1, not the smaller bound {bound}", scope,
+                    Strength.PROOF)
+
+
+def check_baric_bound(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:baric_bound: |u(t)| <= c2 + 1 for t >= t0, with stmt:stiff-beta's recorded (verified) correction of t0.
 
     Paper: eq:baric_bound.
     """
-    times = Judged(paper_statement("stmt:stiff-beta"))
-    ok_c = decide_stiff_times(times.corrected("beta"), times.corrected("t0")).holds is True
-    margin = baric_dissip_margin()
-    ok = ok_c and bool(margin.is_positive)
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="symbolic constants (comparison argument with rate mu/m)",
-        evidence=("by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross c2 + 1 upwards; "
-                  "so |u| <= c2 + 1 from t~0 + m(|u(t~0)| - c2 - 1)/mu on (stmt:stiff-beta's corrected t0)")
-        if ok else "corrected t0 or eq:baric_dissip failed",
-        printed=sp.latex(sp.LessThan(sp.Symbol("|u(t)|"), sp.Symbol("c_2") + 1)),
-        consequences="the compact set K~ x [-c2-1, c2+1] of lemma:stiff_dissip.",
-    )
+    j = statement if statement is not None else Judged(paper_statement("eq:baric_bound"))
+    return judge(j, ("bound",), lambda v: decide_baric_bound(v["bound"]),
+                 latex=lambda v: sp.latex(sp.LessThan(sp.Symbol("|u(t)|"), v["bound"])),
+                 tolerance="none: exact (sympy)",
+                 consequences="the compact set K~ x [-c2-1, c2+1] of lemma:stiff_dissip.")
