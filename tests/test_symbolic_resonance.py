@@ -4,8 +4,9 @@ import sympy as sp
 
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
+from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.resonance import OMEGA, bound_violation, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th, corrected_bound_holds, green_residual, res_osc_residual, resonance_integral, sup_abs_friction
+from proofs_check.checks.symbolic.resonance import OMEGA, bound_violation, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th, corrected_bound_holds, decide_res_osc, example2_derived, green_residual, resonance_integral, sup_abs_friction
 from proofs_check.symbols import T
 
 CFG = RunConfig()
@@ -14,7 +15,12 @@ CFG = RunConfig()
 def test_example2_and_res_osc_hold():
     assert check_example2(CFG).status is Status.HOLDS
     assert check_res_osc(CFG).status is Status.HOLDS
-    assert res_osc_residual() == 0
+    st = statement("eq:res_osc")
+    forcing, p_def = (st.part(p).parse(st.part(p).printed) for p in ("forcing", "p_def"))
+    k = SYMBOLS["k"]
+    assert decide_res_osc(2 * k, forcing, p_def).holds
+    assert decide_res_osc(k, forcing, p_def).holds is False
+    assert len(example2_derived()) == 2
 
 
 def test_green_formula():

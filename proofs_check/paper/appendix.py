@@ -14,6 +14,11 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\frac{1}{2}\norm{\dot x(t)}^2_{\mathbb{M}}+\frac{1}{2}\langle\A x(t), x(t)\rangle +\int_{t_0}^t "
                  r"\langle F(s,\dot x(s)), \dot x(s)\rangle\dd s=C_0+\int_{t_0}^t \langle\ell(s), \dot x(s)\rangle\dd s"),
         uses=("eqcrawl", "eq:Aenergy"),
+        # energy(t) + int_t0^t dissipation ds = C_0 + int_t0^t supply ds, with ||x'||_M^2 = <M x', x'> (the
+        # square-root norm of stmt:norm-M) and C_0 the energy at t_0
+        parts=(Part("energy", "qM/2 + qA/2", ("qM", "qA"), line=879),
+               Part("dissipation", "Fv", ("Fv", "lv"), line=879),
+               Part("supply", "lv", ("Fv", "lv"), line=879)),
     ),
     Statement(
         id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",

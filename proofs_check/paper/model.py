@@ -8,6 +8,9 @@ from proofs_check.results import Kind
 
 SECTION = "2. A model of rectilinear crawling locomotion"
 
+#: the symbols of a row of the Example after eq:Aenergy (A_sh = k I): x_{i-1}, x_i, x_{i+1}, L_{i-1}, L_i
+KI_ROW = ("k", "x_prev", "x_i", "x_next", "L_prev", "L_i")
+
 STATEMENTS: tuple[Statement, ...] = (
     Statement(
         id="eq:massmatrix", kind=Kind.DEFINITION, section=SECTION, title="The inertia matrix",
@@ -55,6 +58,15 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\nabla_x\EE(t,x)=\A x -\ell(t) \qquad\text{where\, $\ell(t)= P^\top\Ash L(t)$}"
                  r"\quad(\A\coloneqq P^\top \Ash P \text{ positive semidefinite since it has rank } n-1)"),
         uses=("hyp:A5",),
+        # row i of grad_x E, with A = P^T A_sh P and l = P^T A_sh L
+        # and the Example after it (A_sh = k I): rows first (i = 1), interior and last (i = n) of A x and of l(t)
+        parts=(Part("gradient", "Ax_i - ell_i", ("Ax_i", "ell_i"), line=233),
+               Part("kI_Ax_first", "k*(x_i - x_next)", KI_ROW, line=241),
+               Part("kI_Ax_interior", "k*(-x_prev + 2*x_i - x_next)", KI_ROW, line=242),
+               Part("kI_Ax_last", "k*(-x_prev + x_i)", KI_ROW, line=246),
+               Part("kI_ell_first", "-k*L_i", KI_ROW, line=250),
+               Part("kI_ell_interior", "k*(-L_i + L_prev)", KI_ROW, line=251),
+               Part("kI_ell_last", "k*L_prev", KI_ROW, line=255)),
     ),
     Statement(
         id="th:glob_existence", kind=Kind.THEOREM, section=SECTION, title="Global forward existence",

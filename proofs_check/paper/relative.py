@@ -3,7 +3,7 @@
 As data: ids, kinds, the statements as printed, what each uses.
 """
 
-from proofs_check.paper.statement import Statement
+from proofs_check.paper.statement import Part, Statement
 from proofs_check.results import Kind
 
 SECTION = "3. Relative-periodic solutions in rectilinear locomotion"
@@ -13,17 +13,27 @@ STATEMENTS: tuple[Statement, ...] = (
         id="eq:2n_system", kind=Kind.EQUATION, section=SECTION, title="The first-order system in R^{2n}",
         printed=r"\dot{x}= v,\qquad \dot v=-\mathbb{M}^{-1}F(t,v)-\mathbb{M}^{-1}\A x +\mathbb{M}^{-1} \ell(t)",
         uses=("eqcrawl", "eq:Aenergy"),
+        # row i of Phi(t, x, v): x_i' and v_i' (M is diagonal, so M^{-1} y has rows y_i/m_i)
+        parts=(Part("velocity", "v_i", ("v_i",), line=287),
+               Part("acceleration", "-F_i/m_i - Ax_i/m_i + ell_i/m_i", ("F_i", "m_i", "Ax_i", "ell_i"), line=288)),
     ),
     Statement(
         id="eq:symmetryaction", kind=Kind.EQUATION, section=SECTION, title="Invariance under translations",
         printed=(r"\Phi(t, x,v)=\Phi(t, \Gamma_g (x,v)),\quad \Gamma_g(x,v)=(x+g\mathds{1}_n,v),"
                  r"\ \text{for every } (t,x,v,g)"),
         uses=("eq:2n_system",),
+        # row i of Gamma_g(x, v) = (x + g 1_n, v): the claim is Phi(t, Gamma_g(x, v)) = Phi(t, x, v)
+        parts=(Part("shift_x", "x_i + g", ("x_i", "v_i", "g"), line=291),
+               Part("shift_v", "v_i", ("v_i", "x_i", "g"), line=291)),
     ),
     Statement(
         id="eq:reduced", kind=Kind.EQUATION, section=SECTION, title="The reduced system",
         printed=r"\dot{z}= P v,\qquad \mathbb{M}\dot v+F(t,v)+P^\top\Ash  z - \ell(t)=0",
         uses=("eq:2n_system", "eq:symmetryaction"),
+        # row i of z' = P v, and row i of the left-hand side of the second equation (claimed = 0)
+        parts=(Part("shape_rate", "v_next - v_i", ("v_next", "v_i"), line=306),
+               Part("momentum", "m_i*vdot_i + F_i + PtAz_i - ell_i", ("m_i", "vdot_i", "F_i", "PtAz_i", "ell_i"),
+                    line=307)),
     ),
     Statement(
         id="def:relativeperiodic", kind=Kind.DEFINITION, section=SECTION, title="Relative-periodic solution",

@@ -25,11 +25,18 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"\ddot{x}_1=-F_1(t,\dot{x}_1)+k(x_2-x_1)-kA\cos (\sqrt{2k}t),\quad \ddot{x}_2=-F_2(t,\dot{x}_2)+"
                  r"k(x_1-x_2)+kA\cos(\sqrt{2k} t)"),
         uses=("eqcrawl", "eq:Aenergy"),
+        # the right-hand sides x_1'', x_2'' (F_i stands for F_i(t, x_i'))
+        parts=(Part("rhs_1", "-F1 + k*(x2 - x1) - k*A*cos(sqrt(2*k)*t)", ("F1", "F2", "k", "x1", "x2", "A", "t"), line=537),
+               Part("rhs_2", "-F2 + k*(x1 - x2) + k*A*cos(sqrt(2*k)*t)", ("F1", "F2", "k", "x1", "x2", "A", "t"), line=538)),
     ),
     Statement(
         id="eq:res_osc", kind=Kind.EQUATION, section=SECTION, title="The forced oscillator of the shape",
         printed=r"\ddot{w}+2kw=p(t)+2kA\cos(\sqrt{2k} t),\qquad p(t)\coloneqq -F_2(t,\dot{x}_2(t))+F_1(t,\dot{x}_1(t))",
         uses=("eq:example2",),
+        # w'' + stiffness w = forcing for the shape w = x_2 - x_1, with p = p_def
+        parts=(Part("stiffness", "2*k", ("k",), line=548),
+               Part("forcing", "p + 2*k*A*cos(sqrt(2*k)*t)", ("p", "k", "A", "t"), line=548),
+               Part("p_def", "-F2 + F1", ("F1", "F2"), line=544)),
     ),
     Statement(
         id="eq:unboundedplus", kind=Kind.EQUATION, section=SECTION, title="The shape is unbounded above",
@@ -68,12 +75,17 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"t_h\coloneqq \frac{1}{\sqrt{2k}}(2h+1/2)\pi:\ \lim_{h\to +\infty}w(t_h)=+\infty;\quad "
                  r"\tau_h\coloneqq t_h+\frac{\pi}{\sqrt{2k}}:\ \lim_{h\to+\infty} w(\tau_h)=-\infty"),
         uses=("stmt:res-integral",),
+        # the sequences along which w -> +infinity (t_h) and -infinity (tau_h, in terms of t_h)
+        parts=(Part("t_h", "(2*h + 1/2)*pi/sqrt(2*k)", ("h", "k"), line=570),
+               Part("tau_h", "t_h + pi/sqrt(2*k)", ("t_h", "k"), line=574)),
     ),
     Statement(
         id="stmt:res-alpha", kind=Kind.STATEMENT, section=SECTION, title="The bound alpha of the simulated law",
         printed=(r"k=2,\ A=3,\ F_1=F_2=\tfrac{1}{4}\arctan(v)(5-\arctan(v)):\quad \alpha=\frac{5}{4}\pi+"
                  r"\frac{\pi^2}{8}\in (0,6)"),
         uses=("eq:bound",),
+        # a constant alpha with |F_1| + |F_2| <= alpha < kA = 6 for the simulated law
+        parts=(Part("alpha", "5*pi/4 + pi**2/8", (), line=576),),
     ),
     Statement(
         id="stmt:nonresonant", kind=Kind.REMARK, section=SECTION, title="Off resonance a periodic attractor seems to exist",

@@ -60,6 +60,30 @@ SYMBOLS: dict[str, sp.Symbol] = {
     "Chat": sp.Symbol(r"\widehat{C}", positive=True),      # the appendix's C^ = C* ||l||_oo
     "t0": sp.Symbol("t_0", real=True),                      # the appendix's initial time
     "t0_tilde": sp.Symbol(r"\tilde{t}_0", nonnegative=True),  # lemma:stiff_dissip's entry time of K~
+    # component i of the vectors of Sections 2, 3, 6 (a vector identity read row by row)
+    "m_j": sp.Symbol("m_j", positive=True),
+    "x_i": sp.Symbol("x_i", real=True), "x_j": sp.Symbol("x_j", real=True),
+    "v_i": sp.Symbol("v_i", real=True), "v_next": sp.Symbol("v_{i+1}", real=True),
+    "x_prev": sp.Symbol("x_{i-1}", real=True), "x_next": sp.Symbol("x_{i+1}", real=True),
+    "L_i": sp.Symbol("L_i", real=True), "L_prev": sp.Symbol("L_{i-1}", real=True),   # the rest lengths L_i(t)
+    "vdot_i": sp.Symbol(r"\dot v_i", real=True),
+    "F_i": sp.Symbol("F_i", real=True),                     # F_i(t, v_i)
+    "Ax_i": sp.Symbol(r"(\mathbb{A}x)_i", real=True),       # (A x)_i, A = P^T A_sh P
+    "ell_i": sp.Symbol(r"\ell_i", real=True),               # l_i(t), l = P^T A_sh L
+    "PtAz_i": sp.Symbol(r"(P^\top\mathbb{A}_{sh}z)_i", real=True),
+    "mu_i": sp.Symbol(r"\mu_i", positive=True),             # the viscous coefficient mu_i(t)
+    "g": sp.Symbol("g", real=True),                         # a translation Gamma_g
+    # the two-block examples (ex:resonance, ex:linear): positions, velocities, friction forces, p(t)
+    "x1": sp.Symbol("x_1", real=True), "x2": sp.Symbol("x_2", real=True),
+    "v1": sp.Symbol(r"\dot x_1", real=True), "v2": sp.Symbol(r"\dot x_2", real=True),
+    "F1": sp.Symbol("F_1", real=True), "F2": sp.Symbol("F_2", real=True), "p": sp.Symbol("p", real=True),
+    "h": sp.Symbol("h", integer=True, nonnegative=True),    # the index of t_h, tau_h
+    "t_h": sp.Symbol("t_h", positive=True),
+    # the appendix's energy identity: <M x', x'>, <A x, x>, <F(t, x'), x'>, <l(t), x'>
+    "qM": sp.Symbol(r"\langle\mathbb{M}\dot x,\dot x\rangle", nonnegative=True),
+    "qA": sp.Symbol(r"\langle\mathbb{A}x,x\rangle", nonnegative=True),
+    "Fv": sp.Symbol(r"\langle F,\dot x\rangle", real=True),
+    "lv": sp.Symbol(r"\langle\ell,\dot x\rangle", real=True),
 }
 
 #: how a part is written: a formula, a relation symbol, or a list of names

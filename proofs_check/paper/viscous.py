@@ -15,6 +15,12 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"-\mathbb{M}^{-1} P^\top \Ash & -\mathbb{M}^{-1}\V(t)\end{bmatrix},\quad \widetilde B(t)= "
                  r"\begin{bmatrix} 0\\ \mathbb{M}^{-1}\ell(t)\end{bmatrix}"),
         uses=("eq:reduced", "eq:viscous"),
+        # row i of the velocity block of A~(t) eta + B~(t): the shape block -M^{-1} P^T A_sh z, the friction
+        # block -M^{-1} V(t) v, the forcing M^{-1} l(t); and row i of the shape block P v
+        parts=(Part("shape_block", "-PtAz_i/m_i", ("PtAz_i", "m_i"), line=658),
+               Part("friction_block", "-mu_i*v_i/m_i", ("mu_i", "v_i", "m_i"), line=658),
+               Part("forcing", "ell_i/m_i", ("ell_i", "m_i"), line=662),
+               Part("shape_rate", "v_next - v_i", ("v_next", "v_i"), line=657)),
     ),
     Statement(
         id="eq:linear_homogeneous", kind=Kind.EQUATION, section=SECTION, title="The homogeneous system and its multipliers",
@@ -26,11 +32,15 @@ STATEMENTS: tuple[Statement, ...] = (
         id="eq:1card", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation",
         printed=r"\ddot{\bar x}(t)=-\frac{1}{M}\sum_{i=1}^n \mu_i(t)\dot x_i(t)",
         uses=("eq:2n_system",),
+        # xbar'' = sum_i summand, v_i = x_i'
+        parts=(Part("summand", "-mu_i*v_i/M", ("mu_i", "v_i", "M"), line=685),),
     ),
     Statement(
         id="eq:baric_decomp", kind=Kind.EQUATION, section=SECTION, title="Positions relative to the barycentre",
         printed=(r"\alpha_i=\frac{1}{M}\sum_{j=1}^n m_j(x_i-x_j),\quad \alpha(t)=Q z(t)\ \text{for a constant } "
                  r"Q\in\R^{n\times(n-1)}"),
+        # alpha_i = x_i - xbar = sum_j summand
+        parts=(Part("summand", "m_j*(x_i - x_j)/M", ("m_j", "x_i", "x_j", "M"), line=689),),
     ),
     Statement(
         id="stmt:r-bound", kind=Kind.STATEMENT, section=SECTION, title="The barycentre equation in u and its rate r(t)",

@@ -13,8 +13,12 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check.checks.judge import Decision
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
+from proofs_check.paper import Judged
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS
 from proofs_check.symbols import T
 
 #: smallest n_max the concrete loops accept: the brief asks for every n in 2..12 at least
@@ -135,3 +139,63 @@ def phi(x: sp.Matrix, v: sp.Matrix, m: tuple, Ash: sp.Matrix, L: sp.Matrix) -> s
     """Phi(t, x, v) of eq:2n_system."""
     Minv = sp.diag(*[1 / mi for mi in m])
     return sp.Matrix.vstack(v, -Minv * friction_functions(v) - Minv * paper_A(Ash) * x + Minv * paper_l(Ash, L))
+
+
+def judged_or_printed(statement, claim_id: str):
+    """The statement a check judges: ``statement`` when it has parts, else ``claim_id``'s as printed (a check
+    shared with a claim that has no parts of its own, or called without a statement)."""
+    if statement is not None and statement.statement.parts:
+        return statement
+    return Judged(paper_statement(claim_id))
+
+
+def at_component(expr: sp.Expr, i: int, **vectors) -> sp.Expr:
+    """A judged row formula (statement symbols m_i, v_i, F_i, ...) at row i (0-based): each statement symbol
+    ``name`` given in ``vectors`` replaced by vectors[name][i]; ``v_next`` by vectors["v_next"][i + 1]."""
+    on = {SYMBOLS[name]: (vec[i + 1] if name == "v_next" else vec[i]) for name, vec in vectors.items()}
+    return expr.xreplace(on)
+
+
+def row_witness(residual: sp.Expr) -> dict:
+    """A point where ``residual`` (in symbols and generic functions of t) is clearly nonzero: symbols and
+    functions at small distinct integers, t = 1/3. Empty if none of the tried points shows it."""
+    residual = sp.sympify(residual)
+    atoms = sorted(residual.free_symbols - {T}, key=str)
+    for shift in (1, 2, 5):
+        # derivatives first (innermost), then the generic functions whose arguments they were, then symbols
+        e, on_f = residual, {}
+        for kind in (sp.Derivative, sp.core.function.AppliedUndef):
+            while (found := sorted(e.atoms(kind), key=lambda a: (sp.count_ops(a), str(a)))):
+                f = found[0]
+                on_f[f] = sp.Integer(len(on_f) + shift + 3)
+                e = e.xreplace({f: on_f[f]})
+        # signs alternate, except where the symbol's assumptions (a mass, mu_i) ask for a positive value
+        point = {a: sp.Integer((i + shift) * (1 if a.is_nonnegative else (-1) ** i)) for i, a in enumerate(atoms)}
+        val = sp.N(e.xreplace(point).subs(T, sp.Rational(1, 3)), 30)
+        if val.is_number and abs(val) > 1e-20:
+            return {**{str(k): str(v) for k, v in point.items()}, **{str(k): str(v) for k, v in on_f.items()},
+                    "value": float(val)}
+    return {}
+
+
+def residual_or_witness(residual: sp.Expr) -> tuple[bool | None, dict]:
+    """Is ``residual`` identically 0?  (True, {}) when exactly zero (:func:`is_zero`), (False, witness) at a point
+    where it is clearly nonzero (:func:`row_witness`), (None, {}) when sympy cannot simplify it and it vanishes
+    at every tried point."""
+    if is_zero(residual):
+        return True, {}
+    wit = row_witness(residual)
+    return (False, wit) if wit else (None, {})
+
+
+def residual_decision(residual: sp.Expr, *, failed: str, scope: str, strength, where: dict):
+    """None when ``residual`` is identically 0; else the Decision: ``fails`` (``failed``, with ``where`` and a
+    witness point as the counterexample) or ``undetermined`` when sympy cannot simplify a residual that vanishes
+    at every tried point."""
+    ok, wit = residual_or_witness(residual)
+    if ok:
+        return None
+    if ok is None:
+        return Decision(None, f"{failed.split(':')[0]}: sympy cannot simplify the residual (numerically 0)", scope,
+                        strength)
+    return Decision(False, failed, scope, strength, {**where, **wit})

@@ -12,18 +12,21 @@ import sympy as sp
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
     functions_of_t,
+    judged_or_printed,
     masses,
     n_range,
-    notation,
     paper_A,
     paper_l,
+    residual_decision,
     symmetric_symbols,
 )
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.model import sign_or_witness
 from proofs_check.config import RunConfig
+from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
-from proofs_check.results import Status, Strength, Verdict
+from proofs_check.prose import said, tex
+from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
 
 #: the energy identity is checked on generic functions x_i(t) up to this n (the same product rule for
@@ -41,13 +44,30 @@ def energy_root_norm(Mm: sp.Matrix, A: sp.Matrix, x: sp.Matrix) -> sp.Expr:
 
 
 def energy_printed_norm(Mm: sp.Matrix, A: sp.Matrix, x: sp.Matrix) -> sp.Expr:
-    """The same with the printed ||y||_M = <M y, y>: 1/2 <M x', x'>^2 + 1/2 <A x, x>."""
-    xd = x.diff(T)
-    return (xd.T * Mm * xd)[0, 0] ** 2 / 2 + (x.T * A * x)[0, 0] / 2
+    """The same with stmt:norm-M's printed ||y||_M (<M y, y>, no root): 1/2 <M x', x'>^2 + 1/2 <A x, x>."""
+    g = Judged(paper_statement("stmt:norm-M")).printed("norm")
+    return judged_energy(_PRINTED["energy"]().subs(SYMBOLS["qM"], g.subs(SYMBOLS["q"], SYMBOLS["qM"]) ** 2))(Mm, A, x)
 
 
-def energy_identity_residual(n: int, energy: Energy = energy_root_norm) -> sp.Expr:
-    """d/dt energy - <l - F(t, x'), x'> along solutions of eqcrawl (x'' from eqcrawl), generic F_i, L_i."""
+def judged_energy(energy: sp.Expr) -> Energy:
+    """The judged energy (in qM = <M x', x'>, qA = <A x, x>) as a function of (M, A, x)."""
+    def fn(Mm: sp.Matrix, A: sp.Matrix, x: sp.Matrix) -> sp.Expr:
+        xd = x.diff(T)
+        return energy.xreplace({SYMBOLS["qM"]: (xd.T * Mm * xd)[0, 0], SYMBOLS["qA"]: (x.T * A * x)[0, 0]})
+    return fn
+
+
+#: the appendix's energy identity as the registry prints it (read lazily)
+_PRINTED = {name: (lambda name=name: Judged(paper_statement("stmt:app-energy-identity")).value(name))
+            for name in ("energy", "dissipation", "supply")}
+
+
+def energy_identity_residual(n: int, energy: Energy = energy_root_norm, dissipation: sp.Expr | None = None,
+                             supply: sp.Expr | None = None) -> sp.Expr:
+    """d/dt energy - (supply - dissipation) along solutions of eqcrawl (x'' from eqcrawl), generic F_i, L_i; the
+    integrands in Fv = <F(t, x'), x'> and lv = <l, x'> (default: as printed, <l - F, x'>)."""
+    dissipation = _PRINTED["dissipation"]() if dissipation is None else dissipation
+    supply = _PRINTED["supply"]() if supply is None else supply
     m = masses(n)
     Mm = sp.diag(*m)
     Ash = symmetric_symbols(n - 1)
@@ -59,28 +79,46 @@ def energy_identity_residual(n: int, energy: Energy = energy_root_norm) -> sp.Ex
     F = friction_functions(xd)
     xdd = Mm.inv() * (l - F - A * x)
     dE = sp.diff(energy(Mm, A, x), T).subs({x[i].diff(T, 2): xdd[i] for i in range(n)})
-    return sp.expand(dE - ((l - F).T * xd)[0, 0])
+    on = {SYMBOLS["Fv"]: (F.T * xd)[0, 0], SYMBOLS["lv"]: (l.T * xd)[0, 0]}
+    return sp.expand(dE - (supply - dissipation).xreplace(on))
 
 
-def check_energy_identity(cfg: RunConfig) -> Verdict:
-    """The energy identity of th:glob_existence's proof: d/dt (1/2||x'||_M^2 + 1/2<Ax,x>) = <l - F, x'>.
+def decide_energy_identity(cfg: RunConfig, values) -> Decision:
+    """Is energy(t) + int_t0^t dissipation = C_0 + int_t0^t supply along every solution of eqcrawl, i.e.
+    d/dt energy = supply - dissipation (C_0 the energy at t_0)?  Exact for n = 2..ENERGY_MAX_N.
 
     Paper: th:glob_existence (proof, first display).
     """
     ns = [n for n in n_range(cfg) if n <= ENERGY_MAX_N]
-    bad = [n for n in ns if energy_identity_residual(n) != 0]
-    printed_reading = energy_identity_residual(2, energy_printed_norm) != 0
-    ok = not bad and printed_reading
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"n = 2..{ns[-1]}, generic x_i(t), F_i(t, v_i), L_i(t), general symmetric A_sh, symbolic masses "
-              "(the same product rule for every n); with the square-root norm (stmt:norm-M)",
-        evidence=("taking <eqcrawl, x'> gives d/dt(1/2<Mx',x'> + 1/2<Ax,x>) = <l - F, x'> exactly (A symmetric); "
-                  "with the printed ||.||_M (no root) the identity fails (residual nonzero), so it needs the corrected "
-                  "definition") if ok else f"failed for n = {bad}; printed reading differs: {printed_reading}",
-        printed=_printed_energy(),
-        consequences="the a priori bound of th:glob_existence; survives with ||.||_M = <M.,.>^(1/2).",
-    )
+    scope = (f"n = 2..{ns[-1]}, generic x_i(t), F_i(t, v_i), L_i(t), general symmetric A_sh, symbolic masses "
+             "(the same product rule for every n); with the square-root norm (stmt:norm-M)")
+    for n in ns:
+        res = energy_identity_residual(n, judged_energy(values["energy"]), values["dissipation"], values["supply"])
+        d = residual_decision(res, scope=scope, strength=Strength.FINITE, where={"n": n},
+                              failed=f"n = {n}: d/dt ({tex(values['energy'])}) - ({tex(values['supply'] - values['dissipation'])}) "
+                              "is not 0 along solutions of eqcrawl")
+        if d is not None:
+            return d
+    literal = energy_identity_residual(2, energy_printed_norm) != 0
+    return Decision(True, "taking <eqcrawl, x'> gives d/dt(1/2<Mx',x'> + 1/2<Ax,x>) = <l - F, x'> exactly (A symmetric); "
+                    f"with the printed ||.||_M (no root) the identity fails: {said(literal)}, so it needs the corrected "
+                    "definition", scope, Strength.FINITE)
+
+
+def check_energy_identity(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """The energy identity of th:glob_existence's proof: energy + int dissipation = C_0 + int supply (printed
+    1/2||x'||_M^2 + 1/2<Ax,x>, <F, x'>, <l, x'>).
+
+    Paper: th:glob_existence (proof, first display).
+    """
+    s = sp.Symbol("s")
+
+    def latex(v) -> str:
+        return sp.latex(sp.Eq(v["energy"] + sp.Integral(v["dissipation"], (s, SYMBOLS["t0"], T)),
+                              SYMBOLS["C0"] + sp.Integral(v["supply"], (s, SYMBOLS["t0"], T)), evaluate=False))
+    return judge(judged_or_printed(statement, "stmt:app-energy-identity"), ("energy", "dissipation", "supply"),
+                 lambda v: decide_energy_identity(cfg, v), latex=latex, tolerance="none: exact (sympy)",
+                 consequences="the a priori bound of th:glob_existence; survives with ||.||_M = <M.,.>^(1/2).")
 
 
 def gronwall_steps() -> tuple[bool, str]:
@@ -185,10 +223,3 @@ def _dominates(upper: sp.Expr, f: sp.Expr, h: sp.Symbol, om: sp.Symbol) -> bool:
     """upper >= f(h) for 0 <= h < omega: f is increasing in h (positive factors) and f(omega) = upper."""
     inc = sp.simplify(sp.diff(f, h)).is_positive
     return bool(inc) and sp.simplify(f.subs(h, om) - upper) == 0
-
-
-def _printed_energy() -> str:
-    """The differentiated energy identity rendered from matrix symbols (root-norm reading)."""
-    N = notation()
-    energy = N["xd"].T * N["M"] * N["xd"] / 2 + N["x"].T * N["A"] * N["x"] / 2
-    return r"\frac{d}{dt}\left(" + sp.latex(energy) + r"\right) = " + sp.latex((N["l"] - N["F"]).T * N["xd"])

@@ -14,7 +14,9 @@ import sympy as sp
 from proofs_check.prose import said, tex
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
+    at_component,
     friction_functions,
+    judged_or_printed,
     functions_of_t,
     is_zero,
     latex_eq,
@@ -26,6 +28,7 @@ from proofs_check.checks.symbolic.algebra import (
     paper_A,
     paper_l,
     phi,
+    residual_decision,
     spd_integer_matrix,
     stiffness_for,
     symmetric_symbols,
@@ -33,6 +36,7 @@ from proofs_check.checks.symbolic.algebra import (
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
+from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
@@ -62,8 +66,20 @@ def gradient_matches(n: int, A_fn: Callable[[sp.Matrix], sp.Matrix],
     return is_zero(grad - (A_fn(Ash) * x - l_fn(Ash, L)))
 
 
-def general_n_gradient() -> bool:
-    """grad_x of 1/2 (P x - L)^T A (P x - L) = P^T A (P x - L) for symbolic n (MatrixSymbol calculus)."""
+def judged_gradient(gradient: sp.Expr) -> Callable:
+    """The judged row formula of grad_x E (in (A x)_i, l_i) as gradient_matches' candidate, i.e. as A and l:
+    gradient = a (A x)_i + b l_i gives A_fn = a P^T A_sh P, l_fn = -b P^T A_sh L; None when it is not of that form."""
+    Ax_s, l_s = SYMBOLS["Ax_i"], SYMBOLS["ell_i"]
+    g = sp.expand(gradient)
+    a, b = g.coeff(Ax_s), g.coeff(l_s)
+    if sp.expand(g - a * Ax_s - b * l_s) != 0 or a.free_symbols or b.free_symbols:
+        return None
+    return a, b
+
+
+def general_n_gradient(a: sp.Expr = sp.Integer(1), b: sp.Expr = sp.Integer(-1)) -> bool:
+    """grad_x of 1/2 (P x - L)^T A (P x - L) = a P^T A P x + b P^T A L for symbolic n (MatrixSymbol calculus);
+    a = 1, b = -1 is eq:Aenergy as printed."""
     n = sp.Symbol("n", integer=True, positive=True)
     x = sp.MatrixSymbol("x", n, 1)
     L = sp.MatrixSymbol("L", n - 1, 1)
@@ -71,25 +87,43 @@ def general_n_gradient() -> bool:
     A = sp.MatrixSymbol("A", n - 1, n - 1)
     E = sp.Rational(1, 2) * ((P * x - L).T * A * (P * x - L))
     grad = E.diff(x).subs(A.T, A)  # A_sh symmetric (hyp:A5)
-    diff = sp.expand((grad - P.T * A * (P * x - L)).doit())
+    diff = sp.expand((grad - a * P.T * A * P * x - b * P.T * A * L).doit())
     return diff == sp.ZeroMatrix(n, 1) or diff == 0
 
 
-def check_aenergy(cfg: RunConfig) -> Verdict:
-    """eq:Aenergy: grad_x E = A x - l, A = P^T A_sh P of rank n-1, PSD, kernel span(1).
+def decide_aenergy(cfg: RunConfig, gradient: sp.Expr) -> Decision:
+    """Is grad_x E = the judged row formula (printed (A x)_i - l_i), A = P^T A_sh P, l = P^T A_sh L, with A PSD of
+    rank n-1 and kernel span(1)?  The gradient for symbolic n (MatrixSymbol calculus) and n = 2..N.
 
     Paper: eq:Aenergy, hyp:A5.
     """
     rng = random.Random(cfg.seed)
-    general = general_n_gradient()
-    # P 1 = 0, computed from the model's P for each n (projection_matrix has no symbolic-n form, so no
-    # general-n argument for the kernel: the scope says n = 2..N for it)
+    scope = (f"the gradient identity for symbolic n (MatrixSymbol calculus); {n_scope(cfg)} for P 1 = 0, the "
+             f"gradient with the explicit P (general symmetric A_sh symbols for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD "
+             "integer A_sh above), PSD, rank and kernel (seeded SPD integer A_sh)")
+    coeffs = judged_gradient(gradient)
+    if coeffs is None:
+        return Decision(False, f"{tex(gradient)} is not linear in (A x)_i and l_i with constant coefficients, while "
+                        "grad_x E = A x - l", scope, Strength.FINITE, {"n": 2, "gradient": str(gradient)})
+    a, b = coeffs
+    # grad_x E = A x - l: the judged coefficients must be 1 and -1 (a witness, or undecided when numerically equal)
+    for what, d in (("coefficient of (A x)_i", a - 1), ("coefficient of l_i", b + 1)):
+        if is_zero(d):
+            continue
+        val = sp.N(d, 30)
+        if abs(val) > 1e-20:
+            return Decision(False, f"{tex(gradient)}: its {what} differs from grad_x E = A x - l by {tex(d)}", scope,
+                            Strength.FINITE, {"n": 2, "part": what, "value": float(val)})
+        return Decision(None, f"sympy cannot simplify the {what} of {tex(gradient)} (numerically that of A x - l)",
+                        scope, Strength.FINITE)
+    general = general_n_gradient(a, b)
     kernel_ones = all(is_zero(projection_matrix(n) * ones(n)) for n in n_range(cfg))
     bad: list[str] = []
     for n in n_range(cfg):
         Ash = stiffness_for(n, rng)
-        if not gradient_matches(n, paper_A, paper_l, Ash):
-            bad.append(f"gradient n={n}")
+        if not gradient_matches(n, lambda S: a * paper_A(S), lambda S, L: -b * paper_l(S, L), Ash):
+            return Decision(False, f"n = {n}: grad_x E = A x - l, not {tex(gradient)} row by row", scope,
+                            Strength.FINITE, {"n": n, "coefficient_of_Ax": str(a), "coefficient_of_l": str(b)})
         P = projection_matrix(n)
         x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
         # <A x, x> = <A_sh P x, P x>: a quadratic form of the PD A_sh, hence A is PSD
@@ -102,63 +136,93 @@ def check_aenergy(cfg: RunConfig) -> Verdict:
     # the printed reason "PSD since it has rank n-1" is not an inference: diag(1,-1,0) has rank 2 = n-1
     counter = sp.diag(1, -1, 0)
     non_sequitur = counter.rank() == 2 and min(counter.eigenvals()) < 0   # True: rank says nothing of sign
-    ok = general and kernel_ones and not bad
+    if bad or not general or not kernel_ones:
+        return Decision(False, f"failed: {bad}, general-n gradient {said(general)}, P 1 = 0 {said(kernel_ones)}", scope,
+                        Strength.FINITE, {"failures": bad})
+    return Decision(True, (f"grad_x 1/2<A_sh(Px-L),Px-L> = P^T A_sh P x - P^T A_sh L exactly, row i {tex(gradient)}; "
+                           "<Ax,x> = <A_sh Px,Px> so A is PSD; rank n-1 and kernel span(1) for every n. Note: the printed "
+                           "reason 'PSD since it has rank n-1' is not an inference (diag(1,-1,0) has rank 2 = n-1 and "
+                           f"{said(non_sequitur, 'a negative eigenvalue', 'no negative eigenvalue')}); PSD follows from "
+                           "<Ax,x> = <A_sh Px,Px> >= 0."), scope, Strength.FINITE)
+
+
+def check_aenergy(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:Aenergy: grad_x E = the judged row formula (printed A x - l), A = P^T A_sh P of rank n-1, PSD, kernel span(1).
+
+    Paper: eq:Aenergy, hyp:A5.
+    """
     N = notation()
-    printed = latex_eq(N["gradE"], N["A"] * N["x"] - N["l"]) + r",\ " + latex_eq(N["A"], N["P"].T * N["Ash"] * N["P"]) \
-        + r",\ " + latex_eq(N["l"], N["P"].T * N["Ash"] * N["L"])
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"the gradient identity for symbolic n (MatrixSymbol calculus); {n_scope(cfg)} for P 1 = 0, the "
-              f"gradient with the explicit P (general symmetric A_sh symbols for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD "
-              "integer A_sh above), PSD, rank and kernel (seeded SPD integer A_sh)",
-        strength=Strength.FINITE,
-        evidence=("grad_x 1/2<A_sh(Px-L),Px-L> = P^T A_sh P x - P^T A_sh L exactly; <Ax,x> = <A_sh Px,Px> "
-                  "so A is PSD; rank n-1 and kernel span(1) for every n. Note: the printed reason 'PSD since "
-                  "it has rank n-1' is not an inference (diag(1,-1,0) has rank 2 = n-1 and "
-                  f"{said(non_sequitur, 'a negative eigenvalue', 'no negative eigenvalue')}); PSD follows from <Ax,x> = <A_sh Px,Px> >= 0."
-                  if ok else f"failed: {bad}, general-n gradient {general}, P 1 = 0 {kernel_ones}"),
-        printed=printed,
-        consequences="eq:2n_system, eq:reduced and every later use of A x - l rest on this; all survive.",
-        details={"failures": bad},
-    )
+    rest = r",\ " + latex_eq(N["A"], N["P"].T * N["Ash"] * N["P"]) + r",\ " + latex_eq(N["l"], N["P"].T * N["Ash"] * N["L"])
+    return judge(judged_or_printed(statement, "eq:Aenergy"), ("gradient",), lambda v: decide_aenergy(cfg, v["gradient"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"(\nabla_x\mathcal{E})_i"), v["gradient"]) + rest,
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:2n_system, eq:reduced and every later use of A x - l rest on this; all survive.")
 
 
 # ---------------------------------------------------------------------- example A_sh = k I
-def printed_example_A(n: int, k: sp.Expr) -> sp.Matrix:
-    """The printed A = k tridiag: diagonal (1, 2, ..., 2, 1), off-diagonals -1."""
-    def entry(i: int, j: int) -> int:
-        if i == j:
-            return 1 if i in (0, n - 1) else 2
-        return -1 if abs(i - j) == 1 else 0
-    return k * sp.Matrix(n, n, entry)
+#: the rows of the Example after eq:Aenergy, by kind: (row of A x, row of l)
+KI_ROWS = {"first": ("kI_Ax_first", "kI_ell_first"), "interior": ("kI_Ax_interior", "kI_ell_interior"),
+           "last": ("kI_Ax_last", "kI_ell_last")}
 
 
-def printed_example_l(n: int, k: sp.Expr, L: sp.Matrix) -> sp.Matrix:
-    """The printed l(t) = k(-L_1, L_1 - L_2, ..., L_{n-2} - L_{n-1}, L_{n-1})."""
-    rows = [-L[0]] + [L[i - 1] - L[i] for i in range(1, n - 1)] + [L[n - 2]]
-    return k * sp.Matrix(rows)
+def _printed_kI() -> dict:
+    """The Example's rows as printed (the registry's parts of eq:Aenergy)."""
+    st = Judged(paper_statement("eq:Aenergy"))
+    return {name: st.value(name) for rows in KI_ROWS.values() for name in rows}
 
 
-def generic_row_gradient(boundary: str) -> sp.Expr:
-    """d/dx_i of the energy terms containing x_i, minus the printed row i of A x - l; 0 if it matches.
+def _kI_row(expr: sp.Expr, i: int, x, L, k: sp.Expr) -> sp.Expr:
+    """A judged row formula at row i (0-based) of concrete x (and L, 0-based; L_i is the link after block i)."""
+    def at(seq, j):
+        return seq[j] if 0 <= j < len(seq) else sp.Integer(0)
+    on = {SYMBOLS["x_prev"]: at(x, i - 1), SYMBOLS["x_i"]: x[i], SYMBOLS["x_next"]: at(x, i + 1),
+          SYMBOLS["L_prev"]: at(L, i - 1), SYMBOLS["L_i"]: at(L, i), SYMBOLS["k"]: k}
+    return expr.xreplace(on)
+
+
+def _kI_kind(i: int, n: int) -> str:
+    return "first" if i == 0 else "last" if i == n - 1 else "interior"
+
+
+def printed_example_A(n: int, k: sp.Expr, values: dict | None = None) -> sp.Matrix:
+    """A = k tridiag as the judged rows of A x give it (default: as printed, diagonal (1, 2, ..., 2, 1))."""
+    values = _printed_kI() if values is None else values
+    x = sp.symbols(f"y1:{n + 1}", real=True)
+    Ax = [_kI_row(values[KI_ROWS[_kI_kind(i, n)][0]], i, x, (), k) for i in range(n)]
+    return sp.Matrix(n, n, lambda i, j: sp.expand(Ax[i]).coeff(x[j]))
+
+
+def printed_example_l(n: int, k: sp.Expr, L: sp.Matrix, values: dict | None = None) -> sp.Matrix:
+    """l(t) as the judged rows give it (default: as printed, k(-L_1, L_1 - L_2, ..., L_{n-1}))."""
+    values = _printed_kI() if values is None else values
+    return sp.Matrix([_kI_row(values[KI_ROWS[_kI_kind(i, n)][1]], i, [0] * n, list(L), k) for i in range(n)])
+
+
+def generic_row_gradient(boundary: str, values: dict | None = None) -> sp.Expr:
+    """d/dx_i of the energy terms containing x_i, minus the judged row i of A x - l; 0 if it matches.
 
     E = sum_r k/2 (x_{r+1} - x_r - L_r)^2; x_i appears only in links r = i-1 and r = i (interior i),
     only in link 1 (i = 1), only in link n-1 (i = n). Symbolic index i, so valid for every n.
     """
+    values = _printed_kI() if values is None else values
     i = sp.Symbol("i", integer=True)
     k = sp.Symbol("k", positive=True)
     x, L = sp.IndexedBase("x"), sp.IndexedBase("L")
+    row = 1 if boundary == "first" else i
     if boundary == "interior":
         Ei = k / 2 * (x[i] - x[i - 1] - L[i - 1]) ** 2 + k / 2 * (x[i + 1] - x[i] - L[i]) ** 2
-        printed = k * (-x[i - 1] + 2 * x[i] - x[i + 1]) - k * (L[i - 1] - L[i])
     elif boundary == "first":
         Ei = k / 2 * (x[2] - x[1] - L[1]) ** 2
-        printed = k * (x[1] - x[2]) - k * (-L[1])
     else:
         Ei = k / 2 * (x[i] - x[i - 1] - L[i - 1]) ** 2  # i = n, link n-1
-        printed = k * (-x[i - 1] + x[i]) - k * L[i - 1]
-    var = x[1] if boundary == "first" else x[i]
-    return sp.expand(sp.diff(Ei, var) - printed)
+    on = {SYMBOLS["x_prev"]: x[row - 1], SYMBOLS["x_i"]: x[row], SYMBOLS["x_next"]: x[row + 1],
+          SYMBOLS["L_prev"]: L[row - 1], SYMBOLS["L_i"]: L[row], SYMBOLS["k"]: k}
+    if boundary == "last":
+        on[SYMBOLS["x_next"]] = on[SYMBOLS["L_i"]] = sp.Integer(0)     # no block n+1, no link n
+    if boundary == "first":
+        on[SYMBOLS["x_prev"]] = on[SYMBOLS["L_prev"]] = sp.Integer(0)  # no block 0, no link 0
+    Ax_row, l_row = (values[name].xreplace(on) for name in KI_ROWS[boundary])
+    return sp.expand(sp.diff(Ei, x[row]) - (Ax_row - l_row))
 
 
 def example_kI_holds(n: int, A_fn: Callable[[int, sp.Expr], sp.Matrix] = printed_example_A,
@@ -170,28 +234,47 @@ def example_kI_holds(n: int, A_fn: Callable[[int, sp.Expr], sp.Matrix] = printed
     return is_zero(A_fn(n, k) - paper_A(Ash)) and is_zero(l_fn(n, k, L) - paper_l(Ash, L))
 
 
-def check_example_kI(cfg: RunConfig) -> Verdict:
-    """The example after eq:Aenergy: A_sh = k I gives the printed tridiagonal A and l(t).
+def decide_example_kI(cfg: RunConfig, values) -> Decision:
+    """Are the judged rows of A x and l(t) (first, interior, last) those of P^T (kI) P x and P^T (kI) L?  For a
+    generic interior index i and the boundary rows (every n), and exactly for each n of the n-range.
+
+    Paper: eq:Aenergy (the Example in Section 2).
+    """
+    scope = f"general n (generic interior index i and the boundary rows 1, n) and {n_scope(cfg)}"
+    k = SYMBOLS["k"]
+    for n in n_range(cfg):
+        L = sp.Matrix([sp.Function(f"L{i + 1}", real=True)(T) for i in range(n - 1)])
+        x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+        judged = printed_example_A(n, k, values) * x - printed_example_l(n, k, L, values)
+        true = paper_A(k * sp.eye(n - 1)) * x - paper_l(k * sp.eye(n - 1), L)
+        for i in range(n):
+            d = residual_decision(sp.expand(judged[i] - true[i]), scope=scope, strength=Strength.PROOF,
+                                  failed=f"n = {n}, row {i + 1} ({_kI_kind(i, n)}): {tex(judged[i])}, but P^T kI (P x - L) "
+                                  f"gives {tex(true[i])}", where={"n": n, "row": i + 1})
+            if d is not None:
+                return d
+    for b in KI_ROWS:
+        r = generic_row_gradient(b, values)
+        if not is_zero(r):
+            return Decision(False, f"the {b} row for a generic index i leaves {tex(r)}", scope, Strength.PROOF,
+                            {"row": b, "residual": str(r)})
+    return Decision(True, "the judged A and l equal P^T kI P and P^T kI L exactly, row by row", scope, Strength.PROOF)
+
+
+def check_example_kI(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """The Example after eq:Aenergy: A_sh = k I gives the judged tridiagonal A and l(t) (printed diagonal
+    (1, 2, ..., 2, 1), off-diagonals -1; l = k(-L_1, L_1 - L_2, ..., L_{n-1})).
 
     Paper: eq:Aenergy (Example in Section 2).
     """
-    rows = {b: generic_row_gradient(b) for b in ("interior", "first", "last")}
-    bad_rows = [b for b, r in rows.items() if r != 0]
-    bad_n = [n for n in n_range(cfg) if not example_kI_holds(n)]
-    ok = not bad_rows and not bad_n
-    n = 4
-    k = sp.Symbol("k", positive=True)
+    n, k = 4, SYMBOLS["k"]
     L = sp.Matrix(sp.symbols("L1:4"))
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (generic interior index i and the boundary rows 1, n) and {n_scope(cfg)}",
-        evidence="printed A and l equal P^T kI P and P^T kI L exactly" if ok
-        else f"mismatch in rows {bad_rows}, n = {bad_n}",
-        printed=sp.latex(sp.Eq(sp.MatrixSymbol("A", n, n), printed_example_A(n, k), evaluate=False)) + r",\ "
-        + sp.latex(sp.Eq(sp.Symbol(r"\ell"), printed_example_l(n, k, L), evaluate=False)) + r"\ (n=4)",
-        consequences="eq:example2 and eq:example are instances (n = 2).",
-        details={"failed_n": bad_n},
-    )
+    names = tuple(name for rows in KI_ROWS.values() for name in rows)
+    return judge(judged_or_printed(statement, "eq:Aenergy"), names, lambda v: decide_example_kI(cfg, v),
+                 latex=lambda v: sp.latex(sp.Eq(sp.MatrixSymbol("A", n, n), printed_example_A(n, k, v), evaluate=False))
+                 + r",\ " + sp.latex(sp.Eq(sp.Symbol(r"\ell"), printed_example_l(n, k, L, v), evaluate=False)) + r"\ (n=4)",
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:example2 and eq:example are instances (n = 2).")
 
 
 def two_n_system_residual(n: int, phi_fn: Callable = phi) -> sp.Matrix:
@@ -208,21 +291,50 @@ def two_n_system_residual(n: int, phi_fn: Callable = phi) -> sp.Matrix:
     return sp.Matrix.vstack(out[:n, 0] - v, sp.diag(*m) * out[n:, 0] + friction_functions(v) + grad)
 
 
-def check_2n_system(cfg: RunConfig) -> Verdict:
-    """eq:2n_system is eqcrawl as a first-order system.
+def judged_phi(values) -> Callable:
+    """Phi(t, x, v) as the judged rows of eq:2n_system give it (velocity, acceleration), in phi's signature."""
+    def phi_fn(x: sp.Matrix, v: sp.Matrix, m: tuple, Ash: sp.Matrix, L: sp.Matrix) -> sp.Matrix:
+        n = len(x)
+        F, Ax, l = friction_functions(v), paper_A(Ash) * x, paper_l(Ash, L)
+        rows = [at_component(values["velocity"], i, v_i=v, x_i=x) for i in range(n)]
+        rows += [at_component(values["acceleration"], i, F_i=F, m_i=m, Ax_i=Ax, ell_i=l, v_i=v, x_i=x) for i in range(n)]
+        return sp.Matrix(rows)
+    return phi_fn
+
+
+def decide_2n_system(cfg: RunConfig, values) -> Decision:
+    """Is the judged Phi (row i: x_i' = velocity, v_i' = acceleration) eqcrawl as a first-order system?  Exact,
+    general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t), for n = 2..SYMBOLIC_ASH_MAX_N + 2.
 
     Paper: eq:2n_system, eqcrawl.
     """
     ns = [n for n in n_range(cfg) if n <= SYMBOLIC_ASH_MAX_N + 2]
-    bad = [n for n in ns if not is_zero(two_n_system_residual(n))]
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"n = 2..{ns[-1]} with general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t) "
-              "(for larger n the same matrix identity M M^{-1} = I with eq:Aenergy's general-n gradient)",
-        evidence="M (rhs of v) + F + grad_x E = 0 identically" if not bad else f"residual nonzero for n = {bad}",
-        printed=_printed_2n(),
-        consequences="eq:symmetryaction, eq:reduced use it; they survive.",
-    )
+    scope = (f"n = 2..{ns[-1]} with general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t) "
+             "(for larger n the same matrix identity M M^{-1} = I with eq:Aenergy's general-n gradient)")
+    for n in ns:
+        res = two_n_system_residual(n, judged_phi(values))
+        for r, e in enumerate(res):
+            what = f"x_{r + 1}' - v_{r + 1}" if r < n else f"(M v' + F + grad E)_{r - n + 1}"
+            d = residual_decision(sp.expand(e), scope=scope, strength=Strength.FINITE,
+                                  failed=f"n = {n}: {what} = {tex(sp.expand(e))} is not 0", where={"n": n, "row": r + 1})
+            if d is not None:
+                return d
+    return Decision(True, "M (rhs of v) + F + grad_x E = 0 and x' = v identically", scope, Strength.FINITE)
+
+
+def check_2n_system(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:2n_system is eqcrawl as a first-order system: the judged rows x_i' = v_i, v_i' = (-F_i - (A x)_i + l_i)/m_i.
+
+    eqcrawl (the model's equation, no parts of its own) is checked through eq:2n_system's printed rows.
+
+    Paper: eq:2n_system, eqcrawl.
+    """
+    st = judged_or_printed(statement, "eq:2n_system")
+    return judge(st, ("velocity", "acceleration"), lambda v: decide_2n_system(cfg, v),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot x_i"), v["velocity"]) + r",\ "
+                 + latex_eq(sp.Symbol(r"\dot v_i"), v["acceleration"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:symmetryaction, eq:reduced use it; they survive.")
 
 
 # ---------------------------------------------------------------------- judging a formula

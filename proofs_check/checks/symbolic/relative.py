@@ -9,12 +9,16 @@ from collections.abc import Callable
 
 import sympy as sp
 
+import random
+
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
-    failing_n,
+    at_component,
     friction_functions,
     functions_of_t,
     is_zero,
+    judged_or_printed,
     latex_eq,
     masses,
     n_range,
@@ -23,43 +27,75 @@ from proofs_check.checks.symbolic.algebra import (
     ones,
     paper_l,
     phi,
+    residual_decision,
+    stiffness_for,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
-def symmetry_residual(n: int, Ash: sp.Matrix, phi_fn: Callable = phi) -> sp.Matrix:
-    """Phi(t, x + g 1, v) - Phi(t, x, v) (eq:symmetryaction)."""
+def symmetry_residual(n: int, Ash: sp.Matrix, phi_fn: Callable = phi, action: Callable | None = None) -> sp.Matrix:
+    """Phi(t, Gamma_g(x, v)) - Phi(t, x, v) (eq:symmetryaction); ``action(x, v, g)`` defaults to (x + g 1, v)."""
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
-    g = sp.Symbol("g", real=True)
+    g = SYMBOLS["g"]
     L = functions_of_t("L", n - 1)
     m = masses(n)
-    return phi_fn(x + g * ones(n), v, m, Ash, L) - phi_fn(x, v, m, Ash, L)
+    gx, gv = (x + g * ones(n), v) if action is None else action(x, v, g)
+    return phi_fn(gx, gv, m, Ash, L) - phi_fn(x, v, m, Ash, L)
 
 
-def check_symmetryaction(cfg: RunConfig) -> Verdict:
-    """eq:symmetryaction: Phi(t, x + g 1, v) = Phi(t, x, v).
+def judged_action(values) -> Callable:
+    """Gamma_g as the judged rows give it: (x, v, g) -> (shift_x, shift_v) row by row."""
+    def action(x: sp.Matrix, v: sp.Matrix, g: sp.Symbol) -> tuple[sp.Matrix, sp.Matrix]:
+        n = len(x)
+        return (sp.Matrix([at_component(values["shift_x"], i, x_i=x, v_i=v) for i in range(n)]),
+                sp.Matrix([at_component(values["shift_v"], i, x_i=x, v_i=v) for i in range(n)]))
+    return action
+
+
+def decide_symmetryaction(cfg: RunConfig, values) -> Decision:
+    """Is Phi(t, Gamma_g(x, v)) = Phi(t, x, v) for every (t, x, v, g), with the judged Gamma_g (printed
+    (x + g 1, v))?  Exact for each n of the n-range.
 
     Paper: eq:symmetryaction.
     """
-    bad = failing_n(cfg, symmetry_residual)
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n; P has no "
-              "symbolic-n form, so no general-n argument ran)",
-        strength=Strength.FINITE,
-        evidence="Phi(t, x + g1, v) - Phi(t, x, v) = -M^{-1} A g 1 = 0 exactly" if not bad
-        else f"nonzero for n = {bad}",
-        printed=_printed_symmetry(),
-        consequences="the reduction of Section 3 (eq:reduced) relies on it; it survives.",
-    )
+    rng = random.Random(cfg.seed)
+    scope = (f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n; P has no "
+             "symbolic-n form, so no general-n argument ran)")
+    for n in n_range(cfg):
+        res = symmetry_residual(n, stiffness_for(n, rng), action=judged_action(values))
+        for r, e in enumerate(res):
+            e = sp.expand(e)
+            d = residual_decision(e, scope=scope, strength=Strength.FINITE, where={"n": n, "row": r + 1},
+                                  failed=f"n = {n}: row {r + 1} of Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = {tex(e)}")
+            if d is not None:
+                return d
+    return Decision(True, "Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = 0 exactly (A 1 = 0)", scope, Strength.FINITE)
 
 
-def reduced_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
-    """eq:reduced evaluated at (z, v) = (P x, v) of a solution of eq:2n_system; zero iff it is the projection."""
+def check_symmetryaction(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:symmetryaction: Phi(t, Gamma_g(x, v)) = Phi(t, x, v) with the judged action (printed (x + g 1, v)).
+
+    Paper: eq:symmetryaction.
+    """
+    return judge(judged_or_printed(statement, "eq:symmetryaction"), ("shift_x", "shift_v"),
+                 lambda v: decide_symmetryaction(cfg, v),
+                 latex=lambda v: _printed_symmetry() + r",\ " + latex_eq(sp.Symbol(r"\Gamma_g(x, v)_i"),
+                                                                         sp.Tuple(v["shift_x"], v["shift_v"])),
+                 tolerance="none: exact (sympy)",
+                 consequences="the reduction of Section 3 (eq:reduced) relies on it; it survives.")
+
+
+def reduced_residual(n: int, Ash: sp.Matrix, values=None) -> sp.Matrix:
+    """eq:reduced (row i: the judged shape_rate - z_i', and the judged momentum) at (z, v) = (P x, v) of a solution of
+    eq:2n_system; zero iff it is the projection. ``values`` defaults to the printed parts."""
+    values = values if values is not None else _printed_values()
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
     m = masses(n)
@@ -68,41 +104,79 @@ def reduced_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
     full = phi(x, v, m, Ash, L)
     zdot = P * full[:n, 0]              # d/dt (P x) = P x'
     vdot = full[n:, 0]
-    z = P * x
-    return sp.Matrix.vstack(zdot - P * v,
-                            sp.diag(*m) * vdot + friction_functions(v) + P.T * Ash * z - paper_l(Ash, L))
+    PtAz = P.T * Ash * (P * x)
+    F, l = friction_functions(v), paper_l(Ash, L)
+    shape = [at_component(values["shape_rate"], i, v_i=v, v_next=v) - zdot[i] for i in range(n - 1)]
+    mom = [at_component(values["momentum"], i, m_i=m, vdot_i=vdot, F_i=F, PtAz_i=PtAz, ell_i=l) for i in range(n)]
+    return sp.Matrix(shape + mom)
 
 
-def general_n_reduced() -> bool:
+def _printed_values() -> dict:
+    """eq:reduced's parts as printed."""
+    st = Judged(paper_statement("eq:reduced"))
+    return {p.name: st.value(p.name) for p in st.statement.parts}
+
+
+def general_n_reduced(momentum: sp.Expr | None = None) -> bool:
     """For symbolic n (MatrixSymbols of the right shapes): with v' from eq:2n_system, v' = M^{-1}(-F - A x + l)
-    and A = P^T A_sh P, the pair (z, v) = (P x, v) satisfies M v' + F + P^T A_sh z - l = 0 (and z' = P x' = P v
-    by linearity)."""
+    and A = P^T A_sh P, the pair (z, v) = (P x, v) makes the judged momentum row (printed M v' + F + P^T A_sh z - l,
+    read as a matrix identity: m_i -> M) zero. False when the row is not linear in (v', F, P^T A_sh z, l) with
+    coefficients polynomial in m_i (v') or constant (the others)."""
+    momentum = _printed_values()["momentum"] if momentum is None else momentum
+    names = ("vdot_i", "F_i", "PtAz_i", "ell_i")
+    e = sp.expand(momentum)
+    c = {k: e.coeff(SYMBOLS[k]) for k in names}
+    if sp.expand(e - sum(c[k] * SYMBOLS[k] for k in names)) != 0:
+        return False
+    mi = SYMBOLS["m_i"]
+    if any(c[k].free_symbols for k in names[1:]) or not c["vdot_i"].is_polynomial(mi) or c["vdot_i"].free_symbols - {mi}:
+        return False
     n = sp.Symbol("n", integer=True, positive=True)
     P = sp.MatrixSymbol("P", n - 1, n)
     x, v, F, l = (sp.MatrixSymbol(name, n, 1) for name in ("x", "v", "F", "l"))
     Ash, M = sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("M", n, n)
     vdot = M.I * (-F - (P.T * Ash * P) * x + l)
-    residual = sp.expand((M * vdot + F + P.T * Ash * (P * x) - l).doit())
+    poly = sp.Poly(c["vdot_i"], mi)
+    cM = sum((coef * (M ** k if k else sp.Identity(n)) for (k,), coef in poly.terms()), sp.ZeroMatrix(n, n))
+    residual = sp.expand((cM * vdot + c["F_i"] * F + c["PtAz_i"] * (P.T * Ash * (P * x)) + c["ell_i"] * l).doit())
     return residual == 0 or residual == sp.ZeroMatrix(n, 1)
 
 
-def check_reduced(cfg: RunConfig) -> Verdict:
-    """eq:reduced is the projection (P x, v) of eq:2n_system.
+def decide_reduced(cfg: RunConfig, values) -> Decision:
+    """Is (P x, v) of every solution of eq:2n_system a solution of the judged eq:reduced (rows z_i' = shape_rate,
+    momentum = 0)?  Exact for each n of the n-range, and for symbolic n (MatrixSymbol identity).
 
     Paper: eq:reduced.
     """
-    bad = failing_n(cfg, reduced_residual)
-    general = general_n_reduced()
-    ok = not bad and general
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (MatrixSymbol identity, A = P^T A_sh P) and {n_scope(cfg)} with the explicit P "
-              f"(general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above)",
-        evidence="(P x, v) satisfies z' = P v and M v' + F + P^T A_sh z - l = 0 exactly" if ok
-        else f"residual nonzero for n = {bad}; general-n identity {general}",
-        printed=_printed_reduced(),
-        consequences="all of Sections 4-7 work on eq:reduced; they survive.",
-    )
+    rng = random.Random(cfg.seed)
+    scope = (f"general n (MatrixSymbol identity, A = P^T A_sh P) and {n_scope(cfg)} with the explicit P "
+             f"(general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above)")
+    for n in n_range(cfg):
+        res = reduced_residual(n, stiffness_for(n, rng), values)
+        for r, e in enumerate(res):
+            e = sp.expand(e)
+            what = f"z_{r + 1}' row" if r < n - 1 else f"momentum row {r - n + 2}"
+            d = residual_decision(e, scope=scope, strength=Strength.FINITE, where={"n": n, "row": r + 1},
+                                  failed=f"n = {n}: the {what} leaves {tex(e)}")
+            if d is not None:
+                return d
+    if not general_n_reduced(values["momentum"]):
+        return Decision(True, "(P x, v) satisfies the judged rows exactly for each n; no general-n matrix form ran",
+                        scope.replace("general n (MatrixSymbol identity, A = P^T A_sh P) and ", ""), Strength.FINITE)
+    return Decision(True, "(P x, v) satisfies z' = P v and M v' + F + P^T A_sh z - l = 0 exactly", scope, Strength.PROOF)
+
+
+def check_reduced(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:reduced is the projection (P x, v) of eq:2n_system: the judged rows (printed z_i' = v_{i+1} - v_i,
+    m_i v_i' + F_i + (P^T A_sh z)_i - l_i = 0).
+
+    Paper: eq:reduced.
+    """
+    return judge(judged_or_printed(statement, "eq:reduced"), ("shape_rate", "momentum"),
+                 lambda v: decide_reduced(cfg, v),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot z_i"), v["shape_rate"]) + r",\ " + latex_eq(v["momentum"], 0),
+                 tolerance="none: exact (sympy)",
+                 consequences="all of Sections 4-7 work on eq:reduced; they survive.")
 
 
 # ---------------------------------------------------------------------- lemma:reconst

@@ -11,10 +11,11 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from proofs_check.prose import said, tex
+from proofs_check.prose import tex
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero,
+    judged_or_printed,
     latex_eq,
     n_range,
     n_scope,
@@ -82,66 +83,82 @@ def integrate_trig(integrand: sp.Expr) -> sp.Expr:
     return sp.simplify(sp.integrate(f, (S, 0, T))).subs(W, OMEGA)
 
 
-def example2_printed() -> tuple[sp.Expr, sp.Expr]:
-    """The right-hand sides of eq:example2 as printed (x1'', x2'')."""
-    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
-    F1, F2 = sp.Function("F1")(T, x1.diff(T)), sp.Function("F2")(T, x2.diff(T))
-    c = sp.cos(OMEGA * T)
-    return (-F1 + K * (x2 - x1) - K * AMP * c, -F2 + K * (x1 - x2) + K * AMP * c)
-
-
 def example2_derived() -> tuple[sp.Expr, sp.Expr]:
-    """x'' = -F - (A x - l) from eqcrawl + eq:Aenergy with n = 2, m = 1, A_sh = k, L_1 = A cos(omega t)."""
-    x = sp.Matrix([sp.Function("x1")(T), sp.Function("x2")(T)])
-    F = sp.Matrix([sp.Function("F1")(T, x[0].diff(T)), sp.Function("F2")(T, x[1].diff(T))])
-    Ash = sp.Matrix([[K]])
-    L = sp.Matrix([AMP * sp.cos(OMEGA * T)])
-    rhs = -F - (paper_A(Ash) * x - paper_l(Ash, L))
-    return rhs[0], rhs[1]
+    """x'' = -F - (A x - l) from eqcrawl + eq:Aenergy with n = 2, m = 1, A_sh = k, L_1 = A cos(omega t), in the
+    statement symbols (x1, x2 the positions at t, F1, F2 the forces F_i(t, x_i'))."""
+    k, A, t = (SYMBOLS[x] for x in ("k", "A", "t"))
+    x = sp.Matrix([SYMBOLS["x1"], SYMBOLS["x2"]])
+    F = sp.Matrix([SYMBOLS["F1"], SYMBOLS["F2"]])
+    rhs = -F - (paper_A(sp.Matrix([[k]])) * x - paper_l(sp.Matrix([[k]]), sp.Matrix([A * sp.cos(sp.sqrt(2 * k) * t)])))
+    return sp.expand(rhs[0]), sp.expand(rhs[1])
 
 
-def check_example2(cfg: RunConfig) -> Verdict:
-    """eq:example2 follows from eqcrawl with ex:resonance's data.
+def _sample(*names: str) -> list[dict]:
+    """Sample points of the statement symbols ``names`` for numeric witnesses (positions, forces, k, A, t)."""
+    grid = {"k": (2, sp.Rational(1, 2)), "A": (3, 1), "t": (1, sp.Rational(7, 3)), "x1": (1, -2), "x2": (3,),
+            "F1": (sp.Rational(1, 2), 0), "F2": (-1,), "p": (2, 0)}
+    pts: list[dict] = [{}]
+    for name in names:
+        pts = [{**q, SYMBOLS[name]: v} for q in pts for v in grid[name]]
+    return pts
+
+
+def decide_equations(judged: tuple[sp.Expr, ...], derived: tuple[sp.Expr, ...], names: tuple[str, ...],
+                     scope: str, what: str) -> Decision:
+    """Is each judged right-hand side identically the derived one?  Exact (sympy), a witness for a failure."""
+    points = _sample(*names)
+    for i, (f, f0) in enumerate(zip(judged, derived), start=1):
+        ok, wit = zero_or_witness(sp.expand(f - f0), points)
+        if ok is False:
+            return Decision(False, f"equation {i}: {tex(f)}, but {what} gives {tex(f0)}", scope, Strength.PROOF,
+                            {"equation": i, **wit})
+        if ok is None:
+            return Decision(None, f"sympy cannot simplify equation {i}: {tex(f - f0)} (numerically 0)", scope,
+                            Strength.PROOF)
+    return Decision(True, f"every equation equals {what} term by term", scope, Strength.PROOF)
+
+
+def check_example2(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:example2: the judged right-hand sides x_1'', x_2'' are eqcrawl's with ex:resonance's data.
 
     Paper: eq:example2.
     """
-    pr, de = example2_printed(), example2_derived()
-    ok = all(is_zero(a - b) for a, b in zip(pr, de))
-    x1dd = sp.Derivative(sp.Function("x1")(T), (T, 2))
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="symbolic k, A > 0, generic F_1, F_2",
-        evidence="both printed equations equal -F - (A x - l) term by term" if ok
-        else f"printed - derived = {[sp.simplify(a - b) for a, b in zip(pr, de)]}",
-        printed=latex_eq(x1dd, pr[0]),
-        consequences="eq:res_osc is derived from it.",
-    )
+    x1dd, x2dd = sp.Symbol(r"\ddot x_1"), sp.Symbol(r"\ddot x_2")
+    return judge(judged_or_printed(statement, "eq:example2"), ("rhs_1", "rhs_2"),
+                 lambda v: decide_equations((v["rhs_1"], v["rhs_2"]), example2_derived(),
+                                            ("F1", "F2", "x1", "x2", "k", "A", "t"),
+                                            "symbolic k, A > 0, generic F_1, F_2", "-F - (A x - l) from eqcrawl"),
+                 latex=lambda v: latex_eq(x1dd, v["rhs_1"]) + r",\ " + latex_eq(x2dd, v["rhs_2"]),
+                 tolerance="none: exact (sympy)", consequences="eq:res_osc is derived from it.")
 
 
-def res_osc_residual() -> sp.Expr:
-    """z'' + 2k z - p - 2kA cos(omega t) for z = x2 - x1 and eq:example2; zero iff eq:res_osc holds."""
-    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
-    r1, r2 = example2_printed()
-    F1, F2 = sp.Function("F1")(T, x1.diff(T)), sp.Function("F2")(T, x2.diff(T))
-    p = -F2 + F1
-    zdd = r2 - r1
-    return sp.expand(zdd + 2 * K * (x2 - x1) - p - 2 * K * AMP * sp.cos(OMEGA * T))
-
-
-def check_res_osc(cfg: RunConfig) -> Verdict:
-    """eq:res_osc: the shape z = x2 - x1 solves w'' + 2k w = p(t) + 2kA cos(omega t).
+def decide_res_osc(stiffness: sp.Expr, forcing: sp.Expr, p_def: sp.Expr) -> Decision:
+    """Does the shape w = x_2 - x_1 of every solution of eqcrawl with ex:resonance's data solve
+    w'' + stiffness w = forcing, with p = p_def?  w'' = x_2'' - x_1'' from the derived system; exact.
 
     Paper: eq:res_osc.
     """
-    r = res_osc_residual()
-    return Verdict(
-        status=Status.HOLDS if r == 0 else Status.FAILS,
-        scope="symbolic k, A, generic F_1, F_2",
-        evidence="z'' = x2'' - x1'' gives exactly the printed oscillator with p = F1 - F2" if r == 0
-        else f"residual {r}",
-        printed=latex_eq(sp.Symbol(r"\ddot w + 2kw"), sp.Symbol("p(t)") + 2 * K * AMP * sp.cos(OMEGA * T)),
-        consequences="stmt:res-green and the unboundedness argument start from it.",
-    )
+    r1, r2 = example2_derived()
+    x1, x2 = SYMBOLS["x1"], SYMBOLS["x2"]
+    residual = sp.expand((r2 - r1) + stiffness * (x2 - x1) - forcing.subs(SYMBOLS["p"], p_def))
+    return decide_equations((residual,), (sp.Integer(0),), ("F1", "F2", "x1", "x2", "k", "A", "t"),
+                            "symbolic k, A > 0, generic F_1, F_2",
+                            "w'' + stiffness w - forcing = 0 with w'' = x_2'' - x_1''")
+
+
+def check_res_osc(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:res_osc: the shape z = x2 - x1 solves w'' + stiffness w = forcing (printed 2k, p + 2kA cos(omega t),
+    p = F_1 - F_2).
+
+    Paper: eq:res_osc.
+    """
+    w = sp.Symbol("w")
+    return judge(judged_or_printed(statement, "eq:res_osc"), ("stiffness", "forcing", "p_def"),
+                 lambda v: decide_res_osc(v["stiffness"], v["forcing"], v["p_def"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\ddot w") + v["stiffness"] * w, v["forcing"]) + r",\ "
+                 + latex_eq(SYMBOLS["p"], v["p_def"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="stmt:res-green and the unboundedness argument start from it.")
 
 
 def green_residual(prefactor: sp.Expr) -> sp.Expr:
@@ -330,64 +347,119 @@ def sup_abs_friction() -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(g.subs(a, -sp.pi / 2)), sp.expand(g.subs(a, sp.pi / 2))
 
 
-def check_res_alpha(cfg: RunConfig) -> Verdict:
-    """stmt:res-alpha: for F = atan(v)(5 - atan v)/4 one can take alpha = 5pi/4 + pi^2/8 in (0, 6) = (0, kA).
+def decide_res_alpha(alpha: sp.Expr) -> Decision:
+    """Is |F_1| + |F_2| <= alpha < kA (k = 2, A = 3) for F_1 = F_2 = atan(v)(5 - atan v)/4?
+
+    |F_1| + |F_2| has supremum 2 sup|F| (each F_i reaches its range independently), computed exactly from F's
+    interval of monotonicity; both inequalities are decided by sympy (a 40-digit witness for a failure).
+
+    Paper: stmt:res-alpha, eq:bound.
+    """
+    lo, hi = sup_abs_friction()
+    need = 2 * sp.Max(sp.Abs(lo), sp.Abs(hi))          # sup (|F_1| + |F_2|)
+    kA = sp.Integer(RESONANCE_K * RESONANCE_A)
+    scope = "exact (sympy: F's interval of monotonicity; the sign of alpha - sup and kA - alpha)"
+    law = smooth_dry().expr
+    a = sp.Symbol("a", real=True)
+    if law.subs(V, 0) != 0 or not ((a * (5 - a)).subs(a, sp.pi / 2).is_positive
+                                   and (a * (5 - a)).subs(a, -sp.pi / 2).is_negative):
+        return Decision(False, "the law violates (A3) or (A4*)", scope, Strength.PROOF, {"law": str(law)})
+    for what, gap, strict in (("|F_1| + |F_2| <= alpha", alpha - need, False), ("alpha < kA = 6", kA - alpha, True)):
+        ok, wit = sign_or_witness(gap, [{}], strict=strict)
+        if ok is False:
+            return Decision(False, f"{what} fails: alpha = {tex(alpha)}, sup(|F_1| + |F_2|) = {tex(need)}", scope,
+                            Strength.PROOF, {"inequality": what, **wit})
+        if ok is None:
+            return Decision(None, f"sympy cannot decide {what} for alpha = {tex(alpha)} (numerically on the edge)",
+                            scope, Strength.PROOF)
+    return Decision(True, f"F ranges over ({tex(lo)}, {tex(hi)}), so |F_1| + |F_2| < {tex(need)} <= alpha = {tex(alpha)} "
+                    f"< 6 = kA; F(0) = 0 and v F(v) > 0 for v != 0", scope, Strength.PROOF)
+
+
+def check_res_alpha(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """stmt:res-alpha: for F = atan(v)(5 - atan v)/4 the judged alpha (printed 5pi/4 + pi^2/8) satisfies eq:bound,
+    |F_1| + |F_2| <= alpha in (0, 6) = (0, kA).
+
+    eq:bound (a hypothesis, no parts of its own) is checked through this instance: its statement judges
+    stmt:res-alpha's printed alpha.
 
     Paper: stmt:res-alpha, eq:bound (k = 2, A = 3).
     """
-    lo, hi = sup_abs_friction()
-    sup_abs = sp.Max(sp.Abs(lo), sp.Abs(hi))
-    alpha = 2 * sup_abs                     # |F1| + |F2| <= 2 sup|F|
-    printed_alpha = 5 * sp.pi / 4 + sp.pi ** 2 / 8
-    same = is_zero(alpha - printed_alpha)
-    kA = RESONANCE_K * RESONANCE_A
-    # exact: alpha is increasing in pi and pi < 22/7 gives alpha < 5*22/28 + (22/7)^2/8 < 6
-    bound = printed_alpha.subs(sp.pi, sp.Rational(22, 7))
-    below = bound < kA and sp.pi < sp.Rational(22, 7)
-    # hypotheses the example needs: F(0) = 0 (A3) and v F(v) >= 0 (A4*): F = g(atan v) with g(a) a(5-a)/4
-    law = smooth_dry().expr
-    a3 = law.subs(V, 0) == 0
-    a = sp.Symbol("a", real=True)
-    sign_ok = (a * (5 - a)).subs(a, sp.pi / 2).is_positive and (a * (5 - a)).subs(a, -sp.pi / 2).is_negative
-    ok = same and bool(below) and a3 and sign_ok
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="exact (sympy interval of monotonicity; rational bound pi < 22/7)",
-        evidence=(f"F ranges over ({tex(lo)}, {tex(hi)}); sup|F| = {tex(sp.simplify(sup_abs))}, so |F1| + |F2| < "
-                  f"{tex(printed_alpha)} = alpha; alpha < {tex(bound)} < 6 = kA; F(0) = 0 and v F(v) > 0 for v != 0") if ok
-        else f"sup|F| doubled = {tex(alpha)} vs printed {tex(printed_alpha)}, below 6: {said(bool(below))}",
-        printed=sp.latex(sp.Eq(sp.Symbol(r"\alpha"), printed_alpha)),
-        consequences="fig:resonance's parameters satisfy eq:bound; the example applies to them.",
-    )
+    st = judged_or_printed(statement, "stmt:res-alpha")
+    return judge(st, ("alpha",), lambda v: decide_res_alpha(v["alpha"]),
+                 latex=lambda v: sp.latex(sp.Eq(sp.Symbol(r"\alpha"), v["alpha"], evaluate=False)),
+                 tolerance="none: exact (sympy)",
+                 consequences="fig:resonance's parameters satisfy eq:bound; the example applies to them.")
 
 
-def check_res_th(cfg: RunConfig) -> Verdict:
-    """stmt:res-th: sin(omega t_h) = 1 for t_h = (2h + 1/2) pi/omega, sin(omega tau_h) = -1 for tau_h = t_h + pi/omega;
-    with the corrected bound w(t_h) -> +infinity, w(tau_h) -> -infinity (eq:unboundedplus/minus).
+def _limit_is(expr: sp.Expr, h: sp.Symbol, target: sp.Expr) -> bool:
+    """lim_{h -> oo} expr == target (False where sympy returns anything else or gives up)."""
+    try:
+        return sp.limit(expr, h, sp.oo) == target
+    except (NotImplementedError, ValueError):  # pragma: no cover - sympy giving up
+        return False
+
+
+def decide_res_th(t_h: sp.Expr, tau_h: sp.Expr) -> Decision:
+    """Does w(t_h) -> +infinity and w(tau_h) -> -infinity for every solution of eq:res_osc under eq:bound?
+
+    True when sin(omega t_h) = 1, sin(omega tau_h) = -1 for every integer h >= 0 (so the corrected bound of
+    stmt:res-integral gives w(t_h) >= (kA - alpha) t_h/omega + C_2 and w(tau_h) <= -(kA - alpha) tau_h/omega - C_2)
+    and t_h, tau_h -> +infinity. False when the solution with F = 0 (admissible), w = (kA t/omega) sin(omega t),
+    is <= 0 at t_h (or >= 0 at tau_h) for sampled large h, or the sequence does not tend to +infinity.
 
     Paper: stmt:res-th, eq:unboundedplus, eq:unboundedminus.
     """
-    h = sp.Symbol("h", integer=True, nonnegative=True)
-    alpha = sp.Symbol("alpha", positive=True)
-    C2 = sp.Symbol("C2", real=True)
-    C1 = sp.Symbol("C1", real=True)
-    th = (2 * h + sp.Rational(1, 2)) * sp.pi / OMEGA
-    tau = th + sp.pi / OMEGA
-    s1 = sp.simplify(sp.sin(OMEGA * th))
-    s2 = sp.simplify(sp.sin(OMEGA * tau))
-    wh = lambda t: C1 * sp.cos(OMEGA * t) + C2 * sp.sin(OMEGA * t)
-    gap = sp.Symbol("gamma", positive=True)          # kA - alpha > 0 (eq:bound)
-    lower = ((-alpha + K * AMP * s1) * th / OMEGA + sp.simplify(wh(th))).subs(alpha, K * AMP - gap)
-    upper = ((alpha + K * AMP * s2) * tau / OMEGA + sp.simplify(wh(tau))).subs(alpha, K * AMP - gap)
-    lim_plus = sp.limit(lower, h, sp.oo)
-    lim_minus = sp.limit(upper, h, sp.oo)
-    ok = s1 == 1 and s2 == -1 and lim_plus == sp.oo and lim_minus == -sp.oo
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope="symbolic k, A, alpha = kA - gamma (gamma > 0), integer h >= 0, constants C1, C2",
-        evidence=(f"sin(omega t_h) = {s1}, sin(omega tau_h) = {s2}; the corrected lower bound at t_h tends to "
-                  f"{lim_plus} and the upper bound at tau_h to {lim_minus} (the printed bound, without 1/omega, "
-                  "has the same limits)"),
-        printed=latex_eq(sp.Symbol("t_h"), th),
-        consequences="eq:unboundedplus and eq:unboundedminus hold; the shape z of every solution is unbounded.",
-    )
+    k, A, h = SYMBOLS["k"], SYMBOLS["A"], SYMBOLS["h"]
+    om = sp.sqrt(2 * k)
+    tau = tau_h.subs(SYMBOLS["t_h"], t_h)
+    scope = "symbolic k, A, alpha = kA - gamma (gamma > 0), integer h >= 0, constants C1, C2"
+    C1, C2, gap = sp.Symbol("C1", real=True), sp.Symbol("C2", real=True), sp.Symbol("gamma", positive=True)
+    late = range(100, 108)
+    pts = [{k: kv, A: 1} for kv in (2, sp.Rational(1, 2))]
+    for name, seq, peak, sign in (("t_h", t_h, 1, 1), ("tau_h", tau, -1, -1)):
+        s = sp.simplify(sp.sin(om * seq))
+        if s == peak and _limit_is(seq, h, sp.oo):
+            wh = C1 * sp.simplify(sp.cos(om * seq)) + C2 * s
+            bound = sign * (-(K * AMP - gap) + K * AMP * s * sign) * seq / om + wh
+            if _limit_is(bound, h, sign * sp.oo):
+                continue
+        # the F = 0 solution w = (kA t/omega) sin(omega t) (w_h = 0) along the judged sequence
+        for p in pts:
+            for hv in late:
+                val = _numeric_value(sign * K * AMP * seq * sp.sin(om * seq) / om, {**p, h: hv})
+                if val is not None and val <= 0:
+                    return Decision(False, f"{name} = {tex(seq)}: the solution with F = 0 (admissible), w = (kA t/omega) "
+                                    f"sin(omega t), has {'w <= 0' if sign > 0 else 'w >= 0'} at {name} for h = {hv}, "
+                                    f"so w({name}) does not tend to {'+' if sign > 0 else '-'}infinity", scope,
+                                    Strength.PROOF, {"sequence": name, "h": hv, "k": str(p[k]), "A": "1",
+                                                     "solution": "F = 0", "value": val})
+        if not _limit_is(seq, h, sp.oo):
+            return Decision(False, f"{name} = {tex(seq)} does not tend to +infinity", scope, Strength.PROOF,
+                            {"sequence": name, "limit": str(sp.limit(seq, h, sp.oo))})
+        return Decision(None, f"sympy cannot simplify sin(omega {name}) = {tex(s)} to {peak}, and the F = 0 solution "
+                        f"does not refute the limit at the sampled h", scope, Strength.PROOF)
+    return Decision(True, "sin(omega t_h) = 1 and sin(omega tau_h) = -1 for every integer h; the corrected bound of "
+                    "stmt:res-integral at t_h tends to +oo and at tau_h to -oo (the printed bound, without 1/omega, has "
+                    "the same limits)", scope, Strength.PROOF)
+
+
+def _numeric_value(expr: sp.Expr, point: dict) -> float | None:
+    """expr at ``point`` as a float (None if not a finite real number)."""
+    val = sp.N(expr.subs(point), 30)
+    return float(val) if val.is_real and val.is_finite else None
+
+
+def check_res_th(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """stmt:res-th: along the judged t_h (printed (2h + 1/2) pi/omega) w -> +infinity, along tau_h (printed
+    t_h + pi/omega) w -> -infinity, from the corrected two-sided bound (eq:unboundedplus/minus).
+
+    ex:resonance and eq:unboundedplus/minus (no parts of their own) are checked through stmt:res-th's printed parts.
+
+    Paper: stmt:res-th, eq:unboundedplus, eq:unboundedminus.
+    """
+    st = judged_or_printed(statement, "stmt:res-th")
+    return judge(st, ("t_h", "tau_h"), lambda v: decide_res_th(v["t_h"], v["tau_h"]),
+                 latex=lambda v: latex_eq(SYMBOLS["t_h"], v["t_h"]) + r",\ " + latex_eq(sp.Symbol(r"\tau_h"), v["tau_h"]),
+                 tolerance="none: exact (sympy); a counterexample is evaluated at 30 digits",
+                 consequences="eq:unboundedplus and eq:unboundedminus hold; the shape z of every solution is unbounded.")

@@ -13,7 +13,10 @@ import sympy as sp
 
 from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import (
+    SYMBOLIC_ASH_MAX_N,
+    at_component,
     friction_functions,
+    judged_or_printed,
     functions_of_t,
     is_zero,
     latex_eq,
@@ -24,6 +27,8 @@ from proofs_check.checks.symbolic.algebra import (
     ones,
     paper_A,
     paper_l,
+    residual_decision,
+    residual_or_witness,
     stiffness_for,
     symmetric_symbols,
 )
@@ -37,8 +42,6 @@ from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
-#: fully symbolic symmetric A_sh up to this n (the identities are linear in A_sh; beyond, seeded integers)
-SYMBOLIC_ASH_MAX_N = 6
 
 
 def viscous_coefficients(n: int) -> sp.Matrix:
@@ -64,21 +67,55 @@ def linear_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
     return sp.expand(At * eta + Bt - reduced)
 
 
-def check_linear(cfg: RunConfig) -> Verdict:
-    """eq:linear: the block matrices A~(t), B~(t) reproduce eq:reduced for viscous friction.
+def decide_linear(cfg: RunConfig, values) -> Decision:
+    """Is A~(t) eta + B~(t), with the judged blocks (row i), the right-hand side of eq:reduced for viscous
+    friction F = V(t) v?  Exact for each n of the n-range (symbolic masses, mu_i, generic L_i(t)).
 
     Paper: eq:linear.
     """
     rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if not is_zero(linear_residual(n, stiffness_for(n, rng)))]
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
-              f"{SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above",
-        evidence="A~ eta + B~ equals eq:reduced's right-hand side exactly" if not bad else f"mismatch for n = {bad}",
-        printed=_printed_linear(),
-        consequences="eq:linear_homogeneous and th:attractor_viscous's proof use it; they survive.",
-    )
+    scope = (f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
+             f"{SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above")
+    for n in n_range(cfg):
+        Ash = stiffness_for(n, rng)
+        P = projection_matrix(n)
+        m = masses(n)
+        mu = viscous_coefficients(n)
+        L = functions_of_t("L", n - 1)
+        z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+        l, PtAz = paper_l(Ash, L), P.T * Ash * z
+        reduced_v = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - PtAz + l)
+        for i in range(n):
+            row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
+                      for p in ("shape_block", "friction_block", "forcing"))
+            d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
+                                  failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
+                                  f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
+            if d is not None:
+                return d
+        for i in range(n - 1):
+            judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
+            d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
+                                  failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
+                                  f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
+            if d is not None:
+                return d
+    return Decision(True, "A~ eta + B~ equals eq:reduced's right-hand side exactly, row by row", scope, Strength.FINITE)
+
+
+def check_linear(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:linear: the judged blocks of A~(t), B~(t) (row i: -P^T A_sh z/m_i, -mu_i v_i/m_i, l_i/m_i; v_{i+1} - v_i)
+    reproduce eq:reduced for viscous friction.
+
+    Paper: eq:linear.
+    """
+    return judge(judged_or_printed(statement, "eq:linear"), ("shape_block", "friction_block", "forcing", "shape_rate"),
+                 lambda v: decide_linear(cfg, v),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot v_i"), v["shape_block"] + v["friction_block"] + v["forcing"])
+                 + r",\ " + latex_eq(sp.Symbol(r"\dot z_i"), v["shape_rate"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:linear_homogeneous and th:attractor_viscous's proof use it; they survive.")
 
 
 def liouville_trace(n: int) -> sp.Expr:
@@ -136,26 +173,46 @@ def Q_matrix(m: tuple, M: sp.Expr = MTOT) -> sp.Matrix:
     return sp.Matrix(n, n - 1, lambda i, h: (1 if h < i else 0) - sum(m[h + 1:]) / M)
 
 
-def baric_decomp_holds(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix) -> bool:
-    """alpha_i = x_i - xbar = (1/M) sum_j m_j (x_i - x_j) = (Q P x)_i, and Q P = I - 1 m^T / M."""
+def baric_decomp_holds(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, summand: sp.Expr | None = None) -> bool:
+    """alpha_i = x_i - xbar = sum_j summand (printed m_j (x_i - x_j)/M) = (Q P x)_i, and Q P = I - 1 m^T / M."""
+    return not baric_decomp_failure(n, Q_fn, summand)
+
+
+def baric_decomp_failure(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, summand: sp.Expr | None = None) -> dict:
+    """Where eq:baric_decomp fails for this n ({} when it holds): the summand identity or the Q of alpha = Q z."""
     m = masses(n)
     M = MTOT
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    summand = SUMMAND_BARIC if summand is None else summand
     xbar = sum(mi * xi for mi, xi in zip(m, x)) / M
     alpha = x - xbar * ones(n)
-    printed = sp.Matrix([sum(m[j] * (x[i] - x[j]) for j in range(n)) / M for i in range(n)])
+    mj, xi_, xj = SYMBOLS["m_j"], SYMBOLS["x_i"], SYMBOLS["x_j"]
+    judged = sp.Matrix([sum(summand.xreplace({mj: m[j], xi_: x[i], xj: x[j]}) for j in range(n)) for i in range(n)])
+    for i in range(n):
+        if not zero_with_total_mass(alpha[i] - judged[i], m):
+            res = sp.expand(sp.expand((alpha[i] - judged[i]) * MTOT ** 2).subs(MTOT, sum(m)))
+            ok, wit = residual_or_witness(res)
+            if ok is None:
+                return {"n": n, "i": i + 1, "undecided": True}
+            if not ok:
+                return {"n": n, "i": i + 1, **wit}
     Q = Q_fn(m)
     QP = Q * projection_matrix(n)
-    return (zero_with_total_mass(alpha - printed, m) and zero_with_total_mass(alpha - QP * x, m)
-            and zero_with_total_mass(QP - (sp.eye(n) - ones(n) * sp.Matrix([m]) / M), m))
+    if not (zero_with_total_mass(alpha - QP * x, m) and zero_with_total_mass(QP - (sp.eye(n) - ones(n) * sp.Matrix([m]) / M), m)):
+        return {"n": n, "Q": "alpha != Q z"}
+    return {}
 
 
-def check_baric_decomp(cfg: RunConfig) -> Verdict:
-    """eq:baric_decomp: alpha_i = (1/M) sum_j m_j (x_i - x_j) = (Q z)_i with an explicit constant Q.
+#: eq:baric_decomp's summand as the registry prints it (the default of the helpers above)
+SUMMAND_BARIC = Judged(paper_statement("eq:baric_decomp")).value("summand")
+
+
+def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
+    """Is x_i - xbar = sum_j summand for every i (symbolic masses, each n of the n-range), and alpha = Q z with
+    the constant Q_ih = [h < i] - (1/M) sum_{j > h} m_j (for general n: telescoping tail sums)?
 
     Paper: eq:baric_decomp.
     """
-    bad = [n for n in n_range(cfg) if not baric_decomp_holds(n)]
     # general n: (Q P)_ij = Q_{i,j-1} - Q_{i,j} = ([j-1 < i] - [j < i]) - (S_{j-1} - S_j)/M with the tail
     # sums S_h = sum_{r > h} m_r = C(n) - C(h), C the cumulative mass (C(h) - C(h-1) = m_h); the
     # indicator difference is delta_ij for integers; the tail difference telescopes to m_j
@@ -164,15 +221,31 @@ def check_baric_decomp(cfg: RunConfig) -> Verdict:
     C = sp.Function("C")
     tail = lambda h: C(nn) - C(h)
     general = sp.expand((tail(j - 1) - tail(j)) - (C(j) - C(j - 1))) == 0
-    ok = not bad and general
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (entry (Q P)_ij: telescoping tail sums, symbolic n, j) and {n_scope(cfg)} with symbolic masses",
-        evidence=("Q_ih = [h < i] - (1/M) sum_{j>h} m_j gives alpha = Q z and Q P = I - 1 m^T/M exactly"
-                  if ok else f"failed for n = {bad} (general {general})"),
-        printed=latex_eq(sp.Symbol(r"\alpha_i"), sp.Symbol(r"\frac{1}{M}\sum_j m_j (x_i - x_j)")),
-        consequences="eq:1card_bis, eq:linearsol (b(t)) and prop:incomp use alpha = Q z; they survive.",
-    )
+    scope = (f"general n for Q (entry (Q P)_ij: telescoping tail sums, symbolic n, j); {n_scope(cfg)} with symbolic "
+             "masses for the judged summand")
+    for n in n_range(cfg):
+        bad = baric_decomp_failure(n, summand=summand)
+        if bad.get("undecided"):
+            return Decision(None, f"n = {n}: sympy cannot simplify x_i - xbar - sum_j {tex(summand)} (numerically 0)",
+                            scope, Strength.FINITE)
+        if bad:
+            return Decision(False, f"n = {n}: x_i - xbar is not sum_j {tex(summand)}", scope, Strength.FINITE, bad)
+    if not general:
+        return Decision(False, "the telescoping of Q's tail sums failed", scope, Strength.PROOF, {"Q": "general n"})
+    return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly; Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives "
+                    "alpha = Q z and Q P = I - 1 m^T/M", scope, Strength.PROOF)
+
+
+def check_baric_decomp(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:baric_decomp: alpha_i = sum_j summand (printed (1/M) m_j (x_i - x_j)) = (Q z)_i with an explicit constant Q.
+
+    Paper: eq:baric_decomp.
+    """
+    st = judged_or_printed(statement, "eq:baric_decomp")
+    return judge(st, ("summand",), lambda v: decide_baric_decomp(cfg, v["summand"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\alpha_i"), sp.Sum(v["summand"], (sp.Symbol("j"), 1, sp.Symbol("n")))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:1card_bis, eq:linearsol (b(t)) and prop:incomp use alpha = Q z; they survive.")
 
 
 def one_card_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
@@ -187,22 +260,45 @@ def one_card_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
     return sp.expand(sum(m[i] * xdd[i] for i in range(n)) + sum(F))
 
 
-def check_1card(cfg: RunConfig) -> Verdict:
-    """eq:1card: M xbar'' = -sum F_i (= -sum mu_i x_i' for viscous friction): internal forces cancel.
+def decide_1card(cfg: RunConfig, summand: sp.Expr) -> Decision:
+    """Is xbar'' = sum_i summand (printed -mu_i v_i/M) along eq:2n_system with viscous friction F_i = mu_i v_i?
+    Exact for each n of the n-range (symbolic masses, mu_i, general A_sh, generic L_i(t)).
 
     Paper: eq:1card.
     """
     rng = random.Random(cfg.seed)
-    bad = [n for n in n_range(cfg) if one_card_residual(n, stiffness_for(n, rng)) != 0]
-    return Verdict(
-        status=Status.HOLDS if not bad else Status.FAILS,
-        scope=f"{n_scope(cfg)} with generic F_i(t, v_i) (viscous: F_i = mu_i v_i); the internal forces cancel "
-              "since 1^T A = (P 1)^T A_sh P and P 1 = 0, computed for each n (no symbolic-n form of P)",
-        strength=Strength.FINITE,
-        evidence="sum_i m_i x_i'' = -sum_i F_i(t, x_i') exactly" if not bad else f"fails for n = {bad}",
-        printed=latex_eq(sp.Symbol(r"\ddot{\bar x}"), sp.Symbol(r"-\frac{1}{M}\sum_i \mu_i(t)\dot x_i")),
-        consequences="eq:linearsol, prop:incomp and eq:1card_bis use it; they survive.",
-    )
+    scope = (f"{n_scope(cfg)} with F_i = mu_i(t) v_i (eq:viscous), symbolic masses; the internal forces cancel since "
+             "1^T A = (P 1)^T A_sh P and P 1 = 0, computed for each n (no symbolic-n form of P)")
+    mu_s, v_s, M = SYMBOLS["mu_i"], SYMBOLS["v_i"], SYMBOLS["M"]
+    for n in n_range(cfg):
+        Ash = stiffness_for(n, rng)
+        m = masses(n)
+        mu = viscous_coefficients(n)
+        x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+        L = functions_of_t("L", n - 1)
+        xdd = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - paper_A(Ash) * x + paper_l(Ash, L))
+        judged = sum(summand.xreplace({mu_s: mu[i], v_s: v[i]}) for i in range(n))
+        res = sp.expand(sum(m[i] * xdd[i] for i in range(n)) - M * judged)   # M (xbar'' - judged)
+        d = residual_decision(sp.expand(sp.expand(res * M).subs(M, sum(m))), scope=scope, strength=Strength.FINITE,
+                              failed=f"n = {n}: M xbar'' = -sum_i mu_i v_i, but M sum_i {tex(summand)} differs",
+                              where={"n": n})
+        if d is not None:
+            return d
+    return Decision(True, f"sum_i m_i x_i'' = -sum_i mu_i x_i' exactly, so xbar'' = sum_i {tex(summand)}", scope,
+                    Strength.FINITE)
+
+
+def check_1card(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:1card: xbar'' = sum_i summand (printed -(1/M) mu_i x_i'): internal forces cancel.
+
+    Paper: eq:1card.
+    """
+    st = judged_or_printed(statement, "eq:1card")
+    return judge(st, ("summand",), lambda v: decide_1card(cfg, v["summand"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\ddot{\bar x}"), sp.Sum(v["summand"], (sp.Symbol("i"), 1, sp.Symbol("n")))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:linearsol, prop:incomp and eq:1card_bis use it; they survive.")
 
 
 # ---------------------------------------------------------------------- eq:linearsol, r(t)
@@ -347,7 +443,7 @@ def check_incomp(cfg: RunConfig) -> Verdict:
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
         scope="n = 3, symbolic masses and constant mu_i, generic T-periodic u, alpha_i (same argument for every n)",
-        evidence=f"averaged eq:1card: r int_0^T u = 0 with r = sum mu_i/M > 0, so int_0^T u = {mean}" if ok
+        evidence=f"averaged eq:1card: r int_0^T u = 0 with r = sum mu_i/M > 0, so int_0^T u = {tex(mean[0])}" if ok
         else f"averaging gave {eq}",
         printed=latex_eq(sp.Integral(sp.Symbol(r"\dot{\bar x}^*"), (T, 0, Tp)), 0),
         consequences="the asymptotic incompetence for constant V; contrasts with ex:linear (stmt:ex-linear-competent).",
@@ -355,22 +451,17 @@ def check_incomp(cfg: RunConfig) -> Verdict:
 
 
 # ---------------------------------------------------------------------- ex:linear
-#: the state symbols of a two-block system written as x'' = rhs(t, X, D) (X positions, D velocities)
-STATE = sp.symbols("X1 X2 D1 D2", real=True)
+#: the state symbols of a two-block system written as x'' = rhs(t, X, D) (X positions, D velocities): the
+#: statement symbols x1, x2, v1, v2 of eq:example's parts
+STATE = tuple(SYMBOLS[x] for x in ("x1", "x2", "v1", "v2"))
 
-
-def _as_state_expr(expr: sp.Expr) -> sp.Expr:
-    """Replace x_i(t), x_i'(t) by the state symbols X_i, D_i."""
-    x1, x2 = sp.Function("x1")(T), sp.Function("x2")(T)
-    X1, X2, D1, D2 = STATE
-    return expr.subs({x1.diff(T): D1, x2.diff(T): D2}).subs({x1: X1, x2: X2})
+#: eq:example's parts per equation: (friction, elastic, forcing)
+EXAMPLE_PARTS = (("friction_1", "elastic_1", "forcing_1"), ("friction_2", "elastic_2", "forcing_2"))
 
 
 def _display(expr: sp.Expr) -> sp.Expr:
-    """The state symbols renamed x_1, x_2, dot x_1, dot x_2 for printing."""
-    X1, X2, D1, D2 = STATE
-    return expr.xreplace({X1: sp.Symbol("x_1"), X2: sp.Symbol("x_2"),
-                          D1: sp.Symbol(r"\dot x_1"), D2: sp.Symbol(r"\dot x_2")})
+    """The system as printed (the state symbols already print as x_1, dot x_1)."""
+    return expr
 
 
 def example_derived() -> tuple[sp.Expr, sp.Expr]:
@@ -383,23 +474,37 @@ def example_derived() -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(rhs[0]), sp.expand(rhs[1])
 
 
+def example_terms(system: tuple[sp.Expr, sp.Expr]) -> tuple[tuple[sp.Expr, sp.Expr, sp.Expr], ...]:
+    """Each equation of a system linear in the state split into (friction: the terms in x', elastic: the terms
+    in x, forcing: the rest)."""
+    X1, X2, D1, D2 = STATE
+    out = []
+    for e in system:
+        e = sp.expand(e)
+        fric = sp.expand(D1 * e.coeff(D1) + D2 * e.coeff(D2))
+        elas = sp.expand(X1 * e.coeff(X1) + X2 * e.coeff(X2))
+        out.append((fric, elas, sp.expand(e - fric - elas)))
+    return tuple(out)
+
+
 def example_forcing(system: tuple[sp.Expr, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
     """The forcing terms of a system in the state symbols: its value at x = x' = 0."""
     zero = {x: 0 for x in STATE}
     return tuple(sp.expand(e.xreplace(zero)) for e in system)
 
 
-def example_with_forcing(forcing: tuple[sp.Expr, sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
-    """eqcrawl with ex:linear's data, its forcing terms replaced by ``forcing`` (the judged parts)."""
-    der = example_derived()
-    return tuple(sp.expand(e - f0 + f) for e, f0, f in zip(der, example_forcing(der), forcing))
+def example_system(values) -> tuple[sp.Expr, sp.Expr]:
+    """eq:example as the judged parts give it: x_i'' = friction_i + elastic_i + forcing_i (a term that is not a
+    part of the statement is eqcrawl's with the data)."""
+    derived = example_terms(example_derived())
+    return tuple(sp.expand(sum(values.get(p, d) for p, d in zip(parts, terms)))
+                 for parts, terms in zip(EXAMPLE_PARTS, derived))
 
 
 def example_printed() -> tuple[sp.Expr, sp.Expr]:
-    """eq:example as printed, in the state symbols: the registry's printed forcing parts (the terms in x, x'
-    are eqcrawl's with ex:linear's data, which the paper prints correctly)."""
+    """eq:example as printed, in the state symbols: the registry's printed parts."""
     st = Judged(paper_statement("eq:example"))
-    return example_with_forcing((st.value("forcing_1"), st.value("forcing_2")))
+    return example_system({p.name: st.value(p.name) for p in st.statement.parts})
 
 
 def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Expr],
@@ -418,46 +523,55 @@ def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Ex
     return is_zero(sp.expand_trig(sp.expand(ydd - tgt)))
 
 
-def decide_example(forcing: tuple[sp.Expr, sp.Expr]) -> Decision:
-    """Are the judged forcing terms those of eqcrawl with ex:linear's data?  Exact, from the model ex_linear().
+def decide_example(values) -> Decision:
+    """Are the judged terms (friction, elastic, forcing of each equation) those of eqcrawl with ex:linear's data?
+    Exact, from the model ex_linear().
 
     Paper: eq:example.
     """
     der = example_derived()
-    target = example_forcing(der)
+    target = example_terms(der)
     scope = "exact, from the model ex_linear() (m = 1, A_sh = 1, mu = 2 +- sin 2 pi t, L_1 = 5 cos 2 pi t)"
     t = SYMBOLS["t"]
-    points = [{t: tv} for tv in (sp.Rational(1, 8), sp.Rational(1, 3), sp.Rational(7, 10))]
-    for i, (f, f0) in enumerate(zip(forcing, target), start=1):
-        ok, wit = zero_or_witness(f - f0, points)
-        if ok is False:
-            # y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system onto those of the judged one?
-            relates = maps_solutions(der, example_with_forcing(forcing), -sp.Matrix([[0, 1], [1, 0]]), sp.Rational(1, 2))
-            maps = ("maps solutions of the data system to solutions of the judged one, so the slip flips only the "
-                    "sign of the mean velocity" if relates else "does not map solutions of the data system to "
-                    "solutions of the judged one")
-            return Decision(False, f"equation {i}: forcing {tex(f)}, but eqcrawl with the data gives {tex(f0)}; "
-                            f"y(t) = -(x2, x1)(t + 1/2) {maps}", scope, Strength.PROOF,
-                            {"equation": i, **wit})
-        if ok is None:
-            return Decision(None, f"sympy cannot simplify the forcing of equation {i}, {f} - ({f0}) (numerically 0)",
-                            scope, Strength.PROOF)
-    return Decision(True, f"the forcing terms are eqcrawl's with ex:linear's data: {tex(target[0])}, {tex(target[1])}", scope,
-                    Strength.PROOF)
+    points = [{t: tv, **dict(zip(STATE, (1, 2, 3, -1)))} for tv in (sp.Rational(1, 8), sp.Rational(1, 3), sp.Rational(7, 10))]
+    for i, (parts, terms) in enumerate(zip(EXAMPLE_PARTS, target), start=1):
+        for name, f0 in zip(parts, terms):
+            if name not in values:          # a term the statement does not state as a part is not judged
+                continue
+            f = values[name]
+            ok, wit = zero_or_witness(sp.expand(f - f0), points)
+            kind = name.split("_")[0]
+            if ok is False:
+                maps = ""
+                if kind == "forcing":
+                    # y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system onto those of the judged one?
+                    relates = maps_solutions(der, example_system(values), -sp.Matrix([[0, 1], [1, 0]]), sp.Rational(1, 2))
+                    maps = ("; y(t) = -(x2, x1)(t + 1/2) maps solutions of the data system to solutions of the judged "
+                            "one, so the slip flips only the sign of the mean velocity" if relates else "; y(t) = -(x2, "
+                            "x1)(t + 1/2) does not map solutions of the data system to solutions of the judged one")
+                return Decision(False, f"equation {i}: {kind} term {tex(f)}, but eqcrawl with the data gives {tex(f0)}"
+                                f"{maps}", scope, Strength.PROOF, {"equation": i, "term": kind, **wit})
+            if ok is None:
+                return Decision(None, f"sympy cannot simplify the {kind} term of equation {i}, {f} - ({f0}) "
+                                "(numerically 0)", scope, Strength.PROOF)
+    return Decision(True, f"the friction, elastic and forcing terms are eqcrawl's with ex:linear's data (forcing "
+                    f"{tex(target[0][2])}, {tex(target[1][2])})", scope, Strength.PROOF)
 
 
-def check_example(cfg: RunConfig, statement: Judged) -> Verdict:
-    """eq:example's forcing terms vs eqcrawl with ex:linear's data; the misprinted sign only flips the mean velocity.
+def check_example(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:example's friction, elastic and forcing terms vs eqcrawl with ex:linear's data; the misprinted forcing
+    sign only flips the mean velocity.
 
     Paper: eq:example (ex:linear).
     """
     x1dd, x2dd = sp.Symbol(r"\ddot x_1"), sp.Symbol(r"\ddot x_2")
+    st = judged_or_printed(statement, "eq:example")
+    names = tuple(p.name for p in st.statement.parts)
 
     def latex(v) -> str:
-        sys_ = example_with_forcing((v["forcing_1"], v["forcing_2"]))
+        sys_ = example_system(v)
         return latex_eq(x1dd, _display(sys_[0])) + r",\ " + latex_eq(x2dd, _display(sys_[1]))
-    return judge(statement, ("forcing_1", "forcing_2"), lambda v: decide_example((v["forcing_1"], v["forcing_2"])),
-                 latex=latex, tolerance="none: exact (sympy)",
+    return judge(st, names, decide_example, latex=latex, tolerance="none: exact (sympy)",
                  consequences=("fig:linear was presumably simulated from one of the two forms; the sign of the limit "
                                "mean velocity in stmt:ex-linear-competent depends on which; its modulus and competence "
                                "do not."))
@@ -484,7 +598,7 @@ def check_ex_linear_half_period(cfg: RunConfig) -> Verdict:
                   "shift it does not. By uniqueness of the limit cycle (th:attractor_viscous) the cycle is mapped to "
                   "itself: v*(t + 1/2) = (v2*, v1*)(t), so u* = (v1* + v2*)/2 is 1/2-periodic and z*(t + 1/2) = -z*(t)")
         if ok else f"data form {holds}, printed form {holds_printed}, unshifted swap {no_shift}",
-        printed=latex_eq(sp.Symbol("(y_1, y_2)(t)"), sp.Symbol(r"(x_2, x_1)(t + \tfrac12)")),
+        printed=r"(y_1, y_2)(t) = (x_2, x_1)\left(t + \tfrac{1}{2}\right)",
         consequences="explains fig:linear's 1/2-periodic barycentre velocity.",
     )
 
