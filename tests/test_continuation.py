@@ -153,3 +153,25 @@ def test_viscous_constant_family_is_as_predicted():
                             friction=(viscous(1), viscous(2)), rest_lengths=(sp.cos(w * T),))
     branch = continue_branch(at, 1.0, 3.0, parameter_name="w", tol=1e-6)
     assert branch.as_predicted
+
+
+def test_cli_continue_json_and_plot(tmp_path, capsys):
+    """verify continue on the parametrised ex:linear: one fold-free branch, JSON points, the figure written."""
+    from verify.cli import main
+
+    code = main(["continue", "models/ex-linear-param.toml", "--param", "A=1:3", "--tol", "1e-6", "--json",
+                 "--plot", str(tmp_path / "branch")])
+    assert code == 0
+    data = json.loads(capsys.readouterr().out)["continuation"]
+    assert data["status"] == "complete" and data["a4"] is True and data["as_predicted"]
+    assert data["conclusion"].startswith("one fold-free branch")
+    assert {"parameter", "state", "mean_velocity", "spectral_radius", "multipliers"} <= set(data["points"][0])
+    assert (tmp_path / "branch.png").stat().st_size > 0 and (tmp_path / "branch.pdf").stat().st_size > 0
+
+
+@pytest.mark.parametrize("param", ["A=1", "A=2:2", "=1:2", "A=1:x"])
+def test_cli_continue_rejects_a_bad_interval(param, capsys):
+    from verify.cli import main
+
+    assert main(["continue", "models/ex-linear-param.toml", "--param", param]) == 2
+    assert capsys.readouterr().err.startswith("verify: error: ")

@@ -46,6 +46,8 @@ MAX_SIMULATE_SAMPLES = 1_000_000
 #: most periods `verify simulate` integrates: ~10 s for the paper's models (each period ~1 ms of
 #: DOP853 steps); the integrator's own work budget (MAX_RHS_EVALUATIONS) bounds stiffer models
 MAX_SIMULATE_PERIODS = 10_000
+#: default steps of `verify continue` (each ~0.2-1 s for short chains)
+MAX_CONTINUE_STEPS = 200
 #: most friction laws `verify explore resonance` tries: each law is a ~1 s integration and shooting
 MAX_EXPLORE_BUDGET = 500
 
@@ -148,6 +150,19 @@ def build_parser() -> argparse.ArgumentParser:
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print JSON")
     fmt.add_argument("--csv", action="store_true", help="print CSV")
+
+    p = sub.add_parser("continue", parents=[common], help="continue the limit cycle in one model parameter "
+                       "(pseudo-arclength): folds, multipliers crossing the unit circle, unbounded branches")
+    p.add_argument("model", help="a model file (TOML) with a [parameters] table")
+    _add_set(p)
+    p.add_argument("--param", required=True, metavar="NAME=START:STOP", help="the continued parameter, e.g. w=1:3")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--plot", type=Path, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
+    p.add_argument("--tol", type=_positive_float, default=1e-8, help="accuracy of each branch point (default 1e-8)")
+    p.add_argument("--max-steps", type=_positive_int, default=MAX_CONTINUE_STEPS, metavar="N",
+                   help=f"continuation steps at most (default {MAX_CONTINUE_STEPS})")
+    p.add_argument("--amplitude-limit", type=_positive_float, default=None, metavar="FACTOR",
+                   help="max|z| beyond FACTOR times its start ends the branch as unbounded (default 100)")
 
     p = sub.add_parser("sweep", parents=[common], help="the limit gait on a grid of one or two model parameters")
     p.add_argument("model", help="a model file (TOML) with a [parameters] table")
@@ -262,6 +277,8 @@ def main(argv: list[str] | None = None) -> int:
             return _cmd_demo(args)
         if args.command == "explore":
             return _cmd_explore(args)
+        if args.command == "continue":
+            return _cmd_continue(args)
         if args.command == "sweep":
             return _cmd_sweep(args)
         raise AssertionError(args.command)  # argparse admits only the commands above
@@ -557,6 +574,40 @@ def _cmd_certify(args: argparse.Namespace) -> int:
         c = cert["consequence"]
         how = f" ({c['strength']}, {c['scope']})" if c["applies"] else ""
         print(f"  consequence{how}: {c['consequence']}")
+    return ExitCode.OK
+
+
+def _cmd_continue(args: argparse.Namespace) -> int:
+    from proofs_check.dynamics.continuation import continue_branch, parse_interval
+    from proofs_check.hypotheses.model import check_hypotheses
+    from proofs_check.modelfile import model_family
+    from verify.render.continuation import format_branch
+
+    name, start, stop = parse_interval(args.param)
+    family = model_family(args.model)
+    overrides = _overrides(args)
+    family.values(**overrides, **{name: start})  # an unknown name or a bad value fails here, before any work
+
+    def model_at(value: float):
+        # the exact rational of the float: the periodicity of the rest lengths is then decided by the
+        # frequency test instead of sympy (measured ~10 ms against ~60 ms per model)
+        import sympy as sp
+        return family.at(**overrides, **{name: str(sp.Rational(repr(float(value))))})
+
+    ends = [check_hypotheses(model_at(v)).status("hyp:A4").value for v in (start, stop)]
+    a4 = True if ends == ["holds", "holds"] else (False if "fails" in ends else None)
+    limit = {} if args.amplitude_limit is None else {"amplitude_limit": args.amplitude_limit}
+    branch = continue_branch(model_at, start, stop, parameter_name=name, tol=args.tol, max_steps=args.max_steps,
+                             **limit)
+    if args.plot is not None:
+        from verify.continuation_figures import save_branch_plot
+
+        for path in save_branch_plot(branch, args.plot, a4=a4):
+            sys.stderr.write(f"wrote {path}\n")
+    if args.json:
+        print(json.dumps({"continuation": branch.to_dict(a4)}, indent=1, allow_nan=False, default=str))
+    else:
+        print(format_branch(branch, a4=a4))
     return ExitCode.OK
 
 

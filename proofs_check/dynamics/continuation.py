@@ -35,7 +35,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-from proofs_check.errors import IntegrationError
+from proofs_check.errors import IntegrationError, ModelError
+from proofs_check.expressions import parse_constant
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.dynamics.simulate import IMPLICIT_METHODS, integrate, integration_method, liouville_check
@@ -73,9 +74,13 @@ MAX_STEP = 0.25
 #: only in absolute terms would need thousands of steps to show it
 RELATIVE_MAX_STEP = 1.0
 #: max|z| beyond this multiple of its value at the start (at least 1) makes the branch "unbounded":
-#: under (A4) amplitudes stay within the energy bound 2kA/(mu w)-type estimates (explore.py), a
-#: resonance peak of a damped chain is tens of times its off-resonance amplitude, not thousands
-AMPLITUDE_LIMIT = 1e3
+#: under (A4) amplitudes stay within energy bounds of the type 2kA/(mu w) (explore.py); a resonance
+#: peak of a well damped chain is a few times its off-resonance amplitude (weakly damped laws may
+#: need a larger ``amplitude_limit``)
+AMPLITUDE_LIMIT = 100.0
+#: a corrector that fails at the smallest step after max|z| grew by this factor is "unbounded" too
+#: (measured on ex:resonance's law: the corrector stops contracting at |X| ~ 1e4, integration noise)
+STALL_GROWTH = 10.0
 #: a multiplier with | |mu| - 1 | <= UNIT_TOL counts as on the circle, not across it
 UNIT_TOL = 1e-6
 #: |Im mu| <= REAL_TOL |mu| counts as real when a crossing is classified
@@ -490,7 +495,8 @@ def continue_branch(model_at: ModelAt, start: float, stop: float, *, parameter_n
             ds *= STEP_SHRINK
             if ds < ds_min:
                 growing = len(points) >= 3 and points[-1].max_shape > points[-2].max_shape > points[-3].max_shape
-                if growing or "grows without bound" in str(exc) or "unbounded" in str(exc):
+                grown = points[-1].max_shape > STALL_GROWTH * amp0
+                if (growing and grown) or "grows without bound" in str(exc) or "unbounded" in str(exc):
                     status = "unbounded"
                     reason = (f"the corrector fails near {parameter_name} = {lam:.6g} with max|z| growing "
                               f"({points[0].max_shape:.4g} -> {points[-1].max_shape:.4g}): {exc}")
@@ -536,3 +542,22 @@ def continue_branch(model_at: ModelAt, start: float, stop: float, *, parameter_n
         refined.append(e)
     return Branch(parameter_name, float(start), float(stop), tuple(points), tuple(refined), status, reason,
                   model_name=model0.name, failures=failures)
+
+
+class ContinuationError(ModelError):
+    """A malformed continuation interval (a bad --param)."""
+
+    fix = "write --param NAME=START:STOP with two different values, e.g. --param w=1:3"
+
+
+def parse_interval(text: str) -> tuple[str, float, float]:
+    """``"NAME=START:STOP"`` -> (name, start, stop); START, STOP numbers or constants such as ``2*pi``."""
+    name, eq, span = str(text).partition("=")
+    parts = span.split(":")
+    if not eq or not name.strip() or len(parts) != 2:
+        raise ContinuationError(f"--param {text!r}: not of the form NAME=START:STOP")
+    ends = [float(parse_constant(p.strip(), where=f"--param {name.strip()} {what}"))
+            for p, what in zip(parts, ("START", "STOP"))]
+    if not all(np.isfinite(ends)) or ends[0] == ends[1]:
+        raise ContinuationError(f"--param {text!r}: START and STOP must be two different finite values")
+    return name.strip(), ends[0], ends[1]
