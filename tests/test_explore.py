@@ -6,6 +6,7 @@ import json
 import math
 
 import numpy as np
+import sympy as sp
 import pytest
 
 from proofs_check import explore
@@ -121,3 +122,79 @@ def test_a_law_without_cycle_is_not_called_bounded(monkeypatch):
 def test_budget_must_be_positive():
     with pytest.raises(ValueError):
         explore_resonance(budget=0, seed=0)
+
+
+# ---------------------------------------------------------------------------------------------------
+# n >= 3: continuation through the internal resonances
+
+
+def test_chain_eigenfrequencies_are_the_shape_modes():
+    """Equal masses, A_sh = k I: omega_j^2 = k (2 - 2 cos(j pi / n)) / m; n = 2 gives ex:resonance's sqrt(2k)."""
+    from proofs_check.examples import ex_resonance
+
+    assert explore.chain_eigenfrequencies(ex_resonance()) == pytest.approx([2.0], rel=1e-12)
+    chain = explore.Chain((1.0,) * 4, None, k=3)
+    expected = np.sqrt(3 * (2 - 2 * np.cos(np.arange(1, 4) * np.pi / 4)))
+    np.testing.assert_allclose(explore.chain_eigenfrequencies(chain.model_at(1.0)), expected, rtol=1e-12)
+
+
+def test_chain_laws_are_strongly_monotone_and_their_numeric_twin_is_the_formula():
+    """dF/dv >= mu_hat > 0 on samples (hyp:A4 by construction: the project's symbolic A4 checker returns
+    'undetermined' on the sqrt(v^2 + eps^2) term after ~30 s, so it is not asked here)."""
+    from proofs_check.symbols import T as T_SYM, V as V_SYM
+
+    chain = explore.draw_chain(np.random.default_rng(4), 3)
+    assert chain == explore.draw_chain(np.random.default_rng(4), 3)  # seeded
+    model = chain.model_at(1.3)
+    rng = np.random.default_rng(0)
+    v = rng.normal(scale=3.0, size=40)
+    for law, cl in zip(model.friction, chain.laws):
+        assert cl.mu_hat > 0
+        ref = sp.lambdify((T_SYM, V_SYM), law.expr, modules="numpy")
+        dref = sp.lambdify((T_SYM, V_SYM), sp.diff(law.expr, V_SYM), modules="numpy")
+        for t in (0.0, 0.7, 2.1):
+            np.testing.assert_allclose(law(t, v), ref(t, v), rtol=1e-13, atol=1e-13)
+            np.testing.assert_allclose(law.dv(t, v), dref(t, v), rtol=1e-13, atol=1e-13)
+            assert np.all(law.dv(t, v) >= cl.mu_hat - 1e-12)  # hyp:A4 with mu_hat
+
+
+def test_bounded_friction_control_runs_away_at_the_first_eigenfrequency():
+    """The control (hyp:A4 fails) must show growth: its branch towards omega_1 is 'unbounded'."""
+    chain = explore.Chain((1.0, 0.7, 0.5), None)
+    om = explore.chain_eigenfrequencies(chain.model_at(1.0))
+    out = explore._continue_chain(chain, explore.CONTROL_W_LOW * om[0], float(om[0]),
+                                  amplitude_limit=explore.CONTROL_AMPLITUDE_LIMIT)
+    assert out.branch.status == "unbounded" and out.gain > explore.CONTROL_AMPLITUDE_LIMIT
+    assert out.peak_frequency < om[0]
+
+
+@pytest.mark.slow
+def test_default_chain_exploration_reports_evidence_and_the_control():
+    import json
+
+    res = explore.explore_chain_resonance(seed=0)
+    assert res.conclusion.startswith("evidence, not proof: ")
+    assert res.control.branch.status == "unbounded" and "runs away" in res.conclusion
+    best = res.outcomes[res.best]
+    assert best.branch.as_predicted and best.gain > 1  # a resonance peak was crossed, bounded
+    lo, hi = best.branch.points[0].parameter, best.branch.points[-1].parameter
+    assert lo < best.eigenfrequencies[0] and best.eigenfrequencies[-1] < hi
+    data = json.loads(json.dumps(res.to_dict(), allow_nan=False))
+    assert {"outcomes", "control", "best", "conclusion"} <= set(data)
+
+
+def test_chain_sizes_must_be_at_least_three():
+    with pytest.raises(ValueError):
+        explore.explore_chain_resonance(sizes=(2,))
+
+
+@pytest.mark.slow
+def test_cli_explore_resonance_runs_the_chains_and_keeps_the_two_block_search(capsys):
+    from verify.cli import main
+
+    assert main(["explore", "resonance"]) == 0
+    out = capsys.readouterr().out
+    assert "internal resonances of n >= 3 chains" in out and "bounded friction (control)" in out
+    assert "conclusion: evidence, not proof: " in out
+    assert main(["explore", "resonance", "--two-block", "--budget", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["budget"] == 1

@@ -139,7 +139,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("explore", parents=[common], help="explore the paper's open question")
     p.add_argument("question", choices=["resonance"], help="resonance: can strongly monotone friction fail "
                    "to tame an internal resonance?")
-    p.add_argument("--budget", type=_positive_int, default=20, help="friction laws to try (default 20)")
+    p.add_argument("--budget", type=_positive_int, default=20, help="with --two-block: friction laws to try (default 20)")
+    p.add_argument("--two-block", action="store_true", help="the n = 2 search over equal odd laws (ex:resonance's "
+                   "crawler) instead of the continuation through the resonances of n >= 3 chains")
     p.add_argument("--json", action="store_true", help="print JSON")
 
     p = sub.add_parser("simulate", parents=[common], help="integrate a model and print the trajectory")
@@ -681,6 +683,17 @@ def _cmd_explore(args: argparse.Namespace) -> int:
     if args.budget > MAX_EXPLORE_BUDGET:
         raise MasseraCheckError(f"--budget {args.budget} friction laws exceed the limit of {MAX_EXPLORE_BUDGET} "
                                 "friction laws (each costs about a second)", fix=f"use --budget <= {MAX_EXPLORE_BUDGET}")
+    if not args.two_block:
+        # n >= 3 chains with asymmetric, time-dependent (A4) laws, continued through their resonances
+        from proofs_check.explore import DEFAULT_CHAINS, THOROUGH_CHAINS, explore_chain_resonance
+        from verify.render.continuation import format_chain_exploration
+
+        chains = explore_chain_resonance(seed=args.seed, sizes=THOROUGH_CHAINS if args.thorough else DEFAULT_CHAINS)
+        if args.json:
+            print(json.dumps(chains.to_dict(), indent=1, allow_nan=False, default=str))
+        else:
+            print(format_chain_exploration(chains))
+        return ExitCode.OK
     result = explore_resonance(budget=args.budget, seed=args.seed)
     if args.json:
         print(json.dumps(result.to_dict(), indent=2, sort_keys=True, default=str))

@@ -25,3 +25,20 @@ def format_branch(branch: Any, *, a4: bool | None = None) -> str:
     lines.append(f"(A4) at the interval's ends: {a4_text}")
     lines.append(f"conclusion: {branch.conclusion(a4)}")
     return "\n".join(lines)
+
+
+def format_chain_exploration(result: Any) -> str:
+    """Plain text of an :class:`proofs_check.explore.ChainExploreResult`: one line per chain, the control, the conclusion."""
+    lines = ["internal resonances of n >= 3 chains, forcing frequency w continued through the eigenfrequencies "
+             f"(seed {result.seed}):",
+             f"{'chain':<58} {'eigenfrequencies':<24} {'peak max|z|':>11} {'at w':>8} {'gain':>7}  branch"]
+    for o in (*result.outcomes, result.control):
+        om = ", ".join(f"{x:.4g}" for x in o.eigenfrequencies)
+        verdict = "as th:Massera_red predicts" if o.branch.as_predicted else o.branch.status
+        lines.append(f"{o.chain.name():<58} {om:<24} {o.peak_amplitude:>11.4g} {o.peak_frequency:>8.4g} "
+                     f"{o.gain:>7.3g}  {verdict}")
+    best = result.outcomes[result.best].chain
+    lines.append("laws of the largest gain (F_i(t, v), block by block):")
+    lines.extend(f"  F_{i + 1} = {law.label()}  (mu_hat = {law.mu_hat:.3g})" for i, law in enumerate(best.laws))
+    lines.append(f"conclusion: {result.conclusion}")
+    return "\n".join(lines)
