@@ -2,11 +2,27 @@
 
 import sympy as sp
 
+from proofs_check.checks.symbolic.resonance import (
+    OMEGA,
+    bound_violation,
+    check_example2,
+    check_res_alpha,
+    check_res_bound,
+    check_res_green,
+    check_res_integral,
+    check_res_osc,
+    check_res_th,
+    corrected_bound_holds,
+    decide_res_osc,
+    example2_derived,
+    green_residual,
+    resonance_integral,
+    sup_abs_friction,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.resonance import OMEGA, bound_violation, check_example2, check_res_alpha, check_res_bound, check_res_green, check_res_integral, check_res_osc, check_res_th, corrected_bound_holds, decide_res_osc, example2_derived, green_residual, resonance_integral, sup_abs_friction
 from proofs_check.symbols import T
 
 CFG = RunConfig()

@@ -19,7 +19,11 @@ from proofs_check.checks.symbolic.model import (
     check_aenergy,
     check_example_kI,
 )
-from proofs_check.checks.symbolic.relative import check_reduced, check_symmetryaction
+from proofs_check.checks.symbolic.relative import (
+    check_reconstruction,
+    check_reduced,
+    check_symmetryaction,
+)
 from proofs_check.checks.symbolic.resonance import (
     check_example2,
     check_res_alpha,
@@ -31,6 +35,7 @@ from proofs_check.checks.symbolic.viscous import (
     check_baric_decomp,
     check_example,
     check_linear,
+    check_linearsol,
 )
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
@@ -97,6 +102,15 @@ CASES = (
                 {"summand": "m_j*x_i/M"}),
                ({"summand": "m_j*x_i/M - m_j*x_j/M"},),
                ({"summand": f"{ONE}*m_j*(x_i - x_j)/M"},)),
+    holds_case("eq:linearsol", check_linearsol, Strength.FINITE,
+               ({"homogeneous": "exp(R_t)"}, {"homogeneous": "2*exp(-R_t)"}, {"homogeneous": "exp(-2*R_t)"},
+                {"kernel": "exp(-(R_t + R_s))"}, {"kernel": "2*exp(-(R_t - R_s))"}, {"kernel": "exp(-R_t)"}),
+               ({"kernel": "exp(R_s - R_t)", "homogeneous": "1/exp(R_t)"},),
+               ({"kernel": f"{ONE}*exp(R_s - R_t)"},)),
+    holds_case("eq:reconstruction", check_reconstruction, Strength.PROOF,
+               ({"phase": "2*V1"}, {"phase": "-V1"}, {"phase": "V1 - V2"}, {"phase": "V1 + V2"}),
+               ({"phase": "V2"}, {"phase": "(V1 + V2)/2"}),
+               ({"phase": f"{ONE}*V1"},)),
     holds_case("eq:2n_system", check_2n_system, Strength.FINITE,
                ({"velocity": "-v_i"}, {"velocity": "2*v_i"}, {"velocity": "v_i + 1"},
                 {"acceleration": "F_i/m_i - Ax_i/m_i + ell_i/m_i"}, {"acceleration": "-F_i/m_i - 2*Ax_i/m_i + ell_i/m_i"},
@@ -169,7 +183,7 @@ def test_e_undecidable_is_undetermined(case):
 
 
 @pytest.mark.parametrize(("claim", "check", "through"), [
-    ("eqcrawl", check_2n_system, "eq:2n_system"), ("eq:bound", check_res_alpha, "stmt:res-alpha"),
+    ("eqcrawl", check_2n_system, "eq:2n_system"), ("lemma:reconst", check_reconstruction, "eq:reconstruction"), ("eq:bound", check_res_alpha, "stmt:res-alpha"),
     ("ex:resonance", check_res_th, "stmt:res-th"), ("eq:unboundedplus", check_res_th, "stmt:res-th"),
     ("eq:unboundedminus", check_res_th, "stmt:res-th")])
 def test_claims_without_parts_are_judged_through_their_partner(claim, check, through):

@@ -54,6 +54,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=(r"g^*= \int_{0}^{T}v_1(t)\dd t\quad\text{(well defined: }\int_{0}^{T}v_1 =\cdots= "
                  r"\int_{0}^{T}v_n\text{)}"),
         uses=("lemma:reconst",),
+        # the geometric phase g* in V_i = int_0^T v_i(t) dt
+        parts=(Part("phase", "V1", ("V1", "V2"), line=329),),
     ),
     Statement(
         id="def:asympt_gait", kind=Kind.DEFINITION, section=SECTION, title="Unique, globally asymptotically stable, relative-periodic behaviour",

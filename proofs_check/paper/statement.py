@@ -79,6 +79,8 @@ SYMBOLS: dict[str, sp.Symbol] = {
     "F1": sp.Symbol("F_1", real=True), "F2": sp.Symbol("F_2", real=True), "p": sp.Symbol("p", real=True),
     "h": sp.Symbol("h", integer=True, nonnegative=True),    # the index of t_h, tau_h
     "t_h": sp.Symbol("t_h", positive=True),
+    "V1": sp.Symbol("V_1", real=True), "V2": sp.Symbol("V_2", real=True),  # V_i = int_0^T v_i (eq:reconstruction)
+    "R_t": sp.Symbol("R(t)", real=True), "R_s": sp.Symbol("R(s)", real=True),  # R(t) = int_0^t r (eq:linearsol)
     # the appendix's energy identity: <M x', x'>, <A x, x>, <F(t, x'), x'>, <l(t), x'>
     "qM": sp.Symbol(r"\langle\mathbb{M}\dot x,\dot x\rangle", nonnegative=True),
     "qA": sp.Symbol(r"\langle\mathbb{A}x,x\rangle", nonnegative=True),

@@ -9,6 +9,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
     functions_of_t,
@@ -20,7 +21,6 @@ from proofs_check.checks.symbolic.algebra import (
     residual_decision,
     symmetric_symbols,
 )
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.model import sign_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement

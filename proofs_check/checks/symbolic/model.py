@@ -11,14 +11,14 @@ from dataclasses import replace
 
 import sympy as sp
 
-from proofs_check.prose import said, tex
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
     at_component,
     friction_functions,
-    judged_or_printed,
     functions_of_t,
     is_zero,
+    judged_or_printed,
     latex_eq,
     masses,
     n_range,
@@ -33,11 +33,11 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import said, tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
@@ -77,7 +77,7 @@ def judged_gradient(gradient: sp.Expr) -> Callable:
     return a, b
 
 
-def general_n_gradient(a: sp.Expr = sp.Integer(1), b: sp.Expr = sp.Integer(-1)) -> bool:
+def general_n_gradient(a: sp.Expr | int = 1, b: sp.Expr | int = -1) -> bool:
     """grad_x of 1/2 (P x - L)^T A (P x - L) = a P^T A P x + b P^T A L for symbolic n (MatrixSymbol calculus);
     a = 1, b = -1 is eq:Aenergy as printed."""
     n = sp.Symbol("n", integer=True, positive=True)

@@ -5,11 +5,10 @@ Paper: eq:symmetryaction, eq:reduced, lemma:reconst, eq:reconstruction.
 
 from __future__ import annotations
 
+import random
 from collections.abc import Callable
 
 import sympy as sp
-
-import random
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
@@ -35,7 +34,7 @@ from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.prose import tex
-from proofs_check.results import Status, Strength, Verdict
+from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
 
 
@@ -133,7 +132,7 @@ def general_n_reduced(momentum: sp.Expr | None = None) -> bool:
         return False
     n = sp.Symbol("n", integer=True, positive=True)
     P = sp.MatrixSymbol("P", n - 1, n)
-    x, v, F, l = (sp.MatrixSymbol(name, n, 1) for name in ("x", "v", "F", "l"))
+    x, F, l = (sp.MatrixSymbol(name, n, 1) for name in ("x", "F", "l"))
     Ash, M = sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("M", n, n)
     vdot = M.I * (-F - (P.T * Ash * P) * x + l)
     poly = sp.Poly(c["vdot_i"], mi)
@@ -202,41 +201,57 @@ def reconstruction_residuals(n: int, build: Callable | None = None) -> tuple[sp.
     return sp.expand(P * x - z), sp.expand(xdot - v)
 
 
-def check_reconstruction(cfg: RunConfig) -> Verdict:
-    """lemma:reconst and eq:reconstruction: the induction gives P x = z, x' = v, a solution of eqcrawl;
-    T-periodic z gives equal means of the v_i and x(T) - x(0) = g* 1.
+def decide_reconstruction(cfg: RunConfig, phase: sp.Expr) -> Decision:
+    """Does the proof's induction give a solution x with P x = z, x' = v, and, for T-periodic (z, v),
+    x(T) - x(0) = phase 1 (phase in V_i = int_0^T v_i, computed as x_i(T) - x_i(0))?  Each n of the n-range,
+    generic z_i(t), v_i(t); the induction step for a generic index.
 
     Paper: lemma:reconst, eq:reconstruction.
     """
-    bad = []
+    scope = f"general n (generic induction step for x_i' = v_i) and {n_scope(cfg)} with generic z_i(t), v_i(t)"
     Tp = sp.Symbol("T", positive=True)
+    s = sp.Symbol("s", real=True)
     for n in n_range(cfg):
         r1, r2 = reconstruction_residuals(n)
         if not (is_zero(r1) and is_zero(r2)):
-            bad.append(f"P x = z, x' = v at n={n}")
-        # equal means: int_0^T (v_{i+1} - v_i) = int_0^T z_i' = z_i(T) - z_i(0) = 0 for T-periodic z
-        z = functions_of_t("z", n - 1)
-        for i in range(n - 1):
-            mean_gap = sp.integrate(sp.diff(z[i], T), (T, 0, Tp))
-            if not is_zero(mean_gap.subs(z[i].subs(T, Tp), z[i].subs(T, 0))):
-                bad.append(f"means n={n}")
-    # eqcrawl: with x' = v and P x = z, M x'' + F(x') + A x - l = M v' + F(v) + P^T A_sh z - l = 0, which is
-    # the second line of eq:reduced; A x = P^T A_sh P x is the same identity as in check_reduced.
+            return Decision(False, f"n = {n}: the induction does not give P x = z, x' = v", scope, Strength.PROOF,
+                            {"n": n})
+        z, v = functions_of_t("z", n - 1), functions_of_t("v", n)
+        xs = [sp.Integral(v[0].subs(T, s), (s, 0, T))]
+        for i in range(1, n):
+            xs.append(xs[-1] + z[i - 1])   # x_i = x_{i-1} + z_{i-1}
+        gain = [(xi.subs(T, Tp) - xi.subs(T, 0)).doit() for xi in xs]          # x_i(T) - x_i(0) = int_0^T v_i
+        periodic = {zi.subs(T, Tp): zi.subs(T, 0) for zi in z}
+        judged = phase.xreplace({SYMBOLS["V1"]: gain[0], SYMBOLS["V2"]: gain[1]}).subs(periodic)
+        for i in range(n):
+            d = residual_decision(sp.expand(judged - gain[i].subs(periodic)), scope=scope, strength=Strength.PROOF,
+                                  failed=f"n = {n}: x_{i + 1}(T) - x_{i + 1}(0) = int_0^T v_1, not {tex(phase)}",
+                                  where={"n": n, "block": i + 1})
+            if d is not None:
+                return d
     # generic-index induction: x_i' = x_{i-1}' + z_{i-1}' = v_{i-1} + (v_i - v_{i-1}) = v_i
     i = sp.Symbol("i", integer=True)
     vv = sp.IndexedBase("v")
-    step = sp.expand(vv[i - 1] + (vv[i] - vv[i - 1]) - vv[i])
-    ok = not bad and step == 0
-    s = sp.Symbol("s")
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"general n (generic induction step for x_i' = v_i) and {n_scope(cfg)} with generic z_i(t), v_i(t)",
-        evidence=("the induction x_1 = int v_1, x_i = x_{i-1} + z_{i-1} gives P x = z and x' = v exactly; "
-                  "T-periodic z gives int_0^T (v_{i+1} - v_i) = 0, so the means agree and x(T) - x(0) = g* 1")
-        if ok else f"failed: {bad}",
-        printed=latex_eq(sp.Symbol("g^*"), sp.Integral(sp.Function("v_1")(s), (s, 0, sp.Symbol("T")))),
-        consequences="cor:Massera_loc and def:relativeperiodic use it; they survive.",
-    )
+    if sp.expand(vv[i - 1] + (vv[i] - vv[i - 1]) - vv[i]) != 0:
+        return Decision(False, "the generic induction step fails", scope, Strength.PROOF, {"step": "x_i' = v_i"})
+    return Decision(True, "the induction x_1 = int v_1, x_i = x_{i-1} + z_{i-1} gives P x = z and x' = v exactly; "
+                    f"T-periodic z gives x_i(T) - x_i(0) = int_0^T v_1 for every i, which is g* = {tex(phase)}",
+                    scope, Strength.PROOF)
+
+
+def check_reconstruction(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """lemma:reconst and eq:reconstruction: the induction gives P x = z, x' = v, a solution of eqcrawl;
+    T-periodic z gives x(T) - x(0) = g* 1 with the judged phase (printed int_0^T v_1).
+
+    lemma:reconst (no parts of its own) is checked through eq:reconstruction's printed phase.
+
+    Paper: lemma:reconst, eq:reconstruction.
+    """
+    return judge(judged_or_printed(statement, "eq:reconstruction"), ("phase",),
+                 lambda v: decide_reconstruction(cfg, v["phase"]),
+                 latex=lambda v: latex_eq(sp.Symbol("g^*"), v["phase"]) + r",\ V_i = \int_0^T v_i(t)\,dt",
+                 tolerance="none: exact (sympy)",
+                 consequences="cor:Massera_loc and def:relativeperiodic use it; they survive.")
 
 
 def _printed_reduced() -> str:

@@ -11,7 +11,6 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
-from proofs_check.prose import tex
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero,
@@ -28,6 +27,7 @@ from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.friction import smooth_dry
 from proofs_check.model import projection_matrix
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T, V
 

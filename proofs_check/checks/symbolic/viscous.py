@@ -11,14 +11,14 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.prose import tex
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
     at_component,
     friction_functions,
-    judged_or_printed,
     functions_of_t,
     is_zero,
+    judged_or_printed,
     latex_eq,
     masses,
     n_range,
@@ -32,16 +32,15 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
-
 
 
 def viscous_coefficients(n: int) -> sp.Matrix:
@@ -316,36 +315,76 @@ def u_equation_residual(n: int) -> sp.Expr:
     return sp.expand(udot + r * u - b)
 
 
-def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] | None = None) -> sp.Expr:
-    """u' + r(t) u - b(t) for the printed eq:linearsol (generic r, b, u0); zero iff it solves the equation."""
+def linearsol_formula(homogeneous: sp.Expr, kernel: sp.Expr) -> Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr]:
+    """u(t) = homogeneous u0 + int_0^t kernel b(s) ds with R_t = int_0^t r, R_s = int_0^s r (generic r, b)."""
+    s, tau = sp.symbols("s tau", real=True)
+
+    def formula(r, b, u0):
+        Rt, Rs = sp.Integral(r(tau), (tau, 0, T)), sp.Integral(r(tau), (tau, 0, s))
+        on = {SYMBOLS["R_t"]: Rt, SYMBOLS["R_s"]: Rs}
+        return homogeneous.xreplace(on) * u0 + sp.Integral(kernel.xreplace(on) * b(s), (s, 0, T))
+    return formula
+
+
+def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] | None = None,
+                       initial: bool = False) -> sp.Expr:
+    """u' + r(t) u - b(t) (or, ``initial``, u(0) - u0) for the u(t) that ``formula(r, b, u0)`` builds (default:
+    eq:linearsol as printed), generic r, b, u0; zero iff it solves the equation (takes the value u0 at 0)."""
     r, b = sp.Function("r"), sp.Function("b")
     u0 = sp.Symbol("u0", real=True)
-    s, tau = sp.symbols("s tau", real=True)
     if formula is None:
-        u = sp.exp(-sp.Integral(r(s), (s, 0, T))) * u0 + sp.Integral(
-            sp.exp(-sp.Integral(r(tau), (tau, s, T))) * b(s), (s, 0, T))
-    else:
-        u = formula(r, b, u0)
-    res = sp.diff(u, T) + r(T) * u - b(T)
-    return sp.simplify(res)
+        st = Judged(paper_statement("eq:linearsol"))
+        formula = linearsol_formula(st.value("homogeneous"), st.value("kernel"))
+    u = formula(r, b, u0)
+    if initial:
+        return sp.simplify(u.subs(T, 0).doit() - u0)
+    return sp.simplify(sp.diff(u, T) + r(T) * u - b(T))
 
 
-def check_linearsol(cfg: RunConfig) -> Verdict:
-    """eq:linearsol: u' = -r(t) u + b(t) with the printed r, b, and its variation-of-constants solution.
+def _linearsol_witness(residual: sp.Expr) -> dict:
+    """The residual for r(t) = 1 + t/2, b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero ({} if not)."""
+    e = residual.replace(sp.Function("r"), lambda y: 1 + y / 2).replace(sp.Function("b"), lambda y: sp.cos(y))
+    val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
+    if val.is_number and abs(val) > 1e-12:
+        return {"r": "1 + t/2", "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
+    return {}
+
+
+def decide_linearsol(cfg: RunConfig, homogeneous: sp.Expr, kernel: sp.Expr) -> Decision:
+    """Is u = homogeneous u(0) + int_0^t kernel b ds the solution of u' = -r u + b for generic r(t), b(t) (u' + r u
+    - b = 0 by the Leibniz rule, and the value u(0) at t = 0)?  And is u' = -r u + b what eq:1card gives with
+    x' = u 1 + Q z' (each n of the n-range)?
 
     Paper: eq:linearsol (and the equation before it).
     """
+    scope = f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); generic r(t), b(t) for the formula"
     bad = [n for n in n_range(cfg) if not zero_with_total_mass(u_equation_residual(n), masses(n))]
-    res = linearsol_residual()
-    ok = not bad and res == 0
-    return Verdict(
-        status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); generic r(t), b(t) for the formula",
-        evidence="x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly; the printed u(t) satisfies it (Leibniz rule)"
-        if ok else f"u-equation fails for n = {bad}; formula residual {res}",
-        printed=latex_eq(sp.Symbol("u(t)"), sp.Symbol(r"e^{-\int_0^t r}u(0) + \int_0^t e^{-\int_s^t r} b(s)\,ds")),
-        consequences="prop:incomp uses the u equation; it survives.",
-    )
+    if bad:
+        return Decision(False, f"the u-equation fails for n = {bad}", scope, Strength.FINITE, {"n": bad[0]})
+    formula = linearsol_formula(homogeneous, kernel)
+    for what, res in (("u' + r u - b", linearsol_residual(formula)), ("u(0) - u0", linearsol_residual(formula, True))):
+        if res == 0:
+            continue
+        wit = _linearsol_witness(res)
+        if wit:
+            return Decision(False, f"{what} = {tex(res)} is not 0", scope, Strength.FINITE, {"residual": what, **wit})
+        return Decision(None, f"sympy cannot simplify {what} = {tex(res)} (numerically 0)", scope, Strength.FINITE)
+    return Decision(True, "x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly; the judged u(t) satisfies it "
+                    "(Leibniz rule) and takes the value u(0) at t = 0", scope, Strength.FINITE)
+
+
+def check_linearsol(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:linearsol: u' = -r(t) u + b(t), and its solution u = homogeneous u(0) + int_0^t kernel b(s) ds (printed
+    e^{-int_0^t r}, e^{-int_s^t r}).
+
+    Paper: eq:linearsol (and the equation before it).
+    """
+    s = sp.Symbol("s")
+    return judge(judged_or_printed(statement, "eq:linearsol"), ("homogeneous", "kernel"),
+                 lambda v: decide_linearsol(cfg, v["homogeneous"], v["kernel"]),
+                 latex=lambda v: latex_eq(sp.Symbol("u(t)"), v["homogeneous"] * sp.Symbol("u(0)")
+                                          + sp.Integral(v["kernel"] * sp.Function("b")(s), (s, 0, T))),
+                 tolerance="none: exact (sympy)", consequences="prop:incomp uses the u equation; it survives.")
 
 
 def r_bound_counterexample(strict: bool) -> tuple[bool, sp.Expr]:
