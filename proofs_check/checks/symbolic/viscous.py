@@ -206,6 +206,23 @@ def baric_decomp_failure(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, 
 SUMMAND_BARIC = Judged(paper_statement("eq:baric_decomp")).value("summand")
 
 
+def general_n_summand(summand: sp.Expr) -> bool:
+    """Is sum_{j=1}^n summand = x_i - xbar for symbolic n?  A summand polynomial in m_j, x_i, x_j sums, term by term,
+    to x_i^b S_(a,c) with the power sums S_(a,c) = sum_j m_j^a x_j^c (S_(1,0) = M, S_(0,0) = n), and x_i - xbar =
+    x_i - S_(1,1)/M; the identity is then one of polynomials. False when the summand is not of that form."""
+    mj, xi, xj = SYMBOLS["m_j"], SYMBOLS["x_i"], SYMBOLS["x_j"]
+    try:
+        poly = sp.Poly(sp.expand(summand), mj, xi, xj)
+    except sp.PolynomialError:
+        return False
+    nn = sp.Symbol("n", integer=True, positive=True)
+
+    def power_sum(a: int, c: int) -> sp.Expr:
+        return {(1, 0): MTOT, (0, 0): nn}.get((a, c), sp.Symbol(f"S_{a}_{c}"))
+    total = sum(coef * xi ** b * power_sum(a, c) for (a, b, c), coef in poly.terms())
+    return sp.expand(total - (xi - power_sum(1, 1) / MTOT)) == 0
+
+
 def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
     """Is x_i - xbar = sum_j summand for every i (symbolic masses, each n of the n-range), and alpha = Q z with
     the constant Q_ih = [h < i] - (1/M) sum_{j > h} m_j (for general n: telescoping tail sums)?
@@ -220,8 +237,8 @@ def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
     C = sp.Function("C")
     tail = lambda h: C(nn) - C(h)
     general = sp.expand((tail(j - 1) - tail(j)) - (C(j) - C(j - 1))) == 0
-    scope = (f"general n for Q (entry (Q P)_ij: telescoping tail sums, symbolic n, j); {n_scope(cfg)} with symbolic "
-             "masses for the judged summand")
+    scope = (f"general n (the judged summand by power sums; Q's entry (Q P)_ij by telescoping tail sums, symbolic n, "
+             f"j) and {n_scope(cfg)} with symbolic masses")
     for n in n_range(cfg):
         bad = baric_decomp_failure(n, summand=summand)
         if bad.get("undecided"):
@@ -231,6 +248,10 @@ def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
             return Decision(False, f"n = {n}: x_i - xbar is not sum_j {tex(summand)}", scope, Strength.FINITE, bad)
     if not general:
         return Decision(False, "the telescoping of Q's tail sums failed", scope, Strength.PROOF, {"Q": "general n"})
+    if not general_n_summand(summand):
+        return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly for each n (no power-sum form for general n); "
+                        "Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives alpha = Q z and Q P = I - 1 m^T/M",
+                        f"{n_scope(cfg)} with symbolic masses for the summand; general n for Q", Strength.FINITE)
     return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly; Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives "
                     "alpha = Q z and Q P = I - 1 m^T/M", scope, Strength.PROOF)
 
