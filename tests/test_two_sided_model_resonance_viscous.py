@@ -8,6 +8,7 @@ true statement sympy cannot decide (a constant equal to 1 that it does not simpl
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 
 import pytest
@@ -38,7 +39,7 @@ from proofs_check.checks.symbolic.viscous import (
     check_linearsol,
 )
 from proofs_check.config import RunConfig
-from proofs_check.paper import Judged, statement
+from proofs_check.paper import Judged, Part, statement
 from proofs_check.results import Status, Strength, Verdict
 
 #: the concrete-n loops run to their minimum (n = 2..12) whatever n_max (two_sided.run uses n_max = 6)
@@ -191,6 +192,38 @@ def test_claims_without_parts_are_judged_through_their_partner(claim, check, thr
     assert not statement(claim).parts and statement(through).parts
     v = check(CFG, Judged(statement(claim)))
     assert v.status is Status.HOLDS and v.printed == check(CFG, Judged(statement(through))).printed
+
+
+#: eq:example's terms in x' and x (lines 751-752), as the registry will state them beside the forcing parts; added
+#: here where the registry does not have them yet (tests/test_two_sided_statements.py's eq:example table covers
+#: the forcing parts only)
+EXAMPLE_TERMS = (Part("friction_1", "-(2 + sin(2*pi*t))*v1", ("t", "v1"), line=751),
+                 Part("elastic_1", "-x1 + x2", ("x1", "x2"), line=751),
+                 Part("friction_2", "-(2 - sin(2*pi*t))*v2", ("t", "v2"), line=752),
+                 Part("elastic_2", "x1 - x2", ("x1", "x2"), line=752))
+
+
+def test_example_friction_and_elastic_terms_two_sided():
+    """check_example judges the friction and elastic terms it is given: mutants fail with a counterexample, an
+    equivalent form holds, an undecidable one is undetermined (the forcing at its correction)."""
+    st = statement("eq:example")
+    have = {p.name for p in st.parts}
+    j = Judged(dataclasses.replace(st, parts=st.parts + tuple(p for p in EXAMPLE_TERMS if p.name not in have)))
+    base = {p.name: (p.corrected or p.printed) for p in j.statement.parts}
+    assert check_example(CFG, j).status is Status.MISPRINT
+    assert check_example(CFG, j.with_texts("test", base)).status is Status.HOLDS
+    mutants = ({"friction_1": "(2 + sin(2*pi*t))*v1"}, {"friction_1": "-2*(2 + sin(2*pi*t))*v1"},
+               {"friction_1": "-(2 - sin(2*pi*t))*v1"}, {"elastic_1": "x1 - x2"}, {"elastic_1": "-2*x1 + x2"},
+               {"elastic_1": "-x2 + x1"}, {"friction_2": "(2 - sin(2*pi*t))*v2"}, {"friction_2": "-(2 + sin(2*pi*t))*v2"},
+               {"friction_2": "-(2 - sin(4*pi*t))*v2"}, {"elastic_2": "x2 - x1"}, {"elastic_2": "x1 + x2"},
+               {"elastic_2": "2*x1 - x2"})
+    for m in mutants:
+        v = check_example(CFG, j.with_texts("test", {**base, **m}))
+        assert v.status is Status.FAILS and v.details.get("counterexample"), (m, v.status, v.evidence)
+    v = check_example(CFG, j.with_texts("test", {**base, "friction_1": "-2*v1 - v1*sin(2*pi*t)"}))
+    assert v.status is Status.HOLDS, v.evidence
+    v = check_example(CFG, j.with_texts("test", {**base, "elastic_2": f"{ONE}*x1 - x2"}))
+    assert v.status is Status.UNDETERMINED, v.evidence
 
 
 def test_example_terms_are_judged():

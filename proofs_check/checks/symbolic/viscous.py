@@ -614,7 +614,8 @@ def decide_example(values) -> Decision:
             if ok is None:
                 return Decision(None, f"sympy cannot simplify the {kind} term of equation {i}, {f} - ({f0}) "
                                 "(numerically 0)", scope, Strength.PROOF)
-    return Decision(True, f"the friction, elastic and forcing terms are eqcrawl's with ex:linear's data (forcing "
+    kinds = sorted({name.split("_")[0] for name in values})
+    return Decision(True, f"the judged {', '.join(kinds)} terms are eqcrawl's with ex:linear's data (forcing "
                     f"{tex(target[0][2])}, {tex(target[1][2])})", scope, Strength.PROOF)
 
 
