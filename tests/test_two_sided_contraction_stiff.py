@@ -96,18 +96,12 @@ CASES = (
 )
 IDS = [c.claim for c in CASES]
 
-#: (c), (d), (e) over these tables did not finish within 14 minutes on the shared machine in the first run
-#: (an undecidable variant or a sample search is slow somewhere); not yet verified, so not yet run
-UNVERIFIED = pytest.mark.skip(reason="two-sided tables (c)-(e) not yet verified: first run exceeded 14 min")
-
-
 @pytest.mark.parametrize("case", CASES, ids=IDS)
 def test_a_printed_gets_its_recorded_verdict(case):
     v = run(case)
     assert v.status is case.printed, v.evidence
 
 
-@UNVERIFIED
 @pytest.mark.parametrize("case", CASES, ids=IDS)
 def test_c_false_mutants_do_not_hold(case):
     for part in statement(case.claim).parts:
@@ -120,7 +114,6 @@ def test_c_false_mutants_do_not_hold(case):
             assert v.details.get("counterexample"), f"fails without a counterexample: {m}"
 
 
-@UNVERIFIED
 @pytest.mark.parametrize("case", CASES, ids=IDS)
 def test_d_true_variants_hold(case):
     for t in case.true_variants:
@@ -128,7 +121,6 @@ def test_d_true_variants_hold(case):
         assert v.status is Status.HOLDS, (t, v.evidence)
 
 
-@UNVERIFIED
 @pytest.mark.parametrize("case", CASES, ids=IDS)
 def test_e_undecidable_is_undetermined(case):
     for t in case.undecidable:

@@ -82,7 +82,9 @@ CASES = (
           {"forcing_1": "-5*cos(2*pi*t)", "forcing_2": "5*sin(2*pi*t)"},
           {"forcing_1": "-5*cos(2*pi*t)", "forcing_2": "5*cos(2*pi*(t + 1/4))"}),
          ({"forcing_1": "5*cos(2*pi*t + pi)", "forcing_2": "5*cos(-2*pi*t)"},),
-         ({"forcing_1": f"-5*{OPAQUE_ONE}*cos(2*pi*t)", "forcing_2": "5*cos(2*pi*t)"},)),
+         ({"forcing_1": f"-5*{OPAQUE_ONE}*cos(2*pi*t)", "forcing_2": "5*cos(2*pi*t)"},),
+         # the friction and elastic terms' tables: tests/test_two_sided_model_resonance_viscous.py
+         parts=("forcing_1", "forcing_2")),
     Case("stmt:r-bound", check_r_bound, Status.MISPRINT,
          ({"relation": "<"}, {"relation": "<="}, {"relation": "="},
           {"relation": ">=", "lower_bound": "2*n*mu_hat/M"}, {"relation": ">=", "lower_bound": "(n + 1)*mu_hat/M"},

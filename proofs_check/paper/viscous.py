@@ -80,7 +80,11 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\dot{x}_2+x_1-x_2-5\cos 2\pi t"),
         uses=("eqcrawl", "eq:Aenergy"),
         # the forcing terms (the terms free of x, x') of the two equations
-        parts=(Part("forcing_1", "5*cos(2*pi*t)", ("t",), line=751, corrected="-5*cos(2*pi*t)"),
+        parts=(Part("friction_1", "-(2 + sin(2*pi*t))*v1", ("t", "v1"), line=751),
+               Part("elastic_1", "-x1 + x2", ("x1", "x2"), line=751),
+               Part("forcing_1", "5*cos(2*pi*t)", ("t",), line=751, corrected="-5*cos(2*pi*t)"),
+               Part("friction_2", "-(2 - sin(2*pi*t))*v2", ("t", "v2"), line=752),
+               Part("elastic_2", "x1 - x2", ("x1", "x2"), line=752),
                Part("forcing_2", "-5*cos(2*pi*t)", ("t",), line=752, corrected="5*cos(2*pi*t)")),
     ),
     Statement(

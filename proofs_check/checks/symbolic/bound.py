@@ -12,7 +12,7 @@ import sympy as sp
 from proofs_check.prose import tex
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.inequalities import SAMPLES, SIMPLIFY_MAX_OPS, at_most, proved_nonnegative
+from proofs_check.checks.symbolic.inequalities import SAMPLES, SIMPLIFY_MAX_OPS, at_most, constant_sign, proved_nonnegative
 from proofs_check.checks.symbolic.stiff import CF, DELTA, LAM, MBAR, MU, K, first_coefficient, second_coefficient, true_eig
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
@@ -30,7 +30,11 @@ def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
     n = SYMBOLS["n"]
     for nn in n_range(cfg):
         true = projection_matrix(nn).shape[0] + nn
-        if not is_zero(dim.subs(n, nn) - true):
+        sign = constant_sign(dim.subs(n, nn) - true)
+        if sign is None:  # numerically the right count, but sympy cannot show it: never a refutation
+            return Decision(None, f"sympy cannot simplify the judged dimension {dim.subs(n, nn)} for n = {nn} "
+                            f"(numerically {true})", n_scope(cfg), Strength.FINITE)
+        if sign != 0:
             return Decision(False, f"(z, v) has {true} components for n = {nn}, not {dim.subs(n, nn)}",
                             n_scope(cfg), Strength.FINITE, {"n": nn, "components": true, "judged": str(dim.subs(n, nn))})
     if not is_zero((n - 1) + n - dim):

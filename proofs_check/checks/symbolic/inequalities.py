@@ -107,6 +107,11 @@ def grid(symbols: Iterable[sp.Symbol]) -> list[dict[sp.Symbol, sp.Expr]]:
     return [dict(zip(syms, vals)) for vals in itertools.product(*(_values(s, per) for s in syms))][:MAX_POINTS]
 
 
+#: sample points whose value cannot be signed after which nonnegative_or_witness stops looking for a
+#: negative one (it then answers None: undecided, never a wrong True or False)
+MAX_UNDECIDED_POINTS = 3
+
+
 def nonnegative_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]] | None = None
                            ) -> tuple[bool | None, dict]:
     """Is ``expr`` >= 0 for every value of its symbols (their assumptions)?
@@ -120,10 +125,14 @@ def nonnegative_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp
         return (None, {}) if s is None else ((True, {}) if s >= 0 else (False, {"value": expr}))
     if proved_nonnegative(expr) is True:
         return True, {}
+    undecided = 0
     for pt in (grid(expr.free_symbols) if points is None else points):
         s = constant_sign(expr.subs(pt))
         if s is not None and s < 0:
             return False, {**{str(k): v for k, v in pt.items()}, "value": expr.subs(pt)}
+        undecided += s is None
+        if undecided >= MAX_UNDECIDED_POINTS:  # the values are constants sympy cannot sign (each try
+            break                               # is a slow simplification): the verdict stays open
     return None, {}
 
 
@@ -140,10 +149,11 @@ def zero_or_term(expr: sp.Expr) -> tuple[bool | None, dict]:
 
     (True, {}) when exactly zero; (False, {"term", "coefficient"}) naming a monomial of the numerator
     whose exact coefficient is nonzero; (None, {}) when every coefficient is numerically 0 but sympy
-    cannot show it.
+    cannot show it. The coefficients (constants) are decided one by one, so an undecidable constant
+    costs a small simplification, not one of the whole expression.
     """
     e = sp.expand(expr)
-    if e == 0 or is_zero(e):
+    if e == 0:
         return True, {}
     num = sp.expand(sp.fraction(sp.together(e))[0])
     atoms = _atoms(num)
@@ -153,9 +163,16 @@ def zero_or_term(expr: sp.Expr) -> tuple[bool | None, dict]:
         poly = sp.Poly(poly_expr, *dummies) if dummies else None
     except sp.PolynomialError:
         poly = None
+    if poly is None and dummies:  # not a polynomial in its variables: the old route, whole
+        if is_zero(e):
+            return True, {}
+        return (False, {"term": "1", "coefficient": str(e)}) if constant_sign(e) in (-1, 1) else (None, {})
     terms = poly.terms() if poly is not None else [((), poly_expr)]
+    undecided = False
     for monom, coeff in terms:
-        if constant_sign(coeff) in (-1, 1):
+        sign = constant_sign(coeff)
+        if sign in (-1, 1):
             term = sp.Mul(*(a ** k for a, k in zip(atoms, monom))) if monom else sp.Integer(1)
             return False, {"term": str(term), "coefficient": str(coeff)}
-    return None, {}
+        undecided = undecided or sign is None
+    return (None, {}) if undecided else (True, {})

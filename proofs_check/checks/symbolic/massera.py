@@ -209,19 +209,24 @@ def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
     for name, ok, w in links:
         if ok is False:
             return Decision(False, f"the link {name} is false at {w}", scope, Strength.PROOF, {"link": name, **w})
+    stuck: set[str] = set()  # an identity sympy could not decide at some n is not tried again at larger n
     for n in n_range(cfg):
         sc = two_solution_scalars(n, cfg.seed)
-        checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", sc["ip_Mdv"] - _explicit(v["kinetic"], sc)),
-                  ("eq:defE/eq:dotEb: E' along two solutions - value", derivative_along(v["E"], sc) - _explicit(v["value"], sc))]
+        checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", lambda: sc["ip_Mdv"] - _explicit(v["kinetic"], sc)),
+                  ("eq:defE/eq:dotEb: E' along two solutions - value",
+                   lambda: derivative_along(v["E"], sc) - _explicit(v["value"], sc))]
         if n <= CHAIN_RULE_MAX_N:
-            checks.append(("eq:dotE: d/dt E - dotE", dotE_chain_rule_part(n, v["E"], v["dotE"])))
+            checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, v["E"], v["dotE"])))
         for name, res in checks:
-            ok, w = zero_or_term(res)
+            if name in stuck:
+                continue
+            ok, w = zero_or_term(res())
             if ok is False:
                 return Decision(False, f"{name} is not 0 for n = {n} (term {w['term']}, coefficient "
                                 f"{w['coefficient']})", scope, Strength.FINITE, {"n": n, "identity": name, **w})
             if ok is None:
-                undecided.append(f"{name} (n = {n})")
+                undecided.append(f"{name} (n = {n} and up)")
+                stuck.add(name)
     if undecided:
         return Decision(None, f"sympy cannot decide {undecided}", scope, Strength.FINITE)
     return Decision(True, "eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
@@ -264,6 +269,14 @@ def psi_remainder(n: int, Ash: sp.Matrix, factor: sp.Expr = sp.Integer(2)) -> sp
     return sp.expand(psidot_vec - majorant_vec - rest_vec)
 
 
+@functools.lru_cache(maxsize=64)
+def _kinetic_rate_identity(n: int, seed: int) -> bool:
+    """d||v-w||_M^2/dt = 2(-<F(v)-F(w), v-w> - <P^T A_sh (z-zeta), v-w>) along two solutions, exactly for n."""
+    sc = two_solution_scalars(n, seed)
+    ok, _ = zero_or_term(sc["d_nv_M"] - _explicit(2 * (-SYMBOLS["ip_F"] - SYMBOLS["ip_PA"]), sc))
+    return ok is True
+
+
 def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
     """psi' <= majorant along two solutions under (A4)?  psi' is computed by the chain rule for every n of
     the range and must be 2 psi_a (-<F(v)-F(w), v-w> - <P^T A_sh(z-zeta), v-w>), psi_a = d psi/d||v-w||_M^2;
@@ -278,12 +291,12 @@ def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
                         Strength.FINITE)
     psi_a = sp.diff(psi, SYMBOLS["nv_M"])
     abstract = 2 * psi_a * (-SYMBOLS["ip_F"] - SYMBOLS["ip_PA"])
+    # psi is a function of ||v-w||_M^2 only, so psi' = psi_a d||v-w||_M^2/dt by the chain rule: what the
+    # n-loop must show is d||v-w||_M^2/dt = 2(-<dF, dv> - <P^T A dz, dv>), which does not depend on psi
     for n in n_range(cfg):
-        sc = two_solution_scalars(n, cfg.seed)
-        ok, w = zero_or_term(derivative_along(psi, sc) - _explicit(abstract, sc))
-        if ok is not True:
-            return Decision(None, f"psi' does not reduce to 2 psi_a(-<dF, dv> - <P^T A dz, dv>) for n = {n}", scope,
-                            Strength.FINITE)
+        if not _kinetic_rate_identity(n, cfg.seed):
+            return Decision(None, f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {n}",
+                            scope, Strength.FINITE)
     s, pts = _a4_points((SYMBOLS["ip_PA"],))
     slack = (majorant - abstract).xreplace({SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s})
     ok, w = nonnegative_or_witness(slack, pts)
