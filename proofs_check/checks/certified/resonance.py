@@ -14,13 +14,20 @@ from proofs_check.certified.arbexpr import ball_dict, working_precision
 from proofs_check.certified.constants import certify_alpha
 from proofs_check.checks.certified.common import TOLERANCE
 from proofs_check.config import RunConfig
+from proofs_check.paper import statement as paper_statement
 from proofs_check.results import Status, Strength, Verdict
 
 
 # ---------------------------------------------------------------------------------------- Section 4
-def alpha_verdict(k: sp.Expr = sp.Integer(2), A: sp.Expr = sp.Integer(3),
-                  alpha: sp.Expr = 5 * sp.pi / 4 + sp.pi ** 2 / 8) -> Verdict:
-    """stmt:res-alpha: alpha bounds |F_1| + |F_2| for F = atan(v)(5 - atan v)/4 and 0 < alpha < kA."""
+def printed_alpha() -> sp.Expr:
+    """stmt:res-alpha's alpha as the registry has it (the paper's printed value)."""
+    part = paper_statement("stmt:res-alpha").part("alpha")
+    return part.parse(part.printed, where="stmt:res-alpha.alpha")
+
+
+def alpha_verdict(k: sp.Expr = sp.Integer(2), A: sp.Expr = sp.Integer(3), alpha: sp.Expr | None = None) -> Verdict:
+    """stmt:res-alpha: alpha (default: as printed) bounds |F_1| + |F_2| for F = atan(v)(5 - atan v)/4 and 0 < alpha < kA."""
+    alpha = printed_alpha() if alpha is None else alpha
     cert = certify_alpha(k, A, alpha)
     with working_precision():
         two_sup = 2 * cert.sup_abs_F

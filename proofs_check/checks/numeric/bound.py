@@ -35,6 +35,8 @@ from proofs_check.examples import (
 )
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
@@ -84,10 +86,14 @@ def check_attractor_viscous(cfg: RunConfig, *, rate_factor: float = 1.0,
 
 
 def stiff_thresholds(n: int, k: float) -> dict:
-    """(A6)'s threshold on C_f: printed 4k(1 - cos(pi/(n-1))), corrected 4k(1 - cos(pi/n)) = 2k lambda_min(P P^T)."""
+    """(A6)'s threshold on C_f at (n, k), as printed and as corrected (the registry's part ``threshold``
+    of hyp:stiffbody, parsed and evaluated), and 2k lambda_min(P P^T) computed from the matrix."""
     P = np.diff(np.eye(n), axis=0)
     lam = float(np.linalg.eigvalsh(P @ P.T)[0])
-    return {"lambda_min_PPt": lam, "corrected": 4 * k * (1 - np.cos(np.pi / n)), "printed": 4 * k * (1 - np.cos(np.pi / (n - 1))),
+    part = paper_statement("hyp:stiffbody").part("threshold")
+    at = {SYMBOLS["n"]: n, SYMBOLS["k"]: k}
+    value = lambda text: float(part.parse(text, where="hyp:stiffbody.threshold").subs(at))  # noqa: E731
+    return {"lambda_min_PPt": lam, "corrected": value(part.corrected), "printed": value(part.printed),
             "2k_lambda_min": 2 * k * lam}
 
 

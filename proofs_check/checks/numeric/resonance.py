@@ -68,7 +68,9 @@ def _resonance_run(law: FrictionLaw, alpha: float, t_end: float, forcing: Crawle
 
 
 def _resonance_alpha(scale: float) -> float:
-    return scale * float(5 * sp.pi / 4 + sp.pi**2 / 8)
+    """``scale`` times stmt:res-alpha's alpha as the registry prints it."""
+    part = paper_statement("stmt:res-alpha").part("alpha")
+    return scale * float(part.parse(part.printed, where="stmt:res-alpha.alpha"))
 
 
 #: a judged bound holds on a run if its margin is >= -BOUND_TOL (the trajectory is accurate to ~1e-9 on

@@ -5,6 +5,7 @@ Paper: eq:dotV, lemma:stiff_dissip.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -21,6 +22,8 @@ from proofs_check.checks.properties.runner import (
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Verdict
 
 
@@ -37,6 +40,17 @@ def _scalar_stiff_models(draw) -> tuple[CrawlerModel, float, float, float]:
     model = CrawlerModel(name=f"drawn stiff n={n}", period=period, masses=(m,) * n, stiffness=k,
                          friction=(law,) * n, rest_lengths=draw(strat.rest_lengths(n, period)))
     return model, float(mu_hat), float(lip), float(k)
+
+
+
+@functools.lru_cache(maxsize=1)
+def dotV_coefficients():
+    """eq:dotV's two coefficients as the registry prints them (parts coef_dz, coef_z), as numeric
+    functions of (mu_hat, m, delta, k, C_f, lambda_min)."""
+    st = paper_statement("eq:dotV")
+    args = [SYMBOLS[s] for s in ("mu_hat", "m", "delta", "k", "C_f", "lambda_min")]
+    return tuple(sp.lambdify(args, st.part(name).parse(st.part(name).printed, where=f"eq:dotV.{name}"), "math")
+                 for name in ("coef_dz", "coef_z"))
 
 
 def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: float, z: np.ndarray,
@@ -59,8 +73,11 @@ def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: floa
     L = model.L(t)
     zdd = psi - B(z - L)
     vdot = zdd @ zd + B(z) @ zd + delta / k * zd @ zd + delta / k * z @ zdd
-    lam = 2 * k / m * (1 - math.cos(math.pi / n))  # lambda_min(B), the true one (stmt:eig-PPT)
-    quad = (-mu / m + delta / k * (1 + C_f / (2 * m))) * (zd @ zd) + delta / k * (C_f / (2 * m) - lam) * (z @ z)
+    P = np.diff(np.eye(n), axis=0)
+    lam = k / m * float(np.linalg.eigvalsh(P @ P.T)[0])  # lambda_min(B) for A_sh = k I, from the matrix
+    coef_dz, coef_z = dotV_coefficients()
+    values = (mu, m, delta, k, C_f, lam)
+    quad = coef_dz(*values) * (zd @ zd) + coef_z(*values) * (z @ z)
     linear = abs(B(L) @ zd) + delta / k * abs(B(L) @ z)
     return float(vdot), float(quad + linear)
 

@@ -269,11 +269,18 @@ def psi_remainder(n: int, Ash: sp.Matrix, factor: sp.Expr = sp.Integer(2)) -> sp
     return sp.expand(psidot_vec - majorant_vec - rest_vec)
 
 
+def _deriv1_kinetic() -> sp.Expr:
+    """eq:deriv1's <M(v'-w'), v-w> as the registry prints it (the step stmt:psi-bound's proof uses)."""
+    part = paper_statement("eq:deriv1").part("kinetic")
+    return part.parse(part.printed, where="eq:deriv1.kinetic")
+
+
 @functools.lru_cache(maxsize=64)
 def _kinetic_rate_identity(n: int, seed: int) -> bool:
-    """d||v-w||_M^2/dt = 2(-<F(v)-F(w), v-w> - <P^T A_sh (z-zeta), v-w>) along two solutions, exactly for n."""
+    """d||v-w||_M^2/dt = 2 <M(v'-w'), v-w> with the latter as eq:deriv1 prints it, along two solutions,
+    exactly for n (eq:deriv1 is what stmt:psi-bound uses; a misprint there makes psi' undecided here)."""
     sc = two_solution_scalars(n, seed)
-    ok, _ = zero_or_term(sc["d_nv_M"] - _explicit(2 * (-SYMBOLS["ip_F"] - SYMBOLS["ip_PA"]), sc))
+    ok, _ = zero_or_term(sc["d_nv_M"] - _explicit(2 * _deriv1_kinetic(), sc))
     return ok is True
 
 
@@ -290,9 +297,9 @@ def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
         return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", scope,
                         Strength.FINITE)
     psi_a = sp.diff(psi, SYMBOLS["nv_M"])
-    abstract = 2 * psi_a * (-SYMBOLS["ip_F"] - SYMBOLS["ip_PA"])
+    abstract = 2 * psi_a * _deriv1_kinetic()
     # psi is a function of ||v-w||_M^2 only, so psi' = psi_a d||v-w||_M^2/dt by the chain rule: what the
-    # n-loop must show is d||v-w||_M^2/dt = 2(-<dF, dv> - <P^T A dz, dv>), which does not depend on psi
+    # n-loop must show is d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side, which does not depend on psi
     for n in n_range(cfg):
         if not _kinetic_rate_identity(n, cfg.seed):
             return Decision(None, f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {n}",
