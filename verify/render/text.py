@@ -9,7 +9,6 @@ from typing import TYPE_CHECKING, Any
 
 from proofs_check.results import ClaimResult, Status
 
-from verify.report import FigureRef
 
 if TYPE_CHECKING:
     from proofs_check.dynamics.gait import CycleSummary
@@ -165,7 +164,9 @@ def format_demo(result: DemoResult) -> str:
     """Plain text of a demo's result for stdout: title, section, explanation, files written."""
     files = []
     for f in result.figures:
-        files.extend([f.stem + ".png", f.stem + ".pdf"] if isinstance(f, FigureRef) else [f.name])
+        # a FigureRef (two files by its stem) or a path; duck-typed, so that the terminal output does not
+        # import the report data (and with it the paper registry) on the way of `verify cycle`
+        files.extend([f.stem + ".png", f.stem + ".pdf"] if hasattr(f, "caption") else [f.name])
     return (f"{result.title}\n({result.section})\n\n{result.explanation}\n\nfigures: " + ", ".join(files) + "\n")
 
 
