@@ -38,8 +38,18 @@ def _python3_kernel() -> str:
 def test_notebook_runs_headless_without_errors(tmp_path, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")  # no display, whatever the user's matplotlibrc says
     nb = nbformat.read(NOTEBOOK, as_version=4)
+    durations: dict[int, float] = {}
+    began: dict[int, float] = {}
+
+    def on_start(cell, cell_index):
+        began[cell_index] = time.monotonic()
+
+    def on_done(cell, cell_index, execute_reply):
+        durations[cell_index] = round(time.monotonic() - began[cell_index], 1)
+
     client = nbclient.NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name=_python3_kernel(),
-                                     resources={"metadata": {"path": str(tmp_path)}})
+                                     resources={"metadata": {"path": str(tmp_path)}},
+                                     on_cell_execute=on_start, on_cell_executed=on_done)
     start = time.monotonic()
     client.execute()  # raises CellExecutionError on the first cell that errors
     elapsed = time.monotonic() - start
@@ -52,4 +62,8 @@ def test_notebook_runs_headless_without_errors(tmp_path, monkeypatch):
     assert images >= 3
     text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
     assert "one fold-free branch" in text
-    assert elapsed < TOTAL_SECONDS * 2, f"the notebook took {elapsed:.0f} s (target {TOTAL_SECONDS} s)"
+    # the cells' time, not the kernel's start (measured: once in ~5 runs on a shared machine the
+    # kernel took ~2 minutes to answer, with every cell as fast as ever); a factor 2 for load
+    cells = sum(durations.values())
+    assert cells < TOTAL_SECONDS * 2, (f"the cells took {cells:.0f} s (target {TOTAL_SECONDS} s; {elapsed:.0f} s "
+                                       f"with the kernel's start); per cell {durations}")
