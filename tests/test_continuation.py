@@ -175,3 +175,30 @@ def test_cli_continue_rejects_a_bad_interval(param, capsys):
 
     assert main(["continue", "models/ex-linear-param.toml", "--param", param]) == 2
     assert capsys.readouterr().err.startswith("verify: error: ")
+
+
+RESONANCE_TOML = """
+name = "resonance-bounded"
+period = "2*pi/w"
+masses = [1, 1]
+stiffness = 2
+rest_lengths = ["3*cos(w*t)"]
+friction = ["atan(v)*(5 - atan(v))/4", "atan(v)*(5 - atan(v))/4"]
+
+[parameters]
+w = 1.5
+"""
+
+
+@pytest.mark.slow
+def test_cli_continue_reports_the_bounded_law_unbounded_near_resonance(tmp_path, capsys):
+    """The done-when of issue 14: ex:resonance's bounded law (hyp:A4 fails) with w up to sqrt(2k)."""
+    from verify.cli import main
+
+    path = tmp_path / "resonance.toml"
+    path.write_text(RESONANCE_TOML, encoding="utf-8")
+    code = main(["continue", str(path), "--param", "w=1.9:2", "--tol", "1e-5", "--amplitude-limit", "10"])
+    assert code == 0
+    out = capsys.readouterr().out
+    assert "(A4) at the interval's ends: fails" in out
+    assert "conclusion: unbounded: " in out and "th:Massera_red does not apply" in out
