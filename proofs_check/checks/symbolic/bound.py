@@ -108,7 +108,7 @@ def decide_threshold(cfg: RunConfig, threshold: sp.Expr) -> Decision:
         elif ok is None:
             unknown.append(nn)
     rule = (f"eq:dotV's second coefficient (delta/k)(C_f/(2m) - lambda_min) is negative iff C_f < 2 m lambda_min(B) "
-            f"= {needed}")
+            f"= {tex(needed)}")
     if bad:
         shown = ", ".join(f"n={c['n']}: C_f = {float(c['C_f_between']):.4g} satisfies the judged (A6) (< "
                           f"{float(c['threshold']):.4g}) but not C_f < {float(c['needed']):.4g}" for c in bad[:3])

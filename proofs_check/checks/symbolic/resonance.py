@@ -203,10 +203,10 @@ def decide_green(kernel: sp.Expr) -> Decision:
     for name, res in green_conditions(kernel).items():
         ok, wit = zero_or_witness(res, _points("k", "t", "s"))
         if ok is False:
-            return Decision(False, f"{name} fails: residual {sp.simplify(res)}", scope, Strength.PROOF,
+            return Decision(False, f"{name} fails: residual {tex(sp.simplify(res))}", scope, Strength.PROOF,
                             {"condition": name, **wit})
         if ok is None:
-            return Decision(None, f"sympy cannot simplify the residual of {name}, {res} (numerically 0)", scope,
+            return Decision(None, f"sympy cannot simplify the residual of {name}, {tex(res)} (numerically 0)", scope,
                             Strength.PROOF)
     return Decision(True, "K_tt + 2k K = 0, K(t, t) = 0 and K_t(t, t) = 1 exactly, so w'' + 2k w = g for every g",
                     scope, Strength.PROOF)
@@ -244,7 +244,7 @@ def decide_integral(factor: sp.Expr, value: sp.Expr) -> Decision:
     ok, wit = zero_or_witness(sp.expand_trig(integral - value), _points("k", "t"))
     if ok is None:
         return Decision(None, f"sympy cannot simplify {integral} - ({value}) (numerically 0)", scope, Strength.PROOF)
-    return Decision(ok, f"the integral is {integral}" + ("" if ok else f", not {value}"), scope, Strength.PROOF, wit)
+    return Decision(ok, f"the integral is {tex(integral)}" + ("" if ok else f", not {tex(value)}"), scope, Strength.PROOF, wit)
 
 
 def check_res_integral(cfg: RunConfig, statement: Judged) -> Verdict:

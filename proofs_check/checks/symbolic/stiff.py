@@ -167,7 +167,7 @@ def decide_eigenvalues(cfg: RunConfig, expr: sp.Expr) -> Decision:
         general, _ = general_n_eigen(lambda j, n: theta.subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n}))
         if general:
             return Decision(True, f"the spectrum of P P^T for every n: v_j = (sin(i theta_j)) with theta_j = "
-                            f"{theta} satisfies every row (and exactly for {n_scope(cfg)})",
+                            f"{tex(theta)} satisfies every row (and exactly for {n_scope(cfg)})",
                             f"general n (eigenvectors sin(i theta), generic row i and boundary rows) and "
                             f"{n_scope(cfg)} exactly", Strength.PROOF)
     return Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
@@ -976,7 +976,7 @@ def decide_baric_bound(bound: sp.Expr) -> Decision:
         return Decision(True, "by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross "
                         "c2 + 1 upwards; so |u| <= c2 + 1 <= bound from t~0 + m(|u(t~0)| - c2 - 1)/mu on "
                         "(stmt:stiff-beta's corrected t0)", scope, Strength.PROOF)
-    return Decision(None, f"the comparison argument gives |u| <= c2 + 1, not the smaller bound {bound}", scope,
+    return Decision(None, f"the comparison argument gives |u| <= c2 + 1, not the smaller bound {tex(bound)}", scope,
                     Strength.PROOF)
 
 
