@@ -71,7 +71,12 @@ def test_combine_takes_the_most_severe_status(statuses: list[Status], data) -> N
         # the reason is the evidence of the first check with that status
         assert reason == next(c.evidence for c in checks if c.status is status)
     if status is Status.MISPRINT:
-        assert corrected == next(c.corrected for c in checks if c.status is Status.MISPRINT)
+        # every distinct correction of the misprint checks, joined (a sentence with $ stands alone)
+        forms = list(dict.fromkeys(c.corrected for c in checks if c.status is Status.MISPRINT and c.corrected))
+        if forms and not any("$" in f for f in forms):
+            assert corrected == r";\qquad ".join(forms)
+        else:
+            assert corrected == (forms[0] if forms else "")
 
 
 @pytest.mark.parametrize(("stronger", "weaker"), list(zip(ORDER[1:], ORDER[:-1])))

@@ -287,6 +287,10 @@ def main(argv: list[str] | None = None) -> int:
     except MasseraCheckError as exc:
         sys.stderr.write(f"verify: error: {exc.one_line()}\n")
         return ExitCode.USAGE
+    except BrokenPipeError:  # the reader of stdout went away (verify ... | head): nothing more to say
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # no second error when Python flushes stdout at exit
+        return ExitCode.OK
     except OSError as exc:  # a path the user gave cannot be read or written: their input, not our bug
         where = exc.filename if exc.filename is not None else "a file"
         sys.stderr.write(f"verify: error: cannot use '{where}': {exc.strerror or exc}. Give a writable directory "

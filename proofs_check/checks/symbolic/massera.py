@@ -32,6 +32,7 @@ from proofs_check.checks.symbolic.model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
+from proofs_check.prose import tex
 from proofs_check.paper.statement import SYMBOLS, Judged, Statement
 from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
@@ -461,7 +462,7 @@ def decide_integral_est(alpha_max: sp.Expr, lower: sp.Expr) -> Decision:
                         scope, Strength.PROOF, {"part": "alpha_max", **w2})
     if ok1 is None or ok2 is None:
         return Decision(None, f"sympy cannot sign {integral - lower if ok1 is None else margin}", scope, Strength.PROOF)
-    return Decision(True, f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to {integral} >= the lower bound; "
+    return Decision(True, f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to {tex(integral)} >= the lower bound; "
                     f"(lower - alpha delta/2)/alpha = {sp.factor(margin)} > 0 for every 0 < alpha < alpha_max",
                     scope, Strength.PROOF)
 
