@@ -398,6 +398,10 @@ def reconstruct(t: np.ndarray, z: np.ndarray, v1: np.ndarray, x1_0: float = 0.0)
 
 def _constant_value(expr: object, where: str) -> float:
     """A finite float from a sympy constant, or a ModelError naming the field."""
+    if isinstance(expr, (sp.Integer, sp.Rational, sp.Float, int, float)) and not isinstance(expr, bool):
+        val = float(expr)  # the common case (a model file's numbers): no evalf, O(1) per entry of a long chain
+        if np.isfinite(val):
+            return val
     try:
         e = sp.sympify(expr)
     except (sp.SympifyError, TypeError) as exc:  # pragma: no cover - callers pass sympy objects
