@@ -24,6 +24,7 @@ from proofs_check.paper.findings import Finding
 from proofs_check.results import CheckResult, ClaimResult, Status
 
 from verify.render import outline
+from verify.render.tex.source import classify
 from verify.report import FigureRef, Report
 
 #: what a report without findings says in their place
@@ -56,8 +57,8 @@ class ClaimsWriter(Protocol):
     def formula(self, field: str) -> str:
         """A printed/corrected statement as a block ("" for an empty field)."""
 
-    def inline_formula(self, field: str) -> str:
-        """A printed/corrected statement within a line ("" for an empty field)."""
+    def inline_math(self, tex: str) -> str:
+        """A formula within a line (math mode, or verbatim when it would not typeset)."""
 
     def code(self, text: str) -> str:
         """An identifier (claim id, check name) in typewriter type."""
@@ -109,6 +110,12 @@ class ClaimsWriter(Protocol):
         """The appendix that holds the claims' bodies ([] where they were folded in place)."""
 
     def end(self) -> list[str]: ...
+
+
+def _inline(w: ClaimsWriter, field: str) -> str:
+    """A printed/corrected field within a line: a formula as inline math, a sentence of the paper or
+    prose as the writer typesets them (:func:`verify.render.tex.source.classify`)."""
+    return w.inline_math(field) if classify(field) == "math" else w.formula(field)
 
 
 def _place(claim: ClaimResult) -> str:
@@ -214,9 +221,9 @@ def _finding(report: Report, finding: Finding, w: ClaimsWriter, anchors: dict[st
         facts = _standing(claim, w, anchors)
         items = []
         if claim.printed:
-            items.append(f"{w.label('Printed.')} {w.inline_formula(claim.printed)}")
+            items.append(f"{w.label('Printed.')} {_inline(w, claim.printed)}")
         if claim.corrected:
-            items.append(f"{w.label('Corrected.')} {w.inline_formula(claim.corrected)}")
+            items.append(f"{w.label('Corrected.')} {_inline(w, claim.corrected)}")
         true = []
         for check in outline.finding_checks(claim):
             earlier = seen.evidence_at(check.evidence, anchor, cid)
@@ -242,9 +249,9 @@ def _check_line(check: CheckResult, w: ClaimsWriter, anchor: str, seen: _Seen, p
     if check.tolerance:
         parts.append(f"Tolerance: {w.text(check.tolerance)}.")
     if check.printed:
-        parts.append(f"Checked as printed: {w.inline_formula(check.printed)}.")
+        parts.append(f"Checked as printed: {_inline(w, check.printed)}.")
     if check.corrected:
-        parts.append(f"Corrected: {w.inline_formula(check.corrected)}.")
+        parts.append(f"Corrected: {_inline(w, check.corrected)}.")
     if check.consequences:
         parts.append(f"Consequences: {w.text(check.consequences)}")
     rows = outline.flatten(check.details)
@@ -259,9 +266,9 @@ def _claim(claim: ClaimResult, w: ClaimsWriter, anchor: str, anchors: dict[str, 
     line = ClaimLine(claim, anchor, _place(claim), _verdict(claim), outline.claim_scope(claim), facts)
     items: list[str] = []
     if claim.printed and not in_finding:
-        items.append(f"{w.label('Printed.')} {w.inline_formula(claim.printed)}")
+        items.append(f"{w.label('Printed.')} {_inline(w, claim.printed)}")
     if claim.corrected and not in_finding:
-        items.append(f"{w.label('Corrected.')} {w.inline_formula(claim.corrected)}")
+        items.append(f"{w.label('Corrected.')} {_inline(w, claim.corrected)}")
     if claim.uses:
         items.append(f"{w.label('Uses.')} " + ", ".join(w.link(anchors[u], u) if u in anchors else w.code(u)
                                                         for u in claim.uses) + ".")

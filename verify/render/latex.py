@@ -201,14 +201,6 @@ def _link(anchor: str, claim_id: str) -> str:
     return rf"\hyperref[{anchor}]{{{_tt(claim_id)}}}"
 
 
-def inline_formula(field: str) -> str:
-    """A printed/corrected field within a line: inline math, a LaTeX sentence, or escaped prose."""
-    kind = classify(field)
-    if kind == "math":
-        return inline_math(field)
-    return formula(field)
-
-
 def bookmark_text(field: str) -> str:
     """Plain ASCII for a PDF bookmark: math and commands dropped, ``_`` escaped (PDF strings take no
     markup, and hyperref warns on any)."""
@@ -230,7 +222,7 @@ class LatexWriter:
     text = staticmethod(text)
     escape = staticmethod(escape)
     formula = staticmethod(formula)
-    inline_formula = staticmethod(inline_formula)
+    inline_math = staticmethod(inline_math)
     code = staticmethod(_tt)
     status = staticmethod(_status)
     link = staticmethod(_link)

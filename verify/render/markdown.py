@@ -153,14 +153,6 @@ def _cell(value: str) -> str:
     return value.replace("|", "\\|") if value else " "
 
 
-def inline_formula(field: str) -> str:
-    """A printed/corrected field within a line: inline math, a LaTeX sentence, or escaped prose."""
-    kind = classify(field)
-    if kind == "math":
-        return inline_math(field)
-    return formula(field)
-
-
 def _html_text(field: str) -> str:
     """A prose field as plain HTML text (for a ``<summary>``, where Markdown is not read)."""
     return html.escape(" ".join(field.replace("$", "").replace("\\", "").split()), quote=False)
@@ -174,7 +166,7 @@ class MarkdownWriter:
     text = staticmethod(text)
     escape = staticmethod(escape)
     formula = staticmethod(formula)
-    inline_formula = staticmethod(inline_formula)
+    inline_math = staticmethod(inline_math)
     code = staticmethod(_code)
 
     def status(self, status: Status) -> str:
