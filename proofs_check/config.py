@@ -28,13 +28,18 @@ class RunConfig:
 
     ``n_max`` bounds the concrete-n loops of symbolic checks (the general-n argument is separate);
     ``thorough`` raises the budgets of property checks; ``seed`` seeds every random draw;
-    ``examples`` overrides the property checks' example counts (0: each check's own default).
+    ``examples`` overrides the property checks' example counts (0: each check's own default);
+    ``jobs`` and ``scheduler`` say where a property check may compute its drawn examples (local
+    processes, or the address of a Dask scheduler): they change how long a check takes, never its
+    result, so reports do not record them.
     """
 
     seed: int = DEFAULT_SEED
     thorough: bool = False
     n_max: int = 12
     examples: int = 0
+    jobs: int = 1
+    scheduler: str | None = None
 
     def budget(self, default: int, thorough: int) -> int:
         """The number of drawn examples for a property check."""

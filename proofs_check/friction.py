@@ -76,6 +76,10 @@ class FrictionLaw:
         if not self.name:
             object.__setattr__(self, "name", str(expr))
 
+    def __getstate__(self) -> dict:
+        """The state a pickle carries: the law, without its compiled twins (rebuilt on first use)."""
+        return {**self.__dict__, "_f": None, "_df": None}
+
     def _compile(self) -> tuple[NumericLaw, NumericLaw]:
         f, df = _numeric_pair(self.expr)
         object.__setattr__(self, "_f", f)

@@ -296,6 +296,13 @@ class CrawlerModel:
             return self.k_scalar * z
         return self.Ash @ z
 
+    def __getstate__(self) -> dict:
+        """The state a pickle carries (to a worker process): the definition and the cheap caches,
+        without the compiled rest lengths, which do not pickle and are rebuilt on first use."""
+        state = dict(self.__dict__)
+        state.pop("_L_fn", None)
+        return state
+
     @cached_property
     def _L_fn(self):
         if isinstance(self.rest_lengths, ExpressionList):

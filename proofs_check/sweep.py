@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import os
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -28,6 +27,7 @@ import numpy as np
 from proofs_check.errors import IntegrationError, MasseraCheckError, ModelError
 from proofs_check.expressions import parse_constant
 from proofs_check.modelfile import ModelFamily
+from proofs_check.parallel import completed
 
 #: points per block of the walk: small enough to balance 2-8 workers on a 100-point grid, large
 #: enough that most points are warm-started (the first point of each block starts cold)
@@ -239,14 +239,6 @@ def point_hypotheses(model: Any, cache: dict[Any, Any]) -> tuple[dict[str, str],
 # the whole grid
 
 
-def default_jobs() -> int:
-    """The local CPU count (the processes this one may use, where the OS says)."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # pragma: no cover - macOS, Windows
-        return max(1, os.cpu_count() or 1)
-
-
 def run_sweep(family: ModelFamily, axes: Sequence[Axis], *, fixed: Mapping[str, float | str] | None = None,
               tol: float = 1e-10, jobs: int = 1,
               scheduler: Any = None, progress: Progress | None = None,
@@ -288,45 +280,8 @@ def run_sweep(family: ModelFamily, axes: Sequence[Axis], *, fixed: Mapping[str, 
 def _execute(family: ModelFamily, work: list[list[dict[str, float]]], tol: float, fixed: dict[str, Any],
              jobs: int, scheduler: Any) -> Iterator[tuple[int, list[SweepPoint]]]:
     """(block index, its points) as blocks complete: serial, a process pool, or a Dask cluster."""
-    if scheduler is not None:
-        yield from _execute_dask(family, work, tol, fixed, scheduler)
-        return
-    if jobs <= 1 or len(work) == 1:
-        for idx, pts in enumerate(work):
-            yield idx, run_block(family, pts, tol, fixed)
-        return
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    # spawn: a fresh interpreter per worker, no forked copy of a parent's threads or BLAS state
-    with ProcessPoolExecutor(max_workers=min(jobs, len(work)), mp_context=multiprocessing.get_context("spawn")) as ex:
-        futures = {ex.submit(run_block, family, pts, tol, fixed): idx for idx, pts in enumerate(work)}
-        for fut in as_completed(futures):
-            yield futures[fut], fut.result()
-
-
-def _execute_dask(family: ModelFamily, work: list[list[dict[str, float]]], tol: float, fixed: dict[str, Any],
-                  scheduler: Any) -> Iterator[tuple[int, list[SweepPoint]]]:
-    try:
-        from distributed import Client, as_completed
-    except ImportError:
-        raise MasseraCheckError("--scheduler needs the 'distributed' package",
-                                fix="pip install 'massera-check[distributed]'") from None
-    own = not isinstance(scheduler, Client)
-    try:
-        client = Client(scheduler) if own else scheduler
-    except (OSError, TimeoutError, ValueError) as exc:
-        raise MasseraCheckError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler ({exc})",
-                                fix="give the address of a running dask scheduler, e.g. tcp://host:8786") from None
-    try:
-        fam = client.scatter(family, broadcast=True)
-        futures = [client.submit(run_block, fam, pts, tol, fixed, pure=False) for pts in work]
-        index = {f.key: i for i, f in enumerate(futures)}
-        for fut in as_completed(futures):
-            yield index[fut.key], fut.result()
-    finally:
-        if own:
-            client.close()
+    yield from completed(run_block, [(pts, tol, fixed) for pts in work], jobs=jobs, scheduler=scheduler,
+                         shared=(family,))
 
 
 def _split_verdicts(points: Sequence[SweepPoint]) -> tuple[tuple[SweepPoint, ...], tuple[str, ...], dict[str, str]]:

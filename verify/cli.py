@@ -8,6 +8,7 @@ printed and the exit code is 3.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import enum
 import json
 import os
@@ -100,7 +101,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--list", action="store_true", help="list the claim ids and exit")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
     p.add_argument("--jobs", type=_positive_int, default=1, metavar="N",
-                   help="run independent claims in N processes (default 1); the results are those of a serial run")
+                   help="run independent claims in N processes (default 1); one claim: its property checks' drawn "
+                        "examples in N processes; the results are those of a serial run")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="compute the property checks' drawn examples on a Dask "
+                   "distributed cluster (tcp://host:8786); the claims run in this process")
     p.add_argument("--with", dest="revision", metavar="FILE", help="judge the statements of FILE (TOML: "
                    "[claim-id] tables of part = \"expression\"; 'corrected' for every recorded correction) "
                    "instead of the printed ones")
@@ -374,6 +378,7 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: 
     width = max(len(c.id) for c in selected)
 
     live = not quiet and sys.stderr.isatty()  # a redrawn status line only on a terminal
+    cfg = dataclasses.replace(cfg, jobs=jobs)  # where one claim runs alone, its property checks use the processes
     if jobs > 1:
         def done(n: int, total: int) -> None:
             if live:
@@ -433,7 +438,9 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
         return ExitCode.OK
     revision = _revision(args.revision) if args.revision else None
     selected = _select(args.ids) if args.ids or revision is None else _select(sorted(revision))
-    results = _run_selected(selected, cfg, args.quiet, revision, jobs=args.jobs)
+    if args.scheduler:
+        cfg = dataclasses.replace(cfg, scheduler=args.scheduler)
+    results = _run_selected(selected, cfg, args.quiet, revision, jobs=1 if args.scheduler else args.jobs)
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
@@ -619,7 +626,8 @@ def _cmd_continue(args: argparse.Namespace) -> int:
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import model_family
-    from proofs_check.sweep import default_jobs, parse_axis, run_sweep
+    from proofs_check.parallel import default_jobs
+    from proofs_check.sweep import parse_axis, run_sweep
 
     axes = [parse_axis(p) for p in args.param]
     family = model_family(args.model)

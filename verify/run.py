@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import platform
 from pathlib import Path
 from collections.abc import Callable
@@ -132,14 +133,15 @@ def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dic
 
     groups = registry.sharing_groups(selected)
     if jobs <= 1 or len(groups) <= 1:
-        return run(selected, cfg, revision=revision)
+        return run(selected, cfg, revision=revision)  # cfg.jobs: the property checks may use the processes
+    work = dataclasses.replace(cfg, jobs=1)  # the processes run the claims: no pool inside a worker
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["verify.run"])  # the workers fork from a process that imported the registry
     finished: dict[str, tuple[str, object]] = {}
     # the groups with the most checks first, so that no long group starts last
     order = sorted(range(len(groups)), key=lambda k: -sum(len(c.checks) for c in groups[k]))
     with ProcessPoolExecutor(max_workers=min(jobs, len(groups)), mp_context=ctx) as pool:
-        futures = [pool.submit(_run_group, [c.id for c in groups[k]], cfg, revision) for k in order]
+        futures = [pool.submit(_run_group, [c.id for c in groups[k]], work, revision) for k in order]
         for n, future in enumerate(as_completed(futures), start=1):
             finished.update({cid: (kind, payload) for cid, kind, payload in future.result()})
             if done is not None:

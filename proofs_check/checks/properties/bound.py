@@ -21,7 +21,7 @@ from proofs_check.checks.properties.runner import (
     describe_model,
     drawn_states,
     property_verdict,
-    run_property,
+    run_configured,
     with_models,
 )
 from proofs_check.config import RunConfig
@@ -169,6 +169,17 @@ def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
                            fix="a slower transient than this check can follow")
 
 
+def dissipative_example(drawn: tuple[CrawlerModel, Any]) -> float:
+    """One example of :func:`check_prop_stiff_dissipative`: the growth exponent, or the failure."""
+    model, _lip = drawn
+    found = dissipativity(model)
+    if not found.dissipative:
+        raise PropertyFailure(f"{model.name} is not dissipative: {found.reason} (growth exponent "
+                              f"{found.growth:.3g}, excess {found.excess:.3g})",
+                              {**found.counterexample(), "model": describe_model(model)})
+    return found.growth
+
+
 def check_prop_stiff_dissipative(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """lemma:stiff_dissip's conclusion on drawn stiff models, general SPD A_sh included: the solutions
     stop growing (growth exponent of their window maxima) and enter one bounded set.
@@ -177,18 +188,9 @@ def check_prop_stiff_dissipative(cfg: RunConfig, *, models: tuple[CrawlerModel, 
 
     Paper: lemma:stiff_dissip, th:attractor_stiff.
     """
-    def body(drawn: tuple[CrawlerModel, Any]) -> float:
-        model, _lip = drawn
-        found = dissipativity(model)
-        if not found.dissipative:
-            raise PropertyFailure(f"{model.name} is not dissipative: {found.reason} (growth exponent "
-                                  f"{found.growth:.3g}, excess {found.excess:.3g})",
-                                  {**found.counterexample(), "model": describe_model(model)})
-        return found.growth
-
     strategy = (strat.stiff_models_with_lipschitz(max_n=5) if models is None
                 else with_models(models, st.just(sp.nan)))
-    run = run_property(strategy, body, examples=cfg.budget(6, 150), seed=cfg.seed)
+    run = run_configured(strategy, dissipative_example, cfg, default=6, thorough=150)
     scope = ("drawn stiff models (corrected (A6); scalar and general SPD A_sh), n = 2..5" if models is None
              else "given models " + ", ".join(m.name for m in models))
     return property_verdict(run, scope=scope + f", starts of norm {DISSIPATIVITY_STARTS[0]:g} and "
@@ -203,6 +205,26 @@ def check_prop_stiff_dissipative(cfg: RunConfig, *, models: tuple[CrawlerModel, 
 
 
 # ----------------------------------------------------------------------------- viscous
+def viscous_example(drawn: tuple[CrawlerModel, np.ndarray]) -> float:
+    """One example of :func:`check_prop_viscous`: the spectral radius, or the failure."""
+    from proofs_check.dynamics.floquet import floquet
+    from proofs_check.dynamics.periodic import solve_linear
+
+    model, _state = drawn
+    orbit = solve_linear(model)
+    fl = floquet(model, orbit)
+    if not fl.spectral_radius < 1:
+        raise PropertyFailure(f"spectral radius {fl.spectral_radius:.6g} >= 1 on {model.name}",
+                              {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                               "spectral_radius": fl.spectral_radius,
+                               "multipliers": [abs(complex(x)) for x in fl.multipliers]})
+    if fl.liouville is not None and not fl.liouville.ok:
+        raise PropertyFailure(f"Liouville's formula violated by {fl.liouville.discrepancy:.3g} on {model.name}",
+                              {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                               "liouville_discrepancy": fl.liouville.discrepancy})
+    return fl.spectral_radius
+
+
 def check_prop_viscous(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """th:attractor_viscous on drawn viscous models: Floquet multipliers inside the unit circle and
     a forward solution converging to the cycle at the rate the spectral radius predicts.
@@ -211,27 +233,9 @@ def check_prop_viscous(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | Non
 
     Paper: th:attractor_viscous, eq:linear_homogeneous.
     """
-    from proofs_check.dynamics.floquet import floquet
-    from proofs_check.dynamics.periodic import solve_linear
-
-    def body(drawn: tuple[CrawlerModel, np.ndarray]) -> float:
-        model, state = drawn
-        orbit = solve_linear(model)
-        fl = floquet(model, orbit)
-        if not fl.spectral_radius < 1:
-            raise PropertyFailure(f"spectral radius {fl.spectral_radius:.6g} >= 1 on {model.name}",
-                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
-                                   "spectral_radius": fl.spectral_radius,
-                                   "multipliers": [abs(complex(x)) for x in fl.multipliers]})
-        if fl.liouville is not None and not fl.liouville.ok:
-            raise PropertyFailure(f"Liouville's formula violated by {fl.liouville.discrepancy:.3g} on {model.name}",
-                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
-                                   "liouville_discrepancy": fl.liouville.discrepancy})
-        return fl.spectral_radius
-
     base = strat.viscous_models(max_n=6 if cfg.thorough else 5) if models is None else st.sampled_from(models)
     strategy = st.tuples(base, drawn_states(2.0))
-    run = run_property(strategy, body, examples=cfg.budget(10, 300), seed=cfg.seed)
+    run = run_configured(strategy, viscous_example, cfg, default=10, thorough=300)
     scope = ("drawn viscous models (mu_i(t) >= mu_hat > 0), n = 2..5" if models is None
              else "given models " + ", ".join(m.name for m in models))
     return property_verdict(run, scope=scope,

@@ -16,7 +16,7 @@ from proofs_check.checks.properties.runner import (
     describe_model,
     drawn_states,
     property_verdict,
-    run_property,
+    run_configured,
     with_models,
 )
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL as E_INCREASE_RTOL
@@ -38,6 +38,26 @@ def contraction_margin(model: CrawlerModel, ya0: np.ndarray, yb0: np.ndarray, pe
     return float(np.max(np.diff(E)) / E[0]), float(E[-1] / E[0])
 
 
+#: periods over which check_prop_contraction follows each pair of solutions
+CONTRACTION_PERIODS = 4
+
+
+def contraction_example(drawn: tuple[CrawlerModel, np.ndarray, np.ndarray]) -> tuple[float, float]:
+    """One example of :func:`check_prop_contraction`: (largest relative increase of E, E(end)/E(0)),
+    or the failure."""
+    model, sa, diff = drawn
+    d = 2 * model.n - 1
+    step = diff[:d].copy()
+    step[0] += 0.5 if step[0] >= 0 else -0.5  # the two starts differ: |step[0]| >= 0.5
+    sb = sa[:d] + step
+    increase, ratio = contraction_margin(model, sa[:d], sb, CONTRACTION_PERIODS)
+    if increase > E_INCREASE_RTOL:
+        raise PropertyFailure(f"E increased by {increase:.3g} E(0) on {model.name}",
+                              {"model": describe_model(model), "initial_state": sa[:d].tolist(), "start_b": sb.tolist(),
+                               "relative_increase": increase})
+    return increase, ratio
+
+
 def check_prop_contraction(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """th:contrazione: along pairs of solutions of drawn (A1)-(A5) models, E is non-increasing.
 
@@ -45,29 +65,13 @@ def check_prop_contraction(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] |
 
     Paper: th:contrazione, eq:dotEb.
     """
-    periods = 4
-    ratios: list[float] = []
-
-    def body(drawn: tuple[CrawlerModel, np.ndarray, np.ndarray]) -> float:
-        model, sa, diff = drawn
-        d = 2 * model.n - 1
-        step = diff[:d].copy()
-        step[0] += 0.5 if step[0] >= 0 else -0.5  # the two starts differ: |step[0]| >= 0.5
-        sb = sa[:d] + step
-        increase, ratio = contraction_margin(model, sa[:d], sb, periods)
-        ratios.append(ratio)
-        if increase > E_INCREASE_RTOL:
-            raise PropertyFailure(f"E increased by {increase:.3g} E(0) on {model.name}",
-                                  {"model": describe_model(model), "initial_state": sa[:d].tolist(), "start_b": sb.tolist(),
-                                   "relative_increase": increase})
-        return increase
-
     strategy = (st.tuples(strat.crawler_models(max_n=5 if cfg.thorough else 4), drawn_states(2.0), drawn_states(2.0))
                 if models is None else with_models(models, drawn_states(2.0), drawn_states(2.0)))
-    run = run_property(strategy, body, examples=cfg.budget(8, 200), seed=cfg.seed)
+    run = run_configured(strategy, contraction_example, cfg, default=8, thorough=200)
+    ratios = run.notes
     drawn = ("drawn (A1)-(A5) models, n = 2..4" if models is None
              else "given models " + ", ".join(m.name for m in models))
-    verdict = property_verdict(run, scope=f"{drawn}, 2 solutions each, 4 periods",
+    verdict = property_verdict(run, scope=f"{drawn}, 2 solutions each, {CONTRACTION_PERIODS} periods",
                        holds="E non-increasing along every pair; largest change between samples "
                              "{worst:.2e} E(0) (negative: a decrease); median E(4T)/E(0) = " + f"{np.median(ratios) if ratios else float('nan'):.3g}",
                        tolerance=f"relative increase <= {E_INCREASE_RTOL:g} between samples (integrator rtol "

@@ -15,7 +15,7 @@ from proofs_check.checks.properties.runner import (
     describe_model,
     drawn_states,
     property_verdict,
-    run_property,
+    run_configured,
     with_models,
 )
 from proofs_check.config import RunConfig
@@ -53,6 +53,18 @@ def energy_identity_defect(model: CrawlerModel, y0: np.ndarray, t_end: float, *,
     return abs(lhs - rhs_val) / (1 + abs(lhs) + abs(rhs_val))
 
 
+def energy_example(drawn: tuple[CrawlerModel, np.ndarray]) -> float:
+    """One example of :func:`check_prop_energy`: the relative defect over 3 periods, or the failure."""
+    model, s = drawn
+    y0 = s[: 2 * model.n]
+    defect = energy_identity_defect(model, y0, 3 * model.T)
+    if defect > 1e-7:
+        raise PropertyFailure(f"energy identity defect {defect:.3g} on {model.name}",
+                              {"model": describe_model(model), "initial_state": y0.tolist(), "t_end": 3 * model.T,
+                               "relative_defect": defect})
+    return defect
+
+
 def check_prop_energy(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """The energy identity of th:glob_existence's proof along solutions of drawn models.
 
@@ -61,19 +73,9 @@ def check_prop_energy(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None
 
     Paper: th:glob_existence (Appendix A).
     """
-    def body(drawn: tuple[CrawlerModel, np.ndarray]) -> float:
-        model, s = drawn
-        y0 = s[: 2 * model.n]
-        defect = energy_identity_defect(model, y0, 3 * model.T)
-        if defect > 1e-7:
-            raise PropertyFailure(f"energy identity defect {defect:.3g} on {model.name}",
-                                  {"model": describe_model(model), "initial_state": y0.tolist(), "t_end": 3 * model.T,
-                                   "relative_defect": defect})
-        return defect
-
     strategy = (st.tuples(strat.crawler_models(max_n=4), drawn_states(2.0)) if models is None
                 else with_models(models, drawn_states(2.0)))
-    run = run_property(strategy, body, examples=cfg.budget(8, 200), seed=cfg.seed)
+    run = run_configured(strategy, energy_example, cfg, default=8, thorough=200)
     drawn = ("drawn (A1)-(A5) models, n = 2..4" if models is None
              else "given models " + ", ".join(m.name for m in models))
     return property_verdict(run, scope=f"{drawn}, 3 periods",

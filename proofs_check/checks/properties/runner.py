@@ -14,7 +14,8 @@ its examples has not seen them.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -23,6 +24,7 @@ from hypothesis import HealthCheck, Phase, Verbosity, given, settings
 from hypothesis import seed as hypothesis_seed
 from hypothesis import strategies as st
 
+from proofs_check.config import RunConfig
 from proofs_check.errors import MasseraCheckError
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Strength, Verdict
@@ -51,12 +53,23 @@ class PropertyFailure(AssertionError):
         self.info = info
 
 
+#: a property check spreads its drawn examples over local processes (``jobs`` > 1) only from this
+#: many examples on (on a Dask cluster, which the user asked for by name, always): the default budgets (6 to 15 examples of about a second each) finish
+#: before the spawned workers have imported sympy and scipy; the thorough budgets (150 to 300) gain
+PARALLEL_MIN_EXAMPLES = 24
+
+#: chunks per worker: the examples go out in contiguous chunks, a few per worker so that a slow
+#: chunk does not leave the other workers idle
+CHUNKS_PER_JOB = 8
+
+
 @dataclass
 class _Run:
     """What a property run saw, counted over the examples drawn before the first failure.
 
     Hypothesis re-runs the body while it shrinks a failure; those re-runs are not drawn examples
-    and are not counted (``shrink_runs`` says how many there were).
+    and are not counted (``shrink_runs`` says how many there were). ``notes`` are the second items
+    of the bodies that return ``(margin, note)``, one per decided example, in the order drawn.
     """
 
     drawn: int = 0
@@ -65,6 +78,7 @@ class _Run:
     worst: float = -math.inf
     undecided: list[str] = field(default_factory=list)
     shrink_runs: int = 0
+    notes: list[Any] = field(default_factory=list)
 
     @property
     def examples(self) -> int:
@@ -81,16 +95,88 @@ class _Run:
                 "undecided_reasons": sorted(set(self.undecided))[:3],
                 "decided_fraction_required": DECIDED_FRACTION}
 
+    def record(self, outcome: tuple[Any, ...]) -> None:
+        """Count one drawn example's outcome (not a failure: :func:`_hypothesis_run` keeps those)."""
+        self.drawn += 1
+        if outcome[0] == "undecided":
+            self.undecided.append(outcome[1])
+        else:
+            self.decided += 1
+            self.worst = max(self.worst, outcome[1])
+            if len(outcome) > 2:
+                self.notes.append(outcome[2])
 
-def run_property(strategy: st.SearchStrategy, body: Callable[[Any], float], *, examples: int,
-                 seed: int) -> _Run:
-    """Run ``body`` on ``examples`` drawn values; body returns a margin (worst-case figure) or raises.
 
-    Returns the counts (drawn, decided, undecided with reasons), the largest margin, and the shrunk
-    failure if any. A body that raises :class:`MasseraCheckError` or returns a non-finite margin
-    leaves its example undecided.
+#: an example's outcome: ("margin", margin[, note]), ("undecided", reason) or ("failure", message, info)
+Outcome = tuple[Any, ...]
+
+
+def outcome_of(body: Callable[[Any], Any], value: Any) -> Outcome:
+    """Run ``body`` on one drawn value; a body returns a margin or ``(margin, note)``, or raises
+    :class:`PropertyFailure`; a :class:`MasseraCheckError` or a non-finite margin leaves it undecided."""
+    try:
+        returned = body(value)
+    except PropertyFailure as exc:
+        return ("failure", str(exc), exc.info)
+    except MasseraCheckError as exc:
+        # the integrator or Newton could not decide this example: not evidence either way
+        return ("undecided", exc.one_line())
+    margin, *note = returned if isinstance(returned, tuple) else (returned,)
+    if not (isinstance(margin, (int, float)) and math.isfinite(margin)):
+        return ("undecided", f"the margin could not be computed ({margin!r})")
+    return ("margin", float(margin), *note)
+
+
+def outcomes_of(body: Callable[[Any], Any], values: list[Any]) -> list[Outcome]:
+    """A worker's chunk: the outcome of every value, in order."""
+    return [outcome_of(body, v) for v in values]
+
+
+def run_property(strategy: st.SearchStrategy, body: Callable[[Any], Any], *, examples: int,
+                 seed: int, jobs: int = 1, scheduler: Any = None) -> _Run:
+    """Run ``body`` on ``examples`` drawn values; body returns a margin (worst-case figure), or
+    ``(margin, note)``, or raises :class:`PropertyFailure`.
+
+    Returns the counts (drawn, decided, undecided with reasons), the largest margin, the notes, and
+    the shrunk failure if any. A body that raises :class:`MasseraCheckError` or returns a non-finite
+    margin leaves its example undecided.
+
+    With a Dask ``scheduler``, or ``jobs`` > 1 and at least :data:`PARALLEL_MIN_EXAMPLES` examples
+    (and in both cases a body that pickles: a module-level function, or a ``functools.partial`` of one, of plain
+    data) the values are drawn first, by the same seeded hypothesis run with a body that only keeps
+    them (hypothesis draws the same values whatever a passing body computes), their outcomes are
+    computed in the processes of :func:`proofs_check.parallel.completed`, and a failure is replayed
+    serially: the outcomes before it are reused and hypothesis shrinks it as a serial run would. The
+    returned run equals the serial one in every field.
     """
+    if (scheduler is not None or (jobs > 1 and examples >= PARALLEL_MIN_EXAMPLES)) and _pickles(body):
+        return _parallel_run(strategy, body, examples, seed, jobs, scheduler)
+    return _hypothesis_run(strategy, body, examples, seed)
+
+
+def run_configured(strategy: st.SearchStrategy, body: Callable[[Any], Any], cfg: RunConfig, *,
+                   default: int, thorough: int) -> _Run:
+    """:func:`run_property` with the budget, seed and processes of ``cfg``."""
+    return run_property(strategy, body, examples=cfg.budget(default, thorough), seed=cfg.seed, jobs=cfg.jobs,
+                        scheduler=cfg.scheduler)
+
+
+def _pickles(body: Callable[[Any], Any]) -> bool:
+    import pickle
+
+    try:
+        pickle.dumps(body)
+    except (pickle.PicklingError, AttributeError, TypeError):
+        return False
+    return True
+
+
+def _hypothesis_run(strategy: st.SearchStrategy, body: Callable[[Any], Any], examples: int, seed: int,
+                    known: list[Outcome] | None = None) -> _Run:
+    """The seeded hypothesis run; ``known``: the outcomes of the first examples, reused, not recomputed."""
     run = _Run()
+    reuse = known or []
+    failed = False  # after the first failure hypothesis is shrinking it
 
     @hypothesis_seed(seed)
     @settings(max_examples=examples, database=None, deadline=None, verbosity=Verbosity.quiet,
@@ -98,35 +184,91 @@ def run_property(strategy: st.SearchStrategy, body: Callable[[Any], float], *, e
               derandomize=False, report_multiple_bugs=False)
     @given(strategy)
     def prop(value: Any) -> None:
-        counting = run.failure is None  # after the first failure hypothesis is shrinking it
-        if counting:
-            run.drawn += 1
-        else:
+        nonlocal failed
+        if failed:
             run.shrink_runs += 1
-        try:
-            margin = body(value)
-        except PropertyFailure as exc:
-            if counting:
-                run.decided += 1
-                run.failure = exc  # provisional: replaced by the shrunk one below
-            raise
-        except MasseraCheckError as exc:
-            # the integrator or Newton could not decide this example: not evidence either way
-            if counting:
-                run.undecided.append(exc.one_line())
+            outcome = outcome_of(body, value)
+            if outcome[0] == "failure":
+                _raise(outcome)
             return
-        if not (isinstance(margin, (int, float)) and math.isfinite(margin)):
-            if counting:
-                run.undecided.append(f"the margin could not be computed ({margin!r})")
-            return
-        if counting:
+        outcome = reuse[run.drawn] if run.drawn < len(reuse) else outcome_of(body, value)
+        if outcome[0] == "failure":
+            run.drawn += 1
             run.decided += 1
-            run.worst = max(run.worst, float(margin))
+            failed = True
+            _raise(outcome)  # run.failure is set below, from the shrunk example
+        run.record(outcome)
 
     try:
-        prop()
+        with _without_local_constants():
+            prop()
     except PropertyFailure as exc:
         run.failure = exc
+    return run
+
+
+@contextmanager
+def _without_local_constants() -> Iterator[None]:
+    """Hypothesis draws without the constants it collects from the source of the modules imported so
+    far (hypothesis >= 6.131 mixes them into its draws, 5% of the time): the drawn values would depend
+    on what the process imported before (a claim run alone or after others, an editable or an
+    installed package), and a seeded property check must draw the same models everywhere.
+
+    Hypothesis's only hook for this is internal (``providers._get_local_constants``); where it is
+    missing (a release without local constants) there is nothing to switch off.
+    ``tests/test_property_parallel.py`` checks that the draws do not depend on imported modules.
+    """
+    try:
+        from hypothesis.internal.conjecture import providers
+    except ImportError:  # pragma: no cover - a hypothesis without the module
+        yield
+        return
+    original = getattr(providers, "_get_local_constants", None)
+    cache = getattr(providers, "CONSTANTS_CACHE", None)
+    if original is None or cache is None:  # pragma: no cover - a hypothesis without local constants
+        yield
+        return
+    none = providers.Constants()
+    cache.cache.clear()  # it caches the pools of permitted constants, local ones included
+    providers._get_local_constants = lambda: none
+    try:
+        yield
+    finally:
+        providers._get_local_constants = original
+        cache.cache.clear()
+
+
+def _raise(outcome: Outcome) -> None:
+    """Raise a failing outcome's PropertyFailure, from this one line: hypothesis tells failures apart
+    by where they were raised, and a reused outcome must be the same failure as a recomputed one."""
+    raise PropertyFailure(outcome[1], outcome[2])
+
+
+def _drawn_values(strategy: st.SearchStrategy, examples: int, seed: int) -> list[Any]:
+    """The values the seeded run of :func:`_hypothesis_run` draws, in order, while its body passes."""
+    values: list[Any] = []
+    _hypothesis_run(strategy, lambda v: values.append(v) or 0.0, examples, seed)
+    return values
+
+
+def _parallel_run(strategy: st.SearchStrategy, body: Callable[[Any], Any], examples: int, seed: int,
+                  jobs: int, scheduler: Any) -> _Run:
+    from proofs_check.parallel import completed
+
+    values = _drawn_values(strategy, examples, seed)
+    size = max(1, math.ceil(len(values) / (max(jobs, 1) * CHUNKS_PER_JOB)))
+    chunks = [values[i:i + size] for i in range(0, len(values), size)]
+    outcomes: list[list[Outcome]] = [[] for _ in chunks]
+    for k, chunk_outcomes in completed(outcomes_of, [(c,) for c in chunks], jobs=jobs, scheduler=scheduler,
+                                       shared=(body,)):
+        outcomes[k] = chunk_outcomes
+    flat = [o for chunk in outcomes for o in chunk]
+    first = next((i for i, o in enumerate(flat) if o[0] == "failure"), None)
+    if first is not None:  # hypothesis shrinks it in this process, from the same draws
+        return _hypothesis_run(strategy, body, examples, seed, known=flat[:first])
+    run = _Run()
+    for outcome in flat:
+        run.record(outcome)
     return run
 
 

@@ -17,7 +17,7 @@ from proofs_check.checks.properties.runner import (
     PropertyFailure,
     describe_model,
     property_verdict,
-    run_property,
+    run_configured,
     with_models,
 )
 from proofs_check.config import RunConfig
@@ -82,6 +82,41 @@ def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: floa
     return float(vdot), float(quad + linear)
 
 
+#: the seed of each example's sampled states, drawn with the model (so an example is a function of
+#: its drawn value alone, wherever it is computed, and hypothesis shrinks the seed with the model)
+SAMPLE_SEEDS = st.integers(0, 2**32 - 1)
+
+#: states sampled along each drawn model by check_prop_stiff_dotV
+DOTV_STATES = 50
+
+
+def dotV_example(drawn: tuple[tuple[CrawlerModel, float, float, float], int]) -> float:
+    """One example of :func:`check_prop_stiff_dotV`: the largest relative slack of eq:dotV over
+    DOTV_STATES states sampled with the drawn seed, or the failure."""
+    (model, mu, lip, k), sample_seed = drawn
+    rng = np.random.default_rng(sample_seed)
+    m = float(model.m[0])
+    n = model.n
+    bound = min(2 * mu * k / (2 * m + lip), k / 2, k * k / m * (1 - math.cos(math.pi / n)))
+    delta = 0.5 * bound  # inside eq:delta_cond
+    worst = -math.inf
+    for _ in range(DOTV_STATES):
+        t = float(rng.uniform(0, model.T))
+        scale = 10.0 ** rng.uniform(-1, 3)
+        z = rng.normal(size=n - 1) * scale
+        xdot = rng.normal(size=n) * scale
+        vdot, rhs = dotV_terms(model, delta, mu, lip, t, z, xdot)
+        slack = (vdot - rhs) / (1 + abs(rhs))
+        worst = max(worst, slack)
+        if slack > 1e-9:
+            raise PropertyFailure(f"V' = {vdot:.6g} exceeds the bound {rhs:.6g} of eq:dotV on {model.name}",
+                                  {"model": describe_model(model), "t": t, "initial_state": [*z.tolist(), *xdot.tolist()],
+                                   "z": z.tolist(), "xdot": xdot.tolist(), "V_dot": vdot, "bound": rhs,
+                                   "relative_slack": slack, "delta": delta, "C_f": lip, "mu_hat": mu,
+                                   "sample_seed": sample_seed})
+    return worst
+
+
 def check_prop_stiff_dotV(cfg: RunConfig, *,
                           models: tuple[tuple[CrawlerModel, float, float], ...] | None = None) -> Verdict:
     """eq:dotV at sampled states of drawn stiff models, and dissipativity (lemma:stiff_dissip).
@@ -92,39 +127,15 @@ def check_prop_stiff_dotV(cfg: RunConfig, *,
 
     Paper: lemma:stiff_dissip, eq:dotV, eq:delta_cond.
     """
-    rng = np.random.default_rng(cfg.seed)
-
-    def body(drawn: tuple[tuple[CrawlerModel, float, float, float], np.ndarray]) -> float:
-        (model, mu, lip, k), _ = drawn
-        m = float(model.m[0])
-        n = model.n
-        bound = min(2 * mu * k / (2 * m + lip), k / 2, k * k / m * (1 - math.cos(math.pi / n)))
-        delta = 0.5 * bound  # inside eq:delta_cond
-        worst = -math.inf
-        for _ in range(50):
-            t = float(rng.uniform(0, model.T))
-            scale = 10.0 ** rng.uniform(-1, 3)
-            z = rng.normal(size=n - 1) * scale
-            xdot = rng.normal(size=n) * scale
-            vdot, rhs = dotV_terms(model, delta, mu, lip, t, z, xdot)
-            slack = (vdot - rhs) / (1 + abs(rhs))
-            worst = max(worst, slack)
-            if slack > 1e-9:
-                raise PropertyFailure(f"V' = {vdot:.6g} exceeds the bound {rhs:.6g} of eq:dotV on {model.name}",
-                                      {"model": describe_model(model), "t": t, "initial_state": [*z.tolist(), *xdot.tolist()],
-                                       "z": z.tolist(), "xdot": xdot.tolist(), "V_dot": vdot, "bound": rhs,
-                                       "relative_slack": slack, "delta": delta, "C_f": lip, "mu_hat": mu})
-        return worst
-
     if models is None:
-        strategy = st.tuples(_scalar_stiff_models(), st.just(np.zeros(1)))
+        strategy = st.tuples(_scalar_stiff_models(), SAMPLE_SEEDS)
         drawn = "drawn stiff models (corrected (A6), A_sh = k I, n = 2..6)"
     else:
         given = tuple((mdl, float(mu), float(C_f), float(mdl.k_scalar)) for mdl, mu, C_f in models)
-        strategy = with_models(given, st.just(np.zeros(1)))
+        strategy = with_models(given, SAMPLE_SEEDS)
         drawn = "given models " + ", ".join(f"{mdl.name} (mu_hat = {mu:g}, C_f = {C_f:g})" for mdl, mu, C_f, _ in given)
-    run = run_property(strategy, body, examples=cfg.budget(15, 300), seed=cfg.seed)
-    return property_verdict(run, scope=f"{drawn}, 50 random states each over 4 decades of amplitude",
+    run = run_configured(strategy, dotV_example, cfg, default=15, thorough=300)
+    return property_verdict(run, scope=f"{drawn}, {DOTV_STATES} random states each over 4 decades of amplitude",
                     holds="V' <= the bound of eq:dotV at every sampled state; largest relative slack {worst:.2e} "
                           "(negative: the bound held with room)",
                     tolerance="V' - bound <= 1e-9 (1 + |bound|): exact arithmetic up to double rounding",

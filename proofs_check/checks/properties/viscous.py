@@ -14,7 +14,7 @@ from proofs_check.checks.properties.runner import (
     PropertyFailure,
     describe_model,
     property_verdict,
-    run_property,
+    run_configured,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel
@@ -35,6 +35,22 @@ def _constant_viscous_models(draw) -> CrawlerModel:
                         rest_lengths=draw(strat.rest_lengths(n, period)))
 
 
+def incomp_example(model: CrawlerModel) -> float:
+    """One example of :func:`check_prop_incomp`: the relative geometric phase, or the failure."""
+    from proofs_check.dynamics.gait import gait
+    from proofs_check.dynamics.periodic import solve_linear
+
+    orbit = solve_linear(model)
+    g = gait(model, orbit)
+    scale = float(np.max(np.abs(orbit.state0))) * model.T + 1e-300
+    rel = abs(g.geometric_phase) / scale
+    if rel > 1e-8:
+        raise PropertyFailure(f"geometric phase {g.geometric_phase:.3g} is not 0 (relative {rel:.2g}) on {model.name}",
+                              {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
+                               "geometric_phase": g.geometric_phase, "relative_phase": rel})
+    return rel
+
+
 def check_prop_incomp(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
     """prop:incomp on drawn constant-viscous models: the cycle's geometric phase vanishes.
 
@@ -42,22 +58,8 @@ def check_prop_incomp(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None
 
     Paper: prop:incomp.
     """
-    from proofs_check.dynamics.gait import gait
-    from proofs_check.dynamics.periodic import solve_linear
-
-    def body(model: CrawlerModel) -> float:
-        orbit = solve_linear(model)
-        g = gait(model, orbit)
-        scale = float(np.max(np.abs(orbit.state0))) * model.T + 1e-300
-        rel = abs(g.geometric_phase) / scale
-        if rel > 1e-8:
-            raise PropertyFailure(f"geometric phase {g.geometric_phase:.3g} is not 0 (relative {rel:.2g}) on {model.name}",
-                                  {"model": describe_model(model), "initial_state": [float(x) for x in orbit.state0],
-                                   "geometric_phase": g.geometric_phase, "relative_phase": rel})
-        return rel
-
     strategy = _constant_viscous_models() if models is None else st.sampled_from(models)
-    run = run_property(strategy, body, examples=cfg.budget(10, 300), seed=cfg.seed)
+    run = run_configured(strategy, incomp_example, cfg, default=10, thorough=300)
     drawn = ("drawn constant viscous models, n = 2..6" if models is None
              else "given models " + ", ".join(m.name for m in models))
     return property_verdict(run, scope=drawn,
