@@ -230,6 +230,13 @@ def test_gait_animation_and_poster(tmp_path: pathlib.Path) -> None:
     with Image.open(tmp_path / "a" / "figures" / "gait.gif") as gif:
         assert gif.size[0] >= 800
         assert gif.n_frames == figures.GIF_FRAMES_PER_PERIOD // 2 + 1
+        first = np.asarray(gif.convert("RGB"))
+        gif.seek(gif.n_frames - 1)
+        last = np.asarray(gif.convert("RGB"))
+    # the blocks move (each frame redraws the moving artists over the still background), the still
+    # parts stay: the frames differ in a small part of the picture only
+    changed = np.any(first != last, axis=2).mean()
+    assert 0.001 < changed < 0.3
     poster = figures.draw_gait_poster(t, x).axes[0]
     assert {"$x_{1}(t)$", "$x_{2}(t)$", r"barycentre $\bar x(t)$", "animated"} <= set(_legend_texts(poster))
 

@@ -32,7 +32,6 @@ matplotlib.use("Agg")  # before pyplot: files only, no display, identical output
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import animation  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
 from verify.report import FigureRef  # noqa: E402
@@ -614,10 +613,41 @@ def gait_animation(t: np.ndarray, x: np.ndarray, stem: os.PathLike | str, *, per
             stamp.set_text(f"t = {g.t[k]:.2f}")
             return [*blocks, *springs, marker, trail, ticks, stamp]
 
-        anim = animation.FuncAnimation(fig, draw, frames=g.t.size, blit=False)
-        anim.save(path, writer=animation.PillowWriter(fps=GIF_FPS), dpi=GIF_DPI)
+        _write_gif(fig, draw, g.t.size, path, legends=[top.get_legend(), trace.get_legend()],
+                   moving=[*blocks, marker, trail, ticks, stamp])
         plt.close(fig)
     return path
+
+
+def _write_gif(fig: plt.Figure, draw: Any, frames: int, path: pathlib.Path, *, legends: list, moving: list) -> None:
+    """The frames of ``draw(k)`` (which returns the artists it moved or made) written as a GIF.
+
+    The still parts (axes, ticks, labels, the faint paths) are rendered once and each frame restores
+    them and draws only the moving artists, then the legends over them (blitting, about ten times
+    faster than a full redraw and save per frame). One palette, taken from the last frame (where
+    every colour of the run is on screen), serves all frames, without dithering: the frames are
+    flat-coloured line art, and one palette keeps the GIF free of flicker and deterministic.
+    """
+    from PIL import Image
+
+    for artist in [*moving, *legends]:
+        artist.set_animated(True)
+    fig.set_dpi(GIF_DPI)
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    images = []
+    for k in range(frames):
+        canvas.restore_region(background)
+        for artist in draw(k):
+            artist.set_animated(True)
+            fig.draw_artist(artist)
+        for legend in legends:
+            fig.draw_artist(legend)
+        images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3].copy()))
+    palette = images[-1].quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    frames_p = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
+    frames_p[0].save(path, save_all=True, append_images=frames_p[1:], duration=round(1000 / GIF_FPS), loop=0)
 
 
 def draw_gait_poster(t: np.ndarray, x: np.ndarray, *, period: float = 1.0, periods: int = GIF_PERIODS,
