@@ -57,3 +57,22 @@ def test_parallel_equals_serial(monkeypatch: pytest.MonkeyPatch) -> None:
     assert [r.id for r in parallel] == list(SELECTION)
     assert [r.to_dict() for r in parallel] == [r.to_dict() for r in serial]
     assert seen[-1][0] == seen[-1][1] == len(registry.sharing_groups(claims))
+
+
+def test_a_task_alongside_runs_in_the_pool_and_returns_its_result() -> None:
+    """verify draws the paper's figures beside the claims: the task's result comes back with the
+    claims' results (which are unchanged), and its exception is raised in the parent."""
+    import functools
+    import math
+
+    from verify.run import run_parallel_with
+
+    claims = [registry.get(i) for i in ("eq:massmatrix", "stmt:r-bound")]
+    cfg = RunConfig(n_max=4, examples=3)
+    results, side = run_parallel_with(claims, cfg, 2, functools.partial(math.hypot, 3.0, 4.0))
+    assert side == 5.0 and [r.id for r in results] == ["eq:massmatrix", "stmt:r-bound"]
+    assert all(r.checks for r in results)  # the claims ran (their verdicts are test_parallel_equals_serial's)
+    with pytest.raises(ValueError, match="math domain error"):
+        run_parallel_with(claims, cfg, 2, functools.partial(math.sqrt, -1.0))
+    # without a pool the task runs after the claims, in this process
+    assert run_parallel_with(claims[:1], cfg, 2, functools.partial(math.hypot, 6.0, 8.0))[1] == 10.0

@@ -371,8 +371,10 @@ def _cmd_statements(args: argparse.Namespace) -> int:
 
 
 def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: dict | None = None,
-                  jobs: int = 1) -> list[ClaimResult]:
-    from verify.run import ClaimCrash, run, run_parallel
+                  jobs: int = 1, alongside: Any = None) -> tuple[list[ClaimResult], Any]:
+    """The claims' results, and what ``alongside`` (a picklable callable: the figures) returned: with
+    processes it runs in the pool beside the claims, otherwise after them."""
+    from verify.run import ClaimCrash, run, run_parallel_with
 
     start = time.monotonic()
     width = max(len(c.id) for c in selected)
@@ -385,13 +387,14 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: 
                 sys.stderr.write(f"\r[{n:>3}/{total} groups of claims, {jobs} processes]  {time.monotonic() - start:6.1f}s")
                 sys.stderr.flush()
         try:
-            results = run_parallel(selected, cfg, jobs, revision=revision, done=done)
+            results, side = run_parallel_with(selected, cfg, jobs, alongside, revision=revision, done=done)
         except ClaimCrash as crash:
             raise _CheckCrash(crash.claim_id, crash.trace) from None
         if not quiet:
             sys.stderr.write(("\r" if live else "") + f"{len(results)} claims checked in {time.monotonic() - start:.1f}s "
-                             f"({jobs} processes)" + (" " * width if live else "") + "\n")
-        return results
+                             f"({jobs} processes" + (", the figures beside them" if alongside else "") + ")"
+                             + (" " * width if live else "") + "\n")
+        return results, side
 
     def progress(i: int, total: int, claim: Claim) -> None:
         if live:
@@ -411,7 +414,7 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: 
     if not quiet:
         sys.stderr.write(("\r" if live else "") + f"{len(results)} claims checked in {time.monotonic() - start:.1f}s"
                          + (" " * width if live else "") + "\n")
-    return results
+    return results, (alongside() if alongside is not None else None)
 
 
 def _select(ids: list[str]) -> list[Claim]:
@@ -440,7 +443,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
     selected = _select(args.ids) if args.ids or revision is None else _select(sorted(revision))
     if args.scheduler:
         cfg = dataclasses.replace(cfg, scheduler=args.scheduler)
-    results = _run_selected(selected, cfg, args.quiet, revision, jobs=1 if args.scheduler else args.jobs)
+    results, _ = _run_selected(selected, cfg, args.quiet, revision, jobs=1 if args.scheduler else args.jobs)
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
@@ -451,7 +454,16 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
 def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     from verify import output
 
-    results = _run_selected(_select([]), cfg, args.quiet, jobs=args.jobs or os.cpu_count() or 1)
+    import functools
+
+    jobs = args.jobs or os.cpu_count() or 1
+    # the paper's figures do not depend on the claims' results: with processes they are drawn in the
+    # pool beside the claims (the output directory is checked first, so a bad --out fails at once)
+    draw = None
+    if not args.no_figures and jobs > 1:
+        output.check_out_dir(args.out)
+        draw = functools.partial(output.paper_figures, args.out)
+    results, figs = _run_selected(_select([]), cfg, args.quiet, jobs=jobs, alongside=draw)
     print(text.format_findings(results))
     print()
     print(text.format_table(results))
@@ -464,7 +476,8 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     if shutil.which("dot") is None:
         sys.stderr.write("note: Graphviz's dot not found, reports/blueprint.html and the blueprint figure not "
                          "written (install: apt-get install graphviz)\n")
-    written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf)
+    written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf,
+                                   drawn=figs)
     for path in written:
         sys.stderr.write(f"wrote {path}\n")
     return _strict_code(results, args.strict)

@@ -146,14 +146,16 @@ REPORT_TITLE = ("massera-check: verification of Gidoni & Margheri, \"A Massera-t
 
 
 def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *, out: Path,
-                  figures: bool = True, pdf: bool = False) -> list[Path]:
-    """Write the three report formats (and figures) into ``out``; returns the paths written."""
+                  figures: bool = True, pdf: bool = False, drawn: tuple[FigureRef, ...] | None = None) -> list[Path]:
+    """Write the three report formats (and figures) into ``out``; returns the paths written.
+
+    ``drawn``: the references :func:`paper_figures` returned when it already ran (beside the claims)."""
     from verify.render.jsonout import render_json
     from verify.render.latex import render_latex
     from verify.render.markdown import render_markdown
 
     out = _make_dir(Path(out))
-    figs = paper_figures(out) if figures else ()
+    figs = (drawn if drawn is not None else paper_figures(out)) if figures else ()
     from proofs_check.paper.findings import summarize
 
     from verify.render.blueprint import BLUEPRINT_CAPTION, write_blueprint, write_blueprint_figures
@@ -176,6 +178,11 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
         from verify.pdf import build_pdf
         written.append(build_pdf(out / "report.tex"))
     return written
+
+
+def check_out_dir(out: Path) -> None:
+    """Refuse a report directory that cannot be written (before any work is done)."""
+    _make_dir(Path(out))
 
 
 def paper_figures(out: Path) -> tuple[FigureRef, ...]:

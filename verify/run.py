@@ -6,6 +6,7 @@ import dataclasses
 import platform
 from pathlib import Path
 from collections.abc import Callable
+from typing import Any
 from importlib import metadata as importlib_metadata
 
 from proofs_check import claims as registry
@@ -126,6 +127,17 @@ def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dic
     from all results. The first claim (in the order given) whose check failed raises: a
     MasseraCheckError as it is, a crash as :class:`ClaimCrash`.
     """
+    return run_parallel_with(selected, cfg, jobs, None, revision=revision, done=done)[0]
+
+
+def run_parallel_with(selected: list[Claim], cfg: RunConfig, jobs: int, alongside: Callable[[], Any] | None,
+                      revision: dict | None = None,
+                      done: Callable[[int, int], None] | None = None) -> tuple[list[ClaimResult], Any]:
+    """:func:`run_parallel`, and one more task ``alongside`` (a picklable callable: drawing the
+    figures) in the same pool, submitted first since it is longer than any group of claims; returns
+    (the results, what ``alongside`` returned). An exception it raises is raised here, after the
+    claims. Without a pool (one process or one group) it runs after the claims, in this process.
+    """
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -133,7 +145,8 @@ def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dic
 
     groups = registry.sharing_groups(selected)
     if jobs <= 1 or len(groups) <= 1:
-        return run(selected, cfg, revision=revision)  # cfg.jobs: the property checks may use the processes
+        results = run(selected, cfg, revision=revision)  # cfg.jobs: the property checks may use the processes
+        return results, (alongside() if alongside is not None else None)
     work = dataclasses.replace(cfg, jobs=1)  # the processes run the claims: no pool inside a worker
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["verify.run"])  # the workers fork from a process that imported the registry
@@ -141,11 +154,13 @@ def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dic
     # the groups with the most checks first, so that no long group starts last
     order = sorted(range(len(groups)), key=lambda k: -sum(len(c.checks) for c in groups[k]))
     with ProcessPoolExecutor(max_workers=min(jobs, len(groups)), mp_context=ctx) as pool:
+        extra = pool.submit(alongside) if alongside is not None else None
         futures = [pool.submit(_run_group, [c.id for c in groups[k]], work, revision) for k in order]
         for n, future in enumerate(as_completed(futures), start=1):
             finished.update({cid: (kind, payload) for cid, kind, payload in future.result()})
             if done is not None:
                 done(n, len(futures))
+        side = extra.result() if extra is not None else None
     for claim in selected:
         kind, payload = finished[claim.id]
         if kind == "error":
@@ -153,4 +168,5 @@ def run_parallel(selected: list[Claim], cfg: RunConfig, jobs: int, revision: dic
             raise MasseraCheckError(message, fix=fix)
         if kind == "crash":
             raise ClaimCrash(claim.id, str(payload))
-    return registry.with_conditions([finished[c.id][1] for c in selected], cfg, revision=revision)  # type: ignore[misc]
+    results = registry.with_conditions([finished[c.id][1] for c in selected], cfg, revision=revision)  # type: ignore[misc]
+    return results, side

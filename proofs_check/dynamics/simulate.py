@@ -260,7 +260,11 @@ def viscous_coefficients(model: CrawlerModel) -> Callable[[float], np.ndarray]:
     import sympy as sp  # sympy is loaded with the model anyway
 
     from proofs_check.symbols import T as T_SYM
-    fn = sp.lambdify(T_SYM, [law.viscous_coefficient() for law in model.friction], modules="numpy")
+    from proofs_check.symbols import V as V_SYM
+
+    # dF/dv of a viscous law is mu(t) as it stands: no simplify (viscous_coefficient's, for printing),
+    # which costs milliseconds a law and loads sympy.physics.units (0.1 s) into every `verify cycle`
+    fn = sp.lambdify(T_SYM, [sp.diff(law.expr, V_SYM) for law in model.friction], modules="numpy")
     return lambda t: np.array(fn(t), dtype=float)
 
 
