@@ -180,3 +180,18 @@ def test_an_unreachable_scheduler_is_a_one_line_error(capsys, monkeypatch: pytes
     assert code == cli.ExitCode.USAGE
     assert "--scheduler tcp://127.0.0.1:9: cannot connect" in err and "Traceback" not in err
     assert len(err.strip().splitlines()) <= 2  # the message and its fix
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_a_property_run_reports_its_examples(jobs: int, pool_calls: list[int]) -> None:
+    """The status line's figures: examples done out of the budget, rising to the budget, serial
+    (after each example) and in processes (after each chunk)."""
+    seen: list[tuple[int, int]] = []
+    token = runner.EXAMPLE_PROGRESS.set(lambda done, total: seen.append((done, total)))
+    try:
+        verdict = check_prop_stiff_dotV(dataclasses.replace(SERIAL, jobs=jobs))
+    finally:
+        runner.EXAMPLE_PROGRESS.reset(token)
+    assert verdict.status is Status.HOLDS
+    assert seen[-1] == (6, 6) and [d for d, _ in seen] == sorted(d for d, _ in seen)
+    assert (len(seen) == 6) if jobs == 1 else (1 <= len(seen) <= 6)

@@ -370,6 +370,10 @@ def _cmd_statements(args: argparse.Namespace) -> int:
     return ExitCode.OK
 
 
+#: a claim's status line shows its property checks' examples once it has run this long
+EXAMPLES_AFTER_SECONDS = 2.0
+
+
 def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: dict | None = None,
                   jobs: int = 1, alongside: Any = None) -> tuple[list[ClaimResult], Any]:
     """The claims' results, and what ``alongside`` (a picklable callable: the figures) returned: with
@@ -398,19 +402,38 @@ def _run_selected(selected: list[Claim], cfg: RunConfig, quiet: bool, revision: 
 
     def progress(i: int, total: int, claim: Claim) -> None:
         if live:
-            sys.stderr.write(f"\r[{i + 1:>3}/{total}] {claim.id:<{width}}  {time.monotonic() - start:6.1f}s")
+            sys.stderr.write(f"\r[{i + 1:>3}/{total}] {claim.id:<{width}}  {time.monotonic() - start:6.1f}s" + " " * 40)
             sys.stderr.flush()
 
+    current: list[tuple[int, Claim]] = []
+
+    def examples(done: int, total: int) -> None:  # a property check of the current claim, on long runs
+        if live and current and time.monotonic() - claim_start > EXAMPLES_AFTER_SECONDS:
+            i, claim = current[-1]
+            elapsed = time.monotonic() - claim_start
+            left = elapsed / done * (total - done) if done else float("nan")
+            sys.stderr.write(f"\r[{i + 1:>3}/{len(selected)}] {claim.id:<{width}}  {time.monotonic() - start:6.1f}s  "
+                             f"examples {done}/{total}, ~{left:.0f}s left ")
+            sys.stderr.flush()
+
+    from proofs_check.checks.properties.runner import EXAMPLE_PROGRESS
+
+    token = EXAMPLE_PROGRESS.set(examples)
     results: list[ClaimResult] = []
     cache: dict = {}
-    for claim in selected:
-        progress(len(results), len(selected), claim)
-        try:
-            results.extend(run([claim], cfg, cache=cache, revision=revision))
-        except MasseraCheckError:
-            raise
-        except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
-            raise _CheckCrash(claim.id, traceback.format_exc()) from None
+    try:
+        for claim in selected:
+            progress(len(results), len(selected), claim)
+            current.append((len(results), claim))
+            claim_start = time.monotonic()
+            try:
+                results.extend(run([claim], cfg, cache=cache, revision=revision))
+            except MasseraCheckError:
+                raise
+            except Exception:  # noqa: BLE001 - a crash is a bug: report it with its traceback
+                raise _CheckCrash(claim.id, traceback.format_exc()) from None
+    finally:
+        EXAMPLE_PROGRESS.reset(token)
     if not quiet:
         sys.stderr.write(("\r" if live else "") + f"{len(results)} claims checked in {time.monotonic() - start:.1f}s"
                          + (" " * width if live else "") + "\n")

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -105,6 +106,19 @@ class _Run:
             self.worst = max(self.worst, outcome[1])
             if len(outcome) > 2:
                 self.notes.append(outcome[2])
+
+
+#: who hears of a property run's progress: ``(examples decided or undecided so far, budget)`` after
+#: each example (serial) or each chunk (in processes). The CLI sets it for a claim run in its own
+#: process, to show the examples on its status line; a context variable, so a run in a thread or a
+#: worker hears nothing unless its caller says so
+EXAMPLE_PROGRESS: ContextVar[Callable[[int, int], None] | None] = ContextVar("example_progress", default=None)
+
+
+def _report(done: int, total: int) -> None:
+    hook = EXAMPLE_PROGRESS.get()
+    if hook is not None:
+        hook(done, total)
 
 
 #: an example's outcome: ("margin", margin[, note]), ("undecided", reason) or ("failure", message, info)
@@ -198,6 +212,7 @@ def _hypothesis_run(strategy: st.SearchStrategy, body: Callable[[Any], Any], exa
             failed = True
             _raise(outcome)  # run.failure is set below, from the shrunk example
         run.record(outcome)
+        _report(run.drawn, examples)
 
     try:
         with _without_local_constants():
@@ -247,7 +262,11 @@ def _raise(outcome: Outcome) -> None:
 def _drawn_values(strategy: st.SearchStrategy, examples: int, seed: int) -> list[Any]:
     """The values the seeded run of :func:`_hypothesis_run` draws, in order, while its body passes."""
     values: list[Any] = []
-    _hypothesis_run(strategy, lambda v: values.append(v) or 0.0, examples, seed)
+    token = EXAMPLE_PROGRESS.set(None)  # drawing is not computing: the progress is the outcomes'
+    try:
+        _hypothesis_run(strategy, lambda v: values.append(v) or 0.0, examples, seed)
+    finally:
+        EXAMPLE_PROGRESS.reset(token)
     return values
 
 
@@ -259,9 +278,12 @@ def _parallel_run(strategy: st.SearchStrategy, body: Callable[[Any], Any], examp
     size = max(1, math.ceil(len(values) / (max(jobs, 1) * CHUNKS_PER_JOB)))
     chunks = [values[i:i + size] for i in range(0, len(values), size)]
     outcomes: list[list[Outcome]] = [[] for _ in chunks]
+    done = 0
     for k, chunk_outcomes in completed(outcomes_of, [(c,) for c in chunks], jobs=jobs, scheduler=scheduler,
                                        shared=(body,)):
         outcomes[k] = chunk_outcomes
+        done += len(chunk_outcomes)
+        _report(done, len(values))
     flat = [o for chunk in outcomes for o in chunk]
     first = next((i for i, o in enumerate(flat) if o[0] == "failure"), None)
     if first is not None:  # hypothesis shrinks it in this process, from the same draws
