@@ -479,6 +479,9 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
 
     import functools
 
+    from verify.run import run_metadata
+
+    metadata = run_metadata(cfg, argv)  # the checkout as it was before this run rewrote reports/
     jobs = args.jobs or os.cpu_count() or 1
     # the paper's figures do not depend on the claims' results: with processes they are drawn in the
     # pool beside the claims (the output directory is checked first, so a bad --out fails at once)
@@ -500,7 +503,7 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
         sys.stderr.write("note: Graphviz's dot not found, reports/blueprint.html and the blueprint figure not "
                          "written (install: apt-get install graphviz)\n")
     written = output.write_reports(results, cfg, argv, out=args.out, figures=not args.no_figures, pdf=pdf,
-                                   drawn=figs)
+                                   drawn=figs, metadata=metadata)
     for path in written:
         sys.stderr.write(f"wrote {path}\n")
     return _strict_code(results, args.strict)

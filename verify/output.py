@@ -146,10 +146,13 @@ REPORT_TITLE = ("massera-check: verification of Gidoni & Margheri, \"A Massera-t
 
 
 def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *, out: Path,
-                  figures: bool = True, pdf: bool = False, drawn: tuple[FigureRef, ...] | None = None) -> list[Path]:
+                  figures: bool = True, pdf: bool = False, drawn: tuple[FigureRef, ...] | None = None,
+                  metadata: dict[str, object] | None = None) -> list[Path]:
     """Write the three report formats (and figures) into ``out``; returns the paths written.
 
-    ``drawn``: the references :func:`paper_figures` returned when it already ran (beside the claims)."""
+    ``drawn``: the references :func:`paper_figures` returned when it already ran (beside the claims);
+    ``metadata``: :func:`~verify.run.run_metadata` taken when the run started (the checkout's commit
+    and whether it is dirty, before this run rewrote any tracked report or figure); default: now."""
     from verify.render.jsonout import render_json
     from verify.render.latex import render_latex
     from verify.render.markdown import render_markdown
@@ -164,7 +167,7 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     # it, as report.pdf is without pdflatex, and the CLI says so
     graph = FigureRef(label="blueprint", stem="figures/blueprint", title="Blueprint of the paper's claims",
                       caption=BLUEPRINT_CAPTION) if shutil.which("dot") else None
-    report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=run_metadata(cfg, argv),
+    report = Report(title=REPORT_TITLE, results=tuple(results), figures=figs, metadata=metadata or run_metadata(cfg, argv),
                     findings=summarize(results), blueprint=graph)
     written = []
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
