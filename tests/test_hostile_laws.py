@@ -205,3 +205,36 @@ def test_overflowing_integrations_are_undetermined_not_false(tmp_path: Path, ext
         for t in json.loads(proc.stdout)["theorems"]:
             if t["applies"] == "yes":
                 assert t["confirmed"] is not False, t
+
+
+def test_realness_of_a_tower_is_bounded_work() -> None:
+    """sympy's is_real may evaluate a value numerically: exp(exp(exp(exp(1000)))) overflows and other
+    towers run for hours (a CI run hung in hyp:A1's search for undefined points, where a loaded
+    machine's simplify had left the tower unsimplified). Undecided within the budget: None."""
+    from proofs_check.hypotheses.laws import real_or_none
+
+    start = time.monotonic()
+    for v0 in (sp.Integer(1000), sp.Rational(1234567, 1000), sp.Rational(7, 3)):
+        assert real_or_none(sp.exp(sp.exp(sp.exp(sp.exp(v0))))) in (True, None)  # never an exception
+    assert time.monotonic() - start < 30  # three budgets of 2 s at most, and sympy's own work
+
+    def overflowing() -> None:
+        raise OverflowError("too many digits in integer")
+
+    class Tower(sp.Symbol):  # an expression whose realness overflows, as the tower's did in a CI run
+        is_real = property(lambda self: overflowing())
+
+    assert real_or_none(Tower("w")) is None
+    assert real_or_none(sp.exp(sp.Integer(3))) is True and real_or_none(sp.I + 1) is False
+    assert real_or_none(sp.Symbol("z")) is None
+
+
+def test_the_tower_is_bounded_work_when_simplify_runs_out_of_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The tower's verdicts with simplify giving up every time (as on a loaded machine)."""
+    import proofs_check.hypotheses.laws as laws
+
+    monkeypatch.setattr(laws, "simplified", lambda expr: expr)
+    start = time.monotonic()
+    report = check_hypotheses(two_blocks("exp(exp(exp(exp(v))))"))
+    assert time.monotonic() - start < 60
+    assert report["hyp:A3"].status is FAILS and report["hyp:A4"].status is FAILS

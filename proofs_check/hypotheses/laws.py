@@ -143,6 +143,18 @@ def simplified(expr: sp.Expr) -> sp.Expr:
         return expr
 
 
+def real_or_none(value: sp.Expr) -> bool | None:
+    """``value.is_real`` within the budget, None where it cannot be had: sympy's assumptions may
+    evaluate the value numerically, and for a tower such as exp(exp(exp(exp(v0)))) that overflows
+    (v0 = 1000) or runs for hours (seen in CI, where a loaded machine's simplify had run out of its
+    budget and left the tower unsimplified)."""
+    try:
+        real = sympy_call(lambda: value.is_real, size_of=value)
+    except (BudgetSpent, OverflowError, ValueError, RecursionError):
+        return None
+    return True if real is True else (False if real is False else None)
+
+
 def budget_limit(expr: sp.Expr, *args) -> sp.Expr | None:
     """``sp.limit(expr, *args)`` within the budgets, None when sympy cannot decide or the budget is spent."""
     try:
@@ -334,9 +346,11 @@ class LawFacts:
                 except BudgetSpent:
                     continue
                 val = simplified(val)
-                if val.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or val.is_real is False:
+                undefined = val.has(sp.zoo, sp.nan, sp.oo, -sp.oo)
+                real = None if undefined else real_or_none(val)  # None: not decided here, next point
+                if undefined or real is False:
                     why = "a division by zero" if val.has(sp.zoo) else \
-                        ("a non-real value" if val.is_real is False else "not a real number")
+                        ("a non-real value" if real is False else "not a real number")
                     return LawFinding(_FAILS, f"F is not defined at (t, v) = ({t0}, {v0}): F = {val} ({why})",
                                       {"t": float(t0), "v": float(v0)})
         return None
@@ -436,7 +450,7 @@ class LawFacts:
         f0 = self.F.subs(V, 0)
         if is_zero(f0):
             return LawFinding(_HOLDS, "F(t, 0) simplifies to 0")
-        if f0.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or f0.is_real is False:
+        if f0.has(sp.zoo, sp.nan, sp.oo, -sp.oo) or real_or_none(f0) is False:
             return LawFinding(_FAILS, f"F(t, 0) = {f0} is undefined, not 0", {"t": 0.0, "v": 0.0})
         try:
             wit = self._nonzero_in_t(f0)
