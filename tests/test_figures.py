@@ -19,7 +19,7 @@ from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import cycle_summary
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear, ex_linear_printed
-from verify import figures, paper_figures
+from verify import animation, figures, paper_figures
 from verify.figures import Trajectory
 
 T = np.linspace(0.0, 6.0, 301)
@@ -209,19 +209,19 @@ def test_every_figure_claim_is_a_registered_claim() -> None:
 def test_gait_frames_fixed_camera_and_frame_rate() -> None:
     t = np.linspace(0.0, 10.0, 2001)
     x = np.vstack([0.2 * t - 0.3 * np.cos(2 * np.pi * t), 0.2 * t + 0.3 * np.cos(2 * np.pi * t)])
-    g = figures.gait_frames(t, x, period=1.0)
-    assert figures.GIF_FRAMES_PER_PERIOD >= 30 and g.frames_per_period == figures.GIF_FRAMES_PER_PERIOD
-    assert g.t.size == figures.GIF_PERIODS * figures.GIF_FRAMES_PER_PERIOD + 1
-    assert g.t[0] == pytest.approx(10.0 - figures.GIF_PERIODS, abs=1e-12) and g.t[-1] == pytest.approx(10.0, abs=1e-12)
+    g = animation.gait_frames(t, x, period=1.0)
+    assert animation.GIF_FRAMES_PER_PERIOD >= 30 and g.frames_per_period == animation.GIF_FRAMES_PER_PERIOD
+    assert g.t.size == animation.GIF_PERIODS * animation.GIF_FRAMES_PER_PERIOD + 1
+    assert g.t[0] == pytest.approx(10.0 - animation.GIF_PERIODS, abs=1e-12) and g.t[-1] == pytest.approx(10.0, abs=1e-12)
     # the fixed x-range covers every block (with its width) at every frame
     assert g.xlim[0] < float(np.min(g.x)) - g.width / 2 and g.xlim[1] > float(np.max(g.x)) + g.width / 2
-    assert figures.GIF_WIDTH_IN * figures.GIF_DPI >= 800
+    assert animation.GIF_WIDTH_IN * animation.GIF_DPI >= 800
 
 
 def test_gait_animation_and_poster(tmp_path: pathlib.Path) -> None:
     t = np.linspace(0.0, 0.5, 101)  # half a period: 16 frames keep the test short
     x = np.vstack([0.2 * t - 0.3 * np.cos(2 * np.pi * t), 0.2 * t + 0.3 * np.cos(2 * np.pi * t)])
-    refs = [figures.fig_gait(t, x, tmp_path / d / "figures" / "gait", root=tmp_path / d, label="fig:gait")
+    refs = [animation.fig_gait(t, x, tmp_path / d / "figures" / "gait", root=tmp_path / d, label="fig:gait")
             for d in ("a", "b")]
     assert refs[0].animation == "figures/gait.gif" and refs[0].stem == "figures/gait"
     for ext in (".gif", ".png", ".pdf"):
@@ -229,7 +229,7 @@ def test_gait_animation_and_poster(tmp_path: pathlib.Path) -> None:
         assert a == b, f"gait{ext} differs between two renders"
     with Image.open(tmp_path / "a" / "figures" / "gait.gif") as gif:
         assert gif.size[0] >= 800
-        assert gif.n_frames == figures.GIF_FRAMES_PER_PERIOD // 2 + 1
+        assert gif.n_frames == animation.GIF_FRAMES_PER_PERIOD // 2 + 1
         first = np.asarray(gif.convert("RGB"))
         gif.seek(gif.n_frames - 1)
         last = np.asarray(gif.convert("RGB"))
@@ -237,13 +237,13 @@ def test_gait_animation_and_poster(tmp_path: pathlib.Path) -> None:
     # parts stay: the frames differ in a small part of the picture only
     changed = np.any(first != last, axis=2).mean()
     assert 0.001 < changed < 0.3
-    poster = figures.draw_gait_poster(t, x).axes[0]
+    poster = animation.draw_gait_poster(t, x).axes[0]
     assert {"$x_{1}(t)$", "$x_{2}(t)$", r"barycentre $\bar x(t)$", "animated"} <= set(_legend_texts(poster))
 
 
 def test_bad_shapes_are_rejected(tmp_path: pathlib.Path) -> None:
     with pytest.raises(ValueError, match="shape"):
-        figures.gait_animation(T, np.zeros((2, 5)), tmp_path / "gait")
+        animation.gait_animation(T, np.zeros((2, 5)), tmp_path / "gait")
     with pytest.raises(ValueError, match="1 to 3 trajectories"):
         figures.fig_linear([(T, Z, XBAR, XDOT)] * 4, tmp_path / "lin")
     with pytest.raises(ValueError, match="trajectory needs"):

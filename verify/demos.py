@@ -27,7 +27,7 @@ import numpy as np
 
 from proofs_check import demos as computed
 from proofs_check.errors import MasseraCheckError
-from verify import figures
+from verify import animation, figures
 from verify.report import FigureRef
 
 
@@ -143,7 +143,7 @@ def _render_competent(r: computed.CompetentDemo, out: pathlib.Path) -> DemoResul
         figures.fig_phase(np.vstack([np.asarray(d["z"])[0] for d in lin]), np.vstack([d["v"][1] - d["v"][0] for d in lin]),
                           out / "demo-competent-phase", root=out, cycle=r.cycle_shape, label="demo:competent-phase",
                           title="ex:linear: the shapes wind onto one cycle"),
-        figures.gait_animation(lin[0]["t"], lin[0]["x"], out / "demo-competent-gait"),
+        animation.gait_animation(lin[0]["t"], lin[0]["x"], out / "demo-competent-gait"),
     ]
     final, drift = r.offsets, r.offset_drift
     text = _lines(

@@ -25,7 +25,7 @@ from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
 from proofs_check.symbols import T
-from verify import figures
+from verify import animation, figures
 from verify.report import FigureRef
 
 #: the claim each figure illustrates (by the figure's label): the report shows the figure in that
@@ -143,12 +143,12 @@ def draw_all(out: Path) -> tuple[FigureRef, ...]:
                 "periodic one (th:Massera_red)."))
 
     g_star = gait.gait(model, orbit).geometric_phase  # the advance per period (eq:reconstruction)
-    refs.append(figures.fig_gait(
+    refs.append(animation.fig_gait(
         lin[0]["t"], lin[0]["x"], fig_dir / "gait-ex-linear", period=model.T, masses=model.m, root=out,
         label="fig:gait-linear", title="The gait of ex:linear",
         caption=f"The orange solution of fig:linear: block positions x1, x2 and the barycentre against t, a dot at "
                 f"each t = kT; after the transient the barycentre advances by the same g* = {g_star:.3g} "
                 f"every period (stmt:ex-linear-competent). The animation shows the shaded last "
-                f"{figures.GIF_PERIODS} periods: the blocks, springs and actuator under a fixed camera, and the "
+                f"{animation.GIF_PERIODS} periods: the blocks, springs and actuator under a fixed camera, and the "
                 "barycentre's trace against time."))
     return tuple(replace(r, claim=FIGURE_CLAIMS.get(r.label, "")) for r in refs)
