@@ -11,7 +11,7 @@ import sympy as sp
 
 from proofs_check.prose import said
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
-from proofs_check.certified.constants import certify_spectrum
+from proofs_check.certified.constants import SpectrumCertificate, certify_spectrum
 from proofs_check.certified.linear import CertifiedGait
 from proofs_check.checks.certified.common import (
     EX_LINEAR_CONSTANTS,
@@ -20,7 +20,12 @@ from proofs_check.checks.certified.common import (
     gait_details,
     spectral_n_range,
 )
-from proofs_check.checks.certified.stiff import KM_SAMPLES, SPECTRUM_TOLERANCE, compare_with_lambda_min
+from proofs_check.checks.certified.stiff import (
+    KM_SAMPLES,
+    SPECTRUM_TOLERANCE,
+    compare_with_lambda_min,
+    sweep_lambda_min,
+)
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.bound import proof_threshold
 from proofs_check.config import RunConfig
@@ -78,24 +83,17 @@ def decide_threshold_certified(ns: range, threshold: sp.Expr) -> Decision:
     scope = (f"A_sh = k I, every k > 0 (thresholds scale with k), {where}" if scale_free
              else f"A_sh = k I, k in {{1/4, 1, 4}}, {where}")
     strength = Strength.FINITE if scale_free else Strength.INSTANCE
-    bad, unknown, equal = [], [], []
-    with working_precision():
-        for nn in ns:
-            cert = certify_spectrum(nn)
-            if cert is None:
-                unknown.append(nn)
-                continue
-            for kk in ks:
-                s = compare_with_lambda_min(unit.subs({k: kk, n: nn}), cert)
-                if s is not None and s < 0:
-                    need = eval_constant(per_lambda.subs(k, kk)) * cert.lambda_min
-                    bad.append({"n": nn, "k": kk, "threshold": ball_dict(eval_constant(threshold.subs({k: kk, n: nn}))),
-                                "needed": ball_dict(need)})
-                    break
-                if s is None:
-                    unknown.append(nn)
-                elif s == 0:
-                    equal.append(nn)
+
+    def compare(nn: int, kk: sp.Expr, cert: SpectrumCertificate) -> tuple[str, dict | None]:
+        s = compare_with_lambda_min(unit.subs({k: kk, n: nn}), cert)
+        if s is not None and s < 0:
+            need = eval_constant(per_lambda.subs(k, kk)) * cert.lambda_min
+            return "bad", {"n": nn, "k": kk, "threshold": ball_dict(eval_constant(threshold.subs({k: kk, n: nn}))),
+                           "needed": ball_dict(need)}
+        return ("unknown" if s is None else "equal" if s == 0 else "ok"), None
+
+    found = sweep_lambda_min(ns, ks, compare)
+    bad, unknown = found.bad, found.unknown
     rule = "eq:dotV's |z|^2 coefficient (delta/k)(C_f/(2m) - lambda_min(B)) is negative iff C_f < 2 m lambda_min(B)"
     if bad:
         c, fails = bad[0], [b["n"] for b in bad]
@@ -107,8 +105,7 @@ def decide_threshold_certified(ns: range, threshold: sp.Expr) -> Decision:
     if unknown:
         return Decision(None, f"the threshold could not be compared with the certified 2 m lambda_min(B) for n = "
                         f"{sorted(set(unknown))}", scope, strength)
-    eq = "" if not equal else ("; equal to it (shown exactly) for every n" if len(set(equal)) == len(ns)
-                               else f"; equal to it (shown exactly) for n = {sorted(set(equal))}")
+    eq = found.equality_note(ns, "equal to it")
     return Decision(True, f"{rule}; the threshold is <= the certified 2 m lambda_min(B) for every n{eq}", scope, strength)
 
 

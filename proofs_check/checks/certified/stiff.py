@@ -10,8 +10,10 @@ Paper: stmt:eig-PPT, stmt:lambda-min-B, eq:delta_cond.
 from __future__ import annotations
 
 import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
 import itertools
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 import sympy as sp
 from flint import arb
@@ -161,6 +163,47 @@ def ball_sign(value: sp.Expr) -> int | None:
 KM_SAMPLES = (sp.Rational(1, 4), sp.Integer(1), sp.Integer(4))
 
 
+@dataclass
+class LambdaSweep:
+    """What :func:`sweep_lambda_min` found: the failing points (the first of each n), the n whose
+    comparison was undecided, and the n where a point was shown equal."""
+
+    bad: list[dict] = field(default_factory=list)
+    unknown: list[int] = field(default_factory=list)
+    equal: list[int] = field(default_factory=list)
+
+    def equality_note(self, ns: range, phrase: str) -> str:
+        """"; <phrase> (shown exactly) for every n" / "... for n = [...]", or "" without equalities."""
+        if not self.equal:
+            return ""
+        where = "every n" if len(set(self.equal)) == len(ns) else f"n = {sorted(set(self.equal))}"
+        return f"; {phrase} (shown exactly) for {where}"
+
+
+def sweep_lambda_min(ns: range, points: Sequence[Any],
+                     compare: Callable[[int, Any, SpectrumCertificate], tuple[str, dict | None]]) -> LambdaSweep:
+    """For each n of ``ns``, certify lambda_1(P P^T) and call ``compare(n, point, cert)`` at each
+    sample point; it returns ("bad", the failing point's facts), ("unknown", None), ("equal", None)
+    or ("ok", None). A bad point ends its n; an n without a certificate is unknown."""
+    out = LambdaSweep()
+    with working_precision():
+        for nn in ns:
+            cert = certify_spectrum(nn)
+            if cert is None:
+                out.unknown.append(nn)
+                continue
+            for point in points:
+                kind, facts = compare(nn, point, cert)
+                if kind == "bad":
+                    out.bad.append(facts)
+                    break
+                if kind == "unknown":
+                    out.unknown.append(nn)
+                elif kind == "equal":
+                    out.equal.append(nn)
+    return out
+
+
 def decide_lambda_bound_certified(ns: range, bound: sp.Expr) -> Decision:
     """Is 0 < bound(k, m, n) <= lambda_min(B) = (k/m) lambda_1(P P^T) (A_sh = k I, the extremal case)?
 
@@ -177,25 +220,21 @@ def decide_lambda_bound_certified(ns: range, bound: sp.Expr) -> Decision:
     scope = (f"{extremal}, every k, m > 0 (the bound is k/m times a function of n), {_range_text(ns)}" if scale_free
              else f"{extremal}, (k, m) in {{1/4, 1, 4}}^2, {_range_text(ns)}")
     strength = Strength.FINITE if scale_free else Strength.INSTANCE
-    bad, unknown, equal = [], [], []
-    with working_precision():
-        for nn in ns:
-            cert = certify_spectrum(nn)
-            if cert is None:
-                unknown.append(nn)
-                continue
-            for kk, mm in points:
-                x = unit.subs({k: kk, m: mm, n: nn})
-                below, sign = compare_with_lambda_min(x, cert), ball_sign(x)
-                if (below is not None and below < 0) or (sign is not None and sign <= 0):
-                    bad.append({"n": nn, "k": kk, "m": mm, "bound_over_k_m": ball_dict(eval_constant(x)),
-                                "lambda_min_PPT": ball_dict(cert.lambda_min),
-                                "why": "bound > lambda_min(B)" if below is not None and below < 0 else "bound <= 0"})
-                    break
-                if below is None or sign is None:
-                    unknown.append(nn)
-                elif below == 0:
-                    equal.append(nn)
+
+    def compare(nn: int, point: tuple[sp.Expr, sp.Expr], cert: SpectrumCertificate) -> tuple[str, dict | None]:
+        kk, mm = point
+        x = unit.subs({k: kk, m: mm, n: nn})
+        below, sign = compare_with_lambda_min(x, cert), ball_sign(x)
+        if (below is not None and below < 0) or (sign is not None and sign <= 0):
+            return "bad", {"n": nn, "k": kk, "m": mm, "bound_over_k_m": ball_dict(eval_constant(x)),
+                           "lambda_min_PPT": ball_dict(cert.lambda_min),
+                           "why": "bound > lambda_min(B)" if below is not None and below < 0 else "bound <= 0"}
+        if below is None or sign is None:
+            return "unknown", None
+        return ("equal" if below == 0 else "ok"), None
+
+    found = sweep_lambda_min(ns, points, compare)
+    bad, unknown = found.bad, found.unknown
     if bad:
         c, fails = bad[0], [b["n"] for b in bad]
         which = f"every n in {ns.start}..{ns.stop - 1}" if len(fails) == len(ns) else f"n = {fails}"
@@ -206,8 +245,7 @@ def decide_lambda_bound_certified(ns: range, bound: sp.Expr) -> Decision:
     if unknown:
         return Decision(None, f"the bound could not be compared with the certified lambda_min(B) for n = "
                         f"{sorted(set(unknown))}", scope, strength)
-    eq = "" if not equal else ("; with equality (shown exactly) for every n" if len(set(equal)) == len(ns)
-                               else f"; with equality (shown exactly) for n = {sorted(set(equal))}")
+    eq = found.equality_note(ns, "with equality")
     return Decision(True, f"for every n, 0 < bound <= the certified lambda_min(B) = (k/m) lambda_1(P P^T){eq}", scope,
                     strength)
 
