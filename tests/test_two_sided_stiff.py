@@ -21,7 +21,8 @@ from proofs_check.checks.certified.stiff import (
     check_lambda_min_B_certified,
 )
 from proofs_check.checks.symbolic.bound import check_stiffbody
-from proofs_check.checks.symbolic.stiff import check_delta_cond, check_lambda_min_B, check_stiff_beta
+from proofs_check.checks.symbolic.stiff import check_delta_cond, check_lambda_min_B
+from proofs_check.checks.symbolic.stiff_barycentre import check_stiff_beta
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged

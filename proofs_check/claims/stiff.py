@@ -10,17 +10,19 @@ from proofs_check.checks.certified.stiff import (
 )
 from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
 from proofs_check.checks.symbolic.stiff import (
-    check_1card_bis,
     check_B_symmetry,
-    check_baric_bound,
-    check_baric_dissip,
     check_delta_cond,
     check_dotV,
     check_eig_PPT,
     check_lambda_min_B,
-    check_stiff_beta,
     check_vsteep,
     check_z_second_order,
+)
+from proofs_check.checks.symbolic.stiff_barycentre import (
+    check_1card_bis,
+    check_baric_bound,
+    check_baric_dissip,
+    check_stiff_beta,
 )
 from proofs_check.claims.registry import Check, certified, prop, symbolic
 

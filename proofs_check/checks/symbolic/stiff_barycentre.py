@@ -1,0 +1,232 @@
+"""Symbolic checks of Section 7 (sec:stiff), the barycentre part: u' for equal masses, the decay of |u|,
+the times beta and t0 after which |u| <= c2 + 1.
+
+Paper: eq:1card_bis, eq:baric_dissip, stmt:stiff-beta, eq:baric_bound, lemma:stiff_dissip.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+
+import sympy as sp
+
+from proofs_check.prose import tex
+from proofs_check.checks.symbolic.algebra import functions_of_t, latex_eq, n_range, n_scope, paper_A, paper_l, spd_integer_matrix
+from proofs_check.checks.symbolic.inequalities import SAMPLES, constant_sign, nonnegative_or_witness, proved_nonnegative, zero_or_term
+from proofs_check.checks.symbolic.stiff import MBAR, MU, f_of
+from proofs_check.config import RunConfig
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Strength, Verdict
+
+
+def one_card_bis_residual(n: int, rhs: sp.Expr | None = None) -> sp.Expr:
+    """u' - rhs with u' = (1/M) sum m x_i'' (eq:1card), x' = u 1 + alpha', equal masses; rhs eq:1card_bis's
+    judged right-hand side in sum_f = sum f(t, u + alpha_i'), n, m (default: as printed)."""
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    a = sp.Matrix(sp.symbols(f"ad1:{n + 1}", real=True))
+    u = sp.Symbol("u", real=True)
+    xd = u * sp.ones(n, 1) + a
+    Ash = spd_integer_matrix(n - 1, random.Random(n))
+    L = functions_of_t("L", n - 1)
+    xdd = (-sp.Matrix([f_of(v) for v in xd]) - paper_A(Ash) * x + paper_l(Ash, L)) / MBAR
+    udot = sum(MBAR * xdd[i] for i in range(n)) / (n * MBAR)
+    rhs = Judged(paper_statement("eq:1card_bis")).printed("rhs") if rhs is None else rhs
+    judged = rhs.xreplace({SYMBOLS["sum_f"]: sum(f_of(u + a[i]) for i in range(n)), SYMBOLS["n"]: n, SYMBOLS["m"]: MBAR})
+    return sp.expand(udot - judged)
+
+
+def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None = None) -> sp.Expr:
+    """The slack of eq:baric_dissip (rate minus the bound the derivation gives); it must be positive.
+
+    Write sigma = sign(u), |u| = threshold + p (p >= 0) and sigma alpha_i' = -c2 + q_i (q_i > 0, from
+    |alpha_i'| < c2). Then sigma (u + alpha_i') = |u| + sigma alpha_i', and f(s) >= mu s for s >= 0,
+    f(s) <= mu s for s <= 0 ((A3) + (A4)) give d|u|/dt = sigma u' <= -(mu/(n m)) sum (|u| + sigma alpha_i'),
+    with equality for f = mu u. Both signs of u are the same algebra in these variables. ``rate`` and
+    ``threshold`` in the paper's symbols (default: as printed).
+    """
+    j = Judged(paper_statement("eq:baric_dissip"))
+    rate = j.printed("rate") if rate is None else rate
+    threshold = j.printed("threshold") if threshold is None else threshold
+    n = 3
+    c2, p = SYMBOLS["c2"], sp.Symbol("p", nonnegative=True)
+    q = sp.symbols("q1:4", positive=True)          # sign alpha_i' = -c2 + q_i, q_i in (0, 2 c2)
+    absu = threshold + p
+    s_terms = [absu + (-c2 + qi) for qi in q]    # |u| + sign alpha_i' = sign (u + alpha_i')
+    bound = -MU / (n * MBAR) * sum(s_terms)      # an upper bound of d|u|/dt
+    return sp.factor(sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound))   # must be > 0: bound < rate
+
+
+def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
+    """Is d|u|/dt < rate whenever |u| >= threshold (|alpha_i'| < c2)?  The derivation's bound is attained
+    by f = mu u, so a nonpositive slack at an admissible point is a counterexample.
+
+    Paper: eq:baric_dissip.
+    """
+    margin = baric_dissip_margin(rate, threshold)
+    scope = "symbolic c2, p = |u| - threshold >= 0, q_i = c2 + sign(u) alpha_i' > 0, n = 3 (same for every n); both signs of u"
+    # f(s) >= mu s for s > 0: (A4) with w = 0 and (A3) f(0) = 0 give f(s) s >= mu s^2
+    s = sp.Symbol("s", positive=True)
+    if sp.simplify((MU * s ** 2) / s - MU * s) != 0:
+        return Decision(None, "f(s) >= mu s did not follow from (A3), (A4)", scope, Strength.FINITE)
+    if margin.is_positive:
+        return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum sign(u)(u + alpha_i'), and rate minus it is {margin} > 0",
+                        scope, Strength.FINITE)
+    syms = sorted(margin.free_symbols, key=str)
+    small = sp.Rational(1, 64)
+    pts = [dict(zip(syms, vals)) for vals in itertools.product(
+        *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
+    for pt in pts:
+        sign = constant_sign(margin.subs(pt))
+        if sign is not None and sign <= 0:
+            w = {str(k): v for k, v in pt.items()}
+            return Decision(False, f"rate - bound = {margin} is {margin.subs(pt)} <= 0 at {w} (f = mu u attains the "
+                            "bound)", scope, Strength.FINITE, {**w, "slack": margin.subs(pt)})
+    return Decision(None, f"sympy cannot sign rate - bound = {margin}", scope, Strength.FINITE)
+
+
+def decide_1card_bis(cfg: RunConfig, rhs: sp.Expr) -> Decision:
+    """Is u' = rhs for every n of the range (exact, generic f)?
+
+    Paper: eq:1card_bis.
+    """
+    scope = f"{n_scope(cfg)}, generic f(t, u), seeded SPD integer A_sh, symbolic m"
+    for n in n_range(cfg):
+        ok, w = zero_or_term(one_card_bis_residual(n, rhs))
+        if ok is not True:
+            return Decision(False if ok is False else None, f"u' - rhs is not 0 for n = {n} ({w})", scope,
+                            Strength.FINITE, {"n": n, **w})
+    return Decision(True, "summing eqcrawl (internal forces cancel) with x_i' = u + alpha_i' gives the judged "
+                    "right-hand side exactly", scope, Strength.FINITE)
+
+
+def check_1card_bis(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:1card_bis: u' = -(1/(n m)) sum f(t, u + alpha_i') for equal masses.
+
+    Paper: eq:1card_bis.
+    """
+    j = statement if statement is not None else Judged(paper_statement("eq:1card_bis"))
+    return judge(j, ("rhs",), lambda v: decide_1card_bis(cfg, v["rhs"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot u"), v["rhs"]), tolerance="none: exact (sympy)",
+                 consequences="eq:baric_dissip uses it.")
+
+
+def check_baric_dissip(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:baric_dissip: d|u|/dt < -mu/m when |u| >= c2 + 1 (|alpha_i'| < c2), from f(s) >= mu s for s >= 0.
+
+    Paper: eq:baric_dissip.
+    """
+    j = statement if statement is not None else Judged(paper_statement("eq:baric_dissip"))
+    return judge(j, ("rate", "threshold"), lambda v: decide_baric_dissip(v["rate"], v["threshold"]),
+                 latex=lambda v: sp.latex(sp.StrictLessThan(sp.Symbol(r"\frac{d|u|}{dt}"), v["rate"])) + r"\ \text{when } "
+                 + sp.latex(sp.GreaterThan(sp.Symbol("|u|"), v["threshold"])),
+                 tolerance="none: exact (sympy)", consequences="stmt:stiff-beta and eq:baric_bound use it.")
+
+
+def needed_time() -> sp.Expr:
+    """The time after which decay at the rate of eq:baric_dissip (mu_hat/m) has brought |u| = u down to
+    c2 + 1: the least beta with u - (mu_hat/m) beta <= c2 + 1."""
+    s = sp.Symbol("s", real=True)
+    u, m, mu, c2 = (SYMBOLS[x] for x in ("u", "m", "mu_hat", "c2"))
+    (sol,) = sp.solve(sp.Eq(u - mu / m * s, c2 + 1), s)
+    return sol
+
+
+def _time_gap(name: str, gap: sp.Expr) -> tuple[bool | None, dict]:
+    """Is ``gap`` (the judged time minus the needed one, with u = c2 + 1 + p) >= 0 for all constants?"""
+    ok = proved_nonnegative(gap)
+    if ok:
+        return True, {}
+    syms = sorted(gap.free_symbols, key=str)
+    first = {s: (3 if s.name == "p" else 1) for s in syms}     # m = mu_hat = c2 = 1, |u| = 5 (t~0 = 1)
+    points = [first] + ([dict(zip(syms, vals)) for vals in itertools.product(SAMPLES[1::2], repeat=len(syms))]
+                        if len(syms) <= 5 else [])
+    for pt in points:
+        s = constant_sign(gap.subs(pt))
+        if s is not None and s < 0:
+            return False, {"part": name, **{str(k): v for k, v in pt.items()}, "gap": gap.subs(pt)}
+    return (False, {"part": name}) if ok is False else (None, {})
+
+
+def decide_stiff_times(beta: sp.Expr, t0: sp.Expr) -> Decision:
+    """Is |u(t + beta)| <= c2 + 1 with beta > 0, and |u(t)| <= c2 + 1 from t0 > t~0 on, for every
+    |u| > c2 + 1 and m, mu_hat, c2 > 0, t~0 >= 0?
+
+    By eq:baric_dissip |u| decreases at a rate > mu_hat/m while above c2 + 1 and cannot cross c2 + 1
+    upwards, so a time works iff it is >= needed_time() (sharp for rates close to mu_hat/m), which
+    is > 0. The parts are compared with it symbolically, with |u| = c2 + 1 + p, p > 0.
+
+    Paper: stmt:stiff-beta, eq:baric_bound.
+    """
+    p = sp.Symbol("p", positive=True)
+    at = {SYMBOLS["u"]: SYMBOLS["c2"] + 1 + p}
+    need = needed_time().subs(at)
+    gaps = {"beta": sp.expand(beta.subs(at) - need), "t0": sp.expand((t0 - SYMBOLS["t0_tilde"]).subs(at) - need)}
+    results = {name: _time_gap(name, g) for name, g in gaps.items()}
+    scope = "symbolic m, mu_hat, c2 > 0, |u| = c2 + 1 + p (p > 0), t~0 >= 0"
+    failed = [cex for ok, cex in results.values() if ok is False]
+    if failed:
+        c = failed[0]
+        return Decision(False, f"{c['part']} is shorter than the m(|u| - c2 - 1)/mu_hat that decay at rate mu_hat/m "
+                        f"needs to reach c2 + 1 (|u| = c2 + 1 + p; at {', '.join(f'{k} = {v}' for k, v in c.items() if k not in ('part', 'gap'))}: "
+                        f"short by {-c['gap'] if 'gap' in c else '?'}); a negative beta contradicts 'beta > 0', a t0 < t~0 "
+                        "'t0 > t~0'", scope, Strength.PROOF, c)
+    if any(ok is None for ok, _ in results.values()):
+        undecided = [name for name, (ok, _) in results.items() if ok is None]
+        return Decision(None, f"sympy cannot compare {undecided} with m(|u| - c2 - 1)/mu_hat", scope, Strength.PROOF)
+    return Decision(True, f"beta - m(|u| - c2 - 1)/mu_hat = {sp.factor(gaps['beta'])} >= 0 and (t0 - t~0) - "
+                    f"m(|u(t~0)| - c2 - 1)/mu_hat = {sp.factor(gaps['t0'])} >= 0: decay at rate mu_hat/m "
+                    "(eq:baric_dissip) brings |u| to c2 + 1 within beta, and beta > 0", scope, Strength.PROOF)
+
+
+def check_stiff_beta(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:stiff-beta: |u(t + beta)| <= c2 + 1 with the judged beta > 0, and the judged t0.
+
+    The paper prints beta = m(c2 + 1 - |u(t)|)/mu_hat, negative where |u(t)| > c2 + 1 (same slip in t0).
+
+    Paper: stmt:stiff-beta (end of lemma:stiff_dissip's proof).
+    """
+    beta, t0 = sp.Symbol(r"\beta"), sp.Symbol("t_0")
+    return judge(statement, ("beta", "t0"), lambda v: decide_stiff_times(v["beta"], v["t0"]),
+                 latex=lambda v: latex_eq(beta, v["beta"]) + r",\ " + latex_eq(t0, v["t0"]),
+                 tolerance="none: exact (sympy)",
+                 consequences=("eq:baric_bound holds with the corrected t0: this step of lemma:stiff_dissip is "
+                               "repaired (the lemma's gap, A_sh commuting with P P^T, is separate)."))
+
+
+def decide_baric_bound(bound: sp.Expr) -> Decision:
+    """Is |u(t)| <= bound for t >= t0?  By the comparison argument (eq:baric_dissip, stmt:stiff-beta's
+    corrected t0) |u| <= c2 + 1 from t0 on, so a bound >= c2 + 1 holds; a bound < 0 somewhere is false
+    (|u| >= 0); in between the argument does not decide.
+
+    Paper: eq:baric_bound.
+    """
+    scope = "symbolic constants (comparison argument with rate mu/m)"
+    times = Judged(paper_statement("stmt:stiff-beta"))
+    if decide_stiff_times(times.corrected("beta"), times.corrected("t0")).holds is not True \
+            or not baric_dissip_margin().is_positive:
+        return Decision(None, "stmt:stiff-beta's corrected t0 or eq:baric_dissip did not verify", scope, Strength.PROOF)
+    ok, w = nonnegative_or_witness(bound)
+    if ok is False:
+        return Decision(False, f"the bound is negative at {w}, but |u| >= 0", scope, Strength.PROOF, w)
+    ok, w = nonnegative_or_witness(bound - (SYMBOLS["c2"] + 1))
+    if ok is True:
+        return Decision(True, "by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross "
+                        "c2 + 1 upwards; so |u| <= c2 + 1 <= bound from t~0 + m(|u(t~0)| - c2 - 1)/mu on "
+                        "(stmt:stiff-beta's corrected t0)", scope, Strength.PROOF)
+    return Decision(None, f"the comparison argument gives |u| <= c2 + 1, not the smaller bound {tex(bound)}", scope,
+                    Strength.PROOF)
+
+
+def check_baric_bound(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:baric_bound: |u(t)| <= c2 + 1 for t >= t0, with stmt:stiff-beta's recorded (verified) correction of t0.
+
+    Paper: eq:baric_bound.
+    """
+    j = statement if statement is not None else Judged(paper_statement("eq:baric_bound"))
+    return judge(j, ("bound",), lambda v: decide_baric_bound(v["bound"]),
+                 latex=lambda v: sp.latex(sp.LessThan(sp.Symbol("|u(t)|"), v["bound"])),
+                 tolerance="none: exact (sympy)",
+                 consequences="the compact set K~ x [-c2-1, c2+1] of lemma:stiff_dissip.")
