@@ -76,3 +76,22 @@ def test_a_task_alongside_runs_in_the_pool_and_returns_its_result() -> None:
         run_parallel_with(claims, cfg, 2, functools.partial(math.sqrt, -1.0))
     # without a pool the task runs after the claims, in this process
     assert run_parallel_with(claims[:1], cfg, 2, functools.partial(math.hypot, 6.0, 8.0))[1] == 10.0
+
+
+def test_claims_in_processes_send_their_property_examples_to_a_dask_cluster(monkeypatch: pytest.MonkeyPatch) -> None:
+    """verify --jobs 2 --scheduler ADDRESS: the claims run in local processes and each one's property
+    checks compute their drawn examples on the cluster; the results are a serial run's."""
+    import dataclasses
+
+    distributed = pytest.importorskip("distributed")
+    monkeypatch.setattr(registry, "rests_on", lambda claim_id: frozenset())
+    claims = [registry.get(i) for i in ("eq:massmatrix", "th:glob_existence")]
+    cfg = RunConfig(n_max=4, examples=3)
+    serial = run(claims, cfg)
+    # tcp, not the in-process transport: the claims' worker processes connect to it
+    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1, protocol="tcp",
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+        with distributed.get_task_stream(client) as stream:
+            on_cluster = run_parallel(claims, dataclasses.replace(cfg, scheduler=cluster.scheduler_address), jobs=2)
+    assert [r.to_dict() for r in on_cluster] == [r.to_dict() for r in serial]
+    assert any("outcomes_of" in task["key"] for task in stream.data)  # the examples were computed there

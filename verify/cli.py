@@ -90,6 +90,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--jobs", type=_positive_int, default=None, metavar="N",
                         help="run independent claims in N processes (default: the CPU count); the results are "
                              "those of a serial run")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="compute the property checks' drawn examples on a "
+                        "Dask distributed cluster (tcp://host:8786); the results are those of a local run")
     parser.add_argument("--paper", type=Path, metavar="PATH", help="a version of the paper's LaTeX source: name "
                         "the labels that moved, appeared or vanished against the index the checks were written for")
     sub = parser.add_subparsers(dest="command", parser_class=_Parser)
@@ -104,7 +106,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run independent claims in N processes (default 1); one claim: its property checks' drawn "
                         "examples in N processes; the results are those of a serial run")
     p.add_argument("--scheduler", metavar="ADDRESS", help="compute the property checks' drawn examples on a Dask "
-                   "distributed cluster (tcp://host:8786); the claims run in this process")
+                   "distributed cluster (tcp://host:8786); the results are those of a local run")
     p.add_argument("--with", dest="revision", metavar="FILE", help="judge the statements of FILE (TOML: "
                    "[claim-id] tables of part = \"expression\"; 'corrected' for every recorded correction) "
                    "instead of the printed ones")
@@ -466,7 +468,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
     selected = _select(args.ids) if args.ids or revision is None else _select(sorted(revision))
     if args.scheduler:
         cfg = dataclasses.replace(cfg, scheduler=args.scheduler)
-    results, _ = _run_selected(selected, cfg, args.quiet, revision, jobs=1 if args.scheduler else args.jobs)
+    results, _ = _run_selected(selected, cfg, args.quiet, revision, jobs=args.jobs)
     if args.json:
         print(json.dumps([r.to_dict() for r in results], indent=2, sort_keys=True))
     else:
@@ -481,6 +483,8 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
 
     from verify.run import run_metadata
 
+    if args.scheduler:
+        cfg = dataclasses.replace(cfg, scheduler=args.scheduler)
     metadata = run_metadata(cfg, argv)  # the checkout as it was before this run rewrote reports/
     jobs = args.jobs or os.cpu_count() or 1
     # the paper's figures do not depend on the claims' results: with processes they are drawn in the

@@ -147,7 +147,9 @@ def run_parallel_with(selected: list[Claim], cfg: RunConfig, jobs: int, alongsid
     if jobs <= 1 or len(groups) <= 1:
         results = run(selected, cfg, revision=revision)  # cfg.jobs: the property checks may use the processes
         return results, (alongside() if alongside is not None else None)
-    work = dataclasses.replace(cfg, jobs=1)  # the processes run the claims: no pool inside a worker
+    # the processes run the claims: no local pool inside a worker (a Dask scheduler stays: each
+    # worker's property checks send their examples to the cluster)
+    work = dataclasses.replace(cfg, jobs=1)
     ctx = multiprocessing.get_context("forkserver")
     ctx.set_forkserver_preload(["verify.run"])  # the workers fork from a process that imported the registry
     finished: dict[str, tuple[str, object]] = {}
