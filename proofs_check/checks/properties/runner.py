@@ -62,6 +62,9 @@ PARALLEL_MIN_EXAMPLES = 24
 #: chunks per worker: the examples go out in contiguous chunks, a few per worker so that a slow
 #: chunk does not leave the other workers idle
 CHUNKS_PER_JOB = 8
+#: the workers a Dask cluster's share of the examples is cut for (its size is not asked: chunks of
+#: one example at the default thorough budgets are fine for any cluster up to this size)
+CLUSTER_WORKERS = 16
 
 
 @dataclass
@@ -275,7 +278,9 @@ def _parallel_run(strategy: st.SearchStrategy, body: Callable[[Any], Any], examp
     from proofs_check.parallel import completed
 
     values = _drawn_values(strategy, examples, seed)
-    size = max(1, math.ceil(len(values) / (max(jobs, 1) * CHUNKS_PER_JOB)))
+    # a cluster's size is not known here: enough chunks for CLUSTER_WORKERS workers
+    workers = CLUSTER_WORKERS if scheduler is not None else max(jobs, 1)
+    size = max(1, math.ceil(len(values) / (workers * CHUNKS_PER_JOB)))
     chunks = [values[i:i + size] for i in range(0, len(values), size)]
     outcomes: list[list[Outcome]] = [[] for _ in chunks]
     done = 0
