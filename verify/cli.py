@@ -481,12 +481,13 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
 
     import functools
 
+    from proofs_check.parallel import default_jobs
     from verify.run import run_metadata
 
     if args.scheduler:
         cfg = dataclasses.replace(cfg, scheduler=args.scheduler)
     metadata = run_metadata(cfg, argv)  # the checkout as it was before this run rewrote reports/
-    jobs = args.jobs or os.cpu_count() or 1
+    jobs = args.jobs or default_jobs()
     # the paper's figures do not depend on the claims' results: with processes they are drawn in the
     # pool beside the claims (the output directory is checked first, so a bad --out fails at once)
     draw = None
