@@ -20,6 +20,7 @@ import pytest
 from proofs_check.hypotheses.model import HypothesesReport, HypothesisVerdict
 from proofs_check.prediction import TheoremPrediction
 from proofs_check.results import ClaimResult, Kind, Method, Status, Strength
+from verify import graphviz as gv
 from verify.render import blueprint as bp
 from verify.report import Report
 
@@ -149,17 +150,17 @@ def test_statement_segments_tell_math_from_text() -> None:
 @needs_dot
 def test_page_figure_and_layout_are_deterministic() -> None:
     report = graded_report()
-    assert bp.render_html(report) == bp.render_html(report)
-    assert bp.render_figure_svg(report) == bp.render_figure_svg(report)
-    assert bp.render_figure_pdf(report) == bp.render_figure_pdf(report)
+    assert gv.render_page(report) == gv.render_page(report)
+    assert gv.render_figure_svg(report) == gv.render_figure_svg(report)
+    assert gv.render_figure_pdf(report) == gv.render_figure_pdf(report)
     source = bp.to_dot(bp.blueprint(report))
-    assert bp.layout_svg(source) == bp.layout_svg(source), "dot's SVG is stable"
+    assert gv.layout_svg(source) == gv.layout_svg(source), "dot's SVG is stable"
     assert source == bp.to_dot(bp.blueprint(graded_report()))
 
 
 @needs_dot
 def test_the_page_is_self_contained() -> None:
-    page = bp.render_html(graded_report())
+    page = gv.render_page(graded_report())
     assert "<link" not in page and not re.search(r"<script[^>]*\bsrc=", page)
     styles = "".join(re.findall(r"<style>(.*?)</style>", page, flags=re.S))
     assert "@font-face" in styles and not re.search(r"url\((?!data:)", styles), "every font is inline"
@@ -173,13 +174,13 @@ def test_the_page_is_self_contained() -> None:
 
 @needs_dot
 def test_the_figure_has_a_legend_and_the_pdf_no_clock(tmp_path: Path) -> None:
-    pdf, svg = bp.write_blueprint_figures(graded_report(), tmp_path / "figures")
+    pdf, svg = gv.write_blueprint_figures(graded_report(), tmp_path / "figures")
     assert (pdf.name, svg.name) == ("blueprint.pdf", "blueprint.svg")
     data = pdf.read_bytes()
     assert data.startswith(b"%PDF") and b"/CreationDate (D:19800101000000Z)" in data
     text = svg.read_text(encoding="utf-8")
     assert text.startswith("<?xml") and 'id="legend"' in text
-    page = bp.write_blueprint(graded_report(), tmp_path)
+    page = gv.write_blueprint(graded_report(), tmp_path)
     assert page == tmp_path / "blueprint.html" and page.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
 
 
@@ -261,10 +262,10 @@ def test_the_model_graph_colours_results_by_what_the_model_shows() -> None:
 
 @needs_dot
 def test_the_model_graph_is_written_as_pdf_svg_and_png(tmp_path: Path) -> None:
-    pdf, svg, png = bp.write_model_blueprint_figures(*model_inputs(), tmp_path)
+    pdf, svg, png = gv.write_model_blueprint_figures(*model_inputs(), tmp_path)
     assert pdf.read_bytes().startswith(b"%PDF") and _ids(Kind.THEOREM, 1)[0] in svg.read_text(encoding="utf-8")
     assert png.read_bytes().startswith(b"\x89PNG")
-    again = bp.write_model_blueprint_figures(*model_inputs(), tmp_path / "again")
+    again = gv.write_model_blueprint_figures(*model_inputs(), tmp_path / "again")
     assert [p.read_bytes() for p in again] == [pdf.read_bytes(), svg.read_bytes(), png.read_bytes()]
 
 
@@ -282,7 +283,7 @@ def browser_page(tmp_path_factory: pytest.TempPathFactory):
         pytest.skip("Graphviz's dot is not installed (apt-get install graphviz)")
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed (pip install playwright)")
     report = shipped_report()
-    path = bp.write_blueprint(report, tmp_path_factory.mktemp("blueprint"))
+    path = gv.write_blueprint(report, tmp_path_factory.mktemp("blueprint"))
     url = path.as_uri()
     errors: list[str] = []
     requests: list[str] = []

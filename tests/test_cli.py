@@ -118,7 +118,8 @@ def test_unwritable_report_directory_is_a_usage_error(capsys, tmp_path):
     blocker.write_text("not a directory", encoding="utf-8")
     code, _, err = run(["model", "paper:ex-linear", "--report", str(blocker / "sub")], capsys)
     assert code == cli.ExitCode.USAGE
-    assert err.startswith("verify: error: cannot use") and "Traceback" not in err and err.count("\n") == 1
+    assert err.startswith("verify: error: --report") and f"{blocker} exists and is not a directory" in err
+    assert "Traceback" not in err and err.count("\n") == 1
 
 
 def test_oversized_simulation_is_refused(capsys):

@@ -345,29 +345,6 @@ def test_out_refuses_root(capsys) -> None:
     assert "root directory" in capsys.readouterr().err
 
 
-def test_write_file_replaces_a_planted_symlink_without_touching_its_target(tmp_path: Path) -> None:
-    from verify.output import OutputPathError, _move_tree, write_file
-
-    victim = tmp_path / "victim"
-    victim.write_text("precious", encoding="utf-8")
-    out = tmp_path / "out"
-    out.mkdir()
-    (out / "model.json").symlink_to(victim)
-    with pytest.raises(OutputPathError, match="symbolic link"):
-        write_file(out, "model.json", "{}")
-    assert victim.read_text(encoding="utf-8") == "precious"
-    # a link planted at a figure's name: the drawn file is renamed over the link, not written through it
-    (out / "figures").mkdir()
-    (out / "figures" / "crawler.png").symlink_to(victim)
-    drawn = tmp_path / "private" / "figures"
-    drawn.mkdir(parents=True)
-    (drawn / "crawler.png").write_bytes(b"PNG")
-    _move_tree(drawn, out / "figures")
-    assert victim.read_text(encoding="utf-8") == "precious"
-    assert not (out / "figures" / "crawler.png").is_symlink()
-    assert (out / "figures" / "crawler.png").read_bytes() == b"PNG"
-
-
 def test_model_report_does_not_follow_a_symlink_in_the_directory(tmp_path: Path) -> None:
     victim = tmp_path / "victim"
     victim.write_text("precious", encoding="utf-8")

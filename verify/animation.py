@@ -10,6 +10,7 @@ the geometric phase), def:relativeperiodic.
 
 from __future__ import annotations
 
+import io
 import os
 import pathlib
 from collections.abc import Sequence
@@ -24,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+from verify.files import write_bytes  # noqa: E402
 from verify.figures import LINEAR_STYLES, RC, draw_spring, save_figure  # noqa: E402
 from verify.report import FigureRef  # noqa: E402
 
@@ -98,7 +100,6 @@ def gait_animation(t: np.ndarray, x: np.ndarray, stem: os.PathLike | str, *, per
     g = gait_frames(t, x, period=period, periods=periods, frames_per_period=frames_per_period, spacing=spacing,
                     masses=masses)
     path = pathlib.Path(f"{os.fspath(stem)}.gif")
-    path.parent.mkdir(parents=True, exist_ok=True)
     width = g.width
     phase = (g.t - g.t[0]) / period
     at_period = np.isclose(phase, np.round(phase), rtol=0, atol=1e-9)  # the frames at t = t_0 + kT
@@ -174,7 +175,10 @@ def _write_gif(fig: plt.Figure, draw: Any, frames: int, path: pathlib.Path, *, l
         images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[:, :, :3].copy()))
     palette = images[-1].quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     frames_p = [im.quantize(palette=palette, dither=Image.Dither.NONE) for im in images]
-    frames_p[0].save(path, save_all=True, append_images=frames_p[1:], duration=round(1000 / GIF_FPS), loop=0)
+    buf = io.BytesIO()
+    frames_p[0].save(buf, format="GIF", save_all=True, append_images=frames_p[1:], duration=round(1000 / GIF_FPS),
+                     loop=0)
+    write_bytes(path, buf.getvalue())
 
 
 def draw_gait_poster(t: np.ndarray, x: np.ndarray, *, period: float = 1.0, periods: int = GIF_PERIODS,

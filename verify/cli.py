@@ -165,7 +165,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(p)
     p.add_argument("--param", required=True, metavar="NAME=START:STOP", help="the continued parameter, e.g. w=1:3")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--plot", type=Path, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
+    p.add_argument("--plot", type=_file_arg, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
     p.add_argument("--tol", type=_positive_float, default=1e-8, help="accuracy of each branch point (default 1e-8)")
     p.add_argument("--max-steps", type=_positive_int, default=MAX_CONTINUE_STEPS, metavar="N",
                    help=f"continuation steps at most (default {MAX_CONTINUE_STEPS})")
@@ -180,7 +180,7 @@ def build_parser() -> argparse.ArgumentParser:
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print JSON")
     fmt.add_argument("--csv", action="store_true", help="print CSV, one row per point")
-    p.add_argument("--plot", type=Path, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
+    p.add_argument("--plot", type=_file_arg, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
     p.add_argument("--tol", type=_positive_float, default=1e-10, help="tolerance on each fixed point (default 1e-10)")
     p.add_argument("--jobs", type=_positive_int, default=None, metavar="N",
                    help="local worker processes (default: the CPU count)")
@@ -238,14 +238,27 @@ def _dir_arg(text: str) -> Path:
     return Path(text)
 
 
-def _check_paths(args: argparse.Namespace) -> None:
-    """Refuse, before any work, an output directory that is /, a system directory or a non-directory."""
-    from verify.output import check_output_dir
+def _file_arg(text: str) -> Path:
+    # Path("") is "." too: an empty file name must be refused, not mean the current directory
+    if not text.strip():
+        raise argparse.ArgumentTypeError("the file name is empty")
+    return Path(text)
 
-    if args.command in (None, "demo"):
-        check_output_dir(args.out, "--out")
+
+def _check_paths(args: argparse.Namespace) -> None:
+    """Refuse, before any work, every output path the command will write that is /, in a system
+    directory, reached through a symbolic link, or of the wrong kind (see :mod:`verify.files`)."""
+    from verify import files, output
+
+    if args.command is None:
+        output.check_report_dir(args.out, "--out")
+    elif args.command == "demo":
+        files.check_tree(args.out, "--out", files=sorted(
+            p.name for p in Path(args.out).glob(f"demo-{args.name}-*")) if args.name and Path(args.out).is_dir() else ())
     if getattr(args, "report", None) is not None:
-        check_output_dir(args.report, "--report")
+        output.check_model_report_dir(args.report, "--report")
+    if getattr(args, "plot", None) is not None:
+        files.check_plot(args.plot, "--plot")
 
 
 def _positive_int(text: str) -> int:
@@ -477,7 +490,7 @@ def _cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
 
 
 def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
-    from verify import output
+    from verify import files, output
 
     import functools
 
@@ -492,7 +505,7 @@ def _cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
     # pool beside the claims (the output directory is checked first, so a bad --out fails at once)
     draw = None
     if not args.no_figures and jobs > 1:
-        output.check_out_dir(args.out)
+        files.make_dir(args.out)  # checked already (_check_paths)
         draw = functools.partial(output.paper_figures, args.out)
     results, figs = _run_selected(_select([]), cfg, args.quiet, jobs=jobs, alongside=draw)
     print(text.format_findings(results))
@@ -659,7 +672,7 @@ def _cmd_continue(args: argparse.Namespace) -> int:
     if args.plot is not None:
         from verify.continuation_figures import save_branch_plot
 
-        for path in save_branch_plot(branch, args.plot, a4=a4):
+        for path in save_branch_plot(branch, args.plot):
             sys.stderr.write(f"wrote {path}\n")
     if args.json:
         print(json.dumps({"continuation": branch.to_dict(a4)}, indent=1, allow_nan=False, default=str))

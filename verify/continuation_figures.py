@@ -2,7 +2,7 @@
 g*/T and against max|z|, folds and unit-circle crossings marked, the spectral radius as colour.
 
 Drawn from a :class:`proofs_check.dynamics.continuation.Branch` (no solver here) under
-:data:`verify.figures.RC`, saved by :func:`verify.figures.save_figure` (reproducible PNG and PDF).
+:data:`verify.figures.RC`, written by :mod:`verify.files` (reproducible PNG and PDF).
 
 Paper: th:Massera_red (one fold-free branch under (A1)-(A5)), ex:resonance (unbounded without (A4)).
 """
@@ -16,8 +16,8 @@ from typing import Any
 import matplotlib.pyplot as plt
 import numpy as np
 
-from verify.figures import RC, save_figure
-from verify.report import FigureRef
+from verify.figures import RC, figure_bytes
+from verify.files import plot_paths, write_bytes
 
 #: markers of the events: a fold is a black triangle, a crossing a red circle
 FOLD_STYLE = {"marker": "v", "color": "black", "markersize": 8, "linestyle": "none"}
@@ -54,18 +54,10 @@ def draw_branch(branch: Any) -> plt.Figure:
     return fig
 
 
-def save_branch_plot(branch: Any, path: os.PathLike | str, *, a4: bool | None = None) -> list[pathlib.Path]:
-    """Write the branch figure: ``path`` with .png or .pdf writes that file, a bare stem writes both."""
-    path = pathlib.Path(path)
-    stem = path.with_suffix("") if path.suffix.lower() in (".png", ".pdf") else path
-    ref: FigureRef = save_figure(draw_branch(branch), stem, label="fig:continuation",
-                                 title=f"continuation in {branch.parameter_name}", caption=branch.conclusion(a4),
-                                 root=stem.parent)
-    written = [stem.with_name(stem.name + ext) for ext in (".png", ".pdf")]
-    if path.suffix.lower() in (".png", ".pdf"):
-        for other in written:
-            if other.suffix != path.suffix.lower():
-                other.unlink()
-        written = [path]
-    assert ref.stem
+def save_branch_plot(branch: Any, path: os.PathLike | str) -> list[pathlib.Path]:
+    """Write the branch figure: ``path`` with .png or .pdf writes that file, a bare stem writes both
+    (:func:`verify.files.plot_paths`), through :mod:`verify.files`."""
+    fig = draw_branch(branch)
+    written = [write_bytes(p, figure_bytes(fig, p.suffix.lower()[1:])) for p in plot_paths(path)]
+    plt.close(fig)
     return written

@@ -28,6 +28,7 @@ import numpy as np
 from proofs_check import demos as computed
 from proofs_check.errors import MasseraCheckError
 from verify import animation, figures
+from verify.files import make_dir
 from verify.report import FigureRef
 
 
@@ -249,6 +250,5 @@ def run_demo(name: str, out: pathlib.Path) -> DemoResult:
         close = difflib.get_close_matches(name, DEMOS, n=1)
         hint = f"did you mean '{close[0]}'? " if close else ""
         raise MasseraCheckError(f"unknown demo '{name}'", fix=f"{hint}demos are: {', '.join(DEMOS)}")
-    out = pathlib.Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_dir(out)
     return DEMOS[name].run(out)

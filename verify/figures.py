@@ -21,6 +21,7 @@ th:attractor_viscous (multipliers), th:Massera_red (the period map).
 
 from __future__ import annotations
 
+import io
 import os
 import pathlib
 from collections.abc import Mapping, Sequence
@@ -35,6 +36,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+from verify.files import write_bytes  # noqa: E402
 from verify.report import FigureRef  # noqa: E402
 
 #: rcParams of every figure: the defaults spelled out, so a user's matplotlibrc cannot change the files
@@ -109,14 +111,21 @@ def _ref_stem(stem: pathlib.Path, root: pathlib.Path | None) -> str:
         return stem.as_posix() if not stem.is_absolute() else f"{stem.parent.name}/{stem.name}"
 
 
+def figure_bytes(fig: plt.Figure, fmt: str) -> bytes:
+    """The figure as a reproducible ``fmt`` ("png" or "pdf") file's bytes (under RC, without metadata):
+    drawn in memory, so that every file is written by :mod:`verify.files`."""
+    buf = io.BytesIO()
+    with plt.rc_context(RC):  # savefig reads savefig.* and pdf.* at save time
+        fig.savefig(buf, format=fmt, metadata=PNG_METADATA if fmt == "png" else PDF_METADATA)
+    return buf.getvalue()
+
+
 def save_figure(fig: plt.Figure, stem: os.PathLike | str, *, label: str, title: str, caption: str,
                 root: os.PathLike | str | None, claim: str = "", animation: str = "") -> FigureRef:
     """Write ``stem``.png and ``stem``.pdf reproducibly (under RC), close the figure, return its FigureRef."""
     stem = pathlib.Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    with plt.rc_context(RC):  # savefig reads savefig.* and pdf.* at save time
-        fig.savefig(stem.with_name(stem.name + ".png"), format="png", metadata=PNG_METADATA)
-        fig.savefig(stem.with_name(stem.name + ".pdf"), format="pdf", metadata=PDF_METADATA)
+    for fmt in ("png", "pdf"):
+        write_bytes(stem.with_name(f"{stem.name}.{fmt}"), figure_bytes(fig, fmt))
     plt.close(fig)
     return FigureRef(label=label, stem=_ref_stem(stem, None if root is None else pathlib.Path(root)),
                      title=title, caption=caption, claim=claim, animation=animation)

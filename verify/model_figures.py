@@ -63,7 +63,8 @@ def write_figures(model: CrawlerModel, pred: Prediction, fig_dir: Path, root: Pa
                               root=root))
     import shutil
 
-    from verify.render.blueprint import MODEL_BLUEPRINT_CAPTION, write_model_blueprint_figures
+    from verify.graphviz import write_model_blueprint_figures
+    from verify.render.blueprint import MODEL_BLUEPRINT_CAPTION
 
     if shutil.which("dot") is None:  # Graphviz is optional for a model report (the CI installs it)
         return refs

@@ -48,7 +48,9 @@ def main(argv: list[str] | None = None) -> int:
         print("the shipped index is current" if same else
               ("the labels agree; the source differs elsewhere" if not diff else "the shipped index is not current"))
         return 0 if not diff else 1
-    INDEX_PATH.write_text(json.dumps(new.to_dict(), indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+    from verify.files import write_bytes
+
+    write_bytes(INDEX_PATH, json.dumps(new.to_dict(), indent=1, ensure_ascii=False) + "\n")
     print(f"wrote {INDEX_PATH} ({len(new.labels)} labels)")
     return 0
 

@@ -13,6 +13,7 @@ import shutil
 import subprocess
 
 from proofs_check.errors import MasseraCheckError
+from verify.files import fresh_dir, move_file
 
 #: seconds one pdflatex pass may take: the report compiles in ~2 s; a hang (a missing file prompt
 #: despite nonstopmode, a runaway macro) must not block the CLI
@@ -50,16 +51,11 @@ def build_pdf(tex_path: pathlib.Path, *, keep_log: bool = False) -> pathlib.Path
         raise MasseraCheckError(f"{tex_path}: no such LaTeX file", fix="render the report first ('verify report')")
     workdir = tex_path.resolve().parent
     # pdflatex writes .aux/.log/.out/.pdf into a fresh private directory (where no link can have been
-    # planted), and only the .pdf (or, on an error, the .log) is then renamed into workdir with os.replace, which
-    # replaces a symlink at the target instead of writing through it. The name is fixed (not random)
-    # because pdfTeX hashes the output path into the PDF's /ID: two builds must be identical.
-    build = workdir / BUILD_DIR
-    if build.is_symlink() or (build.exists() and not build.is_dir()):
-        raise MasseraCheckError(f"{build} exists and is not a directory: refusing to build the PDF there",
-                                fix="remove it")
-    if build.exists():
-        shutil.rmtree(build)  # left by an interrupted build; rmtree never follows a link out of it
-    os.mkdir(build, 0o700)
+    # planted), and only the .pdf (or, on an error, the .log) is then renamed into workdir by
+    # verify.files.move_file, which replaces a symlink at the target instead of writing through it.
+    # The name is fixed (not random) because pdfTeX hashes the output path into the PDF's /ID: two
+    # builds must be identical.
+    build = fresh_dir(workdir, BUILD_DIR)
     cmd = [exe, "-interaction=nonstopmode", "-halt-on-error", "-no-shell-escape", f"-output-directory={BUILD_DIR}",
            tex_path.name]
     env = dict(os.environ, SOURCE_DATE_EPOCH=SOURCE_DATE_EPOCH, FORCE_SOURCE_DATE="1")
@@ -94,4 +90,4 @@ def build_pdf(tex_path: pathlib.Path, *, keep_log: bool = False) -> pathlib.Path
 def _keep(build: pathlib.Path, workdir: pathlib.Path, name: str) -> None:
     """Rename build/name over workdir/name (replacing, never following, a link there), if it exists."""
     if (build / name).is_file():
-        os.replace(build / name, workdir / name)
+        move_file(build / name, workdir)

@@ -16,7 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from verify.figures import PDF_METADATA, PNG_METADATA, RC, save_figure  # noqa: E402
+from verify.files import plot_paths, write_bytes  # noqa: E402
+from verify.figures import RC, figure_bytes  # noqa: E402
 
 #: the shading of each hypothesis' region (where it holds), and its legend text
 SHADES = {"hyp:A4": ("#59a14f", "(A4) holds"), "hyp:stiffbody": ("#4e79a7", "(A6) holds")}
@@ -92,15 +93,9 @@ def _draw_map(sweep: Any) -> plt.Figure:
 
 
 def save_sweep_plot(sweep: Any, path: os.PathLike | str) -> list[pathlib.Path]:
-    """Write the sweep's figure to ``path`` (.png or .pdf), or to ``path``.png and .pdf for a stem."""
-    path = pathlib.Path(path)
+    """Write the sweep's figure to ``path`` (.png or .pdf), or to ``path``.png and .pdf for a stem
+    (:func:`verify.files.plot_paths`), through :mod:`verify.files`."""
     fig = draw_sweep(sweep)
-    if path.suffix.lower() in (".png", ".pdf"):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fmt = path.suffix.lower()[1:]
-        with plt.rc_context(RC):
-            fig.savefig(path, format=fmt, metadata=PNG_METADATA if fmt == "png" else PDF_METADATA)
-        plt.close(fig)
-        return [path]
-    save_figure(fig, path, label="fig:sweep", title="sweep", caption="", root=None)
-    return [path.with_name(path.name + ".png"), path.with_name(path.name + ".pdf")]
+    written = [write_bytes(p, figure_bytes(fig, p.suffix.lower()[1:])) for p in plot_paths(path)]
+    plt.close(fig)
+    return written

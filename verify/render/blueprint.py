@@ -10,17 +10,15 @@ links are and what rests on them:
 - **edges**: from the registry's ``uses``, drawn from the claim used to the claim using it.
 
 :func:`blueprint` builds the graph as data from the run's :class:`~verify.report.Report` (the
-renderers' input); :func:`to_dot` writes it in Graphviz's language and :func:`layout_svg` has ``dot``
-lay it out (the one layout engine; no layout is computed here). :func:`render_html` is
-reports/blueprint.html: the SVG inline, with inline scripts and styles (KaTeX for the statements,
-vendored under ``assets/katex``) so the page works offline; clicking a node shows the claim.
-:func:`render_figure_svg` and :func:`render_figure_pdf` are the static figure, and
-:func:`model_blueprint` the small graph of a model report (the results that apply to a model and
-the hypotheses they need, coloured by the model's verdicts).
+renderers' input); :func:`to_dot` writes it in Graphviz's language, which :mod:`verify.graphviz` has
+``dot`` lay out (the one layout engine; no layout is computed here). :func:`render_html` is
+reports/blueprint.html: the laid-out SVG inline, with inline scripts and styles (KaTeX for the
+statements, vendored under ``assets/katex``) so the page works offline; clicking a node shows the
+claim. :func:`model_blueprint` is the small graph of a model report (the results that apply to a
+model and the hypotheses they need, coloured by the model's verdicts), :func:`model_to_dot` its DOT.
 
-All of these are pure (same input, same bytes; ``dot`` runs with a fixed environment and the PDF's
-creation date is fixed); only :func:`write_blueprint`, :func:`write_blueprint_figures` and
-:func:`write_model_blueprint_figures` write files, through :func:`verify.output.write_file`.
+All of these are pure: text in, text out, no file and no subprocess (running ``dot`` and writing the
+files is :mod:`verify.graphviz`'s).
 
 Paper: every label (the graph of the claims and their ``uses``).
 """
@@ -30,17 +28,12 @@ from __future__ import annotations
 import base64
 import html
 import json
-import os
 import re
-import shutil
-import subprocess
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
-from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
-from proofs_check.errors import MasseraCheckError
 from proofs_check.results import ClaimResult, Kind, Status, Strength
 
 from verify.render import outline
@@ -89,20 +82,7 @@ FILL_MEANING: dict[FillKind, str] = {
 CONDITIONAL_MARK = "\u2020"
 #: the font of the layout; the same family in the SVG, the PDF and the page
 FONT = "DejaVu Sans"
-#: seconds ``dot`` may take: the 78-claim graph lays out in well under a second
-DOT_TIMEOUT = 60
-#: the install command named when ``dot`` is missing
-INSTALL_HINT = "install Graphviz: apt-get install graphviz"
-#: the creation date written into the PDF in place of cairo's clock (1980-01-01, as verify.pdf)
-PDF_DATE = b"D:19800101000000Z"
-
 ASSETS = resources.files("verify.render") / "assets"
-
-
-class GraphvizError(MasseraCheckError):
-    """Graphviz's ``dot`` is missing or failed on the blueprint's graph."""
-
-    fix = INSTALL_HINT
 
 
 # ------------------------------------------------------------------ the graph as data
@@ -315,64 +295,6 @@ def to_dot(bp: Blueprint, *, legend: bool = False) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _run_dot(source: str, fmt: str) -> bytes:
-    """``dot -T<fmt>`` of ``source``; GraphvizError when dot is missing or fails."""
-    exe = shutil.which("dot")
-    if exe is None:
-        raise GraphvizError("Graphviz's dot not found on PATH: cannot lay out the blueprint")
-    # a fixed environment: no user config or locale leaks into the layout, and cairo's clock is fixed
-    env = {"PATH": os.environ.get("PATH", ""), "LC_ALL": "C.UTF-8", "TZ": "UTC", "SOURCE_DATE_EPOCH": "315532800",
-           "HOME": os.environ.get("HOME", "/")}
-    try:
-        done = subprocess.run([exe, f"-T{fmt}"], input=source.encode("utf-8"), capture_output=True, env=env,
-                              timeout=DOT_TIMEOUT, check=False)
-    except subprocess.TimeoutExpired:
-        raise GraphvizError(f"dot -T{fmt} took longer than {DOT_TIMEOUT} s on the blueprint") from None
-    if done.returncode != 0:
-        first = (done.stderr.decode("utf-8", "replace").strip().splitlines() or ["no message"])[0]
-        raise GraphvizError(f"dot -T{fmt} failed on the blueprint: {first}",
-                            fix="report it as a bug with the graph (verify.render.blueprint.to_dot)")
-    return done.stdout
-
-
-def layout_svg(source: str) -> str:
-    """``dot``'s SVG of ``source`` without the XML prolog, doctype and comments (they name the Graphviz
-    version and would make reports differ between machines that lay out alike)."""
-    svg = _run_dot(source, "svg").decode("utf-8")
-    svg = re.sub(r"<\?xml[^>]*\?>\s*|<!DOCTYPE[^>]*>\s*|<!--.*?-->\s*", "", svg, flags=re.S)
-    return svg.strip() + "\n"
-
-
-def layout_pdf(source: str) -> bytes:
-    """``dot``'s PDF of ``source`` with its creation date fixed (cairo writes the clock's; the date is
-    replaced by one of the same length so that the cross-reference offsets stay right)."""
-    pdf = _run_dot(source, "pdf")
-
-    def fixed(m: re.Match[bytes]) -> bytes:
-        date = m.group(1)
-        return b"/CreationDate (" + PDF_DATE[:len(date)].ljust(len(date), b"0") + b")"
-
-    return re.sub(rb"/CreationDate \((D:[^)]*)\)", fixed, pdf)
-
-
-def layout_png(source: str, dpi: int = 110) -> bytes:
-    """``dot``'s PNG of ``source`` at ``dpi`` (for REPORT.md, which shows PNGs; cairo writes no date)."""
-    return _run_dot(f"{source.rstrip().removesuffix('}')}  graph [dpi={dpi}];\n}}\n", "png")
-
-
-_SVG_PROLOG = '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n'
-
-
-def render_figure_svg(report: Report) -> str:
-    """reports/figures/blueprint.svg: the graph with its legend."""
-    return _SVG_PROLOG + layout_svg(to_dot(blueprint(report), legend=True))
-
-
-def render_figure_pdf(report: Report) -> bytes:
-    """reports/figures/blueprint.pdf: the graph with its legend (for report.pdf)."""
-    return layout_pdf(to_dot(blueprint(report), legend=True))
-
-
 # ------------------------------------------------------------------ the page
 
 
@@ -470,11 +392,11 @@ def _legend_html() -> str:
             f"{html.escape(shapes)} (rounded box: equation). An arrow runs from a claim to a claim that uses it.</p></div>")
 
 
-def render_html(report: Report) -> str:
+def render_html(report: Report, svg: str) -> str:
     """reports/blueprint.html: one self-contained page (no request leaves it: scripts, styles, fonts
-    inline) with the graph laid out by dot, a panel for the clicked claim and the findings filter."""
+    inline) with ``svg``, the graph :func:`to_dot` wrote as laid out by dot
+    (:func:`verify.graphviz.layout_svg`), a panel for the clicked claim and the findings filter."""
     bp = blueprint(report)
-    svg = layout_svg(to_dot(bp))
     data = {"claims": [_panel_data(n) for n in bp.nodes],
             "edges": [{"key": e.key, "used": e.used, "user": e.user} for e in bp.edges]}
     counts = ", ".join(f"{n} {s.value}" for s, n in outline.status_counts(report))
@@ -594,37 +516,3 @@ MODEL_BLUEPRINT_CAPTION = ("The results of the paper for this model and the hypo
 BLUEPRINT_CAPTION = ("Every claim of the paper in its order, grouped by section, with an arrow from each claim to "
                      "the claims that use it: shape by kind, colour by verdict, fill by strength, "
                      f"{CONDITIONAL_MARK} on a claim resting on a gap or a major misprint.")
-
-
-# ------------------------------------------------------------------ files
-
-
-def _write(directory: Path, name: str, data: str | bytes) -> Path:
-    from verify.output import _make_dir, write_file  # the one safe writer (no symlink followed)
-
-    return write_file(_make_dir(Path(directory)), name, data)
-
-
-def write_blueprint(report: Report, out: Path) -> Path:
-    """Write ``out``/blueprint.html; returns its path."""
-    return _write(out, "blueprint.html", render_html(report))
-
-
-def _write_figure(source: str, figures_dir: Path, name: str) -> tuple[Path, Path]:
-    """``name``.pdf and ``name``.svg of the DOT ``source`` in ``figures_dir``; returns (pdf, svg)."""
-    return (_write(figures_dir, f"{name}.pdf", layout_pdf(source)),
-            _write(figures_dir, f"{name}.svg", _SVG_PROLOG + layout_svg(source)))
-
-
-def write_blueprint_figures(report: Report, figures_dir: Path) -> tuple[Path, Path]:
-    """Write ``figures_dir``/blueprint.pdf and blueprint.svg (the static figure with its legend);
-    returns (pdf, svg). In a report: stem ``figures/blueprint``, caption :data:`BLUEPRINT_CAPTION`."""
-    return _write_figure(to_dot(blueprint(report), legend=True), figures_dir, "blueprint")
-
-
-def write_model_blueprint_figures(hypotheses: HypothesesReport, theorems: Sequence[TheoremPrediction], figures_dir: Path,
-                                  name: str = "blueprint-model") -> tuple[Path, Path, Path]:
-    """Write ``figures_dir``/``name``.pdf, .svg and .png, the model's graph (:func:`model_blueprint`);
-    returns (pdf, svg, png). Caption: :data:`MODEL_BLUEPRINT_CAPTION`."""
-    source = model_to_dot(hypotheses, theorems)
-    return (*_write_figure(source, figures_dir, name), _write(figures_dir, f"{name}.png", layout_png(source)))
