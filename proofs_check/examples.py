@@ -178,6 +178,13 @@ def benchmark_chain(n: int) -> CrawlerModel:
 
 
 #: built-in names accepted wherever a model file path is
+def four_block_crawler() -> CrawlerModel:
+    """The four-block chain of fig:crawler (unit masses, unit links; data for the drawing only)."""
+    s = sp.sin(2 * sp.pi * T)
+    return CrawlerModel(name="fig:crawler", period=sp.Integer(1), masses=(sp.Integer(1),) * 4, stiffness=sp.Integer(1),
+                        friction=(viscous(2 + s),) * 4, rest_lengths=(sp.Integer(0),) * 3)
+
+
 BUILTIN_MODELS = {
     "paper:ex-linear": ex_linear,
     "paper:ex-resonance": ex_resonance,

@@ -64,20 +64,28 @@ class Axis:
         return dataclasses.asdict(self)
 
 
-def parse_axis(text: str) -> Axis:
-    """``"NAME=START:STOP:COUNT"`` (START and STOP numbers or constant expressions such as ``2*pi``)."""
+def parse_axis(text: str, *, with_count: bool = True) -> Axis:
+    """``"NAME=START:STOP:COUNT"`` (START and STOP numbers or constant expressions such as ``2*pi``), the
+    grid of ``verify sweep --param``; without ``with_count``, ``"NAME=START:STOP"`` with two different
+    ends, the interval of ``verify continue --param`` (an Axis of its two ends)."""
+    form, fix = (("NAME=START:STOP:COUNT", SweepError.fix) if with_count else
+                 ("NAME=START:STOP", "write --param NAME=START:STOP with two different values, e.g. --param w=1:3"))
     name, eq, grid = str(text).partition("=")
     parts = grid.split(":")
-    if not eq or not name.strip() or len(parts) != 3:
-        raise SweepError(f"--param {text!r}: not of the form NAME=START:STOP:COUNT")
-    try:
-        count = int(parts[2])
-    except ValueError:
-        raise SweepError(f"--param {text!r}: COUNT = {parts[2]!r} is not a whole number") from None
-    if not 1 <= count <= MAX_AXIS_POINTS:
-        raise SweepError(f"--param {text!r}: COUNT = {count} must be between 1 and {MAX_AXIS_POINTS}")
+    if not eq or not name.strip() or len(parts) != (3 if with_count else 2):
+        raise SweepError(f"--param {text!r}: not of the form {form}", fix=fix)
+    count = 2
+    if with_count:
+        try:
+            count = int(parts[2])
+        except ValueError:
+            raise SweepError(f"--param {text!r}: COUNT = {parts[2]!r} is not a whole number") from None
+        if not 1 <= count <= MAX_AXIS_POINTS:
+            raise SweepError(f"--param {text!r}: COUNT = {count} must be between 1 and {MAX_AXIS_POINTS}")
     ends = [float(parse_constant(p.strip(), where=f"--param {name.strip()} {what}"))
             for p, what in zip(parts[:2], ("START", "STOP"))]
+    if not with_count and (not all(np.isfinite(ends)) or ends[0] == ends[1]):
+        raise SweepError(f"--param {text!r}: START and STOP must be two different finite values", fix=fix)
     return Axis(name.strip(), ends[0], ends[1], count)
 
 

@@ -173,8 +173,11 @@ def test_cli_continue_json_and_plot(tmp_path, capsys):
 def test_cli_continue_rejects_a_bad_interval(param, capsys):
     from verify.cli import main
 
-    assert main(["continue", "models/ex-linear-param.toml", "--param", param]) == 2
-    assert capsys.readouterr().err.startswith("verify: error: ")
+    with pytest.raises(SystemExit) as info:  # argparse's type for --param refuses it while parsing
+        main(["continue", "models/ex-linear-param.toml", "--param", param])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("verify: error: argument --param: ") and err.count("\n") == 1, err
 
 
 RESONANCE_TOML = """

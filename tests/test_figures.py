@@ -15,9 +15,10 @@ import sympy as sp
 from PIL import Image
 
 from proofs_check import paper
-from proofs_check.dynamics.floquet import floquet
+from proofs_check.dynamics.floquet import floquet, multiplier_verdict, unit_circle_position
 from proofs_check.dynamics.gait import cycle_summary
 from proofs_check.dynamics.periodic import find_cycle
+from proofs_check.dynamics.trajectories import stroboscopic_samples
 from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear, ex_linear_printed
 from verify import animation, figures, paper_figures
 from verify.figures import Trajectory
@@ -153,22 +154,22 @@ def test_ex_linear_multipliers_are_inside_the_unit_circle() -> None:
     model = ex_linear()
     mult = floquet(model, find_cycle(model)).multipliers
     assert mult.shape == (3,)  # the reduced system of n = 2 blocks: dimension 2n - 1
-    assert np.all(figures.unit_circle_position(mult) == -1)
+    assert np.all(unit_circle_position(mult) == -1)
     ax = figures.draw_multipliers(mult).axes[0]
     texts = _legend_texts(ax)
     assert "unit circle" in texts and "inside (3)" in texts and not any(t.startswith("outside") for t in texts)
-    assert figures.multiplier_verdict(mult).startswith("all 3 multipliers lie inside the unit circle")
+    assert multiplier_verdict(mult).startswith("all 3 multipliers lie inside the unit circle")
 
 
 def test_a_multiplier_outside_is_drawn_and_reported(tmp_path: pathlib.Path) -> None:
-    assert figures.unit_circle_position(MULT_OUTSIDE).tolist() == [1, -1, -1]
+    assert unit_circle_position(MULT_OUTSIDE).tolist() == [1, -1, -1]
     ax = figures.draw_multipliers(MULT_OUTSIDE).axes[0]
     assert "outside (1)" in _legend_texts(ax) and "inside (2)" in _legend_texts(ax)
     assert any("> 1" in t.get_text() for t in ax.texts), "the spectral radius is not annotated as > 1"
     assert ax.get_xlim()[1] > 1.5  # the outside multiplier is in view
     ref = figures.fig_multipliers(MULT_OUTSIDE, tmp_path / "figures" / "mult", caption="A control.")
     assert ref.caption.startswith("A control. 1 of 3 multipliers lie outside the unit circle (spectral radius 1.5 > 1)")
-    on = figures.multiplier_verdict(np.array([1.0, 0.3]))
+    on = multiplier_verdict(np.array([1.0, 0.3]))
     assert "on the unit circle" in on
     with pytest.raises(ValueError, match="shape"):
         figures.draw_multipliers(np.array([]))
@@ -177,8 +178,8 @@ def test_a_multiplier_outside_is_drawn_and_reported(tmp_path: pathlib.Path) -> N
 def test_stroboscopic_map_converges_for_ex_linear() -> None:
     model = ex_linear()
     orbit = find_cycle(model)
-    starts = [paper_figures.reduced_state(q) for q in EX_LINEAR_INITIALS]
-    samples = paper_figures.stroboscopic_samples(model, starts, 6)
+    starts = [model.reduce(np.array([x1, x2]), np.array([v1, v2])) for x1, v1, x2, v2 in EX_LINEAR_INITIALS]
+    samples = stroboscopic_samples(model, starts, 6)
     assert samples.shape == (3, 7, 3)
     np.testing.assert_allclose(samples[:, 0], starts, rtol=0, atol=0)
     d = np.max(np.abs(samples - orbit.state0[None, None, :]), axis=2)

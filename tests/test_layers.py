@@ -23,7 +23,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("proofs_check.modelfile", "proofs_check.examples", "proofs_check.strategies", "proofs_check.paper"),
     ("proofs_check.dynamics", "proofs_check.certified", "proofs_check.hypotheses"),
     ("proofs_check.prediction", "proofs_check.explore", "proofs_check.sweep", "proofs_check.description",
-     "proofs_check.demos"),
+     "proofs_check.demos", "proofs_check.certificate", "proofs_check.family_continuation"),
     ("proofs_check.checks",),
     ("proofs_check.claims",),
     ("verify",),
@@ -115,3 +115,78 @@ def test_an_upward_import_is_seen(module: str, text: str) -> None:
     """The rule can fail: each of these imports runs against the direction."""
     mine = RANK[unit_of(module)]
     assert any(RANK[unit_of(m)] > mine for m in project_imports(text, module))
+
+
+#: the layers of the front end, bottom first (units: the first two dotted parts): the data the renderers
+#: read and the safe writer; the pure renderers; the drawing and the programs (dot, pdflatex) with what
+#: they write; the orchestration and the report files; the command line
+VERIFY_LAYERS: tuple[tuple[str, ...], ...] = (
+    ("verify.files", "verify.report"),
+    ("verify.render",),
+    ("verify.figures", "verify.animation", "verify.sweep_figures", "verify.continuation_figures",
+     "verify.model_figures", "verify.paper_figures", "verify.demos", "verify.graphviz", "verify.pdf",
+     "verify.paperindex"),
+    ("verify.run", "verify.output", "verify.docs"),
+    ("verify.cli", "verify.__main__"),
+)
+VERIFY_RANK = {unit: rank for rank, units in enumerate(VERIFY_LAYERS) for unit in units}
+
+
+def verify_unit(module: str) -> str:
+    """``verify.render.blueprint`` -> ``verify.render``; the package ``verify`` itself is no unit."""
+    return ".".join(module.split(".")[:2])
+
+
+def verify_upward(module: str, targets: set[str]) -> list[str]:
+    mine = VERIFY_RANK[verify_unit(module)]
+    return sorted(t for t in targets if t.startswith("verify.") and VERIFY_RANK[verify_unit(t)] > mine)
+
+
+def test_every_front_end_module_has_a_layer() -> None:
+    units = {verify_unit(m) for m in EDGES if m.startswith("verify.")}
+    assert not sorted(units - set(VERIFY_RANK)), f"front-end modules outside VERIFY_LAYERS: {sorted(units - set(VERIFY_RANK))}"
+
+
+@pytest.mark.parametrize("module", sorted(m for m in EDGES if m.startswith("verify.")))
+def test_front_end_imports_run_downward(module: str) -> None:
+    upward = verify_upward(module, EDGES[module])
+    assert not upward, f"{module} (front-end layer {VERIFY_RANK[verify_unit(module)]}) imports a layer above it: {upward}"
+
+
+@pytest.mark.parametrize(("module", "text"), [
+    ("verify.render.markdown", "from verify.output import write_reports\n"),
+    ("verify.files", "def f():\n    import verify.figures\n"),
+    ("verify.render.text", "from verify.demos import run_demo\n"),
+    ("verify.output", "from verify.cli import main\n"),
+])
+def test_an_upward_front_end_import_is_seen(module: str, text: str) -> None:
+    assert verify_upward(module, project_imports(text, module))
+
+
+#: engine calls the front end must not make: it draws and formats what proofs_check computed
+ENGINE_CALLS = ("find_cycle", "period_map", "check_hypotheses", "floquet", "continue_branch", "certify",
+                "krawczyk_periodic_orbit")
+
+
+def engine_calls(text: str) -> list[str]:
+    """The names of ENGINE_CALLS that ``text`` calls (as a bare name or an attribute)."""
+    out = []
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, ast.Call):
+            fn = node.func
+            name = fn.id if isinstance(fn, ast.Name) else fn.attr if isinstance(fn, ast.Attribute) else ""
+            if name in ENGINE_CALLS:
+                out.append(name)
+    return out
+
+
+def test_the_front_end_computes_nothing() -> None:
+    found = {module_name(p): engine_calls(p.read_text(encoding="utf-8")) for p in SOURCES
+             if module_name(p).startswith("verify")}
+    assert not {m: c for m, c in found.items() if c}, found
+
+
+def test_an_engine_call_is_seen() -> None:
+    assert engine_calls("from x import find_cycle\norbit = find_cycle(model)\nfl = dyn.floquet(model, orbit)\n") == \
+        ["find_cycle", "floquet"]
+

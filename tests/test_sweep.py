@@ -166,7 +166,11 @@ def test_cli_json_csv_and_plot(tmp_path: Path, capsys: pytest.CaptureFixture[str
     (["sweep", str(PARAM_FILE), "--param", "A=0:1:2", "--set", "t=1"], "unknown parameter(s) t"),
 ])
 def test_cli_errors_are_one_line_and_exit_2(argv, match, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(argv) == 2
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # a malformed --param is refused by its argparse type, while parsing
+        code = exc.code
+    assert code == 2
     err = capsys.readouterr().err
     assert err.startswith("verify: error: ") and err.count("\n") == 1 and match in err
 

@@ -163,7 +163,8 @@ def build_parser() -> argparse.ArgumentParser:
                        "(pseudo-arclength): folds, multipliers crossing the unit circle, unbounded branches")
     p.add_argument("model", help="a model file (TOML) with a [parameters] table")
     _add_set(p)
-    p.add_argument("--param", required=True, metavar="NAME=START:STOP", help="the continued parameter, e.g. w=1:3")
+    p.add_argument("--param", required=True, type=_param_arg(with_count=False), metavar="NAME=START:STOP",
+                   help="the continued parameter, e.g. w=1:3")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--plot", type=_file_arg, metavar="PATH", help="write the figure (PATH.png/.pdf, or both for a stem)")
     p.add_argument("--tol", type=_positive_float, default=1e-8, help="accuracy of each branch point (default 1e-8)")
@@ -175,7 +176,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", parents=[common], help="the limit gait on a grid of one or two model parameters")
     p.add_argument("model", help="a model file (TOML) with a [parameters] table")
     _add_set(p)
-    p.add_argument("--param", action="append", required=True, metavar="NAME=START:STOP:COUNT",
+    p.add_argument("--param", action="append", required=True, type=_param_arg(with_count=True),
+                   metavar="NAME=START:STOP:COUNT",
                    help="a swept parameter (once or twice), e.g. A=0:10:11")
     fmt = p.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="print JSON")
@@ -236,6 +238,21 @@ def _dir_arg(text: str) -> Path:
     if not text.strip():
         raise argparse.ArgumentTypeError("the directory name is empty")
     return Path(text)
+
+
+def _param_arg(*, with_count: bool) -> Any:
+    """The argparse type of --param: a swept grid NAME=START:STOP:COUNT (``with_count``, verify sweep) or
+    an interval NAME=START:STOP (verify continue), as a :class:`proofs_check.sweep.Axis`."""
+    def parse(text: str) -> Any:
+        from proofs_check.sweep import parse_axis
+
+        try:
+            return parse_axis(text, with_count=with_count)
+        except MasseraCheckError as exc:
+            raise argparse.ArgumentTypeError(exc.one_line().rstrip(".").removeprefix("--param ")) from None
+
+    parse.__name__ = "--param"
+    return parse
 
 
 def _file_arg(text: str) -> Path:
@@ -568,9 +585,9 @@ def _cmd_model(args: argparse.Namespace) -> int:
             raise MasseraCheckError("--report needs the dynamics", fix="drop --data-only")
         cert = None
         if args.certify:
-            from verify.certificate import certificate
+            from proofs_check.certificate import certify_gait
 
-            cert = certificate(model)
+            cert = certify_gait(model)
         for path in write_model_report(model, prediction, args.report, pdf=shutil.which("pdflatex") is not None,
                                        certificate=cert):
             sys.stderr.write(f"wrote {path}\n")
@@ -623,12 +640,12 @@ def _cmd_cycle(args: argparse.Namespace) -> int:
 
 
 def _cmd_certify(args: argparse.Namespace) -> int:
+    from proofs_check.certificate import certify_gait
     from proofs_check.modelfile import load_model
-    from verify.certificate import certificate
 
     model = load_model(args.model, _overrides(args))
-    cert = certificate(model)
-    viscous = cert.pop("viscous")
+    gait = certify_gait(model)
+    cert, viscous = gait.to_dict(), gait.viscous
     if args.json:
         print(json.dumps(cert, indent=2, sort_keys=True))
         return ExitCode.OK
@@ -648,45 +665,31 @@ def _cmd_certify(args: argparse.Namespace) -> int:
 
 
 def _cmd_continue(args: argparse.Namespace) -> int:
-    from proofs_check.dynamics.continuation import continue_branch, parse_interval
-    from proofs_check.hypotheses.model import check_hypotheses
+    from proofs_check.family_continuation import continue_family
     from proofs_check.modelfile import model_family
     from verify.render.continuation import format_branch
 
-    name, start, stop = parse_interval(args.param)
-    family = model_family(args.model)
-    overrides = _overrides(args)
-    family.values(**overrides, **{name: start})  # an unknown name or a bad value fails here, before any work
-
-    def model_at(value: float):
-        # the exact rational of the float: the periodicity of the rest lengths is then decided by the
-        # frequency test instead of sympy (measured ~10 ms against ~60 ms per model)
-        import sympy as sp
-        return family.at(**overrides, **{name: str(sp.Rational(repr(float(value))))})
-
-    ends = [check_hypotheses(model_at(v)).status("hyp:A4").value for v in (start, stop)]
-    a4 = True if ends == ["holds", "holds"] else (False if "fails" in ends else None)
-    limit = {} if args.amplitude_limit is None else {"amplitude_limit": args.amplitude_limit}
-    branch = continue_branch(model_at, start, stop, parameter_name=name, tol=args.tol, max_steps=args.max_steps,
-                             **limit)
+    axis = args.param
+    result = continue_family(model_family(args.model), axis.name, axis.start, axis.stop, overrides=_overrides(args),
+                             tol=args.tol, max_steps=args.max_steps, amplitude_limit=args.amplitude_limit)
     if args.plot is not None:
         from verify.continuation_figures import save_branch_plot
 
-        for path in save_branch_plot(branch, args.plot):
+        for path in save_branch_plot(result.branch, args.plot):
             sys.stderr.write(f"wrote {path}\n")
     if args.json:
-        print(json.dumps({"continuation": branch.to_dict(a4)}, indent=1, allow_nan=False, default=str))
+        print(json.dumps({"continuation": result.to_dict()}, indent=1, allow_nan=False, default=str))
     else:
-        print(format_branch(branch, a4=a4))
+        print(format_branch(result.branch, a4=result.a4))
     return ExitCode.OK
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from proofs_check.modelfile import model_family
     from proofs_check.parallel import default_jobs
-    from proofs_check.sweep import parse_axis, run_sweep
+    from proofs_check.sweep import run_sweep
 
-    axes = [parse_axis(p) for p in args.param]
+    axes = list(args.param)
     family = model_family(args.model)
     overrides = _overrides(args)
     family.values(**overrides)  # an unknown name or a bad value fails here, before any work

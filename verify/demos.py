@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import pathlib
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -29,25 +29,7 @@ from proofs_check import demos as computed
 from proofs_check.errors import MasseraCheckError
 from verify import animation, figures
 from verify.files import make_dir
-from verify.report import FigureRef
-
-
-@dataclass(frozen=True)
-class DemoResult:
-    """What a demo did: a teaching ``explanation`` (plain text, 5-12 lines, this run's numbers in it),
-    the figures written (FigureRef for PNG/PDF pairs, a path for a GIF), and the numbers as data."""
-
-    name: str
-    title: str
-    section: str
-    explanation: str
-    figures: tuple[FigureRef | pathlib.Path, ...]
-    values: dict[str, Any] = field(default_factory=dict)
-
-    def to_dict(self) -> dict[str, Any]:
-        figs = [f.stem if isinstance(f, FigureRef) else f.name for f in self.figures]
-        return {"name": self.name, "title": self.title, "section": self.section,
-                "explanation": self.explanation, "figures": figs, "values": self.values}
+from verify.report import DemoResult, FigureRef
 
 
 @dataclass(frozen=True)

@@ -36,6 +36,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
+from proofs_check.dynamics.floquet import UNIT_CIRCLE_TOL, multiplier_verdict, unit_circle_position  # noqa: E402
 from verify.files import write_bytes  # noqa: E402
 from verify.report import FigureRef  # noqa: E402
 
@@ -62,9 +63,6 @@ LINEAR_CAPTION = ("Three solutions of eqcrawl with ex:linear's data (eq:example 
                   "barycentre position, barycentre velocity and a zoom of the velocity on the last periods. "
                   "Initial states (x1, x1', x2, x2') = (1/6, -7, -1/6, 2) orange solid, (5/2, 2, -5/2, 3) violet "
                   "dash-dotted, (3/2, 10, -3/2, 1) green dashed.")
-#: multipliers within this of |lambda| = 1 count as on the unit circle (the full system's exact 1
-#: comes out of a monodromy to ~1e-10; the reduced multipliers of the paper's examples are far from 1)
-UNIT_CIRCLE_TOL = 1e-8
 #: floor of semilog plots: distances at or below it (exact zeros, rounding) are not drawn
 LOG_FLOOR = 1e-300
 
@@ -375,28 +373,6 @@ def fig_phase(z: np.ndarray, zdot: np.ndarray, stem: os.PathLike | str, *, cycle
 
 
 # ------------------------------------------------------------------ Floquet multipliers, stroboscopic map
-
-
-def unit_circle_position(multipliers: Sequence[complex] | np.ndarray, *, tol: float = UNIT_CIRCLE_TOL) -> np.ndarray:
-    """For each multiplier: -1 inside the unit circle (|lambda| < 1 - tol), 0 on it, +1 outside."""
-    r = np.abs(np.asarray(multipliers, dtype=complex))
-    return np.where(r < 1 - tol, -1, np.where(r > 1 + tol, 1, 0))
-
-
-def multiplier_verdict(multipliers: Sequence[complex] | np.ndarray) -> str:
-    """One sentence on where the multipliers lie, e.g. "all 3 multipliers lie inside the unit circle
-    (spectral radius 0.368 < 1): the cycle attracts exponentially"."""
-    pos = unit_circle_position(multipliers)
-    rho = float(np.max(np.abs(np.asarray(multipliers, dtype=complex))))
-    n_out, n_on = int(np.sum(pos > 0)), int(np.sum(pos == 0))
-    if n_out:
-        return (f"{n_out} of {len(pos)} multipliers lie outside the unit circle (spectral radius {rho:.3g} > 1): "
-                "the cycle is unstable")
-    if n_on:
-        return (f"{n_on} of {len(pos)} multipliers lie on the unit circle (spectral radius {rho:.3g}): "
-                "the linearisation does not decide attraction")
-    return (f"all {len(pos)} multipliers lie inside the unit circle (spectral radius {rho:.3g} < 1): "
-            "the cycle attracts exponentially")
 
 
 def draw_multipliers(multipliers: Sequence[complex] | np.ndarray) -> plt.Figure:

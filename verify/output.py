@@ -21,6 +21,7 @@ from verify.report import FigureRef, Report
 from verify.run import package_versions, run_metadata, tool_commit
 
 if TYPE_CHECKING:  # only for the hints: importing them would load the dynamics before a claims run
+    from proofs_check.certificate import GaitCertificate
     from proofs_check.model import CrawlerModel
     from proofs_check.prediction import Prediction
 
@@ -102,14 +103,14 @@ def paper_figures(out: Path) -> tuple[FigureRef, ...]:
 
 def model_report_data(model: CrawlerModel, prediction: Prediction,
                       figures: list[FigureRef] | tuple[FigureRef, ...] = (),
-                      certificate: dict[str, Any] | None = None) -> dict[str, Any]:
+                      certificate: GaitCertificate | None = None) -> dict[str, Any]:
     """Everything the per-model report shows, as JSON data (model.json is this dict): the model's
     description (``reduced_system`` left out: the report shows the LaTeX forms), the prediction, the
     figures and a metadata block with versions and the seed."""
     from proofs_check.description import describe_model
 
     desc = {k: v for k, v in describe_model(model).items() if k != "reduced_system"}
-    extra = {"certificate": {k: v for k, v in certificate.items() if k != "viscous"}} if certificate else {}
+    extra = {"certificate": certificate.to_dict()} if certificate else {}
     return {**extra,
         "model": desc,
         "prediction": prediction.to_dict(),
@@ -120,7 +121,7 @@ def model_report_data(model: CrawlerModel, prediction: Prediction,
 
 
 def write_model_report(model: CrawlerModel, prediction: Prediction, out_dir: Path, *, pdf: bool = False,
-                       certificate: dict[str, Any] | None = None) -> list[Path]:
+                       certificate: GaitCertificate | None = None) -> list[Path]:
     """Write out_dir/REPORT.md, report.tex, model.json and figures/ (and report.pdf with ``pdf``).
 
     Returns the paths written (figures as their PNG and PDF files).

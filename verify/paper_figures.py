@@ -3,28 +3,23 @@ computed solutions, plus, for Example ex:linear, the contraction of E, a phase p
 multipliers, the stroboscopic map and a gait animation with its poster, for teaching.
 
 The three solutions of ex:linear keep fig:linear's colours everywhere (orange, violet, green:
-figures.LINEAR_STYLES) and the legends name their initial states. The arrays come from
-:mod:`proofs_check.dynamics` (nothing is integrated here but the period map's iterates, through
-its public ``period_map``); the drawing from :mod:`verify.figures`.
+figures.LINEAR_STYLES) and the legends name their initial states. Every array comes from
+:func:`proofs_check.dynamics.trajectories.paper_figure_data` (nothing is computed here); the drawing
+from :mod:`verify.figures`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from fractions import Fraction
 from pathlib import Path
-from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
-import sympy as sp
 
-from proofs_check.dynamics import gait, trajectories
-from proofs_check.dynamics.floquet import floquet
-from proofs_check.dynamics.periodic import find_cycle, period_map
-from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
-from proofs_check.friction import viscous
-from proofs_check.model import CrawlerModel
-from proofs_check.symbols import T
+from proofs_check.dynamics.trajectories import paper_figure_data
+from proofs_check.examples import EX_LINEAR_INITIALS, four_block_crawler
 from verify import animation, figures
 from verify.report import FigureRef
 
@@ -45,17 +40,10 @@ STROBOSCOPIC_PERIODS = 15
 RESONANCE_T_END = 30.0
 
 
-def _plot_traj(data: dict, label: str = "") -> figures.Trajectory:
+def _plot_traj(data: Mapping[str, Any], label: str = "") -> figures.Trajectory:
     z = np.asarray(data["z"])
     return figures.Trajectory(t=data["t"], z=z[0] if z.shape[0] == 1 else z, xbar_dot=data["barycentre_velocity"],
                               xbar=data["barycentre"], label=label)
-
-
-def four_block_crawler() -> CrawlerModel:
-    """The four-block chain of fig:crawler (unit masses, unit links; data only for the drawing)."""
-    s = sp.sin(2 * sp.pi * T)
-    return CrawlerModel(name="fig:crawler", period=sp.Integer(1), masses=(sp.Integer(1),) * 4, stiffness=sp.Integer(1),
-                        friction=(viscous(2 + s),) * 4, rest_lengths=(sp.Integer(0),) * 3)
 
 
 def initial_label(name: str, quad: Sequence[float]) -> str:
@@ -68,73 +56,46 @@ def initial_label(name: str, quad: Sequence[float]) -> str:
 LINEAR_LABELS = tuple(initial_label(name, q) for name, q in zip(figures.LINEAR_NAMES, EX_LINEAR_INITIALS))
 
 
-def reduced_state(quad: Sequence[float]) -> np.ndarray:
-    """eta = (z_1, v_1, v_2) of eq:reduced from (x1, x1', x2, x2') of a two-block crawler (z = P x)."""
-    x1, v1, x2, v2 = quad
-    return np.array([x2 - x1, v1, v2], dtype=float)
-
-
-def stroboscopic_samples(model: CrawlerModel, starts: Sequence[np.ndarray], periods: int) -> np.ndarray:
-    """eta(kT), k = 0..periods, of the solutions of eq:reduced from the reduced states ``starts``:
-    the iterates of the period map, shape (len(starts), periods + 1, 2n - 1).
-
-    Paper: th:Massera_red, eq:reduced.
-    """
-    out = np.empty((len(starts), periods + 1, 2 * model.n - 1))
-    for j, eta in enumerate(starts):
-        out[j, 0] = eta
-        for k in range(periods):
-            out[j, k + 1] = period_map(model, out[j, k])
-    return out
-
-
 def draw_all(out: Path) -> tuple[FigureRef, ...]:
     """Draw every figure into ``out / "figures"``; returns their references (relative to ``out``)."""
     fig_dir = out / "figures"
     refs = [figures.fig_crawler(four_block_crawler(), fig_dir / "fig-crawler", root=out)]
-
-    res = gait.ex_resonance_figure_data(t_end=RESONANCE_T_END)
-    refs.append(figures.fig_resonance(_plot_traj(res), fig_dir / "fig-resonance", root=out))
+    data = paper_figure_data(linear_periods=LINEAR_PERIODS, resonance_t_end=RESONANCE_T_END,
+                             stroboscopic_periods=STROBOSCOPIC_PERIODS, names=figures.LINEAR_NAMES)
+    refs.append(figures.fig_resonance(_plot_traj(data.resonance), fig_dir / "fig-resonance", root=out))
 
     # ex_linear() is eqcrawl with ex:linear's data, the corrected eq:example (figures.LINEAR_CAPTION)
-    lin = gait.ex_linear_figure_data(periods=LINEAR_PERIODS)
+    lin = data.linear
     refs.append(figures.fig_linear([_plot_traj(d, lab) for d, lab in zip(lin, LINEAR_LABELS)], fig_dir / "fig-linear",
                                    root=out))
-
-    model = ex_linear()
-    distances = trajectories.pairwise_energy(model, lin, figures.LINEAR_NAMES)
     refs.append(figures.fig_convergence(
-        lin[0]["t"], distances, fig_dir / "fig-contraction", root=out, label="th:contrazione",
+        lin[0]["t"], data.distances, fig_dir / "fig-contraction", root=out, label="th:contrazione",
         styles=figures.LINEAR_PAIR_STYLES,
         title="Contraction: E between the three solutions of ex:linear",
         caption="E(z, zeta, v, w) of eq:defE between each pair of the three solutions of fig:linear, each curve "
                 "dashed in its pair's two colours (orange-violet, orange-green, violet-green); th:contrazione says "
                 "it decreases to 0 (here exponentially, th:attractor_viscous)."))
 
-    orbit = find_cycle(model)
-    orbit_data = trajectories.cycle_shape(model)
     zs = np.vstack([np.asarray(d["z"])[0] for d in lin])
     zdots = np.vstack([d["v"][1] - d["v"][0] for d in lin])
     refs.append(figures.fig_phase(zs, zdots, fig_dir / "fig-phase-linear", root=out, label="th:Massera_red",
-                                  cycle=orbit_data, labels=LINEAR_LABELS, styles=figures.LINEAR_STYLES,
+                                  cycle=data.cycle, labels=LINEAR_LABELS, styles=figures.LINEAR_STYLES,
                                   title="Phase portrait of ex:linear's shape",
                                   caption="Shape z against z' for the three solutions of fig:linear (same colours; a "
                                           "dot marks each start, initial states (x1, x1', x2, x2') in the legend): all "
                                           "wind onto one limit cycle, black (th:Massera_red)."))
 
-    fl = floquet(model, orbit)
     refs.append(figures.fig_multipliers(
-        fl.multipliers, fig_dir / "fig-multipliers-linear", root=out, label="fig:multipliers-linear",
+        data.multipliers, fig_dir / "fig-multipliers-linear", root=out, label="fig:multipliers-linear",
         title="Floquet multipliers of ex:linear's limit cycle",
         caption="The characteristic multipliers of eq:reduced (n = 2: three of them) linearised at the T-periodic "
                 "solution of ex:linear, in the complex plane with the unit circle. th:attractor_viscous promises "
                 "exponential convergence, i.e. every multiplier inside the unit disc, and the distance to the "
                 "cycle then shrinks like rho^k over k periods (fig:stroboscopic-linear)."))
 
-    samples = stroboscopic_samples(model, [reduced_state(q) for q in EX_LINEAR_INITIALS], STROBOSCOPIC_PERIODS)
     refs.append(figures.fig_stroboscopic(
-        samples, orbit.state0, fig_dir / "fig-stroboscopic-linear", n=model.n, labels=LINEAR_LABELS,
-        styles=figures.LINEAR_STYLES, cycle=orbit_data, rho=fl.spectral_radius, root=out,
+        data.stroboscopic, data.state0, fig_dir / "fig-stroboscopic-linear", n=2, labels=LINEAR_LABELS,
+        styles=figures.LINEAR_STYLES, cycle=data.cycle, rho=data.spectral_radius, root=out,
         label="fig:stroboscopic-linear", title="The stroboscopic map of ex:linear",
         caption="The reduced state eta = (z, v) of the three solutions of fig:linear sampled at t = kT (the iterates "
                 "of the period map, same colours): left, (z, z') with the limit cycle faint and its state at t = 0, "
@@ -142,12 +103,11 @@ def draw_all(out: Path) -> tuple[FigureRef, ...]:
                 "parallel to rho^k (the spectral radius of the multiplier plot). Every solution converges to the "
                 "periodic one (th:Massera_red)."))
 
-    g_star = gait.gait(model, orbit).geometric_phase  # the advance per period (eq:reconstruction)
     refs.append(animation.fig_gait(
-        lin[0]["t"], lin[0]["x"], fig_dir / "gait-ex-linear", period=model.T, masses=model.m, root=out,
-        label="fig:gait-linear", title="The gait of ex:linear",
+        lin[0]["t"], lin[0]["x"], fig_dir / "gait-ex-linear", period=data.period, masses=data.masses,
+        root=out, label="fig:gait-linear", title="The gait of ex:linear",
         caption=f"The orange solution of fig:linear: block positions x1, x2 and the barycentre against t, a dot at "
-                f"each t = kT; after the transient the barycentre advances by the same g* = {g_star:.3g} "
+                f"each t = kT; after the transient the barycentre advances by the same g* = {data.geometric_phase:.3g} "
                 f"every period (stmt:ex-linear-competent). The animation shows the shaded last "
                 f"{animation.GIF_PERIODS} periods: the blocks, springs and actuator under a fixed camera, and the "
                 "barycentre's trace against time."))

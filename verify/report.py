@@ -3,6 +3,7 @@ of a :class:`Report`; only the CLI writes files."""
 
 from __future__ import annotations
 
+import pathlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -45,3 +46,21 @@ class Report:
     findings: tuple[Finding, ...] = ()
     #: the dependency graph of the claims (``stem``.pdf and .svg beside ``blueprint.html``), or None
     blueprint: FigureRef | None = None
+
+
+@dataclass(frozen=True)
+class DemoResult:
+    """What a demo did: a teaching ``explanation`` (plain text, 5-12 lines, this run's numbers in it),
+    the figures written (FigureRef for PNG/PDF pairs, a path for a GIF), and the numbers as data."""
+
+    name: str
+    title: str
+    section: str
+    explanation: str
+    figures: tuple[FigureRef | pathlib.Path, ...]
+    values: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        figs = [f.stem if isinstance(f, FigureRef) else f.name for f in self.figures]
+        return {"name": self.name, "title": self.title, "section": self.section,
+                "explanation": self.explanation, "figures": figs, "values": self.values}

@@ -35,8 +35,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from proofs_check.errors import IntegrationError, ModelError
-from proofs_check.expressions import parse_constant
+from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.dynamics.simulate import IMPLICIT_METHODS, integrate, integration_method, liouville_check
@@ -542,22 +541,3 @@ def continue_branch(model_at: ModelAt, start: float, stop: float, *, parameter_n
         refined.append(e)
     return Branch(parameter_name, float(start), float(stop), tuple(points), tuple(refined), status, reason,
                   model_name=model0.name, failures=failures)
-
-
-class ContinuationError(ModelError):
-    """A malformed continuation interval (a bad --param)."""
-
-    fix = "write --param NAME=START:STOP with two different values, e.g. --param w=1:3"
-
-
-def parse_interval(text: str) -> tuple[str, float, float]:
-    """``"NAME=START:STOP"`` -> (name, start, stop); START, STOP numbers or constants such as ``2*pi``."""
-    name, eq, span = str(text).partition("=")
-    parts = span.split(":")
-    if not eq or not name.strip() or len(parts) != 2:
-        raise ContinuationError(f"--param {text!r}: not of the form NAME=START:STOP")
-    ends = [float(parse_constant(p.strip(), where=f"--param {name.strip()} {what}"))
-            for p, what in zip(parts, ("START", "STOP"))]
-    if not all(np.isfinite(ends)) or ends[0] == ends[1]:
-        raise ContinuationError(f"--param {text!r}: START and STOP must be two different finite values")
-    return name.strip(), ends[0], ends[1]

@@ -17,7 +17,9 @@ eq:symmetryaction (the multiplier 1 of the full system).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+
 import numpy as np
 
 from proofs_check.model import CrawlerModel
@@ -25,6 +27,9 @@ from proofs_check.dynamics.periodic import PeriodicOrbit
 from proofs_check.dynamics.simulate import (EXPM_ACCURACY, VARIATIONAL_RTOL, Liouville, constant_jacobian,  # noqa: F401 (re-export)
                                             integrate_variational, is_time_invariant_linear, liouville_check)
 
+#: multipliers within this of |lambda| = 1 count as on the unit circle (the full system's exact 1
+#: comes out of a monodromy to ~1e-10; the reduced multipliers of the paper's examples are far from 1)
+UNIT_CIRCLE_TOL = 1e-8
 #: Arnoldi steps (monodromy products) at most of the matrix-free spectral radius estimate for long chains
 ARNOLDI_STEPS = 12
 #: the Arnoldi iteration stops when the top Ritz value moved by less than this (relative) in the last
@@ -291,3 +296,25 @@ def averaged_chain_radius(model: CrawlerModel, mu_bar: float) -> float:
     disc = complex(mu_bar**2 / (4 * m * m) - lam / m)
     expo = -mu_bar / (2 * m) + np.sqrt(disc)
     return float(np.exp(expo.real * model.T))
+
+
+def unit_circle_position(multipliers: Sequence[complex] | np.ndarray, *, tol: float = UNIT_CIRCLE_TOL) -> np.ndarray:
+    """For each multiplier: -1 inside the unit circle (|lambda| < 1 - tol), 0 on it, +1 outside."""
+    r = np.abs(np.asarray(multipliers, dtype=complex))
+    return np.where(r < 1 - tol, -1, np.where(r > 1 + tol, 1, 0))
+
+
+def multiplier_verdict(multipliers: Sequence[complex] | np.ndarray) -> str:
+    """One sentence on where the multipliers lie, e.g. "all 3 multipliers lie inside the unit circle
+    (spectral radius 0.368 < 1): the cycle attracts exponentially"."""
+    pos = unit_circle_position(multipliers)
+    rho = float(np.max(np.abs(np.asarray(multipliers, dtype=complex))))
+    n_out, n_on = int(np.sum(pos > 0)), int(np.sum(pos == 0))
+    if n_out:
+        return (f"{n_out} of {len(pos)} multipliers lie outside the unit circle (spectral radius {rho:.3g} > 1): "
+                "the cycle is unstable")
+    if n_on:
+        return (f"{n_on} of {len(pos)} multipliers lie on the unit circle (spectral radius {rho:.3g}): "
+                "the linearisation does not decide attraction")
+    return (f"all {len(pos)} multipliers lie inside the unit circle (spectral radius {rho:.3g} < 1): "
+            "the cycle attracts exponentially")

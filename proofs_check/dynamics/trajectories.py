@@ -5,6 +5,10 @@ prediction, else from the horizon start and two seeded perturbations of it) and 
 the shape plane; the paper's figures need the cycle of ex:linear and the contraction functional E
 between its solutions. Figures (in ``verify``) receive these arrays and only draw them.
 
+:func:`paper_figure_data` computes everything the paper's figures and their teaching extras show
+(ex:resonance's solution, ex:linear's three solutions, E between them, the cycle, its multipliers,
+the stroboscopic map, the geometric phase), so that :mod:`verify.paper_figures` only draws.
+
 Paper: fig:linear, th:Massera_red, th:contrazione, eq:defE, lemma:reconst.
 """
 
@@ -16,10 +20,13 @@ from typing import Any
 
 import numpy as np
 
+from proofs_check.dynamics import gait
+from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import trajectory_arrays
-from proofs_check.dynamics.periodic import find_cycle
+from proofs_check.dynamics.periodic import find_cycle, period_map
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.errors import IntegrationError
+from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear
 from proofs_check.model import CrawlerModel
 
 #: periods and samples per period of the solutions drawn in a model's figures (the transient of the
@@ -124,3 +131,61 @@ def pairwise_energy(model: CrawlerModel, runs: Sequence[Mapping[str, Any]],
             dz = np.asarray(runs[i]["z"]) - np.asarray(runs[j]["z"])
             out[f"E({names[i]}, {names[j]})"] = 0.5 * (model.m @ dv**2) + 0.5 * np.sum(dz * model.apply_Ash(dz), axis=0)
     return out
+
+
+def stroboscopic_samples(model: CrawlerModel, starts: Sequence[np.ndarray], periods: int) -> np.ndarray:
+    """eta(kT), k = 0..periods, of the solutions of eq:reduced from the reduced states ``starts``:
+    the iterates of the period map, shape (len(starts), periods + 1, 2n - 1).
+
+    Paper: th:Massera_red, eq:reduced.
+    """
+    out = np.empty((len(starts), periods + 1, 2 * model.n - 1))
+    for j, eta in enumerate(starts):
+        out[j, 0] = eta
+        for k in range(periods):
+            out[j, k + 1] = period_map(model, out[j, k])
+    return out
+
+
+@dataclass(frozen=True)
+class PaperFigureData:
+    """What the paper's figures show, computed: ``resonance`` (ex:resonance's solution, as
+    :func:`~proofs_check.dynamics.gait.ex_resonance_figure_data`), ``linear`` (ex:linear's three
+    solutions), ``distances`` (E of eq:defE between each pair, by the pair's name), ``cycle`` (one period
+    of the cycle's shape and its derivative), ``multipliers`` (shape (2n - 1,), complex) and
+    ``spectral_radius`` of the cycle, ``state0`` (the period map's fixed point), ``stroboscopic``
+    (:func:`stroboscopic_samples` of the three solutions), ``geometric_phase`` (g* per period), and
+    ex:linear's ``period`` and ``masses``."""
+
+    resonance: Mapping[str, Any]
+    linear: Sequence[Mapping[str, Any]]
+    distances: Mapping[str, np.ndarray]
+    cycle: tuple[np.ndarray, np.ndarray]
+    multipliers: np.ndarray
+    spectral_radius: float
+    state0: np.ndarray
+    stroboscopic: np.ndarray
+    geometric_phase: float
+    period: float
+    masses: np.ndarray
+
+
+def paper_figure_data(*, linear_periods: int, resonance_t_end: float, stroboscopic_periods: int,
+                      names: Sequence[str]) -> PaperFigureData:
+    """The data of the paper's figures (see :class:`PaperFigureData`); ``names`` label ex:linear's three
+    solutions in the pairs of ``distances`` (e.g. "orange-violet").
+
+    Paper: fig:resonance, fig:linear, th:contrazione, th:attractor_viscous, th:Massera_red, eq:reconstruction.
+    """
+    model = ex_linear()  # eqcrawl with ex:linear's data: the corrected eq:example
+    lin = gait.ex_linear_figure_data(periods=linear_periods)
+    orbit = find_cycle(model)
+    fl = floquet(model, orbit)
+    # (x1, x1', x2, x2') -> eta = (P x, v) of eq:reduced
+    starts = [model.reduce(np.array([x1, x2]), np.array([v1, v2])) for x1, v1, x2, v2 in EX_LINEAR_INITIALS]
+    return PaperFigureData(
+        resonance=gait.ex_resonance_figure_data(t_end=resonance_t_end), linear=lin,
+        distances=pairwise_energy(model, lin, names), cycle=cycle_shape(model),
+        multipliers=np.asarray(fl.multipliers), spectral_radius=float(fl.spectral_radius),
+        state0=np.asarray(orbit.state0), stroboscopic=stroboscopic_samples(model, starts, stroboscopic_periods),
+        geometric_phase=float(gait.gait(model, orbit).geometric_phase), period=model.T, masses=model.m)

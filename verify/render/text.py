@@ -13,7 +13,7 @@ from proofs_check.results import ClaimResult, Status
 if TYPE_CHECKING:
     from proofs_check.dynamics.gait import CycleSummary
     from proofs_check.prediction import Prediction
-    from verify.demos import DemoResult
+    from verify.report import DemoResult
 
 #: rows of ``verify simulate`` carry 10 significant digits: enough to restart a run, short enough to read
 SAMPLE_FORMAT = "{:.10g}"

@@ -14,17 +14,13 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Any
 
+from proofs_check.certificate import (MASSERA_CONSEQUENCE, MASSERA_HYPOTHESES,  # noqa: F401 (re-export)
+                                      massera_hypotheses, theorem_instance)
 from proofs_check.certified.arbexpr import ball_dict
 from proofs_check.checks.certified.common import TOLERANCE
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel
-from proofs_check.results import Method, Status, Strength, Verdict
-
-#: the hypotheses of th:Massera_red
-MASSERA_HYPOTHESES = ("hyp:A1", "hyp:A2", "hyp:A3", "hyp:A4", "hyp:A5")
-#: the consequence th:Massera_red gives a certified orbit of a model satisfying (A1)-(A5)
-MASSERA_CONSEQUENCE = ("unique globally attracting relative-periodic gait (th:Massera_red with the certified orbit "
-                       "as the bounded solution)")
+from proofs_check.results import Status, Strength, Verdict
 
 ORBIT_TOLERANCE = ("none: ball arithmetic (python-flint/Arb, 128 bits); interval Taylor flow with Lagrange remainder "
                    "over a Picard a-priori box, variational equation on the box; the decision K(X) inside int X is a "
@@ -54,35 +50,6 @@ def orbit_details(result) -> dict[str, Any]:
             "geometric_phase": d["geometric_phase"], "mean_velocity": d["mean_velocity"],
             "spectral_radius_DPi": d["spectral_radius"], "steps": d["steps"], "order": d["order"],
             "point_steps": d["point_steps"], "point_order": d["point_order"]}
-
-
-def massera_hypotheses(model: CrawlerModel) -> tuple[bool, list[str]]:
-    """Whether (A1)-(A5) are all decided ``holds`` by certified or symbolic checks, and one line per hypothesis."""
-    from proofs_check.hypotheses import check_hypotheses
-
-    report = check_hypotheses(model)
-    rows, ok = [], True
-    for hid in MASSERA_HYPOTHESES:
-        v = report[hid]
-        exact = v.method in (Method.CERTIFIED, Method.SYMBOLIC)
-        ok = ok and v.status is Status.HOLDS and exact
-        rows.append(f"{hid}: {v.status.value} ({v.method.value})")
-    return ok, rows
-
-
-def theorem_instance(model: CrawlerModel) -> dict[str, Any]:
-    """What th:Massera_red gives a certified periodic orbit of ``model`` (a bounded solution of eq:reduced).
-
-    With (A1)-(A5) certified (``applies``), the model has a unique globally attracting
-    relative-periodic gait, the one enclosed: strength ``proof``, scope this instance. Otherwise the
-    hypotheses' verdicts say why the theorem is silent.
-    """
-    ok, rows = massera_hypotheses(model)
-    if not ok:
-        return {"claim": "th:Massera_red", "applies": False, "hypotheses": rows,
-                "consequence": "none: (A1)-(A5) are not all certified, so global attraction is not proved"}
-    return {"claim": "th:Massera_red", "applies": True, "consequence": MASSERA_CONSEQUENCE,
-            "strength": Strength.PROOF.value, "scope": f"instance: the model {model.name}", "hypotheses": rows}
 
 
 @lru_cache(maxsize=2)
