@@ -75,7 +75,8 @@ def test_a_failure_found_in_the_pool_is_the_serial_shrunk_counterexample(pool_ca
 def test_a_dask_cluster_gives_the_serial_verdict(pool_calls: list[int]) -> None:
     distributed = pytest.importorskip("distributed")
     serial = check_prop_incomp(SERIAL)
-    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1,
+    # tcp: an address must be tcp:// or tls:// (inproc://, the default without processes, is refused)
+    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1, protocol="tcp",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         on_cluster = check_prop_incomp(dataclasses.replace(SERIAL, scheduler=client))
         by_address = check_prop_incomp(dataclasses.replace(SERIAL, scheduler=cluster.scheduler_address))
@@ -162,7 +163,8 @@ def test_verify_claims_on_a_dask_cluster_prints_the_serial_json(capsys, monkeypa
     monkeypatch.setattr(cli, "_select", lambda ids: _dotV_claim())
     assert cli.main(["claims", "--json", "--quiet"]) == 0
     serial = capsys.readouterr().out
-    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1,
+    # tcp: an address must be tcp:// or tls:// (inproc://, the default without processes, is refused)
+    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1, protocol="tcp",
                                   dashboard_address=None) as cluster:
         assert cli.main(["claims", "--json", "--quiet", "--scheduler", cluster.scheduler_address]) == 0
     assert capsys.readouterr().out == serial and '"holds"' in serial

@@ -83,7 +83,8 @@ def test_a_dask_cluster_gives_the_serial_results(nonlinear: Path) -> None:
     family = model_family(nonlinear)
     axes = [parse_axis("A=0.2:0.6:3"), parse_axis("c=0.1:0.3:2")]
     serial = run_sweep(family, axes, block_points=2)
-    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1,
+    # tcp: an address must be tcp:// or tls:// (inproc://, the default without processes, is refused)
+    with distributed.LocalCluster(processes=False, n_workers=1, threads_per_worker=1, protocol="tcp",
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         on_cluster = run_sweep(family, axes, block_points=2, scheduler=client)
         by_address = run_sweep(family, axes, block_points=2, scheduler=cluster.scheduler_address)
