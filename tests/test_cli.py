@@ -80,7 +80,7 @@ def test_bad_option_value_is_a_usage_error(capsys):
 
 
 def test_strict_exits_1_when_a_claim_does_not_hold(capsys, monkeypatch):
-    monkeypatch.setattr(cli, "_select", lambda ids: fake_claims(Status.MISPRINT))
+    monkeypatch.setattr(cli.claims, "select", lambda ids: fake_claims(Status.MISPRINT))
     code, out, _ = run(["claims", "--strict", "--quiet"], capsys)
     assert code == cli.ExitCode.NOT_HOLDS and "misprint" in out
     code, _, _ = run(["claims", "--quiet"], capsys)
@@ -88,13 +88,13 @@ def test_strict_exits_1_when_a_claim_does_not_hold(capsys, monkeypatch):
 
 
 def test_strict_exits_0_when_all_hold(capsys, monkeypatch):
-    monkeypatch.setattr(cli, "_select", lambda ids: fake_claims(Status.HOLDS))
+    monkeypatch.setattr(cli.claims, "select", lambda ids: fake_claims(Status.HOLDS))
     code, _, _ = run(["claims", "--strict", "--quiet"], capsys)
     assert code == cli.ExitCode.OK
 
 
 def test_crash_exits_3_with_traceback(capsys, monkeypatch):
-    monkeypatch.setattr(cli, "_select", lambda ids: fake_claims(Status.HOLDS, crash=True))
+    monkeypatch.setattr(cli.claims, "select", lambda ids: fake_claims(Status.HOLDS, crash=True))
     code, _, err = run(["claims", "--quiet"], capsys)
     assert code == cli.ExitCode.CRASH
     assert "Traceback" in err and "ZeroDivisionError" in err and "x:fake" in err

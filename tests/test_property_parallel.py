@@ -160,7 +160,7 @@ def test_verify_claims_on_a_dask_cluster_prints_the_serial_json(capsys, monkeypa
     distributed = pytest.importorskip("distributed")
     from verify import cli
 
-    monkeypatch.setattr(cli, "_select", lambda ids: _dotV_claim())
+    monkeypatch.setattr(cli.claims, "select", lambda ids: _dotV_claim())
     assert cli.main(["claims", "--json", "--quiet"]) == 0
     serial = capsys.readouterr().out
     # tcp: an address must be tcp:// or tls:// (inproc://, the default without processes, is refused)
@@ -175,7 +175,7 @@ def test_an_unreachable_scheduler_is_a_one_line_error(capsys, monkeypatch: pytes
     pytest.importorskip("distributed")
     from verify import cli
 
-    monkeypatch.setattr(cli, "_select", lambda ids: _dotV_claim())
+    monkeypatch.setattr(cli.claims, "select", lambda ids: _dotV_claim())
     with dask.config.set({"distributed.comm.timeouts.connect": "1s"}):
         code = cli.main(["claims", "--quiet", "--scheduler", "tcp://127.0.0.1:9"])
     err = capsys.readouterr().err
