@@ -24,7 +24,7 @@ from verify.render import outline
 from verify.render.claims_report import ClaimLine, render_claims
 from verify.report import FigureRef, Report
 from verify.render.tex.check import KNOWN_TEXT_COMMANDS, known_commands, plausible_math, text_symbols_ok
-from verify.render.tex.source import PAPER_MACROS, ascii_latex, braces_balanced, classify, dollar_positions, neutralise_refs
+from verify.render.tex.source import PAPER_MACROS, ascii_latex, braces_balanced, classify, math_pieces, neutralise_refs
 
 #: text-mode replacements of LaTeX's special characters; < > | need math mode in OT1 fonts
 _TEXT_SPECIAL = {
@@ -92,14 +92,12 @@ def _latex_text(field: str) -> str | None:
     Its text parts keep their commands (``\emph``, ``~``) but lose the characters that are errors
     in text mode (``# & _ ^``) or comment out the rest (``%``); its math parts must be plausible.
     """
-    positions = dollar_positions(field)
-    if len(positions) % 2 or not braces_balanced(field):
+    pieces = math_pieces(field)
+    if pieces is None or not braces_balanced(field):
         return None
-    bounds = [-1] + positions + [len(field)]
     parts = []
-    for k in range(len(bounds) - 1):
-        piece = field[bounds[k] + 1:bounds[k + 1]]
-        if k % 2 == 0:  # text: references first (their labels get escaped), then stray specials
+    for is_math, piece in pieces:
+        if not is_math:  # text: references first (their labels get escaped), then stray specials
             if not known_commands(piece, KNOWN_TEXT_COMMANDS) or not text_symbols_ok(piece):
                 return None
             piece = re.sub(r"(?<!\\)([#&_^%])", lambda m: _TEXT_SPECIAL[m.group(1)], _neutralise(piece))
@@ -115,15 +113,10 @@ def _latex_text(field: str) -> str | None:
 
 def text(field: str) -> str:
     """A prose field (evidence, scope, title): escaped, with balanced ``$...$`` kept as math."""
-    positions = dollar_positions(field)
-    if not positions or len(positions) % 2:
+    pieces = math_pieces(field)
+    if pieces is None or len(pieces) == 1:
         return escape(field).strip()
-    bounds = [-1] + positions + [len(field)]
-    parts = []
-    for k in range(len(bounds) - 1):
-        piece = field[bounds[k] + 1:bounds[k + 1]]
-        parts.append(escape(piece) if k % 2 == 0 else inline_math(piece))
-    return "".join(parts).strip()
+    return "".join(inline_math(piece) if is_math else escape(piece) for is_math, piece in pieces).strip()
 
 
 def formula(field: str) -> str:

@@ -18,7 +18,7 @@ from proofs_check.results import Status
 from verify.render import outline
 from verify.render.claims_report import ClaimLine, render_claims
 from verify.report import FigureRef, Report
-from verify.render.tex.source import braces_balanced, classify, dollar_positions, expand_macros, neutralise_refs
+from verify.render.tex.source import braces_balanced, classify, expand_macros, math_pieces, neutralise_refs
 
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]<>|#~])")
 
@@ -115,16 +115,10 @@ def _latex_text_to_md(text: str) -> str:
 
 def text(field: str) -> str:
     """A prose field (evidence, scope, titles): escaped, with ``$...$`` segments as inline math."""
-    positions = dollar_positions(field)
-    if not positions or len(positions) % 2:
+    pieces = math_pieces(field)
+    if pieces is None or len(pieces) == 1:
         return escape(field)
-    out, last = [], 0
-    for a, b in zip(positions[::2], positions[1::2]):
-        out.append(escape(field[last:a]))
-        out.append(inline_math(field[a + 1:b]))
-        last = b + 1
-    out.append(escape(field[last:]))
-    return "".join(out).strip()
+    return "".join(inline_math(piece) if is_math else escape(piece) for is_math, piece in pieces).strip()
 
 
 def formula(field: str) -> str:
@@ -137,16 +131,10 @@ def formula(field: str) -> str:
         return display_math(field)
     if kind == "prose":
         return escape(field).strip()
-    positions = dollar_positions(field)
-    if len(positions) % 2 or not braces_balanced(field):
+    pieces = math_pieces(field)
+    if pieces is None or not braces_balanced(field):
         return _code(field)
-    out, last = [], 0
-    for a, b in zip(positions[::2], positions[1::2]):
-        out.append(_latex_text_to_md(field[last:a]))
-        out.append(inline_math(field[a + 1:b]))
-        last = b + 1
-    out.append(_latex_text_to_md(field[last:]))
-    return "".join(out).strip()
+    return "".join(inline_math(piece) if is_math else _latex_text_to_md(piece) for is_math, piece in pieces).strip()
 
 
 def _cell(value: str) -> str:

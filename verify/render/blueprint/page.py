@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 from proofs_check.results import Kind, Status
 
 from verify.render import outline
-from verify.render.tex.source import classify, dollar_positions, expand_macros, neutralise_refs
+from verify.render.tex.source import classify, expand_macros, math_pieces, neutralise_refs
 from verify.report import Report
 from verify.render.blueprint.graph import (ASSETS, CONDITIONAL_MARK, FILL_MEANING, SHAPES, VERDICT_COLOURS, Node,
                                            blueprint)
@@ -50,14 +50,13 @@ def segments(field: str) -> list[list[str]]:
         return []
     if kind == "math":
         return [["display", _math(field)]]
-    positions = dollar_positions(field)
-    if kind == "prose" or len(positions) % 2:
+    pieces = math_pieces(field)
+    if kind == "prose" or pieces is None:
         return [["text", field]]
-    out, last = [], 0
-    for a, b in zip(positions[::2], positions[1::2]):
-        out += _text_segments(field[last:a]) + [["math", _math(field[a + 1:b])]]
-        last = b + 1
-    return out + _text_segments(field[last:])
+    out: list[list[str]] = []
+    for is_math, piece in pieces:
+        out += [["math", _math(piece)]] if is_math else _text_segments(piece)
+    return out
 
 
 def _panel_data(n: Node) -> dict[str, Any]:

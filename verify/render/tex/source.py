@@ -120,6 +120,17 @@ def unescaped(text: str, i: int) -> bool:
     return n % 2 == 0
 
 
+def math_pieces(text: str) -> list[tuple[bool, str]] | None:
+    """``text`` cut at its unescaped ``$`` (:func:`dollar_positions`) into alternating pieces, text
+    first: ``[(False, text), (True, math), ..., (False, text)]``; None when the dollars do not pair.
+    The one place the renderers split prose into text and inline math."""
+    positions = dollar_positions(text)
+    if len(positions) % 2:
+        return None
+    bounds = [-1, *positions, len(text)]
+    return [(k % 2 == 1, text[bounds[k] + 1:bounds[k + 1]]) for k in range(len(bounds) - 1)]
+
+
 def dollar_positions(text: str) -> list[int]:
     """Positions of unescaped ``$`` at brace depth 0 (``$`` inside ``\\text{...}`` belongs to math)."""
     out, depth = [], 0
