@@ -64,6 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="verify", description="Verify, by running code, the claims of Gidoni & Margheri's "
                      "Massera-type theorem for a second-order crawler model.", epilog=EPILOG,
                      formatter_class=argparse.RawDescriptionHelpFormatter, parents=[common])
+    parser.add_argument("--version", action="version", version=f"verify (massera-check) {_version()}")
     parser.add_argument("--out", type=dir_arg, default=Path("reports"), help="report directory (default: reports)")
     parser.add_argument("--strict", action="store_true", help="exit 1 when a claim is not 'holds'")
     pdf = parser.add_mutually_exclusive_group()
@@ -172,6 +173,18 @@ def build_parser() -> argparse.ArgumentParser:
                    help="local worker processes (default: the CPU count)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask distributed cluster (tcp://host:8786)")
     return parser
+
+
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml's), or the package's own when not installed."""
+    from importlib import metadata
+
+    try:
+        return metadata.version("massera-check")
+    except metadata.PackageNotFoundError:  # run from a checkout without pip install
+        from proofs_check import __version__
+
+        return __version__
 
 
 def add_set(p: argparse.ArgumentParser) -> None:
