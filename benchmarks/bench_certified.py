@@ -1,8 +1,8 @@
 """Benchmark of the certified enclosures: Example ex:linear's monodromy and gait, Section 7's spectra,
 and the Krawczyk certificates of nonlinear gaits.
 
-Prints wall time and the largest radii against the targets of issue 7 (baseline: certified
-ex:linear in < 30 s with monodromy radii <= 1e-12 and gait radii <= 1e-10) and issue 15 (the
+Prints wall time and the largest radii against the targets (baseline: certified
+ex:linear in < 30 s with monodromy radii <= 1e-12 and gait radii <= 1e-10) and of the nonlinear gaits (the
 non-resonant example and models/three-block-cubic.toml: state radius <= 1e-8 in <= 60 s each).
 
     PYTHONPATH=. python3 benchmarks/bench_certified.py     (or after pip install -e .)
@@ -19,11 +19,11 @@ from proofs_check.certified.nonlinear import krawczyk_periodic_orbit
 from proofs_check.examples import ex_linear, ex_nonresonant
 from proofs_check.modelfile import load_model
 
-#: the targets of issue 7
+#: the targets of the linear certificate
 BASELINE_SECONDS = 30.0
 MONODROMY_RADIUS = 1e-12
 GAIT_RADIUS = 1e-10
-#: the targets of issue 15 (nonlinear gaits)
+#: the targets of the nonlinear gaits
 NONLINEAR_SECONDS = 60.0
 NONLINEAR_RADIUS = 1e-8
 THREE_BLOCK_FILE = Path(__file__).resolve().parents[1] / "models" / "three-block-cubic.toml"

@@ -11,7 +11,7 @@ Usage::
     python benchmarks/bench_cycle.py              # all figures; n = 10,000 included (~ 10 s)
     python benchmarks/bench_cycle.py --quick      # skip n = 10,000 and the cost-exponent sweep
     python benchmarks/bench_cycle.py --brute-100  # also run the n = 100 baseline (~ 15 s)
-    python benchmarks/bench_cycle.py --files      # only the model-file table (issue 13): `verify cycle`
+    python benchmarks/bench_cycle.py --files      # only the model-file table : `verify cycle`
                                                   # as a subprocess, n = 2 ... 100,000, both file forms
     python benchmarks/bench_cycle.py --files --max-n 10000   # the same without n = 100,000
 
@@ -24,7 +24,7 @@ same model times the periods needed for 1e-10, log(1e-10 / |eta*|) / log(rho), w
 cycle's own Floquet estimate. The cost exponent is the least-squares slope of log(wall - start-up)
 against log n over n = 1000 ... max n (start-up: the wall time of n = 2).
 
-Chain of the brief: m = 1, k = 10, f = (1 + 0.5 sin 2 pi t) v + 0.3 v^3, L_i = 0.2 sin(2 pi t - 2 pi i/n), T = 1.
+The benchmark chain: m = 1, k = 10, f = (1 + 0.5 sin 2 pi t) v + 0.3 v^3, L_i = 0.2 sin(2 pi t - 2 pi i/n), T = 1.
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ BRUTE_CAP = 5000
 
 
 def chain(n: int) -> CrawlerModel:
-    """The brief's benchmark chain."""
+    """The benchmark chain (m = 1, k = 10, cubic viscous friction, a travelling wave of rest lengths)."""
     law = linear_cubic(1 + sp.Rational(1, 2) * sp.sin(2 * sp.pi * T), sp.Rational(3, 10))
     return CrawlerModel(name=f"chain-{n}", period=sp.Integer(1), masses=(sp.Integer(1),) * n,
                         stiffness=sp.Integer(10), friction=(law,) * n,
@@ -123,7 +123,7 @@ def subprocess_wall(n: int) -> tuple[float, str]:
     return time.perf_counter() - t0, out.stdout.strip()
 
 
-#: chain sizes of the model-file table (issue 13)
+#: chain sizes of the model-file table
 FILE_NS = (2, 10, 100, 1000, 10_000, 100_000)
 FRICTION_TEXT = "(1 + 0.5*sin(2*pi*t))*v + 0.3*v**3"
 
@@ -162,7 +162,7 @@ def run_verify_cycle(path: Path) -> tuple[float, float, dict]:
 
 
 def file_table(max_n: int) -> None:
-    """Issue 13's table: `verify cycle` on both file forms against brute force, and the cost exponent."""
+    """The model-file table: `verify cycle` on both file forms against brute force, and the cost exponent."""
     import tempfile
 
     print("\n## `verify cycle` on model files (fresh process: wall incl. start-up), against brute force\n")

@@ -1,11 +1,11 @@
 """Examples per second of every property check (proofs_check.checks.properties), and of the whole verify run.
 
-Baseline: verify's default budgets must keep the full run under 3 minutes (the issue's target); this
+Baseline: verify's default budgets must keep the full run under 3 minutes; this
 prints, per check, the drawn examples, the seconds and the examples per second, at the default budget
 and at a larger one, so the cost of --thorough can be predicted (seconds = examples / rate).
 
 With ``--jobs N`` (default 2) the larger budget also runs with its drawn examples in N processes
-(issue 14: the property checks' drawn models in parallel) and prints, per check, the parallel
+(the property checks' drawn models in parallel) and prints, per check, the parallel
 seconds, the ratio parallel/serial measured in this one run (worker start-up included) and whether
 the two verdicts are identical (they must be).
 

@@ -1,6 +1,6 @@
 """Time every symbolic check (proofs_check.checks.symbolic): seconds per check function and the total.
 
-Baseline: the target of the brief, all symbolic checks together < 60 s on the 2-core reference machine.
+Baseline: the target, all symbolic checks together < 60 s on the 2-core reference machine.
 Run: python benchmarks/bench_symbolic.py [--n-max N]. Each check runs once in this process, in the
 order below (sympy's cache is warm for later checks, as in a real `verify` run).
 """
@@ -14,7 +14,7 @@ import time
 
 from proofs_check.config import RunConfig
 
-#: the target of the brief, in seconds, for all checks together
+#: the target, in seconds, for all symbolic checks together
 TARGET_SECONDS = 60.0
 #: modules of proofs_check.checks.symbolic in the paper's order
 MODULES = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")

@@ -2,7 +2,7 @@
 
 Both runs are fresh processes (wall time includes start-up, imports, the worker pool, the figures,
 the blueprint and pdflatex where installed) writing to temporary directories; the script prints the
-two wall times, their ratio, the target (issue 13: <= 40 s on a 2-core machine), and whether the two
+two wall times, their ratio, the target (<= 40 s on a 2-core machine), and whether the two
 runs wrote the same claims.json (apart from the command line in its metadata) and the same figures,
 byte for byte (they must: the processes change how long it takes, never what it finds).
 
@@ -22,7 +22,7 @@ import sys
 import tempfile
 import time
 
-#: issue 13's target for the whole run on the 2-core machine
+#: the target for the whole run on the 2-core machine
 TARGET_SECONDS = 40.0
 
 

@@ -1,7 +1,7 @@
 """Tests of proofs_check.certified.nonlinear: Krawczyk certificates of nonlinear gaits.
 
 The references share no code with the certified integrator: the state of stmt:nonresonant computed
-independently (issue 15), and for two further models a 30-digit shooting solution in mpmath, by a
+independently, and for two further models a 30-digit shooting solution in mpmath, by a
 Gragg-Bulirsch-Stoer integrator (modified midpoint, Aitken-Neville extrapolation in h^2) of the
 right-hand side and its variational equation lambdified from sympy, and Newton's method. Its error
 (~1e-20) is far below the certified radii (~1e-13), so "contains the reference" is a real test.
@@ -40,7 +40,7 @@ from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Strength
 from proofs_check.symbols import T
 
-#: the state (z, v_1, v_2) and g* of stmt:nonresonant, computed independently (issue 15)
+#: the state (z, v_1, v_2) and g* of stmt:nonresonant, computed independently (a 30-digit shooting solution)
 NONRESONANT_STATE = (1.17351307132, -0.167214155235, 0.257571965081)
 NONRESONANT_PHASE = 0.24966688172652
 #: the digits quoted: the references are rounded at 1e-12 (the state) and 1e-13 (the phase)

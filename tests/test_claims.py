@@ -20,7 +20,7 @@ from proofs_check.results import Kind, Method, Status
 PAPER = Path(os.environ.get("MASSERA_PAPER") or Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex")
 #: labels that name no claim: sections and figures
 NOT_CLAIMS = ("sec:", "fig:", "subfig:")
-#: ids the project gives to the paper's unlabelled claims (the foundation issue's list)
+#: ids the project gives to the paper's unlabelled claims
 UNLABELLED = ("stmt:norm-M", "stmt:eig-PPT", "stmt:lambda-min-B", "stmt:psi-bound", "stmt:res-green",
               "stmt:res-integral", "stmt:res-alpha", "stmt:res-th", "stmt:nonresonant",
               "stmt:ex-linear-half-period", "stmt:ex-linear-competent", "stmt:stiff-beta")

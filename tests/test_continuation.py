@@ -195,7 +195,7 @@ w = 1.5
 
 @pytest.mark.slow
 def test_cli_continue_reports_the_bounded_law_unbounded_near_resonance(tmp_path, capsys):
-    """The done-when of issue 14: ex:resonance's bounded law (hyp:A4 fails) with w up to sqrt(2k)."""
+    """ex:resonance's bounded law (hyp:A4 fails) with w up to sqrt(2k)."""
     from verify.cli import main
 
     path = tmp_path / "resonance.toml"

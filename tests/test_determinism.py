@@ -1,4 +1,4 @@
-"""Two runs of the same claims give identical reports apart from the metadata block (issue: deterministic
+"""Two runs of the same claims give identical reports apart from the metadata block (deterministic
 output). The selection covers every method, including the seeded property and hypothesis-drawn checks."""
 
 from __future__ import annotations

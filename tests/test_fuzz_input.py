@@ -1,10 +1,10 @@
-"""Hostile and careless input (issue 17): the parser, the loader and the file output.
+"""Hostile and careless input: the parser, the loader and the file output.
 
 Invariants, on generated input: :func:`parse_expression` and :func:`model_from_dict`/:func:`load_model`
 return a value or raise the project's error (a :class:`MasseraCheckError`), never another exception,
 and within a bounded time; ``python -m verify model FILE --data-only`` exits 0 or 2 with no traceback,
 under a memory limit and a timeout, creating no file. Plus one regression test per concrete input of
-issue 17 that concerns the input layer or file output.
+a hostile-input review that concerns the input layer or file output.
 """
 
 from __future__ import annotations
@@ -28,9 +28,9 @@ from proofs_check.modelfile import load_model, model_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent
 #: a generous bound on one parse or load: the limits make each take milliseconds; this only
-#: turns a hang (the bug class of issue 17) into a failure instead of a stuck CI job
+#: turns a hang (an unbounded parse or load) into a failure instead of a stuck CI job
 HANG_SECONDS = 20
-#: the address-space limit of the CLI subprocesses: the issue's blow-ups reached 7.4 GB
+#: the address-space limit of the CLI subprocesses: unbounded inputs once reached 7.4 GB
 SUBPROCESS_MEMORY = 2 * 1024**3
 SUBPROCESS_TIMEOUT = 60
 
@@ -175,7 +175,7 @@ HOSTILE_FILES = {
     "matmul": toml(friction='"v @ v"'),
     # stiffness = 1e299 loads in milliseconds (test_huge_stiffness_loads_quickly); `verify model` then
     # spends ~45 s in describe_model's simplify of the reduced system (integer factoring of 10**299),
-    # outside the input layer: left to the description/numeric part of issue 17, not run here
+    # outside the input layer (the description and the numerics judge it), not run here
 }
 
 

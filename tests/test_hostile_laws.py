@@ -1,9 +1,10 @@
 """Laws outside the hypotheses get verdicts, never tracebacks; bounded work; no gait where none exists.
 
-Each input of issue 17 (Coulomb friction, singular and complex-valued laws, anti-damping, a law that
+Each hostile input (Coulomb friction, singular and complex-valued laws, anti-damping, a law that
 is not T-periodic, towers and long sums) is checked through the library (the verdict of each of
 (A1)-(A4), (A4*) with its witness) and, for a handful, through ``python -m verify`` in a subprocess
-with a timeout: exit 0 or 2, no traceback, bounded time.
+with a timeout: a valid model file gets its verdicts (exit 0), a command it cannot serve a one-line
+error (exit 2), never a traceback, in bounded time.
 """
 
 from __future__ import annotations
@@ -165,16 +166,16 @@ def test_sqrt_enclosure_at_zero_does_not_crash() -> None:
 
 @pytest.mark.parametrize("law", ["sign(v)", "1/v", "sqrt(v)", "-v", "t*v"])
 def test_verify_model_gives_a_verdict_not_a_traceback(tmp_path: Path, law: str) -> None:
+    # each of these is a model (a valid file), so the answer is a report with verdicts: exit 0
     proc, seconds = run_cli("model", str(model_file(tmp_path, law)), "--json")
-    assert proc.returncode in (0, 2), proc.stderr
+    assert proc.returncode == 0, proc.stderr
     assert "Traceback" not in proc.stderr
     assert seconds < CLI_TIMEOUT
-    if proc.returncode == 0:
-        data = json.loads(proc.stdout)
-        assert any(v["status"] == "fails" for v in data["hypotheses"].values())
-        if law == "t*v":
-            assert data["cycle"]["found"] is False and "not T-periodic" in data["cycle"]["reason"]
-            assert data["hypotheses"]["hyp:A1"]["status"] == "fails"
+    data = json.loads(proc.stdout)
+    assert any(v["status"] == "fails" for v in data["hypotheses"].values())
+    if law == "t*v":
+        assert data["cycle"]["found"] is False and "not T-periodic" in data["cycle"]["reason"]
+        assert data["hypotheses"]["hyp:A1"]["status"] == "fails"
 
 
 def test_certify_refuses_a_system_without_a_periodic_state(tmp_path: Path) -> None:
@@ -199,12 +200,11 @@ def test_numeric_commands_have_up_front_bounds(args, limit: str) -> None:
 ], ids=["tiny-mass-huge-amplitude", "huge-stiffness"])
 def test_overflowing_integrations_are_undetermined_not_false(tmp_path: Path, extra: dict) -> None:
     proc, seconds = run_cli("model", str(model_file(tmp_path, "v", **extra)), "--json")
-    assert proc.returncode in (0, 2) and "Traceback" not in proc.stderr
+    assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr  # a model: verdicts, exit 0
     assert seconds < 30
-    if proc.returncode == 0:
-        for t in json.loads(proc.stdout)["theorems"]:
-            if t["applies"] == "yes":
-                assert t["confirmed"] is not False, t
+    for t in json.loads(proc.stdout)["theorems"]:
+        if t["applies"] == "yes":
+            assert t["confirmed"] is not False, t
 
 
 def test_realness_of_a_tower_is_bounded_work() -> None:

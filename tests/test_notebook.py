@@ -17,7 +17,7 @@ pytest.importorskip("ipykernel", reason="the notebook test needs the test extra 
 pytest.importorskip("ipywidgets", reason="the notebook test needs the test extra (ipywidgets)")
 
 NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "examples" / "gait-explorer.ipynb"
-#: seconds per cell at most, and for the whole notebook (the brief: fast when executed headless)
+#: seconds per cell at most, and for the whole notebook (the notebook must run fast headless)
 CELL_TIMEOUT = 120
 TOTAL_SECONDS = 60
 

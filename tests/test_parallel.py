@@ -1,5 +1,5 @@
 """verify --jobs N: independent claims run in processes, claims that share a check in one process, and
-the results equal a serial run's, field for field (issue 13: the whole paper in parallel)."""
+the results equal a serial run's, field for field (the whole paper in parallel)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The property checks' drawn examples in processes or on a Dask cluster (issue 14, part 4): the
+"""The property checks' drawn examples in processes or on a Dask cluster the
 verdict equals the serial run's in every field, a failure is the same shrunk counterexample, and a
 body that cannot travel to a worker runs serially.
 

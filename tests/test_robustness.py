@@ -1,4 +1,4 @@
-"""No correct cycle discarded: find_cycle on ten kinds of crawler model (issue 13), each against a
+"""No correct cycle discarded: find_cycle on ten kinds of crawler model each against a
 reference computed here by an independent route.
 
 - time-invariant viscous models (F_i = mu_i v): the exact harmonic solution, one complex linear solve
@@ -27,7 +27,7 @@ from proofs_check.friction import FrictionLaw, linear_cubic, viscous
 from proofs_check.model import CrawlerModel, apply_P
 from proofs_check.symbols import T, V
 
-#: the issue's target: every cycle to 1e-8 against its reference
+#: every cycle must match its reference to 1e-8
 ROBUST_ATOL = 1e-8
 TWO_PI_T = 2 * sp.pi * T
 
@@ -44,7 +44,7 @@ def law(text: str) -> FrictionLaw:
     return FrictionLaw(sp.sympify(text, locals={"v": V, "t": T}))
 
 
-#: the ten kinds of model of issue 13; the first two were reported found = False before
+#: ten kinds of model; the first two were once reported found = False
 MODELS = {
     "strong-damping-n2": lambda: _model("strong-damping-n2", [1, 1], viscous(6), [sp.cos(T)], period=2 * sp.pi),
     "strong-damping-n3": lambda: _model("strong-damping-n3", [1, 1, 1], viscous(40), [sp.cos(T), sp.sin(T)],
@@ -142,7 +142,7 @@ def test_strongly_damped_multipliers_are_exact():
 
 
 def test_massera_prediction_is_confirmed_under_strong_damping():
-    # issue 13: the discarded cycle made th:Massera_red "not confirmed" on a model where it plainly holds
+    # a discarded cycle made th:Massera_red "not confirmed" on a model where it plainly holds
     from proofs_check.prediction import predict_and_confirm
 
     pred = predict_and_confirm(MODELS["strong-damping-n2"]())

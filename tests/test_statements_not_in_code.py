@@ -1,4 +1,4 @@
-"""Issue 11: the printed and corrected forms of the statements live in the registry (proofs_check/paper),
+"""The printed and corrected forms of the statements live in the registry (proofs_check/paper),
 and no check module holds a copy of one as code. Each expression of every check module is compared,
 normalised, with every part's printed and corrected text; a copy fails this test (the control below
 shows that it would)."""

@@ -1,4 +1,4 @@
-"""Two-sided tests of the formulas of Sections 4, 5 and 7 judged from their parts (issue 11, items 1, 2).
+"""Two-sided tests of the formulas of Sections 4, 5 and 7 judged from their parts.
 
 For eq:defE-eq:dotEb, stmt:psi-bound, eq:conv_integral, eq:F_estimate, eq:integral_est, eq:initialvalue,
 eq:z_second_order, eq:dotV, eq:1card_bis, eq:baric_dissip and eq:baric_bound: (a) the paper as printed

@@ -1,4 +1,4 @@
-"""Two-sided tests of the statements of Sections 2, 3, 6, Example ex:resonance and the appendix (issue 11, item 2).
+"""Two-sided tests of the statements of Sections 2, 3, 6, Example ex:resonance and the appendix.
 
 Each check judges the parts it is given: (a) the paper as printed gets its recorded verdict and strength;
 (b) the corrected statement holds; (c) at least three false mutants per part (a sign, a factor, a swapped

@@ -1,4 +1,4 @@
-"""Two-sided tests of the statements judged from their parts (issue 11, items 1, 2, 6).
+"""Two-sided tests of the statements judged from their parts.
 
 For each claim: (a) the paper as printed gets its recorded verdict; (b) the corrected statement holds;
 (c) at least three false mutants per part do not hold, and ``fails`` carries its counterexample;

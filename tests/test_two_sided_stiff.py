@@ -1,4 +1,4 @@
-"""Two-sided tests of the stiff-body chain (issue 11, item 2): each check judges the statement it is given.
+"""Two-sided tests of the stiff-body chain each check judges the statement it is given.
 
 For stmt:eig-PPT, stmt:lambda-min-B, hyp:stiffbody, eq:delta_cond and stmt:stiff-beta, by every method
 that judges them: (a) the paper as printed gets today's verdict; (b) the corrected statement holds;
@@ -90,7 +90,7 @@ CASES = (
                   {"bound3": "k**2*m*(1 - cos(pi/n))"}),               # m moved to the numerator
          true_variants=({"bound2": "k/4"},                             # a smaller bound: still sufficient
                         {"bound1": "mu_hat*k/(2*m + C_f)"},
-                        {"bound3": "k**2/m*(1 - cos(pi/(n - 1)))"}),   # issue 11's case: true for n = 2..12
+                        {"bound3": "k**2/m*(1 - cos(pi/(n - 1)))"}),   # true for n = 2..12 only
          undecidable={"symbolic": ({"bound2": "100*k", "bound3": f"k*sqrt(k/m*(2 - 2*cos(pi/n)))*{ONE}"},),
                       "certified": ({"bound2": "100*k", "bound3": f"k*sqrt(k/m*(2 - 2*cos(pi/n)))*{ONE}"},)}),
     Case("stmt:stiff-beta", (("symbolic", check_stiff_beta),), Status.MISPRINT,
@@ -175,7 +175,7 @@ def test_e_undecidable_is_never_fails(case, method, fn):
 
 
 def test_e_delta_cond_with_shifted_third_bound_is_finite():
-    # issue 11: with cos(pi/(n-1)) in the third bound the statement is still true for n = 2..12; the
+    # with cos(pi/(n-1)) in the third bound the statement is still true for n = 2..12; the
     # general-n test cannot show it, so the verdict is finite, never fails
     v = judge_with(check_delta_cond, "eq:delta_cond", {"bound3": "k**2/m*(1 - cos(pi/(n - 1)))"})
     assert v.status is Status.HOLDS and v.strength is Strength.FINITE
