@@ -28,7 +28,8 @@ import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
 from proofs_check.expressions import (CONSTANTS, FUNCTIONS, MAX_MAGNITUDE, VARIABLES, ExpressionList,
-                                      parse_constant, parse_expression, parse_expression_list, show)
+                                      measure_expression, parse_constant, parse_expression, parse_expression_list,
+                                      show)
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel, InitialState
 from proofs_check.examples import BUILTIN_MODELS
@@ -364,7 +365,10 @@ def _substitute_model(fields: Mapping[str, Any], subs: dict[sp.Symbol, sp.Expr],
 
 
 def _checked(expr: sp.Expr, where: str) -> sp.Expr:
-    """Refuse a substituted expression that became infinite, undefined or complex (``1/(A-5)`` at A = 5)."""
+    """Refuse a substituted expression that became infinite, undefined or complex (``1/(A-5)`` at A = 5),
+    or that grew past the limits a file's own text must keep (``v**n`` at n = 1000 through --set): the
+    same measure as at parse time, so a parameter cannot smuggle in what the text may not say."""
+    measure_expression(expr, where=where)
     if expr.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
         raise ExpressionError(f"{where} = {expr}: infinite or undefined at these parameter values",
                               fix="choose parameter values where every expression is finite")

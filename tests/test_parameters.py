@@ -146,3 +146,21 @@ def test_a_file_without_parameters_is_a_family_of_one(tmp_path: Path) -> None:
     fam = model_family(Path(__file__).resolve().parent.parent / "models" / "paper-ex-linear.toml")
     assert fam.parameters == {} and fam.at() is fam.at()
     assert model_family("paper:ex-linear").at().name == ex_linear().name
+
+
+@pytest.mark.parametrize("degree", ["1000", "100000", "1e9"])
+def test_a_parameter_cannot_smuggle_in_what_the_text_may_not_say(tmp_path: Path, degree: str) -> None:
+    """v**p with p set to 1000 is refused as the text v**1000 is (the text by its exponent, the
+    substituted law by its degree, both limited to 100)."""
+    from proofs_check.expressions import MAX_DEGREE, MAX_EXPONENT
+
+    assert MAX_DEGREE == MAX_EXPONENT == 100
+    path = _write(tmp_path, BASE.replace('"c*v"', '"c*v + v**p"') + "p = 3\n")
+    assert load_model(path).friction[1].expr.has(sp.Pow)  # p = 3 is fine
+    literal = tmp_path / "literal.toml"
+    literal.write_text(BASE.replace('"c*v"', f'"c*v + v**{int(float(degree))}"'), encoding="utf-8")
+    with pytest.raises(ExpressionError, match="exceeds 100"):
+        load_model(literal)
+    with pytest.raises(ExpressionError, match=f"degree .* exceeds the limit of {MAX_DEGREE}") as set_refusal:
+        load_model(path, {"p": degree})
+    assert "(at p = " in str(set_refusal.value) and "friction[1]" in str(set_refusal.value)
