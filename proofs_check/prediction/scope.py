@@ -1,0 +1,114 @@
+"""What the dynamics may compute for a model outside the hypotheses: :func:`dynamics_scope`.
+
+No T-periodic solution is sought when F is not T-periodic or not locally Lipschitz (hyp:A1, hyp:A2);
+a law whose only obstacle is a jump is smoothed for the forward runs (sign(g) -> tanh(g / SMOOTHING_EPS)).
+:func:`gated_cycle_summary` is the cycle search behind that gate.
+
+Paper: hyp:A1, hyp:A2, th:Massera_red.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from proofs_check.dynamics.gait import CycleSummary, cycle_summary
+from proofs_check.dynamics.periodic import DEFAULT_TOL
+from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS
+from proofs_check.model import CrawlerModel
+
+
+# ---------------------------------------------------------------------------------------------------
+# what the dynamics may compute for a model outside the hypotheses
+
+
+#: width of the smoothing sign(g) -> tanh(g / SMOOTHING_EPS) of discontinuous laws in forward runs:
+#: a velocity scale far below the models' (|v| ~ 0.1-1) and a slope 1/eps = 100 that DOP853 still
+#: resolves at ~100 steps per unit time
+SMOOTHING_EPS = 1e-2
+
+
+@dataclass(frozen=True)
+class DynamicsScope:
+    """What the numerics may compute for a model, read off the per-law checks of hyp:A1 and hyp:A2.
+
+    ``cycle`` False: no T-periodic solution is sought (``cycle_reason`` says why: F not T-periodic, or
+    not locally Lipschitz so that the period map is not differentiable and Newton / Floquet do not
+    apply). ``forward_model`` is the model the forward runs integrate: the model itself, or with each
+    sign(g) replaced by tanh(g / SMOOTHING_EPS) (and Heaviside likewise) when a jump is the only
+    obstacle, stated in ``treatment``.
+
+    Paper: hyp:A1, hyp:A2 (what the existence theory and the numerics need).
+    """
+
+    cycle: bool
+    cycle_reason: str
+    forward_model: CrawlerModel
+    treatment: str = ""
+
+
+def _smoothed(expr: Any) -> Any:
+    import sympy as sp
+
+    return expr.replace(sp.sign, lambda g: sp.tanh(g / sp.Float(SMOOTHING_EPS))) \
+        .replace(sp.Heaviside, lambda g, *_: (1 + sp.tanh(g / sp.Float(SMOOTHING_EPS))) / 2)
+
+
+def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
+    """Which dynamics can be computed honestly for ``model`` (see :class:`DynamicsScope`).
+
+    Paper: hyp:A1, hyp:A2.
+    """
+    import dataclasses
+
+    from proofs_check.friction import FrictionLaw
+    from proofs_check.hypotheses.model import law_facts
+    from proofs_check.results import Status
+
+    distinct = list(dict.fromkeys(law.expr for law in model.friction))
+    for j, expr in enumerate(distinct):
+        if j >= MAX_DISTINCT_LAWS:  # the remaining laws are not checked
+            break
+        per = law_facts(expr, model.period).periodicity
+        if per.status is Status.FAILS:
+            return DynamicsScope(False, f"F = {expr} is not T-periodic in t (hyp:A1 fails: {per.evidence}): the "
+                                        "period map is not one fixed map, there is no T-periodic gait to seek",
+                                 model)
+    rough = []
+    for expr in distinct[:MAX_DISTINCT_LAWS]:
+        facts = law_facts(expr, model.period)
+        for finding in (facts.continuity, facts.local_lipschitz):
+            if finding.status is Status.FAILS:
+                rough.append((expr, finding))
+                break
+    if not rough:
+        return DynamicsScope(True, "", model)
+    expr, finding = rough[0]
+    reason = (f"F = {expr} is not locally Lipschitz in v (hyp:A1/hyp:A2 fail: {finding.evidence}): the period map "
+              "is not differentiable, so Newton shooting, harmonic balance and Floquet multipliers do not apply")
+    import sympy as sp
+
+    jumps_only = all(e.has(sp.sign, sp.Heaviside) for e, _ in rough)
+    if jumps_only:
+        smooth = [_smoothed(law.expr) for law in model.friction]
+        if all(law_facts(e, model.period).continuity.status is Status.HOLDS for e in dict.fromkeys(smooth)):
+            fm = dataclasses.replace(model, friction=tuple(FrictionLaw(e) for e in smooth))
+            return DynamicsScope(False, reason, fm,
+                                 f"smoothed: sign(g) replaced by tanh(g/{SMOOTHING_EPS:g}) (and Heaviside(g) by "
+                                 f"(1 + tanh(g/{SMOOTHING_EPS:g}))/2) in the forward run; a regularisation of the "
+                                 "discontinuous law, not the law itself")
+    return DynamicsScope(False, reason, model,
+                         "as given: the forward run integrates the law where it is defined and stops where it is not")
+
+
+def gated_cycle_summary(model: CrawlerModel, *, tol: float = DEFAULT_TOL,
+                        scope: DynamicsScope | None = None) -> CycleSummary:
+    """The cycle of ``model`` (``cycle_summary``), or found = False with the reason when none can be
+    sought (F not T-periodic, or not locally Lipschitz: :func:`dynamics_scope`).
+
+    Paper: hyp:A1, hyp:A2, th:Massera_red.
+    """
+    scope = dynamics_scope(model) if scope is None else scope
+    if not scope.cycle:
+        return CycleSummary(model=model.name, n=model.n, period=model.T, found=False, reason=scope.cycle_reason)
+    return cycle_summary(model, tol=tol)
