@@ -113,7 +113,7 @@ def test_a_law_without_cycle_is_not_called_bounded(monkeypatch):
     def no_cycle(*args, **kwargs):
         raise IntegrationError("shooting stalled (test)")
 
-    monkeypatch.setattr(explore, "find_cycle", no_cycle)
+    monkeypatch.setattr(explore.two_block, "find_cycle", no_cycle)  # looked up in the submodule
     res = explore_resonance(budget=1, seed=0)
     assert res.outcomes[0].classification == "undecided" and not res.outcomes[0].cycle_found
     assert "0 of 1 laws had a bounded shape" in res.conclusion and "undecided" in res.conclusion
