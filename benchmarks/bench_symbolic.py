@@ -30,7 +30,7 @@ def main(argv: list[str] | None = None) -> int:
     for name in MODULES:
         mod = importlib.import_module(f"proofs_check.checks.symbolic.{name}")
         for fname in sorted(f for f, fn in vars(mod).items()
-                            if f.startswith("check_") and getattr(fn, "__module__", "") == mod.__name__):
+                            if f.startswith("check_") and (getattr(fn, "__module__", "") + ".").startswith(mod.__name__ + ".")):
             t0, c0 = time.perf_counter(), time.process_time()
             verdict = getattr(mod, fname)(cfg)
             dt, dc = time.perf_counter() - t0, time.process_time() - c0

@@ -1,0 +1,184 @@
+"""The Lyapunov function V(z, theta) of Section 7: when it is positive definite, and eq:delta_cond.
+
+V = 1/2 (z, theta)^T G (z, theta) is positive definite iff B - (delta/k)^2 I > 0 (Schur); every delta
+below eq:delta_cond's bounds must make V positive definite (A_sh = k I) and eq:dotV's first
+coefficient negative.
+
+Paper: eq:delta_cond, eq:Vcoerc, lemma:stiff_dissip.
+"""
+
+from __future__ import annotations
+
+import mpmath
+import sympy as sp
+
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, symmetric_symbols
+from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign
+from proofs_check.checks.symbolic.stiff.dotv import first_coefficient
+from proofs_check.checks.symbolic.stiff.shape import CF, DELTA, K, MU
+from proofs_check.checks.symbolic.stiff.spectra import lambda_min_kI
+from proofs_check.config import RunConfig
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Strength, Verdict
+
+
+# ---------------------------------------------------------------------- V and eq:delta_cond
+def V_matrix(B: sp.Matrix, delta: sp.Expr, k: sp.Expr) -> sp.Matrix:
+    """G with V(z, theta) = 1/2 (z, theta)^T G (z, theta): G = [[B_sym, (delta/k) I], [(delta/k) I, I]]."""
+    q = B.shape[0]
+    Bs = (B + B.T) / 2
+    return sp.BlockMatrix([[Bs, delta / k * sp.eye(q)], [delta / k * sp.eye(q), sp.eye(q)]]).as_explicit()
+
+
+def schur_identity_holds(q: int = 2) -> bool:
+    """E^T G E = diag(B - (delta/k)^2 I, I) with E = [[I, 0], [-(delta/k) I, I]]: G > 0 iff B - (delta/k)^2 I > 0."""
+    B = symmetric_symbols(q, "b")
+    c = DELTA / K
+    G = V_matrix(B, DELTA, K)
+    E = sp.BlockMatrix([[sp.eye(q), sp.zeros(q)], [-c * sp.eye(q), sp.eye(q)]]).as_explicit()
+    target = sp.diag(B - c ** 2 * sp.eye(q), sp.eye(q))
+    return is_zero(E.T * G * E - target)
+
+
+def pair_bounds_positivity(bounds: tuple[sp.Expr, ...], k2lam: sp.Expr) -> tuple[int, int] | None:
+    """A pair (i, j) of bounds with b_i b_j <= k^2 lambda_min(B) proved by sympy, or None.
+
+    delta < b_i and delta < b_j give delta^2 < b_i b_j, so such a pair makes V positive definite
+    (Schur: G > 0 iff lambda_min(B) > (delta/k)^2). For symbolic n, cos(pi/n) = 1 - e with e > 0.
+    """
+    e = sp.Symbol("e", positive=True)
+    cos_n = sp.cos(sp.pi / SYMBOLS["n"])
+    for i in range(len(bounds)):
+        for j in range(i, len(bounds)):
+            if at_most_one(sp.cancel((bounds[i] * bounds[j] / k2lam).subs(cos_n, 1 - e))):
+                return i, j
+    return None
+
+
+def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
+    """The index of a bound proved <= the root of eq:dotV's first coefficient (so delta below it makes
+    the coefficient negative), or None."""
+    for i, b in enumerate(bounds):
+        if at_most_one(sp.cancel(b / root)):
+            return i
+    return None
+
+
+def _positive(b: sp.Expr) -> bool:
+    e = sp.Symbol("e", positive=True)
+    b = sp.factor(sp.cancel(b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)))
+    return bool(b.is_positive) or (not b.free_symbols and constant_sign(b) == 1)
+
+
+def delta_lemmas() -> tuple[bool, sp.Expr]:
+    """The method's two lemmas, and the root of eq:dotV's first coefficient in the paper's symbols.
+
+    Schur: V > 0 iff B - (delta/k)^2 I > 0; the first coefficient is increasing in delta with one root.
+    """
+    thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
+    ok = schur_identity_holds(2) and schur_identity_holds(3) and len(thr) == 1 \
+        and bool(sp.diff(first_coefficient(), DELTA).is_positive)
+    root = thr[0].xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]}) if thr else sp.nan
+    return ok, root
+
+
+def _delta_counterexample(bounds: tuple[sp.Expr, ...], n: int, k2lam: sp.Expr, root: sp.Expr) -> dict | None:
+    """A point (k, m, mu_hat, C_f) where delta just below min(bounds) breaks a conclusion (exact), or None.
+
+    Searched on a grid in mpmath at 30 digits; a hit is confirmed exactly (constant_sign).
+    """
+    k, m, mu, cf = (SYMBOLS[s] for s in ("k", "m", "mu_hat", "C_f"))
+    syms = (k, m, mu, cf)
+    exprs = [b.subs(SYMBOLS["n"], n) for b in bounds] + [k2lam.subs(SYMBOLS["n"], n), root]
+    f = sp.lambdify(syms, exprs, "mpmath")
+    grid = [(kk, mm, uu, cc) for kk in SAMPLES[2:5] for mm in SAMPLES for uu in SAMPLES[1::2] for cc in (0, 1, 16)]
+    with mpmath.workdps(30):
+        for pt in grid:
+            *bs, k2l, r = f(*(mpmath.mpf(sp.Rational(x).p) / sp.Rational(x).q for x in pt))
+            M = min(bs)
+            if not (M <= 0 or M * M > k2l or M > r):
+                continue
+            at = dict(zip(syms, pt))
+            Me = sp.Min(*(b.subs(at) for b in exprs[:3]))
+            checks = {"no admissible delta (min of the bounds <= 0)": constant_sign(Me),
+                      "V not positive definite: (delta/k)^2 > lambda_min(B) near delta = min": constant_sign(exprs[3].subs(at) - Me ** 2),
+                      "eq:dotV's first coefficient > 0 near delta = min": constant_sign(exprs[4].subs(at) - Me)}
+            why = [w for w, s in checks.items() if s is not None and (s < 0 or (s == 0 and w.startswith("no")))]
+            if why:
+                return {"n": n, "k": pt[0], "m": pt[1], "mu_hat": pt[2], "C_f": pt[3], "min_bound": Me,
+                        "lambda_min_B_k2": exprs[3].subs(at), "first_root": exprs[4].subs(at), "why": why[0]}
+    return None
+
+
+def decide_delta_bounds(cfg: RunConfig, bounds: tuple[sp.Expr, ...]) -> Decision:
+    """Does every delta with 0 < delta < min(bounds) make V positive definite (A_sh = k I) and eq:dotV's
+    first coefficient -mu/m + (delta/k)(1 + C_f/(2m)) negative, for all k, m, mu_hat > 0, C_f >= 0, n >= 2?
+
+    Sufficient tests (sympy): every bound > 0; a pair with b_i b_j <= k^2 lambda_min(B); a bound <= the
+    first coefficient's root. For symbolic n first, then for each n = 2..N; where they do not decide,
+    a grid of constants is searched for a counterexample; none found means undetermined, never fails.
+
+    Paper: eq:delta_cond, eq:Vcoerc.
+    """
+    ok, root = delta_lemmas()
+    scope_g = "general n (Schur complement for q = 2, 3 symbolic; bound algebra with c = cos(pi/n)); A_sh = k I"
+    if not ok:
+        return Decision(None, "the Schur-complement or first-coefficient lemma did not verify", scope_g, Strength.PROOF)
+    n = SYMBOLS["n"]
+    k2lam = SYMBOLS["k"] ** 2 * lambda_min_kI(n)
+    pair, first = pair_bounds_positivity(bounds, k2lam), first_bound(bounds, root)
+    names = ("bound1", "bound2", "bound3")
+    if all(_positive(b) for b in bounds) and pair is not None and first is not None:
+        return Decision(True, f"V > 0 iff (delta/k)^2 < lambda_min(B) (Schur); {names[pair[0]]} * {names[pair[1]]} <= "
+                        f"k^2 lambda_min(B) = (k^3/m)(2 - 2cos(pi/n)) for every n, so delta^2/k^2 < lambda_min(B); "
+                        f"{names[first]} <= {root}, the root of eq:dotV's first coefficient, which is increasing "
+                        "in delta. (For non-scalar A_sh, V can fail to be positive definite: see stmt:lambda-min-B.)",
+                        scope_g, Strength.PROOF)
+    bad, unknown = [], []
+    for nn in n_range(cfg):
+        bs = tuple(b.subs(n, nn) for b in bounds)
+        kl = k2lam.subs(n, nn)
+        if all(_positive(b) for b in bs) and pair_bounds_positivity(bs, kl) is not None \
+                and first_bound(bs, root) is not None:
+            continue
+        cex = _delta_counterexample(bounds, nn, k2lam, root)
+        (bad if cex else unknown).append(cex or nn)
+        if cex:
+            break                       # one exact counterexample settles it
+    scope = f"{n_scope(cfg)} exactly, all k, m, mu_hat > 0, C_f >= 0; A_sh = k I"
+    if bad:
+        c = bad[0]
+        return Decision(False, f"at n = {c['n']}, k = {c['k']}, m = {c['m']}, "
+                        f"mu_hat = {c['mu_hat']}, C_f = {c['C_f']} (min of the bounds {sp.N(c['min_bound'], 6)}): "
+                        f"{c['why']}", scope, Strength.PROOF, c)
+    if unknown:
+        return Decision(None, f"the sufficient tests do not decide n = {unknown}, and no counterexample was found on "
+                        "the grid of constants", scope, Strength.FINITE)
+    return Decision(True, f"for each n = 2..{n_range(cfg).stop - 1}: every bound > 0, a pair of bounds with b_i b_j <= "
+                    "k^2 lambda_min(B) (so V > 0 by Schur), and a bound <= the root of eq:dotV's first coefficient; "
+                    "no general-n argument for this form", scope, Strength.FINITE)
+
+
+def delta_statement(statement: Judged) -> Judged:
+    """The statement of eq:delta_cond that check_delta_cond judges: its own, or (when the check runs for
+    eq:Vcoerc, which rests on it) the paper's eq:delta_cond."""
+    if statement.statement.id == "eq:delta_cond":
+        return statement
+    return Judged(paper_statement("eq:delta_cond"))
+
+
+def check_delta_cond(cfg: RunConfig, statement: Judged) -> Verdict:
+    """eq:delta_cond: every delta below the judged bound1, bound2, bound3 makes V positive definite
+    (A_sh = k I) and eq:dotV's first coefficient negative.
+
+    Paper: eq:delta_cond, eq:Vcoerc.
+    """
+    statement = delta_statement(statement)
+    parts = ("bound1", "bound2", "bound3")
+    return judge(statement, parts, lambda v: decide_delta_bounds(cfg, tuple(v[p] for p in parts)),
+                 latex=lambda v: sp.latex(sp.StrictLessThan(sp.Symbol(r"\delta"), sp.Min(*(v[p] for p in parts),
+                                                                                    evaluate=False), evaluate=False)),
+                 tolerance="none: exact (sympy) for the sufficient tests; counterexamples are confirmed exactly",
+                 consequences="eq:Vcoerc holds for A_sh = k I (and A_sh commuting with P P^T).")

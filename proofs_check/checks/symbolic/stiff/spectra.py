@@ -1,0 +1,324 @@
+"""The spectra of Section 7: the eigenvalues of P P^T, the lower bound on lambda_min(B), and the symmetry of B.
+
+stmt:eig-PPT (lambda_j of P P^T, exact for n = 2..N and by the eigenvector argument for general n),
+stmt:lambda-min-B (lambda_min(B) >= the judged bound, B = P P^T A_sh / m) and its use, which needs B
+symmetric (A_sh commuting with P P^T).
+
+Paper: stmt:eig-PPT, stmt:lambda-min-B, eq:Vcoerc, eq:dotV (lemma:stiff_dissip).
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+
+import mpmath
+import sympy as sp
+
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix
+from proofs_check.checks.symbolic.inequalities import (
+    DIGITS, SIMPLIFY_MAX_OPS, at_most, constant_sign, proved_nonnegative, sample_points,
+)
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
+from proofs_check.results import Status, Strength, Verdict
+
+#: a formula for the j-th eigenvalue of P P^T as a function of (j, n)
+EigFormula = Callable[[sp.Expr, sp.Expr], sp.Expr]
+
+
+#: mpmath precision (digits) and tolerance of the lambda_min(B) bound with non-scalar A_sh: the
+#: eigenvalues are O(10..1e3) and well conditioned (similar to a symmetric matrix), so 1e-30 is exact
+#: for our purpose while the margins checked are > 1e-6
+MP_DIGITS = 40
+
+
+MP_TOL = mpmath.mpf("1e-30")
+
+
+def true_eig(j: sp.Expr, n: sp.Expr) -> sp.Expr:
+    """The j-th eigenvalue of P P^T: stmt:eig-PPT's recorded correction, which check_eig_PPT verifies
+    (for general n), read from the registry rather than written here again."""
+    p = paper_statement("stmt:eig-PPT").part("eigenvalue")
+    return p.parse(p.corrected).subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n})
+
+
+def PPT(n: int) -> sp.Matrix:
+    """P P^T, (n-1) x (n-1) tridiagonal (2, -1)."""
+    P = projection_matrix(n)
+    return sp.Matrix(P * P.T)
+
+
+def eig_formula_holds(formula: EigFormula, n: int) -> bool:
+    """True when {formula(j, n): j = 1..n-1} is exactly the spectrum of P P^T (with multiplicity).
+
+    Each candidate's minimal polynomial must divide the characteristic polynomial, and the n-1
+    candidates must be distinct; P P^T is symmetric with n-1 eigenvalues, so the multisets agree.
+    """
+    lam = sp.Symbol("lam")
+    p = PPT(n).charpoly(lam).as_expr()
+    vals = [formula(sp.Integer(j), sp.Integer(n)) for j in range(1, n)]
+    for v in vals:
+        if sp.rem(p, sp.minimal_polynomial(v, lam), lam) != 0:
+            return False
+    nums = sorted(sp.N(v, DIGITS) for v in vals)
+    return all(b - a > sp.Float(10) ** (-DIGITS // 2) for a, b in zip(nums, nums[1:]))
+
+
+def eigenvector_rows(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> dict[str, sp.Expr]:
+    """Residuals of (P P^T v - lambda v)_i for v_i = sin(i theta), lambda = 2 - 2cos(theta).
+
+    Rows: 'interior' (generic i, 2 <= i <= n-2), 'first' (i = 1: v_0 = sin 0 = 0 drops), 'last'
+    (i = n-1: v_n is absent). The residuals are reduced with expand_trig; the last one is
+    -sin(n theta) (identically), so it vanishes iff sin(n theta) = 0.
+    """
+    i = sp.Symbol("i", integer=True)
+    n = sp.Symbol("n", integer=True, positive=True)
+    j = sp.Symbol("j", integer=True, positive=True)
+    th = theta_of_j(j, n)
+    lam = 2 - 2 * sp.cos(th)
+    v = lambda idx: sp.sin(idx * th)
+    rows = {
+        "interior": -v(i - 1) + 2 * v(i) - v(i + 1) - lam * v(i),
+        "first": 2 * v(1) - v(2) - lam * v(1),
+        "last": -v(n - 2) + 2 * v(n - 1) - lam * v(n - 1),
+    }
+    return {k: sp.simplify(sp.expand_trig(r)) for k, r in rows.items()}
+
+
+def general_n_eigen(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> tuple[bool, str]:
+    """The closed-form eigenvector argument for symbolic n: (all rows vanish, text of the last row)."""
+    rows = eigenvector_rows(theta_of_j)
+    n = sp.Symbol("n", integer=True, positive=True)
+    j = sp.Symbol("j", integer=True, positive=True)
+    last = rows["last"]
+    # the last row equals -sin(n theta): check that identity, then whether sin(n theta) = 0 for integer j
+    th = theta_of_j(j, n)
+    identity = is_zero(sp.expand_trig(last + sp.sin(n * th)))
+    last_vanishes = sp.simplify(sp.sin(n * th)) == 0
+    ok = rows["interior"] == 0 and rows["first"] == 0 and identity and last_vanishes
+    return ok, str(-sp.sin(n * th))
+
+
+def _as_formula(expr: sp.Expr) -> EigFormula:
+    """``expr`` in the paper's symbols j, n as a function of (j, n)."""
+    j, n = SYMBOLS["j"], SYMBOLS["n"]
+    return lambda jj, nn: expr.subs({j: jj, n: nn})
+
+
+def general_n_theta(expr: sp.Expr) -> sp.Expr | None:
+    """theta(j, n) when ``expr`` has the form 2 - 2 cos(theta) (the form the eigenvector argument needs)."""
+    w = sp.Wild("w")
+    match = sp.expand(expr).match(2 - 2 * sp.cos(w))
+    return match[w] if match else None
+
+
+def decide_eigenvalues(cfg: RunConfig, expr: sp.Expr) -> Decision:
+    """Is {expr(j, n) : j = 1..n-1} the spectrum of P P^T?  Exact for n = 2..n_max; for general n by the
+    eigenvector argument (v_i = sin(i theta)) when expr = 2 - 2 cos(theta(j, n)).
+
+    Paper: stmt:eig-PPT.
+    """
+    formula = _as_formula(expr)
+    bad, unknown = [], []
+    for n in n_range(cfg):
+        try:
+            ok = eig_formula_holds(formula, n)
+        except (NotImplementedError, ValueError, TypeError) as exc:  # no minimal polynomial for this value
+            unknown.append((n, type(exc).__name__))
+            continue
+        if not ok:
+            bad.append(n)
+    if bad:
+        n0 = bad[0]
+        spectrum = sorted(float(x) for x in PPT(n0).eigenvals(multiple=True))
+        values = sorted(float(sp.N(formula(sp.Integer(j), sp.Integer(n0)))) for j in range(1, n0))
+        return Decision(False, f"not the spectrum of P P^T for n = {bad} (n = {n0}: spectrum {spectrum}, "
+                        f"formula gives {values})", n_scope(cfg), Strength.FINITE,
+                        {"n": n0, "spectrum": spectrum, "values": values, "fails_for_n": bad})
+    if unknown:
+        return Decision(None, f"sympy finds no minimal polynomial of the values for n = {[u[0] for u in unknown]}",
+                        n_scope(cfg), Strength.FINITE)
+    theta = general_n_theta(expr)
+    if theta is not None:
+        general, _ = general_n_eigen(lambda j, n: theta.subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n}))
+        if general:
+            return Decision(True, f"the spectrum of P P^T for every n: v_j = (sin(i theta_j)) with theta_j = "
+                            f"{tex(theta)} satisfies every row (and exactly for {n_scope(cfg)})",
+                            f"general n (eigenvectors sin(i theta), generic row i and boundary rows) and "
+                            f"{n_scope(cfg)} exactly", Strength.PROOF)
+    return Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
+                    "characteristic polynomial, values distinct); no general-n argument for this form",
+                    n_scope(cfg), Strength.FINITE)
+
+
+def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:eig-PPT: the eigenvalues of P P^T are the judged formula lambda_j(j, n), j = 1..n-1.
+
+    The paper prints 2 - 2cos(j pi/(n-1)); the spectrum is 2 - 2cos(j pi/n).
+
+    Paper: stmt:eig-PPT (Section 7, citing Gregory-Karney Example 7.4).
+    """
+    lam = sp.Symbol(r"\lambda_j")
+    return judge(statement, ("eigenvalue",), lambda v: decide_eigenvalues(cfg, v["eigenvalue"]),
+                 latex=lambda v: sp.latex(sp.Eq(lam, v["eigenvalue"])),
+                 tolerance="none: exact (minimal polynomials, sympy) for the finite n; symbolic for general n",
+                 consequences=("stmt:lambda-min-B, hyp:stiffbody and eq:dotV depend on lambda_min(P P^T), which is "
+                               "2 - 2cos(pi/n) < 2 - 2cos(pi/(n-1)): the printed lambda_min bound and the printed (A6) "
+                               "threshold are too large; eq:delta_cond's third bound already uses cos(pi/n)."))
+
+
+# ---------------------------------------------------------------------- lambda_min(B)
+def lambda_min_kI(n: sp.Expr) -> sp.Expr:
+    """lambda_min(B) for A_sh = k I: (k/m) lambda_1(P P^T), lambda_1 from stmt:eig-PPT's verified correction."""
+    return SYMBOLS["k"] / SYMBOLS["m"] * true_eig(sp.Integer(1), n)
+
+
+def lambda_bound_holds(bound: sp.Expr, n: int, Ash: sp.Matrix | None = None, m: sp.Expr = sp.Integer(1)) -> bool:
+    """True when every eigenvalue of B = P P^T A_sh / m is >= bound(k, m, n), k = min eig A_sh.
+
+    ``bound`` is an expression in the paper's k, m, n. A_sh = None means A_sh = I (k = 1): then
+    lambda_min(B) = lambda_min_kI exactly and the test is exact; for a matrix A_sh it runs in mpmath
+    at MP_DIGITS digits with tolerance MP_TOL.
+    """
+    k_, m_, n_ = SYMBOLS["k"], SYMBOLS["m"], SYMBOLS["n"]
+    if Ash is None:
+        s = at_most(bound.subs({k_: 1, m_: m, n_: n}), lambda_min_kI(n).subs({k_: 1, m_: m}))
+        return s is not None and s >= 0
+    with mpmath.workdps(MP_DIGITS):
+        A = mpmath.matrix(Ash.tolist())
+        k = min(mpmath.eigsy(A)[0])
+        B = mpmath.matrix(PPT(n).tolist()) * A / mpmath.mpf(str(m))
+        ev = mpmath.eig(B, left=False, right=False)
+        ev = ev[0] if isinstance(ev, tuple) else ev
+        lam_min = min(mpmath.re(e) for e in ev)
+        b = sp.lambdify(k_, bound.subs({m_: m, n_: n}), "mpmath")(k)
+        return bool(lam_min >= b - MP_TOL)
+
+
+def _lambda_bound_at(bound: sp.Expr, n: int) -> tuple[bool | None, dict]:
+    """Is 0 < bound(k, m, n) <= lambda_min(B) for every k, m > 0 at this n?  (decided, counterexample)"""
+    k, m = SYMBOLS["k"], SYMBOLS["m"]
+    b, lam = bound.subs(SYMBOLS["n"], n), lambda_min_kI(sp.Integer(n))
+    ratio = sp.cancel(b / lam)
+    points = [{k: 1, m: 1}] if not ratio.free_symbols else sample_points((k, m))
+    if ratio.free_symbols and proved_nonnegative(lam - b) and b.is_positive:
+        return True, {}
+    unknown = False
+    for pt in points:
+        up, pos = at_most(b.subs(pt), lam.subs(pt)), constant_sign(b.subs(pt))
+        if (up is not None and up < 0) or (pos is not None and pos <= 0):
+            return False, {"n": n, "k": pt[k], "m": pt[m], "lambda_min_B": lam.subs(pt), "bound": b.subs(pt),
+                           "why": "bound > lambda_min(B)" if up is not None and up < 0 else "bound <= 0"}
+        unknown = unknown or up is None or pos is None
+    return (None if unknown or ratio.free_symbols else True), {}
+
+
+def decide_lambda_bound(cfg: RunConfig, bound: sp.Expr) -> Decision:
+    """Is lambda_min(B) >= bound(k, m, n) > 0 for every n >= 2, m > 0 and SPD A_sh with min eig k?
+
+    For A_sh = k I, lambda_min(B) = (k/m) lambda_1(P P^T) (stmt:eig-PPT); that case is extremal, since
+    P P^T A_sh is similar to A_sh^(1/2) P P^T A_sh^(1/2), whose eigenvalues are >= k lambda_1. Exact for
+    n = 2..N; for general n when bound = r (k/m) lambda_1 with 0 < r(n) <= 1 proved by sympy; and, as
+    evidence, seeded SPD integer A_sh (mpmath).
+
+    Paper: stmt:lambda-min-B.
+    """
+    n = SYMBOLS["n"]
+    bad, unknown = [], []
+    for nn in n_range(cfg):
+        ok, cex = _lambda_bound_at(bound, nn)
+        if ok is False:
+            bad.append(cex)
+        elif ok is None:
+            unknown.append(nn)
+    scope = f"A_sh = k I exactly for {n_scope(cfg)}"
+    if bad:
+        c = bad[0]
+        return Decision(False, f"the bound fails for n = {[b['n'] for b in bad]}: at n = {c['n']}, k = {c['k']}, "
+                        f"m = {c['m']}, lambda_min(B) = {sp.N(c['lambda_min_B'], 6)} but the bound is "
+                        f"{sp.N(c['bound'], 6)} ({c['why']}; A_sh = kI attains lambda_min(B) = (k/m)(2 - 2cos(pi/n)))",
+                        scope, Strength.PROOF, {**c, "fails_for_n": [b["n"] for b in bad]})
+    if unknown:
+        return Decision(None, f"sympy cannot compare the bound with lambda_min(B) for n = {unknown}", scope,
+                        Strength.FINITE)
+    rng = random.Random(cfg.seed)
+    spd_bad = [nn for nn in n_range(cfg)
+               if not lambda_bound_holds(bound, nn, spd_integer_matrix(nn - 1, rng), sp.Integer(3))]
+    if spd_bad:
+        return Decision(False, f"the bound exceeds lambda_min(B) for a seeded SPD A_sh (m = 3) at n = {spd_bad}",
+                        scope + f"; seeded SPD A_sh (mpmath {MP_DIGITS} digits)", Strength.EVIDENCE,
+                        {"n": spd_bad[0], "fails_for_n": spd_bad})
+    ratio = sp.cancel(bound / lambda_min_kI(n))
+    ratio = sp.simplify(ratio) if sp.count_ops(ratio) <= SIMPLIFY_MAX_OPS else ratio
+    general = not ratio.free_symbols - {n} and bool(ratio.is_positive) and proved_nonnegative(1 - ratio) is True
+    spd = (f"seeded SPD integer A_sh, m = 3 (mpmath {MP_DIGITS} digits) for {n_scope(cfg)}; general A_sh: "
+           "lambda_min(P P^T A_sh) >= lambda_min(P P^T) k since P P^T A_sh is similar to A_sh^(1/2) P P^T A_sh^(1/2)")
+    if general:
+        return Decision(True, f"the bound is r (k/m) lambda_min(P P^T) with r = {ratio}, 0 < r <= 1 for every n "
+                        f"(lambda_min(B) = (k/m)(2 - 2cos(pi/n)) for A_sh = kI, the extremal case){'' if ratio != 1 else ', with equality for A_sh = kI'}; "
+                        "also for seeded non-scalar SPD A_sh", f"general n and {scope}; {spd}", Strength.PROOF)
+    return Decision(True, f"0 < bound <= lambda_min(B) exactly for {n_scope(cfg)} (no general-n argument for this "
+                    "form); also for seeded non-scalar SPD A_sh", f"{scope}; {spd}", Strength.FINITE)
+
+
+def quadratic_form_counterexample() -> tuple[sp.Matrix, sp.Matrix, sp.Expr, sp.Expr]:
+    """A_sh SPD (n = 3) and z with <P P^T A_sh z, z> < 0: (A_sh, z, <Bz,z> m, lambda_min(B) m)."""
+    Ash = sp.Matrix([[10, 3], [3, 1]])
+    z = sp.Matrix([0, 1])
+    q = (z.T * PPT(3) * Ash * z)[0, 0]
+    lam_min = min(sp.Matrix(PPT(3) * Ash).eigenvals())
+    return Ash, z, q, lam_min
+
+
+def check_lambda_min_B(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:lambda-min-B, the bound: lambda_min(B) >= the judged lower_bound(k, m, n) > 0.
+
+    The paper prints 2(k/m)(1 - cos(pi/(n-1))); A_sh = k I gives lambda_min(B) = 2(k/m)(1 - cos(pi/n)).
+
+    Paper: stmt:lambda-min-B (Section 7, after eq:delta_cond).
+    """
+    lam = sp.Symbol(r"\lambda_{\min}")
+    return judge(statement, ("lower_bound",), lambda v: decide_lambda_bound(cfg, v["lower_bound"]),
+                 latex=lambda v: sp.latex(sp.GreaterThan(lam, v["lower_bound"])),
+                 tolerance=f"A_sh = kI: exact; non-scalar A_sh: mpmath eigenvalues at {MP_DIGITS} digits, slack {MP_TOL}",
+                 consequences=("hyp:stiffbody's threshold is derived from it (too large by the same shift); eq:delta_cond's "
+                               "third bound already uses cos(pi/n) and is consistent with the corrected value. Using lambda_min as a "
+                               "bound on <Bz,z> also needs B symmetric, which is eq:Vcoerc's gap."))
+
+
+def check_B_symmetry(cfg: RunConfig) -> Verdict:
+    """stmt:lambda-min-B, its use: <Bz,z> >= lambda_min ||z||^2 and d/dt <Bz,z>/2 = <Bz,z'> need B symmetric.
+
+    B = P P^T A_sh / m is symmetric iff A_sh commutes with P P^T (true for A_sh = k I). For a general SPD
+    A_sh, as hyp:stiffbody ('k = min eig A_sh') allows, both steps of lemma:stiff_dissip's proof fail.
+
+    Paper: stmt:lambda-min-B, eq:Vcoerc, eq:dotV (lemma:stiff_dissip).
+    """
+    Ash, z, q, lam_min = quadratic_form_counterexample()
+    spd = all(e > 0 for e in Ash.eigenvals())
+    t = sp.Symbol("t")
+    zt = sp.Matrix([sp.Function("z1")(t), sp.Function("z2")(t)])
+    Bm = PPT(3) * Ash
+    ddt = sp.diff(sp.Rational(1, 2) * (zt.T * Bm * zt)[0, 0], t)
+    chain_rule_gap = sp.expand(ddt - (zt.diff(t).T * Bm * zt)[0, 0])
+    commutes_kI = all(is_zero(PPT(n) * sp.eye(n - 1) * 7 - 7 * sp.eye(n - 1) * PPT(n)) for n in n_range(cfg))
+    gap = spd and q < 0 and lam_min > 0 and chain_rule_gap != 0 and commutes_kI
+    return Verdict(
+        status=Status.GAP if gap else Status.HOLDS,
+        scope=f"explicit SPD counterexample, n = 3, exact; A_sh = k I commutes with P P^T for {n_scope(cfg)}",
+        evidence=(f"for A_sh = {Ash.tolist()} (SPD) and z = e_2, m<Bz,z> = {q} < 0 although m lambda_min(B) = "
+                  f"{tex(sp.nsimplify(lam_min))} > 0, and d/dt <Bz,z>/2 - <Bz,z'> = {tex(chain_rule_gap)} != 0; then "
+                  "V(z, 0) = <Bz,z>/2 < 0, so eq:Vcoerc fails. The proof needs A_sh P P^T = P P^T A_sh (e.g. "
+                  "A_sh = k I), or V rebuilt on the A_sh-inner product, in which B is self-adjoint")
+        if gap else "no counterexample found",
+        printed=r"\langle \mathbb{B}z,z\rangle \ge \lambda_{\min}\|z\|^2,\quad \mathbb{B}=\tfrac{1}{\bar m}PP^\top\mathbb{A}_{sh}",
+        corrected=r"\text{valid if } \mathbb{A}_{sh}PP^\top = PP^\top\mathbb{A}_{sh}\ (\text{e.g. } \mathbb{A}_{sh}=k\,\mathbb{I})",
+        consequences=("eq:Vcoerc, eq:dotV, lemma:stiff_dissip and th:attractor_stiff are proven only for A_sh commuting "
+                      "with P P^T; for a general SPD A_sh the statement is not covered by the proof."),
+        details={"counterexample_Ash": Ash.tolist(), "m_Bzz": int(q)},
+    )
