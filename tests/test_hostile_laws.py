@@ -233,7 +233,7 @@ def test_the_tower_is_bounded_work_when_simplify_runs_out_of_time(monkeypatch: p
     """The tower's verdicts with simplify giving up every time (as on a loaded machine)."""
     import proofs_check.hypotheses.laws as laws
 
-    monkeypatch.setattr(laws, "simplified", lambda expr: expr)
+    monkeypatch.setattr(laws.facts, "simplified", lambda expr: expr)  # looked up in the submodule of LawFacts
     start = time.monotonic()
     report = check_hypotheses(two_blocks("exp(exp(exp(exp(v))))"))
     assert time.monotonic() - start < 60
