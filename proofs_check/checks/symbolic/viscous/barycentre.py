@@ -1,0 +1,193 @@
+"""Section 6's barycentre: the decomposition x = xbar 1 + alpha, alpha = Q z (eq:baric_decomp), and the
+barycentre's equation eq:1card, exact with the total mass M as its own symbol.
+
+Paper: eq:baric_decomp, eq:1card.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+
+import sympy as sp
+
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import (
+    friction_functions, functions_of_t, judged_or_printed, latex_eq, masses, n_range, n_scope, ones, paper_A, paper_l,
+    residual_decision, residual_or_witness, stiffness_for,
+)
+from proofs_check.checks.symbolic.viscous.linear import viscous_coefficients
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
+from proofs_check.results import Strength, Verdict
+
+
+# ---------------------------------------------------------------------- eq:1card, eq:baric_decomp
+#: the total mass as its own symbol: identities are multiplied by M and M = sum m_i is substituted
+#: afterwards, which keeps everything polynomial (expanding 1/(m_1 + ... + m_12) is slow)
+MTOT = sp.Symbol("M", positive=True)
+
+
+def zero_with_total_mass(expr: sp.Basic, m: tuple) -> bool:
+    """Exact zero test of an expression whose denominators are powers of M (the symbol MTOT)."""
+    if isinstance(expr, sp.MatrixBase):
+        return all(zero_with_total_mass(e, m) for e in expr)
+    return sp.expand(sp.expand(expr * MTOT ** 2).subs(MTOT, sum(m))) == 0
+
+
+def Q_matrix(m: tuple, M: sp.Expr = MTOT) -> sp.Matrix:
+    """Q with alpha = Q z (eq:baric_decomp): Q_ih = [h < i] - (1/M) sum_{j > h} m_j (1-based i, h)."""
+    n = len(m)
+    return sp.Matrix(n, n - 1, lambda i, h: (1 if h < i else 0) - sum(m[h + 1:]) / M)
+
+
+def baric_decomp_holds(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, summand: sp.Expr | None = None) -> bool:
+    """alpha_i = x_i - xbar = sum_j summand (printed m_j (x_i - x_j)/M) = (Q P x)_i, and Q P = I - 1 m^T / M."""
+    return not baric_decomp_failure(n, Q_fn, summand)
+
+
+def baric_decomp_failure(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, summand: sp.Expr | None = None) -> dict:
+    """Where eq:baric_decomp fails for this n ({} when it holds): the summand identity or the Q of alpha = Q z."""
+    m = masses(n)
+    M = MTOT
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    summand = SUMMAND_BARIC if summand is None else summand
+    xbar = sum(mi * xi for mi, xi in zip(m, x)) / M
+    alpha = x - xbar * ones(n)
+    mj, xi_, xj = SYMBOLS["m_j"], SYMBOLS["x_i"], SYMBOLS["x_j"]
+    judged = sp.Matrix([sum(summand.xreplace({mj: m[j], xi_: x[i], xj: x[j]}) for j in range(n)) for i in range(n)])
+    for i in range(n):
+        if not zero_with_total_mass(alpha[i] - judged[i], m):
+            res = sp.expand(sp.expand((alpha[i] - judged[i]) * MTOT ** 2).subs(MTOT, sum(m)))
+            ok, wit = residual_or_witness(res)
+            if ok is None:
+                return {"n": n, "i": i + 1, "undecided": True}
+            if not ok:
+                return {"n": n, "i": i + 1, **wit}
+    Q = Q_fn(m)
+    QP = Q * projection_matrix(n)
+    if not (zero_with_total_mass(alpha - QP * x, m) and zero_with_total_mass(QP - (sp.eye(n) - ones(n) * sp.Matrix([m]) / M), m)):
+        return {"n": n, "Q": "alpha != Q z"}
+    return {}
+
+
+#: eq:baric_decomp's summand as the registry prints it (the default of the helpers above)
+SUMMAND_BARIC = Judged(paper_statement("eq:baric_decomp")).value("summand")
+
+
+def general_n_summand(summand: sp.Expr) -> bool:
+    """Is sum_{j=1}^n summand = x_i - xbar for symbolic n?  A summand polynomial in m_j, x_i, x_j sums, term by term,
+    to x_i^b S_(a,c) with the power sums S_(a,c) = sum_j m_j^a x_j^c (S_(1,0) = M, S_(0,0) = n), and x_i - xbar =
+    x_i - S_(1,1)/M; the identity is then one of polynomials. False when the summand is not of that form."""
+    mj, xi, xj = SYMBOLS["m_j"], SYMBOLS["x_i"], SYMBOLS["x_j"]
+    try:
+        poly = sp.Poly(sp.expand(summand), mj, xi, xj)
+    except sp.PolynomialError:
+        return False
+    nn = sp.Symbol("n", integer=True, positive=True)
+
+    def power_sum(a: int, c: int) -> sp.Expr:
+        return {(1, 0): MTOT, (0, 0): nn}.get((a, c), sp.Symbol(f"S_{a}_{c}"))
+    total = sum(coef * xi ** b * power_sum(a, c) for (a, b, c), coef in poly.terms())
+    return sp.expand(total - (xi - power_sum(1, 1) / MTOT)) == 0
+
+
+def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
+    """Is x_i - xbar = sum_j summand for every i (symbolic masses, each n of the n-range), and alpha = Q z with
+    the constant Q_ih = [h < i] - (1/M) sum_{j > h} m_j (for general n: telescoping tail sums)?
+
+    Paper: eq:baric_decomp.
+    """
+    # general n: (Q P)_ij = Q_{i,j-1} - Q_{i,j} = ([j-1 < i] - [j < i]) - (S_{j-1} - S_j)/M with the tail
+    # sums S_h = sum_{r > h} m_r = C(n) - C(h), C the cumulative mass (C(h) - C(h-1) = m_h); the
+    # indicator difference is delta_ij for integers; the tail difference telescopes to m_j
+    j = sp.Symbol("j", integer=True, positive=True)
+    nn = sp.Symbol("n", integer=True, positive=True)
+    C = sp.Function("C")
+    tail = lambda h: C(nn) - C(h)
+    general = sp.expand((tail(j - 1) - tail(j)) - (C(j) - C(j - 1))) == 0
+    scope = (f"general n (the judged summand by power sums; Q's entry (Q P)_ij by telescoping tail sums, symbolic n, "
+             f"j) and {n_scope(cfg)} with symbolic masses")
+    for n in n_range(cfg):
+        bad = baric_decomp_failure(n, summand=summand)
+        if bad.get("undecided"):
+            return Decision(None, f"n = {n}: sympy cannot simplify x_i - xbar - sum_j {tex(summand)} (numerically 0)",
+                            scope, Strength.FINITE)
+        if bad:
+            return Decision(False, f"n = {n}: x_i - xbar is not sum_j {tex(summand)}", scope, Strength.FINITE, bad)
+    if not general:
+        return Decision(False, "the telescoping of Q's tail sums failed", scope, Strength.PROOF, {"Q": "general n"})
+    if not general_n_summand(summand):
+        return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly for each n (no power-sum form for general n); "
+                        "Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives alpha = Q z and Q P = I - 1 m^T/M",
+                        f"{n_scope(cfg)} with symbolic masses for the summand; general n for Q", Strength.FINITE)
+    return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly; Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives "
+                    "alpha = Q z and Q P = I - 1 m^T/M", scope, Strength.PROOF)
+
+
+def check_baric_decomp(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:baric_decomp: alpha_i = sum_j summand (printed (1/M) m_j (x_i - x_j)) = (Q z)_i with an explicit constant Q.
+
+    Paper: eq:baric_decomp.
+    """
+    st = judged_or_printed(statement, "eq:baric_decomp")
+    return judge(st, ("summand",), lambda v: decide_baric_decomp(cfg, v["summand"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\alpha_i"), sp.Sum(v["summand"], (sp.Symbol("j"), 1, sp.Symbol("n")))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:1card_bis, eq:linearsol (b(t)) and prop:incomp use alpha = Q z; they survive.")
+
+
+def one_card_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
+    """M xbar'' + sum F_i(t, x_i') for x'' from eq:2n_system: zero iff eq:1card (general friction)."""
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    L = functions_of_t("L", n - 1)
+    F = friction_functions(v)
+    xdd = Minv * (-F - paper_A(Ash) * x + paper_l(Ash, L))
+    return sp.expand(sum(m[i] * xdd[i] for i in range(n)) + sum(F))
+
+
+def decide_1card(cfg: RunConfig, summand: sp.Expr) -> Decision:
+    """Is xbar'' = sum_i summand (printed -mu_i v_i/M) along eq:2n_system with viscous friction F_i = mu_i v_i?
+    Exact for each n of the n-range (symbolic masses, mu_i, general A_sh, generic L_i(t)).
+
+    Paper: eq:1card.
+    """
+    rng = random.Random(cfg.seed)
+    scope = (f"{n_scope(cfg)} with F_i = mu_i(t) v_i (eq:viscous), symbolic masses; the internal forces cancel since "
+             "1^T A = (P 1)^T A_sh P and P 1 = 0, computed for each n (no symbolic-n form of P)")
+    mu_s, v_s, M = SYMBOLS["mu_i"], SYMBOLS["v_i"], SYMBOLS["M"]
+    for n in n_range(cfg):
+        Ash = stiffness_for(n, rng)
+        m = masses(n)
+        mu = viscous_coefficients(n)
+        x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+        L = functions_of_t("L", n - 1)
+        xdd = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - paper_A(Ash) * x + paper_l(Ash, L))
+        judged = sum(summand.xreplace({mu_s: mu[i], v_s: v[i]}) for i in range(n))
+        res = sp.expand(sum(m[i] * xdd[i] for i in range(n)) - M * judged)   # M (xbar'' - judged)
+        d = residual_decision(sp.expand(sp.expand(res * M).subs(M, sum(m))), scope=scope, strength=Strength.FINITE,
+                              failed=f"n = {n}: M xbar'' = -sum_i mu_i v_i, but M sum_i {tex(summand)} differs",
+                              where={"n": n})
+        if d is not None:
+            return d
+    return Decision(True, f"sum_i m_i x_i'' = -sum_i mu_i x_i' exactly, so xbar'' = sum_i {tex(summand)}", scope,
+                    Strength.FINITE)
+
+
+def check_1card(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:1card: xbar'' = sum_i summand (printed -(1/M) mu_i x_i'): internal forces cancel.
+
+    Paper: eq:1card.
+    """
+    st = judged_or_printed(statement, "eq:1card")
+    return judge(st, ("summand",), lambda v: decide_1card(cfg, v["summand"]),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\ddot{\bar x}"), sp.Sum(v["summand"], (sp.Symbol("i"), 1, sp.Symbol("n")))),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:linearsol, prop:incomp and eq:1card_bis use it; they survive.")

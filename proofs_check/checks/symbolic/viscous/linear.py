@@ -1,0 +1,144 @@
+"""Section 6's linear system: eq:linear (eq:reduced for viscous friction F = V(t) v), checked row by row,
+and Liouville's formula for its monodromy (eq:linear_homogeneous).
+
+Paper: eq:linear, eq:linear_homogeneous, eq:viscous.
+"""
+
+from __future__ import annotations
+
+import random
+
+import sympy as sp
+
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import (
+    SYMBOLIC_ASH_MAX_N, at_component, functions_of_t, is_zero, judged_or_printed, latex_eq, masses, n_range, n_scope,
+    notation, paper_l, residual_decision, stiffness_for, symmetric_symbols,
+)
+from proofs_check.config import RunConfig
+from proofs_check.examples import ex_linear
+from proofs_check.model import projection_matrix
+from proofs_check.paper.statement import Judged
+from proofs_check.prose import tex
+from proofs_check.results import Status, Strength, Verdict
+from proofs_check.symbols import T
+
+
+def viscous_coefficients(n: int) -> sp.Matrix:
+    """mu_1, ..., mu_n: the values mu_i(t) at the current time (the identities here hold pointwise in t,
+    so plain symbols stand for generic time-dependent coefficients) (eq:viscous)."""
+    return sp.Matrix(sp.symbols(f"mu1:{n + 1}", real=True))
+
+
+# ---------------------------------------------------------------------- eq:linear
+def linear_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
+    """A~(t) eta + B~(t) minus the right-hand side of eq:reduced with F = V(t) v; zero iff eq:linear holds."""
+    P = projection_matrix(n)
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    Vm = sp.diag(*viscous_coefficients(n))
+    L = functions_of_t("L", n - 1)
+    z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    At = sp.BlockMatrix([[sp.zeros(n - 1, n - 1), P], [-Minv * P.T * Ash, -Minv * Vm]]).as_explicit()
+    Bt = sp.Matrix.vstack(sp.zeros(n - 1, 1), Minv * paper_l(Ash, L))
+    eta = sp.Matrix.vstack(z, v)
+    reduced = sp.Matrix.vstack(P * v, Minv * (-Vm * v - P.T * Ash * z + paper_l(Ash, L)))
+    return sp.expand(At * eta + Bt - reduced)
+
+
+def decide_linear(cfg: RunConfig, values) -> Decision:
+    """Is A~(t) eta + B~(t), with the judged blocks (row i), the right-hand side of eq:reduced for viscous
+    friction F = V(t) v?  Exact for each n of the n-range (symbolic masses, mu_i, generic L_i(t)).
+
+    Paper: eq:linear.
+    """
+    rng = random.Random(cfg.seed)
+    scope = (f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
+             f"{SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above")
+    for n in n_range(cfg):
+        Ash = stiffness_for(n, rng)
+        P = projection_matrix(n)
+        m = masses(n)
+        mu = viscous_coefficients(n)
+        L = functions_of_t("L", n - 1)
+        z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+        l, PtAz = paper_l(Ash, L), P.T * Ash * z
+        reduced_v = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - PtAz + l)
+        for i in range(n):
+            row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
+                      for p in ("shape_block", "friction_block", "forcing"))
+            d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
+                                  failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
+                                  f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
+            if d is not None:
+                return d
+        for i in range(n - 1):
+            judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
+            d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
+                                  failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
+                                  f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
+            if d is not None:
+                return d
+    return Decision(True, "A~ eta + B~ equals eq:reduced's right-hand side exactly, row by row", scope, Strength.FINITE)
+
+
+def check_linear(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:linear: the judged blocks of A~(t), B~(t) (row i: -P^T A_sh z/m_i, -mu_i v_i/m_i, l_i/m_i; v_{i+1} - v_i)
+    reproduce eq:reduced for viscous friction.
+
+    Paper: eq:linear.
+    """
+    return judge(judged_or_printed(statement, "eq:linear"), ("shape_block", "friction_block", "forcing", "shape_rate"),
+                 lambda v: decide_linear(cfg, v),
+                 latex=lambda v: latex_eq(sp.Symbol(r"\dot v_i"), v["shape_block"] + v["friction_block"] + v["forcing"])
+                 + r",\ " + latex_eq(sp.Symbol(r"\dot z_i"), v["shape_rate"]),
+                 tolerance="none: exact (sympy)",
+                 consequences="eq:linear_homogeneous and th:attractor_viscous's proof use it; they survive.")
+
+
+def liouville_trace(n: int) -> sp.Expr:
+    """tr A~(t) for eq:linear_homogeneous: -sum mu_i / m_i (the shape block is zero)."""
+    P = projection_matrix(n)
+    m = masses(n)
+    Minv = sp.diag(*[1 / mi for mi in m])
+    Vm = sp.diag(*viscous_coefficients(n))
+    At = sp.BlockMatrix([[sp.zeros(n - 1, n - 1), P], [-Minv * P.T * symmetric_symbols(n - 1), -Minv * Vm]])
+    return sp.expand(At.as_explicit().trace())
+
+
+def check_liouville(cfg: RunConfig) -> Verdict:
+    """Liouville: det Phi(T) = exp(int_0^T tr A~) = exp(-int_0^T sum mu_i/m_i); e^{-4} for ex:linear.
+
+    Paper: eq:linear_homogeneous (a consequence used to cross-check the numerical monodromy).
+    """
+    bad = []
+    for n in n_range(cfg):
+        mu = viscous_coefficients(n)
+        m = masses(n)
+        if not is_zero(liouville_trace(n) + sum(mu[i] / m[i] for i in range(n))):
+            bad.append(n)
+    model = ex_linear()
+    mus = [law.viscous_coefficient() for law in model.friction]
+    tr = -sum(mu_i / m_i for mu_i, m_i in zip(mus, model.masses))
+    det = sp.exp(sp.integrate(tr, (T, 0, model.period)))
+    ok = not bad and det == sp.exp(-4)
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope=f"{n_scope(cfg)} (trace, symbolic masses, generic mu_i(t)); ex:linear exactly",
+        evidence=f"tr A~ = -sum mu_i/m_i; for ex:linear det Phi(1) = {det}" if ok else f"trace fails for n = {bad}, det {det}",
+        printed=latex_eq(sp.Symbol(r"\det\Phi(T)"), sp.exp(sp.Integral(sp.Symbol(r"\operatorname{tr}\widetilde A"), (T, 0, sp.Symbol("T"))))),
+        consequences="the numeric monodromy of ex:linear must have determinant e^{-4}.",
+        details={"ex_linear_det": str(det)},
+    )
+
+
+def _printed_linear() -> str:
+    """eq:linear's A~(t), B~(t) rendered from matrix symbols."""
+    N = notation()
+    n, Mi = N["n"], N["M"].I
+    At = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, n - 1), N["P"]], [-Mi * N["P"].T * N["Ash"], -Mi * N["V"]]])
+    Bt = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, 1)], [Mi * N["l"]]])
+    return (latex_eq(sp.MatrixSymbol(r"\widetilde A", 2 * n - 1, 2 * n - 1), At) + r",\ "
+            + latex_eq(sp.MatrixSymbol(r"\widetilde B", 2 * n - 1, 1), Bt))

@@ -1,0 +1,212 @@
+"""Section 6's barycentre velocity: u' = -r(t) u + b(t) and its solution eq:linearsol, the bound on r(t)
+(stmt:r-bound), and the incompetence of constant viscous friction (prop:incomp).
+
+Paper: eq:linearsol, stmt:r-bound, prop:incomp.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import sympy as sp
+
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import judged_or_printed, latex_eq, masses, n_range, n_scope, ones
+from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
+from proofs_check.checks.symbolic.viscous.barycentre import MTOT, Q_matrix, zero_with_total_mass
+from proofs_check.checks.symbolic.viscous.linear import viscous_coefficients
+from proofs_check.config import RunConfig
+from proofs_check.paper import statement as paper_statement
+from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
+from proofs_check.results import Status, Strength, Verdict
+from proofs_check.symbols import T
+
+
+# ---------------------------------------------------------------------- eq:linearsol, r(t)
+def u_equation_residual(n: int) -> sp.Expr:
+    """u' + r u - b with u = xbar', r = (1/M) sum mu_i, b = -(1/M) 1^T V Q z', using eq:1card and x' = u 1 + Q z'."""
+    m = masses(n)
+    M = MTOT
+    mu = viscous_coefficients(n)
+    zd = sp.Matrix(sp.symbols(f"zdot1:{n}", real=True))
+    u = sp.Symbol("u", real=True)
+    xdot = u * ones(n) + Q_matrix(m) * zd
+    udot = -sum(mu[i] * xdot[i] for i in range(n)) / M           # eq:1card
+    r = sum(mu) / M
+    b = -(ones(n).T * sp.diag(*mu) * Q_matrix(m) * zd)[0, 0] / M
+    return sp.expand(udot + r * u - b)
+
+
+def linearsol_formula(homogeneous: sp.Expr, kernel: sp.Expr) -> Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr]:
+    """u(t) = homogeneous u0 + int_0^t kernel b(s) ds with R_t = int_0^t r, R_s = int_0^s r (generic r, b)."""
+    s, tau = sp.symbols("s tau", real=True)
+
+    def formula(r, b, u0):
+        Rt, Rs = sp.Integral(r(tau), (tau, 0, T)), sp.Integral(r(tau), (tau, 0, s))
+        on = {SYMBOLS["R_t"]: Rt, SYMBOLS["R_s"]: Rs}
+        return homogeneous.xreplace(on) * u0 + sp.Integral(kernel.xreplace(on) * b(s), (s, 0, T))
+    return formula
+
+
+def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] | None = None,
+                       initial: bool = False) -> sp.Expr:
+    """u' + r(t) u - b(t) (or, ``initial``, u(0) - u0) for the u(t) that ``formula(r, b, u0)`` builds (default:
+    eq:linearsol as printed), generic r, b, u0; zero iff it solves the equation (takes the value u0 at 0)."""
+    r, b = sp.Function("r"), sp.Function("b")
+    u0 = sp.Symbol("u0", real=True)
+    if formula is None:
+        st = Judged(paper_statement("eq:linearsol"))
+        formula = linearsol_formula(st.value("homogeneous"), st.value("kernel"))
+    u = formula(r, b, u0)
+    if initial:
+        return sp.simplify(u.subs(T, 0).doit() - u0)
+    return sp.simplify(sp.diff(u, T) + r(T) * u - b(T))
+
+
+def _linearsol_witness(residual: sp.Expr) -> dict:
+    """The residual for r(t) = 1 + t/2, b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero ({} if not)."""
+    e = residual.replace(sp.Function("r"), lambda y: 1 + y / 2).replace(sp.Function("b"), lambda y: sp.cos(y))
+    val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
+    if val.is_number and abs(val) > 1e-12:
+        return {"r": "1 + t/2", "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
+    return {}
+
+
+def decide_linearsol(cfg: RunConfig, homogeneous: sp.Expr, kernel: sp.Expr) -> Decision:
+    """Is u = homogeneous u(0) + int_0^t kernel b ds the solution of u' = -r u + b for generic r(t), b(t) (u' + r u
+    - b = 0 by the Leibniz rule, and the value u(0) at t = 0)?  And is u' = -r u + b what eq:1card gives with
+    x' = u 1 + Q z' (each n of the n-range)?
+
+    Paper: eq:linearsol (and the equation before it).
+    """
+    scope = f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); generic r(t), b(t) for the formula"
+    bad = [n for n in n_range(cfg) if not zero_with_total_mass(u_equation_residual(n), masses(n))]
+    if bad:
+        return Decision(False, f"the u-equation fails for n = {bad}", scope, Strength.FINITE, {"n": bad[0]})
+    formula = linearsol_formula(homogeneous, kernel)
+    for what, res in (("u' + r u - b", linearsol_residual(formula)), ("u(0) - u0", linearsol_residual(formula, True))):
+        if res == 0:
+            continue
+        wit = _linearsol_witness(res)
+        if wit:
+            return Decision(False, f"{what} = {tex(res)} is not 0", scope, Strength.FINITE, {"residual": what, **wit})
+        return Decision(None, f"sympy cannot simplify {what} = {tex(res)} (numerically 0)", scope, Strength.FINITE)
+    return Decision(True, "x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly; the judged u(t) satisfies it "
+                    "(Leibniz rule) and takes the value u(0) at t = 0", scope, Strength.FINITE)
+
+
+def check_linearsol(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
+    """eq:linearsol: u' = -r(t) u + b(t), and its solution u = homogeneous u(0) + int_0^t kernel b(s) ds (printed
+    e^{-int_0^t r}, e^{-int_s^t r}).
+
+    Paper: eq:linearsol (and the equation before it).
+    """
+    s = sp.Symbol("s")
+    return judge(judged_or_printed(statement, "eq:linearsol"), ("homogeneous", "kernel"),
+                 lambda v: decide_linearsol(cfg, v["homogeneous"], v["kernel"]),
+                 latex=lambda v: latex_eq(sp.Symbol("u(t)"), v["homogeneous"] * sp.Symbol("u(0)")
+                                          + sp.Integral(v["kernel"] * sp.Function("b")(s), (s, 0, T))),
+                 tolerance="none: exact (sympy)", consequences="prop:incomp uses the u equation; it survives.")
+
+
+def r_bound_counterexample(strict: bool) -> tuple[bool, sp.Expr]:
+    """Does r = (1/M) sum mu_i satisfy r > n mu/M (strict) or >= (not strict) for mu_i = mu (allowed by (A4))?"""
+    n = 3
+    m = masses(n)
+    M = sum(m)
+    mu = sp.Symbol("mu", positive=True)
+    r = sum([mu] * n) / M
+    diff = sp.simplify(r - n * mu / M)
+    return (diff.is_positive if strict else diff.is_nonnegative), diff
+
+
+def relation_holds(rel: str, diff: sp.Expr, points: list[dict]) -> tuple[bool | None, dict]:
+    """Does ``diff <rel> 0`` hold for every value of its symbols (their assumptions)?  As
+    :func:`sign_or_witness`: True, (False, witness) or (None, {})."""
+    if rel == "=":
+        return zero_or_witness(diff, points)
+    sign = 1 if rel in (">", ">=") else -1
+    return sign_or_witness(sign * diff, points, strict=rel in (">", "<"))
+
+
+def decide_r_bound(cfg: RunConfig, rel: str, bound: sp.Expr) -> Decision:
+    """Is r = (1/M) sum mu_i <rel> bound(n, mu_hat, M) for every admissible viscous friction?
+
+    Viscous friction satisfies (A4) with constant mu_hat iff every mu_i(t) >= mu_hat: mu_i = mu_hat + d_i,
+    d_i >= 0, is every admissible value. Exact, symbolic masses, for each n of the n-range.
+
+    Paper: stmt:r-bound.
+    """
+    nn, mu, M = SYMBOLS["n"], SYMBOLS["mu_hat"], SYMBOLS["M"]
+    scope = f"{n_scope(cfg)}, symbolic masses m_i and mu_hat, mu_i = mu_hat + d_i with symbolic d_i >= 0"
+    undecided = []
+    for n in n_range(cfg):
+        m = masses(n)
+        d = sp.symbols(f"d1:{n + 1}", nonnegative=True)
+        total = sum(m)
+        diff = sp.together(sum(mu + di for di in d) / total - bound.subs({nn: n, M: total}))
+        points = [{**{mi: mv for mi, mv in zip(m, ms)}, **{di: dv for di, dv in zip(d, ds)}, mu: muv}
+                  for ms in ((1,) * n, tuple(range(1, n + 1)))
+                  for ds in ((0,) * n, (1,) + (0,) * (n - 1), (10,) * n) for muv in (1, sp.Rational(1, 10))]
+        ok, wit = relation_holds(rel, diff, points)
+        if ok is False:
+            return Decision(False, f"r - bound = {sp.factor(diff)} is not {rel} 0 for n = {n} at "
+                            f"{', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')} (mu_i = mu_hat + d_i "
+                            "satisfies (A4))", scope, Strength.FINITE, {"n": n, **wit})
+        if ok is None:
+            undecided.append(n)
+    if undecided:
+        return Decision(None, f"sympy cannot decide r - bound {rel} 0 for n = {undecided}", scope, Strength.FINITE)
+    return Decision(True, f"r - bound {rel} 0 for every d_i >= 0 (exact, symbolic masses)", scope, Strength.FINITE)
+
+
+def check_r_bound(cfg: RunConfig, statement: Judged) -> Verdict:
+    """stmt:r-bound: r(t) = (1/M) sum mu_i(t) <relation> lower_bound (printed '>' n mu_hat/M); (A4) gives
+    mu_i >= mu_hat only, so only '>=' follows.
+
+    Paper: the definition of r(t) before eq:linearsol, and r = tr V / M before prop:incomp.
+    """
+    r = sp.Symbol("r")
+    rels = {">": sp.StrictGreaterThan, ">=": sp.GreaterThan, "<": sp.StrictLessThan, "<=": sp.LessThan, "=": sp.Eq}
+    return judge(statement, ("relation", "lower_bound"),
+                 lambda v: decide_r_bound(cfg, v["relation"], v["lower_bound"]),
+                 latex=lambda v: sp.latex(rels[v["relation"]](r, v["lower_bound"], evaluate=False)),
+                 tolerance="none: exact (sympy assumptions on symbolic masses and d_i >= 0)",
+                 consequences="nothing downstream needs strictness: eq:linearsol and prop:incomp need only r > 0, "
+                              "which follows from r >= n mu/M > 0.")
+
+
+def check_incomp(cfg: RunConfig) -> Verdict:
+    """prop:incomp: for constant V the relative-periodic barycentre velocity has zero mean.
+
+    Averaging u' = -r u - (1/M) sum mu_i alpha_i' over a period: int u' = 0 and int alpha_i' = 0
+    (u, alpha = Q z T-periodic), so r int u = 0 and r > 0.
+
+    Paper: prop:incomp.
+    """
+    n = 3
+    m = masses(n)
+    M = sum(m)
+    mu = sp.symbols("mu1:4", positive=True)
+    Tp = sp.Symbol("T", positive=True)
+    u = sp.Function("u")
+    alpha = [sp.Function(f"alpha{i + 1}") for i in range(n)]
+    r = sum(mu) / M
+    # integrate the u equation over [0, T] (linear in u, alpha): int u' = u(T) - u(0), int alpha' likewise
+    lhs = sp.integrate(sp.diff(u(T), T), (T, 0, Tp))
+    rhs = -r * sp.Integral(u(T), (T, 0, Tp)) - sum(mu[i] * sp.integrate(sp.diff(alpha[i](T), T), (T, 0, Tp))
+                                                  for i in range(n)) / M
+    periodic = {u(Tp): u(0), **{a(Tp): a(0) for a in alpha}}
+    eq = sp.expand((lhs - rhs).subs(periodic))
+    mean = sp.solve(eq, sp.Integral(u(T), (T, 0, Tp)))
+    # with time-dependent mu_i the term int mu_i(t) alpha_i' does not vanish in general: ex:linear is competent
+    ok = mean == [0] and r.is_positive
+    return Verdict(
+        status=Status.HOLDS if ok else Status.FAILS,
+        scope="n = 3, symbolic masses and constant mu_i, generic T-periodic u, alpha_i (same argument for every n)",
+        evidence=f"averaged eq:1card: r int_0^T u = 0 with r = sum mu_i/M > 0, so int_0^T u = {tex(mean[0])}" if ok
+        else f"averaging gave {eq}",
+        printed=latex_eq(sp.Integral(sp.Symbol(r"\dot{\bar x}^*"), (T, 0, Tp)), 0),
+        consequences="the asymptotic incompetence for constant V; contrasts with ex:linear (stmt:ex-linear-competent).",
+    )
