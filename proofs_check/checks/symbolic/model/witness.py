@@ -1,0 +1,70 @@
+"""Judging a formula: is a residual zero (or of one sign) exactly, and if not, where does it fail?
+
+Exact first (sympy); where sympy does not decide, a numeric search at WITNESS_DIGITS digits for a
+point where the residual exceeds WITNESS_TOL, which is then the witness of a failure.
+
+Paper: eqcrawl, eq:Aenergy (the judged formulas of Section 2 and of the sections after it).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+import sympy as sp
+
+from proofs_check.checks.symbolic.algebra import is_zero
+
+
+# ---------------------------------------------------------------------- judging a formula
+#: digits of the numeric search for a witness, and the size a residual must exceed there to count
+#: as nonzero: far above the rounding of a 40-digit evaluation, far below any real discrepancy
+WITNESS_DIGITS = 40
+WITNESS_TOL = sp.Float(10) ** -25
+
+
+def _numeric(expr: sp.Expr, point: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr | None:
+    """expr at ``point`` to WITNESS_DIGITS digits, or None when it is not a finite real number there."""
+    try:
+        val = sp.N(sp.sympify(expr).subs(point), WITNESS_DIGITS)
+    except (TypeError, ValueError, ZeroDivisionError):  # pragma: no cover - sympy refusing a value
+        return None
+    if not val.is_number or val.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        return None
+    re, im = val.as_real_imag()
+    return re if abs(im) <= WITNESS_TOL else None
+
+
+def _witness(point: Mapping[sp.Symbol, sp.Expr], value: sp.Expr) -> dict:
+    """A counterexample as JSON values: the point and the value found there."""
+    return {**{str(k): str(v) for k, v in point.items()}, "value": float(value)}
+
+
+def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]) -> tuple[bool | None, dict]:
+    """Is ``expr`` identically 0?  (True, {}) when exactly zero (is_zero), (False, witness) at the first
+    point where it is clearly nonzero, (None, {}) when sympy cannot simplify it and every point gives 0."""
+    if is_zero(expr):
+        return True, {}
+    for p in points:
+        val = _numeric(expr, p)
+        if val is not None and abs(val) > WITNESS_TOL:
+            return False, _witness(p, val)
+    return None, {}
+
+
+def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]], *,
+                    strict: bool) -> tuple[bool | None, dict]:
+    """Is ``expr`` > 0 (strict) or >= 0 for all values of its symbols (their sympy assumptions)?
+
+    True when sympy decides it from the assumptions; (False, witness) at the first point where it is
+    clearly negative (or exactly 0, when strict); None when neither.
+    """
+    e = sp.simplify(expr)
+    if (e.is_positive if strict else (e.is_nonnegative or is_zero(e))):
+        return True, {}
+    for p in points:
+        val = _numeric(e, p)
+        if val is None:
+            continue
+        if val < -WITNESS_TOL or (strict and is_zero(e.subs(p))):
+            return False, _witness(p, val)
+    return None, {}
