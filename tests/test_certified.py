@@ -17,10 +17,10 @@ from scipy.integrate import solve_ivp
 
 from proofs_check.certified.linear import certify
 from proofs_check.certified.arbexpr import ball_dict, compile_ball, eval_constant, exact_arb, working_precision
-from proofs_check.checks.certified.bound import attractor_verdict, check_attractor_viscous_certified, check_stiffbody_certified, stiffbody_verdict
-from proofs_check.checks.certified.resonance import alpha_verdict, check_res_alpha_certified
-from proofs_check.checks.certified.stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified, delta_verdict
-from proofs_check.checks.certified.viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified, competent_verdict, ex_linear_liouville_formula, liouville_verdict
+from proofs_check.checks.certified.s5_bound import attractor_verdict, check_attractor_viscous_certified, check_stiffbody_certified, stiffbody_verdict
+from proofs_check.checks.certified.s4_resonance import alpha_verdict, check_res_alpha_certified
+from proofs_check.checks.certified.s7_stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified, delta_verdict
+from proofs_check.checks.certified.s6_viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified, competent_verdict, ex_linear_liouville_formula, liouville_verdict
 from proofs_check.certified.constants import certify_spectrum, count_below, is_eigenvalue
 from proofs_check.certified.linear import max_radius, spectral_radius_bound
 from proofs_check.certified.taylor import LinearSystem, fundamental_matrix
@@ -400,7 +400,7 @@ def test_section_6_checks_hold() -> None:
 
 # ------------------------------------------------------------------ stretch: Krawczyk for cubic friction
 def test_krawczyk_proves_cubic_periodic_orbit() -> None:
-    from proofs_check.checks.certified.massera import check_cubic_periodic_orbit_certified
+    from proofs_check.checks.certified.s4_massera import check_cubic_periodic_orbit_certified
     v = check_cubic_periodic_orbit_certified(RunConfig())
     assert v.status is Status.HOLDS, v.evidence
     # the proved box contains the scipy shooting solution's periodic state (atol = the box radius)

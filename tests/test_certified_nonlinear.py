@@ -26,12 +26,12 @@ from proofs_check.certified.nonlinear import (
     non_analytic_reason,
     numerical_periodic_state,
 )
-from proofs_check.checks.certified.massera import (
+from proofs_check.checks.certified.s4_massera import (
     check_massera_red_instance_certified,
     massera_instance_verdict,
     theorem_instance,
 )
-from proofs_check.checks.certified.resonance import check_nonresonant_certified, nonresonant_verdict
+from proofs_check.checks.certified.s4_resonance import check_nonresonant_certified, nonresonant_verdict
 from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError
 from proofs_check.examples import cubic_two_block_model, ex_nonresonant, lipschitz_chain
@@ -135,8 +135,8 @@ def test_nonresonant_check_says_global_attraction_is_evidence(nonresonant) -> No
 
 
 def test_new_certified_checks_are_registered() -> None:
-    from proofs_check.claims.massera import CHECKS as MASSERA
-    from proofs_check.claims.resonance import CHECKS as RESONANCE
+    from proofs_check.claims.s4_massera import CHECKS as MASSERA
+    from proofs_check.claims.s4_resonance import CHECKS as RESONANCE
     assert ("check_nonresonant_certified", "certified") in [(c.name, c.method.value) for c in RESONANCE["stmt:nonresonant"]]
     assert "check_massera_red_instance_certified" in [c.name for c in MASSERA["th:Massera_red"]]
 

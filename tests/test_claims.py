@@ -18,6 +18,8 @@ from proofs_check.results import Kind, Method, Status
 
 #: the paper's source, where one is at hand: $MASSERA_PAPER, else ../shared/paper/paper.tex beside the checkout
 PAPER = Path(os.environ.get("MASSERA_PAPER") or Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex")
+ROOT = Path(__file__).resolve().parents[1]
+
 #: labels that name no claim: sections and figures
 NOT_CLAIMS = ("sec:", "fig:", "subfig:")
 #: ids the project gives to the paper's unlabelled claims
@@ -45,9 +47,23 @@ def test_the_index_numbers_what_the_paper_typesets() -> None:
         ["Theorem 4.1", "(7.5)", "(A4*)", "(A6)", "(3.5b)"]
 
 
+def add_a_claim_checklist() -> str:
+    """The README's "Add a claim" checklist, as printed to a developer whose label has no claim."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    begin = text.index("<!-- add-a-claim:begin")
+    return text[text.index("\n", begin) + 1:text.index("<!-- add-a-claim:end -->")].strip()
+
+
 def test_every_label_has_a_claim():
     missing = [label for label in paper_labels() if label not in registry.ids()]
-    assert not missing, f"labels of the paper without a claim: {missing}"
+    assert not missing, f"labels of the paper without a claim: {missing}. To add one:\n{add_a_claim_checklist()}"
+
+
+def test_the_checklist_names_the_three_places_a_claim_lives():
+    steps = add_a_claim_checklist().splitlines()
+    assert len(steps) == 5 and all(s.startswith(f"{i}. ") for i, s in enumerate(steps, start=1))
+    text = "\n".join(steps)
+    assert all(place in text for place in ("proofs_check/paper/", "proofs_check/checks/", "proofs_check/claims/"))
 
 
 def test_labelled_claims_follow_the_papers_order():

@@ -32,7 +32,7 @@ RANK = {unit: rank for rank, units in enumerate(LAYERS) for unit in units}
 
 
 def unit_of(module: str) -> str:
-    """``proofs_check.checks.numeric.bound`` -> ``proofs_check.checks``; ``verify.render.x`` -> ``verify``."""
+    """``proofs_check.checks.numeric.s5_bound`` -> ``proofs_check.checks``; ``verify.render.x`` -> ``verify``."""
     parts = module.split(".")
     return "verify" if parts[0] == "verify" else ".".join(parts[:2])
 
@@ -106,7 +106,7 @@ def test_no_circle_between_units() -> None:
 
 
 @pytest.mark.parametrize(("module", "text"), [
-    ("proofs_check.checks.numeric.bound", "from proofs_check.claims.registry import Claim\n"),
+    ("proofs_check.checks.numeric.s5_bound", "from proofs_check.claims.registry import Claim\n"),
     ("proofs_check.model", "def f():\n    from proofs_check.dynamics import simulate\n"),
     ("proofs_check.results", "from . import model\n"),
     ("proofs_check.dynamics.gait", "import verify.cli\n"),

@@ -15,9 +15,9 @@ import re
 import pytest
 import sympy as sp
 
-from proofs_check.checks.numeric import bound, massera, model as model_section, relative, resonance, viscous
-from proofs_check.checks.numeric.bound import stiff_thresholds
-from proofs_check.checks.numeric.resonance import check_resonance_bound
+from proofs_check.checks.numeric import s5_bound as bound, s4_massera as massera, s2_model as model_section, s3_relative as relative, s4_resonance as resonance, s6_viscous as viscous
+from proofs_check.checks.numeric.s5_bound import stiff_thresholds
+from proofs_check.checks.numeric.s4_resonance import check_resonance_bound
 from proofs_check.config import RunConfig
 from proofs_check.results import Verdict
 from proofs_check.friction import FrictionLaw

@@ -8,8 +8,8 @@ import pytest
 import sympy as sp
 from hypothesis import strategies as st
 
-from proofs_check.checks.numeric.bound import check_weaker_A6_numeric
-from proofs_check.checks.properties.bound import (
+from proofs_check.checks.numeric.s5_bound import check_weaker_A6_numeric
+from proofs_check.checks.properties.s5_bound import (
     DISSIPATIVITY_EXCESS,
     DISSIPATIVITY_GROWTH,
     check_prop_stiff_dissipative,
@@ -17,11 +17,11 @@ from proofs_check.checks.properties.bound import (
     dissipativity,
     growth_exponent,
 )
-from proofs_check.checks.properties.massera import check_prop_contraction, contraction_margin
-from proofs_check.checks.properties.model import check_prop_energy, energy_identity_defect
+from proofs_check.checks.properties.s4_massera import check_prop_contraction, contraction_margin
+from proofs_check.checks.properties.s2_model import check_prop_energy, energy_identity_defect
 from proofs_check.checks.properties.runner import DECIDED_FRACTION, PropertyFailure, property_verdict, run_property
-from proofs_check.checks.properties.stiff import check_prop_stiff_dotV, dotV_terms
-from proofs_check.checks.properties.viscous import check_prop_incomp
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV, dotV_terms
+from proofs_check.checks.properties.s6_viscous import check_prop_incomp
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL, RunConfig
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import ex_linear, ex_resonance, viscous_two_block, weak_stiff_model

@@ -1,8 +1,8 @@
-"""Tests of proofs_check.checks.symbolic.resonance."""
+"""Tests of proofs_check.checks.symbolic.s4_resonance."""
 
 import sympy as sp
 
-from proofs_check.checks.symbolic.resonance import (
+from proofs_check.checks.symbolic.s4_resonance import (
     OMEGA,
     bound_violation,
     check_example2,

@@ -1,4 +1,4 @@
-"""Tests of proofs_check.checks.symbolic.viscous."""
+"""Tests of proofs_check.checks.symbolic.s6_viscous."""
 
 import sympy as sp
 
@@ -6,7 +6,7 @@ from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import masses, symmetric_symbols
-from proofs_check.checks.symbolic.viscous import MTOT, Q_matrix, baric_decomp_holds, check_1card, check_baric_decomp, check_ex_linear_half_period, check_example, check_incomp, check_linear, check_linearsol, check_liouville, check_r_bound, example_derived, linearsol_residual, liouville_trace, maps_solutions, one_card_residual, r_bound_counterexample, viscous_coefficients
+from proofs_check.checks.symbolic.s6_viscous import MTOT, Q_matrix, baric_decomp_holds, check_1card, check_baric_decomp, check_ex_linear_half_period, check_example, check_incomp, check_linear, check_linearsol, check_liouville, check_r_bound, example_derived, linearsol_residual, liouville_trace, maps_solutions, one_card_residual, r_bound_counterexample, viscous_coefficients
 from proofs_check.symbols import T
 
 

@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import pytest
 
-from proofs_check.checks.symbolic.bound import check_initialvalue
-from proofs_check.checks.symbolic.massera import check_conv_integral, check_dotE, check_integral_est, check_psi_bound
-from proofs_check.checks.symbolic.stiff import check_dotV, check_z_second_order
-from proofs_check.checks.symbolic.stiff_barycentre import check_1card_bis, check_baric_bound, check_baric_dissip
+from proofs_check.checks.symbolic.s5_bound import check_initialvalue
+from proofs_check.checks.symbolic.s4_massera import check_conv_integral, check_dotE, check_integral_est, check_psi_bound
+from proofs_check.checks.symbolic.s7_stiff import check_dotV, check_z_second_order
+from proofs_check.checks.symbolic.s7_stiff_barycentre import check_1card_bis, check_baric_bound, check_baric_dissip
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged

@@ -14,24 +14,24 @@ from collections.abc import Callable
 import pytest
 import test_two_sided_statements as two_sided
 
-from proofs_check.checks.symbolic.appendix import check_energy_identity
-from proofs_check.checks.symbolic.model import (
+from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
+from proofs_check.checks.symbolic.s2_model import (
     check_2n_system,
     check_aenergy,
     check_example_kI,
 )
-from proofs_check.checks.symbolic.relative import (
+from proofs_check.checks.symbolic.s3_relative import (
     check_reconstruction,
     check_reduced,
     check_symmetryaction,
 )
-from proofs_check.checks.symbolic.resonance import (
+from proofs_check.checks.symbolic.s4_resonance import (
     check_example2,
     check_res_alpha,
     check_res_osc,
     check_res_th,
 )
-from proofs_check.checks.symbolic.viscous import (
+from proofs_check.checks.symbolic.s6_viscous import (
     check_1card,
     check_baric_decomp,
     check_example,

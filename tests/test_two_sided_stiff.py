@@ -14,15 +14,15 @@ from dataclasses import dataclass, field
 
 import pytest
 
-from proofs_check.checks.certified.bound import check_stiffbody_certified
-from proofs_check.checks.certified.stiff import (
+from proofs_check.checks.certified.s5_bound import check_stiffbody_certified
+from proofs_check.checks.certified.s7_stiff import (
     check_delta_cond_certified,
     check_eig_PPT_certified,
     check_lambda_min_B_certified,
 )
-from proofs_check.checks.symbolic.bound import check_stiffbody
-from proofs_check.checks.symbolic.stiff import check_delta_cond, check_lambda_min_B
-from proofs_check.checks.symbolic.stiff_barycentre import check_stiff_beta
+from proofs_check.checks.symbolic.s5_bound import check_stiffbody
+from proofs_check.checks.symbolic.s7_stiff import check_delta_cond, check_lambda_min_B
+from proofs_check.checks.symbolic.s7_stiff_barycentre import check_stiff_beta
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged

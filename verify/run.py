@@ -31,7 +31,7 @@ def package_versions() -> dict[str, str]:
 
 def default_tolerances() -> dict[str, float]:
     """The numerical defaults the checks use unless a check states its own (each check also does)."""
-    from proofs_check.checks.properties.bound import DISSIPATIVITY_EXCESS, DISSIPATIVITY_GROWTH
+    from proofs_check.checks.properties.s5_bound import DISSIPATIVITY_EXCESS, DISSIPATIVITY_GROWTH
     from proofs_check.checks.properties.runner import PROPERTY_RTOL
     from proofs_check.config import PROPERTY_E_INCREASE_RTOL
     from proofs_check.dynamics import periodic, simulate

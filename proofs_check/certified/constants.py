@@ -6,7 +6,7 @@ eigenvalues below x (Sylvester's law of inertia), and in ball arithmetic the cou
 as no pivot ball contains 0. Bisection of the Gershgorin interval (refined by Newton steps whose
 result is again proved by two counts) encloses each eigenvalue in an interval of width 2^-60, found
 from the matrix alone: no formula for the eigenvalues is used. A statement's formula is then judged
-against these enclosures (checks/certified/stiff.py).
+against these enclosures (checks/certified/s7_stiff.py).
 
 Paper: stmt:eig-PPT, stmt:lambda-min-B, hyp:stiffbody, eq:delta_cond (Section 7); stmt:res-alpha
 (Example ex:resonance, Section 4).

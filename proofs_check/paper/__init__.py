@@ -17,7 +17,8 @@ from proofs_check.paper.statement import Judged, Part, Statement
 from proofs_check.results import Kind
 
 #: the section modules, in the paper's order (sections 2-7, then the appendix; Section 4 in two parts)
-SECTIONS = ("model", "relative", "massera", "resonance", "bound", "viscous", "stiff", "appendix")
+SECTIONS = ("s2_model", "s3_relative", "s4_massera", "s4_resonance", "s5_bound", "s6_viscous", "s7_stiff",
+            "sa_appendix")
 
 __all__ = ["SECTIONS", "Judged", "Part", "Statement", "TheoremNeeds", "statements", "statement", "theorem_needs"]
 

@@ -53,9 +53,9 @@ def without_cycle(model: CrawlerModel, reason: str) -> tuple[bool, dict]:
     unbounded (then there is no cycle to find: a counterexample to the claim of an attractor), (False,
     row) when they stay bounded or that cannot be decided (the search failed, nothing is refuted).
 
-    Measured by the dissipativity check's growth exponent (properties.bound.dissipativity).
+    Measured by the dissipativity check's growth exponent (properties.s5_bound.dissipativity).
     """
-    from proofs_check.checks.properties.bound import dissipativity
+    from proofs_check.checks.properties.s5_bound import dissipativity
     from proofs_check.errors import IntegrationError
 
     row: dict = {"model": model.name, "no_cycle": reason}

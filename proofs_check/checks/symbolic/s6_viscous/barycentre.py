@@ -16,7 +16,7 @@ from proofs_check.checks.symbolic.algebra import (
     friction_functions, functions_of_t, judged_or_printed, latex_eq, masses, n_range, n_scope, ones, paper_A, paper_l,
     residual_decision, residual_or_witness, stiffness_for,
 )
-from proofs_check.checks.symbolic.viscous.linear import viscous_coefficients
+from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement

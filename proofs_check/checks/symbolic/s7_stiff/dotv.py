@@ -16,8 +16,8 @@ import sympy as sp
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import functions_of_t, n_range, n_scope, symmetric_symbols
 from proofs_check.checks.symbolic.inequalities import nonnegative_or_witness
-from proofs_check.checks.symbolic.stiff.shape import C1, CF, DELTA, K, LAM, MBAR, MU, f_of
-from proofs_check.checks.symbolic.stiff.spectra import PPT
+from proofs_check.checks.symbolic.s7_stiff.shape import C1, CF, DELTA, K, LAM, MBAR, MU, f_of
+from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement

@@ -20,14 +20,14 @@ from proofs_check.checks.certified.common import (
     gait_details,
     spectral_n_range,
 )
-from proofs_check.checks.certified.stiff import (
+from proofs_check.checks.certified.s7_stiff import (
     KM_SAMPLES,
     SPECTRUM_TOLERANCE,
     compare_with_lambda_min,
     sweep_lambda_min,
 )
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.bound import proof_threshold
+from proofs_check.checks.symbolic.s5_bound import proof_threshold
 from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError
 from proofs_check.examples import viscous_two_block

@@ -17,7 +17,7 @@ from proofs_check.checks.numeric.cycles import (
     random_states,
     without_cycle,
 )
-from proofs_check.checks.properties.bound import (
+from proofs_check.checks.properties.s5_bound import (
     DISSIPATIVITY_EXCESS,
     DISSIPATIVITY_GROWTH,
     dissipativity,

@@ -1,9 +1,9 @@
 """The checks of the claims of Section 2, "A model of rectilinear crawling locomotion" (sec:model), in the paper's order.
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.model`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s2_model`.
 """
 
-from proofs_check.checks.certified.model import (
+from proofs_check.checks.certified.s2_model import (
     check_paper_A1,
     check_paper_A2,
     check_paper_A3,
@@ -11,9 +11,9 @@ from proofs_check.checks.certified.model import (
     check_paper_A5,
     check_paper_Dfric,
 )
-from proofs_check.checks.numeric.model import check_glob_existence
-from proofs_check.checks.properties.model import check_prop_energy
-from proofs_check.checks.symbolic.model import (
+from proofs_check.checks.numeric.s2_model import check_glob_existence
+from proofs_check.checks.properties.s2_model import check_prop_energy
+from proofs_check.checks.symbolic.s2_model import (
     check_2n_system,
     check_A4_consequences,
     check_aenergy,

@@ -12,9 +12,9 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import judged_or_printed, latex_eq, masses, n_range, n_scope, ones
-from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
-from proofs_check.checks.symbolic.viscous.barycentre import MTOT, Q_matrix, zero_with_total_mass
-from proofs_check.checks.symbolic.viscous.linear import viscous_coefficients
+from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
+from proofs_check.checks.symbolic.s6_viscous.barycentre import MTOT, Q_matrix, zero_with_total_mass
+from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged

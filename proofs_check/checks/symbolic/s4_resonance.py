@@ -21,7 +21,7 @@ from proofs_check.checks.symbolic.algebra import (
     paper_A,
     paper_l,
 )
-from proofs_check.checks.symbolic.model import sign_or_witness, zero_or_witness
+from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.friction import smooth_dry

@@ -1,10 +1,10 @@
 """The checks of the claims of Appendix A, "Proof of Theorem th:glob_existence" (sec:globalexistence).
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.appendix`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.sa_appendix`.
 """
 
-from proofs_check.checks.properties.model import check_prop_energy
-from proofs_check.checks.symbolic.appendix import (
+from proofs_check.checks.properties.s2_model import check_prop_energy
+from proofs_check.checks.symbolic.sa_appendix import (
     check_energy_identity,
     check_young_gronwall,
 )

@@ -16,8 +16,8 @@ from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero, latex_eq, masses, n_range, n_scope, paper_A, paper_l, spd_integer_matrix, symmetric_symbols,
 )
-from proofs_check.checks.symbolic.model.equations import gradient_matches
-from proofs_check.checks.symbolic.model.witness import WITNESS_TOL, _numeric, zero_or_witness
+from proofs_check.checks.symbolic.s2_model.equations import gradient_matches
+from proofs_check.checks.symbolic.s2_model.witness import WITNESS_TOL, _numeric, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper.statement import SYMBOLS, Judged

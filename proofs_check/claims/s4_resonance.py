@@ -1,16 +1,16 @@
 """The checks of the claims of Section 4 from Example ex:resonance on: unbounded solutions under resonance, the remarks after it.
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.resonance`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s4_resonance`.
 """
 
-from proofs_check.checks.certified.resonance import check_nonresonant_certified, check_res_alpha_certified
-from proofs_check.checks.numeric.resonance import (
+from proofs_check.checks.certified.s4_resonance import check_nonresonant_certified, check_res_alpha_certified
+from proofs_check.checks.numeric.s4_resonance import (
     check_nonresonant,
     check_resonance_bound,
     check_unbounded_minus,
     check_unbounded_plus,
 )
-from proofs_check.checks.symbolic.resonance import (
+from proofs_check.checks.symbolic.s4_resonance import (
     check_displacement,
     check_example2,
     check_res_alpha,

@@ -1,21 +1,21 @@
 """The checks of the claims of Section 6, "Time-dependent viscous friction" (sec:viscous), with Example ex:linear.
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.viscous`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s6_viscous`.
 """
 
-from proofs_check.checks.certified.viscous import (
+from proofs_check.checks.certified.s6_viscous import (
     check_ex_linear_competent_certified,
     check_linear_homogeneous_certified,
 )
-from proofs_check.checks.numeric.viscous import (
+from proofs_check.checks.numeric.s6_viscous import (
     check_ex_linear,
     check_ex_linear_competent,
     check_ex_linear_half_period,
     check_incomp,
 )
-from proofs_check.checks.properties.viscous import check_prop_incomp
-from proofs_check.checks.symbolic import viscous as symbolic_viscous
-from proofs_check.checks.symbolic.viscous import (
+from proofs_check.checks.properties.s6_viscous import check_prop_incomp
+from proofs_check.checks.symbolic import s6_viscous as symbolic_viscous
+from proofs_check.checks.symbolic.s6_viscous import (
     check_1card,
     check_baric_decomp,
     check_example,

@@ -21,7 +21,7 @@ from proofs_check.checks.symbolic.algebra import (
     residual_decision,
     symmetric_symbols,
 )
-from proofs_check.checks.symbolic.model import sign_or_witness
+from proofs_check.checks.symbolic.s2_model import sign_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged

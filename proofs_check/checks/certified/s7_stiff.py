@@ -26,7 +26,7 @@ from proofs_check.checks.certified.common import (
     spectral_n_range,
 )
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.stiff import CF, MU, constant_sign, delta_statement, first_coefficient
+from proofs_check.checks.symbolic.s7_stiff import CF, MU, constant_sign, delta_statement, first_coefficient
 from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError
 from proofs_check.paper.statement import SYMBOLS, Judged

@@ -10,7 +10,7 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, judged_or_printed, latex_eq
-from proofs_check.checks.symbolic.model import zero_or_witness
+from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.paper import statement as paper_statement

@@ -1,4 +1,4 @@
-"""The claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py).
+"""The claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (s4_resonance.py).
 
 As data: ids, kinds, the statements as printed, what each uses.
 """

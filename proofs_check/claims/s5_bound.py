@@ -1,30 +1,30 @@
 """The checks of the claims of Section 5, "Existence of a limit relative-periodic behaviour" (sec:bound).
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.bound`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s5_bound`.
 """
 
-from proofs_check.checks.certified.bound import (
+from proofs_check.checks.certified.s5_bound import (
     check_attractor_viscous_certified,
     check_stiffbody_certified,
     check_viscous_remarks,
 )
-from proofs_check.checks.numeric.bound import (
+from proofs_check.checks.numeric.s5_bound import (
     check_attractor_stiff,
     check_attractor_viscous,
     check_weaker_A6_numeric,
 )
-from proofs_check.checks.properties.bound import (
+from proofs_check.checks.properties.s5_bound import (
     check_prop_stiff_dissipative,
     check_prop_viscous,
 )
-from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
-from proofs_check.checks.symbolic.bound import (
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
+from proofs_check.checks.symbolic.s5_bound import (
     check_equal_masses_needed,
     check_initialvalue,
     check_stiffbody,
     check_weakest_stiff,
 )
-from proofs_check.checks.symbolic.stiff import check_B_symmetry, check_vsteep
+from proofs_check.checks.symbolic.s7_stiff import check_B_symmetry, check_vsteep
 from proofs_check.claims.registry import Check, certified, numeric, prop, symbolic
 
 CHECKS: dict[str, tuple[Check, ...]] = {

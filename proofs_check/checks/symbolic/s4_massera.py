@@ -28,7 +28,7 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
-from proofs_check.checks.symbolic.model import zero_or_witness
+from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement

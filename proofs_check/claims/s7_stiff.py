@@ -1,15 +1,15 @@
 """The checks of the claims of Section 7, "Proof of Lemma lemma:stiff_dissip" (sec:stiff), in the paper's order.
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.stiff`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s7_stiff`.
 """
 
-from proofs_check.checks.certified.stiff import (
+from proofs_check.checks.certified.s7_stiff import (
     check_delta_cond_certified,
     check_eig_PPT_certified,
     check_lambda_min_B_certified,
 )
-from proofs_check.checks.properties.stiff import check_prop_stiff_dotV
-from proofs_check.checks.symbolic.stiff import (
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
+from proofs_check.checks.symbolic.s7_stiff import (
     check_B_symmetry,
     check_delta_cond,
     check_dotV,
@@ -18,7 +18,7 @@ from proofs_check.checks.symbolic.stiff import (
     check_vsteep,
     check_z_second_order,
 )
-from proofs_check.checks.symbolic.stiff_barycentre import (
+from proofs_check.checks.symbolic.s7_stiff_barycentre import (
     check_1card_bis,
     check_baric_bound,
     check_baric_dissip,

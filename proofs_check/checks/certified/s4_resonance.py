@@ -61,7 +61,7 @@ def nonresonant_verdict(result, a4_status: Status) -> Verdict:
     ``a4_status`` is the certified verdict on (A4) for the model: where it fails, no theorem of the
     paper gives global attraction, so that part stays the numerical evidence of check_nonresonant.
     """
-    from proofs_check.checks.certified.massera import ORBIT_TOLERANCE, orbit_details
+    from proofs_check.checks.certified.s4_massera import ORBIT_TOLERANCE, orbit_details
 
     details = orbit_details(result) | {"hyp:A4": a4_status.value}
     scope = (f"{result.model}: L_1 = cos t, k = 2, F = atan(v)(5 - atan v)/4, T = 2 pi; existence and local "

@@ -1,20 +1,20 @@
-"""The checks of the claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (claims/resonance.py).
+"""The checks of the claims of Section 4, "A Massera-type Theorem" (sec:massera), up to Example ex:resonance (s4_resonance.py).
 
-Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.massera`.
+Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s4_massera`.
 """
 
-from proofs_check.checks.certified.massera import (
+from proofs_check.checks.certified.s4_massera import (
     check_cubic_periodic_orbit_certified,
     check_massera_red_instance_certified,
 )
-from proofs_check.checks.numeric.massera import (
+from proofs_check.checks.numeric.s4_massera import (
     check_contraction,
     check_contraction_lip,
     check_massera_loc,
     check_massera_red,
 )
-from proofs_check.checks.properties.massera import check_prop_contraction
-from proofs_check.checks.symbolic.massera import (
+from proofs_check.checks.properties.s4_massera import check_prop_contraction
+from proofs_check.checks.symbolic.s4_massera import (
     check_contrazione_lip_refs,
     check_conv_integral,
     check_dotE,
