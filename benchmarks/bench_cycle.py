@@ -45,10 +45,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from proofs_check.dynamics.floquet import floquet  # noqa: E402
+from proofs_check.dynamics.periodic import find_cycle  # noqa: E402
+from proofs_check.examples import ex_linear  # noqa: E402
 from proofs_check.friction import linear_cubic  # noqa: E402
 from proofs_check.model import CrawlerModel  # noqa: E402
-from proofs_check.examples import ex_linear  # noqa: E402
-from proofs_check.dynamics.periodic import find_cycle  # noqa: E402
 from proofs_check.symbols import I_SYM, N_SYM, T  # noqa: E402
 
 TOL = 1e-10

@@ -18,11 +18,11 @@ import argparse
 import dataclasses
 import time
 
-from proofs_check.checks.properties.s5_bound import check_prop_stiff_dissipative, check_prop_viscous
-from proofs_check.checks.properties.s4_massera import check_prop_contraction
 from proofs_check.checks.properties.s2_model import check_prop_energy
-from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
+from proofs_check.checks.properties.s4_massera import check_prop_contraction
+from proofs_check.checks.properties.s5_bound import check_prop_stiff_dissipative, check_prop_viscous
 from proofs_check.checks.properties.s6_viscous import check_prop_incomp
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
 from proofs_check.config import RunConfig
 
 CHECKS = (check_prop_contraction, check_prop_stiff_dotV,

@@ -25,12 +25,12 @@ import sympy as sp
 
 from proofs_check import claims
 from proofs_check.config import RunConfig
-from proofs_check.explore import ResonantLaw, evaluate_law, fit_growth, peak_amplitudes
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import gait
-from proofs_check.examples import EX_RESONANCE_INITIAL, ex_linear, ex_resonance
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.dynamics.simulate import simulate
+from proofs_check.examples import EX_RESONANCE_INITIAL, ex_linear, ex_resonance
+from proofs_check.explore import ResonantLaw, evaluate_law, fit_growth, peak_amplitudes
 
 try:  # the hypothesis checker is optional in older checkouts
     from proofs_check.hypotheses import check_hypotheses

@@ -28,9 +28,18 @@ from proofs_check.dynamics.lyapunov import contraction_energy
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.dynamics.simulate import fast_reduced_rhs, integrate, simulate
 from proofs_check.dynamics.trajectories import cycle_shape
-from proofs_check.examples import (EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K,
-                                   constant_viscous, cubic_chain, directional_chain, ex_linear, ex_nonresonant,
-                                   ex_resonance)
+from proofs_check.examples import (
+    EX_LINEAR_INITIALS,
+    EX_RESONANCE_INITIAL,
+    RESONANCE_A,
+    RESONANCE_K,
+    constant_viscous,
+    cubic_chain,
+    directional_chain,
+    ex_linear,
+    ex_nonresonant,
+    ex_resonance,
+)
 from proofs_check.explore import Growth, fit_growth, peak_amplitudes
 from proofs_check.hypotheses import check_hypotheses
 

@@ -27,12 +27,21 @@ from typing import Any
 import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
-from proofs_check.expressions import (CONSTANTS, FUNCTIONS, MAX_MAGNITUDE, VARIABLES, ExpressionList,
-                                      measure_expression, parse_constant, parse_expression, parse_expression_list,
-                                      show)
+from proofs_check.examples import BUILTIN_MODELS
+from proofs_check.expressions import (
+    CONSTANTS,
+    FUNCTIONS,
+    MAX_MAGNITUDE,
+    VARIABLES,
+    ExpressionList,
+    measure_expression,
+    parse_constant,
+    parse_expression,
+    parse_expression_list,
+    show,
+)
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel, InitialState
-from proofs_check.examples import BUILTIN_MODELS
 
 #: largest model file read (a hand-written model is a few hundred bytes; a generated 100,000-block
 #: one with an explicit per-link list of rest lengths ~5 MB)

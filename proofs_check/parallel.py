@@ -117,7 +117,7 @@ def _on_dask(fn: Callable[..., Any], tasks: Sequence[tuple[Any, ...]], scheduler
         sent = [client.scatter(s, broadcast=True) for s in shared]
         futures = [client.submit(fn, *sent, *task, pure=False) for task in tasks]
         index = {f.key: k for k, f in enumerate(futures)}
-        for fut in as_completed(futures):
+        for fut in as_completed(futures):  # type: ignore[no-untyped-call]  # distributed is untyped
             yield index[fut.key], fut.result()
     finally:
         if own:
@@ -328,7 +328,7 @@ def _tls_context() -> Any:
     from distributed.security import Security
 
     try:
-        context = Security().get_connection_args("client").get("ssl_context")
+        context = Security().get_connection_args("client").get("ssl_context")  # type: ignore[no-untyped-call]
     except Exception as exc:  # noqa: BLE001 - a bad certificate path or file: the user's settings
         raise _NoScheduler(f"dask's TLS settings cannot be used ({_words(exc)})") from None
     if context is None:
@@ -380,7 +380,7 @@ def _read_greeting(sock: Any, deadline: float, budget: float) -> None:
         raise not_dask
 
 
-def _plain(obj: dict) -> dict:
+def _plain(obj: dict[str, Any]) -> dict[str, Any]:
     if "__Serialized__" in obj or "__Pickled__" in obj:
         raise ValueError("a serialized object in a greeting")
     return obj

@@ -48,7 +48,7 @@ class Strength(str, enum.Enum):
 STRENGTH_ORDER = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE, Strength.EVIDENCE)
 
 
-def default_strength(method: "Method", scope: str) -> Strength:
+def default_strength(method: Method, scope: str) -> Strength:
     """The strength a check's verdict has unless it states one: symbolic checks prove what their scope
     says (general n, or an example's exact data), finite loops are ``finite``; certified checks are
     ``instance``; numeric and property runs are ``evidence``."""
@@ -166,7 +166,7 @@ class CheckResult(Verdict):
         object.__setattr__(self, "details", json_value(self.details))
 
     @classmethod
-    def stamp(cls, verdict: Verdict, *, name: str, method: Method) -> "CheckResult":
+    def stamp(cls, verdict: Verdict, *, name: str, method: Method) -> CheckResult:
         """``verdict`` as the result of the check ``name`` by ``method``."""
         return cls(name=name, method=method, **{f.name: getattr(verdict, f.name) for f in fields(Verdict)})
 
@@ -176,16 +176,16 @@ class CheckResult(Verdict):
         return self.status is Status.HOLDS
 
     def to_dict(self) -> dict[str, Any]:
-        out = {"name": self.name, "method": self.method}
+        out: dict[str, Any] = {"name": self.name, "method": self.method}
         out.update({f.name: getattr(self, f.name) for f in fields(Verdict)})
         out["method"] = self.method.value
         out["status"] = self.status.value
-        out["strength"] = self.strength.value
+        out["strength"] = self.strength.value if self.strength is not None else None
         out["passed"] = self.passed
         return out
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "CheckResult":
+    def from_dict(cls, data: dict[str, Any]) -> CheckResult:
         kwargs = {f.name: data[f.name] for f in fields(cls) if f.name in data}
         kwargs["method"] = Method(kwargs["method"])
         kwargs["status"] = Status(kwargs["status"])
@@ -241,7 +241,7 @@ class ClaimResult:
         }
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "ClaimResult":
+    def from_dict(cls, data: dict[str, Any]) -> ClaimResult:
         return cls(
             id=data["id"], kind=Kind(data["kind"]), section=data["section"], title=data["title"],
             printed=data["printed"], status=Status(data["status"]), reason=data.get("reason", ""),

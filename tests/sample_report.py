@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, combine
 from proofs_check.paper.findings import summarize
+from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, combine
 from verify.report import FigureRef, Report
 
 t, v, mu, k, x = sp.symbols("t v mu k x", real=True)

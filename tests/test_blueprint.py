@@ -16,6 +16,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+from sample_report import sample_report
 
 from proofs_check.hypotheses.model import HypothesesReport, HypothesisVerdict
 from proofs_check.prediction import TheoremPrediction
@@ -23,8 +24,6 @@ from proofs_check.results import ClaimResult, Kind, Method, Status, Strength
 from verify import graphviz as gv
 from verify.render import blueprint as bp
 from verify.report import Report
-
-from sample_report import sample_report
 
 ROOT = Path(__file__).resolve().parents[1]
 CLAIMS_JSON = ROOT / "reports" / "claims.json"

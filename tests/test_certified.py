@@ -15,20 +15,35 @@ import sympy as sp
 from flint import acb, arb, arb_mat
 from scipy.integrate import solve_ivp
 
-from proofs_check.certified.linear import certify
 from proofs_check.certified.arbexpr import ball_dict, compile_ball, eval_constant, exact_arb, working_precision
-from proofs_check.checks.certified.s5_bound import attractor_verdict, check_attractor_viscous_certified, check_stiffbody_certified, stiffbody_verdict
-from proofs_check.checks.certified.s4_resonance import alpha_verdict, check_res_alpha_certified
-from proofs_check.checks.certified.s7_stiff import check_delta_cond_certified, check_eig_PPT_certified, check_lambda_min_B_certified, delta_verdict
-from proofs_check.checks.certified.s6_viscous import check_ex_linear_competent_certified, check_linear_homogeneous_certified, competent_verdict, ex_linear_liouville_formula, liouville_verdict
 from proofs_check.certified.constants import certify_spectrum, count_below, is_eigenvalue
-from proofs_check.certified.linear import max_radius, spectral_radius_bound
+from proofs_check.certified.linear import certify, max_radius, spectral_radius_bound
 from proofs_check.certified.taylor import LinearSystem, fundamental_matrix
+from proofs_check.checks.certified.s4_resonance import alpha_verdict, check_res_alpha_certified
+from proofs_check.checks.certified.s5_bound import (
+    attractor_verdict,
+    check_attractor_viscous_certified,
+    check_stiffbody_certified,
+    stiffbody_verdict,
+)
+from proofs_check.checks.certified.s6_viscous import (
+    check_ex_linear_competent_certified,
+    check_linear_homogeneous_certified,
+    competent_verdict,
+    ex_linear_liouville_formula,
+    liouville_verdict,
+)
+from proofs_check.checks.certified.s7_stiff import (
+    check_delta_cond_certified,
+    check_eig_PPT_certified,
+    check_lambda_min_B_certified,
+    delta_verdict,
+)
 from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError, ModelError
+from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.paper import statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status

@@ -31,7 +31,7 @@ from proofs_check.checks.certified.s4_massera import (
     massera_instance_verdict,
     theorem_instance,
 )
-from proofs_check.checks.certified.s4_resonance import check_nonresonant_certified, nonresonant_verdict
+from proofs_check.checks.certified.s4_resonance import nonresonant_verdict
 from proofs_check.config import RunConfig
 from proofs_check.errors import ExpressionError
 from proofs_check.examples import cubic_two_block_model, ex_nonresonant, lipschitz_chain

@@ -11,10 +11,9 @@ import pytest
 from proofs_check import claims as registry
 from proofs_check.claims.registry import Check, Claim
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
 from proofs_check.errors import UnknownClaimError
 from proofs_check.paper.index import index_paper, shipped_index
-from proofs_check.results import Kind, Method, Status
+from proofs_check.results import Kind, Method, Status, Verdict
 
 #: the paper's source, where one is at hand: $MASSERA_PAPER, else ../shared/paper/paper.tex beside the checkout
 PAPER = Path(os.environ.get("MASSERA_PAPER") or Path(__file__).resolve().parents[1].parent / "shared" / "paper" / "paper.tex")

@@ -10,8 +10,7 @@ import pytest
 
 from proofs_check.claims.registry import Check, Claim
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
-from proofs_check.results import Kind, Method, Status
+from proofs_check.results import Kind, Method, Status, Verdict
 from verify import cli
 
 

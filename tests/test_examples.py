@@ -11,9 +11,17 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from proofs_check.examples import (
+    BUILTIN_MODELS,
+    EX_LINEAR_INITIALS,
+    EX_RESONANCE_INITIAL,
+    RESONANCE_A,
+    RESONANCE_K,
+    ex_linear,
+    ex_nonresonant,
+    ex_resonance,
+)
 from proofs_check.friction import smooth_dry
-from proofs_check.examples import (BUILTIN_MODELS, EX_LINEAR_INITIALS, EX_RESONANCE_INITIAL, RESONANCE_A,
-                                         RESONANCE_K, ex_linear, ex_nonresonant, ex_resonance)
 from proofs_check.symbols import T, V
 
 R = sp.Rational

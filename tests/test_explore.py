@@ -6,13 +6,22 @@ import json
 import math
 
 import numpy as np
-import sympy as sp
 import pytest
+import sympy as sp
 
 from proofs_check import explore
 from proofs_check.errors import IntegrationError
-from proofs_check.explore import (MU_RANGE, ResonantLaw, evaluate_law, explore_resonance, fit_growth,
-                                  harmonic_balance_amplitude, linear_amplitude, peak_amplitudes, resonant_model)
+from proofs_check.explore import (
+    MU_RANGE,
+    ResonantLaw,
+    evaluate_law,
+    explore_resonance,
+    fit_growth,
+    harmonic_balance_amplitude,
+    linear_amplitude,
+    peak_amplitudes,
+    resonant_model,
+)
 
 K, A = 2.0, 3.0
 W = math.sqrt(2 * K)
@@ -141,7 +150,8 @@ def test_chain_eigenfrequencies_are_the_shape_modes():
 def test_chain_laws_are_strongly_monotone_and_their_numeric_twin_is_the_formula():
     """dF/dv >= mu_hat > 0 on samples (hyp:A4 by construction: the project's symbolic A4 checker returns
     'undetermined' on the sqrt(v^2 + eps^2) term after ~30 s, so it is not asked here)."""
-    from proofs_check.symbols import T as T_SYM, V as V_SYM
+    from proofs_check.symbols import T as T_SYM
+    from proofs_check.symbols import V as V_SYM
 
     chain = explore.draw_chain(np.random.default_rng(4), 3)
     assert chain == explore.draw_chain(np.random.default_rng(4), 3)  # seeded

@@ -7,14 +7,18 @@ import dataclasses
 import numpy as np
 import pytest
 import scipy.linalg as sla
-
-from proofs_check.errors import IntegrationError
-from proofs_check.dynamics.floquet import (averaged_chain_radius, floquet, full_floquet, liouville_check,
-                                  spectral_radius_estimate)
-from proofs_check.examples import cubic_chain
-from proofs_check.examples import ex_linear
-from proofs_check.dynamics.periodic import find_cycle
 from test_simulate import constant_viscous_model, reduced_matrix
+
+from proofs_check.dynamics.floquet import (
+    averaged_chain_radius,
+    floquet,
+    full_floquet,
+    liouville_check,
+    spectral_radius_estimate,
+)
+from proofs_check.dynamics.periodic import find_cycle
+from proofs_check.errors import IntegrationError
+from proofs_check.examples import cubic_chain, ex_linear
 
 
 def test_multipliers_of_constant_coefficients_are_eigenvalues_of_expm():
@@ -80,6 +84,7 @@ def test_arnoldi_estimate_matches_dense_radius():
 def test_averaged_chain_radius_is_exact_for_constant_chain():
     # constant viscous mu = 1, equal masses: the chain is its own average
     import sympy as sp
+
     from proofs_check.friction import viscous
     from proofs_check.model import CrawlerModel
     from proofs_check.symbols import I_SYM, N_SYM, T

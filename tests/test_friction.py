@@ -4,13 +4,20 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import strategies as S
 import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-import strategies as S
-from proofs_check.friction import (FrictionLaw, directional, linear_cubic, saturating, smooth_directional,
-                                   smooth_dry, viscous)
+from proofs_check.friction import (
+    FrictionLaw,
+    directional,
+    linear_cubic,
+    saturating,
+    smooth_directional,
+    smooth_dry,
+    viscous,
+)
 from proofs_check.symbols import T, V
 
 MU = 2 + sp.sin(2 * sp.pi * T)

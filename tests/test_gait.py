@@ -9,12 +9,27 @@ import pytest
 from scipy.integrate import quad
 
 from proofs_check.dynamics.floquet import floquet
-from proofs_check.dynamics.gait import (CycleSummary, barycentre_offset, convergence, cycle_initial_full, cycle_summary,
-                               ex_linear_figure_data, ex_resonance_figure_data, fitted_rate, gait)
-from proofs_check.examples import constant_viscous, cubic_chain, ex_linear_printed
-from proofs_check.examples import EX_LINEAR_INITIALS, ex_linear, ex_resonance
+from proofs_check.dynamics.gait import (
+    CycleSummary,
+    barycentre_offset,
+    convergence,
+    cycle_initial_full,
+    cycle_summary,
+    ex_linear_figure_data,
+    ex_resonance_figure_data,
+    fitted_rate,
+    gait,
+)
 from proofs_check.dynamics.periodic import find_cycle, harmonic_balance
 from proofs_check.dynamics.simulate import simulate
+from proofs_check.examples import (
+    EX_LINEAR_INITIALS,
+    constant_viscous,
+    cubic_chain,
+    ex_linear,
+    ex_linear_printed,
+    ex_resonance,
+)
 
 
 def test_geometric_phase_is_integral_of_v1():

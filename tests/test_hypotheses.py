@@ -14,16 +14,21 @@ import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import HealthCheck, given, settings
+from strategies import friction_laws_with_constant, lipschitz_friction_laws, non_monotone_friction_laws
 
+from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.friction import FrictionLaw, directional, linear_cubic, saturating, smooth_dry, viscous
 from proofs_check.hypotheses import (
-    SAMPLE_V, TAIL_R, HypothesesReport, HypothesisVerdict, applicable_theorems, check_hypotheses,
+    SAMPLE_V,
+    TAIL_R,
+    HypothesesReport,
+    HypothesisVerdict,
+    applicable_theorems,
+    check_hypotheses,
 )
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import ex_linear, ex_resonance
 from proofs_check.results import Status, Verdict
 from proofs_check.symbols import T, V
-from strategies import friction_laws_with_constant, lipschitz_friction_laws, non_monotone_friction_laws
 
 HOLDS, FAILS, UNDET = Status.HOLDS, Status.FAILS, Status.UNDETERMINED
 #: accuracy promised for the certified constants (mu_hat lower bound, C_f upper bound)

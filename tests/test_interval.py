@@ -11,8 +11,17 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from proofs_check.certified.interval import (
-    INF, Box, Interval, UnsupportedExpression, compile_expr, constant_interval, cover, domain_boxes, minimize,
-    round_down, round_up,
+    INF,
+    Box,
+    Interval,
+    UnsupportedExpression,
+    compile_expr,
+    constant_interval,
+    cover,
+    domain_boxes,
+    minimize,
+    round_down,
+    round_up,
 )
 from proofs_check.symbols import T, V
 

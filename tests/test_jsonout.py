@@ -15,9 +15,9 @@ from typing import Any
 
 import numpy as np
 import pytest
+from sample_report import sample_report
 
 from proofs_check.results import CheckResult, ClaimResult, Method, Status
-from sample_report import sample_report
 from verify.render.jsonout import SCHEMA_PATH, SCHEMA_VERSION, render_json, report_data
 from verify.report import Report
 

@@ -12,12 +12,12 @@ import shutil
 import numpy as np
 import pytest
 import sympy as sp
+from sample_report import sample_report
 
 from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status
-from sample_report import sample_report
 from verify import figures
-from verify.render.latex import display_math, escape, formula, render_latex, text
 from verify.pdf import build_pdf
+from verify.render.latex import display_math, escape, formula, render_latex, text
 from verify.render.tex.check import plausible_math
 from verify.report import Report
 

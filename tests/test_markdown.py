@@ -9,13 +9,13 @@ import re
 
 import pytest
 import sympy as sp
-
-from proofs_check.results import CheckResult, Method, Status
-from proofs_check.paper.findings import summarize
 from sample_report import sample_report
+
+from proofs_check.paper.findings import summarize
+from proofs_check.results import CheckResult, Method, Status
 from verify.render.markdown import display_math, escape, formula, render_markdown
-from verify.report import Report
 from verify.render.tex.source import classify, expand_macros, neutralise_refs
+from verify.report import Report
 
 GOLDEN = pathlib.Path(__file__).parent / "golden" / "REPORT.md"
 

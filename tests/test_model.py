@@ -12,16 +12,16 @@ import dataclasses
 
 import numpy as np
 import pytest
+import strategies as S
 import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
-import strategies as S
 from proofs_check.errors import ModelError
+from proofs_check.examples import ex_linear
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel, apply_P, apply_PT, projection_matrix, reconstruct
-from proofs_check.examples import ex_linear
 from proofs_check.symbols import I_SYM, N_SYM, T
 
 #: integration tolerances of the ODE-based properties: DOP853 at rtol 1e-10 keeps the global error
@@ -254,7 +254,7 @@ def _energy_residuals(model: CrawlerModel, x0: np.ndarray, v0: np.ndarray, t_end
     n = model.n
 
     def rhs(t, y):
-        x, v = y[:n], y[n:2 * n]
+        v = y[n:2 * n]
         return np.concatenate([model.full_rhs(t, y[: 2 * n]), [np.dot(model.F(t, v), v), np.dot(model.ell(t), v)]])
 
     sol = _solve(rhs, np.concatenate([x0, v0, [0.0, 0.0]]), t_end, np.linspace(0.0, t_end, 201))

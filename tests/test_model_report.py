@@ -12,13 +12,13 @@ from pathlib import Path
 
 import pytest
 
-from proofs_check.modelfile import load_model, model_from_dict
-from proofs_check.prediction import predict_and_confirm
 from proofs_check.description import EXPLICIT_MAX_N
 from proofs_check.description import describe_model as describe
+from proofs_check.modelfile import load_model, model_from_dict
+from proofs_check.prediction import predict_and_confirm
 from verify.output import write_model_report
-from verify.render.model_report import render_model_latex, render_model_markdown
 from verify.pdf import build_pdf
+from verify.render.model_report import render_model_latex, render_model_markdown
 
 FIGURES = ("crawler", "solutions", "convergence", "phase")
 

@@ -11,9 +11,9 @@ import pytest
 import sympy as sp
 
 from proofs_check.errors import ExpressionError, ModelError
-from proofs_check.modelfile import MAX_FILE_BYTES, load_model, model_from_dict
-from proofs_check.model import SYMBOLIC_MAX_N
 from proofs_check.examples import BUILTIN_MODELS, MODEL_FILE_TWINS, ex_linear
+from proofs_check.model import SYMBOLIC_MAX_N
+from proofs_check.modelfile import MAX_FILE_BYTES, load_model, model_from_dict
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 

@@ -15,15 +15,19 @@ import re
 import pytest
 import sympy as sp
 
-from proofs_check.checks.numeric import s5_bound as bound, s4_massera as massera, s2_model as model_section, s3_relative as relative, s4_resonance as resonance, s6_viscous as viscous
-from proofs_check.checks.numeric.s5_bound import stiff_thresholds
+from proofs_check.checks.numeric import s2_model as model_section
+from proofs_check.checks.numeric import s3_relative as relative
+from proofs_check.checks.numeric import s4_massera as massera
+from proofs_check.checks.numeric import s4_resonance as resonance
+from proofs_check.checks.numeric import s5_bound as bound
+from proofs_check.checks.numeric import s6_viscous as viscous
 from proofs_check.checks.numeric.s4_resonance import check_resonance_bound
+from proofs_check.checks.numeric.s5_bound import stiff_thresholds
 from proofs_check.config import RunConfig
-from proofs_check.results import Verdict
+from proofs_check.examples import constant_viscous, ex_linear, ex_nonresonant, ex_resonance, viscous_two_block
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import constant_viscous, ex_linear, ex_nonresonant, ex_resonance, viscous_two_block
-from proofs_check.results import Status, Strength
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T, V
 
 CFG = RunConfig()

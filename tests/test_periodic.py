@@ -5,15 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import sympy as sp
+from test_simulate import reduced_matrix
 
+from proofs_check.dynamics.periodic import find_cycle, harmonic_balance, newton_shooting, period_map, solve_linear
 from proofs_check.errors import IntegrationError
+from proofs_check.examples import cubic_chain, ex_linear, ex_nonresonant, ex_resonance
 from proofs_check.friction import viscous
 from proofs_check.model import CrawlerModel
-from proofs_check.examples import cubic_chain
-from proofs_check.examples import ex_linear, ex_nonresonant, ex_resonance
-from proofs_check.dynamics.periodic import find_cycle, harmonic_balance, newton_shooting, period_map, solve_linear
 from proofs_check.symbols import T
-from test_simulate import reduced_matrix
 
 
 def test_constant_viscous_cycle_by_fourier_series():

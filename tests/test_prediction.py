@@ -16,8 +16,16 @@ import pytest
 
 from proofs_check.modelfile import load_model, model_from_dict
 from proofs_check.prediction import (
-    CONVERGED_ATOL, UNIQUE_ATOL, Attraction, Prediction, TheoremPrediction, Uniqueness, _attraction, _observe,
-    _uniqueness, predict_and_confirm,
+    CONVERGED_ATOL,
+    UNIQUE_ATOL,
+    Attraction,
+    Prediction,
+    TheoremPrediction,
+    Uniqueness,
+    _attraction,
+    _observe,
+    _uniqueness,
+    predict_and_confirm,
 )
 
 MODELS = Path(__file__).resolve().parent.parent / "models"

@@ -7,8 +7,12 @@ import numpy as np
 import pytest
 import sympy as sp
 from hypothesis import strategies as st
+from test_numeric_checks import anti_monotone_chain, blow_up_model
 
 from proofs_check.checks.numeric.s5_bound import check_weaker_A6_numeric
+from proofs_check.checks.properties.runner import DECIDED_FRACTION, PropertyFailure, property_verdict, run_property
+from proofs_check.checks.properties.s2_model import check_prop_energy, energy_identity_defect
+from proofs_check.checks.properties.s4_massera import check_prop_contraction, contraction_margin
 from proofs_check.checks.properties.s5_bound import (
     DISSIPATIVITY_EXCESS,
     DISSIPATIVITY_GROWTH,
@@ -17,11 +21,8 @@ from proofs_check.checks.properties.s5_bound import (
     dissipativity,
     growth_exponent,
 )
-from proofs_check.checks.properties.s4_massera import check_prop_contraction, contraction_margin
-from proofs_check.checks.properties.s2_model import check_prop_energy, energy_identity_defect
-from proofs_check.checks.properties.runner import DECIDED_FRACTION, PropertyFailure, property_verdict, run_property
-from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV, dotV_terms
 from proofs_check.checks.properties.s6_viscous import check_prop_incomp
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV, dotV_terms
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL, RunConfig
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import ex_linear, ex_resonance, viscous_two_block, weak_stiff_model
@@ -29,7 +30,6 @@ from proofs_check.friction import linear_cubic, viscous
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Strength
 from proofs_check.symbols import T
-from test_numeric_checks import anti_monotone_chain, blow_up_model
 
 SMALL = RunConfig(examples=3)
 

@@ -16,12 +16,12 @@ from hypothesis import strategies as st
 import proofs_check.parallel as parallel
 from proofs_check import examples
 from proofs_check.checks.properties import runner
-from proofs_check.checks.properties.s5_bound import check_prop_stiff_dissipative, check_prop_viscous
-from proofs_check.checks.properties.s4_massera import check_prop_contraction
-from proofs_check.checks.properties.s2_model import check_prop_energy
 from proofs_check.checks.properties.runner import PropertyFailure, run_property
-from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
+from proofs_check.checks.properties.s2_model import check_prop_energy
+from proofs_check.checks.properties.s4_massera import check_prop_contraction
+from proofs_check.checks.properties.s5_bound import check_prop_stiff_dissipative, check_prop_viscous
 from proofs_check.checks.properties.s6_viscous import check_prop_incomp
+from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV
 from proofs_check.config import RunConfig
 from proofs_check.results import Status
 

@@ -7,11 +7,11 @@ import pytest
 import scipy.linalg as sla
 import sympy as sp
 
+from proofs_check.dynamics.simulate import apply_reduced_jacobian, integrate_variational, simulate
 from proofs_check.errors import IntegrationError
+from proofs_check.examples import ex_linear
 from proofs_check.friction import FrictionLaw, linear_cubic, viscous
 from proofs_check.model import CrawlerModel, apply_P
-from proofs_check.examples import ex_linear
-from proofs_check.dynamics.simulate import apply_reduced_jacobian, integrate_variational, simulate
 from proofs_check.symbols import T, V
 
 

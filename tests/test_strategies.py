@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import strategies as S
 import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
-import strategies as S
 from proofs_check.symbols import T, V
 
 # The dense grid of the monotonicity check: t includes T/4 and 3T/4 (extrema of sin(2 pi t/T)), v

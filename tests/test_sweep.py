@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from proofs_check.errors import MasseraCheckError, ModelError
+from proofs_check.errors import MasseraCheckError
 from proofs_check.modelfile import load_model, model_family
 from proofs_check.prediction import gated_cycle_summary
 from proofs_check.sweep import Axis, SweepError, blocks, grid, parse_axis, run_sweep, walk_order

@@ -2,11 +2,21 @@
 
 import sympy as sp
 
+from proofs_check.checks.symbolic.algebra import is_zero, symmetric_symbols
+from proofs_check.checks.symbolic.s4_massera import (
+    check_conv_integral,
+    check_dotE,
+    check_integral_est,
+    check_psi_bound,
+    deriv1_residual,
+    dotE_chain_rule_residual,
+    dotE_residual,
+    integral_est_holds,
+    psi_remainder,
+    rank_PT_Ash,
+)
 from proofs_check.config import RunConfig
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.algebra import is_zero, symmetric_symbols
-from proofs_check.checks.symbolic.s4_massera import check_conv_integral, check_dotE, check_integral_est, check_psi_bound, deriv1_residual, dotE_chain_rule_residual, dotE_residual, integral_est_holds, psi_remainder, rank_PT_Ash
-
 
 CFG = RunConfig()
 

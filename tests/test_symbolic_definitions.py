@@ -4,12 +4,19 @@ from __future__ import annotations
 
 import sympy as sp
 
+from proofs_check.checks.symbolic.s2_model import (
+    check_A4_consequences,
+    check_Dfric_weaker,
+    check_massmatrix,
+    check_norm_Ash,
+    mass_matrix_positive,
+    monotone_sum_residual,
+)
+from proofs_check.checks.symbolic.s4_resonance import check_displacement, displacement_residual
+from proofs_check.checks.symbolic.s5_bound import check_initialvalue
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.s5_bound import check_initialvalue
-from proofs_check.checks.symbolic.s2_model import check_A4_consequences, check_Dfric_weaker, check_massmatrix, check_norm_Ash, mass_matrix_positive, monotone_sum_residual
-from proofs_check.checks.symbolic.s4_resonance import check_displacement, displacement_residual
 
 CFG = RunConfig(n_max=4)
 

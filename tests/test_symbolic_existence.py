@@ -2,12 +2,23 @@
 
 import sympy as sp
 
+from proofs_check.checks.symbolic.s5_bound import (
+    check_equal_masses_needed,
+    check_weakest_stiff,
+    delta_window,
+    negative_definite_at,
+)
+from proofs_check.checks.symbolic.sa_appendix import (
+    _dominates,
+    check_energy_identity,
+    check_young_gronwall,
+    energy_identity_residual,
+    energy_printed_norm,
+    energy_root_norm,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.sa_appendix import _dominates, check_energy_identity, check_young_gronwall, energy_identity_residual, energy_printed_norm, energy_root_norm
-from proofs_check.checks.symbolic.s5_bound import check_equal_masses_needed, check_weakest_stiff, delta_window, negative_definite_at
-
 
 CFG = RunConfig()
 

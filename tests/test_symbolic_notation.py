@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import sympy as sp
 
+from proofs_check.checks.symbolic import s4_massera as symbolic_massera
+from proofs_check.checks.symbolic.s4_massera import check_contrazione_lip_refs, check_massera_loc_space, foreign_symbols
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
-from proofs_check.checks.symbolic import s4_massera as symbolic_massera
-from proofs_check.checks.symbolic.s4_massera import check_contrazione_lip_refs, check_massera_loc_space, foreign_symbols
 
 t = symbolic_massera.t
 

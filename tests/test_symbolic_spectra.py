@@ -1,13 +1,22 @@
 """Tests of the spectral checks of proofs_check.checks.symbolic.s7_stiff (stmt:eig-PPT, stmt:lambda-min-B)."""
 
-import sympy as sp
 import pytest
+import sympy as sp
 
+from proofs_check.checks.symbolic.s7_stiff import (
+    check_B_symmetry,
+    check_eig_PPT,
+    check_lambda_min_B,
+    eig_formula_holds,
+    general_n_eigen,
+    lambda_bound_holds,
+    quadratic_form_counterexample,
+    true_eig,
+)
 from proofs_check.config import RunConfig
-from proofs_check.results import Status
-from proofs_check.checks.symbolic.s7_stiff import check_B_symmetry, check_eig_PPT, check_lambda_min_B, eig_formula_holds, general_n_eigen, lambda_bound_holds, quadratic_form_counterexample, true_eig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.results import Status
 
 CFG = RunConfig(n_max=6)
 

@@ -2,15 +2,36 @@
 
 import sympy as sp
 
-from proofs_check.config import RunConfig
-from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import is_zero
 from proofs_check.checks.symbolic.s5_bound import check_stiffbody, proof_threshold
-from proofs_check.checks.symbolic.s7_stiff import K, MBAR, PPT, check_delta_cond, check_dotV, check_vsteep, check_z_second_order, dotV_majorant, lambda_min_kI, pair_bounds_positivity, printed_dotV, psi_dot_identity_residual, schur_identity_holds, vdot_last_lines_residual, z_second_order_residual
-from proofs_check.checks.symbolic.s7_stiff_barycentre import check_1card_bis, check_baric_bound, check_baric_dissip, check_stiff_beta, decide_stiff_times
+from proofs_check.checks.symbolic.s7_stiff import (
+    MBAR,
+    PPT,
+    K,
+    check_delta_cond,
+    check_dotV,
+    check_vsteep,
+    check_z_second_order,
+    dotV_majorant,
+    lambda_min_kI,
+    pair_bounds_positivity,
+    printed_dotV,
+    psi_dot_identity_residual,
+    schur_identity_holds,
+    vdot_last_lines_residual,
+    z_second_order_residual,
+)
+from proofs_check.checks.symbolic.s7_stiff_barycentre import (
+    check_1card_bis,
+    check_baric_bound,
+    check_baric_dissip,
+    check_stiff_beta,
+    decide_stiff_times,
+)
+from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
-
+from proofs_check.results import Status
 
 CFG = RunConfig(n_max=6)
 

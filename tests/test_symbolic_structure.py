@@ -1,16 +1,38 @@
 """Tests of proofs_check.checks.symbolic.structure: each check holds on the paper's statement and rejects
 a deliberately altered one."""
 
-import sympy as sp
 import pytest
+import sympy as sp
 
-from proofs_check.config import RunConfig
-from proofs_check.paper import Judged, statement
-from proofs_check.model import projection_matrix
-from proofs_check.results import Status
 from proofs_check.checks.symbolic.algebra import is_zero, ones, paper_A, paper_l, phi, symmetric_symbols
-from proofs_check.checks.symbolic.s2_model import check_2n_system, check_aenergy, check_example_kI, check_norm_M, example_kI_holds, general_n_gradient, generic_row_gradient, gradient_matches, norm_axioms_counterexample, printed_example_A, printed_example_l, quadratic_form, root_norm, two_n_system_residual, weighted_lagrange_identity
-from proofs_check.checks.symbolic.s3_relative import check_reconstruction, check_reduced, check_symmetryaction, reconstruction_residuals, symmetry_residual
+from proofs_check.checks.symbolic.s2_model import (
+    check_2n_system,
+    check_aenergy,
+    check_example_kI,
+    check_norm_M,
+    example_kI_holds,
+    general_n_gradient,
+    generic_row_gradient,
+    gradient_matches,
+    norm_axioms_counterexample,
+    printed_example_A,
+    printed_example_l,
+    quadratic_form,
+    root_norm,
+    two_n_system_residual,
+    weighted_lagrange_identity,
+)
+from proofs_check.checks.symbolic.s3_relative import (
+    check_reconstruction,
+    check_reduced,
+    check_symmetryaction,
+    reconstruction_residuals,
+    symmetry_residual,
+)
+from proofs_check.config import RunConfig
+from proofs_check.model import projection_matrix
+from proofs_check.paper import Judged, statement
+from proofs_check.results import Status
 from proofs_check.symbols import T
 
 CFG = RunConfig()

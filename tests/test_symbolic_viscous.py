@@ -2,13 +2,32 @@
 
 import sympy as sp
 
+from proofs_check.checks.symbolic.algebra import masses, symmetric_symbols
+from proofs_check.checks.symbolic.s6_viscous import (
+    MTOT,
+    Q_matrix,
+    baric_decomp_holds,
+    check_1card,
+    check_baric_decomp,
+    check_ex_linear_half_period,
+    check_example,
+    check_incomp,
+    check_linear,
+    check_linearsol,
+    check_liouville,
+    check_r_bound,
+    example_derived,
+    linearsol_residual,
+    liouville_trace,
+    maps_solutions,
+    one_card_residual,
+    r_bound_counterexample,
+    viscous_coefficients,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, statement
 from proofs_check.results import Status
-from proofs_check.checks.symbolic.algebra import masses, symmetric_symbols
-from proofs_check.checks.symbolic.s6_viscous import MTOT, Q_matrix, baric_decomp_holds, check_1card, check_baric_decomp, check_ex_linear_half_period, check_example, check_incomp, check_linear, check_linearsol, check_liouville, check_r_bound, example_derived, linearsol_residual, liouville_trace, maps_solutions, one_card_residual, r_bound_counterexample, viscous_coefficients
 from proofs_check.symbols import T
-
 
 CFG = RunConfig()
 

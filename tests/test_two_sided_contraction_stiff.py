@@ -11,16 +11,16 @@ None of these claims is a misprint, so (b) is (a).
 from __future__ import annotations
 
 import pytest
+from test_two_sided_statements import OPAQUE_ONE, Case, run
 
-from proofs_check.checks.symbolic.s5_bound import check_initialvalue
 from proofs_check.checks.symbolic.s4_massera import check_conv_integral, check_dotE, check_integral_est, check_psi_bound
+from proofs_check.checks.symbolic.s5_bound import check_initialvalue
 from proofs_check.checks.symbolic.s7_stiff import check_dotV, check_z_second_order
 from proofs_check.checks.symbolic.s7_stiff_barycentre import check_1card_bis, check_baric_bound, check_baric_dissip
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
 from proofs_check.results import Status
-from test_two_sided_statements import OPAQUE_ONE, Case, run
 
 #: the concrete-n loops run n = 2..12 whatever n_max (see algebra.n_range); run() uses n_max = 6
 CFG = RunConfig(n_max=4)

@@ -14,7 +14,6 @@ from collections.abc import Callable
 import pytest
 import test_two_sided_statements as two_sided
 
-from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.checks.symbolic.s2_model import (
     check_2n_system,
     check_aenergy,
@@ -38,6 +37,7 @@ from proofs_check.checks.symbolic.s6_viscous import (
     check_linear,
     check_linearsol,
 )
+from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.config import RunConfig
 from proofs_check.paper import Judged, Part, statement
 from proofs_check.results import Status, Strength, Verdict

@@ -15,12 +15,16 @@ import sympy as sp
 
 from proofs_check.checks.numeric.s4_resonance import check_resonance_bound
 from proofs_check.checks.symbolic import s4_massera as massera
-from proofs_check.checks.symbolic.sa_appendix import check_young_gronwall
-from proofs_check.checks.symbolic.s4_massera import check_conv_integral, check_contrazione_lip_refs, check_massera_loc_space
 from proofs_check.checks.symbolic.s2_model import check_aenergy, check_norm_Ash, check_norm_M
 from proofs_check.checks.symbolic.s3_relative import check_reduced, check_symmetryaction, general_n_reduced
+from proofs_check.checks.symbolic.s4_massera import (
+    check_contrazione_lip_refs,
+    check_conv_integral,
+    check_massera_loc_space,
+)
 from proofs_check.checks.symbolic.s4_resonance import check_res_bound, check_res_green, check_res_integral
 from proofs_check.checks.symbolic.s6_viscous import check_1card, check_example, check_r_bound
+from proofs_check.checks.symbolic.sa_appendix import check_young_gronwall
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import Judged, statement

@@ -25,8 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from verify.files import write_bytes  # noqa: E402
 from verify.figures import LINEAR_STYLES, RC, draw_spring, save_figure  # noqa: E402
+from verify.files import write_bytes  # noqa: E402
 from verify.report import FigureRef  # noqa: E402
 
 #: the gait animation: 30 frames a period (the shape's one oscillation reads smoothly) at 15 fps, two

@@ -12,8 +12,8 @@ import shutil
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from proofs_check.paper.index import shipped_index
 from proofs_check.config import RunConfig
+from proofs_check.paper.index import shipped_index
 from proofs_check.results import ClaimResult
 from verify.files import check_tree, make_dir, move_tree, private_dir, write_file
 from verify.pdf import BUILD_DIR, build_pdf
@@ -66,7 +66,6 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     out = make_dir(check_report_dir(out))
     figs = (drawn if drawn is not None else paper_figures(out)) if figures else ()
     from proofs_check.paper.findings import summarize
-
     from verify.graphviz import write_blueprint, write_blueprint_figures
     from verify.render.blueprint import BLUEPRINT_CAPTION
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import dataclasses
 import platform
-from pathlib import Path
 from collections.abc import Callable
-from typing import Any
 from importlib import metadata as importlib_metadata
+from pathlib import Path
+from typing import Any
 
 from proofs_check import claims as registry
 from proofs_check.claims.registry import Claim
@@ -31,8 +31,8 @@ def package_versions() -> dict[str, str]:
 
 def default_tolerances() -> dict[str, float]:
     """The numerical defaults the checks use unless a check states its own (each check also does)."""
-    from proofs_check.checks.properties.s5_bound import DISSIPATIVITY_EXCESS, DISSIPATIVITY_GROWTH
     from proofs_check.checks.properties.runner import PROPERTY_RTOL
+    from proofs_check.checks.properties.s5_bound import DISSIPATIVITY_EXCESS, DISSIPATIVITY_GROWTH
     from proofs_check.config import PROPERTY_E_INCREASE_RTOL
     from proofs_check.dynamics import periodic, simulate
 

@@ -16,8 +16,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from verify.files import plot_paths, write_bytes  # noqa: E402
 from verify.figures import RC, figure_bytes  # noqa: E402
+from verify.files import plot_paths, write_bytes  # noqa: E402
 
 #: the shading of each hypothesis' region (where it holds), and its legend text
 SHADES = {"hyp:A4": ("#59a14f", "(A4) holds"), "hyp:stiffbody": ("#4e79a7", "(A6) holds")}

@@ -17,7 +17,6 @@ from __future__ import annotations
 import contextlib
 import math
 from collections.abc import Callable, Iterator
-from typing import Union
 
 import flint
 import sympy as sp
@@ -25,7 +24,7 @@ from flint import acb, arb, arb_series
 
 from proofs_check.errors import ExpressionError
 
-Ball = Union[arb, acb, arb_series]
+Ball = arb | acb | arb_series
 BallFn = Callable[[Ball], Ball]
 
 #: working precision in bits of every certified computation: ~38 decimal digits, so that rounding

@@ -40,8 +40,13 @@ import sympy as sp
 from flint import arb, arb_mat, arb_series
 from scipy.integrate import solve_ivp
 
-from proofs_check.certified.arbexpr import ball_dict, coefficient_values, compile_ball_multi, eval_constant, \
-    working_precision
+from proofs_check.certified.arbexpr import (
+    ball_dict,
+    coefficient_values,
+    compile_ball_multi,
+    eval_constant,
+    working_precision,
+)
 from proofs_check.certified.linear import max_radius, spectral_radius_bound
 from proofs_check.errors import ExpressionError, IntegrationError
 from proofs_check.model import CrawlerModel
@@ -107,7 +112,7 @@ class ReducedSystem:
     jac: tuple
 
     @classmethod
-    def from_model(cls, model: CrawlerModel) -> "ReducedSystem":
+    def from_model(cls, model: CrawlerModel) -> ReducedSystem:
         reason = non_analytic_reason(model)
         if reason:
             raise ExpressionError(reason, fix="the certified nonlinear integrator needs analytic laws (no abs, sign)")

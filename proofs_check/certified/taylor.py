@@ -47,7 +47,7 @@ class LinearSystem:
     exprs: sp.ImmutableMatrix
 
     @classmethod
-    def from_sympy(cls, matrix: sp.MatrixBase, var: sp.Symbol, *, where: str = "A(t)") -> "LinearSystem":
+    def from_sympy(cls, matrix: sp.MatrixBase, var: sp.Symbol, *, where: str = "A(t)") -> LinearSystem:
         """Compile a square sympy matrix in ``var`` (whitelisted nodes only, see arbexpr.ALLOWED)."""
         m = sp.ImmutableMatrix(matrix)
         assert m.shape[0] == m.shape[1], m.shape

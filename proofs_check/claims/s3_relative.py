@@ -3,11 +3,11 @@
 Claim id -> its checks; the statements are data in :mod:`proofs_check.paper.s3_relative`.
 """
 
-from proofs_check.checks.numeric.s4_massera import check_massera_loc
 from proofs_check.checks.numeric.s3_relative import (
     check_reconstruction,
     check_relative_periodic,
 )
+from proofs_check.checks.numeric.s4_massera import check_massera_loc
 from proofs_check.checks.symbolic import s3_relative as symbolic_relative
 from proofs_check.checks.symbolic.s2_model import check_2n_system
 from proofs_check.checks.symbolic.s3_relative import check_reduced, check_symmetryaction

@@ -35,10 +35,10 @@ from typing import Any, Literal
 
 import numpy as np
 
-from proofs_check.errors import IntegrationError
-from proofs_check.model import CrawlerModel, apply_P, apply_PT
 from proofs_check.dynamics.periodic import find_cycle
 from proofs_check.dynamics.simulate import IMPLICIT_METHODS, integrate, integration_method, liouville_check
+from proofs_check.errors import IntegrationError
+from proofs_check.model import CrawlerModel, apply_P, apply_PT
 
 ModelAt = Callable[[float], CrawlerModel]
 

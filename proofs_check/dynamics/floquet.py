@@ -22,10 +22,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from proofs_check.model import CrawlerModel
 from proofs_check.dynamics.periodic import PeriodicOrbit
-from proofs_check.dynamics.simulate import (EXPM_ACCURACY, VARIATIONAL_RTOL, Liouville, constant_jacobian,  # noqa: F401 (re-export)
-                                            integrate_variational, is_time_invariant_linear, liouville_check)
+from proofs_check.dynamics.simulate import (  # noqa: F401 (re-export)
+    EXPM_ACCURACY,
+    VARIATIONAL_RTOL,
+    Liouville,
+    constant_jacobian,
+    integrate_variational,
+    is_time_invariant_linear,
+    liouville_check,
+)
+from proofs_check.model import CrawlerModel
 
 #: multipliers within this of |lambda| = 1 count as on the unit circle (the full system's exact 1
 #: comes out of a monodromy to ~1e-10; the reduced multipliers of the paper's examples are far from 1)
@@ -75,8 +82,8 @@ def _from_monodromy(Phi: np.ndarray, trace_integral: float, T: float, what: str,
     rate = -np.log(rho) / T if rho > 0 else np.inf
     note = lv.reason
     if exponents is None and not lv.informative:
-        note += ("; the multipliers below ~{:.0e} |Phi| are at the entries' rounding (rho is not)"
-                 .format(entry_accuracy))
+        note += (f"; the multipliers below ~{entry_accuracy:.0e} |Phi| are at the entries' rounding (rho is not)"
+                 )
     return FloquetResult(mult, rho, float(rate), lv, True, note)
 
 

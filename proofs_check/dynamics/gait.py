@@ -14,11 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from proofs_check.errors import IntegrationError
 from proofs_check.dynamics.floquet import floquet
-from proofs_check.model import CrawlerModel, apply_P
 from proofs_check.dynamics.periodic import DEFAULT_TOL, PeriodicOrbit, find_cycle, period_residual
 from proofs_check.dynamics.simulate import Trajectory, simulate
+from proofs_check.errors import IntegrationError
+from proofs_check.model import CrawlerModel, apply_P
 
 #: samples per period of reconstructed trajectories handed to figures and checks
 SAMPLES_PER_PERIOD = 200

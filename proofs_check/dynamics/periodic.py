@@ -34,11 +34,18 @@ from typing import Literal
 import numpy as np
 import scipy.linalg as sla
 
+from proofs_check.dynamics.simulate import (
+    fast_reduced_rhs,
+    integrate,
+    integrate_variational,
+    integration_method,
+    is_linear,
+    is_time_invariant_linear,
+    lti_monodromy,
+    reduced_jacobian_fn,
+)
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
-from proofs_check.dynamics.simulate import (fast_reduced_rhs, integrate, integrate_variational, is_linear,
-                                            integration_method, is_time_invariant_linear, lti_monodromy,
-                                            reduced_jacobian_fn)
 
 #: default accuracy of the cycle's initial state (max norm), the brief's 1e-10
 DEFAULT_TOL = 1e-10

@@ -112,7 +112,7 @@ class Trajectory:
     n: int
     coords: Literal["reduced", "full"]
     nfev: int
-    sol: "OdeSolution | None" = None
+    sol: OdeSolution | None = None
 
     @property
     def z(self) -> np.ndarray:
@@ -336,7 +336,8 @@ def is_time_invariant_linear(model: CrawlerModel) -> bool:
         return False
     import sympy as sp
 
-    from proofs_check.symbols import T as T_SYM, V as V_SYM
+    from proofs_check.symbols import T as T_SYM
+    from proofs_check.symbols import V as V_SYM
     return all(T_SYM not in sp.diff(law.expr, V_SYM).free_symbols for law in dict.fromkeys(model.friction))
 
 

@@ -21,7 +21,6 @@ from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
 from proofs_check.symbols import T, V
 
-
 # ---------------------------------------------------------------------------------------------------
 # n >= 3: continuation of the forcing frequency through the internal resonances of the chain
 #

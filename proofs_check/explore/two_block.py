@@ -44,7 +44,7 @@ from proofs_check.errors import IntegrationError
 from proofs_check.examples import EX_RESONANCE_INITIAL, RESONANCE_A, RESONANCE_K, ex_resonance
 from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
-from proofs_check.symbols import T, V
+from proofs_check.symbols import V
 
 #: laws tried by default: ~20 keeps explore_resonance under ~30 s on one core
 DEFAULT_BUDGET = 20

@@ -16,13 +16,20 @@ cannot run code: names, attributes, subscripts, strings, lambdas, comprehensions
 arguments are rejected before anything is evaluated.
 """
 
+from proofs_check.expressions.builder import CONSTANTS, FUNCTIONS, VARIABLES
 from proofs_check.expressions.limits import (
-    MAX_CONSTANT_DIGITS, MAX_DEGREE, MAX_DEPTH, MAX_EXPONENT, MAX_LENGTH, MAX_MAGNITUDE, MAX_NODES, measure_expression,
+    MAX_CONSTANT_DIGITS,
+    MAX_DEGREE,
+    MAX_DEPTH,
+    MAX_EXPONENT,
+    MAX_LENGTH,
+    MAX_MAGNITUDE,
+    MAX_NODES,
+    measure_expression,
     show,
 )
-from proofs_check.expressions.builder import CONSTANTS, FUNCTIONS, VARIABLES
-from proofs_check.expressions.parsing import PARSE_CACHE_SIZE, parse_constant, parse_expression, parse_statement
 from proofs_check.expressions.lists import FAMILY_MIN_MEMBERS, ExpressionFamily, ExpressionList, parse_expression_list
+from proofs_check.expressions.parsing import PARSE_CACHE_SIZE, parse_constant, parse_expression, parse_statement
 
 __all__ = [
     "MAX_LENGTH", "MAX_DEPTH", "MAX_MAGNITUDE", "MAX_EXPONENT", "MAX_DEGREE", "MAX_NODES", "MAX_CONSTANT_DIGITS",

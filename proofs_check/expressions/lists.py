@@ -18,7 +18,6 @@ import sympy as sp
 from proofs_check.expressions.limits import MAX_LENGTH
 from proofs_check.expressions.parsing import _build_checked, parse_expression
 
-
 # ---------------------------------------------------------------------------------------------------
 # lists of expressions that differ only in their numbers (generated model files)
 

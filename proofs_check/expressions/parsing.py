@@ -13,7 +13,14 @@ import sympy as sp
 from proofs_check.errors import ExpressionError
 from proofs_check.expressions.builder import VARIABLES, _Builder, _number
 from proofs_check.expressions.limits import (
-    MAX_DEPTH, MAX_EXPONENT, MAX_LENGTH, MAX_MAGNITUDE, _paren_depth, _short, measure_expression, show,
+    MAX_DEPTH,
+    MAX_EXPONENT,
+    MAX_LENGTH,
+    MAX_MAGNITUDE,
+    _paren_depth,
+    _short,
+    measure_expression,
+    show,
 )
 
 

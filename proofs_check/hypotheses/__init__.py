@@ -10,7 +10,16 @@ Paper: hyp:A1, hyp:A2, hyp:A3, hyp:A4, hyp:Dfric, hyp:A5, eq:viscous, hyp:stiffb
 """
 
 from proofs_check.hypotheses.laws import (
-    BNB_TOL, COVER_BOXES, MAX_BOXES, MIN_WIDTH, SAMPLE_T, SAMPLE_V, SIMPLIFY_MAX_OPS, TAIL_R, WITNESS_MU, LawFacts,
+    BNB_TOL,
+    COVER_BOXES,
+    MAX_BOXES,
+    MIN_WIDTH,
+    SAMPLE_T,
+    SAMPLE_V,
+    SIMPLIFY_MAX_OPS,
+    TAIL_R,
+    WITNESS_MU,
+    LawFacts,
     LawFinding,
 )
 from proofs_check.hypotheses.model import HypothesesReport, HypothesisVerdict, applicable_theorems, check_hypotheses

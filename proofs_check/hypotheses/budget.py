@@ -107,7 +107,7 @@ def _time_limited(fn: Callable[[], R], seconds: float) -> R:
 
 
 def sympy_call(fn: Callable[..., R], *args, seconds: float = SYMPY_SECONDS, size_of: sp.Basic | None = None,
-               deadline: "Deadline | None" = None, **kwargs) -> R:
+               deadline: Deadline | None = None, **kwargs) -> R:
     """``fn(*args, **kwargs)`` for a slow sympy function, within the size and time budgets.
 
     ``size_of`` is the expression whose size decides (default: the first argument); ``deadline`` (a

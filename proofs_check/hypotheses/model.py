@@ -26,7 +26,15 @@ import numpy as np
 import sympy as sp
 
 from proofs_check.certified.interval import (
-    INF, Box, Interval, UnsupportedExpression, compile_expr, constant_interval, cover, round_down, round_up,
+    INF,
+    Box,
+    Interval,
+    UnsupportedExpression,
+    compile_expr,
+    constant_interval,
+    cover,
+    round_down,
+    round_up,
 )
 from proofs_check.friction import FrictionLaw
 from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS, BudgetSpent, sympy_call
@@ -76,7 +84,7 @@ class HypothesisVerdict(Verdict):
         return out
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "HypothesisVerdict":
+    def from_dict(cls, data: dict[str, Any]) -> HypothesisVerdict:
         """The verdict written by :meth:`to_dict` (non-finite constants stay strings)."""
         kw = {f.name: data[f.name] for f in fields(cls) if f.init and f.name in data}
         kw["status"], kw["method"] = Status(kw["status"]), Method(kw["method"])
@@ -109,7 +117,7 @@ class HypothesesReport:
         return {"model": self.model, "n": self.n, "verdicts": [v.to_dict() for v in self.verdicts]}
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> "HypothesesReport":
+    def from_dict(cls, data: dict[str, Any]) -> HypothesesReport:
         """The report written by :meth:`to_dict`."""
         return cls(model=data["model"], n=data["n"],
                    verdicts=tuple(HypothesisVerdict.from_dict(v) for v in data["verdicts"]))

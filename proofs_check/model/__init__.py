@@ -16,12 +16,26 @@ forms by ``tests/test_model.py``.
 Paper: eq:massmatrix, hyp:A5, eq:Aenergy, eq:2n_system, eq:reduced, lemma:reconst, eq:reconstruction.
 """
 
-from proofs_check.model.rest_lengths import (
-    PERIODICITY_GRID, PERIODICITY_RTOL, PERIODIC_SYMBOLIC_MAX_NESTING, PERIODIC_SYMBOLIC_MAX_NODES,
-    PERIODIC_SYMBOLIC_MAX_POWER, POLE_GRID, POLE_RTOL, TEMPLATE_CHUNK, _check_periodic_family,
-)
 from proofs_check.model.crawler import (
-    PD_RTOL, SYMBOLIC_MAX_N, CrawlerModel, InitialState, apply_P, apply_PT, projection_matrix, reconstruct,
+    PD_RTOL,
+    SYMBOLIC_MAX_N,
+    CrawlerModel,
+    InitialState,
+    apply_P,
+    apply_PT,
+    projection_matrix,
+    reconstruct,
+)
+from proofs_check.model.rest_lengths import (
+    PERIODIC_SYMBOLIC_MAX_NESTING,
+    PERIODIC_SYMBOLIC_MAX_NODES,
+    PERIODIC_SYMBOLIC_MAX_POWER,
+    PERIODICITY_GRID,
+    PERIODICITY_RTOL,
+    POLE_GRID,
+    POLE_RTOL,
+    TEMPLATE_CHUNK,
+    _check_periodic_family,
 )
 
 __all__ = [

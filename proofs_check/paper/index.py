@@ -54,7 +54,7 @@ class PaperIndex:
         return {"sha256": self.sha256, "labels": [asdict(x) for x in self.labels]}
 
     @classmethod
-    def from_dict(cls, data: dict) -> "PaperIndex":
+    def from_dict(cls, data: dict) -> PaperIndex:
         return cls(data["sha256"], tuple(Label(**x) for x in data["labels"]))
 
 

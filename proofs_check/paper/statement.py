@@ -196,6 +196,6 @@ class Judged:
         """True when the judged text of ``name`` is the paper's."""
         return self.text(name) == self.statement.part(name).printed
 
-    def with_texts(self, source: str, texts: Mapping[str, str]) -> "Judged":
+    def with_texts(self, source: str, texts: Mapping[str, str]) -> Judged:
         """This statement with some parts replaced (a revision, a mutant in a test)."""
         return Judged(self.statement, source, {**self.texts, **texts})

@@ -32,18 +32,41 @@ Paper: th:glob_existence, th:contrazione, th:Massera_red, cor:Massera_loc, cor:c
 th:attractor_viscous, th:attractor_stiff, lemma:stiff_dissip, prop:incomp.
 """
 
+from proofs_check.prediction.confirmation import (
+    ATTRACTOR_PREDICTION,
+    GEOMETRIC_PHASE_ATOL,
+    _observe,
+    predict_and_confirm,
+)
 from proofs_check.prediction.records import (
-    Attraction, AttractionRun, Confirmation, HorizonRun, Prediction, TheoremPrediction, Uniqueness, UniquenessRun,
+    Attraction,
+    AttractionRun,
+    Confirmation,
+    HorizonRun,
+    Prediction,
+    TheoremPrediction,
+    Uniqueness,
+    UniquenessRun,
 )
 from proofs_check.prediction.runs import (
-    ATTRACTION_STARTS, ATTRACTION_TARGET, ATTRACTION_WORK, CONVERGED_ATOL, GROWTH_FACTOR, GROWTH_SAMPLES,
-    GROWTH_WINDOW, HORIZON_PERIODS, MAX_ATTRACTION_PERIODS, MIN_ATTRACTION_PERIODS, RATE_FLOOR, RATE_RTOL,
-    UNIQUENESS_STARTS, UNIQUE_ATOL, _attraction, _uniqueness,
+    ATTRACTION_STARTS,
+    ATTRACTION_TARGET,
+    ATTRACTION_WORK,
+    CONVERGED_ATOL,
+    GROWTH_FACTOR,
+    GROWTH_SAMPLES,
+    GROWTH_WINDOW,
+    HORIZON_PERIODS,
+    MAX_ATTRACTION_PERIODS,
+    MIN_ATTRACTION_PERIODS,
+    RATE_FLOOR,
+    RATE_RTOL,
+    UNIQUE_ATOL,
+    UNIQUENESS_STARTS,
+    _attraction,
+    _uniqueness,
 )
 from proofs_check.prediction.scope import SMOOTHING_EPS, DynamicsScope, dynamics_scope, gated_cycle_summary
-from proofs_check.prediction.confirmation import (
-    ATTRACTOR_PREDICTION, GEOMETRIC_PHASE_ATOL, _observe, predict_and_confirm,
-)
 
 __all__ = [
     "ATTRACTION_STARTS", "UNIQUENESS_STARTS", "CONVERGED_ATOL", "ATTRACTION_TARGET", "MIN_ATTRACTION_PERIODS",

@@ -22,11 +22,27 @@ from proofs_check.dynamics.periodic import DEFAULT_TOL
 from proofs_check.hypotheses import applicable_theorems, check_hypotheses
 from proofs_check.model import CrawlerModel
 from proofs_check.prediction.records import (
-    Attraction, Confirmation, HorizonRun, Prediction, TheoremPrediction, Uniqueness,
+    Attraction,
+    Confirmation,
+    HorizonRun,
+    Prediction,
+    TheoremPrediction,
+    Uniqueness,
 )
 from proofs_check.prediction.runs import (
-    ATTRACTION_STARTS, CONVERGED_ATOL, GROWTH_FACTOR, GROWTH_WINDOW, HORIZON_PERIODS, RATE_FLOOR, RATE_RTOL,
-    UNIQUENESS_STARTS, UNIQUE_ATOL, _attraction, _horizon, _random_starts, _uniqueness,
+    ATTRACTION_STARTS,
+    CONVERGED_ATOL,
+    GROWTH_FACTOR,
+    GROWTH_WINDOW,
+    HORIZON_PERIODS,
+    RATE_FLOOR,
+    RATE_RTOL,
+    UNIQUE_ATOL,
+    UNIQUENESS_STARTS,
+    _attraction,
+    _horizon,
+    _random_starts,
+    _uniqueness,
 )
 from proofs_check.prediction.scope import dynamics_scope, gated_cycle_summary
 

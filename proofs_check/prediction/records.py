@@ -19,7 +19,6 @@ from proofs_check.dynamics.gait import CycleSummary
 from proofs_check.hypotheses import HypothesesReport
 from proofs_check.results import to_json_value
 
-
 # ---------------------------------------------------------------------------------------------------
 # the results, as typed data
 

@@ -17,7 +17,6 @@ from proofs_check.dynamics.periodic import DEFAULT_TOL
 from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS
 from proofs_check.model import CrawlerModel
 
-
 # ---------------------------------------------------------------------------------------------------
 # what the dynamics may compute for a model outside the hypotheses
 

@@ -28,9 +28,9 @@ from proofs_check.config import RunConfig  # noqa: E402 - after the settings
 from proofs_check.errors import MasseraCheckError  # noqa: E402
 from verify.cli import claims, models  # noqa: E402
 from verify.cli.inputs import check_inputs, compare_paper  # noqa: E402
+from verify.cli.models import MODEL_JSON_KEYS, model_json  # noqa: E402,F401 (the public names)
 from verify.cli.parser import ExitCode, build_parser  # noqa: E402
 from verify.cli.progress import CheckCrash  # noqa: E402
-from verify.cli.models import MODEL_JSON_KEYS, model_json  # noqa: E402,F401 (the public names)
 
 Command = Callable[[argparse.Namespace, RunConfig, list[str]], int]
 #: each command (None: ``verify`` alone) and the function that runs it

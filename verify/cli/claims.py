@@ -76,11 +76,10 @@ def cmd_claims(args: argparse.Namespace, cfg: RunConfig) -> int:
 
 
 def cmd_all(args: argparse.Namespace, cfg: RunConfig, argv: list[str]) -> int:
-    from verify import files, output
-
     import functools
 
     from proofs_check.parallel import default_jobs
+    from verify import files, output
     from verify.run import run_metadata
 
     if args.scheduler:

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from proofs_check.errors import MasseraCheckError
 
+
 def check_inputs(args: argparse.Namespace) -> None:
     """Refuse, before any work, every output path the command will write that is /, in a system
     directory, reached through a symbolic link, or of the wrong kind (see :mod:`verify.files`)."""

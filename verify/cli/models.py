@@ -71,8 +71,8 @@ def cmd_model(args: argparse.Namespace) -> int:
 def cmd_simulate(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from proofs_check.modelfile import load_model
     from proofs_check.dynamics.simulate import simulate
+    from proofs_check.modelfile import load_model
 
     model = load_model(args.model, overrides(args))
     if args.periods > MAX_SIMULATE_PERIODS:

@@ -22,7 +22,6 @@ from typing import Protocol
 
 from proofs_check.paper.findings import Finding
 from proofs_check.results import CheckResult, ClaimResult, Status
-
 from verify.render import outline
 from verify.render.tex.source import classify
 from verify.report import FigureRef, Report

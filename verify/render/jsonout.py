@@ -14,7 +14,6 @@ import pathlib
 from typing import Any
 
 from proofs_check.results import to_json_value
-
 from verify.report import Report
 
 #: bumped when a field is removed or changes meaning (adding a field keeps the version)

@@ -19,12 +19,11 @@ import re
 
 from proofs_check.paper.findings import Finding
 from proofs_check.results import Status
-
 from verify.render import outline
 from verify.render.claims_report import ClaimLine, render_claims
-from verify.report import FigureRef, Report
 from verify.render.tex.check import KNOWN_TEXT_COMMANDS, known_commands, plausible_math, text_symbols_ok
 from verify.render.tex.source import PAPER_MACROS, ascii_latex, braces_balanced, classify, math_pieces, neutralise_refs
+from verify.report import FigureRef, Report
 
 #: text-mode replacements of LaTeX's special characters; < > | need math mode in OT1 fonts
 _TEXT_SPECIAL = {

@@ -14,11 +14,10 @@ import unicodedata
 
 from proofs_check.paper.findings import Finding
 from proofs_check.results import Status
-
 from verify.render import outline
 from verify.render.claims_report import ClaimLine, render_claims
-from verify.report import FigureRef, Report
 from verify.render.tex.source import braces_balanced, classify, expand_macros, math_pieces, neutralise_refs
+from verify.report import FigureRef, Report
 
 _MD_SPECIAL = re.compile(r"([\\`*_\[\]<>|#~])")
 

@@ -22,7 +22,6 @@ from proofs_check.description import EXPLICIT_MAX_N
 from proofs_check.dynamics.gait import CycleSummary
 from proofs_check.prediction import HorizonRun, Prediction
 from proofs_check.results import to_json_value
-
 from verify.render import outline
 from verify.render.latex import ModelLatexWriter
 from verify.render.markdown import ModelMarkdownWriter

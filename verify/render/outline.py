@@ -15,7 +15,6 @@ from typing import Any, Literal
 
 from proofs_check.paper.findings import Finding
 from proofs_check.results import CheckResult, ClaimResult, Method, Status
-
 from verify.report import Report
 
 #: the one float format of every report: 6 significant digits show a tolerance (1e-10) or a rate

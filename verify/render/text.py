@@ -9,7 +9,6 @@ from typing import TYPE_CHECKING, Any
 
 from proofs_check.results import ClaimResult, Status
 
-
 if TYPE_CHECKING:
     from proofs_check.dynamics.gait import CycleSummary
     from proofs_check.prediction import Prediction

@@ -32,11 +32,23 @@ Paper: hyp:A4 (mu_hat), hyp:stiffbody (C_f), hyp:Dfric, hyp:A1 (continuity).
 """
 
 from proofs_check.certified.interval.arithmetic import INF, Flags, Interval, NotANumber, round_down, round_up
-from proofs_check.certified.interval.enclosure import (
-    Enclosure, Node, UnsupportedExpression, compile_expr, constant_interval, equivalent_forms,
-)
 from proofs_check.certified.interval.branch_bound import (
-    POLISH_EVERY, V_CAP, Box, Cover, Minimum, cover, domain_boxes, minimize,
+    POLISH_EVERY,
+    V_CAP,
+    Box,
+    Cover,
+    Minimum,
+    cover,
+    domain_boxes,
+    minimize,
+)
+from proofs_check.certified.interval.enclosure import (
+    Enclosure,
+    Node,
+    UnsupportedExpression,
+    compile_expr,
+    constant_interval,
+    equivalent_forms,
 )
 
 __all__ = [

@@ -115,28 +115,28 @@ class Interval:
     def contains(self, x: float) -> bool:
         return self.lo <= x <= self.hi
 
-    def hull(self, other: "Interval") -> "Interval":
+    def hull(self, other: Interval) -> Interval:
         return Interval(min(self.lo, other.lo), max(self.hi, other.hi))
 
     @staticmethod
-    def whole() -> "Interval":
+    def whole() -> Interval:
         return Interval(-INF, INF)
 
     @staticmethod
-    def from_ball(ball: arb) -> "Interval":
+    def from_ball(ball: arb) -> Interval:
         return Interval(_lo(ball), _hi(ball))
 
     # ------------------------------------------------------------------ arithmetic
-    def __add__(self, o: "Interval") -> "Interval":
+    def __add__(self, o: Interval) -> Interval:
         return Interval(_add_lo(self.lo, o.lo), _add_hi(self.hi, o.hi))
 
-    def __neg__(self) -> "Interval":
+    def __neg__(self) -> Interval:
         return Interval(-self.hi, -self.lo)
 
-    def __sub__(self, o: "Interval") -> "Interval":
+    def __sub__(self, o: Interval) -> Interval:
         return self + (-o)
 
-    def __mul__(self, o: "Interval") -> "Interval":
+    def __mul__(self, o: Interval) -> Interval:
         p = (_mul_bounds(self.lo, o.lo), _mul_bounds(self.lo, o.hi), _mul_bounds(self.hi, o.lo),
              _mul_bounds(self.hi, o.hi))
         return Interval(min(q[0] for q in p), max(q[1] for q in p))

@@ -21,7 +21,6 @@ import numpy as np
 from proofs_check.certified.interval.arithmetic import INF, Flags, Interval
 from proofs_check.certified.interval.enclosure import Enclosure
 
-
 # ---------------------------------------------------------------------- branch and bound
 
 #: boxes between two local descents from the best point (they sharpen the upper bound cheaply)
@@ -37,11 +36,11 @@ class Box:
     t: Interval
     v: Interval
 
-    def split_t(self) -> tuple["Box", "Box"]:
+    def split_t(self) -> tuple[Box, Box]:
         m = self.t.mid
         return Box(Interval(self.t.lo, m), self.v), Box(Interval(m, self.t.hi), self.v)
 
-    def split_v(self) -> tuple["Box", "Box"]:
+    def split_v(self) -> tuple[Box, Box]:
         v = self.v
         if math.isinf(v.hi) and math.isfinite(v.lo):
             m = max(2.0 * v.lo, v.lo + 1.0) if v.lo >= 0 else 0.0

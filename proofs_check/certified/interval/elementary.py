@@ -19,7 +19,6 @@ from flint import arb, fmpq
 
 from proofs_check.certified.interval.arithmetic import INF, Flags, Interval, _hi, _lo
 
-
 # ---------------------------------------------------------------------- elementary functions
 
 

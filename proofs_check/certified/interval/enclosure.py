@@ -20,7 +20,20 @@ from flint import arb, fmpq
 
 from proofs_check.certified.interval.arithmetic import Flags, Interval, NotANumber, _hi, _lo, round_down, round_up
 from proofs_check.certified.interval.elementary import (
-    _abs, _atan, _cosh, _exp, _heaviside, _int_pow, _log, _real_pow, _recip, _sign, _sin_shifted, _sinh, _tan, _tanh,
+    _abs,
+    _atan,
+    _cosh,
+    _exp,
+    _heaviside,
+    _int_pow,
+    _log,
+    _real_pow,
+    _recip,
+    _sign,
+    _sin_shifted,
+    _sinh,
+    _tan,
+    _tanh,
 )
 from proofs_check.symbols import T, V
 

@@ -14,10 +14,8 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Any
 
-from proofs_check.certificate import (MASSERA_CONSEQUENCE, MASSERA_HYPOTHESES,  # noqa: F401 (re-export)
-                                      massera_hypotheses, theorem_instance)
+from proofs_check.certificate import MASSERA_CONSEQUENCE, MASSERA_HYPOTHESES, massera_hypotheses, theorem_instance  # noqa: F401 (re-export)
 from proofs_check.certified.arbexpr import ball_dict
-from proofs_check.checks.certified.common import TOLERANCE
 from proofs_check.config import RunConfig
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Strength, Verdict

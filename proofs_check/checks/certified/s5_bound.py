@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import sympy as sp
 
-from proofs_check.prose import said
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
 from proofs_check.certified.constants import SpectrumCertificate, certify_spectrum
 from proofs_check.certified.linear import CertifiedGait
@@ -33,6 +32,7 @@ from proofs_check.errors import ExpressionError
 from proofs_check.examples import viscous_two_block
 from proofs_check.hypotheses import check_hypotheses
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import said
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 

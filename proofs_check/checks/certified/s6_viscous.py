@@ -11,12 +11,12 @@ import sympy as sp
 
 from proofs_check.certified.arbexpr import ball_dict, eval_constant, working_precision
 from proofs_check.certified.linear import CertifiedGait
-from proofs_check.checks.certified.s5_bound import attractor_verdict
 from proofs_check.checks.certified.common import (
     TOLERANCE,
     certified_ex_linear,
     gait_details,
 )
+from proofs_check.checks.certified.s5_bound import attractor_verdict
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.model import CrawlerModel

@@ -10,10 +10,10 @@ Paper: stmt:eig-PPT, stmt:lambda-min-B, eq:delta_cond.
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass, field
-from typing import Any
 import itertools
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
 
 import sympy as sp
 from flint import arb

@@ -22,8 +22,8 @@ from proofs_check.checks.numeric.cycles import (
 from proofs_check.config import E_INCREASE_RTOL, RunConfig
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import convergence, gait
-from proofs_check.dynamics.periodic import newton_shooting
 from proofs_check.dynamics.lyapunov import contraction_energy
+from proofs_check.dynamics.periodic import newton_shooting
 from proofs_check.dynamics.simulate import simulate
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import cubic_chain, ex_linear, lipschitz_chain

@@ -8,12 +8,12 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.numeric.cycles import (
     SAME_CYCLE_ATOL,
     paper_cycle,
     random_states,
 )
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.config import RunConfig
 from proofs_check.dynamics.floquet import floquet
 from proofs_check.dynamics.gait import gait

@@ -8,7 +8,6 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from proofs_check.prose import said
 from proofs_check.checks.numeric.cycles import (
     SAME_CYCLE_ATOL,
     counted,
@@ -37,6 +36,7 @@ from proofs_check.friction import FrictionLaw
 from proofs_check.model import CrawlerModel
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS
+from proofs_check.prose import said
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 

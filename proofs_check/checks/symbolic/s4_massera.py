@@ -13,6 +13,7 @@ import re
 
 import sympy as sp
 
+from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
     functions_of_t,
@@ -26,14 +27,13 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
-from proofs_check.prose import tex
 from proofs_check.paper.statement import SYMBOLS, Judged, Statement
+from proofs_check.prose import tex
 from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
 

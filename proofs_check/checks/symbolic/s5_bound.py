@@ -9,15 +9,31 @@ from collections.abc import Callable
 
 import sympy as sp
 
-from proofs_check.prose import tex
-from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.inequalities import SAMPLES, SIMPLIFY_MAX_OPS, at_most, constant_sign, proved_nonnegative
-from proofs_check.checks.symbolic.s7_stiff import CF, DELTA, LAM, MBAR, MU, K, first_coefficient, second_coefficient, true_eig
+from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
+from proofs_check.checks.symbolic.inequalities import (
+    SAMPLES,
+    SIMPLIFY_MAX_OPS,
+    at_most,
+    constant_sign,
+    proved_nonnegative,
+)
+from proofs_check.checks.symbolic.s7_stiff import (
+    CF,
+    DELTA,
+    LAM,
+    MBAR,
+    MU,
+    K,
+    first_coefficient,
+    second_coefficient,
+    true_eig,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 
 

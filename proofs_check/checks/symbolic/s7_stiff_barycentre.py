@@ -11,14 +11,28 @@ import random
 
 import sympy as sp
 
-from proofs_check.prose import tex
-from proofs_check.checks.symbolic.algebra import functions_of_t, latex_eq, n_range, n_scope, paper_A, paper_l, spd_integer_matrix
-from proofs_check.checks.symbolic.inequalities import SAMPLES, constant_sign, nonnegative_or_witness, proved_nonnegative, zero_or_term
+from proofs_check.checks.judge import Decision, judge
+from proofs_check.checks.symbolic.algebra import (
+    functions_of_t,
+    latex_eq,
+    n_range,
+    n_scope,
+    paper_A,
+    paper_l,
+    spd_integer_matrix,
+)
+from proofs_check.checks.symbolic.inequalities import (
+    SAMPLES,
+    constant_sign,
+    nonnegative_or_witness,
+    proved_nonnegative,
+    zero_or_term,
+)
 from proofs_check.checks.symbolic.s7_stiff import MBAR, MU, f_of
 from proofs_check.config import RunConfig
-from proofs_check.checks.judge import Decision, judge
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
+from proofs_check.prose import tex
 from proofs_check.results import Strength, Verdict
 
 

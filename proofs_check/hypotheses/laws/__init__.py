@@ -27,9 +27,27 @@ Paper: hyp:A1, hyp:A2, hyp:A3, hyp:A4, hyp:Dfric, hyp:stiffbody.
 """
 
 from proofs_check.hypotheses.laws.base import (
-    BNB_TOL, BOX_BUDGET_NODES, CHECK_SECONDS, COVER_BOXES, MAX_BOXES, MIN_BOX_BUDGET, MIN_WIDTH, SAMPLE_T, SAMPLE_V,
-    SIMPLIFY_MAX_OPS, STRUCTURAL_TEXT, TAIL_R, WITNESS_MU, LawFinding, box_budget, budget_limit, fmt, is_zero,
-    real_or_none, simplified, structurally_lipschitz,
+    BNB_TOL,
+    BOX_BUDGET_NODES,
+    CHECK_SECONDS,
+    COVER_BOXES,
+    MAX_BOXES,
+    MIN_BOX_BUDGET,
+    MIN_WIDTH,
+    SAMPLE_T,
+    SAMPLE_V,
+    SIMPLIFY_MAX_OPS,
+    STRUCTURAL_TEXT,
+    TAIL_R,
+    WITNESS_MU,
+    LawFinding,
+    box_budget,
+    budget_limit,
+    fmt,
+    is_zero,
+    real_or_none,
+    simplified,
+    structurally_lipschitz,
 )
 from proofs_check.hypotheses.laws.facts import LawFacts
 

@@ -14,15 +14,46 @@ import numpy as np
 import sympy as sp
 
 from proofs_check.certified.interval import (
-    INF, Box, Cover, Enclosure, Interval, Minimum, UnsupportedExpression, compile_expr, constant_interval, cover,
-    domain_boxes, minimize,
+    INF,
+    Box,
+    Cover,
+    Enclosure,
+    Interval,
+    Minimum,
+    UnsupportedExpression,
+    compile_expr,
+    constant_interval,
+    cover,
+    domain_boxes,
+    minimize,
 )
 from proofs_check.friction import FrictionLaw
 from proofs_check.hypotheses.budget import BudgetSpent, small_enough, sympy_call
 from proofs_check.hypotheses.laws.base import (
-    BNB_TOL, CHECK_SECONDS, COVER_BOXES, MAX_BOXES, MIN_WIDTH, SAMPLE_T, SAMPLE_V, STRUCTURAL_TEXT, TAIL_R, WITNESS_MU,
-    _FAILS, _HOLDS, _UNDET, LawFinding, _defined_on, _quiet, _strip_delta, box_budget, budget_limit, fmt, is_zero,
-    real_or_none, simplified, structurally_lipschitz,
+    _FAILS,
+    _HOLDS,
+    _UNDET,
+    BNB_TOL,
+    CHECK_SECONDS,
+    COVER_BOXES,
+    MAX_BOXES,
+    MIN_WIDTH,
+    SAMPLE_T,
+    SAMPLE_V,
+    STRUCTURAL_TEXT,
+    TAIL_R,
+    WITNESS_MU,
+    LawFinding,
+    _defined_on,
+    _quiet,
+    _strip_delta,
+    box_budget,
+    budget_limit,
+    fmt,
+    is_zero,
+    real_or_none,
+    simplified,
+    structurally_lipschitz,
 )
 from proofs_check.symbols import T, V
 

@@ -23,8 +23,20 @@ files is :mod:`verify.graphviz`'s).
 Paper: every label (the graph of the claims and their ``uses``).
 """
 
-from verify.render.blueprint.graph import (BLUEPRINT_CAPTION, CONDITIONAL_MARK, FILL_MEANING, FONT, SHAPES,  # noqa: F401
-                                           STRENGTH_FILL, VERDICT_COLOURS, Blueprint, Edge, Node, blueprint,
-                                           node_style, to_dot)
+from verify.render.blueprint.graph import (  # noqa: F401
+                                           BLUEPRINT_CAPTION,
+                                           CONDITIONAL_MARK,
+                                           FILL_MEANING,
+                                           FONT,
+                                           SHAPES,
+                                           STRENGTH_FILL,
+                                           VERDICT_COLOURS,
+                                           Blueprint,
+                                           Edge,
+                                           Node,
+                                           blueprint,
+                                           node_style,
+                                           to_dot,
+)
 from verify.render.blueprint.model import MODEL_BLUEPRINT_CAPTION, ModelNode, model_blueprint, model_to_dot  # noqa: F401
 from verify.render.blueprint.page import render_html, segments  # noqa: F401

@@ -13,7 +13,6 @@ from importlib import resources
 from typing import TYPE_CHECKING, Literal
 
 from proofs_check.results import ClaimResult, Kind, Status, Strength
-
 from verify.render import outline
 from verify.report import Report
 

@@ -10,7 +10,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from proofs_check.results import Kind, Status
-
 from verify.render.blueprint.graph import CONDITIONAL_MARK, VERDICT_COLOURS, _attrs, _graph_header, _q, node_style
 
 if TYPE_CHECKING:  # only for the hints: importing them would load the dynamics

@@ -12,12 +12,18 @@ import re
 from typing import TYPE_CHECKING, Any
 
 from proofs_check.results import Kind, Status
-
 from verify.render import outline
+from verify.render.blueprint.graph import (
+    ASSETS,
+    CONDITIONAL_MARK,
+    FILL_MEANING,
+    SHAPES,
+    VERDICT_COLOURS,
+    Node,
+    blueprint,
+)
 from verify.render.tex.source import classify, expand_macros, math_pieces, neutralise_refs
 from verify.report import Report
-from verify.render.blueprint.graph import (ASSETS, CONDITIONAL_MARK, FILL_MEANING, SHAPES, VERDICT_COLOURS, Node,
-                                           blueprint)
 
 if TYPE_CHECKING:  # only for the hints: importing them would load the dynamics
     pass

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from verify.render.tex.source import CONTROL_SEQUENCE, skip_group, unescaped, braces_balanced, dollar_positions
+from verify.render.tex.source import CONTROL_SEQUENCE, braces_balanced, dollar_positions, skip_group, unescaped
 
 #: control symbols that are valid in math mode (the others, \' \` \" \~ \= \. \^, are text accents)
 _MATH_CONTROL_SYMBOLS = set(",;:! {}|\\#$%&_>")

@@ -10,19 +10,45 @@
 Paper: eq:massmatrix, stmt:norm-M, eqcrawl, hyp:A4, hyp:A5, eq:Aenergy, hyp:Dfric, eq:2n_system.
 """
 
-from proofs_check.checks.symbolic.s2_model.witness import WITNESS_DIGITS, WITNESS_TOL, sign_or_witness, zero_or_witness
+from proofs_check.checks.symbolic.s2_model.assumptions import (
+    check_A4_consequences,
+    check_Dfric_weaker,
+    check_massmatrix,
+    mass_matrix_positive,
+    monotone_sum_residual,
+)
 from proofs_check.checks.symbolic.s2_model.equations import (
-    KI_ROWS, check_2n_system, check_aenergy, check_example_kI, decide_2n_system, decide_aenergy, decide_example_kI,
-    energy, example_kI_holds, general_n_gradient, generic_row_gradient, gradient_matches, judged_gradient, judged_phi,
-    printed_example_A, printed_example_l, two_n_system_residual,
+    KI_ROWS,
+    check_2n_system,
+    check_aenergy,
+    check_example_kI,
+    decide_2n_system,
+    decide_aenergy,
+    decide_example_kI,
+    energy,
+    example_kI_holds,
+    general_n_gradient,
+    generic_row_gradient,
+    gradient_matches,
+    judged_gradient,
+    judged_phi,
+    printed_example_A,
+    printed_example_l,
+    two_n_system_residual,
 )
 from proofs_check.checks.symbolic.s2_model.norms import (
-    cauchy_schwarz_spd, check_norm_Ash, check_norm_M, decide_norm, energy_reading, norm_axioms_counterexample,
-    norm_from_form, quadratic_form, root_norm, weighted_lagrange_identity,
+    cauchy_schwarz_spd,
+    check_norm_Ash,
+    check_norm_M,
+    decide_norm,
+    energy_reading,
+    norm_axioms_counterexample,
+    norm_from_form,
+    quadratic_form,
+    root_norm,
+    weighted_lagrange_identity,
 )
-from proofs_check.checks.symbolic.s2_model.assumptions import (
-    check_A4_consequences, check_Dfric_weaker, check_massmatrix, mass_matrix_positive, monotone_sum_residual,
-)
+from proofs_check.checks.symbolic.s2_model.witness import WITNESS_DIGITS, WITNESS_TOL, sign_or_witness, zero_or_witness
 
 __all__ = [
     "energy", "gradient_matches", "judged_gradient", "general_n_gradient", "decide_aenergy", "check_aenergy",

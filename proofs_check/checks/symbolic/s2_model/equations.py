@@ -13,8 +13,24 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
-    SYMBOLIC_ASH_MAX_N, at_component, friction_functions, functions_of_t, is_zero, judged_or_printed, latex_eq, masses,
-    n_range, n_scope, notation, ones, paper_A, paper_l, phi, residual_decision, spd_integer_matrix, stiffness_for,
+    SYMBOLIC_ASH_MAX_N,
+    at_component,
+    friction_functions,
+    functions_of_t,
+    is_zero,
+    judged_or_printed,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    ones,
+    paper_A,
+    paper_l,
+    phi,
+    residual_decision,
+    spd_integer_matrix,
+    stiffness_for,
     symmetric_symbols,
 )
 from proofs_check.config import RunConfig

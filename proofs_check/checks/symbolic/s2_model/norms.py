@@ -14,7 +14,15 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
-    is_zero, latex_eq, masses, n_range, n_scope, paper_A, paper_l, spd_integer_matrix, symmetric_symbols,
+    is_zero,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    paper_A,
+    paper_l,
+    spd_integer_matrix,
+    symmetric_symbols,
 )
 from proofs_check.checks.symbolic.s2_model.equations import gradient_matches
 from proofs_check.checks.symbolic.s2_model.witness import WITNESS_TOL, _numeric, zero_or_witness

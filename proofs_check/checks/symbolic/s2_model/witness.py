@@ -14,7 +14,6 @@ import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero
 
-
 # ---------------------------------------------------------------------- judging a formula
 #: digits of the numeric search for a witness, and the size a residual must exceed there to count
 #: as nonzero: far above the rounding of a 40-digit evaluation, far below any real discrepancy

@@ -9,20 +9,52 @@ Paper: eq:linear, eq:linear_homogeneous, eq:1card, eq:baric_decomp, eq:linearsol
 prop:incomp, ex:linear, eq:example.
 """
 
-from proofs_check.checks.symbolic.s6_viscous.linear import (
-    check_linear, check_liouville, decide_linear, linear_residual, liouville_trace, viscous_coefficients,
-)
 from proofs_check.checks.symbolic.s6_viscous.barycentre import (
-    MTOT, SUMMAND_BARIC, Q_matrix, baric_decomp_failure, baric_decomp_holds, check_1card, check_baric_decomp,
-    decide_1card, decide_baric_decomp, general_n_summand, one_card_residual, zero_with_total_mass,
-)
-from proofs_check.checks.symbolic.s6_viscous.linearsol import (
-    check_incomp, check_linearsol, check_r_bound, decide_linearsol, decide_r_bound, linearsol_formula,
-    linearsol_residual, r_bound_counterexample, relation_holds, u_equation_residual,
+    MTOT,
+    SUMMAND_BARIC,
+    Q_matrix,
+    baric_decomp_failure,
+    baric_decomp_holds,
+    check_1card,
+    check_baric_decomp,
+    decide_1card,
+    decide_baric_decomp,
+    general_n_summand,
+    one_card_residual,
+    zero_with_total_mass,
 )
 from proofs_check.checks.symbolic.s6_viscous.example import (
-    EXAMPLE_PARTS, STATE, check_ex_linear_half_period, check_example, decide_example, example_derived, example_forcing,
-    example_printed, example_system, example_terms, maps_solutions,
+    EXAMPLE_PARTS,
+    STATE,
+    check_ex_linear_half_period,
+    check_example,
+    decide_example,
+    example_derived,
+    example_forcing,
+    example_printed,
+    example_system,
+    example_terms,
+    maps_solutions,
+)
+from proofs_check.checks.symbolic.s6_viscous.linear import (
+    check_linear,
+    check_liouville,
+    decide_linear,
+    linear_residual,
+    liouville_trace,
+    viscous_coefficients,
+)
+from proofs_check.checks.symbolic.s6_viscous.linearsol import (
+    check_incomp,
+    check_linearsol,
+    check_r_bound,
+    decide_linearsol,
+    decide_r_bound,
+    linearsol_formula,
+    linearsol_residual,
+    r_bound_counterexample,
+    relation_holds,
+    u_equation_residual,
 )
 
 __all__ = [

@@ -13,8 +13,19 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
-    friction_functions, functions_of_t, judged_or_printed, latex_eq, masses, n_range, n_scope, ones, paper_A, paper_l,
-    residual_decision, residual_or_witness, stiffness_for,
+    friction_functions,
+    functions_of_t,
+    judged_or_printed,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    ones,
+    paper_A,
+    paper_l,
+    residual_decision,
+    residual_or_witness,
+    stiffness_for,
 )
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
 from proofs_check.config import RunConfig
@@ -23,7 +34,6 @@ from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.prose import tex
 from proofs_check.results import Strength, Verdict
-
 
 # ---------------------------------------------------------------------- eq:1card, eq:baric_decomp
 #: the total mass as its own symbol: identities are multiplied by M and M = sum m_i is substituted

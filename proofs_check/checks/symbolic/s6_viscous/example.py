@@ -19,7 +19,6 @@ from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
-
 # ---------------------------------------------------------------------- ex:linear
 #: the state symbols of a two-block system written as x'' = rhs(t, X, D) (X positions, D velocities): the
 #: statement symbols x1, x2, v1, v2 of eq:example's parts

@@ -12,8 +12,20 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
-    SYMBOLIC_ASH_MAX_N, at_component, functions_of_t, is_zero, judged_or_printed, latex_eq, masses, n_range, n_scope,
-    notation, paper_l, residual_decision, stiffness_for, symmetric_symbols,
+    SYMBOLIC_ASH_MAX_N,
+    at_component,
+    functions_of_t,
+    is_zero,
+    judged_or_printed,
+    latex_eq,
+    masses,
+    n_range,
+    n_scope,
+    notation,
+    paper_l,
+    residual_decision,
+    stiffness_for,
+    symmetric_symbols,
 )
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear

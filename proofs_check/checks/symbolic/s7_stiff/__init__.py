@@ -12,25 +12,72 @@ Paper: eq:z_second_order, stmt:eig-PPT, stmt:lambda-min-B, eq:delta_cond, eq:Vco
 lemma:stiff_dissip.
 """
 
-from proofs_check.checks.symbolic.s7_stiff.spectra import (
-    MP_DIGITS, MP_TOL, PPT, EigFormula, check_B_symmetry, check_eig_PPT, check_lambda_min_B, decide_eigenvalues,
-    decide_lambda_bound, eig_formula_holds, eigenvector_rows, general_n_eigen, general_n_theta, lambda_bound_holds,
-    lambda_min_kI, quadratic_form_counterexample, true_eig,
-)
-from proofs_check.checks.symbolic.s7_stiff.shape import (
-    C1, CF, DELTA, K, LAM, MBAR, MU, SYMBOLIC_ASH_MAX_N, check_z_second_order, decide_z_second_order, f_of,
-    z_second_order_residual, z_second_order_rows,
+from proofs_check.checks.symbolic.inequalities import (
+    constant_sign,  # imported from here by checks/certified/s7_stiff.py
 )
 from proofs_check.checks.symbolic.s7_stiff.dotv import (
-    CHAIN_RULE_MAX_N, X, Y, V_expr, check_dotV, check_vsteep, decide_dotV, dotV_attained, dotV_coefficients,
-    dotV_derivation_failures, dotV_majorant, first_coefficient, printed_dotV, psi_dot_identity_residual,
-    second_coefficient, vdot_first_line_residual, vdot_last_lines_residual,
+    CHAIN_RULE_MAX_N,
+    V_expr,
+    X,
+    Y,
+    check_dotV,
+    check_vsteep,
+    decide_dotV,
+    dotV_attained,
+    dotV_coefficients,
+    dotV_derivation_failures,
+    dotV_majorant,
+    first_coefficient,
+    printed_dotV,
+    psi_dot_identity_residual,
+    second_coefficient,
+    vdot_first_line_residual,
+    vdot_last_lines_residual,
 )
 from proofs_check.checks.symbolic.s7_stiff.lyapunov import (
-    V_matrix, check_delta_cond, decide_delta_bounds, delta_lemmas, delta_statement, first_bound,
-    pair_bounds_positivity, schur_identity_holds,
+    V_matrix,
+    check_delta_cond,
+    decide_delta_bounds,
+    delta_lemmas,
+    delta_statement,
+    first_bound,
+    pair_bounds_positivity,
+    schur_identity_holds,
 )
-from proofs_check.checks.symbolic.inequalities import constant_sign  # imported from here by checks/certified/s7_stiff.py
+from proofs_check.checks.symbolic.s7_stiff.shape import (
+    C1,
+    CF,
+    DELTA,
+    LAM,
+    MBAR,
+    MU,
+    SYMBOLIC_ASH_MAX_N,
+    K,
+    check_z_second_order,
+    decide_z_second_order,
+    f_of,
+    z_second_order_residual,
+    z_second_order_rows,
+)
+from proofs_check.checks.symbolic.s7_stiff.spectra import (
+    MP_DIGITS,
+    MP_TOL,
+    PPT,
+    EigFormula,
+    check_B_symmetry,
+    check_eig_PPT,
+    check_lambda_min_B,
+    decide_eigenvalues,
+    decide_lambda_bound,
+    eig_formula_holds,
+    eigenvector_rows,
+    general_n_eigen,
+    general_n_theta,
+    lambda_bound_holds,
+    lambda_min_kI,
+    quadratic_form_counterexample,
+    true_eig,
+)
 
 __all__ = [
     "EigFormula", "MP_DIGITS", "MP_TOL", "true_eig", "PPT", "eig_formula_holds", "eigenvector_rows", "general_n_eigen",

@@ -16,7 +16,7 @@ import sympy as sp
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import functions_of_t, n_range, n_scope, symmetric_symbols
 from proofs_check.checks.symbolic.inequalities import nonnegative_or_witness
-from proofs_check.checks.symbolic.s7_stiff.shape import C1, CF, DELTA, K, LAM, MBAR, MU, f_of
+from proofs_check.checks.symbolic.s7_stiff.shape import C1, CF, DELTA, LAM, MBAR, MU, K, f_of
 from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
@@ -25,7 +25,6 @@ from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
-
 
 X, Y = sp.symbols("X Y", nonnegative=True)      # ||z||, ||z'||
 

@@ -16,7 +16,7 @@ from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, symmetric_symbols
 from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign
 from proofs_check.checks.symbolic.s7_stiff.dotv import first_coefficient
-from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, K, MU
+from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, MU, K
 from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement

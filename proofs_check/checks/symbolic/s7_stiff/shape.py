@@ -14,7 +14,14 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
-    functions_of_t, latex_eq, n_range, n_scope, paper_A, paper_l, spd_integer_matrix, symmetric_symbols,
+    functions_of_t,
+    latex_eq,
+    n_range,
+    n_scope,
+    paper_A,
+    paper_l,
+    spd_integer_matrix,
+    symmetric_symbols,
 )
 from proofs_check.checks.symbolic.inequalities import zero_or_term
 from proofs_check.config import RunConfig
@@ -23,7 +30,6 @@ from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Strength, Verdict
 from proofs_check.symbols import T
-
 
 MU, MBAR, K, CF, DELTA, LAM, C1 = sp.symbols("mu m k C_f delta lambda c_1", positive=True)
 

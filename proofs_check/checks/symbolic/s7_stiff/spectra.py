@@ -18,7 +18,12 @@ import sympy as sp
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix
 from proofs_check.checks.symbolic.inequalities import (
-    DIGITS, SIMPLIFY_MAX_OPS, at_most, constant_sign, proved_nonnegative, sample_points,
+    DIGITS,
+    SIMPLIFY_MAX_OPS,
+    at_most,
+    constant_sign,
+    proved_nonnegative,
+    sample_points,
 )
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
