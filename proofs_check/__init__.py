@@ -6,13 +6,15 @@ second-order model of rectilinear locomotion*. No printing, no files, no argv: t
 
 The layers, bottom first (``tests/test_layers.py`` keeps imports running downward):
 
-1. ``results``, ``config``, ``errors``, ``symbols``: verdicts as data, run options, the error tree;
+1. ``results``, ``config``, ``errors``, ``symbols``, ``prose``, ``parallel``: verdicts as data, run
+   options, the error tree, the symbols, formulas in words, the one process pool;
 2. ``expressions``, ``friction``, ``model``: the safe parser, the friction laws, the crawler;
 3. ``modelfile``, ``examples``, ``strategies``, ``paper``: model files, every named model, drawn
    models, the paper's statements as data;
 4. ``dynamics``, ``certified``, ``hypotheses``: floating-point dynamics, ball arithmetic, (A1)-(A6);
-5. ``prediction``, ``explore``, ``description``: what the theorems predict for a model, the
-   resonance search, a model as printable data;
+5. ``prediction``, ``explore``, ``sweep``, ``description``, ``demos``, ``certificate``,
+   ``family_continuation``: what the theorems predict for a model, the resonance search, sweeps, a
+   model as printable data, the demos' computations, the certified gait, continuation in a parameter;
 6. ``checks``: every check ``cfg -> Verdict``, by method and paper section;
 7. ``claims``: the registry (claims, their checks, ``uses``).
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import ast
 import pathlib
+import re
 
 import pytest
 
@@ -189,4 +190,27 @@ def test_the_front_end_computes_nothing() -> None:
 def test_an_engine_call_is_seen() -> None:
     assert engine_calls("from x import find_cycle\norbit = find_cycle(model)\nfl = dyn.floquet(model, orbit)\n") == \
         ["find_cycle", "floquet"]
+
+
+def _docstring_layers() -> list[set[str]]:
+    """The numbered layers of proofs_check/__init__.py's docstring, as sets of unit names."""
+    import re
+
+    doc = (ROOT / "proofs_check" / "__init__.py").read_text(encoding="utf-8").split('"""')[1]
+    items = re.findall(r"^(\d)\. (.*?)(?=^\d\. |^\S|\Z)", doc, flags=re.M | re.S)
+    return [set(re.findall(r"``(\w+)``", body.split(":")[0])) for _, body in items]
+
+
+def test_the_package_docstring_lists_the_layers() -> None:
+    layers = [{u.split(".")[1] for u in units} for units in LAYERS if units != ("verify",)]
+    assert _docstring_layers() == layers
+
+
+def test_the_readme_layout_names_every_unit() -> None:
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    layout = readme[readme.index("proofs_check/               the mathematics"):readme.index("tests/    ")]
+    names = {u.split(".")[1] for units in LAYERS for u in units if u != "verify"}
+    names |= {u.split(".")[1] for units in VERIFY_LAYERS for u in units}
+    missing = sorted(n for n in names if not re.search(rf"(?<![\w/]){re.escape(n)}(\.py|/)", layout))
+    assert not missing, f"units of LAYERS the README's layout does not name: {missing}"
 
