@@ -120,14 +120,8 @@ def parse_statement(text: str, symbols: Mapping[str, sp.Expr], *, where: str) ->
     """
     if not isinstance(text, str) or not text.strip():
         raise ExpressionError(f"{where} = {text!r}: must be a non-empty expression string")
-    if len(text) > MAX_LENGTH:
-        raise ExpressionError(f"{where}: expression of {len(text)} characters exceeds the limit of {MAX_LENGTH}")
-    try:
-        tree = ast.parse(text.strip(), mode="eval")
-    except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
-        hint = " (use ** for powers)" if "^" in text else ""
-        raise ExpressionError(f"{where} = {_short(text)}: not a valid expression{hint}") from exc
-    return _Builder((), where, text, symbols).build(tree.body, 0)
+    # one rule for a statement and a model file: length, nesting, the checked build and its measure
+    return _parse_text(text, (), where, symbols)
 
 
 def parse_constant(text: object, *, where: str, parameters: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:

@@ -12,6 +12,10 @@ from pathlib import Path
 from proofs_check.errors import MasseraCheckError
 
 
+#: the largest paper source --paper reads (the paper's is ~60 kB; a long paper's LaTeX is ~1 MB)
+MAX_PAPER_BYTES = 4 * 1024 * 1024
+
+
 def check_inputs(args: argparse.Namespace) -> None:
     """Refuse, before any work, every output path the command will write that is /, in a system
     directory, reached through a symbolic link, or of the wrong kind (see :mod:`verify.files`)."""
@@ -40,6 +44,10 @@ def compare_paper(path: Path) -> None:
 
     if not path.is_file():
         raise MasseraCheckError(f"--paper {path}: not a file", fix="give the paper's LaTeX source")
+    size = path.stat().st_size
+    if size > MAX_PAPER_BYTES:  # checked before the file is read: it is read whole
+        raise MasseraCheckError(f"--paper {path}: {size} bytes exceed the limit of {MAX_PAPER_BYTES} bytes for a "
+                                "LaTeX source", fix="give the paper's .tex file, not an archive or a PDF")
     new = index_paper(path.read_text(encoding="utf-8", errors="replace"))
     diff = compare(shipped_index(), new)
     for line in diff:
