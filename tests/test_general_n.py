@@ -28,8 +28,8 @@ from proofs_check.checks.symbolic.general_n import (
     nonzero_point,
 )
 from proofs_check.checks.symbolic.inequalities import zero_or_term
-from proofs_check.checks.symbolic.stiff import eig_formula_holds
-from proofs_check.checks.symbolic.stiff_barycentre import one_card_bis_residual
+from proofs_check.checks.symbolic.s7_stiff import eig_formula_holds
+from proofs_check.checks.symbolic.s7_stiff_barycentre import one_card_bis_residual
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Strength
 
@@ -359,4 +359,18 @@ def test_general_n_imports_only_sympy_mpmath_stdlib_and_three_project_modules() 
     project = {m for m in names if m.split(".")[0] == "proofs_check"}
     third = {m.split(".")[0] for m in names} - {"proofs_check", "__future__"}
     assert project <= ALLOWED
-    assert third <= {"sympy", "mpmath", "functools", "random", "collections", "dataclasses"}
+    assert third <= {"sympy", "mpmath", "functools", "random", "collections", "dataclasses", "typing"}
+
+
+@pytest.mark.parametrize(("gap", "strict", "expected"), [
+    ("mu_hat/M - (n - 2)*(n - 3)*(n - 4)*(n - 5)*(n - 6)*(n - 7)*(n - 8)*(n - 9)*(n - 10)*(n - 11)*(n - 12)**2", False, 13),
+    ("mu_hat/M*(n - 7)", False, 2),                 # negative from the start
+    ("mu_hat/M*(n - 2)**2", False, None),           # never negative
+    ("mu_hat/M*(n - 2)**2", True, 2),               # zero at n = 2: refused where the claim is strict
+    ("mu_hat*n/M", True, None),                     # positive for every n
+])
+def test_negative_beyond_finds_where_a_bound_first_fails(gap: str, strict: bool, expected: int | None) -> None:
+    from proofs_check.checks.symbolic.general_n import negative_beyond
+
+    expr = sp.sympify(gap, locals={k: SYMBOLS[k] for k in ("n", "mu_hat", "M")})
+    assert negative_beyond(expr, SYMBOLS["n"], strict=strict) == expected

@@ -18,7 +18,7 @@ CHECKS = Path(__file__).resolve().parents[1] / "proofs_check" / "checks"
 MIN_LENGTH = 9
 #: (module, form) pairs that are data, not a copy of the judged statement, with the reason
 DATA = {
-    ("symbolic/resonance.py", "stmt:res-integral.factor (printed)"):
+    ("symbolic/s4_resonance.py", "stmt:res-integral.factor (printed)"):
         "ex:resonance's rest length L_1 = A cos(sqrt(2k) t), the data eq:example2 is derived from",
 }
 

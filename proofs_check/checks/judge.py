@@ -66,10 +66,24 @@ def judge(statement: Judged, parts: tuple[str, ...], decide: Decide, *, latex: C
         if dc.holds:
             return Verdict(Status.MISPRINT, d.scope, f"as printed: {d.evidence}; corrected: {dc.evidence}",
                            tolerance=tolerance, printed=latex(values), corrected=latex(fixed),
-                           consequences=consequences, details=failure, strength=min_strength(d, dc))
+                           consequences=consequences, details=failure, strength=misprint_strength(d, dc))
         failure["correction"] = "the recorded correction could not be verified: " + dc.evidence
     return Verdict(Status.FAILS, d.scope, d.evidence, tolerance=tolerance, printed=latex(values), details=failure,
                    strength=d.strength)
+
+
+#: the strengths of a refutation by an exact or certified counterexample: the printed form is false for
+#: certain, whatever range of n the check covers (one n where it fails is enough)
+CERTAIN_REFUTATION = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE)
+
+
+def misprint_strength(printed: Decision, corrected: Decision) -> Strength:
+    """A misprint's strength: that of the corrected side when the printed form is refuted by an exact
+    or certified counterexample (false for certain), else the weaker of the two (a refutation that is
+    only evidence weakens the finding)."""
+    if printed.strength in CERTAIN_REFUTATION:
+        return corrected.strength
+    return min_strength(printed, corrected)
 
 
 def min_strength(*decisions: Decision) -> Strength:

@@ -11,7 +11,6 @@ from pathlib import Path
 
 from proofs_check.errors import MasseraCheckError
 
-
 #: the largest paper source --paper reads (the paper's is ~60 kB; a long paper's LaTeX is ~1 MB)
 MAX_PAPER_BYTES = 4 * 1024 * 1024
 

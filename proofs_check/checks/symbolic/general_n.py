@@ -38,6 +38,7 @@ import functools
 import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import mpmath
 import sympy as sp
@@ -217,6 +218,7 @@ def _split_factor(expr: sp.Expr, n: sp.Symbol) -> tuple[list[sp.Poly], sp.Expr] 
         content = c if content is None else content.gcd(c)
         if content.degree() == 0:
             return [], expr
+    assert content is not None  # the polynomial has at least one term
     _, factors = content.factor_list()
     pure = [f for f, k in factors for _ in range(k)]
     return pure, expr / content.monic().as_expr()
@@ -282,7 +284,7 @@ def _looks_zero(f: Callable[..., object] | None, values: Sequence[sp.Rational]) 
         return False
     try:
         with mpmath.workdps(PRESCREEN_DIGITS + 10):
-            value = f(*(mpmath.mpf(v.p) / v.q for v in values))
+            value: Any = f(*(mpmath.mpf(v.p) / v.q for v in values))
             return bool(abs(value) < mpmath.mpf(10) ** (-PRESCREEN_DIGITS))
     except (ArithmeticError, ValueError, TypeError, NameError):
         return False
@@ -363,6 +365,44 @@ def nonzero_beyond(expr: sp.Expr, n: sp.Symbol, *, n_min: int = 2) -> int | None
     """
     point = nonzero_point(expr, n, n_min=n_min)
     return None if point is None else point.n0
+
+
+def negative_beyond(expr: sp.Expr, n: sp.Symbol, *, strict: bool, n_min: int = 2) -> int | None:
+    """An integer n0 >= n_min where ``expr`` is negative (with ``strict``: <= 0) at some admissible point
+    of its other symbols, or None: the candidates for a bound that holds for small n only.
+
+    At each of POINTS seeded points of the other symbols, ``expr`` is a rational function of n; its
+    sign changes only at the real roots of its numerator and denominator, so the candidates are n_min
+    and the first integer past each real root (isolated exactly, :meth:`sympy.Poly.intervals`). Only
+    where to look is found here: the caller's exact test at n0 decides (a refutation is that test's).
+
+    Paper: stmt:r-bound.
+    """
+    others = sorted(expr.free_symbols - {n}, key=str)
+    rng = random.Random(SEED)
+    for _ in range(POINTS):
+        values = {x: _sample_value(x, rng) for x in others}
+        if any(v is None for v in values.values()):
+            return None
+        g = sp.cancel(sp.together(expr.xreplace(values)))
+        num, den = sp.fraction(g)
+        if g.free_symbols - {n} or not (num.is_polynomial(n) and den.is_polynomial(n)):
+            return None
+        candidates = {n_min}
+        for part in (num, den):
+            poly = sp.Poly(part, n, domain=sp.QQ)
+            if poly.degree() > MAX_DEGREE:
+                return None
+            if poly.degree() > 0:
+                for (_lo, hi), _multiplicity in poly.intervals():
+                    top = int(sp.floor(hi)) + 1
+                    if top >= n_min:
+                        candidates.add(top)
+        for n0 in sorted(candidates)[:MAX_CANDIDATES]:
+            value = g.subs(n, n0)
+            if value.is_negative or (strict and value.is_zero):
+                return n0
+    return None
 
 
 def identically_zero_in_n(expr: sp.Expr, n: sp.Symbol, *, n_min: int = 2) -> bool | None:
@@ -462,7 +502,9 @@ def decide_against_reference(judged: sp.Expr, reference: sp.Expr, n: sp.Symbol, 
     if len(diffs) > 1:
         labelled = [("the product of judged - f over the proved forms f", sp.Mul(*diffs))] + labelled + [
             (f"judged - {name}", d) for name, d in zip(names[1:], diffs[1:])]
-    seen, agreed, undecided = set(), [], []
+    seen: set[int] = set()
+    agreed: list[int] = []
+    undecided: list[int] = []
     for label, expr in labelled:
         point = nonzero_point(expr, n)
         if point is None or point.n0 in seen:

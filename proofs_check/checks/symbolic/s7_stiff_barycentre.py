@@ -101,19 +101,55 @@ def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     return Decision(None, f"sympy cannot sign rate - bound = {margin}", scope, Strength.FINITE)
 
 
+def general_n_barycentre_rhs() -> sp.Expr | None:
+    """u' for every n, derived with matrices of symbolic size n: eqcrawl with M = m I reads
+    x'' = (-F - P^T A_sh P x + P^T A_sh L)/m, and u' = 1^T M x'' / (n m); P 1 = 0 removes both elastic
+    terms (1^T P^T = (P 1)^T), leaving -1^T F/(n m), where 1^T F = sum_i f(t, u + alpha_i') = sum_f.
+    None when the derivation does not end in a scalar of n, m and sum_f alone.
+
+    Paper: eq:1card_bis, eq:1card.
+    """
+    n, m = SYMBOLS["n"], SYMBOLS["m"]
+    P, Ash = sp.MatrixSymbol("P", n - 1, n), sp.MatrixSymbol("A_sh", n - 1, n - 1)
+    x, F, one = sp.MatrixSymbol("x", n, 1), sp.MatrixSymbol("F", n, 1), sp.MatrixSymbol("1", n, 1)
+    L = sp.MatrixSymbol("L", n - 1, 1)
+    xdd = (-F - P.T * Ash * P * x + P.T * Ash * L) / m
+    udot = sp.expand(one.T * (m * sp.Identity(n)) * xdd / (n * m))
+    reduced = udot.subs((P * one).T, sp.ZeroMatrix(1, n - 1)).doit()   # the one fact used: P 1 = 0
+    total = sp.MatrixSymbol("sum_f", 1, 1)
+    scalar = sp.Matrix(reduced.subs(one.T * F, total).as_explicit())[0, 0].subs(total[0, 0], SYMBOLS["sum_f"])
+    return scalar if scalar.free_symbols <= {n, m, SYMBOLS["sum_f"]} else None
+
+
 def decide_1card_bis(cfg: RunConfig, rhs: sp.Expr) -> Decision:
-    """Is u' = rhs for every n of the range (exact, generic f)?
+    """Is u' = rhs?  Exact for every n of the range (generic f), then for every n against the
+    right-hand side derived with matrices of symbolic size (:func:`general_n_barycentre_rhs`).
 
     Paper: eq:1card_bis.
     """
+    from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
+
     scope = f"{n_scope(cfg)}, generic f(t, u), seeded SPD integer A_sh, symbolic m"
     for n in n_range(cfg):
         ok, w = zero_or_term(one_card_bis_residual(n, rhs))
         if ok is not True:
-            return Decision(False if ok is False else None, f"u' - rhs is not 0 for n = {n} ({w})", scope,
-                            Strength.FINITE, {"n": n, **w})
-    return Decision(True, "summing eqcrawl (internal forces cancel) with x_i' = u + alpha_i' gives the judged "
-                    "right-hand side exactly", scope, Strength.FINITE)
+            return Decision(False if ok is False else None,
+                            f"u' - rhs is not 0 for n = {n} ({w})" if ok is False else
+                            f"sympy cannot decide whether u' - rhs is 0 for n = {n}", scope, Strength.FINITE,
+                            {"n": n, **w})
+    finite = ("summing eqcrawl (internal forces cancel) with x_i' = u + alpha_i' gives the judged right-hand side "
+              f"exactly for {n_scope(cfg)}")
+    reference = general_n_barycentre_rhs()
+    if reference is None:
+        return Decision(True, f"{finite}; no general-n argument: the symbolic-size derivation did not close",
+                        scope, Strength.FINITE)
+    general = decide_against_reference(
+        rhs, reference, SYMBOLS["n"], finite_scope=scope,
+        reference_argument=f"symbolic size n: 1^T M x'' with M = m I and P 1 = 0 gives u' = {tex(reference)}",
+        exact_at=lambda n0: zero_or_term(one_card_bis_residual(n0, rhs))[0])
+    if general.holds is None:
+        return Decision(True, f"{finite}; {general.evidence}", scope, Strength.FINITE)
+    return cross_check(general, [], True, tested=list(n_range(cfg)))
 
 
 def check_1card_bis(cfg: RunConfig, statement: Judged | None = None) -> Verdict:

@@ -138,18 +138,10 @@ def decide_r_bound(cfg: RunConfig, rel: str, bound: sp.Expr) -> Decision:
 
     Paper: stmt:r-bound.
     """
-    nn, mu, M = SYMBOLS["n"], SYMBOLS["mu_hat"], SYMBOLS["M"]
     scope = f"{n_scope(cfg)}, symbolic masses m_i and mu_hat, mu_i = mu_hat + d_i with symbolic d_i >= 0"
     undecided = []
     for n in n_range(cfg):
-        m = masses(n)
-        d = sp.symbols(f"d1:{n + 1}", nonnegative=True)
-        total = sum(m)
-        diff = sp.together(sum(mu + di for di in d) / total - bound.subs({nn: n, M: total}))
-        points = [{**{mi: mv for mi, mv in zip(m, ms)}, **{di: dv for di, dv in zip(d, ds)}, mu: muv}
-                  for ms in ((1,) * n, tuple(range(1, n + 1)))
-                  for ds in ((0,) * n, (1,) + (0,) * (n - 1), (10,) * n) for muv in (1, sp.Rational(1, 10))]
-        ok, wit = relation_holds(rel, diff, points)
+        ok, wit, diff = _r_bound_at(rel, bound, n)
         if ok is False:
             return Decision(False, f"r - bound = {sp.factor(diff)} is not {rel} 0 for n = {n} at "
                             f"{', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')} (mu_i = mu_hat + d_i "
@@ -158,7 +150,66 @@ def decide_r_bound(cfg: RunConfig, rel: str, bound: sp.Expr) -> Decision:
             undecided.append(n)
     if undecided:
         return Decision(None, f"sympy cannot decide r - bound {rel} 0 for n = {undecided}", scope, Strength.FINITE)
-    return Decision(True, f"r - bound {rel} 0 for every d_i >= 0 (exact, symbolic masses)", scope, Strength.FINITE)
+    finite = f"r - bound {rel} 0 for every d_i >= 0 (exact, symbolic masses) for {n_scope(cfg)}"
+    return _r_bound_every_n(cfg, rel, bound, finite, scope)
+
+
+def _r_bound_at(rel: str, bound: sp.Expr, n: int) -> tuple[bool | None, dict, sp.Expr]:
+    """stmt:r-bound at one n: (decided, witness, r - bound) over symbolic masses and d_i >= 0."""
+    nn, mu, M = SYMBOLS["n"], SYMBOLS["mu_hat"], SYMBOLS["M"]
+    m = masses(n)
+    d = sp.symbols(f"d1:{n + 1}", nonnegative=True)
+    total = sum(m)
+    diff = sp.together(sum(mu + di for di in d) / total - bound.subs({nn: n, M: total}))
+    points = [{**{mi: mv for mi, mv in zip(m, ms)}, **{di: dv for di, dv in zip(d, ds)}, mu: muv}
+              for ms in ((1,) * n, tuple(range(1, n + 1)))
+              for ds in ((0,) * n, (1,) + (0,) * (n - 1), (10,) * n) for muv in (1, sp.Rational(1, 10))]
+    ok, wit = relation_holds(rel, diff, points)
+    return ok, wit, diff
+
+
+def r_infimum() -> sp.Expr:
+    """inf r over the admissible friction, for symbolic n: r = (1/M) sum_{i=1}^n (mu_hat + d_i) with
+    d_i >= 0, smallest at d = 0, where the sum (a Sum over a symbolic range) is n mu_hat.
+
+    Paper: stmt:r-bound.
+    """
+    i = sp.Symbol("i", integer=True, positive=True)
+    return sp.Sum(SYMBOLS["mu_hat"], (i, 1, SYMBOLS["n"])).doit() / SYMBOLS["M"]
+
+
+def _r_bound_every_n(cfg: RunConfig, rel: str, bound: sp.Expr, finite: str, scope: str) -> Decision:
+    """After the finite loop agreed: r >= inf r = n mu_hat/M (attained at d = 0) for symbolic n, so the
+    claim holds for every n when inf r - bound is >= 0 ('>=') or > 0 ('>') for symbolic n; a bound that
+    differs from inf r is tested, past the roots of the difference's polynomial factors in n, by the
+    exact test at that n (general_n.decide_against_reference). Undecided, the finite verdict stays."""
+    from proofs_check.checks.symbolic.general_n import decide_against_reference, negative_beyond
+    from proofs_check.checks.symbolic.inequalities import proved_nonnegative
+
+    inf_r = r_infimum()
+    infimum = f"symbolic n: r = (1/M) sum_(i=1)^n (mu_hat + d_i) >= {tex(inf_r)}, attained at d = 0"
+    argument = f"{infimum}, and inf r - bound = {tex(sp.factor(inf_r - bound))}"
+    gap = sp.factor(sp.cancel(inf_r - bound))
+    if rel in (">=", ">") and (proved_nonnegative(gap) if rel == ">=" else bool(gap.is_positive)):
+        return Decision(True, f"r {rel} bound for every n: {argument} is {'>= 0' if rel == '>=' else '> 0'} "
+                        f"(and exactly for {n_scope(cfg)})", f"{infimum}; {n_scope(cfg)} exactly",
+                        Strength.PROOF)
+    n0 = negative_beyond(gap, SYMBOLS["n"], strict=rel == ">")  # where inf r falls short of the bound
+    if n0 is not None:
+        ok, wit, diff = _r_bound_at(rel, bound, n0)
+        if ok is False:
+            return Decision(False, f"inf r - bound = {tex(gap)} changes sign in n: at n = {n0} (past the real roots "
+                            f"of its numerator at a sample point), r - bound = {sp.factor(diff)} is not {rel} 0 at "
+                            f"{', '.join(f'{a} = {b}' for a, b in wit.items() if a != 'value')} (exact)",
+                            f"n = {n0} (exact test), found by the sign of inf r - bound in symbolic n",
+                            Strength.FINITE, {"n": n0, **wit})
+    general = decide_against_reference(
+        bound, inf_r, SYMBOLS["n"], reference_argument=argument, finite_scope=scope,
+        exact_at=lambda n0: _r_bound_at(rel, bound, n0)[0])
+    if general.holds is False:
+        return general
+    why = general.evidence if general.holds is None else "the bound equals inf r, which '>' does not reach"
+    return Decision(True, f"{finite}; {why}", scope, Strength.FINITE)
 
 
 def check_r_bound(cfg: RunConfig, statement: Judged) -> Verdict:

@@ -148,17 +148,87 @@ def decide_eigenvalues(cfg: RunConfig, expr: sp.Expr) -> Decision:
     if unknown:
         return Decision(None, f"sympy finds no minimal polynomial of the values for n = {[u[0] for u in unknown]}",
                         n_scope(cfg), Strength.FINITE)
-    theta = general_n_theta(expr)
-    if theta is not None:
-        general, _ = general_n_eigen(lambda j, n: theta.subs({SYMBOLS["j"]: j, SYMBOLS["n"]: n}))
-        if general:
-            return Decision(True, f"the spectrum of P P^T for every n: v_j = (sin(i theta_j)) with theta_j = "
-                            f"{tex(theta)} satisfies every row (and exactly for {n_scope(cfg)})",
-                            f"general n (eigenvectors sin(i theta), generic row i and boundary rows) and "
-                            f"{n_scope(cfg)} exactly", Strength.PROOF)
-    return Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
-                    "characteristic polynomial, values distinct); no general-n argument for this form",
-                    n_scope(cfg), Strength.FINITE)
+    return _for_every_n(cfg, expr)
+
+
+#: the largest n at which the exact minimal-polynomial test runs (its cost grows fast: ~1 s at n = 24);
+#: past it, the judged values are separated from the proved spectrum in ball arithmetic
+EXACT_SPECTRUM_MAX_N = 24
+#: bits of the balls that separate a judged value from the spectrum past EXACT_SPECTRUM_MAX_N
+SEPARATION_BITS = 128
+
+
+def reference_spectrum_argument() -> tuple[bool, str]:
+    """The proof, for symbolic n, that the registry's correction 2 - 2cos(theta_j) is the spectrum of
+    P P^T: the eigenvector rows (generic i, i = 1, i = n - 1) vanish with v_i = sin(i theta_j), and
+    theta_j increases strictly in j with 0 < theta_1 and theta_{n-1} < pi, so the n - 1 values are
+    distinct (cos decreases strictly on (0, pi)) and each v has v_1 = sin(theta_j) > 0: n - 1
+    eigenpairs of a matrix of size n - 1, the whole spectrum. Returns (proved, the argument in words).
+
+    Paper: stmt:eig-PPT.
+    """
+    j, n = SYMBOLS["j"], SYMBOLS["n"]
+    theta = general_n_theta(true_eig(j, n))
+    if theta is None:
+        return False, "the correction is not of the form 2 - 2 cos(theta_j)"
+    rows, _ = general_n_eigen(lambda jj, nn: theta.subs({j: jj, n: nn}))
+    gaps = [sp.simplify(theta.subs(j, j + 1) - theta), sp.simplify(theta.subs(j, 1)),
+            sp.simplify(sp.pi - theta.subs(j, n - 1))]
+    distinct = all(g.is_positive for g in gaps)
+    return bool(rows and distinct), (f"v_i = sin(i theta_j), theta_j = {theta}, satisfies the generic "
+                                     "row and the boundary rows i = 1, n - 1; theta_j increases strictly in (0, pi), "
+                                     "so the n - 1 eigenvalues are distinct")
+
+
+def _spectrum_at(expr: sp.Expr, n0: int) -> bool | None:
+    """The judged formula at n = n0 against the spectrum: exactly (minimal polynomials) up to
+    EXACT_SPECTRUM_MAX_N; past it False when a judged value's ball is disjoint from every ball of the
+    proved spectrum 2 - 2cos(k pi/n0) (a certified counterexample), else None."""
+    formula = _as_formula(expr)
+    if n0 <= EXACT_SPECTRUM_MAX_N:
+        try:
+            return eig_formula_holds(formula, n0)
+        except (NotImplementedError, ValueError, TypeError):
+            return None
+    from proofs_check.certified.arbexpr import eval_constant, working_precision
+    from proofs_check.errors import ExpressionError
+
+    try:
+        with working_precision(SEPARATION_BITS):
+            spectrum = [eval_constant(true_eig(sp.Integer(k), sp.Integer(n0))) for k in range(1, n0)]
+            for jj in range(1, n0):
+                value = eval_constant(formula(sp.Integer(jj), sp.Integer(n0)))
+                if not any(value.overlaps(ball) for ball in spectrum):
+                    return False
+    except (ExpressionError, ValueError, ZeroDivisionError):
+        return None
+    return None
+
+
+def _for_every_n(cfg: RunConfig, expr: sp.Expr) -> Decision:
+    """After the exact finite loop agreed: the judged formula against the proved spectrum for every n
+    (:func:`~proofs_check.checks.symbolic.general_n.decide_against_reference`), the reversed order
+    j -> n - j an alternative. Undecided there, the verdict stays the finite loop's, with the reason."""
+    from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
+
+    j, n = SYMBOLS["j"], SYMBOLS["n"]
+    proved, argument = reference_spectrum_argument()
+    finite = Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
+                      "characteristic polynomial, values distinct)", n_scope(cfg), Strength.FINITE)
+    if not proved:
+        return Decision(True, f"{finite.evidence}; no general-n argument: {argument}", finite.scope, Strength.FINITE)
+    reference = true_eig(j, n)
+    general = decide_against_reference(expr, reference, n, reference_argument=argument,
+                                       exact_at=lambda n0: _spectrum_at(expr, n0), finite_scope=n_scope(cfg),
+                                       alternatives=(reference.subs(j, n - j),))
+    tested = list(n_range(cfg))
+    if general.holds is None:
+        return Decision(True, f"{finite.evidence}; {general.evidence}", finite.scope, Strength.FINITE)
+    decided = cross_check(general, [], True, tested=tested)
+    if decided.holds is True:
+        return Decision(True, f"the spectrum of P P^T for every n: {general.evidence} (and exactly for "
+                        f"{n_scope(cfg)})", f"{general.scope}; and {n_scope(cfg)} exactly", Strength.PROOF)
+    return decided
 
 
 def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
