@@ -238,3 +238,33 @@ def test_the_tower_is_bounded_work_when_simplify_runs_out_of_time(monkeypatch: p
     report = check_hypotheses(two_blocks("exp(exp(exp(exp(v))))"))
     assert time.monotonic() - start < 60
     assert report["hyp:A3"].status is FAILS and report["hyp:A4"].status is FAILS
+
+
+@pytest.mark.parametrize("law, word", [("1/(1 + v**2)", "positive"), ("1 + exp(-v**2)*sin(2*pi*t)**2", "positive"),
+                                       ("-2 - v**2", "negative")])
+def test_friction_of_one_sign_has_no_gait(law: str, word: str) -> None:
+    """Summing eq:reduced, (sum m_i v_i)' = -sum F_i: a friction force of one strict sign moves the total
+    momentum one way for ever, so no T-periodic solution exists; the cycle search must not report one."""
+    model = two_blocks(law)
+    scope = dynamics_scope(model)
+    assert not scope.cycle and f"every friction force is {word}" in scope.cycle_reason
+    summary = gated_cycle_summary(model)
+    assert summary.found is False and "no T-periodic solution" in summary.reason
+
+
+def test_friction_of_one_sign_has_no_gait_at_any_sweep_point(tmp_path: Path) -> None:
+    from proofs_check.modelfile import model_family
+    from proofs_check.sweep import parse_axis, run_sweep
+
+    path = model_file(tmp_path, "1/(1 + v**2)", rest_lengths='["A*sin(2*pi*t)"]')
+    path.write_text(path.read_text(encoding="utf-8") + "[parameters]\nA = 1\n", encoding="utf-8")
+    sweep = run_sweep(model_family(path), [parse_axis("A=1:3:3")], jobs=1)
+    assert [p.found for p in sweep.points] == [False, False, False]
+    assert all("total momentum" in p.reason for p in sweep.points)
+
+
+@pytest.mark.parametrize("law", ["v + 1/(1 + v**2)", "(2 + sin(2*pi*t))*v"])
+def test_friction_of_both_signs_is_not_gated_by_the_momentum(law: str) -> None:
+    """Controls: a law that takes both signs (sympy cannot prove one) keeps its cycle search."""
+    scope = dynamics_scope(two_blocks(law))
+    assert "total momentum" not in scope.cycle_reason

@@ -12,6 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+import sympy as sp
+
 from proofs_check.dynamics.gait import CycleSummary, cycle_summary
 from proofs_check.dynamics.periodic import DEFAULT_TOL
 from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS
@@ -53,10 +55,36 @@ def _smoothed(expr: Any) -> Any:
         .replace(sp.Heaviside, lambda g, *_: (1 + sp.tanh(g / sp.Float(SMOOTHING_EPS))) / 2)
 
 
-def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
-    """Which dynamics can be computed honestly for ``model`` (see :class:`DynamicsScope`).
+def friction_sign(laws: list[sp.Expr]) -> int:
+    """+1 when sympy proves every law F(t, v) > 0 for all real t, v, -1 when it proves every one < 0,
+    0 otherwise (undecided within the budget of each step, or of mixed sign).
 
-    Paper: hyp:A1, hyp:A2.
+    Paper: eq:reduced (summed: the total momentum changes by -sum F_i, the elastic forces cancel).
+    """
+    from proofs_check.hypotheses.budget import BudgetSpent, sympy_call
+
+    signs = set()
+    for expr in laws[:MAX_DISTINCT_LAWS]:
+        try:
+            positive = sympy_call(lambda e: e.is_positive, expr)
+            negative = None if positive else sympy_call(lambda e: e.is_negative, expr)
+        except BudgetSpent:
+            return 0
+        if positive:
+            signs.add(1)
+        elif negative:
+            signs.add(-1)
+        else:
+            return 0
+    return signs.pop() if len(signs) == 1 else 0
+
+
+def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
+    """Which dynamics can be computed honestly for ``model`` (see :class:`DynamicsScope`): no cycle is
+    sought where F is not T-periodic, where every friction force has one strict sign (no periodic
+    solution exists: :func:`friction_sign`), or where F is not locally Lipschitz.
+
+    Paper: hyp:A1, hyp:A2, eq:reduced.
     """
     import dataclasses
 
@@ -73,6 +101,13 @@ def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
             return DynamicsScope(False, f"F = {expr} is not T-periodic in t (hyp:A1 fails: {per.evidence}): the "
                                         "period map is not one fixed map, there is no T-periodic gait to seek",
                                  model)
+    one_sign = friction_sign(distinct)
+    if one_sign:
+        word, trend = ("positive", "decreases") if one_sign > 0 else ("negative", "increases")
+        return DynamicsScope(False, f"every friction force is {word} for all t and v, so the total momentum "
+                                    f"sum_i m_i v_i strictly {trend} along every solution ((sum_i m_i v_i)' = "
+                                    "-sum_i F_i(t, v_i): the elastic forces cancel, 1^T P^T = (P 1)^T = 0): no "
+                                    "T-periodic solution of eq:reduced exists", model)
     rough = []
     for expr in distinct[:MAX_DISTINCT_LAWS]:
         facts = law_facts(expr, model.period)
@@ -85,8 +120,6 @@ def dynamics_scope(model: CrawlerModel) -> DynamicsScope:
     expr, finding = rough[0]
     reason = (f"F = {expr} is not locally Lipschitz in v (hyp:A1/hyp:A2 fail: {finding.evidence}): the period map "
               "is not differentiable, so Newton shooting, harmonic balance and Floquet multipliers do not apply")
-    import sympy as sp
-
     jumps_only = all(e.has(sp.sign, sp.Heaviside) for e, _ in rough)
     if jumps_only:
         smooth = [_smoothed(law.expr) for law in model.friction]
