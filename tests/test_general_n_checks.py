@@ -91,3 +91,16 @@ def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[
     v = judged(CHECKS[claim], claim, texts)
     assert v.status in (Status.HOLDS, Status.UNDETERMINED), v.evidence
     assert v.strength is not Strength.PROOF, v.evidence
+
+
+def test_an_enclosure_is_not_called_equality() -> None:
+    """2 - 2cos(j pi/n) + 2^-80 lies inside every certified eigenvalue enclosure (width 2^-60): the
+    certified check may not grade that as exact, and the exact check refutes it."""
+    from proofs_check.checks.certified.s7_stiff import check_eig_PPT_certified
+
+    texts = {"eigenvalue": "2 - 2*cos(j*pi/n) + 1/2**80"}
+    near = judged(check_eig_PPT_certified, "stmt:eig-PPT", texts)
+    assert near.status is not Status.HOLDS or near.strength is Strength.EVIDENCE, (near.strength, near.evidence)
+    assert "equality is not shown" in near.evidence or near.status is not Status.HOLDS
+    exact = judged(check_eig_PPT, "stmt:eig-PPT", texts)
+    assert exact.status is Status.FAILS and exact.details["counterexample"]["n"] == 2

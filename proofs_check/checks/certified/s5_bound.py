@@ -106,7 +106,8 @@ def decide_threshold_certified(ns: range, threshold: sp.Expr) -> Decision:
         return Decision(None, f"the threshold could not be compared with the certified 2 m lambda_min(B) for n = "
                         f"{sorted(set(unknown))}", scope, strength)
     eq = found.equality_note(ns, "equal to it")
-    return Decision(True, f"{rule}; the threshold is <= the certified 2 m lambda_min(B) for every n{eq}", scope, strength)
+    return Decision(True, f"{rule}; the threshold is <= the certified 2 m lambda_min(B) for each n = {ns.start}.."
+                    f"{ns.stop - 1}{eq}", scope, strength)
 
 
 def stiffbody_verdict(ns: range, statement: Judged) -> Verdict:

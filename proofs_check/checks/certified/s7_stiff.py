@@ -109,8 +109,11 @@ def decide_spectrum(ns: range, formula: sp.Expr) -> Decision:
     if unknown:
         return Decision(None, f"some values are neither in an enclosure nor outside all of them for n = {unknown}",
                         scope, Strength.FINITE)
-    return Decision(True, f"for every n each of the n-1 values lies in its own certified eigenvalue enclosure (width "
-                    f"2^-{EIG_BITS}; the enclosures come from the matrix, not from a formula)", scope, Strength.FINITE)
+    # inside an enclosure of width 2^-EIG_BITS a value is only near its eigenvalue: equality is not shown
+    # (2 - 2cos(j pi/n) + 2^-80 lies there too), so this side is evidence; a refutation above is certain
+    return Decision(True, f"for each n = {ns.start}..{ns.stop - 1} each of the n-1 values lies in its own certified "
+                    f"eigenvalue enclosure, within 2^-{EIG_BITS} of the eigenvalue (the enclosures come from the "
+                    "matrix, not from a formula; equality is not shown this way)", scope, Strength.EVIDENCE)
 
 
 def check_eig_PPT_certified(cfg: RunConfig, statement: Judged) -> Verdict:
@@ -173,10 +176,10 @@ class LambdaSweep:
     equal: list[int] = field(default_factory=list)
 
     def equality_note(self, ns: range, phrase: str) -> str:
-        """"; <phrase> (shown exactly) for every n" / "... for n = [...]", or "" without equalities."""
+        """"; <phrase> (shown exactly) for each n = a..b" / "... for n = [...]", or "" without equalities."""
         if not self.equal:
             return ""
-        where = "every n" if len(set(self.equal)) == len(ns) else f"n = {sorted(set(self.equal))}"
+        where = f"each n = {ns.start}..{ns.stop - 1}" if len(set(self.equal)) == len(ns) else f"n = {sorted(set(self.equal))}"
         return f"; {phrase} (shown exactly) for {where}"
 
 
@@ -246,7 +249,8 @@ def decide_lambda_bound_certified(ns: range, bound: sp.Expr) -> Decision:
         return Decision(None, f"the bound could not be compared with the certified lambda_min(B) for n = "
                         f"{sorted(set(unknown))}", scope, strength)
     eq = found.equality_note(ns, "with equality")
-    return Decision(True, f"for every n, 0 < bound <= the certified lambda_min(B) = (k/m) lambda_1(P P^T){eq}", scope,
+    return Decision(True, f"for each n = {ns.start}..{ns.stop - 1}, 0 < bound <= the certified lambda_min(B) = (k/m) "
+                    f"lambda_1(P P^T){eq}", scope,
                     strength)
 
 
