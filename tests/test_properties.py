@@ -26,7 +26,7 @@ from proofs_check.checks.properties.s7_stiff import check_prop_stiff_dotV, dotV_
 from proofs_check.config import PROPERTY_E_INCREASE_RTOL, RunConfig
 from proofs_check.errors import IntegrationError
 from proofs_check.examples import ex_linear, ex_resonance, viscous_two_block, weak_stiff_model
-from proofs_check.friction import linear_cubic, viscous
+from proofs_check.friction import FrictionLaw, linear_cubic, viscous
 from proofs_check.model import CrawlerModel
 from proofs_check.results import Status, Strength
 from proofs_check.symbols import T
@@ -126,6 +126,13 @@ def test_run_property_records_the_shrunk_counterexample():
     assert verdict.details["drawn"] == verdict.details["decided"] and verdict.details["shrink_runs"] >= 1
 
 
+def frictionless_chain() -> CrawlerModel:
+    """Three blocks without friction: E between two solutions is conserved, so no pair converges."""
+    return CrawlerModel(name="frictionless", period=sp.Integer(1), masses=(sp.Integer(1),) * 3,
+                        stiffness=sp.Integer(5), friction=(FrictionLaw(sp.Integer(0)),) * 3,
+                        rest_lengths=(sp.sin(2 * sp.pi * T) / 2,) * 2)
+
+
 PROPERTY_CHECKS = [check_prop_contraction, check_prop_stiff_dotV, check_prop_viscous, check_prop_incomp,
                    check_prop_energy, check_prop_stiff_dissipative]
 
@@ -150,6 +157,7 @@ def _anti_viscous_stiff_chain() -> tuple[CrawlerModel, float, float]:
 #: conclusion is false; "undetermined" where the control's solutions cannot be followed (blow-up)
 CONTROLS = [
     (check_prop_contraction, {"models": (anti_monotone_chain(),)}, Status.FAILS),    # (A4) fails: E grows
+    (check_prop_contraction, {"models": (frictionless_chain(),)}, Status.FAILS),     # no friction: E conserved
     (check_prop_stiff_dotV, {"models": (_anti_viscous_stiff_chain(),)}, Status.FAILS),
     (check_prop_viscous, {"models": (viscous_two_block(-sp.Rational(1, 5)),)}, Status.FAILS),  # no attractor
     (check_prop_incomp, {"models": (ex_linear(),)}, Status.FAILS),                   # competent: g* != 0

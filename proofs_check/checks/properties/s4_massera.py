@@ -40,6 +40,11 @@ def contraction_margin(model: CrawlerModel, ya0: np.ndarray, yb0: np.ndarray, pe
 
 #: periods over which check_prop_contraction follows each pair of solutions
 CONTRACTION_PERIODS = 4
+#: the least relative decrease of E over those periods that counts as contraction: th:contrazione's
+#: conclusion is z - zeta -> 0 and v - w -> 0, so E must fall, not only not rise. Its numerical error
+#: is ~1e-9 relative, and the drawn (A4) models lose far more than 1e-6 of E in 4 periods; a
+#: frictionless chain (E conserved) stays within 1e-9 of its start
+CONTRACTION_MIN_DECREASE = 1e-6
 
 
 def contraction_example(drawn: tuple[CrawlerModel, np.ndarray, np.ndarray]) -> tuple[float, float]:
@@ -55,11 +60,18 @@ def contraction_example(drawn: tuple[CrawlerModel, np.ndarray, np.ndarray]) -> t
         raise PropertyFailure(f"E increased by {increase:.3g} E(0) on {model.name}",
                               {"model": describe_model(model), "initial_state": sa[:d].tolist(), "start_b": sb.tolist(),
                                "relative_increase": increase})
+    if ratio > 1 - CONTRACTION_MIN_DECREASE:
+        raise PropertyFailure(f"E did not decrease on {model.name}: E({CONTRACTION_PERIODS}T)/E(0) = {ratio:.12g}, so "
+                              "the two solutions do not converge (z - zeta, v - w do not tend to 0)",
+                              {"model": describe_model(model), "initial_state": sa[:d].tolist(), "start_b": sb.tolist(),
+                               "ratio": ratio})
     return increase, ratio
 
 
 def check_prop_contraction(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] | None = None) -> Verdict:
-    """th:contrazione: along pairs of solutions of drawn (A1)-(A5) models, E is non-increasing.
+    """th:contrazione: along pairs of solutions of drawn (A1)-(A5) models, E is non-increasing and falls
+    (by at least CONTRACTION_MIN_DECREASE of E(0) over CONTRACTION_PERIODS periods): the theorem's
+    conclusion, z - zeta -> 0 and v - w -> 0, seen on a finite horizon.
 
     ``models`` replaces the drawn models (a test passes a law violating (A4), F = -v/2 + v^3).
 
@@ -72,9 +84,10 @@ def check_prop_contraction(cfg: RunConfig, *, models: tuple[CrawlerModel, ...] |
     drawn = ("drawn (A1)-(A5) models, n = 2..4" if models is None
              else "given models " + ", ".join(m.name for m in models))
     verdict = property_verdict(run, scope=f"{drawn}, 2 solutions each, {CONTRACTION_PERIODS} periods",
-                       holds="E non-increasing along every pair; largest change between samples "
+                       holds="E non-increasing and falling along every pair; largest change between samples "
                              "{worst:.2e} E(0) (negative: a decrease); median E(4T)/E(0) = " + f"{np.median(ratios) if ratios else float('nan'):.3g}",
-                       tolerance=f"relative increase <= {E_INCREASE_RTOL:g} between samples (integrator rtol "
+                       tolerance=f"relative increase <= {E_INCREASE_RTOL:g} between samples and a decrease >= "
+                                 f"{CONTRACTION_MIN_DECREASE:g} E(0) over {CONTRACTION_PERIODS} periods (integrator rtol "
                                  f"{PROPERTY_RTOL:g}; E's numerical error is ~1e-9 relative)",
                        what="th:contrazione")
     return verdict
