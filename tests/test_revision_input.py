@@ -68,3 +68,27 @@ def test_an_oversized_paper_is_refused_before_it_is_read(tmp_path: Path, capsys)
     assert main(["--paper", str(big), "claims", "--list"]) == 2
     err = capsys.readouterr().err
     assert f"exceed the limit of {MAX_PAPER_BYTES} bytes" in err and err.count("\n") == 1
+
+
+def test_a_revision_is_decided_only_by_the_checks_that_judge_it() -> None:
+    """hyp:stiffbody's threshold times (1 + e^-60) is false, and its judging checks cannot decide it: the
+    claim is undetermined, not the verdict of its other checks, which never saw the revision."""
+    from proofs_check import claims as registry
+    from proofs_check.claims.registry import PRINTED_ONLY, judges_statement
+    from proofs_check.config import RunConfig
+    from proofs_check.paper import statement
+    from proofs_check.paper.statement import Judged
+    from proofs_check.results import Status
+
+    claim = registry.get("hyp:stiffbody")
+    revision = Judged(statement("hyp:stiffbody")).with_texts("test", {"threshold": "4*k*(1 - cos(pi/n))*(1 + exp(-60))"})
+    result = claim.run(RunConfig(), judged=revision)
+    assert result.status is Status.UNDETERMINED, (result.status, result.reason)
+    judging = {c.name for c in claim.checks if judges_statement(c.fn)}
+    others = [r for r in result.checks if r.name not in judging]
+    assert others and all(r.evidence.startswith(PRINTED_ONLY) for r in others)
+    assert all(r.status is Status.UNDETERMINED for r in result.checks if r.name in judging)
+    # control: the recorded correction is decided by the judging checks
+    corrected = claim.run(RunConfig(), judged=Judged(statement("hyp:stiffbody")).with_texts(
+        "corrected", {"threshold": statement("hyp:stiffbody").part("threshold").corrected}))
+    assert corrected.status is Status.HOLDS, corrected.reason

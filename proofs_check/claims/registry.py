@@ -7,6 +7,7 @@ the runner names it and stamps its method, so a verdict always comes from a comp
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,11 +20,14 @@ from proofs_check.results import (
     ClaimResult,
     Kind,
     Method,
+    Status,
     Verdict,
     combine,
 )
 
 CheckFn = Callable[[RunConfig], Verdict]
+#: the mark on the evidence of a check that ignores a revision (it judged the printed statement)
+PRINTED_ONLY = "about the printed statement, not the revision"
 
 
 def judges_statement(fn: Callable) -> bool:
@@ -102,10 +106,26 @@ class Claim:
 
     def run(self, cfg: RunConfig, cache: dict | None = None, judged: Judged | None = None) -> ClaimResult:
         """Run every check of the claim on ``judged`` (default: the statement as printed) and
-        combine their verdicts (results.combine)."""
+        combine their verdicts (results.combine).
+
+        For a revision (``judged.source`` other than "paper"), only the checks that judge the
+        statement's parts decide: a check that ignores them still runs, but its evidence is marked as
+        about the printed statement and it does not vote, so a revision its judging checks cannot
+        decide is undetermined (not the verdict of checks that never saw it)."""
         judged = judged if judged is not None else self.judged()
         results = tuple(c.run(cfg, cache, judged) for c in self.checks)
-        c = combine(results)
+        voting = results
+        if judged is not None and judged.source != "paper":
+            judging = {c.name for c in self.checks if judges_statement(c.fn)}
+            results = tuple(r if r.name in judging else
+                            dataclasses.replace(r, evidence=f"{PRINTED_ONLY}: {r.evidence}") for r in results)
+            voting = tuple(r for r in results if r.name in judging)
+            if not voting:
+                voting = (CheckResult.stamp(Verdict(Status.UNDETERMINED, f"the revision {judged.source}",
+                                                    "no check of this claim judges its statement's parts, so the "
+                                                    "revision cannot be decided"),
+                                            name="revision", method=Method.SYMBOLIC),)
+        c = combine(voting)
         line, number = place(self.id) if self.statement is not None else (0, "")
         return ClaimResult(line=line, number=number, id=self.id, kind=self.kind, section=self.section, title=self.title,
                            printed=self.printed, checks=results, status=c.status, reason=c.reason,
