@@ -45,6 +45,8 @@ class Case:
     mutants: tuple[dict[str, str], ...]             # false statements
     true_variants: tuple[dict[str, str], ...]       # true, weaker or stronger statements
     undecidable: dict[str, tuple[dict[str, str], ...]] = field(default_factory=dict)   # per method
+    #: methods whose 'holds' shows closeness, not equality (values inside enclosures of width 2^-60): evidence
+    near_only: tuple[str, ...] = ()
 
 
 BETA_C, T0_C = "m*(u - c2 - 1)/mu_hat", "t0_tilde + m*(u - c2 - 1)/mu_hat"
@@ -57,7 +59,8 @@ CASES = (
                   {"eigenvalue": "2 - 2*cos(pi/n)"}),                  # j dropped: one eigenvalue n-1 times
          true_variants=({"eigenvalue": "4*sin(j*pi/(2*n))**2"},        # the same values, another form
                         {"eigenvalue": "2 + 2*cos(j*pi/n)"}),          # the same values in reverse order
-         undecidable={"certified": ({"eigenvalue": "sqrt((2 - 2*cos(j*pi/n))**2)"},)}),   # outside ball arithmetic
+         undecidable={"certified": ({"eigenvalue": "sqrt((2 - 2*cos(j*pi/n))**2)"},)},   # outside ball arithmetic
+         near_only=("certified",)),
     Case("stmt:lambda-min-B", (("symbolic", check_lambda_min_B), ("certified", check_lambda_min_B_certified)),
          Status.MISPRINT,
          mutants=({"lower_bound": "4*k/m*(1 - cos(pi/n))"},            # factor
@@ -137,7 +140,8 @@ def test_a_printed_gets_todays_verdict(case, method, fn):
 def test_b_corrected_holds(case, method, fn):
     v = judge_with(fn, case.claim, corrected_texts(case.claim))
     assert v.status is Status.HOLDS, v.evidence
-    assert v.strength in (Strength.PROOF, Strength.FINITE, Strength.INSTANCE)
+    exact = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE)
+    assert v.strength in ((Strength.EVIDENCE,) if method in case.near_only else exact), (v.strength, v.evidence)
 
 
 @pytest.mark.parametrize(("case", "method", "fn"), BY_METHOD)

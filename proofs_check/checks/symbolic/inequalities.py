@@ -36,15 +36,50 @@ SIMPLIFY_MAX_OPS = 40
 MAX_POINTS = 800
 
 
+#: the balls that sign a constant: SIGN_START_BITS first, doubled up to SIGN_MAX_BITS (~1230 digits),
+#: so a constant as close to 0 as e^-60 (or 2^-2000) is signed, and the work stays a few milliseconds
+SIGN_START_BITS = 128
+SIGN_MAX_BITS = 4096
+
+
+def ball_sign(expr: sp.Expr) -> int | None:
+    """The sign of an exact real constant from a certified ball (python-flint/Arb) at doubling precision,
+    or None when every ball up to SIGN_MAX_BITS holds 0 or Arb cannot evaluate the constant."""
+    from proofs_check.certified.arbexpr import eval_constant, working_precision
+    from proofs_check.errors import ExpressionError
+
+    bits = SIGN_START_BITS
+    while bits <= SIGN_MAX_BITS:
+        try:
+            with working_precision(bits):
+                ball = eval_constant(expr)
+                if ball > 0:
+                    return 1
+                if ball < 0:
+                    return -1
+        except (ExpressionError, ValueError, ZeroDivisionError, TypeError):
+            return None
+        bits *= 2
+    return None
+
+
 def constant_sign(expr: sp.Expr) -> int | None:
     """The sign (-1, 0, 1) of an exact real constant, or None when it cannot be decided.
 
-    A value at least 10^-(DIGITS/2) from 0 at DIGITS digits (sympy's evalf tracks its accuracy) is
-    signed; a smaller one must simplify to exactly 0.
+    Signed by a certified ball at doubling precision (:func:`ball_sign`); a constant whose balls all
+    hold 0 is 0 only where it simplifies to exactly 0. Where Arb cannot evaluate it, a value at least
+    10^-(DIGITS/2) from 0 at DIGITS digits (sympy's evalf tracks its accuracy) is signed.
     """
     expr = sp.sympify(expr)
     if expr.is_Rational:
         return int(sp.sign(expr))
+    if expr.free_symbols:
+        return None
+    signed = ball_sign(expr)
+    if signed is not None:
+        return signed
+    if is_zero(expr):
+        return 0
     try:
         v = sp.N(expr, DIGITS)
     except (TypeError, ValueError):
