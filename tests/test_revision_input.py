@@ -71,8 +71,10 @@ def test_an_oversized_paper_is_refused_before_it_is_read(tmp_path: Path, capsys)
 
 
 def test_a_revision_is_decided_only_by_the_checks_that_judge_it() -> None:
-    """hyp:stiffbody's threshold times (1 + e^-60) is false, and its judging checks cannot decide it: the
-    claim is undetermined, not the verdict of its other checks, which never saw the revision."""
+    """hyp:stiffbody's corrected threshold times 2(cos(pi/7) - cos(2pi/7) + cos(3pi/7)) (= 1, an identity
+    sympy does not see) is one its judging checks cannot decide: the claim is undetermined, not the
+    verdict of its other checks, which never saw the revision. Times (1 + e^-60) it is false, and the
+    certified signs of constants refute it."""
     from proofs_check import claims as registry
     from proofs_check.claims.registry import PRINTED_ONLY, judges_statement
     from proofs_check.config import RunConfig
@@ -81,7 +83,8 @@ def test_a_revision_is_decided_only_by_the_checks_that_judge_it() -> None:
     from proofs_check.results import Status
 
     claim = registry.get("hyp:stiffbody")
-    revision = Judged(statement("hyp:stiffbody")).with_texts("test", {"threshold": "4*k*(1 - cos(pi/n))*(1 + exp(-60))"})
+    one = "2*(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7))"
+    revision = Judged(statement("hyp:stiffbody")).with_texts("test", {"threshold": f"4*k*(1 - cos(pi/n))*{one}"})
     result = claim.run(RunConfig(), judged=revision)
     assert result.status is Status.UNDETERMINED, (result.status, result.reason)
     judging = {c.name for c in claim.checks if judges_statement(c.fn)}
@@ -92,3 +95,6 @@ def test_a_revision_is_decided_only_by_the_checks_that_judge_it() -> None:
     corrected = claim.run(RunConfig(), judged=Judged(statement("hyp:stiffbody")).with_texts(
         "corrected", {"threshold": statement("hyp:stiffbody").part("threshold").corrected}))
     assert corrected.status is Status.HOLDS, corrected.reason
+    tiny = claim.run(RunConfig(), judged=Judged(statement("hyp:stiffbody")).with_texts(
+        "test", {"threshold": "4*k*(1 - cos(pi/n))*(1 + exp(-60))"}))
+    assert tiny.status is Status.FAILS, (tiny.status, tiny.reason)
