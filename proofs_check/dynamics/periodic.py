@@ -47,7 +47,7 @@ from proofs_check.dynamics.simulate import (
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel, apply_P, apply_PT
 
-#: default accuracy of the cycle's initial state (max norm), the brief's 1e-10
+#: default accuracy of the cycle's initial state (max norm): 1e-10, far below every difference the checks compare
 DEFAULT_TOL = 1e-10
 #: Newton iterations before giving up (quadratic convergence needs ~5 from a warm start)
 MAX_NEWTON = 30

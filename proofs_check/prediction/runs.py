@@ -23,7 +23,7 @@ from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
 from proofs_check.prediction.records import Attraction, AttractionRun, HorizonRun, Uniqueness, UniquenessRun
 
-#: forward solutions tested for attraction, and shooting starts tested for uniqueness (the brief's 3)
+#: forward solutions tested for attraction, and shooting starts tested for uniqueness (3: enough to see two distinct limits)
 ATTRACTION_STARTS = 3
 UNIQUENESS_STARTS = 3
 #: |eta(jT) - eta*|_inf below which a forward solution counts as converged: four orders above the
@@ -42,7 +42,7 @@ UNIQUE_ATOL = 1e-8
 RATE_RTOL = 0.25
 #: distances at or below this are rounding noise and are not used in the fitted rate
 RATE_FLOOR = 1e-10
-#: the horizon run of th:glob_existence and of the growth report: ~40 periods (the brief's), sampled
+#: the horizon run of th:glob_existence and of the growth report: ~40 periods, sampled
 #: GROWTH_SAMPLES times per period for max |z| per period
 HORIZON_PERIODS = 40
 GROWTH_SAMPLES = 64

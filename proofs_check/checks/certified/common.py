@@ -15,7 +15,7 @@ from proofs_check.certified.linear import CertifiedGait, certify, max_radius
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 
-#: the range of n of the spectral checks (the brief: n = 2..50; thorough runs go to 100)
+#: the range of n of the spectral checks: n = 2..50 (thorough runs go to 100)
 N_RANGE = (2, 50)
 
 

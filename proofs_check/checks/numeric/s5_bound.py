@@ -186,7 +186,7 @@ def check_weaker_A6_numeric(cfg: RunConfig, *, model: CrawlerModel | None = None
     enter one set); the attractor by a cycle with spectral radius < 1. ``model`` replaces the weak-stiff
     model (a test passes the unbounded ex:resonance).
 
-    Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (issue: are the hypotheses needed?).
+    Paper: hyp:stiffbody, lemma:stiff_dissip, th:attractor_stiff (are the hypotheses needed?).
     """
     from proofs_check.dynamics.floquet import floquet
     from proofs_check.dynamics.periodic import find_cycle

@@ -21,7 +21,8 @@ from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.symbols import T
 
-#: smallest n_max the concrete loops accept: the brief asks for every n in 2..12 at least
+#: smallest n_max the concrete loops accept: every loop over n covers 2..12 at least (a cross-check of the
+#: general-n arguments, and the finite range where none exists)
 MIN_N_MAX = 12
 
 
