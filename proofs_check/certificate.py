@@ -98,6 +98,7 @@ def certify_gait(model: CrawlerModel) -> GaitCertificate:
     if not scope.cycle:  # no T-periodic state exists to certify (F not T-periodic, or not Lipschitz)
         raise MasseraCheckError(f"no certificate for {model.name}: {scope.cycle_reason}",
                                 fix="certify needs T-periodic, locally Lipschitz friction (hyp:A1, hyp:A2)")
+    _require_shown_periodic(model)
     viscous = all(law_is_viscous(law) for law in model.friction)
     reason = None if viscous else non_analytic_reason(model)
     if reason:  # a kink: Taylor's theorem does not apply, so nothing is certified (a result, not an error)
@@ -115,6 +116,28 @@ def certify_gait(model: CrawlerModel) -> GaitCertificate:
                                reason=exc.one_line())
     data = orbit.to_dict()
     return _finished(model, data, str(data.get("status")), orbit.proved, viscous, data["proved"])
+
+
+def _require_shown_periodic(model: CrawlerModel) -> None:
+    """Refuse a model whose T-periodicity is not shown by an argument: a certificate of "a unique
+    T-periodic solution" needs F(t + T, v) = F(t, v) (hyp:A1) and L(t + T) = L(t) proved, not only
+    unrefuted on a grid of times (t sin(16 pi t) vanishes on every t = j/16).
+
+    Paper: hyp:A1, hyp:A5.
+    """
+    from proofs_check.hypotheses.model import law_facts
+    from proofs_check.results import Status
+
+    for expr in dict.fromkeys(law.expr for law in model.friction):
+        found = law_facts(expr, model.period).periodicity
+        if found.status is not Status.HOLDS:
+            raise MasseraCheckError(f"no certificate for {model.name}: F = {expr} is not shown to be T-periodic "
+                                    f"({found.evidence})", fix="certify needs friction shown T-periodic (hyp:A1)")
+    for field_name, how in (model.validation or {}).items():
+        if field_name.startswith("rest_lengths") and "T-periodic: grid" in str(how):
+            raise MasseraCheckError(f"no certificate for {model.name}: the rest lengths are T-periodic only on a grid "
+                                    "of times, not shown by the frequency test or sympy",
+                                    fix="write the rest lengths so that every t sits in sin, cos or tan (hyp:A5)")
 
 
 def _finished(model: CrawlerModel, data: dict[str, Any], status: str, proved: bool, viscous: bool,

@@ -268,3 +268,37 @@ def test_friction_of_both_signs_is_not_gated_by_the_momentum(law: str) -> None:
     """Controls: a law that takes both signs (sympy cannot prove one) keeps its cycle search."""
     scope = dynamics_scope(two_blocks(law))
     assert "total momentum" not in scope.cycle_reason
+
+
+def test_a_law_periodic_only_on_a_rational_grid_is_refuted() -> None:
+    """F(t + T, v) - F(t, v) = v sin(16 pi t)/10 vanishes on every t = j/16: the probe times have no
+    rational period, so a certified non-zero difference is found and hyp:A1 fails."""
+    law = "(2 + t*sin(16*pi*t)/10)*v + v**3/3"
+    facts = LawFacts(FrictionLaw(sp.sympify(law, locals={"t": T, "v": V})), sp.Integer(1))
+    assert facts.periodicity.status is FAILS and "!= 0" in facts.periodicity.evidence
+    assert not dynamics_scope(two_blocks(law)).cycle
+
+
+def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
+    """A certificate of a unique T-periodic solution needs periodicity shown, not only unrefuted."""
+    from proofs_check.certificate import certify_gait
+    from proofs_check.errors import MasseraCheckError
+    from proofs_check.hypotheses import model as hmodel
+    from proofs_check.hypotheses.laws.base import LawFinding
+
+    real = hmodel.law_facts
+
+    class Unshown:
+        def __init__(self, facts):
+            self._facts = facts
+
+        def __getattr__(self, name):
+            if name == "periodicity":
+                return LawFinding(UNDET, "sympy cannot simplify F(t+T, v) - F(t, v) (a stand-in)")
+            return getattr(self._facts, name)
+
+    model = two_blocks("(2 + sin(2*pi*t))*v + v**3")
+    assert certify_gait(model).status == "proved"  # control: shown periodic, certified
+    monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
+    with pytest.raises(MasseraCheckError, match="not shown to be T-periodic"):
+        certify_gait(model)

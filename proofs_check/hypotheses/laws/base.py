@@ -76,6 +76,19 @@ class LawFinding:
     constants: dict[str, Any] = field(default_factory=dict)
 
 
+#: times at which F(t + T, v) - F(t, v) is enclosed, looking for a certified non-zero value: the
+#: fractional parts of k (sqrt(5) - 1)/2, k = 1..PROBE_TIMES, times T (a low-discrepancy sequence with
+#: no rational period, so a difference such as t sin(16 pi t), which vanishes on every t = j/16, is
+#: seen at once; a grid of rational times can miss it whatever its size)
+PROBE_TIMES = 17
+
+
+def periodicity_probe_times(period: float) -> list[float]:
+    """The probe times of hyp:A1's periodicity search in [0, period) (see :data:`PROBE_TIMES`)."""
+    golden = (math.sqrt(5.0) - 1.0) / 2.0
+    return [period * ((k * golden) % 1.0) for k in range(1, PROBE_TIMES + 1)]
+
+
 def fmt(x: float) -> str:
     """``x`` to six significant digits: the one float format of the evidence lines."""
     return f"{x:.6g}"

@@ -38,6 +38,7 @@ from proofs_check.hypotheses.laws.base import (
     COVER_BOXES,
     MAX_BOXES,
     MIN_WIDTH,
+    PROBE_TIMES,
     SAMPLE_T,
     SAMPLE_V,
     STRUCTURAL_TEXT,
@@ -51,6 +52,7 @@ from proofs_check.hypotheses.laws.base import (
     budget_limit,
     fmt,
     is_zero,
+    periodicity_probe_times,
     real_or_none,
     simplified,
     structurally_lipschitz,
@@ -134,14 +136,14 @@ class LawFacts:
             enc = compile_expr(diff, rewrite=False)
         except UnsupportedExpression as exc:
             return LawFinding(_UNDET, f"sympy cannot simplify F(t+T, v) - F(t, v) and {exc} has no interval form")
-        for t in np.linspace(0.0, float(self.period), 17):
+        for t in periodicity_probe_times(float(self.period)):
             for v in (1.0, -1.0, 0.5, 3.0):
                 val, fl = enc.at(float(t), v)
                 if fl.defined and (val.lo > 0 or val.hi < 0):
                     return LawFinding(_FAILS, f"F(t+T, v) - F(t, v) in [{fmt(val.lo)}, {fmt(val.hi)}] != 0",
                                       {"t": float(t), "v": v, "difference": [val.lo, val.hi]})
         return LawFinding(_UNDET, "sympy cannot simplify F(t+T, v) - F(t, v) to 0 and no certified non-zero value was "
-                                  "found on a 17 x 4 grid")
+                                  f"found at {PROBE_TIMES} x 4 points")
 
     @cached_property
     def continuity(self) -> LawFinding:
