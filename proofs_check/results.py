@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import enum
 import math
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import PurePath
@@ -48,13 +47,12 @@ class Strength(str, enum.Enum):
 STRENGTH_ORDER = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE, Strength.EVIDENCE)
 
 
-def default_strength(method: Method, scope: str) -> Strength:
-    """The strength a check's verdict has unless it states one: symbolic checks prove what their scope
-    says (general n, or an example's exact data), finite loops are ``finite``; certified checks are
-    ``instance``; numeric and property runs are ``evidence``."""
+def default_strength(method: Method) -> Strength:
+    """The strength of a verdict that states none, by its method alone (nothing is read from the scope's
+    words): certified checks are ``instance``, numeric and property runs ``evidence``, and a symbolic
+    check ``finite``, the weakest exact grade: a symbolic argument for every n declares ``proof``."""
     if method is Method.SYMBOLIC:
-        return Strength.PROOF if "general n" in scope or not re.search(r"\bn\s*(=|<=|in)\s*\d", scope) \
-            else Strength.FINITE
+        return Strength.FINITE
     if method is Method.CERTIFIED:
         return Strength.INSTANCE
     return Strength.EVIDENCE
@@ -162,7 +160,7 @@ class CheckResult(Verdict):
         if self.status is Status.MISPRINT:
             assert self.corrected, "a misprint must carry the corrected statement"
         if self.strength is None:
-            object.__setattr__(self, "strength", default_strength(self.method, self.scope))
+            object.__setattr__(self, "strength", default_strength(self.method))
         object.__setattr__(self, "details", json_value(self.details))
 
     @classmethod

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, combine
+from proofs_check.results import CheckResult, ClaimResult, Kind, Method, Status, Strength, combine
 
 #: the documented precedence, weakest first: a refutation outranks a confirmation
 ORDER = [Status.UNDETERMINED, Status.HOLDS, Status.GAP, Status.MISPRINT, Status.FAILS]
@@ -125,3 +125,12 @@ def test_combine_keeps_every_correction_of_the_deciding_checks() -> None:
     sentence = CheckResult(name="d", method=Method.SYMBOLIC, status=Status.MISPRINT, scope="s", evidence="e",
                            corrected="valid for $x > 0$")
     assert combine((sentence, b)).corrected == "valid for $x > 0$"
+
+
+@pytest.mark.parametrize(("method", "expected"), [(Method.SYMBOLIC, Strength.FINITE), (Method.CERTIFIED, Strength.INSTANCE),
+                                                  (Method.NUMERIC, Strength.EVIDENCE), (Method.PROPERTY, Strength.EVIDENCE)])
+def test_a_strength_not_declared_comes_from_the_method_not_the_scope_text(method, expected) -> None:
+    """'general n' in a scope proves nothing: a check that argues for every n declares Strength.PROOF."""
+    for scope in ("general n", "n = 2..12", "one law"):
+        r = CheckResult(name="c", method=method, status=Status.HOLDS, scope=scope, evidence="e")
+        assert r.strength is expected, (method, scope, r.strength)

@@ -229,14 +229,27 @@ def decide_reconstruction(cfg: RunConfig, phase: sp.Expr) -> Decision:
                                   where={"n": n, "block": i + 1})
             if d is not None:
                 return d
-    # generic-index induction: x_i' = x_{i-1}' + z_{i-1}' = v_{i-1} + (v_i - v_{i-1}) = v_i
+    # every n, generic index i: x_i' = x_{i-1}' + z_{i-1}' = v_{i-1} + (v_i - v_{i-1}) = v_i (z = P v), and
+    # x_i(T) - x_i(0) = x_{i-1}(T) - x_{i-1}(0) + z_{i-1}(T) - z_{i-1}(0), where T-periodic z drops its term:
+    # every gain is x_1(T) - x_1(0) = V_1, and V_i = x_i(T) - x_i(0), so every V_i is V_1. The judged phase,
+    # a formula in the V_i, is then g* for every n iff it reduces to V_1 when all V_i are one value V.
     i = sp.Symbol("i", integer=True)
-    vv = sp.IndexedBase("v")
-    if sp.expand(vv[i - 1] + (vv[i] - vv[i - 1]) - vv[i]) != 0:
+    vv, gain_i, zT, z0 = (sp.IndexedBase(name) for name in ("v", "G", "zT", "z0"))
+    step = sp.expand(vv[i - 1] + (vv[i] - vv[i - 1]) - vv[i])
+    carried = sp.expand((gain_i[i - 1] + zT[i - 1] - z0[i - 1]).subs(zT[i - 1], z0[i - 1]) - gain_i[i - 1])
+    if step != 0 or carried != 0:
         return Decision(False, "the generic induction step fails", scope, Strength.PROOF, {"step": "x_i' = v_i"})
+    V = sp.Symbol("V", real=True)
+    reduced = sp.expand(phase.xreplace({SYMBOLS["V1"]: V, SYMBOLS["V2"]: V}) - V)
+    if reduced != 0:
+        return Decision(True, f"the induction gives P x = z and x' = v exactly, and g* = {tex(phase)} for "
+                        f"{n_scope(cfg)}; the judged phase does not reduce to V_1 when all V_i are equal, so no "
+                        "argument for every n", f"{n_scope(cfg)} with generic z_i(t), v_i(t)", Strength.FINITE)
     return Decision(True, "the induction x_1 = int v_1, x_i = x_{i-1} + z_{i-1} gives P x = z and x' = v exactly; "
-                    f"T-periodic z gives x_i(T) - x_i(0) = int_0^T v_1 for every i, which is g* = {tex(phase)}",
-                    scope, Strength.PROOF)
+                    f"T-periodic z gives x_i(T) - x_i(0) = int_0^T v_1 = V_1 for every i and every n, and the judged "
+                    f"g* = {tex(phase)} is V_1 when all V_i are equal",
+                    "general n (the induction for a generic index with z T-periodic, and the judged phase with "
+                    f"every V_i = V_1) and {n_scope(cfg)} exactly", Strength.PROOF)
 
 
 def check_reconstruction(cfg: RunConfig, statement: Judged | None = None) -> Verdict:

@@ -60,7 +60,7 @@ def check_displacement(cfg: RunConfig) -> Verdict:
     return Verdict(Status.HOLDS if ok else Status.FAILS, n_scope(cfg) + ", diagonal A_sh with symbolic k_i",
                    "the elastic force P^T A_sh (P(xi + x) - L) equals P^T A_sh (P x - (L - P xi)), and the inertia "
                    "and friction terms see only x'' and x', so positions may be read as displacements",
-                   printed=r"\xi_{i+1}+x_{i+1}-\xi_i-x_i=z_i+(\xi_{i+1}-\xi_i)")
+                   printed=r"\xi_{i+1}+x_{i+1}-\xi_i-x_i=z_i+(\xi_{i+1}-\xi_i)", strength=Strength.FINITE)
 
 
 K, AMP = sp.symbols("k A", positive=True)

@@ -229,6 +229,7 @@ def check_weakest_stiff(cfg: RunConfig) -> Verdict:
                       "or F_i = m_i g, global Lipschitz f, and B symmetric); this also makes the printed-vs-corrected "
                       "threshold misprint in hyp:stiffbody harmless for the theorem."),
         details={"needed_threshold_printed_weight_k1": {str(k): v for k, v in per_n.items()}},
+        strength=Strength.FINITE,
     )
 
 
@@ -270,4 +271,5 @@ def check_equal_masses_needed(cfg: RunConfig) -> Verdict:
         printed=r"m_1=\dots=m_n,\ F_1=\dots=F_n",
         corrected=r"F_i = m_i\, g\ \text{for one law } g \text{ (sufficient for the proof)}",
         consequences="none for the paper as stated; a possible generalisation of th:attractor_stiff.",
+        strength=Strength.FINITE,
     )

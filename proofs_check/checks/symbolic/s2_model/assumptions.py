@@ -11,7 +11,7 @@ import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope
 from proofs_check.config import RunConfig
-from proofs_check.results import Status, Verdict
+from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
 
@@ -35,7 +35,7 @@ def check_massmatrix(cfg: RunConfig) -> Verdict:
     return Verdict(status, n_scope(cfg), "<M x, x> = sum m_i x_i^2 is a positive definite form exactly when all "
                    "m_i > 0 (the same test rejects negative masses)",
                    printed=latex_eq(sp.Symbol(r"\mathbb{M}"), sp.Function("diag")(sp.Symbol("m_1"), sp.Symbol(r"\dots"),
-                                                                                sp.Symbol("m_n"))) + r",\ " + sp.latex(sp.StrictGreaterThan(m, 0, evaluate=False)))
+                                                                                sp.Symbol("m_n"))) + r",\ " + sp.latex(sp.StrictGreaterThan(m, 0, evaluate=False)), strength=Strength.FINITE)
 
 
 def monotone_sum_residual(n: int) -> sp.Expr:
@@ -67,7 +67,7 @@ def check_A4_consequences(cfg: RunConfig) -> Verdict:
     return Verdict(status, "generic friction functions F_i(t, v_i), n = 2..8",
                    "(A4) splits into the strong monotonicity of each F_i (sum identity, verified), and with "
                    "F_i(t, 0) = 0 (A3) it gives F_i(t, v) v >= mu v^2, so friction opposes motion and (A4*) follows",
-                   printed=sp.latex(sp.GreaterThan(F(T, v) * v, mu * v**2)))
+                   printed=sp.latex(sp.GreaterThan(F(T, v) * v, mu * v**2)), strength=Strength.FINITE)
 
 
 def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
@@ -89,4 +89,4 @@ def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
                    f"(A3)+(A4) imply (A4*) (see hyp:A4); the converse fails: F = atan(v)(5 - atan v)/4 has "
                    f"F v = atan(v) v (5 - atan v)/4 >= 0 since 5 - atan v > 5 - pi/2 > 0, while dF/dv -> {limit} "
                    "as v -> oo, so (A4*) holds and (A4) does not",
-                   printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)))
+                   printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)), strength=Strength.FINITE)

@@ -170,4 +170,5 @@ def check_ex_linear_half_period(cfg: RunConfig) -> Verdict:
         if ok else f"data form {holds}, printed form {holds_printed}, unshifted swap {no_shift}",
         printed=r"(y_1, y_2)(t) = (x_2, x_1)\left(t + \tfrac{1}{2}\right)",
         consequences="explains fig:linear's 1/2-periodic barycentre velocity.",
+        strength=Strength.PROOF,
     )

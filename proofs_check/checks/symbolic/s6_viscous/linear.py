@@ -143,6 +143,7 @@ def check_liouville(cfg: RunConfig) -> Verdict:
         printed=latex_eq(sp.Symbol(r"\det\Phi(T)"), sp.exp(sp.Integral(sp.Symbol(r"\operatorname{tr}\widetilde A"), (T, 0, sp.Symbol("T"))))),
         consequences="the numeric monodromy of ex:linear must have determinant e^{-4}.",
         details={"ex_linear_det": str(det)},
+        strength=Strength.FINITE,
     )
 
 

@@ -260,4 +260,5 @@ def check_incomp(cfg: RunConfig) -> Verdict:
         else f"averaging gave {eq}",
         printed=latex_eq(sp.Integral(sp.Symbol(r"\dot{\bar x}^*"), (T, 0, Tp)), 0),
         consequences="the asymptotic incompetence for constant V; contrasts with ex:linear (stmt:ex-linear-competent).",
+        strength=Strength.FINITE,
     )

@@ -231,4 +231,5 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
             sp.Eq(sp.Symbol("W"), _norms(printed_dotV()))),
         consequences=("this step of lemma:stiff_dissip is repaired by defining K_1 through the majorant of eq:dotV; "
                       "the lemma's other gap (A_sh must commute with P P^T, eq:Vcoerc) remains."),
+        strength=Strength.FINITE,
     )

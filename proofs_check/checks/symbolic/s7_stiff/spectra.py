@@ -396,4 +396,5 @@ def check_B_symmetry(cfg: RunConfig) -> Verdict:
         consequences=("eq:Vcoerc, eq:dotV, lemma:stiff_dissip and th:attractor_stiff are proven only for A_sh commuting "
                       "with P P^T; for a general SPD A_sh the statement is not covered by the proof."),
         details={"counterexample_Ash": Ash.tolist(), "m_Bzz": int(q)},
+        strength=Strength.FINITE,
     )
