@@ -118,7 +118,7 @@ CASES = (
                 {"acceleration": "-F_i/m_i - Ax_i/m_i - ell_i/m_i"}, {"acceleration": "-F_i - Ax_i + ell_i"}),
                ({"acceleration": "(ell_i - F_i - Ax_i)/m_i"},),
                ({"acceleration": f"-F_i/m_i - Ax_i/m_i + {ONE}*ell_i/m_i"},)),
-    holds_case("eq:symmetryaction", check_symmetryaction, Strength.FINITE,
+    holds_case("eq:symmetryaction", check_symmetryaction, Strength.PROOF,
                ({"shift_x": "2*x_i + g"}, {"shift_x": "-x_i + g"}, {"shift_x": "x_i + g*v_i"},
                 {"shift_v": "v_i + g"}, {"shift_v": "-v_i"}, {"shift_v": "v_i + g*x_i"}),
                ({"shift_x": "x_i - g"}, {"shift_x": "x_i + g**3"}),

@@ -65,8 +65,7 @@ def decide_symmetryaction(cfg: RunConfig, values) -> Decision:
     Paper: eq:symmetryaction.
     """
     rng = random.Random(cfg.seed)
-    scope = (f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n; P has no "
-             "symbolic-n form, so no general-n argument ran)")
+    scope = f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n)"
     for n in n_range(cfg):
         res = symmetry_residual(n, stiffness_for(n, rng), action=judged_action(values))
         for r, e in enumerate(res):
@@ -75,7 +74,34 @@ def decide_symmetryaction(cfg: RunConfig, values) -> Decision:
                                   failed=f"n = {n}: row {r + 1} of Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = {tex(e)}")
             if d is not None:
                 return d
-    return Decision(True, "Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = 0 exactly (A 1 = 0)", scope, Strength.FINITE)
+    general = general_n_symmetry(values)
+    if general is None:
+        return Decision(True, "Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = 0 exactly (A 1 = 0)", scope, Strength.FINITE)
+    return Decision(True, f"Phi(t, Gamma_g(x, v)) = Phi(t, x, v) for every n: {general} (and exactly for "
+                    f"{n_scope(cfg)})", f"general n (matrices of symbolic size n, P 1 = 0) and {n_scope(cfg)} exactly",
+                    Strength.PROOF)
+
+
+def general_n_symmetry(values) -> str | None:
+    """The argument for every n, when the judged action has the form the paper's has: Phi's first block
+    is v, so the judged shift_v must be v_i; its second block changes by -M^-1 A (X - x), and with
+    X_i - x_i = c free of x_i and v_i (the same c for every block) that is -c M^-1 P^T A_sh (P 1) = 0,
+    derived with matrices of symbolic size n. None when the judged rows have another form.
+
+    Paper: eq:symmetryaction.
+    """
+    xi, vi, n = SYMBOLS["x_i"], SYMBOLS["v_i"], SYMBOLS["n"]
+    if sp.expand(values["shift_v"] - vi) != 0:
+        return None
+    c = sp.expand(values["shift_x"] - xi)
+    if c.free_symbols & {xi, vi}:
+        return None
+    P, Ash, one = sp.MatrixSymbol("P", n - 1, n), sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("1", n, 1)
+    change = (P.T * Ash * P * (c * one)).subs(P * one, sp.ZeroMatrix(n - 1, 1)).doit()   # A (X - x), P 1 = 0
+    if not getattr(change, "is_ZeroMatrix", False) and change != 0:
+        return None
+    return (f"the judged action moves every block by the same c = {tex(c)} and keeps v, so the velocity block is "
+            "unchanged and the force block changes by -c M^-1 P^T A_sh (P 1) = 0 (symbolic size n)")
 
 
 def check_symmetryaction(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
