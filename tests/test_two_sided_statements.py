@@ -205,10 +205,16 @@ def test_conv_integral_verdict_depends_on_the_injectivity_it_computes(monkeypatc
 
 @pytest.mark.slow
 def test_finite_loops_say_so():
-    for check in (check_symmetryaction, check_1card, check_aenergy, check_conv_integral):
+    for check in (check_1card, check_aenergy, check_conv_integral):
         v = check(CFG)
         assert v.status is Status.HOLDS
         assert v.strength is Strength.FINITE and "general n (" not in v.scope, (check.__name__, v.scope)
+
+
+def test_symmetryaction_has_a_general_n_argument():
+    # the printed action keeps v and moves every block by g: P 1 = 0 with matrices of symbolic size n
+    v = check_symmetryaction(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and "general n (" in v.scope, v.scope
 
 
 def test_reduced_has_a_general_n_argument():
