@@ -6,8 +6,9 @@ second-order model of rectilinear locomotion*. No printing, no files, no argv: t
 
 The layers, bottom first (``tests/test_layers.py`` keeps imports running downward):
 
-1. ``results``, ``config``, ``errors``, ``symbols``, ``prose``, ``parallel``: verdicts as data, run
-   options, the error tree, the symbols, formulas in words, the one process pool;
+1. ``results``, ``config``, ``errors``, ``symbols``, ``prose``, ``witnesses``, ``recheck``, ``parallel``:
+   verdicts as data, run options, the error tree, the symbols, formulas in words, the witnesses of exact
+   verdicts and their independent re-checker (python-flint, no sympy), the one process pool;
 2. ``expressions``, ``friction``, ``model``: the safe parser, the friction laws, the crawler;
 3. ``modelfile``, ``examples``, ``strategies``, ``paper``: model files, every named model, drawn
    models, the paper's statements as data;

@@ -153,6 +153,14 @@ class CheckResult(Verdict):
 
     name: str
     method: Method
+    #: the witnesses of the exact steps the check relied on (plain data, proofs_check.witnesses' kinds)
+    witnesses: tuple[dict[str, Any], ...] = ()
+    #: witnesses not kept by the size caps
+    witnesses_omitted: int = 0
+    #: the independent re-checker's answer on them: True, False (rejected), None (not rechecked, or none)
+    rechecked: bool | None = None
+    #: why (one line)
+    recheck: str = ""
 
     def __post_init__(self) -> None:
         assert isinstance(self.method, Method) and isinstance(self.status, Status)
@@ -180,11 +188,16 @@ class CheckResult(Verdict):
         out["status"] = self.status.value
         out["strength"] = self.strength.value if self.strength is not None else None
         out["passed"] = self.passed
+        out["rechecked"] = self.rechecked
+        out["recheck"] = self.recheck
+        out["witnesses"] = len(self.witnesses)
+        out["witness_kinds"] = sorted({str(w.get("kind")) for w in self.witnesses})
+        out["witnesses_omitted"] = self.witnesses_omitted
         return out
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> CheckResult:
-        kwargs = {f.name: data[f.name] for f in fields(cls) if f.name in data}
+        kwargs = {f.name: data[f.name] for f in fields(cls) if f.name in data and f.name != "witnesses"}
         kwargs["method"] = Method(kwargs["method"])
         kwargs["status"] = Status(kwargs["status"])
         if kwargs.get("strength") is not None:
@@ -218,6 +231,17 @@ class ClaimResult:
     line: int = 0
     number: str = ""
 
+    @property
+    def rechecked(self) -> bool | None:
+        """The independent re-checker on the claim's exact checks: True when each of them was rechecked,
+        False when one was rejected, None when none was, or one could not be (no witness, an unsupported kind)."""
+        flags = [c.rechecked for c in self.checks if c.recheck]
+        if not flags:
+            return None
+        if any(f is False for f in flags):
+            return False
+        return True if all(f is True for f in flags) else None
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "id": self.id,
@@ -235,6 +259,7 @@ class ClaimResult:
             "corrected": self.corrected,
             "reason": self.reason,
             "uses": list(self.uses),
+            "rechecked": self.rechecked,
             "checks": [c.to_dict() for c in self.checks],
         }
 

@@ -19,6 +19,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 #: the layers, bottom first: each entry is a unit, the first two dotted parts of a module's name
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("proofs_check.results", "proofs_check.config", "proofs_check.errors", "proofs_check.symbols", "proofs_check.prose",
+     "proofs_check.witnesses", "proofs_check.recheck",
      "proofs_check.parallel"),
     ("proofs_check.expressions", "proofs_check.friction", "proofs_check.model"),
     ("proofs_check.modelfile", "proofs_check.examples", "proofs_check.strategies", "proofs_check.paper"),

@@ -32,7 +32,7 @@ REPORT_FILES = ("claims.json", "REPORT.md", "report.tex", "report.pdf", "report.
 #: the same for ``verify model --report DIR``
 MODEL_REPORT_FILES = ("REPORT.md", "report.tex", "model.json", "report.pdf", "report.log")
 #: the directories both write into
-REPORT_DIRS = ("figures", BUILD_DIR)
+REPORT_DIRS = ("figures", BUILD_DIR, "witnesses")
 
 
 def check_report_dir(out: Path | str, option: str = "--out") -> Path:
@@ -62,6 +62,7 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     from verify.render.jsonout import render_json
     from verify.render.latex import render_latex
     from verify.render.markdown import render_markdown
+    from verify.render.witnesses import WITNESS_DIR, render_witnesses
 
     out = make_dir(check_report_dir(out))
     figs = (drawn if drawn is not None else paper_figures(out)) if figures else ()
@@ -79,6 +80,9 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
     for name, text in (("claims.json", render_json(report)), ("REPORT.md", render_markdown(report)),
                        ("report.tex", render_latex(report))):
         written.append(write_file(out, name, text))
+    witness_dir = make_dir(out / WITNESS_DIR)
+    for name, text in render_witnesses(results).items():
+        written.append(write_file(witness_dir, name, text))
     if graph is not None:
         written.append(write_blueprint(report, out))
         if figures:

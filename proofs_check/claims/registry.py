@@ -12,6 +12,7 @@ import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from proofs_check import recheck, witnesses
 from proofs_check.config import RunConfig
 from proofs_check.paper.findings import place
 from proofs_check.paper.statement import Judged, Statement
@@ -21,6 +22,7 @@ from proofs_check.results import (
     Kind,
     Method,
     Status,
+    Strength,
     Verdict,
     combine,
 )
@@ -55,12 +57,39 @@ class Check:
         key = (self.fn, (judged.source, tuple(sorted(judged.texts.items()))) if takes else None)
         if cache is not None and key in cache:
             return cache[key]
-        v = self.fn(cfg, judged) if takes else self.fn(cfg)
+        with witnesses.recording() as log:
+            v = self.fn(cfg, judged) if takes else self.fn(cfg)
         assert isinstance(v, Verdict), f"check {self.name} returned {type(v).__name__}, not a Verdict"
-        result = CheckResult.stamp(v, name=self.name, method=self.method)
+        result = rechecked(CheckResult.stamp(v, name=self.name, method=self.method), log)
         if cache is not None:
             cache[key] = result
         return result
+
+
+def exact(result: CheckResult) -> bool:
+    """Did ``result`` decide by exact steps (a symbolic verdict of strength proof or finite, or a certified
+    one), so that its witnesses are kept and checked again?"""
+    if result.status is Status.UNDETERMINED:
+        return False
+    if result.method is Method.SYMBOLIC:
+        return result.strength in (Strength.PROOF, Strength.FINITE) or result.status is not Status.HOLDS
+    return False
+
+
+def rechecked(result: CheckResult, log: witnesses.Log) -> CheckResult:
+    """``result`` with the witnesses it recorded and the independent re-checker's answer on them. A rejected
+    witness makes the check undetermined: the two engines disagree, and neither verdict is taken."""
+    if not exact(result):
+        return result
+    kept = tuple(w.as_json() for w in log.witnesses)
+    outcome = recheck.recheck_check({"witnesses": kept, "omitted": log.omitted})
+    result = dataclasses.replace(result, witnesses=kept, witnesses_omitted=log.omitted, rechecked=outcome.flag,
+                                 recheck=outcome.why)
+    if outcome.status == recheck.REJECTED:
+        result = dataclasses.replace(result, status=Status.UNDETERMINED,
+                                     evidence=f"the independent re-checker rejects this check's argument "
+                                              f"({outcome.why}); sympy found: {result.evidence}")
+    return result
 
 
 def symbolic(fn: CheckFn) -> Check:

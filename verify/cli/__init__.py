@@ -7,7 +7,8 @@ printed and the exit code is 3.
 - :mod:`~verify.cli.parser`: the commands, their options and argument types, the exit codes;
 - :mod:`~verify.cli.inputs`: the input checked before any work (output paths, the scheduler);
 - :mod:`~verify.cli.progress`: the claims run serially or in processes, with a status line;
-- :mod:`~verify.cli.claims`, :mod:`~verify.cli.models`: the commands, one function each;
+- :mod:`~verify.cli.claims`, :mod:`~verify.cli.models`, :mod:`~verify.cli.recheck`: the commands, one
+  function each;
 - here: :func:`main`, which parses, checks the input and dispatches (:data:`COMMANDS`).
 """
 
@@ -26,7 +27,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 from proofs_check.config import RunConfig  # noqa: E402 - after the settings
 from proofs_check.errors import MasseraCheckError  # noqa: E402
-from verify.cli import claims, models  # noqa: E402
+from verify.cli import claims, models, recheck  # noqa: E402
 from verify.cli.inputs import check_inputs, compare_paper  # noqa: E402
 from verify.cli.models import MODEL_JSON_KEYS, model_json  # noqa: E402,F401 (the public names)
 from verify.cli.parser import ExitCode, build_parser  # noqa: E402
@@ -46,6 +47,7 @@ COMMANDS: dict[str | None, Command] = {
     "explore": lambda args, cfg, argv: models.cmd_explore(args),
     "continue": lambda args, cfg, argv: models.cmd_continue(args),
     "sweep": lambda args, cfg, argv: models.cmd_sweep(args),
+    "recheck": lambda args, cfg, argv: recheck.cmd_recheck(args),
 }
 
 

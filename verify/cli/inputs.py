@@ -18,14 +18,18 @@ MAX_PAPER_BYTES = 4 * 1024 * 1024
 def check_inputs(args: argparse.Namespace) -> None:
     """Refuse, before any work, every output path the command will write that is /, in a system
     directory, reached through a symbolic link, or of the wrong kind (see :mod:`verify.files`)."""
-    from verify import files, output
+    from verify import files
 
     if args.command is None:
+        from verify import output  # (it loads the paper's index: not for commands that need none of it)
+
         output.check_report_dir(args.out, "--out")
     elif args.command == "demo":
         files.check_tree(args.out, "--out", files=sorted(
             p.name for p in Path(args.out).glob(f"demo-{args.name}-*")) if args.name and Path(args.out).is_dir() else ())
     if getattr(args, "report", None) is not None:
+        from verify import output
+
         output.check_model_report_dir(args.report, "--report")
     if getattr(args, "plot", None) is not None:
         files.check_plot(args.plot, "--plot")

@@ -101,6 +101,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--toml", action="store_true", help="print the corrected parts as a revision file for --with")
 
+    p = sub.add_parser("recheck", parents=[common], help="verify the witnesses of a run again, without sympy "
+                       "(python-flint); exit 1 if one is rejected")
+    p.add_argument("dir", nargs="?", default="reports/witnesses",
+                   help="the witnesses directory a run wrote (default: reports/witnesses)")
+
     p = sub.add_parser("model", parents=[common], help="check a model: data, hypotheses (A1)-(A6), theorems, limit cycle")
     p.add_argument("model", help="a model file (TOML) or a built-in name such as paper:ex-linear")
     add_set(p)

@@ -125,7 +125,8 @@ def _place(claim: ClaimResult) -> str:
 
 
 def _verdict(claim: ClaimResult) -> str:
-    return claim.status.value + (f" - {claim.strength.value}" if claim.strength else "")
+    return (claim.status.value + (f" - {claim.strength.value}" if claim.strength else "")
+            + {True: ", rechecked", False: ", witness rejected"}.get(claim.rechecked, ""))
 
 
 def finding_anchor(finding: Finding) -> str:
@@ -164,11 +165,14 @@ def _and(items: list[str]) -> str:
 def _findings_table(report: Report, w: ClaimsWriter, anchors: dict[str, str]) -> list[str]:
     sentence = outline.counts_sentence(report.results, report.findings)
     rows = []
+    by_id = {r.id: r for r in report.results}
     for f in report.findings:
+        flags = [by_id[c].rechecked for c in f.claims if c in by_id]
+        rechecked = ", witness rejected" if False in flags else (", rechecked" if flags and all(flags) else "")
         title = w.ref(finding_anchor(f), f.title) if len(f.claims) > 1 else w.link(anchors[f.claims[0]], f.claims[0])
         if len(f.claims) > 1:
             title += ": " + " -> ".join(w.link(anchors[c], c) for c in f.claims)
-        rows.append((f.severity, title, w.escape(f.where) or "-", f.verdict, w.escape(f.why),
+        rows.append((f.severity, title, w.escape(f.where) or "-", f.verdict + rechecked, w.escape(f.why),
                      ", ".join(w.code(a) for a in f.affects[:6]) + (" ..." if len(f.affects) > 6 else "") or "-"))
     return w.findings_table(sentence, rows)
 
@@ -247,6 +251,9 @@ def _check_line(check: CheckResult, w: ClaimsWriter, anchor: str, seen: _Seen, p
     parts = [f"{head}, {w.text(check.scope)}: {evidence}" + ("" if evidence.rstrip().endswith(".") else ".")]
     if check.tolerance:
         parts.append(f"Tolerance: {w.text(check.tolerance)}.")
+    if check.recheck:
+        said = {True: "rechecked", False: "rejected", None: "not rechecked"}[check.rechecked]
+        parts.append(f"Re-checker (python-flint, no sympy): {said}: {w.text(check.recheck)}.")
     if check.printed:
         parts.append(f"Checked as printed: {_inline(w, check.printed)}.")
     if check.corrected:

@@ -14,6 +14,7 @@ from collections.abc import Callable
 import sympy as sp
 
 from proofs_check.checks.judge import Decision
+from proofs_check.checks.symbolic.witness_export import record_counterexample, record_zero
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import Judged
@@ -44,15 +45,15 @@ def n_scope(cfg: RunConfig) -> str:
 
 
 def is_zero(expr: sp.Basic) -> bool:
-    """Exact zero test: expand (decisive for polynomials), then cancel (rational functions), then simplify."""
+    """Exact zero test: expand (decisive for polynomials), then cancel (rational functions), then simplify.
+    An expression found 0 is recorded as an ``identity`` witness (when a check's recording is open)."""
     if isinstance(expr, sp.MatrixBase):
         return all(is_zero(e) for e in expr)
     e = sp.expand(expr)
-    if e == 0:
-        return True
-    if sp.cancel(sp.together(e)) == 0:
-        return True
-    return sp.simplify(e) == 0
+    zero = e == 0 or sp.cancel(sp.together(e)) == 0 or sp.simplify(e) == 0
+    if zero and expr != 0:
+        record_zero(expr)  # the identity, for the independent re-checker (proofs_check.recheck)
+    return bool(zero)
 
 
 def stiffness_for(n: int, rng: random.Random) -> sp.Matrix:
@@ -174,6 +175,7 @@ def row_witness(residual: sp.Expr) -> dict:
         point = {a: sp.Integer((i + shift) * (1 if a.is_nonnegative else (-1) ** i)) for i, a in enumerate(atoms)}
         val = sp.N(e.xreplace(point).subs(T, sp.Rational(1, 3)), 30)
         if val.is_number and abs(val) > 1e-20:
+            record_counterexample(residual, {**on_f, **point, T: sp.Rational(1, 3)}, val)
             return {**{str(k): str(v) for k, v in point.items()}, **{str(k): str(v) for k, v in on_f.items()},
                     "value": float(val)}
     return {}

@@ -68,10 +68,10 @@ def decide_symmetryaction(cfg: RunConfig, values) -> Decision:
     scope = f"{n_scope(cfg)} with the model's P (A 1 = P^T A_sh (P 1) and P 1 = 0 for each n)"
     for n in n_range(cfg):
         res = symmetry_residual(n, stiffness_for(n, rng), action=judged_action(values))
-        for r, e in enumerate(res):
-            e = sp.expand(e)
+        for r, e in enumerate(res):  # not expanded first: the residual as built is the witness of its zero test
             d = residual_decision(e, scope=scope, strength=Strength.FINITE, where={"n": n, "row": r + 1},
-                                  failed=f"n = {n}: row {r + 1} of Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = {tex(e)}")
+                                  failed=f"n = {n}: row {r + 1} of Phi(t, Gamma_g(x, v)) - Phi(t, x, v) = "
+                                         f"{tex(sp.expand(e))}")
             if d is not None:
                 return d
     general = general_n_symmetry(values)
@@ -179,10 +179,9 @@ def decide_reduced(cfg: RunConfig, values) -> Decision:
     for n in n_range(cfg):
         res = reduced_residual(n, stiffness_for(n, rng), values)
         for r, e in enumerate(res):
-            e = sp.expand(e)
             what = f"z_{r + 1}' row" if r < n - 1 else f"momentum row {r - n + 2}"
             d = residual_decision(e, scope=scope, strength=Strength.FINITE, where={"n": n, "row": r + 1},
-                                  failed=f"n = {n}: the {what} leaves {tex(e)}")
+                                  failed=f"n = {n}: the {what} leaves {tex(sp.expand(e))}")
             if d is not None:
                 return d
     if not general_n_reduced(values["momentum"]):

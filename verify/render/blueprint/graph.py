@@ -163,8 +163,10 @@ def _attrs(**attrs: str | float) -> str:
     return "[" + ", ".join(f"{k}={_q(str(v))}" for k, v in attrs.items()) + "]"
 
 
-def node_style(kind: Kind | None, status: Status | None, fill: FillKind, shape: str | None = None) -> dict[str, str]:
-    """The DOT attributes that draw a node: shape by kind, colour by verdict, fill by strength.
+def node_style(kind: Kind | None, status: Status | None, fill: FillKind, shape: str | None = None, *,
+               rechecked: bool = False) -> dict[str, str]:
+    """The DOT attributes that draw a node: shape by kind, colour by verdict, fill by strength, a double
+    border when the independent re-checker verified its witnesses (``rechecked``).
 
     ``status`` None: a node with no verdict of the paper's (a result that does not apply to a model),
     drawn grey and dashed.
@@ -172,6 +174,8 @@ def node_style(kind: Kind | None, status: Status | None, fill: FillKind, shape: 
     border, tint = VERDICT_COLOURS[status] if status is not None else ("#8c959f", "#ffffff")
     styles = ["rounded"] if kind is Kind.EQUATION else []
     out = {"shape": shape or SHAPES.get(kind, "box"), "color": border, "penwidth": "2"}
+    if rechecked:
+        out["peripheries"] = "2"
     if fill == "solid":
         styles.append("filled")
         out["fillcolor"] = tint
@@ -212,7 +216,7 @@ def _legend_node() -> list[str]:
                 f'{html.escape(shapes)} (rounded box: equation)</TD></TR>')
     rows.append(f'<TR><TD ALIGN="LEFT"><B>{CONDITIONAL_MARK}</B></TD><TD COLSPAN="{len(Status)}" ALIGN="LEFT">'
                 'conditional on a gap or a major misprint it rests on; an arrow runs from a claim to a claim '
-                'that uses it</TD></TR>')
+                'that uses it; a double border: its witnesses were rechecked without sympy (python-flint)</TD></TR>')
     table = '<TABLE BORDER="0" CELLBORDER="1" CELLSPACING="2" CELLPADDING="3">' + "".join(rows) + "</TABLE>"
     return [f'  "legend" [shape=plaintext, fontsize="9", id="legend", label=<{table}>];']
 
@@ -252,7 +256,8 @@ def to_dot(bp: Blueprint, *, legend: bool = False) -> str:
         cls = f"bp-node status-{n.status.value} strength-{n.strength.value if n.strength else 'none'} kind-{n.kind.value}"
         lines.append(f"  {_q(n.id)} " + _attrs(label=n.label, id=n.key, **{"class": cls},
                                               tooltip=f"{n.id}: {n.status.value}",
-                                              **node_style(n.kind, n.status, n.fill)) + ";")
+                                              **node_style(n.kind, n.status, n.fill,
+                                                           rechecked=n.claim.rechecked is True)) + ";")
     lines += _section_order(bp, by_section)
     order = {title: k for k, title in enumerate(bp.sections)}
     section_of = {n.id: order[n.section] for n in bp.nodes}

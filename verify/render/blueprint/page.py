@@ -122,7 +122,9 @@ def _legend_html() -> str:
     return (f'<div class="legend"><h2>Legend</h2><ul class="verdicts">{"".join(items)}</ul>'
             f'<ul class="fills">{fills}</ul>'
             f"<p>{CONDITIONAL_MARK} conditional on a gap or a major misprint it rests on. Shapes: "
-            f"{html.escape(shapes)} (rounded box: equation). An arrow runs from a claim to a claim that uses it.</p></div>")
+            f"{html.escape(shapes)} (rounded box: equation). An arrow runs from a claim to a claim that uses it. "
+            "A double border: the claim's witnesses were rechecked without sympy (python-flint, "
+            "<code>verify recheck</code>).</p></div>")
 
 
 def render_html(report: Report, svg: str) -> str:

@@ -248,7 +248,7 @@ def decide_example_kI(cfg: RunConfig, values) -> Decision:
         judged = printed_example_A(n, k, values) * x - printed_example_l(n, k, L, values)
         true = paper_A(k * sp.eye(n - 1)) * x - paper_l(k * sp.eye(n - 1), L)
         for i in range(n):
-            d = residual_decision(sp.expand(judged[i] - true[i]), scope=scope, strength=Strength.PROOF,
+            d = residual_decision(judged[i] - true[i], scope=scope, strength=Strength.PROOF,
                                   failed=f"n = {n}, row {i + 1} ({_kI_kind(i, n)}): {tex(judged[i])}, but P^T kI (P x - L) "
                                   f"gives {tex(true[i])}", where={"n": n, "row": i + 1})
             if d is not None:
@@ -315,7 +315,7 @@ def decide_2n_system(cfg: RunConfig, values) -> Decision:
         res = two_n_system_residual(n, judged_phi(values))
         for r, e in enumerate(res):
             what = f"x_{r + 1}' - v_{r + 1}" if r < n else f"(M v' + F + grad E)_{r - n + 1}"
-            d = residual_decision(sp.expand(e), scope=scope, strength=Strength.FINITE,
+            d = residual_decision(e, scope=scope, strength=Strength.FINITE,
                                   failed=f"n = {n}: {what} = {tex(sp.expand(e))} is not 0", where={"n": n, "row": r + 1})
             if d is not None:
                 return d

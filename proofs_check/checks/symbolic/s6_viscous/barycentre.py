@@ -181,8 +181,8 @@ def decide_1card(cfg: RunConfig, summand: sp.Expr) -> Decision:
         L = functions_of_t("L", n - 1)
         xdd = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - paper_A(Ash) * x + paper_l(Ash, L))
         judged = sum(summand.xreplace({mu_s: mu[i], v_s: v[i]}) for i in range(n))
-        res = sp.expand(sum(m[i] * xdd[i] for i in range(n)) - M * judged)   # M (xbar'' - judged)
-        d = residual_decision(sp.expand(sp.expand(res * M).subs(M, sum(m))), scope=scope, strength=Strength.FINITE,
+        res = sum(m[i] * xdd[i] for i in range(n)) - M * judged   # M (xbar'' - judged), not expanded: the witness
+        d = residual_decision((res * M).subs(M, sum(m)), scope=scope, strength=Strength.FINITE,
                               failed=f"n = {n}: M xbar'' = -sum_i mu_i v_i, but M sum_i {tex(summand)} differs",
                               where={"n": n})
         if d is not None:

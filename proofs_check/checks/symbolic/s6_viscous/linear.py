@@ -81,14 +81,14 @@ def decide_linear(cfg: RunConfig, values) -> Decision:
         for i in range(n):
             row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
                       for p in ("shape_block", "friction_block", "forcing"))
-            d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
+            d = residual_decision((row - reduced_v[i]) * m[i], scope=scope, strength=Strength.FINITE,
                                   failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
                                   f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
             if d is not None:
                 return d
         for i in range(n - 1):
             judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
-            d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
+            d = residual_decision(judged - (P * v)[i], scope=scope, strength=Strength.FINITE,
                                   failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
                                   f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
             if d is not None:

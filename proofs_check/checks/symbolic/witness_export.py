@@ -1,0 +1,179 @@
+"""sympy expressions as witnesses (proofs_check.witnesses): what a symbolic check's zero tests and
+refutations export for the re-checker.
+
+An expression becomes a string in the safe syntax the re-checker parses (``sympy.sstr`` with full
+precision: integers, rationals as ``p/q``, names, ``+ - * / **`` and calls of ``cos``, ``sin``, ``sqrt``,
+``exp``, ``log``). What the re-checker should treat as an independent unknown is replaced by a name first:
+generic functions of the paper (F_1(t, v_1), L_1(t)), their derivatives and any other sympy object the
+re-checker has no rule for; ``atoms`` keeps what each name stands for.
+
+Paper: every claim whose check decides by an exact zero test or an exact counterexample.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import sympy as sp
+
+from proofs_check import witnesses
+from proofs_check.witnesses import Witness
+
+#: the functions the re-checker evaluates and reduces (the rest become opaque names)
+KNOWN_FUNCTIONS = {sp.cos: "cos", sp.sin: "sin", sp.exp: "exp", sp.log: "log"}
+
+#: an expression larger than this (sympy count_ops) is not exported: printing it costs more than the
+#: check (it is counted as omitted)
+MAX_EXPORT_OPS = 4000
+
+
+def _opaque(expr: sp.Expr) -> bool:
+    """A subexpression the re-checker must see as one unknown."""
+    if isinstance(expr, (sp.Derivative, sp.Subs, sp.core.function.AppliedUndef)):
+        return True
+    if isinstance(expr, sp.Function) and type(expr) not in KNOWN_FUNCTIONS:
+        return True
+    return isinstance(expr, (sp.MatrixExpr, sp.Indexed, sp.Sum, sp.Product, sp.Integral, sp.Piecewise,
+                             sp.core.relational.Relational, sp.KroneckerDelta))
+
+
+@dataclass(frozen=True)
+class Exported:
+    """An expression as the re-checker reads it: ``text``, what each opaque name stands for (``atoms``), the
+    names assumed positive, and the sympy subexpression each opaque name replaced."""
+
+    text: str
+    atoms: dict[str, str]
+    positive: list[str]
+    integer: list[str]
+    replaced: dict[sp.Basic, str]
+
+
+def exportable(expr: sp.Basic) -> Exported | None:
+    """``expr`` in the re-checker's syntax, or None when it holds floats or is too large to export."""
+    if not isinstance(expr, sp.Expr) or expr.atoms(sp.Float):
+        return None
+    if sp.count_ops(expr) > MAX_EXPORT_OPS:
+        return None
+    if any(str(s).startswith("_a") for s in expr.free_symbols):
+        return None  # a user symbol that collides with the opaque names
+    atoms: dict[str, str] = {}
+    mapping: dict[sp.Basic, sp.Symbol] = {}
+
+    def walk(e: sp.Basic) -> sp.Basic:
+        if _opaque(e):
+            if e not in mapping:
+                mapping[e] = sp.Symbol(f"_a{len(mapping)}")
+                atoms[str(mapping[e])] = sp.sstr(e)
+            return mapping[e]
+        if e.is_Atom or not e.args:
+            return e
+        return e.func(*(walk(a) for a in e.args), evaluate=False)
+
+    text = sp.sstr(walk(expr), full_prec=True, order="none")
+    positive = sorted(str(s) for s in expr.free_symbols if s.is_positive)
+    integer = sorted(str(s) for s in expr.free_symbols if s.is_integer)
+    return Exported(text, atoms, positive, integer, {k: str(v) for k, v in mapping.items()})
+
+
+def record_zero(expr: sp.Basic, note: str = "") -> None:
+    """Record that ``expr`` was found identically 0 (an ``identity`` witness), if a recording is open."""
+    if not witnesses.active():
+        return
+    exported = exportable(expr)
+    if exported is None:
+        witnesses.record(Witness("identity-unexported", {"why": "floats or over the export size", "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "equals": "0", "positive": exported.positive,
+                            "integer": exported.integer}
+    if exported.atoms:
+        data["atoms"] = exported.atoms
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("identity", data))
+
+
+def record_counterexample(expr: sp.Basic, point: Mapping[sp.Basic, sp.Basic], value: sp.Basic,
+                          note: str = "") -> None:
+    """Record that ``expr`` at the exact ``point`` (each free symbol and generic function of it -> a rational)
+    is ``value`` != 0 (a ``counterexample`` witness); the value is kept to 30 digits, so that a moved point
+    is seen."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(expr))
+    at: dict[str, str] = {}
+    if exported is not None:
+        for key, val in point.items():
+            name = exported.replaced.get(key, str(key))
+            if sp.sympify(val).is_Rational:
+                at[name] = sp.sstr(val)
+    if exported is None or not at:
+        witnesses.record(Witness("counterexample-unexported", {"why": "floats, size or an inexact point",
+                                                               "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "point": at, "value": sp.sstr(sp.N(value, 30))}
+    if exported.atoms:
+        data["atoms"] = exported.atoms
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("counterexample", data))
+
+
+def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
+    """A matrix expression in the re-checker's non-commutative syntax (T(X), inv(X), products in order)."""
+    def sub(a: sp.Basic) -> str | None:
+        t = _matrix_text(a, names)
+        return None if t is None else f"({t})"
+
+    if isinstance(e, sp.MatrixSymbol):
+        name = str(e.name)
+        if not name.isidentifier() or name in ("T", "inv"):
+            return None
+        names[name] = name
+        return name
+    if isinstance(e, sp.ZeroMatrix):
+        return "0"
+    if isinstance(e, sp.Identity):
+        return "1"
+    if isinstance(e, (sp.MatAdd, sp.MatMul)):
+        parts = [sub(a) for a in e.args]
+        if any(p is None for p in parts):
+            return None
+        return (" + " if isinstance(e, sp.MatAdd) else "*").join(p for p in parts if p is not None)
+    if isinstance(e, sp.Transpose):
+        inner = _matrix_text(e.arg, names)
+        return None if inner is None else f"T({inner})"
+    if isinstance(e, sp.Inverse) or (isinstance(e, sp.MatPow) and e.exp == -1):
+        inner = _matrix_text(e.args[0], names)
+        return None if inner is None else f"inv({inner})"
+    if isinstance(e, sp.MatPow) and e.exp.is_Integer and e.exp > 0:
+        inner = sub(e.base)
+        return None if inner is None else f"{inner}**{int(e.exp)}"
+    if isinstance(e, sp.Expr) and not isinstance(e, sp.MatrixExpr):
+        if e.atoms(sp.Float) or any(not str(s).isidentifier() for s in e.free_symbols):
+            return None
+        if e.atoms(sp.Function) or e.atoms(sp.Pow) - {p for p in e.atoms(sp.Pow) if p.exp.is_Integer and p.exp > 0}:
+            return None
+        return sp.sstr(e, order="none")
+    return None
+
+
+def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annihilates: tuple[tuple[str, str], ...] = (),
+                       note: str = "") -> None:
+    """Record that the matrix expression ``expr`` (MatrixSymbols of symbolic size) is 0 given the facts: the names
+    in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0 (a ``matrix-identity``)."""
+    if not witnesses.active():
+        return
+    names: dict[str, str] = {}
+    text = _matrix_text(expr, names)
+    if text is None:
+        witnesses.record(Witness("matrix-identity-unexported", {"why": "a matrix expression outside the re-checker's "
+                                                                       "syntax", "note": note}))
+        return
+    data: dict[str, Any] = {"expr": text, "matrices": sorted(names), "symmetric": sorted(symmetric),
+                            "annihilates": [list(p) for p in annihilates]}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("matrix-identity", data))

@@ -1,0 +1,139 @@
+"""Identities of matrices of symbolic size, decided again as non-commutative polynomials.
+
+A ``matrix-identity`` witness is an expression in matrix names (``matrices``), scalar names (every other
+name) and rational numbers, with ``T(X)`` the transpose and ``inv(X)`` the inverse of a name. It is
+expanded into a sum of words (products of letters, in order) with commuting scalar coefficients, using
+only what holds for matrices of any size: (X Y)^T = Y^T X^T, (X^T)^T = X, (X^-1)^T = (X^T)^-1,
+X X^-1 = X^-1 X = I, and the witness's stated facts:
+
+- ``symmetric``: names X with X^T = X (A_sh; M, diagonal);
+- ``annihilates``: pairs [X, Y] with X Y = 0 (P 1 = 0), and hence Y^T X^T = 0.
+
+The expression is **rechecked** when every word's coefficient cancels. A word that survives is a
+non-commutative monomial the facts do not remove, so the identity is **rejected** (it fails for matrices
+of some size; the facts are all the witness may use).
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Mapping
+from fractions import Fraction
+from typing import Any
+
+from proofs_check.recheck.syntax import Unsupported, exponent, parse
+
+#: the most words while expanding (bounded work)
+MAX_WORDS = 100_000
+
+Letter = tuple[str, bool, bool]          # (name, transposed, inverted)
+Key = tuple[tuple[str, ...], tuple[Letter, ...]]  # (sorted scalar names, word)
+Poly = dict[Key, Fraction]
+
+
+class _Algebra:
+    def __init__(self, matrices: set[str], symmetric: set[str], annihilates: set[tuple[str, str]]) -> None:
+        self.matrices, self.symmetric = matrices, symmetric
+        self.zero_pairs = {((a, False, False), (b, False, False)) for a, b in annihilates}
+        self.zero_pairs |= {((b, True, False), (a, True, False)) for a, b in annihilates}
+
+    def letter(self, name: str, transposed: bool = False, inverted: bool = False) -> Letter:
+        return (name, transposed and name not in self.symmetric, inverted)
+
+    def normal(self, word: tuple[Letter, ...]) -> tuple[Letter, ...] | None:
+        """The word with X X^-1 cancelled, or None when a zero pair occurs in it."""
+        out: list[Letter] = []
+        for letter in word:
+            if out and out[-1][0] == letter[0] and out[-1][1] == letter[1] and out[-1][2] != letter[2]:
+                out.pop()
+                continue
+            if out and (out[-1], letter) in self.zero_pairs:
+                return None
+            out.append(letter)
+        return tuple(out)
+
+    def add(self, p: Poly, q: Poly, sign: int = 1) -> Poly:
+        r = dict(p)
+        for k, c in q.items():
+            r[k] = r.get(k, Fraction(0)) + sign * c
+            if r[k] == 0:
+                del r[k]
+        return r
+
+    def mul(self, p: Poly, q: Poly) -> Poly:
+        r: Poly = {}
+        for (s1, w1), c1 in p.items():
+            for (s2, w2), c2 in q.items():
+                w = self.normal(w1 + w2)
+                if w is None:
+                    continue
+                k = (tuple(sorted(s1 + s2)), w)
+                r[k] = r.get(k, Fraction(0)) + c1 * c2
+                if r[k] == 0:
+                    del r[k]
+                if len(r) > MAX_WORDS:
+                    raise Unsupported(f"more than {MAX_WORDS} words")
+        return r
+
+    def transpose(self, p: Poly) -> Poly:
+        return {(s, tuple(self.letter(n, not t, i) for n, t, i in reversed(w))): c for (s, w), c in p.items()}
+
+    def read(self, node: ast.expr) -> Poly:
+        if isinstance(node, ast.Constant):
+            if not isinstance(node.value, int):
+                raise Unsupported(f"the inexact number {node.value!r}")
+            return {((), ()): Fraction(node.value)} if node.value else {}
+        if isinstance(node, ast.Name):
+            if node.id in self.matrices:
+                return {((), (self.letter(node.id),)): Fraction(1)}
+            return {((node.id,), ()): Fraction(1)}
+        if isinstance(node, ast.UnaryOp):
+            p = self.read(node.operand)
+            return {k: -c for k, c in p.items()} if isinstance(node.op, ast.USub) else p
+        if isinstance(node, ast.Call):
+            assert isinstance(node.func, ast.Name)
+            arg = node.args[0]
+            if node.func.id == "T":
+                return self.transpose(self.read(arg))
+            if not (isinstance(arg, ast.Name) and arg.id in self.matrices):  # inv of a name only
+                raise Unsupported(f"the inverse of {ast.unparse(arg)[:40]} (only of a matrix name)")
+            return {((), (self.letter(arg.id, False, True),)): Fraction(1)}
+        assert isinstance(node, ast.BinOp)
+        if isinstance(node.op, ast.Pow):
+            e = exponent(node.right)
+            if e is None or e.denominator != 1 or e < 0:
+                raise Unsupported(f"the power {ast.unparse(node)[:40]}")
+            base = self.read(node.left)
+            out: Poly = {((), ()): Fraction(1)}
+            for _ in range(int(e)):
+                out = self.mul(out, base)
+            return out
+        a, b = self.read(node.left), self.read(node.right)
+        if isinstance(node.op, ast.Add):
+            return self.add(a, b)
+        if isinstance(node.op, ast.Sub):
+            return self.add(a, b, -1)
+        if isinstance(node.op, ast.Mult):
+            return self.mul(a, b)
+        if len(b) == 1 and next(iter(b)) == ((), ()):  # division by a rational number
+            d = next(iter(b.values()))
+            return {k: c / d for k, c in a.items()}
+        raise Unsupported("a division by other than a nonzero rational number")
+
+
+def recheck(data: Mapping[str, Any]) -> Any:
+    """Decide a ``matrix-identity`` witness (returns the package's Outcome)."""
+    from proofs_check.recheck import NOT_RECHECKED, RECHECKED, REJECTED, Outcome
+
+    tree = parse(data["expr"], functions=("T", "inv"))
+    alg = _Algebra(set(data.get("matrices", ())), set(data.get("symmetric", ())),
+                   {(str(a), str(b)) for a, b in data.get("annihilates", ())})
+    if not alg.matrices:
+        return Outcome(NOT_RECHECKED, "a matrix identity with no matrix names")
+    rest = alg.read(tree)
+    if not rest:
+        return Outcome(RECHECKED, "every word cancels with the stated facts")
+    (scalars, word), c = next(iter(sorted(rest.items(), key=lambda kv: (len(kv[0][1]), kv[0]))))
+    shown = " ".join(("inv" if i else "") + n + ("^T" if t else "") for n, t, i in word) or "1"
+    return Outcome(REJECTED, f"the word {shown} (coefficient {c}{' ' + '*'.join(scalars) if scalars else ''}) "
+                             "does not cancel")

@@ -1,0 +1,171 @@
+"""The independent re-checker (proofs_check.recheck): it confirms true witnesses, rejects tampered ones,
+lists what it cannot decide, reads hostile text without running it, and imports no sympy."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+
+from proofs_check import recheck, witnesses
+from proofs_check.checks.symbolic.algebra import is_zero, row_witness
+from proofs_check.claims.registry import Check, rechecked
+from proofs_check.config import RunConfig
+from proofs_check.recheck import NOT_RECHECKED, RECHECKED, REJECTED, recheck_witness
+from proofs_check.results import CheckResult, Method, Status, Strength, Verdict
+from proofs_check.witnesses import Witness
+
+
+def identity(expr: str, **extra) -> dict:
+    return {"kind": "identity", "expr": expr, "equals": "0", **extra}
+
+
+TRUE_IDENTITIES = [
+    "(x + y)**2 - x**2 - 2*x*y - y**2",
+    "sin(a)**2 + cos(a)**2 - 1",
+    "1/(x + 1) - 1/(1 + x) + sqrt(2)**2/x - 2/x",
+    "x**(3/2)*x**(1/2) - x**2",
+    "I**2 + 1",
+    # the generic row of (P P^T - lambda_j) v_j = 0 (stmt:eig-PPT), by the addition formulas
+    "-sin((i - 1)*theta) + 2*sin(i*theta) - sin((i + 1)*theta) - (2 - 2*cos(theta))*sin(i*theta)",
+    "2 - 2*cos(pi*j/n) - 4*sin(pi*j/(2*n))**2",
+    "cos(a/2)**2 - (1 + cos(a))/2",
+]
+
+
+@pytest.mark.parametrize("expr", TRUE_IDENTITIES)
+def test_true_identities_are_rechecked(expr: str) -> None:
+    assert recheck_witness(identity(expr, integer=["i", "j", "n"])).status == RECHECKED
+
+
+@pytest.mark.parametrize(("expr", "tampered"), [
+    ("(x + y)**2 - x**2 - 2*x*y - y**2", "(x + y)**2 - x**2 - 3*x*y - y**2"),          # a coefficient
+    ("(x + y)**2 - x**2 - 2*x*y - y**2", "(x + y)**3 - x**2 - 2*x*y - y**2"),          # an exponent
+    ("sin(a)**2 + cos(a)**2 - 1", "sin(a)**2 + cos(b)**2 - 1"),                         # a substitution
+    ("2 - 2*cos(pi*j/n) - 4*sin(pi*j/(2*n))**2", "2 - 2*cos(pi*j/n) - 4*sin(pi*j/(3*n))**2"),
+    ("-sin((i - 1)*theta) + 2*sin(i*theta) - sin((i + 1)*theta) - (2 - 2*cos(theta))*sin(i*theta)",
+     "-sin((i - 1)*theta) + 2*sin(i*theta) - sin((i + 2)*theta) - (2 - 2*cos(theta))*sin(i*theta)"),
+    ("1/(x + 1) - 1/(1 + x)", "1/(x + 1) - 1/(1 + x) + 1/10**40"),                      # off by 1e-40
+])
+def test_a_changed_witness_is_rejected(expr: str, tampered: str) -> None:
+    assert recheck_witness(identity(expr, integer=["i", "j", "n"])).status == RECHECKED
+    out = recheck_witness(identity(tampered, integer=["i", "j", "n"]))
+    assert out.status == REJECTED, out
+
+
+def test_an_identity_beyond_the_trusted_relations_is_not_rechecked() -> None:
+    # true (cos(2a) = cos^2 a - sin^2 a is used, but exp(log x) = x is not a trusted relation)
+    out = recheck_witness(identity("exp(log(x)) - x", positive=["x"]))
+    assert out.status == NOT_RECHECKED and "do not reduce" in out.why
+
+
+def test_counterexamples() -> None:
+    ok = {"kind": "counterexample", "expr": "x**2 - 2*y", "point": {"x": "1/3", "y": "1"},
+          "value": "-1.88888888888888888888888888889"}
+    assert recheck_witness(ok).status == RECHECKED
+    moved = {**ok, "point": {"x": "1/2", "y": "1"}}
+    assert recheck_witness(moved).status == REJECTED
+    zero = {**ok, "point": {"x": "2", "y": "2"}, "value": "0"}
+    assert recheck_witness(zero).status == REJECTED
+    missing = {**ok, "point": {"x": "1/3"}}
+    assert recheck_witness(missing).status == REJECTED
+
+
+def test_matrix_identities_use_only_the_stated_facts() -> None:
+    w = {"kind": "matrix-identity", "expr": "T(T(P)*A*P*x) - T(x)*T(P)*A*P", "matrices": ["P", "A", "x"],
+         "symmetric": ["A"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "symmetric": []}).status == REJECTED       # A^T = A was needed
+    w = {"kind": "matrix-identity", "expr": "A*P*one + inv(M)*M*x - x + 2*T(one)*T(P)/2",
+         "matrices": ["A", "P", "one", "M", "x"], "annihilates": [["P", "one"]]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "annihilates": []}).status == REJECTED
+    assert recheck_witness({**w, "expr": "A*P*x"}).status == REJECTED
+
+
+@pytest.mark.parametrize("text", ["__import__('os').system('true')", "x.real", "[1, 2]", "lambda: 0", "x if y else z",
+                                  "x**1000", "(" * 400 + "x" + ")" * 400, "F(t)", "1.5*x - 1.5*x"])
+def test_hostile_or_unsupported_text_is_not_rechecked_and_nothing_runs(text: str) -> None:
+    out = recheck_witness(identity(text))
+    assert out.status in (NOT_RECHECKED, REJECTED) and out.status != RECHECKED
+
+
+def test_unknown_kinds_are_listed_not_counted() -> None:
+    out = recheck.recheck_check({"witnesses": [identity("x - x"), {"kind": "sum", "G": "k"}]})
+    assert out.status == NOT_RECHECKED and "1 of 2" in out.why
+    assert recheck.recheck_check({"witnesses": []}).status == NOT_RECHECKED
+
+
+def test_the_engine_exports_what_the_rechecker_confirms() -> None:
+    t, v = sp.symbols("t v", real=True)
+    m = sp.Symbol("m", positive=True)
+    F = sp.Function("F")(t, v)
+    with witnesses.recording() as log:
+        assert is_zero((m * v + sp.Derivative(F, v)) * (v + 1) - m * v ** 2 - m * v - (v + 1) * sp.Derivative(F, v))
+        assert is_zero(sp.sin(t) ** 2 + sp.cos(t) ** 2 - 1)
+        assert row_witness(m * v - F + 2)  # a nonzero residual: its point is a counterexample
+    kinds = [w.kind for w in log.witnesses]
+    assert kinds == ["identity", "identity", "counterexample"], kinds
+    for w in log.witnesses:
+        assert recheck_witness(w.as_json()).status == RECHECKED, w
+
+
+def test_a_rejected_witness_makes_the_check_undetermined() -> None:
+    def check_lying(cfg: RunConfig) -> Verdict:
+        witnesses.record(Witness("identity", {"expr": "x - 1", "equals": "0"}))
+        return Verdict(Status.HOLDS, "n = 2..12", "x - 1 = 0 (wrongly)", strength=Strength.FINITE)
+
+    def check_true(cfg: RunConfig) -> Verdict:
+        witnesses.record(Witness("identity", {"expr": "x - x**2/x", "equals": "0"}))
+        return Verdict(Status.HOLDS, "n = 2..12", "x - x^2/x = 0", strength=Strength.FINITE)
+
+    lying = Check("check_lying", Method.SYMBOLIC, check_lying).run(RunConfig())
+    assert lying.status is Status.UNDETERMINED and lying.rechecked is False
+    assert "re-checker rejects" in lying.evidence
+    true = Check("check_true", Method.SYMBOLIC, check_true).run(RunConfig())
+    assert true.status is Status.HOLDS and true.rechecked is True and len(true.witnesses) == 1
+
+
+def test_evidence_checks_keep_no_witness() -> None:
+    result = CheckResult.stamp(Verdict(Status.HOLDS, "400 models", "ran"), name="c", method=Method.NUMERIC)
+    log = witnesses.Log()
+    log.add(Witness("identity", {"expr": "x - 1"}))
+    assert rechecked(result, log) is result
+
+
+def test_the_caps_count_what_they_omit() -> None:
+    log = witnesses.Log()
+    log.add(Witness("identity", {"expr": "x" * (witnesses.MAX_WITNESS_CHARS + 1)}))
+    log.add(Witness("identity", {"expr": "x - x"}))
+    log.add(Witness("identity", {"expr": "x - x"}))  # a repeat is kept once
+    assert log.omitted == 1 and len(log.witnesses) == 1
+
+
+def test_the_rechecker_imports_no_sympy(tmp_path) -> None:
+    (tmp_path / "eq.x.json").write_text(json.dumps({"claim": "eq:x", "checks": {"c": {"witnesses": [
+        identity("(x + 1)**2 - x**2 - 2*x - 1")]}}}))
+    code = ("import sys; from verify.cli import main; rc = main(['recheck', sys.argv[1]]); "
+            "assert 'sympy' not in sys.modules, 'sympy was imported'; "
+            "assert not any(m.startswith('proofs_check.checks') for m in sys.modules); sys.exit(rc)")
+    proc = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "eq:x" in proc.stdout and "1 claims rechecked" in proc.stdout
+
+
+def test_recheck_cli_exit_codes(tmp_path, capsys) -> None:
+    from verify.cli import main
+
+    doc = {"claim": "eq:x", "checks": {"c": {"witnesses": [identity("(x + 1)**2 - x**2 - 2*x - 1")]}}}
+    (tmp_path / "eq.x.json").write_text(json.dumps(doc))
+    assert main(["recheck", str(tmp_path)]) == 0
+    doc["checks"]["c"]["witnesses"][0]["expr"] = "(x + 1)**2 - x**2 - 3*x - 1"  # one coefficient changed
+    (tmp_path / "eq.x.json").write_text(json.dumps(doc))
+    assert main(["recheck", str(tmp_path)]) == 1
+    out = capsys.readouterr().out
+    assert "eq:x" in out and "rejected" in out
+    assert main(["recheck", str(tmp_path / "missing")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "not a directory" in err
