@@ -169,3 +169,25 @@ def test_recheck_cli_exit_codes(tmp_path, capsys) -> None:
     assert main(["recheck", str(tmp_path / "missing")]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "not a directory" in err
+
+
+def test_witness_files_round_trip_through_the_rechecker(tmp_path) -> None:
+    from proofs_check.results import ClaimResult, Kind
+    from verify.render.witnesses import render_witnesses, witness_file_name
+
+    def check_true(cfg: RunConfig) -> Verdict:
+        assert is_zero((sp.Symbol("x") + 1) ** 2 - sp.Symbol("x") ** 2 - 2 * sp.Symbol("x") - 1)
+        return Verdict(Status.HOLDS, "general n", "an identity", strength=Strength.PROOF)
+
+    check = Check("check_true", Method.SYMBOLIC, check_true).run(RunConfig())
+    claim = ClaimResult(id="eq:demo", kind=Kind.EQUATION, section="s", title="t", printed="p", checks=(check,),
+                        status=Status.HOLDS, strength=Strength.PROOF)
+    assert claim.rechecked is True and witness_file_name("eq:demo") == "eq.demo.json"
+    files = render_witnesses([claim])
+    assert list(files) == ["eq.demo.json"]
+    (tmp_path / "eq.demo.json").write_text(files["eq.demo.json"])
+    assert recheck.recheck_tree(tmp_path)["eq:demo"].status == RECHECKED
+    tampered = files["eq.demo.json"].replace("2*x", "3*x")
+    assert tampered != files["eq.demo.json"]
+    (tmp_path / "eq.demo.json").write_text(tampered)
+    assert recheck.recheck_tree(tmp_path)["eq:demo"].status == REJECTED
