@@ -18,6 +18,7 @@ Kinds (``Witness.kind``):
   v_i), L_i(t), their derivatives) are replaced by names before export; ``atoms`` says which name is which.
 - ``counterexample``: ``expr`` at the exact ``point`` (name -> rational) has the value ``value``, which is
   not 0: a refuted printed formula.
+- ``sign``: the exact real constant ``expr`` (no unknowns) has the sign ``sign`` (-1, 0 or 1).
 - ``matrix-identity``: ``expr`` is 0 as a non-commutative polynomial in matrix names with the stated facts
   (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0).
 """
@@ -31,7 +32,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 #: the kinds of witness the engine writes (the re-checker lists any other kind as "not rechecked")
-KINDS = ("identity", "counterexample", "matrix-identity")
+KINDS = ("identity", "counterexample", "matrix-identity", "sign")
 
 #: at most this many characters of expression per witness: a larger one is counted as omitted (a zero test
 #: on a 12-block chain with symbolic stiffness can print to megabytes; the smaller n of the same loop and the

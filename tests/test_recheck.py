@@ -191,3 +191,21 @@ def test_witness_files_round_trip_through_the_rechecker(tmp_path) -> None:
     assert tampered != files["eq.demo.json"]
     (tmp_path / "eq.demo.json").write_text(tampered)
     assert recheck.recheck_tree(tmp_path)["eq:demo"].status == REJECTED
+
+
+def test_signs_of_constants() -> None:
+    from proofs_check.checks.symbolic.inequalities import constant_sign
+
+    with witnesses.recording() as log:
+        assert constant_sign(sp.pi - sp.Rational(355, 113)) == -1
+        assert constant_sign(4 * (1 - sp.cos(sp.pi / 7)) - sp.Rational(1, 2)) == -1
+        assert constant_sign(sp.exp(-60)) == 1
+    signs = [w.as_json() for w in log.witnesses if w.kind == "sign"]
+    assert len(signs) == 3
+    for w in signs:
+        assert recheck_witness(w).status == RECHECKED, w
+        assert recheck_witness({**w, "sign": -w["sign"]}).status == REJECTED
+    tiny = "1/1" + "0" * 3000  # 1e-3000, as sympy prints a rational: the sign of pi - 355/113 is kept
+    assert recheck_witness({"kind": "sign", "expr": f"pi - 355/113 + {tiny}", "sign": -1}).status == RECHECKED
+    assert recheck_witness({"kind": "sign", "expr": f"{tiny}", "sign": 1}).status == RECHECKED
+    assert recheck_witness({"kind": "sign", "expr": "x - 1", "sign": 1}).status == REJECTED

@@ -12,6 +12,7 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
   exclude 0 and agree with the recorded value (:mod:`.values`); otherwise **rejected**.
 - ``matrix-identity``: a non-commutative polynomial in matrix names, normalised with the stated facts
   (:mod:`.matrices`).
+- ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
 What it trusts: Python's parser (``ast``, used as a grammar only), python-flint's exact arithmetic and
@@ -89,7 +90,33 @@ def recheck_counterexample(data: Mapping[str, Any]) -> Outcome:
     return Outcome(RECHECKED, "nonzero at the exact point, with the recorded value")
 
 
-_KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample,
+#: the precisions (bits) at which a constant's sign is sought, in turn
+SIGN_PRECISIONS = (128, 512, 2048)
+
+
+def recheck_sign(data: Mapping[str, Any]) -> Outcome:
+    """An exact constant has the recorded sign: 0 when it reduces to 0 by the trusted relations; +-1 when a
+    ball at one of SIGN_PRECISIONS excludes 0 on that side."""
+    tree = syntax.parse(data["expr"])
+    sign = int(data["sign"])
+    if syntax.names(tree):
+        return Outcome(REJECTED, f"a constant with unknowns {', '.join(sorted(syntax.names(tree)))}")
+    if sign == 0:
+        if polynomials.reduces_to_zero(tree):
+            return Outcome(RECHECKED, "the constant reduces to 0")
+        sign_seen = values.sign_at(tree, SIGN_PRECISIONS)
+        if sign_seen:
+            return Outcome(REJECTED, f"the constant recorded as 0 has the sign {sign_seen:+d}")
+        return Outcome(NOT_RECHECKED, "the constant does not reduce to 0, and its balls hold 0")
+    seen = values.sign_at(tree, SIGN_PRECISIONS)
+    if seen == sign:
+        return Outcome(RECHECKED, f"a ball excludes 0 on the side {sign:+d}")
+    if seen:
+        return Outcome(REJECTED, f"the constant has the sign {seen:+d}, not the recorded {sign:+d}")
+    return Outcome(NOT_RECHECKED, f"its balls hold 0 up to {SIGN_PRECISIONS[-1]} bits")
+
+
+_KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
           "matrix-identity": matrices.recheck}
 
 

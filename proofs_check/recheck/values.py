@@ -82,6 +82,28 @@ def at_precision(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
         flint.ctx.prec = old
 
 
+def sign_at(node: ast.expr, precisions: tuple[int, ...]) -> int:
+    """The sign of a real constant from the first ball (at each precision in turn) that excludes 0 on one
+    side of the real axis with an imaginary part that holds 0; 0 when none does."""
+    old = flint.ctx.prec
+    try:
+        for bits in precisions:
+            flint.ctx.prec = bits
+            try:
+                z = evaluate(node, {})
+            except Unsupported:
+                continue
+            if not z.imag.contains(0):
+                return 0
+            if z.real > 0:
+                return 1
+            if z.real < 0:
+                return -1
+        return 0
+    finally:
+        flint.ctx.prec = old
+
+
 def excludes_zero(z: acb) -> bool:
     """Is the ball certainly not 0?"""
     return not z.contains(0)

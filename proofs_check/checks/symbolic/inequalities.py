@@ -16,6 +16,7 @@ from collections.abc import Iterable, Mapping
 import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero
+from proofs_check.checks.symbolic.witness_export import record_sign
 
 #: working precision (digits) of the sign of an exact constant; candidates compared in these checks
 #: differ by at least ~pi^2/n^2 > 1e-3 for n <= 100, far above 1e-25
@@ -77,6 +78,7 @@ def constant_sign(expr: sp.Expr) -> int | None:
         return None
     signed = ball_sign(expr)
     if signed is not None:
+        record_sign(expr, signed)  # the sign, for the independent re-checker
         return signed
     if is_zero(expr):
         return 0
@@ -87,6 +89,7 @@ def constant_sign(expr: sp.Expr) -> int | None:
     if not (v.is_Number and v.is_real):
         return None
     if abs(v) > sp.Float(10) ** (-DIGITS // 2):
+        record_sign(expr, 1 if v > 0 else -1)
         return 1 if v > 0 else -1
     return 0 if is_zero(expr) else None
 

@@ -177,3 +177,18 @@ def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annih
     if note:
         data["note"] = note
     witnesses.record(Witness("matrix-identity", data))
+
+
+def record_sign(expr: sp.Basic, sign: int, note: str = "") -> None:
+    """Record that the exact real constant ``expr`` has the sign ``sign`` (-1, 0, 1): a ``sign`` witness."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(expr))
+    if exported is None or exported.atoms or exported.positive or sp.sympify(expr).free_symbols:
+        witnesses.record(Witness("sign-unexported", {"why": "floats, size, unknowns or atoms outside the syntax",
+                                                     "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "sign": int(sign)}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("sign", data))
