@@ -99,7 +99,28 @@ def with_conditions(results: list[ClaimResult], cfg: RunConfig, cache: dict | No
     for dep in sorted(set().union(*(rests_on(r.id) for r in results)) - set(status), key=ids().index):
         status[dep] = by_id[dep].run(cfg, cache, revision.get(dep)).status
     return [dataclasses.replace(r, conditional_on=tuple(d for d in sorted(rests_on(r.id), key=ids().index)
-                                                        if _undermines(d, status.get(d)))) for r in results]
+                                                        if _undermines(d, status.get(d))
+                                                        and _takes_finding(r.id, d, status.get(d))))
+            for r in results]
+
+
+def _takes_finding(claim_id: str, dep: str, dep_status: Status | None) -> bool:
+    """Does ``claim_id`` rest on what is wrong in ``dep``: is there a claim on its way to ``dep`` (itself
+    included) that uses ``dep`` whole, or the parts of ``dep`` that have a correction?  A gap is in the proof:
+    every use takes it."""
+    by_id = _registry()[1]
+    statement = by_id[dep].statement if dep in by_id else None
+    wrong = {p.name for p in statement.parts if p.corrected} if statement is not None else set()
+    gap = dep_status is Status.GAP
+    for c in (claim_id, *rests_on(claim_id)):
+        claim = by_id.get(c)
+        if claim is None or dep not in claim.uses:
+            continue
+        only = dict(claim.statement.uses_only).get(dep) if claim.statement is not None else None
+        if only is None or gap or not wrong or set(only) & wrong:
+            return True
+    return False
+
 
 
 def sharing_groups(selected: Iterable[Claim]) -> list[list[Claim]]:

@@ -13,6 +13,8 @@ _DELTA_SYMBOLS = ("mu_hat", "k", "m", "C_f", "n")
 
 #: the constants eq:dotV's coefficients may involve
 _DOTV_SYMBOLS = ("mu_hat", "m", "delta", "k", "C_f", "lambda_min")
+#: what of (A6) the shape and barycentre equations take: equal masses and one friction law f (not the threshold)
+_EQUAL_BLOCKS = ("masses", "friction")
 
 STATEMENTS: tuple[Statement, ...] = (
     Statement(
@@ -21,6 +23,7 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"f(t,\dot x_n)\end{pmatrix}-\frac{1}{\bar{m}}P P^\top\Ash (z-L(t))\eqqcolon\Psi(t,\dot x)-\B "
                  r"(z-L(t))"),
         uses=("eqcrawl", "hyp:stiffbody"),
+        uses_only=(("hyp:stiffbody", _EQUAL_BLOCKS),),
         # row i: z_i'' = Psi_i - (B (z - L))_i with B = P P^T A_sh / m; B_term is (B (z - L))_i
         parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m"), line=770),
                Part("B_term", "PPA_i/m", ("PPA_i", "m"), line=784)),
@@ -63,6 +66,8 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\right)\right]\norm{\dot z}^2 +\frac{\delta}{k}\left(\frac{C_f}{2\bar{m}}-\lambda_\mathrm{min}\right)"
                  r"\norm{z}^2 +c_1(\norm{\dot z}+ \norm{z})"),
         uses=("eq:z_second_order", "hyp:A4", "hyp:stiffbody", "stmt:lambda-min-B"),
+        # (A6)'s equal blocks and the Lipschitz constant C_f, which the bound keeps: the threshold is used after it
+        uses_only=(("hyp:stiffbody", _EQUAL_BLOCKS + ("lipschitz",)),),
         # the coefficients of ||z'||^2 and ||z||^2 (the linear term c_1(||z'|| + ||z||) has no formula)
         parts=(Part("coef_dz", "-mu_hat/m + delta/k*(1 + C_f/(2*m))", _DOTV_SYMBOLS, line=820),
                Part("coef_z", "delta/k*(C_f/(2*m) - lambda_min)", _DOTV_SYMBOLS, line=820)),
@@ -76,6 +81,7 @@ STATEMENTS: tuple[Statement, ...] = (
         id="eq:1card_bis", kind=Kind.EQUATION, section=SECTION, title="The barycentre equation for equal blocks",
         printed=r"\dot u= -\frac{1}{n\bar{m}}\sum_{i=1}^n f(t,u+\dot\alpha_i)",
         uses=("eq:baric_decomp", "hyp:stiffbody"),
+        uses_only=(("hyp:stiffbody", _EQUAL_BLOCKS),),
         parts=(Part("rhs", "-sum_f/(n*m)", ("sum_f", "n", "m"), line=839),),
     ),
     Statement(

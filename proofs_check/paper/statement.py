@@ -143,6 +143,9 @@ class Statement:
     rest on (the hypotheses among them are the statement's hypotheses); ``assumes`` names conditions
     the statement states that have no label of their own (e.g. "global Lipschitz"); ``predicts``
     says, for a result a model can satisfy, what it then predicts for that model (``verify model``).
+    ``uses_only`` narrows a use to what is taken of the used claim: ``(("hyp:stiffbody", ("masses",
+    "friction")),)`` says the equal blocks of (A6) are used, not its threshold; then a misprint of the used
+    claim that lies in other parts (its parts with a correction) does not make this claim conditional on it.
     """
 
     id: str
@@ -151,6 +154,7 @@ class Statement:
     title: str
     printed: str
     uses: tuple[str, ...] = ()
+    uses_only: tuple[tuple[str, tuple[str, ...]], ...] = ()
     assumes: tuple[str, ...] = ()
     predicts: str = ""
     parts: tuple[Part, ...] = ()
