@@ -262,3 +262,39 @@ def test_weaker_A6_model_violates_A6_yet_is_dissipative():
     assert report["hyp:A4"].status is Status.HOLDS
     verdict = check_weaker_A6_numeric(RunConfig())
     assert verdict.status is Status.HOLDS and verdict.details["spectral_radius"] < 1
+
+
+class _Trajectory:
+    """What simulate returns, for a solution whose norm follows ``norm(t)`` (all components equal)."""
+
+    def __init__(self, ts: np.ndarray, d: int, norm) -> None:
+        self.y = np.tile(norm(ts) / np.sqrt(d), (d, 1))
+        self.final = self.y[:, -1]
+
+
+def _dissipativity_of(norm, monkeypatch) -> object:
+    from proofs_check.checks.properties import s5_bound
+
+    model = chain(viscous(2 + sp.sin(2 * sp.pi * T)), n=2, k=sp.Integer(7))
+    monkeypatch.setattr(s5_bound, "simulate", lambda m, y, span, t_eval, **kw: _Trajectory(t_eval, len(y), norm))
+    s5_bound.dissipativity.cache_clear()
+    try:
+        return s5_bound.dissipativity(model, max_periods=384)
+    finally:
+        s5_bound.dissipativity.cache_clear()
+
+
+def test_slow_logarithmic_growth_is_never_called_bounded(monkeypatch):
+    # M ~ 10 + log(1 + t): its fitted exponent 1/(10 + log t) is below DISSIPATIVITY_GROWTH at every
+    # checkpoint, so the exponent alone would call it bounded; it rises by log 2 at every doubling
+    assert growth_exponent(10 + np.log1p(np.arange(1, 25) * 2.0), 2.0) < DISSIPATIVITY_GROWTH
+    from proofs_check.errors import IntegrationError
+
+    with pytest.raises(IntegrationError, match="undecided"):
+        _dissipativity_of(lambda t: 10 + np.log1p(t), monkeypatch)
+
+
+def test_a_settling_transient_is_still_bounded(monkeypatch):
+    # the control of the control: a solution settling to a constant size is dissipative at once
+    found = _dissipativity_of(lambda t: 5 + np.exp(-t), monkeypatch)
+    assert found.dissipative and found.periods == 24

@@ -45,6 +45,21 @@ DISSIPATIVITY_GROWTH = 0.1
 DISSIPATIVITY_EXCESS = 0.05
 #: the two starts, by the norm of (z, v) (along the diagonal): near rest, and far away
 DISSIPATIVITY_STARTS = (1.0, 100.0)
+#: "stopped growing" also needs the window maxima's rise over the second half of the horizon (the largest
+#: maximum there minus the largest before it) to be at most this, relative to 1 + size, or at most half
+#: the rise measured at half the horizon: a solution converging to a cycle rises by less at each doubling,
+#: while slow growth (M ~ c + log t, whose fitted exponent 1/(c + log t) is below DISSIPATIVITY_GROWTH for
+#: c >= 10) rises by the same log 2 at every doubling and is never called bounded
+DISSIPATIVITY_RISE = 1e-3
+
+
+def window_rise(maxima: list[float] | np.ndarray) -> float:
+    """How much the largest window maximum of the second half exceeds the largest of the first half
+    (0 when it does not), relative to 1 + the first half's largest."""
+    m = np.asarray(maxima, dtype=float)
+    half = len(m) // 2
+    before, after = float(np.max(m[:half])), float(np.max(m[half:]))
+    return max(0.0, after - before) / (1.0 + before)
 
 
 @dataclass(frozen=True)
@@ -112,8 +127,9 @@ def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
     48, ... windows the growth exponent of each start's window maxima (:func:`growth_exponent`) and the
     far start's excess over the near start are measured. Decided:
 
-    - dissipative: every growth exponent <= DISSIPATIVITY_GROWTH and excess <= DISSIPATIVITY_EXCESS
-      (the solutions stopped growing and entered one bounded set);
+    - dissipative: every growth exponent <= DISSIPATIVITY_GROWTH, the rise of the window maxima small or
+      halving (DISSIPATIVITY_RISE), and excess <= DISSIPATIVITY_EXCESS (the solutions stopped growing and
+      entered one bounded set);
     - unbounded (a counterexample to lemma:stiff_dissip): the growth exponent exceeds the tolerance at
       two successive checkpoints without halving (growth ~ t^p with p > 0 does not fade; a bounded
       transient's exponent does);
@@ -129,7 +145,7 @@ def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
     states = [y.copy() for y in y0s]
     maxima: list[list[float]] = [[] for _ in starts]
     t0, windows, target = 0.0, 0, DISSIPATIVITY_MIN_WINDOWS
-    previous_growth = previous_excess = None
+    previous_growth = previous_excess = previous_rise = None
     wt = DISSIPATIVITY_WINDOW * model.T
     while target * DISSIPATIVITY_WINDOW <= max_periods:
         new = target - windows
@@ -143,6 +159,8 @@ def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
         t0, windows = ts[-1], target
         growths = tuple(growth_exponent(np.array(m), wt) for m in maxima)
         growth = max(growths)
+        rise = max(window_rise(m) for m in maxima)
+        settled = rise <= DISSIPATIVITY_RISE or (previous_rise is not None and rise <= 0.5 * previous_rise)
         near, far = maxima[0][-1], maxima[-1][-1]
         excess = max(0.0, far - near) / (1.0 + near)
 
@@ -152,17 +170,18 @@ def dissipativity(model: CrawlerModel, *, max_periods: int = 768,
                                  starts=tuple(tuple(float(x) for x in y) for y in y0s),
                                  window_maxima=tuple(tuple(m) for m in maxima), reason=reason)
 
-        if growth <= DISSIPATIVITY_GROWTH and excess <= DISSIPATIVITY_EXCESS:
+        if growth <= DISSIPATIVITY_GROWTH and settled and excess <= DISSIPATIVITY_EXCESS:
             return outcome(True, True, "the window maxima stopped growing and both starts ended in one set")
         if (growth > DISSIPATIVITY_GROWTH and previous_growth is not None and previous_growth > DISSIPATIVITY_GROWTH
                 and growth >= 0.5 * previous_growth):
             return outcome(False, excess <= DISSIPATIVITY_EXCESS,
                            f"the window maxima keep growing like t^{growth:.3g} (exponent {previous_growth:.3g} "
                            f"at half the horizon)")
-        if growth <= DISSIPATIVITY_GROWTH and previous_excess is not None and excess >= 0.95 * previous_excess:
+        if (growth <= DISSIPATIVITY_GROWTH and settled and previous_excess is not None
+                and excess >= 0.95 * previous_excess):
             return outcome(True, False, f"bounded, but the far start stays apart: excess {excess:.3g} "
                                         f"(was {previous_excess:.3g} at half the horizon)")
-        previous_growth, previous_excess = growth, excess
+        previous_growth, previous_excess, previous_rise = growth, excess, rise
         target *= 2
     raise IntegrationError(f"{model.name}: dissipativity undecided after {windows * DISSIPATIVITY_WINDOW} periods "
                            f"(growth exponent {growth:.3g}, excess {excess:.3g}, both still shrinking)",
@@ -198,7 +217,9 @@ def check_prop_stiff_dissipative(cfg: RunConfig, *, models: tuple[CrawlerModel, 
                     holds="the solutions stop growing and end in one bounded set: largest growth exponent of "
                           "the window maxima {worst:.2e} (M ~ t^p)",
                     tolerance=(f"growth exponent p <= {DISSIPATIVITY_GROWTH} (fitted over the second half of the "
-                               f"horizon, windows of {DISSIPATIVITY_WINDOW} periods; linear growth has p ~ 1) and the "
+                               f"horizon, windows of {DISSIPATIVITY_WINDOW} periods; linear growth has p ~ 1), the "
+                               f"window maxima's rise over the second half <= {DISSIPATIVITY_RISE} (1 + size) or "
+                               "halving at each doubling (slow growth like log t rises by log 2 each time), and the "
                                f"far start's last window maximum within {DISSIPATIVITY_EXCESS} (1 + near) of the near "
                                "start's; horizon doubled from 24 periods while undecided; LSODA, rtol 1e-9"),
                     what="lemma:stiff_dissip")
