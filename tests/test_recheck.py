@@ -209,3 +209,23 @@ def test_signs_of_constants() -> None:
     assert recheck_witness({"kind": "sign", "expr": f"pi - 355/113 + {tiny}", "sign": -1}).status == RECHECKED
     assert recheck_witness({"kind": "sign", "expr": f"{tiny}", "sign": 1}).status == RECHECKED
     assert recheck_witness({"kind": "sign", "expr": "x - 1", "sign": 1}).status == REJECTED
+
+
+def test_integral_witnesses_and_their_tampering() -> None:
+    w = {"kind": "integral", "integrand": "sin(W*(t - s))*cos(W*s)", "variable": "s", "lower": "0", "upper": "t",
+         "antiderivative": "s*sin(W*t)/2 + cos(W*t - 2*W*s)/(4*W)", "value": "t*sin(W*t)/2", "positive": ["W"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "value": "t*sin(W*t)/3"}).status == REJECTED            # a coefficient
+    assert recheck_witness({**w, "antiderivative": "s*sin(W*t)/2"}).status == REJECTED  # a term dropped
+    assert recheck_witness({**w, "upper": "2*t"}).status == REJECTED                     # a bound moved
+
+
+def test_the_resonance_integrals_export_rechecked_integrals() -> None:
+    from proofs_check.checks.symbolic import s4_resonance
+
+    with witnesses.recording() as log:
+        s4_resonance.resonance_integral(lambda s: s4_resonance.OMEGA * s)
+    kinds = sorted(w.kind for w in log.witnesses)
+    assert "integral" in kinds, kinds
+    for w in log.witnesses:
+        assert recheck_witness(w.as_json()).status == RECHECKED, w

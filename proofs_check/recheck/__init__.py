@@ -12,6 +12,8 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
   exclude 0 and agree with the recorded value (:mod:`.values`); otherwise **rejected**.
 - ``matrix-identity``: a non-commutative polynomial in matrix names, normalised with the stated facts
   (:mod:`.matrices`).
+- ``integral``: a definite integral from its antiderivative G (G' = integrand, G(b) - G(a) = value), by
+  the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
@@ -21,6 +23,7 @@ ball arithmetic, and the three relations above.
 
 from __future__ import annotations
 
+import ast
 import json
 import pathlib
 from collections.abc import Iterable, Mapping
@@ -28,7 +31,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from proofs_check.recheck import matrices, polynomials, syntax, values
+from proofs_check.recheck import calculus, matrices, polynomials, syntax, values
 from proofs_check.recheck.syntax import Unsupported
 
 RECHECKED = "rechecked"
@@ -90,6 +93,33 @@ def recheck_counterexample(data: Mapping[str, Any]) -> Outcome:
     return Outcome(RECHECKED, "nonzero at the exact point, with the recorded value")
 
 
+def recheck_integral(data: Mapping[str, Any]) -> Outcome:
+    """int_lower^upper integrand d(variable) = value, from the recorded antiderivative G: G' - integrand and
+    G(upper) - G(lower) - value must both reduce to 0 (the fundamental theorem of calculus)."""
+    var = str(data["variable"])
+    if not var.isidentifier():
+        return Outcome(REJECTED, f"the variable {var!r} is not a name")
+    f, big_g, value = (syntax.parse(data[k]) for k in ("integrand", "antiderivative", "value"))
+    lower, upper = syntax.parse(data["lower"]), syntax.parse(data["upper"])
+    slope = ast.BinOp(calculus.derivative(big_g, var), ast.Sub(), f)
+    if not polynomials.reduces_to_zero(slope):
+        return _undecided_or_rejected(slope, data, "the antiderivative's derivative is not the integrand")
+    ends = ast.BinOp(ast.BinOp(calculus.substitute(big_g, var, upper), ast.Sub(),
+                               calculus.substitute(big_g, var, lower)), ast.Sub(), value)
+    if not polynomials.reduces_to_zero(ends):
+        return _undecided_or_rejected(ends, data, "G(upper) - G(lower) is not the value")
+    return Outcome(RECHECKED, "G' = integrand and G(upper) - G(lower) = value reduce to 0")
+
+
+def _undecided_or_rejected(tree: ast.expr, data: Mapping[str, Any], what: str) -> Outcome:
+    """An expression that should be 0 and does not reduce: rejected where balls at two points exclude 0."""
+    out = recheck_identity({"expr": ast.unparse(tree), "positive": data.get("positive", ()),
+                            "integer": data.get("integer", ())})
+    if out.status == RECHECKED:
+        return out
+    return Outcome(out.status, f"{what}: {out.why}")
+
+
 #: the precisions (bits) at which a constant's sign is sought, in turn
 SIGN_PRECISIONS = (128, 512, 2048)
 
@@ -117,6 +147,7 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
+          "integral": recheck_integral,
           "matrix-identity": matrices.recheck}
 
 

@@ -65,6 +65,8 @@ def _laurent(node: ast.expr) -> dict[Monomial, Fraction] | None:
                                                                                               else None)
     if isinstance(node, ast.Name):
         return None if node.id in ("I", "E") else {((node.id, 1),): Fraction(1)}
+    if isinstance(node, ast.Call):  # a factor such as sqrt(k) is one unknown of the angle, by its text
+        return {((key(node), 1),): Fraction(1)}
     if isinstance(node, ast.UnaryOp):
         p = _laurent(node.operand)
         return None if p is None else ({m: -c for m, c in p.items()} if isinstance(node.op, ast.USub) else p)

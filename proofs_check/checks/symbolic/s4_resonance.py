@@ -11,6 +11,7 @@ from collections.abc import Callable
 import sympy as sp
 from sympy.simplify.fu import TR8
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     is_zero,
@@ -22,6 +23,7 @@ from proofs_check.checks.symbolic.algebra import (
     paper_l,
 )
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
+from proofs_check.checks.symbolic.witness_export import record_equal, record_integral
 from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.friction import smooth_dry
@@ -80,7 +82,11 @@ def integrate_trig(integrand: sp.Expr) -> sp.Expr:
     """int_0^t integrand ds for products of sines and cosines: product-to-sum (TR8) first, with omega
     kept as a positive symbol, then omega = sqrt(2k) substituted back."""
     f = sp.expand(TR8(integrand.subs(OMEGA, W)))
-    return sp.simplify(sp.integrate(f, (S, 0, T))).subs(W, OMEGA)
+    value = sp.simplify(sp.integrate(f, (S, 0, T)))
+    if witnesses.active():  # the witness: product-to-sum as an identity, and the antiderivative
+        record_equal(integrand.subs(OMEGA, W), f, note="product-to-sum (TR8)")
+        record_integral(f, S, sp.Integer(0), T, sp.integrate(f, S), value)
+    return value.subs(W, OMEGA)
 
 
 def example2_derived() -> tuple[sp.Expr, sp.Expr]:
@@ -108,7 +114,7 @@ def decide_equations(judged: tuple[sp.Expr, ...], derived: tuple[sp.Expr, ...], 
     """Is each judged right-hand side identically the derived one?  Exact (sympy), a witness for a failure."""
     points = _sample(*names)
     for i, (f, f0) in enumerate(zip(judged, derived), start=1):
-        ok, wit = zero_or_witness(sp.expand(f - f0), points)
+        ok, wit = zero_or_witness(sp.expand(f - f0), points, sides=(f, f0))
         if ok is False:
             return Decision(False, f"equation {i}: {tex(f)}, but {what} gives {tex(f0)}", scope, Strength.PROOF,
                             {"equation": i, **wit})

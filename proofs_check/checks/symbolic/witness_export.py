@@ -192,3 +192,31 @@ def record_sign(expr: sp.Basic, sign: int, note: str = "") -> None:
     if note:
         data["note"] = note
     witnesses.record(Witness("sign", data))
+
+
+def record_equal(lhs: sp.Basic, rhs: sp.Basic, note: str = "") -> None:
+    """Record that ``lhs`` = ``rhs`` identically: the ``identity`` witness lhs - rhs, the two sides printed as
+    they are (not subtracted by sympy first, which may cancel them to a literal 0 that says nothing)."""
+    if not witnesses.active():
+        return
+    record_zero(sp.Add(lhs, sp.Mul(-1, rhs, evaluate=False), evaluate=False), note)
+
+
+def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upper: sp.Expr,
+                    antiderivative: sp.Expr, value: sp.Expr, note: str = "") -> None:
+    """Record int_lower^upper integrand d(variable) = value with its antiderivative (an ``integral`` witness)."""
+    if not witnesses.active():
+        return
+    parts = {name: exportable(sp.sympify(e)) for name, e in (("integrand", integrand), ("antiderivative", antiderivative),
+                                                            ("value", value), ("lower", lower), ("upper", upper))}
+    if any(p is None or p.atoms for p in parts.values()):
+        witnesses.record(Witness("integral-unexported", {"why": "floats, size or atoms outside the syntax",
+                                                         "note": note}))
+        return
+    symbols = set().union(*(sp.sympify(e).free_symbols for e in (integrand, antiderivative, value, lower, upper)))
+    data: dict[str, Any] = {name: p.text for name, p in parts.items() if p is not None}
+    data.update(variable=str(variable), positive=sorted(str(s) for s in symbols if s.is_positive),
+                integer=sorted(str(s) for s in symbols if s.is_integer))
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("integral", data))

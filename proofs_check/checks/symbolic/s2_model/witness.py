@@ -12,7 +12,9 @@ from collections.abc import Iterable, Mapping
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.symbolic.algebra import is_zero
+from proofs_check.checks.symbolic.witness_export import record_equal
 
 # ---------------------------------------------------------------------- judging a formula
 #: digits of the numeric search for a witness, and the size a residual must exceed there to count
@@ -38,10 +40,19 @@ def _witness(point: Mapping[sp.Symbol, sp.Expr], value: sp.Expr) -> dict:
     return {**{str(k): str(v) for k, v in point.items()}, "value": float(value)}
 
 
-def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]) -> tuple[bool | None, dict]:
+def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]], *,
+                    sides: tuple[sp.Expr, sp.Expr] | None = None) -> tuple[bool | None, dict]:
     """Is ``expr`` identically 0?  (True, {}) when exactly zero (is_zero), (False, witness) at the first
-    point where it is clearly nonzero, (None, {}) when sympy cannot simplify it and every point gives 0."""
-    if is_zero(expr):
+    point where it is clearly nonzero, (None, {}) when sympy cannot simplify it and every point gives 0.
+    ``sides`` (lhs, rhs) with expr = lhs - rhs: the identity's witness is the two sides as they are."""
+    if sides is None:
+        zero = is_zero(expr)
+    else:
+        with witnesses.suspended():
+            zero = is_zero(expr)
+        if zero:
+            record_equal(*sides)
+    if zero:
         return True, {}
     for p in points:
         val = _numeric(expr, p)
