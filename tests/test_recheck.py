@@ -229,3 +229,16 @@ def test_the_resonance_integrals_export_rechecked_integrals() -> None:
     assert "integral" in kinds, kinds
     for w in log.witnesses:
         assert recheck_witness(w.as_json()).status == RECHECKED, w
+
+
+def test_nonnegative_witnesses() -> None:
+    from proofs_check.checks.symbolic.s2_model import sign_or_witness
+
+    k, m = sp.symbols("k m", positive=True)
+    with witnesses.recording() as log:
+        assert sign_or_witness(k / (2 * m) + m * k ** 2 + sp.exp(-k), [], strict=True)[0] is True
+    (w,) = [w.as_json() for w in log.witnesses if w.kind == "nonnegative"]
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "expr": "k/(2*m) - m*k**2"}).status == REJECTED  # negative for large k
+    assert recheck_witness({**w, "expr": "k/(2*m) + m*k**2", "positive": ["k"]}).status != RECHECKED  # m's sign
+    assert recheck_witness({"kind": "nonnegative", "expr": "0", "strict": True, "positive": []}).status != RECHECKED

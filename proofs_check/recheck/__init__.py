@@ -14,6 +14,8 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
   (:mod:`.matrices`).
 - ``integral``: a definite integral from its antiderivative G (G' = integrand, G(b) - G(a) = value), by
   the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
+- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
+  with coefficients of one sign in positive unknowns.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
@@ -120,6 +122,25 @@ def _undecided_or_rejected(tree: ast.expr, data: Mapping[str, Any], what: str) -
     return Outcome(out.status, f"{what}: {out.why}")
 
 
+def recheck_nonnegative(data: Mapping[str, Any]) -> Outcome:
+    """expr >= 0 (> 0 if strict) for positive names: shown when numerator and denominator have coefficients of
+    one sign in positive unknowns; refuted by a point (positive names) where a ball lies below 0."""
+    tree = syntax.parse(data["expr"])
+    strict = bool(data.get("strict", False))
+    positive = set(data.get("positive", ()))
+    if polynomials.positive_coefficients(tree, positive, strict=strict):
+        return Outcome(RECHECKED, "numerator and denominator have coefficients of one sign in positive unknowns")
+    for point in values.sample_points(syntax.names(tree), syntax.names(tree), data["expr"]):
+        try:
+            z = values.at_precision(tree, point)
+        except Unsupported:
+            continue
+        if z.imag.contains(0) and z.real < 0:
+            return Outcome(REJECTED, f"negative at the positive point {point}")
+    return Outcome(NOT_RECHECKED, "the sign pattern of its coefficients does not show it, and no positive point "
+                                  "refutes it")
+
+
 #: the precisions (bits) at which a constant's sign is sought, in turn
 SIGN_PRECISIONS = (128, 512, 2048)
 
@@ -147,7 +168,7 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
-          "integral": recheck_integral,
+          "integral": recheck_integral, "nonnegative": recheck_nonnegative,
           "matrix-identity": matrices.recheck}
 
 

@@ -25,7 +25,7 @@ from fractions import Fraction
 
 from flint import fmpq, fmpq_mpoly, fmpq_mpoly_ctx
 
-from proofs_check.recheck.syntax import Unsupported, exponent, key
+from proofs_check.recheck.syntax import FUNCTIONS, Unsupported, exponent, key
 
 #: the most terms of a numerator or denominator while computing: past it the witness is "not rechecked"
 #: (bounded work; an identity of the paper expands to a few thousand terms at most)
@@ -145,6 +145,8 @@ def _root_atom(base: ast.expr, q: int) -> Atom:
 
 def _atom_of(node: ast.expr) -> Atom | None:
     if isinstance(node, ast.Name):
+        if node.id in FUNCTIONS:  # the name of a called function, not an unknown
+            return None
         return Atom(node.id, root=2 if node.id == "I" else 0)
     if isinstance(node, ast.Call):
         assert isinstance(node.func, ast.Name)
@@ -335,3 +337,27 @@ def reduces_to_zero(tree: ast.expr) -> bool:
     ring = Ring(tree)
     num, _ = ring.read(tree)
     return ring.reduce(num).is_zero()
+
+
+def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool) -> bool:
+    """Is ``tree`` >= 0 (> 0 when ``strict``) wherever its names are positive, because its numerator and its
+    denominator each have coefficients of one sign (their product's sign >= 0) in unknowns that are all
+    positive: names listed in ``positive``, ``pi``, ``E`` and ``exp`` of anything real?  False when that
+    pattern does not show it (which decides nothing about the expression)."""
+    ring = Ring(tree)
+    if ring.angles:
+        return False
+    for atom in ring.atoms.values():
+        text = atom.text
+        if not (text in positive or text in ("pi", "E") or (text.startswith("exp(") and "I" not in text)):
+            return False
+    num, den = ring.read(tree)
+    if num.is_zero():
+        return not strict
+
+    def sign(p: fmpq_mpoly) -> int:
+        signs = {1 if c > 0 else -1 for _, c in p.terms()}
+        return signs.pop() if len(signs) == 1 else 0
+
+    s_num, s_den = sign(num), sign(den)
+    return s_num != 0 and s_den != 0 and s_num * s_den > 0

@@ -220,3 +220,19 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
     if note:
         data["note"] = note
     witnesses.record(Witness("integral", data))
+
+
+def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") -> None:
+    """Record that ``expr`` is >= 0 (> 0 when ``strict``) for all values of its names, which are assumed
+    positive (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(expr))
+    if exported is None or exported.atoms:
+        witnesses.record(Witness("nonnegative-unexported", {"why": "floats, size or atoms outside the syntax",
+                                                            "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "strict": bool(strict), "positive": exported.positive}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("nonnegative", data))

@@ -14,7 +14,7 @@ import sympy as sp
 
 from proofs_check import witnesses
 from proofs_check.checks.symbolic.algebra import is_zero
-from proofs_check.checks.symbolic.witness_export import record_equal
+from proofs_check.checks.symbolic.witness_export import record_counterexample, record_equal, record_nonnegative
 
 # ---------------------------------------------------------------------- judging a formula
 #: digits of the numeric search for a witness, and the size a residual must exceed there to count
@@ -57,6 +57,7 @@ def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
     for p in points:
         val = _numeric(expr, p)
         if val is not None and abs(val) > WITNESS_TOL:
+            record_counterexample(expr, p, val)
             return False, _witness(p, val)
     return None, {}
 
@@ -69,12 +70,17 @@ def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
     clearly negative (or exactly 0, when strict); None when neither.
     """
     e = sp.simplify(expr)
-    if (e.is_positive if strict else (e.is_nonnegative or is_zero(e))):
+    if e.is_positive if strict else e.is_nonnegative:
+        record_nonnegative(e, strict=strict)
+        return True, {}
+    if not strict and is_zero(e):
         return True, {}
     for p in points:
         val = _numeric(e, p)
         if val is None:
             continue
         if val < -WITNESS_TOL or (strict and is_zero(e.subs(p))):
+            if val < -WITNESS_TOL:
+                record_counterexample(e, p, val)
             return False, _witness(p, val)
     return None, {}
