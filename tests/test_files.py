@@ -316,3 +316,19 @@ def test_the_scan_sees_a_write(source: str) -> None:
                                     "open(p)", "open(p, 'rb')", "os.open(os.devnull, os.O_WRONLY)", "write_bytes(p, b)"])
 def test_the_scan_lets_safe_calls_pass(source: str) -> None:
     assert not writing_calls(source), source
+
+
+def test_prune_dir_removes_only_stale_regular_files(tmp_path) -> None:
+    from verify.files import prune_dir
+
+    d = tmp_path / "witnesses"
+    d.mkdir()
+    for name in ("eq.a.json", "eq.b.json", "notes.txt"):
+        (d / name).write_text("{}")
+    (d / "sub.json").mkdir()
+    outside = tmp_path / "outside.json"
+    outside.write_text("keep me")
+    (d / "link.json").symlink_to(outside)
+    assert prune_dir(d, {"eq.a.json"}, ".json") == ["eq.b.json"]
+    assert sorted(p.name for p in d.iterdir()) == ["eq.a.json", "link.json", "notes.txt", "sub.json"]
+    assert outside.read_text() == "keep me"

@@ -308,6 +308,26 @@ def move_tree(src: Path, dst: Path) -> None:
             os.close(fd)
 
 
+def prune_dir(directory: Path | str, keep: set[str], suffix: str) -> list[str]:
+    """Remove the regular files of ``directory`` whose names end in ``suffix`` and are not in ``keep`` (the
+    files a run no longer writes, e.g. the witnesses of a claim that has none now); returns their names.
+    The directory is opened without following a link, and a link or a directory among its entries is
+    left alone."""
+    fd = _open_dir(Path(directory), create=True)
+    removed = []
+    try:
+        for name in sorted(os.listdir(fd)):
+            if not name.endswith(suffix) or name in keep:
+                continue
+            st = os.stat(name, dir_fd=fd, follow_symlinks=False)
+            if stat.S_ISREG(st.st_mode):
+                os.unlink(name, dir_fd=fd)
+                removed.append(name)
+    finally:
+        os.close(fd)
+    return removed
+
+
 def fresh_dir(parent: Path | str, name: str) -> Path:
     """``parent/name`` as a new empty directory of mode 0700 (one left by an interrupted run is
     removed first; :func:`shutil.rmtree` never follows a link out of it); a link or a file there is

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 from proofs_check.config import RunConfig
 from proofs_check.paper.index import shipped_index
 from proofs_check.results import ClaimResult
-from verify.files import check_tree, make_dir, move_tree, private_dir, write_file
+from verify.files import check_tree, make_dir, move_tree, private_dir, prune_dir, write_file
 from verify.pdf import BUILD_DIR, build_pdf
 from verify.report import FigureRef, Report
 from verify.run import package_versions, run_metadata, tool_commit
@@ -81,8 +81,10 @@ def write_reports(results: list[ClaimResult], cfg: RunConfig, argv: list[str], *
                        ("report.tex", render_latex(report))):
         written.append(write_file(out, name, text))
     witness_dir = make_dir(out / WITNESS_DIR)
-    for name, text in render_witnesses(results).items():
+    witness_files = render_witnesses(results)
+    for name, text in witness_files.items():
         written.append(write_file(witness_dir, name, text))
+    prune_dir(witness_dir, set(witness_files), ".json")  # a claim without witnesses now keeps no old file
     if graph is not None:
         written.append(write_blueprint(report, out))
         if figures:
