@@ -242,3 +242,18 @@ def test_nonnegative_witnesses() -> None:
     assert recheck_witness({**w, "expr": "k/(2*m) - m*k**2"}).status == REJECTED  # negative for large k
     assert recheck_witness({**w, "expr": "k/(2*m) + m*k**2", "positive": ["k"]}).status != RECHECKED  # m's sign
     assert recheck_witness({"kind": "nonnegative", "expr": "0", "strict": True, "positive": []}).status != RECHECKED
+
+
+def test_a_scalar_product_equals_its_transpose_only_when_the_shapes_say_so() -> None:
+    w = {"kind": "matrix-identity", "expr": "T(u)*X*w - T(w)*T(X)*u", "matrices": ["u", "X", "w"],
+         "shapes": {"u": ["n", "1"], "X": ["n", "n"], "w": ["n", "1"]}}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "shapes": {"u": ["n", "k"], "X": ["n", "n"], "w": ["n", "k"]}}).status == REJECTED
+    n = sp.Symbol("n", integer=True, positive=True)
+    u, v = sp.MatrixSymbol("u", n, 1), sp.MatrixSymbol("v", n, 1)
+    A = sp.MatrixSymbol("A", n, n)
+    from proofs_check.checks.symbolic.witness_export import record_matrix_zero
+
+    with witnesses.recording() as log:
+        record_matrix_zero(u.T * A * v - v.T * A * u, symmetric=("A",))
+    assert recheck_witness(log.witnesses[0].as_json()).status == RECHECKED

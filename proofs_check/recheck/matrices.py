@@ -7,7 +7,9 @@ only what holds for matrices of any size: (X Y)^T = Y^T X^T, (X^T)^T = X, (X^-1)
 X X^-1 = X^-1 X = I, and the witness's stated facts:
 
 - ``symmetric``: names X with X^T = X (A_sh; M, diagonal);
-- ``annihilates``: pairs [X, Y] with X Y = 0 (P 1 = 0), and hence Y^T X^T = 0.
+- ``annihilates``: pairs [X, Y] with X Y = 0 (P 1 = 0), and hence Y^T X^T = 0;
+- ``shapes`` (optional): each name's [rows, columns] as text; a word whose shape is 1 x 1 is a scalar and
+  equals its transpose, so it is kept as the smaller of the two (u^T X w = w^T X^T u).
 
 The expression is **rechecked** when every word's coefficient cancels. A word that survives is a
 non-commutative monomial the facts do not remove, so the identity is **rejected** (it fails for matrices
@@ -32,8 +34,10 @@ Poly = dict[Key, Fraction]
 
 
 class _Algebra:
-    def __init__(self, matrices: set[str], symmetric: set[str], annihilates: set[tuple[str, str]]) -> None:
+    def __init__(self, matrices: set[str], symmetric: set[str], annihilates: set[tuple[str, str]],
+                 shapes: Mapping[str, tuple[str, str]] | None = None) -> None:
         self.matrices, self.symmetric = matrices, symmetric
+        self.shapes = dict(shapes or {})
         self.zero_pairs = {((a, False, False), (b, False, False)) for a, b in annihilates}
         self.zero_pairs |= {((b, True, False), (a, True, False)) for a, b in annihilates}
 
@@ -50,7 +54,20 @@ class _Algebra:
             if out and (out[-1], letter) in self.zero_pairs:
                 return None
             out.append(letter)
-        return tuple(out)
+        word = tuple(out)
+        if word and self._scalar(word):
+            flipped = tuple(self.letter(n, not t, i) for n, t, i in reversed(word))
+            word = min(word, flipped)
+        return word
+
+    def _scalar(self, word: tuple[Letter, ...]) -> bool:
+        """Is the product 1 x 1 (by the stated shapes)?"""
+        first, last = word[0], word[-1]
+        if first[0] not in self.shapes or last[0] not in self.shapes:
+            return False
+        rows = self.shapes[first[0]][1 if first[1] else 0]
+        cols = self.shapes[last[0]][0 if last[1] else 1]
+        return rows == "1" and cols == "1"
 
     def add(self, p: Poly, q: Poly, sign: int = 1) -> Poly:
         r = dict(p)
@@ -127,7 +144,8 @@ def recheck(data: Mapping[str, Any]) -> Any:
 
     tree = parse(data["expr"], functions=("T", "inv"))
     alg = _Algebra(set(data.get("matrices", ())), set(data.get("symmetric", ())),
-                   {(str(a), str(b)) for a, b in data.get("annihilates", ())})
+                   {(str(a), str(b)) for a, b in data.get("annihilates", ())},
+                   {str(k): (str(v[0]), str(v[1])) for k, v in data.get("shapes", {}).items()})
     if not alg.matrices:
         return Outcome(NOT_RECHECKED, "a matrix identity with no matrix names")
     rest = alg.read(tree)

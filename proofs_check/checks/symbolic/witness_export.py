@@ -131,7 +131,7 @@ def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
         name = str(e.name)
         if not name.isidentifier() or name in ("T", "inv"):
             return None
-        names[name] = name
+        names[name] = f"{sp.sstr(e.shape[0])}|{sp.sstr(e.shape[1])}"
         return name
     if isinstance(e, sp.ZeroMatrix):
         return "0"
@@ -173,7 +173,8 @@ def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annih
                                                                        "syntax", "note": note}))
         return
     data: dict[str, Any] = {"expr": text, "matrices": sorted(names), "symmetric": sorted(symmetric),
-                            "annihilates": [list(p) for p in annihilates]}
+                            "annihilates": [list(p) for p in annihilates],
+                            "shapes": {k: v.split("|") for k, v in sorted(names.items())}}
     if note:
         data["note"] = note
     witnesses.record(Witness("matrix-identity", data))
