@@ -49,6 +49,13 @@ class Exported:
     positive: list[str]
     integer: list[str]
     replaced: dict[sp.Basic, str]
+    #: every unknown of ``text`` (the names a point must give a value to)
+    names: frozenset[str] = frozenset()
+
+    @property
+    def opaque(self) -> bool:
+        """Does the text hold opaque names (generic functions, objects the re-checker has no rule for)?"""
+        return any(name.startswith("_a") for name in self.atoms)
 
 
 def exportable(expr: sp.Basic) -> Exported | None:
@@ -57,10 +64,17 @@ def exportable(expr: sp.Basic) -> Exported | None:
         return None
     if sp.count_ops(expr) > MAX_EXPORT_OPS:
         return None
-    if any(str(s).startswith("_a") for s in expr.free_symbols):
-        return None  # a user symbol that collides with the opaque names
+    if any(str(s).startswith(("_a", "_s")) for s in expr.free_symbols):
+        return None  # a user symbol that collides with the generated names
     atoms: dict[str, str] = {}
     mapping: dict[sp.Basic, sp.Symbol] = {}
+    # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}) get one, with their assumptions
+    renamed = {s: sp.Symbol(f"_s{i}", **s.assumptions0)
+               for i, s in enumerate(sorted((s for s in expr.free_symbols if not str(s).isidentifier()), key=str))}
+    if renamed:
+        atoms.update({str(v): str(k) for k, v in renamed.items()})
+        mapping.update(renamed)
+        expr = expr.xreplace(renamed)
 
     def walk(e: sp.Basic) -> sp.Basic:
         if _opaque(e):
@@ -72,10 +86,12 @@ def exportable(expr: sp.Basic) -> Exported | None:
             return e
         return e.func(*(walk(a) for a in e.args), evaluate=False)
 
-    text = sp.sstr(walk(expr), full_prec=True, order="none")
+    walked = walk(expr)
+    text = sp.sstr(walked, full_prec=True, order="none")
     positive = sorted(str(s) for s in expr.free_symbols if s.is_positive)
     integer = sorted(str(s) for s in expr.free_symbols if s.is_integer)
-    return Exported(text, atoms, positive, integer, {k: str(v) for k, v in mapping.items()})
+    return Exported(text, atoms, positive, integer, {k: str(v) for k, v in mapping.items()},
+                    frozenset(str(s) for s in walked.free_symbols))
 
 
 def record_zero(expr: sp.Basic, note: str = "") -> None:
@@ -109,9 +125,10 @@ def record_counterexample(expr: sp.Basic, point: Mapping[sp.Basic, sp.Basic], va
             name = exported.replaced.get(key, str(key))
             if sp.sympify(val).is_Rational:
                 at[name] = sp.sstr(val)
-    if exported is None or not at:
-        witnesses.record(Witness("counterexample-unexported", {"why": "floats, size or an inexact point",
-                                                               "note": note}))
+    if exported is None or not at or not exported.names <= set(at):
+        witnesses.record(Witness("counterexample-unexported", {"why": "floats, size, an inexact point or unknowns "
+                                                                      "(a function the re-checker lacks) it does "
+                                                                      "not fix", "note": note}))
         return
     data: dict[str, Any] = {"expr": exported.text, "point": at, "value": sp.sstr(sp.N(value, 30))}
     if exported.atoms:
@@ -185,7 +202,7 @@ def record_sign(expr: sp.Basic, sign: int, note: str = "") -> None:
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
-    if exported is None or exported.atoms or exported.positive or sp.sympify(expr).free_symbols:
+    if exported is None or exported.opaque or exported.positive or sp.sympify(expr).free_symbols:
         witnesses.record(Witness("sign-unexported", {"why": "floats, size, unknowns or atoms outside the syntax",
                                                      "note": note}))
         return
@@ -210,7 +227,7 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
         return
     parts = {name: exportable(sp.sympify(e)) for name, e in (("integrand", integrand), ("antiderivative", antiderivative),
                                                             ("value", value), ("lower", lower), ("upper", upper))}
-    if any(p is None or p.atoms for p in parts.values()):
+    if any(p is None or p.opaque for p in parts.values()):
         witnesses.record(Witness("integral-unexported", {"why": "floats, size or atoms outside the syntax",
                                                          "note": note}))
         return
@@ -229,7 +246,7 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
-    if exported is None or exported.atoms:
+    if exported is None or exported.opaque:
         witnesses.record(Witness("nonnegative-unexported", {"why": "floats, size or atoms outside the syntax",
                                                             "note": note}))
         return
