@@ -29,6 +29,7 @@ from proofs_check.checks.symbolic.algebra import (
     residual_decision,
     stiffness_for,
 )
+from proofs_check.checks.symbolic.witness_export import record_equal
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -204,10 +205,12 @@ def check_reduced(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
 
 
 # ---------------------------------------------------------------------- lemma:reconst
-def reconstruction_residuals(n: int, build: Callable | None = None) -> tuple[sp.Matrix, sp.Matrix]:
+def reconstruction_residuals(n: int, build: Callable | None = None, *,
+                             expand: bool = True) -> tuple[sp.Matrix, sp.Matrix]:
     """(P x - z, x' - v) for x built by the proof's induction from a solution (z, v) of eq:reduced.
 
     ``build(z, v)`` may replace the induction (tests). z' is replaced by P v (first line of eq:reduced).
+    ``expand`` False keeps the residuals as built (the witnesses of their zero tests).
     """
     z = functions_of_t("z", n - 1)
     v = functions_of_t("v", n)
@@ -223,6 +226,8 @@ def reconstruction_residuals(n: int, build: Callable | None = None) -> tuple[sp.
     P = projection_matrix(n)
     zdot = {sp.Derivative(z[i], T): (P * v)[i] for i in range(n - 1)}
     xdot = sp.Matrix([sp.diff(xi, T).subs(zdot) for xi in x])
+    if not expand:
+        return P * x - z, xdot - v
     return sp.expand(P * x - z), sp.expand(xdot - v)
 
 
@@ -237,7 +242,7 @@ def decide_reconstruction(cfg: RunConfig, phase: sp.Expr) -> Decision:
     Tp = sp.Symbol("T", positive=True)
     s = sp.Symbol("s", real=True)
     for n in n_range(cfg):
-        r1, r2 = reconstruction_residuals(n)
+        r1, r2 = reconstruction_residuals(n, expand=False)
         if not (is_zero(r1) and is_zero(r2)):
             return Decision(False, f"n = {n}: the induction does not give P x = z, x' = v", scope, Strength.PROOF,
                             {"n": n})
@@ -262,10 +267,15 @@ def decide_reconstruction(cfg: RunConfig, phase: sp.Expr) -> Decision:
     vv, gain_i, zT, z0 = (sp.IndexedBase(name) for name in ("v", "G", "zT", "z0"))
     step = sp.expand(vv[i - 1] + (vv[i] - vv[i - 1]) - vv[i])
     carried = sp.expand((gain_i[i - 1] + zT[i - 1] - z0[i - 1]).subs(zT[i - 1], z0[i - 1]) - gain_i[i - 1])
+    record_equal(vv[i - 1] + (vv[i] - vv[i - 1]), vv[i], note="the induction step x_i' = x_{i-1}' + z_{i-1}' = v_i")
+    record_equal((gain_i[i - 1] + zT[i - 1] - z0[i - 1]).subs(zT[i - 1], z0[i - 1]), gain_i[i - 1],
+                 note="the gain carried: z T-periodic")
     if step != 0 or carried != 0:
         return Decision(False, "the generic induction step fails", scope, Strength.PROOF, {"step": "x_i' = v_i"})
     V = sp.Symbol("V", real=True)
     reduced = sp.expand(phase.xreplace({SYMBOLS["V1"]: V, SYMBOLS["V2"]: V}) - V)
+    if reduced == 0:
+        record_equal(phase.xreplace({SYMBOLS["V1"]: V, SYMBOLS["V2"]: V}), V, note="the judged phase with every V_i = V")
     if reduced != 0:
         return Decision(True, f"the induction gives P x = z and x' = v exactly, and g* = {tex(phase)} for "
                         f"{n_scope(cfg)}; the judged phase does not reduce to V_1 when all V_i are equal, so no "
