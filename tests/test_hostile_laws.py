@@ -302,3 +302,29 @@ def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
     monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
     with pytest.raises(MasseraCheckError, match="not shown to be T-periodic"):
         certify_gait(model)
+
+
+def test_cycle_says_when_the_law_is_not_shown_periodic(monkeypatch) -> None:
+    """A cycle of a law whose T-periodicity is undetermined is a fixed point of the map over [0, T] only: the
+    cycle summary says it is not shown to be a T-periodic gait; a law shown periodic gets no such warning."""
+    from proofs_check.hypotheses import model as hmodel
+    from proofs_check.hypotheses.laws.base import LawFinding
+    from proofs_check.prediction import gated_cycle_summary
+
+    real = hmodel.law_facts
+
+    class Unshown:
+        def __init__(self, facts):
+            self._facts = facts
+
+        def __getattr__(self, name):
+            if name == "periodicity":
+                return LawFinding(UNDET, "sympy cannot simplify F(t+T, v) - F(t, v) (a stand-in)")
+            return getattr(self._facts, name)
+
+    model = two_blocks("(2 + sin(2*pi*t))*v + v**3")
+    shown = gated_cycle_summary(model)
+    assert shown.found and not any("not shown" in w for w in shown.warnings)
+    monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
+    unshown = gated_cycle_summary(model)
+    assert unshown.found and any("not shown to be a T-periodic gait" in w for w in unshown.warnings)

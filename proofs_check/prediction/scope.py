@@ -143,4 +143,32 @@ def gated_cycle_summary(model: CrawlerModel, *, tol: float = DEFAULT_TOL,
     scope = dynamics_scope(model) if scope is None else scope
     if not scope.cycle:
         return CycleSummary(model=model.name, n=model.n, period=model.T, found=False, reason=scope.cycle_reason)
-    return cycle_summary(model, tol=tol)
+    summary = cycle_summary(model, tol=tol)
+    unshown = periodicity_not_shown(model)
+    if unshown and summary.found:
+        import dataclasses
+
+        summary = dataclasses.replace(summary, warnings=(*summary.warnings, unshown))
+    return summary
+
+
+def periodicity_not_shown(model: CrawlerModel) -> str:
+    """Why the model is not shown to be T-periodic (its friction, or its rest lengths, checked only on a grid
+    of times), or "" when it is: a cycle found is then a fixed point of the map over [0, T] from t = 0, and
+    only an argument for F(t + T, v) = F(t, v) and L(t + T) = L(t) makes it a T-periodic gait (hyp:A1).
+
+    Paper: hyp:A1, hyp:A5.
+    """
+    from proofs_check.hypotheses.model import law_facts
+    from proofs_check.results import Status
+
+    for expr in list(dict.fromkeys(law.expr for law in model.friction))[:MAX_DISTINCT_LAWS]:
+        found = law_facts(expr, model.period).periodicity
+        if found.status is Status.UNDETERMINED:
+            return (f"F = {expr} is not shown to be T-periodic ({found.evidence}): the cycle is a fixed point of "
+                    "the period map from t = 0 only, not shown to be a T-periodic gait (hyp:A1)")
+    for field_name, how in (model.validation or {}).items():
+        if field_name.startswith("rest_lengths") and "T-periodic: grid" in str(how):
+            return ("the rest lengths are not shown to be T-periodic (checked on a grid of times only): the cycle is "
+                    "a fixed point of the period map from t = 0 only, not shown to be a T-periodic gait (hyp:A5)")
+    return ""
