@@ -153,12 +153,23 @@ def _anti_viscous_stiff_chain() -> tuple[CrawlerModel, float, float]:
     return chain(viscous(-sp.Rational(1, 2)), n=3, k=sp.Integer(10)), 0.5, 0.5
 
 
+def _dotV_control(masses: tuple[int, ...], stiffness) -> tuple[CrawlerModel, float, float]:
+    """Three blocks, viscous friction 2 + sin(2 pi t) (mu_hat = 1, C_f = 3 asserted): where eq:dotV's
+    bound must fail, outside the case the proof covers."""
+    return (CrawlerModel(name="dotV control", period=sp.Integer(1), masses=tuple(sp.Integer(m) for m in masses),
+                         stiffness=stiffness, friction=(viscous(2 + sp.sin(2 * sp.pi * T)),) * 3,
+                         rest_lengths=(sp.cos(2 * sp.pi * T), sp.sin(2 * sp.pi * T))), 1.0, 3.0)
+
+
 #: (check, control knobs, the verdict on the control): each control is a model where the check's
 #: conclusion is false; "undetermined" where the control's solutions cannot be followed (blow-up)
 CONTROLS = [
     (check_prop_contraction, {"models": (anti_monotone_chain(),)}, Status.FAILS),    # (A4) fails: E grows
     (check_prop_contraction, {"models": (frictionless_chain(),)}, Status.FAILS),     # no friction: E conserved
     (check_prop_stiff_dotV, {"models": (_anti_viscous_stiff_chain(),)}, Status.FAILS),
+    # the gap of check_dotV: A_sh SPD but not commuting with P P^T, so d/dt <B z, z>/2 != <B z, z'>
+    (check_prop_stiff_dotV, {"models": (_dotV_control((1, 1, 1), sp.Matrix([[10, 3], [3, 4]])),)}, Status.FAILS),
+    (check_prop_stiff_dotV, {"models": (_dotV_control((1, 4, 1), sp.Integer(10)),)}, Status.FAILS),  # unequal m
     (check_prop_viscous, {"models": (viscous_two_block(-sp.Rational(1, 5)),)}, Status.FAILS),  # no attractor
     (check_prop_incomp, {"models": (ex_linear(),)}, Status.FAILS),                   # competent: g* != 0
     (check_prop_energy, {"models": (blow_up_model(),)}, Status.UNDETERMINED),        # blow-up: no solution

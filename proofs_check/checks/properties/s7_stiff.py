@@ -21,7 +21,7 @@ from proofs_check.checks.properties.runner import (
     with_models,
 )
 from proofs_check.config import RunConfig
-from proofs_check.model import CrawlerModel, apply_P, apply_PT
+from proofs_check.model import CrawlerModel, apply_P
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Verdict
@@ -57,28 +57,33 @@ def dotV_terms(model: CrawlerModel, delta: float, mu: float, C_f: float, t: floa
                xdot: np.ndarray) -> tuple[float, float]:
     """V' along the orbit at (t, z, x') exactly, and the right-hand side of eq:dotV before c_1.
 
-    With B = P P^T A_sh / m symmetric (A_sh = k I), zdd = Psi - B (z - L) (eq:z_second_order) and
-    V' = <zdd, zd> + <B z, zd> + (delta/k)|zd|^2 + (delta/k)<z, zdd>. The bound is eq:dotV with its
-    linear term written out, c_1(|zd| + |z|) -> |<B L, zd>| + (delta/k)|<B L, z>|, which is what the
-    proof bounds by c_1(...).
+    z'' = P x'' = -P M^-1 F - B (z - L) with B = P M^-1 P^T A_sh (eq:z_second_order: Psi - B (z - L) for
+    equal masses m, B = P P^T A_sh / m), and V = |z'|^2/2 + <B z, z>/2 + (delta/k) <z, z'> differentiated
+    as it is: d/dt <B z, z>/2 = <(B + B^T)/2 z, z'>, which the paper writes <B z, z'> (the same when B is
+    symmetric, as for A_sh = k I; not for a general SPD A_sh: the gap of check_dotV). k is the smallest
+    eigenvalue of A_sh, lambda_min the smallest eigenvalue of B (real: B is similar to a symmetric
+    matrix), m the mean mass (the paper's m for equal masses). The bound is eq:dotV with its linear term
+    written out, c_1(|zd| + |z|) -> |<B L, zd>| + (delta/k)|<B L, z>|, which is what the proof bounds by
+    c_1(...).
     """
-    k = model.k_scalar
-    assert k is not None
-    m = float(model.m[0])
     n = model.n
+    masses = np.asarray(model.m, dtype=float)
+    m = float(np.mean(masses))
+    Ash = np.asarray(model.Ash, dtype=float)
+    k = float(np.linalg.eigvalsh(Ash)[0])
+    P = np.diff(np.eye(n), axis=0)
+    B = P @ np.diag(1 / masses) @ P.T @ Ash
     f = model.F(t, xdot)
     zd = apply_P(xdot)
-    psi = (f[:-1] - f[1:]) / m
-    B = lambda y: apply_P(apply_PT(k * y)) / m  # noqa: E731 - B = P P^T A_sh / m
     L = model.L(t)
-    zdd = psi - B(z - L)
-    vdot = zdd @ zd + B(z) @ zd + delta / k * zd @ zd + delta / k * z @ zdd
-    P = np.diff(np.eye(n), axis=0)
-    lam = k / m * float(np.linalg.eigvalsh(P @ P.T)[0])  # lambda_min(B) for A_sh = k I, from the matrix
+    zdd = -P @ (f / masses) - B @ (z - L)
+    sym = (B + B.T) / 2
+    vdot = zdd @ zd + (sym @ z) @ zd + delta / k * zd @ zd + delta / k * z @ zdd
+    lam = float(np.min(np.linalg.eigvals(B).real))
     coef_dz, coef_z = dotV_coefficients()
     values = (mu, m, delta, k, C_f, lam)
     quad = coef_dz(*values) * (zd @ zd) + coef_z(*values) * (z @ z)
-    linear = abs(B(L) @ zd) + delta / k * abs(B(L) @ z)
+    linear = abs((B @ L) @ zd) + delta / k * abs((B @ L) @ z)
     return float(vdot), float(quad + linear)
 
 
@@ -95,7 +100,7 @@ def dotV_example(drawn: tuple[tuple[CrawlerModel, float, float, float], int]) ->
     DOTV_STATES states sampled with the drawn seed, or the failure."""
     (model, mu, lip, k), sample_seed = drawn
     rng = np.random.default_rng(sample_seed)
-    m = float(model.m[0])
+    m = float(np.mean(model.m))
     n = model.n
     bound = min(2 * mu * k / (2 * m + lip), k / 2, k * k / m * (1 - math.cos(math.pi / n)))
     delta = 0.5 * bound  # inside eq:delta_cond
@@ -121,9 +126,11 @@ def check_prop_stiff_dotV(cfg: RunConfig, *,
                           models: tuple[tuple[CrawlerModel, float, float], ...] | None = None) -> Verdict:
     """eq:dotV at sampled states of drawn stiff models, and dissipativity (lemma:stiff_dissip).
 
-    ``models`` replaces the drawn models by (model, mu_hat, C_f): equal masses, A_sh = k I, and the
-    constants eq:dotV is asserted with (a test passes F = -v/2, which violates (A4), asserted with
-    mu_hat = 1/2).
+    ``models`` replaces the drawn models by (model, mu_hat, C_f), the constants eq:dotV is asserted with;
+    any masses and SPD A_sh (the tests pass controls where the bound must fail: F = -v/2, which violates
+    (A4), asserted with mu_hat = 1/2; unequal masses, outside (A6); a general SPD A_sh, the gap of
+    check_dotV, where d/dt <B z, z>/2 is not <B z, z'>). The drawn models are the case the proof covers:
+    equal masses and A_sh = k I.
 
     Paper: lemma:stiff_dissip, eq:dotV, eq:delta_cond.
     """
@@ -131,7 +138,7 @@ def check_prop_stiff_dotV(cfg: RunConfig, *,
         strategy = st.tuples(_scalar_stiff_models(), SAMPLE_SEEDS)
         drawn = "drawn stiff models (corrected (A6), A_sh = k I, n = 2..6)"
     else:
-        given = tuple((mdl, float(mu), float(C_f), float(mdl.k_scalar)) for mdl, mu, C_f in models)
+        given = tuple((mdl, float(mu), float(C_f), float(np.linalg.eigvalsh(mdl.Ash)[0])) for mdl, mu, C_f in models)
         strategy = with_models(given, SAMPLE_SEEDS)
         drawn = "given models " + ", ".join(f"{mdl.name} (mu_hat = {mu:g}, C_f = {C_f:g})" for mdl, mu, C_f, _ in given)
     run = run_configured(strategy, dotV_example, cfg, default=15, thorough=300)
