@@ -112,7 +112,7 @@ CASES = (
                ({"phase": "2*V1"}, {"phase": "-V1"}, {"phase": "V1 - V2"}, {"phase": "V1 + V2"}),
                ({"phase": "V2"}, {"phase": "(V1 + V2)/2"}),
                ({"phase": f"{ONE}*V1"},)),
-    holds_case("eq:2n_system", check_2n_system, Strength.FINITE,
+    holds_case("eq:2n_system", check_2n_system, Strength.PROOF,
                ({"velocity": "-v_i"}, {"velocity": "2*v_i"}, {"velocity": "v_i + 1"},
                 {"acceleration": "F_i/m_i - Ax_i/m_i + ell_i/m_i"}, {"acceleration": "-F_i/m_i - 2*Ax_i/m_i + ell_i/m_i"},
                 {"acceleration": "-F_i/m_i - Ax_i/m_i - ell_i/m_i"}, {"acceleration": "-F_i - Ax_i + ell_i"}),

@@ -14,8 +14,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\dot{x}= v,\qquad \dot v=-\mathbb{M}^{-1}F(t,v)-\mathbb{M}^{-1}\A x +\mathbb{M}^{-1} \ell(t)",
         uses=("eqcrawl", "eq:Aenergy"),
         # row i of Phi(t, x, v): x_i' and v_i' (M is diagonal, so M^{-1} y has rows y_i/m_i)
-        parts=(Part("velocity", "v_i", ("v_i",), line=287),
-               Part("acceleration", "-F_i/m_i - Ax_i/m_i + ell_i/m_i", ("F_i", "m_i", "Ax_i", "ell_i"), line=288)),
+        parts=(Part("velocity", "v_i", ("v_i", "n"), line=287),
+               Part("acceleration", "-F_i/m_i - Ax_i/m_i + ell_i/m_i", ("F_i", "m_i", "Ax_i", "ell_i", "n"), line=288)),
     ),
     Statement(
         id="eq:symmetryaction", kind=Kind.EQUATION, section=SECTION, title="Invariance under translations",

@@ -6,6 +6,7 @@ Paper: eq:Aenergy, hyp:A5, eq:2n_system, eqcrawl.
 
 from __future__ import annotations
 
+import functools
 import random
 from collections.abc import Callable
 
@@ -33,6 +34,8 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
+from proofs_check.checks.symbolic.matrix_n import N, diagonal_product_row, is_diagonal_inverse, is_zero_given
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -277,12 +280,13 @@ def check_example_kI(cfg: RunConfig, statement: Judged | None = None) -> Verdict
                  consequences="eq:example2 and eq:example are instances (n = 2).")
 
 
-def two_n_system_residual(n: int, phi_fn: Callable = phi) -> sp.Matrix:
-    """M v' + F(t, v) + grad_x E with v' from phi_fn: zero iff eq:2n_system is eqcrawl (eq:Aenergy)."""
+def two_n_system_residual(n: int, phi_fn: Callable = phi, Ash: sp.Matrix | None = None) -> sp.Matrix:
+    """M v' + F(t, v) + grad_x E with v' from phi_fn: zero iff eq:2n_system is eqcrawl (eq:Aenergy).
+    ``Ash`` defaults to a general symmetric symbol matrix."""
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
     m = masses(n)
-    Ash = symmetric_symbols(n - 1)
+    Ash = symmetric_symbols(n - 1) if Ash is None else Ash
     L = functions_of_t("L", n - 1)
     out = phi_fn(x, v, m, Ash, L)
     E = energy(x, Ash, L)
@@ -292,34 +296,109 @@ def two_n_system_residual(n: int, phi_fn: Callable = phi) -> sp.Matrix:
 
 
 def judged_phi(values) -> Callable:
-    """Phi(t, x, v) as the judged rows of eq:2n_system give it (velocity, acceleration), in phi's signature."""
+    """Phi(t, x, v) as the judged rows of eq:2n_system give it (velocity, acceleration), in phi's signature
+    (a judged row may use n, the number of blocks: it is the length of x)."""
     def phi_fn(x: sp.Matrix, v: sp.Matrix, m: tuple, Ash: sp.Matrix, L: sp.Matrix) -> sp.Matrix:
         n = len(x)
         F, Ax, l = friction_functions(v), paper_A(Ash) * x, paper_l(Ash, L)
-        rows = [at_component(values["velocity"], i, v_i=v, x_i=x) for i in range(n)]
-        rows += [at_component(values["acceleration"], i, F_i=F, m_i=m, Ax_i=Ax, ell_i=l, v_i=v, x_i=x) for i in range(n)]
+        at_n = {SYMBOLS["n"]: sp.Integer(n)}
+        vel, acc = values["velocity"].xreplace(at_n), values["acceleration"].xreplace(at_n)
+        rows = [at_component(vel, i, v_i=v, x_i=x) for i in range(n)]
+        rows += [at_component(acc, i, F_i=F, m_i=m, Ax_i=Ax, ell_i=l, v_i=v, x_i=x) for i in range(n)]
         return sp.Matrix(rows)
     return phi_fn
 
 
+@functools.lru_cache(maxsize=1)
+def general_n_first_order_rows() -> tuple[sp.Expr, sp.Expr] | None:
+    """Row i of Phi = (x', v') for every n, derived with matrices of symbolic size n, or None when a step
+    does not close.
+
+    Steps: grad_x E = A x - l (:func:`general_n_gradient`, MatrixSymbol calculus); with v = x', eqcrawl
+    M v' + F + A x - l = 0 is solved by v' = M^{-1}(-F - A x + l) (M (M^{-1} y) = y, symbolic size);
+    M^{-1} = diag(1/m_i) (Kronecker-delta sums, generic i, j) acts on row i as y_i/m_i (generic i).
+    Returns (row i of x', row i of v') in the statement symbols v_i, F_i, m_i, Ax_i, ell_i.
+
+    Paper: eq:2n_system, eqcrawl.
+    """
+    if not general_n_gradient():
+        return None
+    M, A = sp.MatrixSymbol("M", N, N), sp.MatrixSymbol("A", N, N)
+    F, x, l = (sp.MatrixSymbol(s, N, 1) for s in ("F", "x", "l"))
+    vdot = M.I * (-F - A * x + l)
+    if not is_zero_given(M * vdot + F + A * x - l):
+        return None
+    i, j = sp.symbols("i j", integer=True, positive=True)
+    m, y = sp.IndexedBase("m", positive=True), sp.IndexedBase("y")
+    k = sp.Dummy("k", integer=True, positive=True)
+    if not is_diagonal_inverse(m, sp.Lambda(k, 1 / m[k]), i, j):
+        return None
+    row = diagonal_product_row(sp.IndexedBase("d"), y, i).xreplace({sp.IndexedBase("d")[i]: 1 / m[i]})
+    S = SYMBOLS
+    acceleration = row.xreplace({y[i]: -S["F_i"] - S["Ax_i"] + S["ell_i"], m[i]: S["m_i"]})
+    if acceleration.has(sp.Indexed, sp.Sum, sp.Piecewise):
+        return None
+    return S["v_i"], acceleration
+
+
+#: the argument general_n_first_order_rows runs, for the scope
+FIRST_ORDER_ARGUMENT = ("MatrixSymbol calculus of size n (grad_x E = A x - l with A_sh^T = A_sh, M M^{-1} = I) and "
+                        "Kronecker-delta sums with a generic index i (M^{-1} = diag(1/m_i))")
+
+
+def _two_n_exact_at(values, seed: int) -> Callable[[int], bool | None]:
+    """The exact test of the judged rows at one n (seeded SPD integer A_sh past the symbolic range)."""
+    def at(n: int) -> bool | None:
+        Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N + 2 else spd_integer_matrix(n - 1, random.Random(seed + n))
+        res = two_n_system_residual(n, judged_phi(values), Ash)
+        oks = [residual_decision(sp.expand(e), scope="", strength=Strength.FINITE, failed="row", where={})
+               for e in res]
+        if any(d is not None and d.holds is False for d in oks):
+            return False
+        return True if all(d is None for d in oks) else None
+    return at
+
+
 def decide_2n_system(cfg: RunConfig, values) -> Decision:
-    """Is the judged Phi (row i: x_i' = velocity, v_i' = acceleration) eqcrawl as a first-order system?  Exact,
-    general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t), for n = 2..SYMBOLIC_ASH_MAX_N + 2.
+    """Is the judged Phi (row i: x_i' = velocity, v_i' = acceleration) eqcrawl as a first-order system?  For
+    symbolic n against the rows derived with matrices of symbolic size (:func:`general_n_first_order_rows`),
+    and exactly (general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t)) for n = 2..SYMBOLIC_ASH_MAX_N + 2
+    as a cross-check.
 
     Paper: eq:2n_system, eqcrawl.
     """
     ns = [n for n in n_range(cfg) if n <= SYMBOLIC_ASH_MAX_N + 2]
-    scope = (f"n = 2..{ns[-1]} with general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t) "
-             "(for larger n the same matrix identity M M^{-1} = I with eq:Aenergy's general-n gradient)")
+    finite_scope = (f"n = 2..{ns[-1]} with general symmetric A_sh, symbolic masses, generic F_i(t, v_i), L_i(t) "
+                    "(no general-n argument for this form)")
     for n in ns:
         res = two_n_system_residual(n, judged_phi(values))
         for r, e in enumerate(res):
             what = f"x_{r + 1}' - v_{r + 1}" if r < n else f"(M v' + F + grad E)_{r - n + 1}"
-            d = residual_decision(sp.expand(e), scope=scope, strength=Strength.FINITE,
+            d = residual_decision(sp.expand(e), scope=finite_scope, strength=Strength.FINITE,
                                   failed=f"n = {n}: {what} = {tex(sp.expand(e))} is not 0", where={"n": n, "row": r + 1})
             if d is not None:
                 return d
-    return Decision(True, "M (rhs of v) + F + grad_x E = 0 and x' = v identically", scope, Strength.FINITE)
+    finite = "M (rhs of v) + F + grad_x E = 0 and x' = v identically"
+    rows = general_n_first_order_rows()
+    if rows is None:
+        return Decision(True, f"{finite}; no general-n argument: the symbolic-size derivation did not close",
+                        finite_scope, Strength.FINITE)
+    exact_at = _two_n_exact_at(values, cfg.seed)
+    decisions = []
+    for name, reference in zip(("velocity", "acceleration"), rows):
+        d = decide_against_reference(values[name], reference, SYMBOLS["n"], finite_scope=finite_scope,
+                                     reference_argument=FIRST_ORDER_ARGUMENT, exact_at=exact_at)
+        if d.holds is False:
+            return cross_check(d, [], True, tested=ns)
+        decisions.append(d)
+    if any(d.holds is None for d in decisions):
+        why = "; ".join(d.evidence for d in decisions if d.holds is None)
+        return Decision(True, f"{finite} for n = 2..{ns[-1]}; {why}", finite_scope, Strength.FINITE)
+    general = Decision(True, f"{finite}: row i is x_i' = {tex(rows[0])}, v_i' = {tex(rows[1])} for every n, and the "
+                       "judged rows equal them identically",
+                       f"symbolic n: {FIRST_ORDER_ARGUMENT}; the exact rows for n = 2..{ns[-1]} as a cross-check",
+                       Strength.PROOF)
+    return cross_check(general, [], True, tested=ns)
 
 
 def check_2n_system(cfg: RunConfig, statement: Judged | None = None) -> Verdict:

@@ -1,0 +1,241 @@
+"""Dimension-free matrix algebra: identities between matrices of symbolic size n, decided from the facts
+the paper states.
+
+The paper's Sections 2-4 manipulate M (n x n, diagonal with m_i > 0), A_sh ((n-1) x (n-1), symmetric),
+P ((n-1) x n, with P 1 = 0) and vectors of sizes n and n - 1. Their identities use only these facts, so
+they are proved once with sympy ``MatrixSymbol``s whose dimension is the symbol n:
+
+- :func:`normal_form` writes an expression as a sum of scalar coefficients times canonical products of
+  matrix symbols. It expands (sympy distributes products and transposes), then rewrites with the
+  :class:`Facts`: X^T -> X for a symmetric X, a product containing a factor run stated to be 0 (P 1)
+  or its transpose (1^T P^T) is dropped, and a 1 x 1 product, a scalar, is identified with its
+  transpose (u^T X w = w^T X^T u), the smaller of the two (sympy's sort key) being kept. Two products
+  with the same canonical form are the same matrix for every n and every value of the symbols; so a
+  normal form with only zero coefficients proves the identity for every n. The converse is not
+  claimed: a nonzero coefficient means "not shown" (the caller's exact finite test decides).
+- :func:`ddt` is the time derivative by the Leibniz rule on non-commutative products, with the rates
+  of the time-dependent symbols given (M, A_sh, P are constant; scalar coefficients are constants).
+- :func:`diagonal_product_row` is an index-level identity with a generic index i: row i of D y for
+  D = diag(d_1, ..., d_n) is sum_k delta_ik d_k y_k = d_i y_i (sympy ``Sum`` over k = 1..n with
+  ``KroneckerDelta``), for every n >= i; so M^{-1} = diag(1/m_i) acts row by row.
+
+Paper: eq:massmatrix, eqcrawl, eq:2n_system, eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import sympy as sp
+from sympy.matrices.expressions.matexpr import MatrixExpr
+
+from proofs_check.checks.symbolic.general_n import identically_zero_in_n
+
+#: the number of blocks, as the statements' symbol n (integer, positive); every matrix below has a size
+#: in n, and a symbolic-n argument is one about this symbol
+N = sp.Symbol("n", integer=True, positive=True)
+
+#: expressions whose expansion may have more terms than this (:func:`term_bound`, counted before
+#: expanding) are not normalised: a product of k sums of two terms expands to 2^k terms; the paper's
+#: identities have < 40 terms
+MAX_TERMS = 400
+
+
+@dataclass(frozen=True)
+class Facts:
+    """What the paper states about the matrices, as rewrite rules.
+
+    ``symmetric``: symbols X with X^T = X (M diagonal, A_sh symmetric); ``zero_products``: runs of
+    consecutive factors whose product is the zero matrix (P 1 = 0 as ``(P, one)``; its transpose
+    1^T P^T = 0 is implied); ``said``: the facts in words, for a scope.
+    """
+
+    symmetric: tuple[sp.MatrixSymbol, ...] = ()
+    zero_products: tuple[tuple[MatrixExpr, ...], ...] = ()
+    said: str = ""
+
+
+NO_FACTS = Facts()
+
+
+def _transpose(factor: MatrixExpr, facts: Facts) -> MatrixExpr:
+    """The transpose of one factor of a product, with X^T -> X for the symmetric X."""
+    t = factor.arg if isinstance(factor, sp.Transpose) else factor.T
+    return _symmetric(t, facts)
+
+
+def _symmetric(factor: MatrixExpr, facts: Facts) -> MatrixExpr:
+    """``factor`` with X^T replaced by X for every symmetric X (also inside an inverse)."""
+    return factor.xreplace({sp.Transpose(x): x for x in facts.symmetric}) if facts.symmetric else factor
+
+
+def _has_run(factors: Sequence[MatrixExpr], run: Sequence[MatrixExpr]) -> bool:
+    """True when ``run`` occurs as consecutive factors of ``factors``."""
+    k = len(run)
+    return any(tuple(factors[i:i + k]) == tuple(run) for i in range(len(factors) - k + 1))
+
+
+def _vanishes(factors: Sequence[MatrixExpr], facts: Facts) -> bool:
+    """True when the product contains a run stated to be 0, or the transpose of one."""
+    for run in facts.zero_products:
+        transposed = tuple(_transpose(f, facts) for f in reversed(run))
+        if _has_run(factors, run) or _has_run(factors, transposed):
+            return True
+    return False
+
+
+def _key(factors: Sequence[MatrixExpr]) -> tuple[str, ...]:
+    return tuple(sp.srepr(f) for f in factors)
+
+
+def term_bound(expr: sp.Basic) -> int:
+    """An upper bound of the number of matrix terms of ``expr`` once expanded, counted on its tree without
+    expanding (a sum adds its terms' bounds, a product multiplies them; a scalar factor counts as one: it
+    becomes a coefficient, however long)."""
+    if not getattr(expr, "is_Matrix", False):
+        return 1
+    if isinstance(expr, sp.MatAdd):
+        return sum(term_bound(a) for a in expr.args)
+    if isinstance(expr, sp.MatMul):
+        out = 1
+        for a in expr.args:
+            out *= term_bound(a)
+        return out
+    if isinstance(expr, (sp.Transpose, sp.Inverse)):
+        return term_bound(expr.args[0])
+    if isinstance(expr, sp.MatPow) and expr.args[1].is_Integer and expr.args[1] > 0:
+        return term_bound(expr.args[0]) ** int(expr.args[1])
+    return 1
+
+
+def _abstract_scalars(expr: sp.Basic, table: dict[sp.Dummy, sp.Expr]) -> sp.Basic:
+    """``expr`` with each scalar coefficient of a product that is not a number replaced by a fresh symbol
+    (recorded in ``table``): sympy's matrix simplification asks for the sign and zero-ness of every
+    coefficient, which for (n-2)...(n-50) costs seconds; the symbols are put back in the coefficients."""
+    if isinstance(expr, sp.MatMul):
+        args = []
+        for a in expr.args:
+            if not getattr(a, "is_Matrix", False) and not a.is_Number:
+                d = sp.Dummy("c")
+                table[d] = a
+                args.append(d)
+            else:
+                args.append(_abstract_scalars(a, table))
+        return sp.MatMul(*args)
+    if isinstance(expr, (sp.MatAdd, sp.Transpose)):
+        return type(expr)(*(_abstract_scalars(a, table) for a in expr.args))
+    return expr
+
+
+def normal_form(expr: MatrixExpr, facts: Facts = NO_FACTS) -> dict[tuple[MatrixExpr, ...], sp.Expr] | None:
+    """``expr`` as {canonical product of matrix factors: scalar coefficient} (see the module docstring).
+
+    Coefficients are summed but not expanded (a coefficient may be 0 without looking it). An empty dict means ``expr`` is the zero matrix for every n. None when the expanded form may have
+    more than MAX_TERMS terms (:func:`term_bound`; not attempted).
+
+    Paper: eq:2n_system, eq:dotE.
+    """
+    if term_bound(expr) > MAX_TERMS:
+        return None
+    table: dict[sp.Dummy, sp.Expr] = {}
+    e = sp.expand(sp.expand(_abstract_scalars(expr, table)).doit())
+    if e == 0 or getattr(e, "is_ZeroMatrix", False):
+        return {}
+    args = e.args if isinstance(e, sp.MatAdd) else (e,)
+    out: dict[tuple[MatrixExpr, ...], sp.Expr] = {}
+    keys: dict[tuple[MatrixExpr, ...], tuple[str, ...]] = {}
+    for term in args:
+        if getattr(term, "is_ZeroMatrix", False):
+            continue
+        coeff, mats = (term.as_coeff_matrices() if isinstance(term, sp.MatMul) else (sp.Integer(1), [term]))
+        factors = tuple(_symmetric(f, facts) for f in mats)
+        if _vanishes(factors, facts):
+            continue
+        if term.shape == (1, 1):
+            flipped = tuple(_transpose(f, facts) for f in reversed(factors))
+            factors = min(factors, flipped, key=_key)
+        keys[factors] = _key(factors)
+        out[factors] = out.get(factors, sp.Integer(0)) + coeff
+    # coefficients stay unexpanded (expanding (n-2)...(n-50) costs seconds); the zero test is the caller's
+    back = {f: c.xreplace(table) for f, c in out.items()}
+    return {f: c for f, c in sorted(back.items(), key=lambda fc: keys[fc[0]]) if c != 0}
+
+
+def is_zero_given(expr: MatrixExpr, facts: Facts = NO_FACTS) -> bool:
+    """True when ``expr`` is the zero matrix for every n by the facts: every coefficient of its normal form
+    is identically 0 in n and the other scalars (:func:`general_n.identically_zero_in_n`); False means
+    "not shown", not "nonzero".
+
+    Paper: eq:2n_system, eq:dotE.
+    """
+    form = normal_form(expr, facts)
+    return form is not None and all(identically_zero_in_n(c, N) is True for c in form.values())
+
+
+def ddt(expr: MatrixExpr, rates: Mapping[sp.MatrixSymbol, MatrixExpr]) -> MatrixExpr:
+    """d/dt of a matrix expression by the Leibniz rule on non-commutative products.
+
+    ``rates`` gives X' for each time-dependent symbol X; every other matrix symbol (M, A_sh, P) and every
+    scalar coefficient is constant. Sums, products with scalar coefficients, transposes and matrix symbols
+    are differentiated; anything else raises ValueError (an inverse of a time-dependent matrix is not met).
+
+    Paper: eq:dotE.
+    """
+    if isinstance(expr, sp.MatAdd):
+        return sp.MatAdd(*(ddt(a, rates) for a in expr.args))
+    if isinstance(expr, sp.MatMul):
+        coeff, mats = expr.as_coeff_matrices()
+        terms = []
+        for k, f in enumerate(mats):
+            d = ddt(f, rates)
+            if not getattr(d, "is_ZeroMatrix", False):
+                terms.append(coeff * sp.MatMul(*mats[:k], d, *mats[k + 1:]))
+        return sp.MatAdd(*terms) if terms else sp.ZeroMatrix(*expr.shape)
+    if isinstance(expr, sp.Transpose):
+        return ddt(expr.arg, rates).T
+    if isinstance(expr, sp.MatrixSymbol):
+        return rates.get(expr, sp.ZeroMatrix(*expr.shape))
+    if isinstance(expr, (sp.ZeroMatrix, sp.Identity)):
+        return sp.ZeroMatrix(*expr.shape)
+    if isinstance(expr, sp.Inverse) and not ddt(expr.arg, rates).is_ZeroMatrix:
+        raise ValueError(f"d/dt of the inverse of a time-dependent {expr.arg} is not written")
+    if isinstance(expr, sp.Inverse):
+        return sp.ZeroMatrix(*expr.shape)
+    raise ValueError(f"cannot differentiate {expr!r} ({type(expr).__name__})")
+
+
+def diagonal_product_row(d: sp.IndexedBase, y: sp.IndexedBase, i: sp.Symbol, n: sp.Expr = N) -> sp.Expr:
+    """Row i of D y, D = diag(d_1, ..., d_n), as the sum over k = 1..n of delta_ik d_k y_k, evaluated for a
+    generic index 1 <= i <= n (n is written i + p with p >= 0 so that sympy sees i <= n).
+
+    The result is d_i y_i for every n; a caller compares it with the row it needs.
+
+    Paper: eq:2n_system (M^{-1} = diag(1/m_i) acts row by row), eq:massmatrix.
+    """
+    k = sp.Dummy("k", integer=True, positive=True)
+    p = sp.Dummy("p", integer=True, nonnegative=True)
+    return sp.Sum(sp.KroneckerDelta(i, k) * d[k] * y[k], (k, 1, n)).subs(n, i + p).doit()
+
+
+def is_diagonal_inverse(m: sp.IndexedBase, d: sp.IndexedBase | sp.Expr, i: sp.Symbol, j: sp.Symbol) -> bool:
+    """(M D)_ij = delta_ij for M = diag(m_k), D = diag(d_k), generic indices i, j in 1..n, by sympy's
+    Kronecker-delta summation over k = 1..n: then D = M^{-1} for every n. ``d`` is an IndexedBase or a
+    function of the summation index given as a Lambda (d = Lambda(k, 1/m[k]) is the true inverse).
+
+    The sum is delta_ij m_i d_j; it is decided in the two cases i = j and i != j (where the delta is 0).
+
+    Paper: eq:massmatrix, eq:2n_system.
+    """
+    k = sp.Dummy("k", integer=True, positive=True)
+    p = sp.Dummy("p", integer=True, nonnegative=True)
+    q = sp.Dummy("q", integer=True, nonnegative=True)
+    dk = d(k) if isinstance(d, sp.Lambda) else d[k]
+    # the sum over k = 1..n with i, j <= n (n = i + j + p + q is at least both)
+    s = sp.Sum(sp.KroneckerDelta(i, k) * m[k] * sp.KroneckerDelta(k, j) * dk, (k, 1, i + j + p + q)).doit()
+    diff = s - sp.KroneckerDelta(i, j)
+    if diff.has(sp.Sum, sp.Piecewise):
+        return False
+    on_diagonal = sp.simplify(diff.subs(j, i)) == 0
+    off_diagonal = sp.simplify(diff.xreplace({sp.KroneckerDelta(i, j): 0, sp.KroneckerDelta(j, i): 0})) == 0
+    return bool(on_diagonal and off_diagonal)

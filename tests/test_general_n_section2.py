@@ -1,0 +1,81 @@
+"""The dimension-free matrix identities of Sections 2-4 decided for every n (issue 23): eqcrawl / eq:2n_system,
+eq:massmatrix, eq:defE / eq:dotE / eq:deriv1 / eq:dotEb, ... Two-sided through the judged statement: the
+printed (or corrected) form holds with strength ``proof`` and a scope naming the symbolic-n argument; mutants
+that agree with the truth for n <= 12 (or 13) only are refused at the first n where they differ; a form the
+symbolic argument cannot settle is never ``holds - proof``."""
+
+from __future__ import annotations
+
+import pytest
+
+from proofs_check.checks.symbolic.s2_model import check_2n_system
+from proofs_check.config import RunConfig
+from proofs_check.paper import statement
+from proofs_check.paper.statement import Judged
+from proofs_check.results import Status, Strength
+
+CFG = RunConfig()
+
+#: a factor equal to 1 that sympy does not simplify (2(cos(pi/7) - cos(2pi/7) + cos(3pi/7)) = 1)
+ONE = "2*(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7))"
+
+
+def product(last: int) -> str:
+    """(n-2)(n-3)...(n-last): zero for n = 2..last, nonzero after."""
+    return "*".join(f"(n - {k})" for k in range(2, last + 1))
+
+
+def judged(fn, claim: str, texts: dict[str, str] | None = None):
+    j = Judged(statement(claim))
+    return fn(CFG, j.with_texts("test", texts) if texts else j)
+
+
+CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system}
+
+PROVED = [
+    ("eq:2n_system", None),
+    ("eqcrawl", None),
+    ("eq:2n_system", {"acceleration": "(ell_i - F_i - Ax_i)/m_i"}),
+    ("eq:2n_system", {"acceleration": "-(F_i + Ax_i - ell_i)/m_i", "velocity": "(v_i*n - v_i)/(n - 1)"}),
+]
+
+#: (claim, texts, the n where the mutant first differs from the truth)
+LATE_MUTANTS = [
+    ("eq:2n_system", {"acceleration": f"-F_i/m_i - Ax_i/m_i + ell_i/m_i + F_i*{product(12)}"}, 13),
+    ("eq:2n_system", {"acceleration": f"(-F_i - Ax_i + ell_i)/m_i*(1 + {product(12)})"}, 13),
+    ("eq:2n_system", {"acceleration": f"-F_i/m_i - Ax_i/m_i + ell_i/m_i + ell_i*{product(13)}/m_i"}, 14),
+    ("eq:2n_system", {"velocity": f"v_i*(1 + {product(12)}/n**2)"}, 13),
+]
+
+#: true for every n, or not: the symbolic argument cannot tell (sympy does not see that ONE is 1)
+UNSETTLED = [
+    ("eq:2n_system", {"acceleration": f"(-F_i - Ax_i + ell_i)/m_i*{ONE}"}),
+]
+
+
+def _id(case) -> str:
+    claim, texts = case[0], case[1]
+    return f"{claim}:{'printed' if not texts else list(texts.values())[-1][:40]}"
+
+
+@pytest.mark.parametrize(("claim", "texts"), PROVED, ids=[_id(c) for c in PROVED])
+def test_true_forms_hold_for_every_n(claim: str, texts: dict[str, str] | None) -> None:
+    v = judged(CHECKS[claim], claim, texts)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF, f"{v.status} {v.strength}: {v.evidence}"
+    assert "symbolic n" in v.scope, v.scope
+
+
+@pytest.mark.parametrize(("claim", "texts", "n0"), LATE_MUTANTS, ids=[f"{c}:n0={n}" for c, _, n in LATE_MUTANTS])
+def test_a_form_true_for_small_n_only_is_refused_where_it_first_fails(claim: str, texts: dict[str, str],
+                                                                      n0: int) -> None:
+    v = judged(CHECKS[claim], claim, texts)
+    assert v.status is Status.FAILS, (v.status, v.evidence)
+    assert v.details["counterexample"].get("n") == n0, (v.details["counterexample"], v.evidence)
+
+
+@pytest.mark.parametrize(("claim", "texts"), UNSETTLED, ids=[_id(c) for c in UNSETTLED])
+def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[str, str]) -> None:
+    v = judged(CHECKS[claim], claim, texts)
+    assert v.status in (Status.HOLDS, Status.UNDETERMINED), v.evidence
+    assert v.strength is not Strength.PROOF, v.evidence
+    assert v.evidence.startswith("could not decide") or "no general-n argument" in v.evidence, v.evidence
