@@ -7,8 +7,10 @@ symbolic argument cannot settle is never ``holds - proof``."""
 from __future__ import annotations
 
 import pytest
+import sympy as sp
 
-from proofs_check.checks.symbolic.s2_model import check_2n_system
+from proofs_check.checks.symbolic.s2_model import assumptions, check_2n_system, check_massmatrix
+from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
@@ -79,3 +81,41 @@ def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[
     assert v.status in (Status.HOLDS, Status.UNDETERMINED), v.evidence
     assert v.strength is not Strength.PROOF, v.evidence
     assert v.evidence.startswith("could not decide") or "no general-n argument" in v.evidence, v.evidence
+
+
+# ---------------------------------------------------------------------- eq:massmatrix (no judged parts)
+def _mass_entry(expr):
+    k, j = sp.symbols("k j", integer=True, positive=True)
+    return sp.Lambda((k, j), expr(k, j))
+
+
+def test_the_mass_matrix_is_positive_definite_for_every_n() -> None:
+    v = check_massmatrix(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF, (v.status, v.strength, v.evidence)
+    assert "symbolic n" in v.scope and "generic index k" in v.scope, v.scope
+
+
+N_SYM = sp.Symbol("n", integer=True, positive=True)
+PRODUCT_12 = sp.Mul(*(N_SYM - k for k in range(2, 13)))
+
+
+@pytest.mark.parametrize("entry", [
+    lambda k, j: sp.KroneckerDelta(k, j) * MASSES[k] * (1 - PRODUCT_12),            # negative from n = 13 on
+    lambda k, j: sp.KroneckerDelta(k, j) * MASSES[k] * (1 - PRODUCT_12 ** 2 / N_SYM),
+    lambda k, j: sp.KroneckerDelta(k, j) * MASSES[k] - PRODUCT_12,                  # dense from n = 13 on
+    lambda k, j: -sp.KroneckerDelta(k, j) * MASSES[k],                              # negative masses
+], ids=["m(1-p)", "m(1-p^2/n)", "m-p dense", "-m"])
+def test_the_mass_form_argument_refuses_matrices_not_positive_for_some_n(entry) -> None:
+    assert general_n_mass_form(_mass_entry(entry)) is None
+
+
+def test_the_mass_form_argument_cannot_sign_a_true_but_unusual_form() -> None:
+    # positive for every n (the product is 0 up to n = 12, positive after) but not a positive coefficient
+    # by the symbols' assumptions: not proved, so never called a proof
+    assert general_n_mass_form(_mass_entry(lambda k, j: sp.KroneckerDelta(k, j) * MASSES[k] * (1 + PRODUCT_12))) is None
+
+
+def test_massmatrix_disagreement_with_the_exact_loop_is_undetermined(monkeypatch) -> None:
+    monkeypatch.setattr(assumptions, "mass_matrix_positive", lambda n, sign=1: sign == 1 and n != 7)
+    v = check_massmatrix(CFG)
+    assert v.status is Status.UNDETERMINED and v.details["disagree_at_n"] == [7], v.evidence

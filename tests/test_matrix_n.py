@@ -17,6 +17,8 @@ from proofs_check.checks.symbolic.matrix_n import (
     is_diagonal_inverse,
     is_zero_given,
     normal_form,
+    positive_square_coefficient,
+    quadratic_form_summand,
     term_bound,
 )
 
@@ -99,3 +101,16 @@ def test_diagonal_rows_and_the_inverse_of_a_diagonal_matrix() -> None:
     assert is_diagonal_inverse(m, sp.Lambda(k, 1 / m[k]), i, j)
     for wrong in (1 / m[k] ** 2, (1 + product(12)) / m[k], 1 / m[k] + product(12)):
         assert not is_diagonal_inverse(m, sp.Lambda(k, wrong), i, j), wrong
+
+
+def test_a_diagonal_quadratic_form_is_a_sum_of_positive_squares_for_every_n() -> None:
+    k, j = sp.symbols("k j", integer=True, positive=True)
+    m, x = sp.IndexedBase("m", positive=True), sp.IndexedBase("x", real=True)
+    s = quadratic_form_summand(sp.Lambda((k, j), sp.KroneckerDelta(k, j) * m[k]), x, k)
+    assert s == m[k] * x[k] ** 2
+    assert positive_square_coefficient(s, x[k]) == m[k]
+    assert positive_square_coefficient(-s, x[k]) is None
+    assert positive_square_coefficient(s * (1 - product(12)), x[k]) is None      # negative from n = 13 on
+    assert positive_square_coefficient(s + x[k], x[k]) is None
+    # a dense matrix is not summed (no delta factor): not a diagonal form
+    assert quadratic_form_summand(sp.Lambda((k, j), sp.KroneckerDelta(k, j) * m[k] + product(12)), x, k) is None

@@ -239,3 +239,31 @@ def is_diagonal_inverse(m: sp.IndexedBase, d: sp.IndexedBase | sp.Expr, i: sp.Sy
     on_diagonal = sp.simplify(diff.subs(j, i)) == 0
     off_diagonal = sp.simplify(diff.xreplace({sp.KroneckerDelta(i, j): 0, sp.KroneckerDelta(j, i): 0})) == 0
     return bool(on_diagonal and off_diagonal)
+
+
+def quadratic_form_summand(entry: sp.Lambda, x: sp.IndexedBase, k: sp.Symbol, n: sp.Expr = N) -> sp.Expr | None:
+    """The summand s_k of <W x, x> = sum_{k=1..n} s_k for W_kj = entry(k, j): the inner sum over j = 1..n of
+    x_k W_kj x_j, evaluated for a generic index 1 <= k <= n (Kronecker-delta summation). None when the inner
+    sum does not collapse to a closed term, or when a term of W_kj has no factor delta_kj (W is not diagonal
+    in a form seen here: sympy's summation of a dense term over a symbolic range can take minutes).
+
+    Paper: eq:massmatrix.
+    """
+    j = sp.Dummy("j", integer=True, positive=True)
+    p = sp.Dummy("p", integer=True, nonnegative=True)
+    delta = sp.KroneckerDelta(k, j)
+    if not all(delta in sp.Mul.make_args(term) for term in sp.Add.make_args(sp.expand(entry(k, j), deep=False))):
+        return None
+    inner = sp.Sum(x[k] * entry(k, j) * x[j], (j, 1, n)).subs(n, k + p).doit()
+    inner = inner.subs(p, n - k)
+    return None if inner.has(sp.Sum, sp.Piecewise) else inner
+
+
+def positive_square_coefficient(summand: sp.Expr, xk: sp.Expr) -> sp.Expr | None:
+    """c when ``summand`` = c x_k^2 with c free of x_k and positive by its symbols' assumptions, else None;
+    then a sum of such summands over k = 1..n is > 0 unless every x_k = 0, for every n.
+
+    Paper: eq:massmatrix.
+    """
+    c = sp.cancel(summand / xk ** 2)
+    return c if not c.has(xk) and c.is_positive is True else None

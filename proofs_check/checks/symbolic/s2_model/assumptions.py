@@ -10,7 +10,9 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope
+from proofs_check.checks.symbolic.matrix_n import positive_square_coefficient, quadratic_form_summand
 from proofs_check.config import RunConfig
+from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
 
@@ -23,19 +25,69 @@ def mass_matrix_positive(n: int, sign: int = 1) -> bool:
     return bool(sp.Eq(form, sum(mi * xi**2 for mi, xi in zip(m, x)))) and all(mi.is_positive for mi in m)
 
 
-def check_massmatrix(cfg: RunConfig) -> Verdict:
-    """eq:massmatrix: M = diag(m_i) with m_i > 0 is symmetric positive definite.
+#: the mass matrix's entries M_kj = delta_kj m_k (eq:massmatrix), with the index symbols of the general-n argument
+MASS_INDEX = sp.Symbol("k", integer=True, positive=True)
+MASSES = sp.IndexedBase("m", positive=True)
+
+
+def mass_entry(sign: int = 1) -> sp.Lambda:
+    """M_kj = delta_kj m_k as a Lambda of (k, j) (``sign=-1``: the control with negative masses)."""
+    k, j = sp.symbols("k j", integer=True, positive=True)
+    return sp.Lambda((k, j), sign * sp.KroneckerDelta(k, j) * MASSES[k])
+
+
+def general_n_mass_form(entry: sp.Lambda | None = None) -> str | None:
+    """The argument for every n that <M x, x> > 0 for x != 0, M_kj = ``entry``(k, j) (default delta_kj m_k, m_k > 0),
+    or None when it does not go through: the Kronecker-delta sum over j gives <M x, x> = sum_k c_k x_k^2 for a
+    generic index k (:func:`matrix_n.quadratic_form_summand`), with c_k > 0 by the assumptions on the symbols
+    (:func:`matrix_n.positive_square_coefficient`).
 
     Paper: eq:massmatrix.
     """
-    ok = all(mass_matrix_positive(n) for n in n_range(cfg))
+    entry = mass_entry() if entry is None else entry
+    x = sp.IndexedBase("x", real=True)
+    summand = quadratic_form_summand(entry, x, MASS_INDEX)
+    if summand is None:
+        return None
+    c = positive_square_coefficient(summand, x[MASS_INDEX])
+    if c is None:
+        return None
+    return (f"<M x, x> = sum_k {tex(summand)} (Kronecker-delta sum, generic index k), each term {tex(c)} x_k^2 with "
+            f"{tex(c)} > 0, so the form is > 0 unless every x_k = 0")
+
+
+def check_massmatrix(cfg: RunConfig) -> Verdict:
+    """eq:massmatrix: M = diag(m_i) with m_i > 0 is symmetric positive definite.
+
+    For every n by :func:`general_n_mass_form`; the exact loop over the n-range and the control with negative
+    masses stay as a cross-check (a disagreement is undetermined, naming the n).
+
+    Paper: eq:massmatrix.
+    """
+    failing = [n for n in n_range(cfg) if not mass_matrix_positive(n)]
     refuted = not any(mass_matrix_positive(n, sign=-1) for n in (2, 3))
-    status = Status.HOLDS if ok and refuted else Status.FAILS
+    general = general_n_mass_form()
+    control = general_n_mass_form(mass_entry(-1))
     m = sp.Symbol("m_i", positive=True)
-    return Verdict(status, n_scope(cfg), "<M x, x> = sum m_i x_i^2 is a positive definite form exactly when all "
-                   "m_i > 0 (the same test rejects negative masses)",
-                   printed=latex_eq(sp.Symbol(r"\mathbb{M}"), sp.Function("diag")(sp.Symbol("m_1"), sp.Symbol(r"\dots"),
-                                                                                sp.Symbol("m_n"))) + r",\ " + sp.latex(sp.StrictGreaterThan(m, 0, evaluate=False)), strength=Strength.FINITE)
+    printed = (latex_eq(sp.Symbol(r"\mathbb{M}"), sp.Function("diag")(sp.Symbol("m_1"), sp.Symbol(r"\dots"),
+                                                                       sp.Symbol("m_n")))
+               + r",\ " + sp.latex(sp.StrictGreaterThan(m, 0, evaluate=False)))
+    finite = ("<M x, x> = sum m_i x_i^2 is a positive definite form exactly when all m_i > 0 (the same test rejects "
+              "negative masses)")
+    if general is not None and control is None and not failing and refuted:
+        return Verdict(Status.HOLDS, f"symbolic n: Kronecker-delta sum with a generic index k and m_k > 0; exact for "
+                       f"{n_scope(cfg)} as a cross-check", f"{general}; {finite} for {n_scope(cfg)}", printed=printed,
+                       strength=Strength.PROOF)
+    if general is not None and (failing or not refuted or control is not None):
+        why = (f"the exact test fails at n = {failing}" if failing else
+               "the argument also accepts negative masses" if control is not None else
+               "the exact test accepts negative masses")
+        return Verdict(Status.UNDETERMINED, n_scope(cfg), f"could not decide: the general-n argument and the exact "
+                       f"test disagree ({why}): one of them is wrong", printed=printed, strength=Strength.FINITE,
+                       details={"disagree_at_n": failing})
+    status = Status.HOLDS if not failing and refuted else Status.FAILS
+    return Verdict(status, f"{n_scope(cfg)} (no general-n argument: the Kronecker-delta sum did not close)",
+                   finite, printed=printed, strength=Strength.FINITE)
 
 
 def monotone_sum_residual(n: int) -> sp.Expr:
