@@ -11,6 +11,7 @@ import sympy as sp
 
 from proofs_check.checks.symbolic.s2_model import assumptions, check_2n_system, check_massmatrix
 from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
+from proofs_check.checks.symbolic.s4_massera import check_dotE, general_n_dotE, group_judged
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
@@ -32,13 +33,18 @@ def judged(fn, claim: str, texts: dict[str, str] | None = None):
     return fn(CFG, j.with_texts("test", texts) if texts else j)
 
 
-CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system}
+CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system, "eq:defE": check_dotE, "eq:dotE": check_dotE,
+          "eq:deriv1": check_dotE, "eq:dotEb": check_dotE}
 
 PROVED = [
     ("eq:2n_system", None),
     ("eqcrawl", None),
     ("eq:2n_system", {"acceleration": "(ell_i - F_i - Ax_i)/m_i"}),
     ("eq:2n_system", {"acceleration": "-(F_i + Ax_i - ell_i)/m_i", "velocity": "(v_i*n - v_i)/(n - 1)"}),
+    ("eq:defE", None), ("eq:dotE", None), ("eq:deriv1", None), ("eq:dotEb", None),
+    ("eq:defE", {"E": "(nv_M + nz_A)/2"}),
+    ("eq:dotE", {"dotE": "ip_Adz + ip_Mdv*(n**2 - 1)/((n - 1)*(n + 1))"}),
+    ("eq:deriv1", {"kinetic": "-(ip_F + ip_PA)"}),
 ]
 
 #: (claim, texts, the n where the mutant first differs from the truth)
@@ -47,11 +53,18 @@ LATE_MUTANTS = [
     ("eq:2n_system", {"acceleration": f"(-F_i - Ax_i + ell_i)/m_i*(1 + {product(12)})"}, 13),
     ("eq:2n_system", {"acceleration": f"-F_i/m_i - Ax_i/m_i + ell_i/m_i + ell_i*{product(13)}/m_i"}, 14),
     ("eq:2n_system", {"velocity": f"v_i*(1 + {product(12)}/n**2)"}, 13),
+    ("eq:defE", {"E": f"nv_M/2 + nz_A/2*(1 + {product(12)})"}, 13),
+    ("eq:defE", {"E": f"nv_M/2*(1 + {product(12)}**2) + nz_A/2"}, 13),
+    ("eq:dotE", {"dotE": f"ip_Mdv + ip_Adz + ip_Adz*{product(12)}"}, 13),
+    ("eq:deriv1", {"kinetic": f"-ip_F - ip_PA*(1 + {product(13)}/n)"}, 14),
+    ("eq:deriv1", {"kinetic": f"-ip_F*(1 - {product(12)}) - ip_PA"}, 13),
 ]
 
 #: true for every n, or not: the symbolic argument cannot tell (sympy does not see that ONE is 1)
 UNSETTLED = [
     ("eq:2n_system", {"acceleration": f"(-F_i - Ax_i + ell_i)/m_i*{ONE}"}),
+    ("eq:deriv1", {"kinetic": f"-ip_F - ip_PA*{ONE}"}),
+    ("eq:defE", {"E": f"nv_M/2 + nz_A/2*{ONE}"}),
 ]
 
 
@@ -119,3 +132,16 @@ def test_massmatrix_disagreement_with_the_exact_loop_is_undetermined(monkeypatch
     monkeypatch.setattr(assumptions, "mass_matrix_positive", lambda n, sign=1: sign == 1 and n != 7)
     v = check_massmatrix(CFG)
     assert v.status is Status.UNDETERMINED and v.details["disagree_at_n"] == [7], v.evidence
+
+
+# ---------------------------------------------------------------------- eq:defE .. eq:dotEb
+def test_a_judged_part_of_another_shape_gets_no_general_n_argument() -> None:
+    """kinetic not linear in the inner products: the symbolic argument does not apply (None), and the
+    verdict, decided by the exact loop, is not a proof."""
+    j = group_judged(Judged(statement("eq:deriv1")).with_texts("test", {"kinetic": "-ip_F - ip_PA + ip_F**2"}),
+                     ("eq:defE", "eq:dotE", "eq:deriv1", "eq:dotEb"))
+    values = {p.name: j.value(p.name) for p in j.statement.parts}
+    assert dict(general_n_dotE(values))["eq:deriv1: <M(v'-w'), v-w> - kinetic"] is None
+    v = judged(check_dotE, "eq:deriv1", {"kinetic": "-ip_F - ip_PA + ip_F**2"})
+    # false; the exact loop's monomial test cannot split v_i from F_i(t, v_i): undetermined, never a proof
+    assert v.status in (Status.FAILS, Status.UNDETERMINED) and v.strength is not Strength.PROOF, v.evidence

@@ -51,14 +51,14 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"E(z,\zeta,v,w)\coloneqq\frac{\norm{v-w}^2_{\mathbb{M}}}{2}+\frac{\norm{z-\zeta}^2_{\Ash}}{2}",
         uses=("stmt:norm-M",),
         # E in the squared norms; judged by what it is for: along two solutions E' is eq:dotEb's value
-        parts=(Part("E", "nv_M/2 + nz_A/2", ("nv_M", "nz_A"), line=407),),
+        parts=(Part("E", "nv_M/2 + nz_A/2", ("nv_M", "nz_A", "n"), line=407),),
     ),
     Statement(
         id="eq:dotE", kind=Kind.EQUATION, section=SECTION, title="Derivative of E",
         printed=r"\dot E=\langle \mathbb{M}(\dot v-\dot w), v-w\rangle+ \langle \Ash(z-\zeta), \dot z-\dot \zeta\rangle",
         uses=("eq:defE",),
         # d/dt E (eq:defE) by the chain rule, in the two inner products it is printed with
-        parts=(Part("dotE", "ip_Mdv + ip_Adz", ("ip_Mdv", "ip_Adz"), line=411),),
+        parts=(Part("dotE", "ip_Mdv + ip_Adz", ("ip_Mdv", "ip_Adz", "n"), line=411),),
     ),
     Statement(
         id="eq:deriv1", kind=Kind.EQUATION, section=SECTION, title="The kinetic part of the derivative of E",
@@ -66,7 +66,7 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"\Ash (z-\zeta) , v- w\rangle"),
         uses=("eq:reduced",),
         # the right-hand side, equal to <M(v' - w'), v - w> along two solutions of eq:reduced
-        parts=(Part("kinetic", "-ip_F - ip_PA", ("ip_F", "ip_PA"), line=415),),
+        parts=(Part("kinetic", "-ip_F - ip_PA", ("ip_F", "ip_PA", "n"), line=415),),
     ),
     Statement(
         id="eq:dotEb", kind=Kind.EQUATION, section=SECTION, title="E decreases",

@@ -24,13 +24,15 @@ Paper: eq:massmatrix, eqcrawl, eq:2n_system, eq:defE, eq:dotE, eq:deriv1, eq:dot
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import sympy as sp
 from sympy.matrices.expressions.matexpr import MatrixExpr
 
-from proofs_check.checks.symbolic.general_n import identically_zero_in_n
+from proofs_check.checks.judge import Decision
+from proofs_check.checks.symbolic.general_n import decide_against_reference, identically_zero_in_n
+from proofs_check.results import Strength
 
 #: the number of blocks, as the statements' symbol n (integer, positive); every matrix below has a size
 #: in n, and a symbolic-n argument is one about this symbol
@@ -60,9 +62,25 @@ NO_FACTS = Facts()
 
 
 def _transpose(factor: MatrixExpr, facts: Facts) -> MatrixExpr:
-    """The transpose of one factor of a product, with X^T -> X for the symmetric X."""
-    t = factor.arg if isinstance(factor, sp.Transpose) else factor.T
-    return _symmetric(t, facts)
+    """The transpose of one factor of a product, with X^T -> X for the symmetric X ((X^-1)^T = (X^T)^-1)."""
+    if isinstance(factor, sp.Transpose):
+        return _symmetric(factor.arg, facts)
+    if isinstance(factor, sp.Inverse):
+        return sp.Inverse(_transpose(factor.arg, facts))
+    return _symmetric(factor.T, facts)
+
+
+def _cancel(factors: Sequence[MatrixExpr]) -> tuple[MatrixExpr, ...]:
+    """The product with identities dropped and adjacent X X^-1, X^-1 X cancelled (M is invertible: m_i > 0)."""
+    out: list[MatrixExpr] = []
+    for f in factors:
+        if isinstance(f, sp.Identity):
+            continue
+        if out and (sp.Inverse(f) == out[-1] or (isinstance(f, sp.Inverse) and f.arg == out[-1])):
+            out.pop()
+            continue
+        out.append(f)
+    return tuple(out)
 
 
 def _symmetric(factor: MatrixExpr, facts: Facts) -> MatrixExpr:
@@ -149,11 +167,11 @@ def normal_form(expr: MatrixExpr, facts: Facts = NO_FACTS) -> dict[tuple[MatrixE
         if getattr(term, "is_ZeroMatrix", False):
             continue
         coeff, mats = (term.as_coeff_matrices() if isinstance(term, sp.MatMul) else (sp.Integer(1), [term]))
-        factors = tuple(_symmetric(f, facts) for f in mats)
+        factors = _cancel(tuple(_symmetric(f, facts) for f in mats))
         if _vanishes(factors, facts):
             continue
         if term.shape == (1, 1):
-            flipped = tuple(_transpose(f, facts) for f in reversed(factors))
+            flipped = _cancel(tuple(_transpose(f, facts) for f in reversed(factors)))
             factors = min(factors, flipped, key=_key)
         keys[factors] = _key(factors)
         out[factors] = out.get(factors, sp.Integer(0)) + coeff
@@ -267,3 +285,51 @@ def positive_square_coefficient(summand: sp.Expr, xk: sp.Expr) -> sp.Expr | None
     """
     c = sp.cancel(summand / xk ** 2)
     return c if not c.has(xk) and c.is_positive is True else None
+
+
+def linear_in(expr: sp.Expr, table: Mapping[sp.Symbol, MatrixExpr]) -> MatrixExpr | None:
+    """The matrix expression sum_s c_s table[s] when the scalar ``expr`` is sum_s c_s s, linear in the
+    symbols of ``table`` (each standing for a 1 x 1 product, an inner product or a squared norm) with
+    coefficients c_s free of them and no other term; None otherwise (a judged formula of another shape).
+
+    Paper: eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    e = sp.expand(expr)
+    syms = [s for s in table if e.has(s)]
+    coeffs = {s: e.coeff(s) for s in syms}
+    if any(c.has(*table) for c in coeffs.values()) or sp.expand(e - sum(c * s for s, c in coeffs.items())) != 0:
+        return None
+    if not coeffs:
+        return None
+    return sp.MatAdd(*(c * table[s] for s, c in coeffs.items()))
+
+
+def decide_for_every_n(residual: MatrixExpr, facts: Facts, *, argument: str, exact_at: Callable[[int], bool | None],
+                       finite_scope: str) -> Decision:
+    """Is the matrix expression ``residual`` (sizes in n, scalar coefficients possibly in n) zero for every n?
+
+    ``holds`` with strength ``proof`` when every coefficient of its :func:`normal_form` is identically 0 in n
+    and the other scalars (``argument`` names what ran, for the scope). Otherwise each nonzero coefficient
+    is a scalar in n; :func:`general_n.decide_against_reference` (against 0) looks for an n0 past the integer
+    roots of its polynomial factors in n and runs the caller's exact test ``exact_at(n0)`` there: a failure
+    is an exact counterexample at n0. Undetermined (strength finite, ``finite_scope``) when neither.
+
+    Paper: eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    form = normal_form(residual, facts)
+    if form is None:
+        return Decision(None, f"the expression is too large to normalise (more than {MAX_TERMS} terms)", finite_scope,
+                        Strength.FINITE)
+    undecided = []
+    for factors, c in form.items():
+        if identically_zero_in_n(c, N) is True:
+            continue
+        d = decide_against_reference(c, sp.Integer(0), N, reference_argument=argument, exact_at=exact_at,
+                                     finite_scope=finite_scope)
+        if d.holds is False:
+            return d
+        undecided.append(f"{sp.sstr(c)[:80]} (of {'*'.join(map(str, factors))})")
+    if undecided:
+        return Decision(None, f"no general-n argument: the coefficients {undecided} of the normal form are not shown "
+                        "to be 0", finite_scope, Strength.FINITE)
+    return Decision(True, f"the normal form is 0 ({argument})", f"symbolic n: {argument}", Strength.PROOF)

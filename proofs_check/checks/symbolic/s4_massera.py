@@ -10,6 +10,7 @@ import functools
 import itertools
 import random
 import re
+from collections.abc import Callable
 
 import sympy as sp
 
@@ -23,11 +24,15 @@ from proofs_check.checks.symbolic.algebra import (
     n_range,
     n_scope,
     paper_l,
+    row_witness,
     spd_integer_matrix,
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.symbolic.general_n import cross_check
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
+from proofs_check.checks.symbolic.matrix_n import Facts, ddt, decide_for_every_n, linear_in
+from proofs_check.checks.symbolic.matrix_n import N as MATRIX_N
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
@@ -149,10 +154,14 @@ def derivative_along(expr: sp.Expr, sc: dict) -> sp.Expr:
     return _explicit(sp.diff(expr, a), sc) * sc["d_nv_M"] + _explicit(sp.diff(expr, b), sc) * sc["d_nz_A"]
 
 
-def dotE_chain_rule_part(n: int, E: sp.Expr, dotE: sp.Expr) -> sp.Expr:
-    """d/dt E(t) minus the judged eq:dotE, on generic functions of t (E in nv_M, nz_A; dotE in ip_Mdv, ip_Adz)."""
-    Mm = sp.diag(*masses(n))
-    Ash = symmetric_symbols(n - 1)
+def dotE_chain_rule_part(n: int, E: sp.Expr, dotE: sp.Expr, *, seed: int | None = None) -> sp.Expr:
+    """d/dt E(t) minus the judged eq:dotE, on generic functions of t (E in nv_M, nz_A; dotE in ip_Mdv, ip_Adz);
+    symbolic masses and A_sh, or with ``seed`` masses 1..n and a seeded SPD integer A_sh (an exact test at a
+    large n: a nonzero residual there is a counterexample all the same)."""
+    if seed is None:
+        Mm, Ash = sp.diag(*masses(n)), symmetric_symbols(n - 1)
+    else:
+        Mm, Ash = sp.diag(*range(1, n + 1)), spd_integer_matrix(n - 1, random.Random(seed * 1000 + n))
     dv = functions_of_t("v", n) - functions_of_t("w", n)
     dz = functions_of_t("z", n - 1) - functions_of_t("zeta", n - 1)
     val = {"nv_M": (dv.T * Mm * dv)[0, 0], "nz_A": (dz.T * Ash * dz)[0, 0],
@@ -188,17 +197,118 @@ def _a4_points(extra: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Symbol, list[dict]
     return s, pts
 
 
-def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
-    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity exactly for every n of the range
-    (eq:dotE's chain rule on generic functions of t for n <= CHAIN_RULE_MAX_N), each inequality of the
-    chain for every admissible value ((A4) is sharp for F = mu_hat v; C_M = 1/max m_i).
+#: the parts of DOTE_CLAIMS that are identities decided for symbolic n (the two bounds are scalar inequalities)
+DOTE_IDENTITIES = ("E", "dotE", "kinetic", "value")
+
+
+def _dotE_identities(n: int, v: dict, seed: int, *, every: bool = False) -> list[tuple[str, Callable[[], sp.Expr]]]:
+    """The identities of eq:deriv1, eq:defE/eq:dotEb and eq:dotE at one n (the judged parts with n put in),
+    each as (name, a thunk giving the residual that must be 0); eq:dotE's chain rule only for n <=
+    CHAIN_RULE_MAX_N unless ``every`` (then past it with concrete masses and A_sh)."""
+    at_n = {SYMBOLS["n"]: sp.Integer(n)}
+    E, dotE, kinetic, value = (v[k].xreplace(at_n) for k in DOTE_IDENTITIES)
+    sc = two_solution_scalars(n, seed)
+    checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", lambda: sc["ip_Mdv"] - _explicit(kinetic, sc)),
+              ("eq:defE/eq:dotEb: E' along two solutions - value",
+               lambda: derivative_along(E, sc) - _explicit(value, sc))]
+    if n <= CHAIN_RULE_MAX_N:
+        checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, E, dotE)))
+    elif every:
+        checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, E, dotE, seed=seed)))
+    return checks
+
+
+def _dotE_exact_at(v: dict, seed: int) -> Callable[[int], bool | None]:
+    """The exact test of the identities at one n (False at the first that fails, None if one is undecided).
+
+    A residual zero_or_term cannot split into monomials (a state both alone and inside F_i(t, v_i)) is tried
+    at points (algebra.row_witness: integers for the states and the function values, so the value is exact)."""
+    def at(n: int) -> bool | None:
+        oks = []
+        for _, res in _dotE_identities(n, v, seed, every=True):
+            r = res()
+            ok = zero_or_term(r)[0]
+            oks.append(_nonzero_at_a_point(r) if ok is None else ok)
+        return False if False in oks else (None if None in oks else True)
+    return at
+
+
+def _nonzero_at_a_point(residual: sp.Expr) -> bool | None:
+    """False when the residual is nonzero at an integer point (a counterexample), else None (undecided)."""
+    return False if row_witness(residual) else None
+
+
+@functools.lru_cache(maxsize=1)
+def two_state_matrices() -> dict:
+    """Two states (z, v), (zeta, w) of eq:reduced as matrices of symbolic size n, the squared norms and inner
+    products of SYMBOLS as 1 x 1 matrix expressions in them, and the rates: generic (v', w', z', zeta') and
+    along eq:reduced (v' = M^-1(-F(v) - P^T A_sh z + l), z' = P v; w, zeta alike).
 
     Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
     """
-    scope = (f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "
-             "states, generic F_i(t, v_i), L_i(t), symbolic masses; "
-             f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
-             "C_M = 1/max m_i (norm equivalence, coefficientwise)")
+    n = MATRIX_N
+    M, A, P = sp.MatrixSymbol("M", n, n), sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("P", n - 1, n)
+    v, w, vd, wd, Fv, Fw, l = (sp.MatrixSymbol(s, n, 1) for s in ("v", "w", "vd", "wd", "F(v)", "F(w)", "l"))
+    z, zeta, zd, zetad = (sp.MatrixSymbol(s, n - 1, 1) for s in ("z", "zeta", "zd", "zetad"))
+    dv, dz = v - w, z - zeta
+    inner = {"nv_M": dv.T * M * dv, "nz_A": dz.T * A * dz, "nv": dv.T * dv, "ip_Mdv": (M * (vd - wd)).T * dv,
+             "ip_Adz": (A * dz).T * (zd - zetad), "ip_F": (Fv - Fw).T * dv, "ip_PA": (P.T * A * dz).T * dv}
+    flow = {vd: M.I * (-Fv - P.T * A * z + l), wd: M.I * (-Fw - P.T * A * zeta + l), zd: P * v, zetad: P * w}
+    return {"inner": {SYMBOLS[k]: e for k, e in inner.items()}, "generic": {v: vd, w: wd, z: zd, zeta: zetad},
+            "flow": flow, "along": {v: flow[vd], w: flow[wd], z: P * v, zeta: P * w},
+            "facts": Facts((M, A), (), "M diagonal so M^T = M, A_sh^T = A_sh")}
+
+
+#: what general_n_dotE runs, for the scope
+DOTE_ARGUMENT = ("MatrixSymbol calculus of size n (Leibniz rule, M^T = M, A_sh^T = A_sh, M M^-1 = I, a scalar "
+                 "equals its transpose)")
+
+
+def general_n_dotE(v: dict) -> list[tuple[str, sp.MatrixExpr | None]]:
+    """The three identities of check_dotE as matrix expressions of symbolic size n that must be 0 (None when a
+    judged part is not of the shape the argument handles: dotE, kinetic and value linear in the inner products,
+    E a function of ||v-w||_M^2 and ||z-zeta||_A^2).
+
+    - eq:deriv1: <M(v'-w'), v-w> along eq:reduced minus the judged kinetic part;
+    - eq:dotE: the chain rule dE/dt = E_a d||v-w||_M^2/dt + E_b d||z-zeta||_A^2/dt with the Leibniz rule on
+      generic rates, minus the judged dotE;
+    - eq:defE/eq:dotEb: the same along eq:reduced, minus the judged value.
+
+    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    tm = two_state_matrices()
+    inner = tm["inner"]
+    a, b = SYMBOLS["nv_M"], SYMBOLS["nz_A"]
+    E = v["E"]
+    chain_ok = not (E.free_symbols - {a, b, SYMBOLS["n"]})
+
+    def along(rates: dict) -> sp.MatrixExpr | None:
+        if not chain_ok:
+            return None
+        return sp.MatAdd(sp.diff(E, a) * ddt(inner[a], rates), sp.diff(E, b) * ddt(inner[b], rates))
+
+    def minus(lhs: sp.MatrixExpr | None, judged: sp.Expr) -> sp.MatrixExpr | None:
+        rhs = linear_in(judged, inner)
+        return None if lhs is None or rhs is None else lhs - rhs
+
+    return [("eq:deriv1: <M(v'-w'), v-w> - kinetic", minus(inner[SYMBOLS["ip_Mdv"]].xreplace(tm["flow"]), v["kinetic"])),
+            ("eq:dotE: d/dt E - dotE", minus(along(tm["generic"]), v["dotE"])),
+            ("eq:defE/eq:dotEb: E' along two solutions - value", minus(along(tm["along"]), v["value"]))]
+
+
+def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
+    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity for symbolic n (:func:`general_n_dotE`,
+    matrices of symbolic size n) and exactly for every n of the range as a cross-check (eq:dotE's chain rule on
+    generic functions of t for n <= CHAIN_RULE_MAX_N), each inequality of the chain for every admissible value
+    ((A4) is sharp for F = mu_hat v; C_M = 1/max m_i).
+
+    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+    """
+    finite_scope = (f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); "
+                    "generic states, generic F_i(t, v_i), L_i(t), symbolic masses; "
+                    f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
+                    "C_M = 1/max m_i (norm equivalence, coefficientwise)")
+    scope = finite_scope
     s, pts = _a4_points((SYMBOLS["ip_PA"],))
     a4 = {SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s}
     ok1, w1 = nonnegative_or_witness((v["first_bound"] - v["value"]).xreplace(a4), pts)
@@ -212,13 +322,7 @@ def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
             return Decision(False, f"the link {name} is false at {w}", scope, Strength.PROOF, {"link": name, **w})
     stuck: set[str] = set()  # an identity sympy could not decide at some n is not tried again at larger n
     for n in n_range(cfg):
-        sc = two_solution_scalars(n, cfg.seed)
-        checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", lambda: sc["ip_Mdv"] - _explicit(v["kinetic"], sc)),
-                  ("eq:defE/eq:dotEb: E' along two solutions - value",
-                   lambda: derivative_along(v["E"], sc) - _explicit(v["value"], sc))]
-        if n <= CHAIN_RULE_MAX_N:
-            checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, v["E"], v["dotE"])))
-        for name, res in checks:
+        for name, res in _dotE_identities(n, v, cfg.seed):
             if name in stuck:
                 continue
             ok, w = zero_or_term(res())
@@ -230,9 +334,29 @@ def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
                 stuck.add(name)
     if undecided:
         return Decision(None, f"sympy cannot decide {undecided}", scope, Strength.FINITE)
-    return Decision(True, "eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
-                    "coupling terms cancel (<P^T y, u> = <y, P u>), so E' is the judged value exactly; (A4) and "
-                    "||x||^2 >= <Mx,x>/max m_i give the two inequalities", scope, Strength.FINITE)
+    finite = ("eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
+              "coupling terms cancel (<P^T y, u> = <y, P u>), so E' is the judged value exactly; (A4) and "
+              "||x||^2 >= <Mx,x>/max m_i give the two inequalities")
+    exact_at = _dotE_exact_at(v, cfg.seed)
+    general: list[Decision] = []
+    for name, residual in general_n_dotE(v):
+        if residual is None:
+            general.append(Decision(None, f"no general-n argument for {name}: the judged part is not linear in the "
+                                    "inner products (or E not a function of the two squared norms)", finite_scope,
+                                    Strength.FINITE))
+            continue
+        d = decide_for_every_n(residual, two_state_matrices()["facts"], argument=DOTE_ARGUMENT, exact_at=exact_at,
+                               finite_scope=finite_scope)
+        if d.holds is False:
+            return cross_check(d, [], True, tested=list(n_range(cfg)))
+        general.append(d if d.holds else Decision(None, f"{name}: {d.evidence}", finite_scope, Strength.FINITE))
+    open_ = [d.evidence for d in general if d.holds is not True]
+    if open_:
+        return Decision(True, f"{finite}; {'; '.join(open_)}", finite_scope, Strength.FINITE)
+    proved = Decision(True, f"{finite}; the three identities hold for symbolic n ({DOTE_ARGUMENT}); the two "
+                      "inequalities are scalar", f"symbolic n: {DOTE_ARGUMENT}, the inequalities for every admissible "
+                      f"value; exact for {n_scope(cfg)} as a cross-check", Strength.PROOF)
+    return cross_check(proved, [], True, tested=list(n_range(cfg)))
 
 
 def check_dotE(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
