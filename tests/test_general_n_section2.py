@@ -9,7 +9,15 @@ from __future__ import annotations
 import pytest
 import sympy as sp
 
-from proofs_check.checks.symbolic.s2_model import assumptions, check_2n_system, check_massmatrix
+from proofs_check.checks.symbolic.matrix_n import Facts
+from proofs_check.checks.symbolic.s2_model import (
+    assumptions,
+    check_2n_system,
+    check_massmatrix,
+    check_norm_Ash,
+    check_norm_M,
+    general_n_cauchy_schwarz,
+)
 from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
 from proofs_check.checks.symbolic.s4_massera import check_dotE, general_n_dotE, group_judged
 from proofs_check.config import RunConfig
@@ -34,7 +42,7 @@ def judged(fn, claim: str, texts: dict[str, str] | None = None):
 
 
 CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system, "eq:defE": check_dotE, "eq:dotE": check_dotE,
-          "eq:deriv1": check_dotE, "eq:dotEb": check_dotE}
+          "eq:deriv1": check_dotE, "eq:dotEb": check_dotE, "stmt:norm-M": check_norm_M, "hyp:A5": check_norm_Ash}
 
 PROVED = [
     ("eq:2n_system", None),
@@ -45,6 +53,8 @@ PROVED = [
     ("eq:defE", {"E": "(nv_M + nz_A)/2"}),
     ("eq:dotE", {"dotE": "ip_Adz + ip_Mdv*(n**2 - 1)/((n - 1)*(n + 1))"}),
     ("eq:deriv1", {"kinetic": "-(ip_F + ip_PA)"}),
+    ("stmt:norm-M", {"norm": "sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)"}),
+    ("stmt:norm-M", {"norm": "n*sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)/(n - 1)"}),
 ]
 
 #: (claim, texts, the n where the mutant first differs from the truth)
@@ -58,6 +68,12 @@ LATE_MUTANTS = [
     ("eq:dotE", {"dotE": f"ip_Mdv + ip_Adz + ip_Adz*{product(12)}"}, 13),
     ("eq:deriv1", {"kinetic": f"-ip_F - ip_PA*(1 + {product(13)}/n)"}, 14),
     ("eq:deriv1", {"kinetic": f"-ip_F*(1 - {product(12)}) - ip_PA"}, 13),
+    ("stmt:norm-M", {"norm": f"sqrt(q)*(1 - {product(12)})"}, 13),
+    ("stmt:norm-M", {"norm": f"sqrt(q)*(1 - {product(13)}**2/n)"}, 14),
+    ("stmt:norm-M", {"norm": f"q**(1/2 + {product(12)})"}, 13),
+    ("hyp:A5", {"norm": f"sqrt(q)*(1 - {product(12)})"}, 13),
+    ("hyp:A5", {"norm": f"sqrt(q)*(1 - n*{product(12)})"}, 13),
+    ("hyp:A5", {"norm": f"sqrt(q)*(1 - {product(50)})"}, 51),
 ]
 
 #: true for every n, or not: the symbolic argument cannot tell (sympy does not see that ONE is 1)
@@ -65,6 +81,9 @@ UNSETTLED = [
     ("eq:2n_system", {"acceleration": f"(-F_i - Ax_i + ell_i)/m_i*{ONE}"}),
     ("eq:deriv1", {"kinetic": f"-ip_F - ip_PA*{ONE}"}),
     ("eq:defE", {"E": f"nv_M/2 + nz_A/2*{ONE}"}),
+    # a norm for every n (the product is >= 0 for integers n >= 2), but g(1) > 0 is not shown for symbolic n
+    ("stmt:norm-M", {"norm": f"sqrt(q)*(1 + {product(12)})"}),
+    ("hyp:A5", {"norm": f"sqrt(q)*({ONE} - 1)"}),        # g(1) = 0, which sympy does not see: not a norm
 ]
 
 
@@ -91,8 +110,8 @@ def test_a_form_true_for_small_n_only_is_refused_where_it_first_fails(claim: str
 @pytest.mark.parametrize(("claim", "texts"), UNSETTLED, ids=[_id(c) for c in UNSETTLED])
 def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[str, str]) -> None:
     v = judged(CHECKS[claim], claim, texts)
-    assert v.status in (Status.HOLDS, Status.UNDETERMINED), v.evidence
-    assert v.strength is not Strength.PROOF, v.evidence
+    assert v.status is Status.UNDETERMINED or (v.status is Status.HOLDS and v.strength is not Strength.PROOF), \
+        (v.status, v.strength, v.evidence)
     assert v.evidence.startswith("could not decide") or "no general-n argument" in v.evidence, v.evidence
 
 
@@ -145,3 +164,21 @@ def test_a_judged_part_of_another_shape_gets_no_general_n_argument() -> None:
     v = judged(check_dotE, "eq:deriv1", {"kinetic": "-ip_F - ip_PA + ip_F**2"})
     # false; the exact loop's monomial test cannot split v_i from F_i(t, v_i): undetermined, never a proof
     assert v.status in (Status.FAILS, Status.UNDETERMINED) and v.strength is not Strength.PROOF, v.evidence
+
+
+# ---------------------------------------------------------------------- stmt:norm-M, hyp:A5
+@pytest.mark.parametrize("claim", ["stmt:norm-M", "hyp:A5"])
+def test_the_printed_norm_is_a_misprint_as_strong_as_its_correction(claim: str) -> None:
+    v = judged(CHECKS[claim], claim)
+    assert v.status is Status.MISPRINT and v.strength is Strength.PROOF, (v.status, v.strength, v.evidence)
+    assert "symbolic n" in judged(CHECKS[claim], claim, {"norm": "sqrt(q)"}).scope
+
+
+@pytest.mark.parametrize("weight", ["mass", "A_sh"])
+def test_cauchy_schwarz_for_symbolic_size_needs_the_symmetry(weight: str, monkeypatch) -> None:
+    assert general_n_cauchy_schwarz(weight) is not None
+    from proofs_check.checks.symbolic.s2_model import norms
+
+    # without W^T = W the expansion <W(x + ty), x + ty> = a + 2bt + ct^2 is not shown: no argument
+    monkeypatch.setattr(norms, "Facts", lambda *_: Facts())
+    assert general_n_cauchy_schwarz(weight) is None

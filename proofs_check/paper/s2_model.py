@@ -21,7 +21,7 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\norm{\cdot}_{\mathbb{M}}\coloneqq \langle{\mathbb{M}}\cdot, \cdot\rangle",
         uses=("eq:massmatrix",),
         # ||x||_M as a function of the quadratic form q = <M x, x>
-        parts=(Part("norm", "q", ("q",), line=174, corrected="sqrt(q)"),),
+        parts=(Part("norm", "q", ("q", "n"), line=174, corrected="sqrt(q)"),),
     ),
     Statement(
         id="eqcrawl", kind=Kind.EQUATION, section=SECTION, title="The equation of motion",
@@ -51,7 +51,7 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"symmetric positive-definite, $\norm{\cdot}_{\Ash}\coloneqq \langle{\Ash}\cdot, \cdot\rangle$, and "
                  r"$L$ $T$-periodic in $L^\infty([0,T])$"),
         # ||y||_{A_sh} as a function of the quadratic form q = <A_sh y, y>
-        parts=(Part("norm", "q", ("q",), line=226, corrected="sqrt(q)"),),
+        parts=(Part("norm", "q", ("q", "n"), line=226, corrected="sqrt(q)"),),
     ),
     Statement(
         id="eq:Aenergy", kind=Kind.EQUATION, section=SECTION, title="Gradient of the elastic energy",

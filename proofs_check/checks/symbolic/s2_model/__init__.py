@@ -42,6 +42,7 @@ from proofs_check.checks.symbolic.s2_model.norms import (
     check_norm_M,
     decide_norm,
     energy_reading,
+    general_n_cauchy_schwarz,
     norm_axioms_counterexample,
     norm_from_form,
     quadratic_form,
@@ -56,6 +57,6 @@ __all__ = [
     "decide_example_kI", "check_example_kI", "two_n_system_residual", "judged_phi", "decide_2n_system",
     "check_2n_system", "WITNESS_DIGITS", "WITNESS_TOL", "zero_or_witness", "sign_or_witness", "quadratic_form",
     "norm_from_form", "norm_axioms_counterexample", "weighted_lagrange_identity", "root_norm", "cauchy_schwarz_spd",
-    "decide_norm", "energy_reading", "check_norm_M", "mass_matrix_positive", "check_massmatrix",
+    "decide_norm", "energy_reading", "general_n_cauchy_schwarz", "check_norm_M", "mass_matrix_positive", "check_massmatrix",
     "monotone_sum_residual", "check_A4_consequences", "check_Dfric_weaker", "check_norm_Ash",
 ]

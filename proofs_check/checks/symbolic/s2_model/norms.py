@@ -24,6 +24,9 @@ from proofs_check.checks.symbolic.algebra import (
     spd_integer_matrix,
     symmetric_symbols,
 )
+from proofs_check.checks.symbolic.general_n import negative_beyond
+from proofs_check.checks.symbolic.matrix_n import Facts, is_zero_given
+from proofs_check.checks.symbolic.matrix_n import N as MATRIX_N
 from proofs_check.checks.symbolic.s2_model.equations import gradient_matches
 from proofs_check.checks.symbolic.s2_model.witness import WITNESS_TOL, _numeric, zero_or_witness
 from proofs_check.config import RunConfig
@@ -99,18 +102,82 @@ def cauchy_schwarz_spd(cfg: RunConfig, weight: str) -> tuple[bool, str]:
     return ok, f"A_sh = R R^T (exact Cholesky of seeded SPD integer A_sh) and the Lagrange identity, {n_scope(cfg)}"
 
 
-def _axiom_points() -> list[dict]:
-    """Points (c, q) where a homogeneity residual is evaluated when sympy cannot simplify it."""
+def general_n_cauchy_schwarz(weight: str) -> str | None:
+    """The triangle inequality for <W., .>^{1/2}, W symmetric positive semi-definite of symbolic size d (n for
+    the masses, n - 1 for A_sh), or None when a step does not close:
+
+    1. <W(x + t y), x + t y> = a + 2 b t + c t^2 with a = <Wx, x>, b = <Wx, y>, c = <Wy, y>: a matrix identity
+       of symbolic size, by W^T = W (:func:`matrix_n.is_zero_given`);
+    2. it is >= 0 for every t; at t = -b/c (c > 0) it is (ac - b^2)/c, so b^2 <= ac (Cauchy-Schwarz; c = 0
+       forces b = 0 the same way, t -> -infinity sign(b));
+    3. at t = 1, ||x + y||^2 = a + 2b + c = (sqrt(a) + sqrt(c))^2 - 2(sqrt(ac) - b) <= (||x|| + ||y||)^2.
+
+    Paper: stmt:norm-M (W = M, diagonal so symmetric), hyp:A5 (W = A_sh, symmetric).
+    """
+    d = MATRIX_N if weight == "mass" else MATRIX_N - 1
+    W = sp.MatrixSymbol("M" if weight == "mass" else "A_sh", d, d)
+    x, y = sp.MatrixSymbol("x", d, 1), sp.MatrixSymbol("y", d, 1)
+    t = sp.Symbol("t", real=True)
+    a, b, c = sp.Symbol("a", nonnegative=True), sp.Symbol("b", real=True), sp.Symbol("c", positive=True)
+    expansion = (x + t * y).T * W * (x + t * y) - (x.T * W * x + 2 * t * x.T * W * y + t ** 2 * y.T * W * y)
+    if not is_zero_given(expansion, Facts((W,))):
+        return None
+    quadratic = a + 2 * b * t + c * t ** 2
+    if sp.expand(quadratic.subs(t, -b / c) * c - (a * c - b ** 2)) != 0:
+        return None
+    if sp.expand((sp.sqrt(a) + sp.sqrt(c)) ** 2 - quadratic.subs(t, 1) - 2 * (sp.sqrt(a) * sp.sqrt(c) - b)) != 0:
+        return None
+    size = "n" if weight == "mass" else "n - 1"
+    return (f"<W(x + t y), x + t y> = a + 2bt + ct^2 for W = {W.name} of symbolic size {size} (W^T = W), >= 0 at "
+            "t = -b/c gives b^2 <= ac, and t = 1 gives ||x + y|| <= ||x|| + ||y||")
+
+
+def _axiom_points(with_n: bool = False) -> list[dict]:
+    """Points (c, q) where a homogeneity residual is evaluated when sympy cannot simplify it (and n = 2, 3, 13,
+    51 when the judged g uses n)."""
     c, q = sp.Symbol("c", real=True), SYMBOLS["q"]
-    return [{c: cv, q: qv} for cv in (2, -3, sp.Rational(1, 2)) for qv in (1, 2, sp.Rational(7, 3))]
+    ns = (2, 3, 13, 51) if with_n else (None,)
+    return [{c: cv, q: qv, **({SYMBOLS["n"]: nv} if nv else {})}
+            for nv in ns for cv in (2, -3, sp.Rational(1, 2)) for qv in (1, 2, sp.Rational(7, 3))]
+
+
+#: how far below the n0 that general_n.negative_beyond returns the first n with g(1) <= 0 is looked for
+MAX_SCAN = 64
+
+
+def _definiteness(g1: sp.Expr, scope: str) -> Decision | None:
+    """None when g(1) > 0 (for every n >= 2 when it uses n); else the Decision (fails with the n where
+    g(1) <= 0, or undetermined)."""
+    n = SYMBOLS["n"]
+    if n in g1.free_symbols:
+        p = sp.Symbol("p", integer=True, nonnegative=True)
+        if sp.simplify(g1.subs(n, p + 2)).is_positive:
+            return None
+        n0 = negative_beyond(g1, n, strict=True)
+        if n0 is not None:
+            # negative_beyond finds where to look (past a root); the first such n below it, if any, is the one named
+            n0 = next((k for k in range(max(2, n0 - MAX_SCAN), n0) if not sp.simplify(g1.subs(n, k)).is_positive), n0)
+        if n0 is not None and not sp.simplify(g1.subs(n, n0)).is_positive:
+            value = g1.subs(n, n0)
+            return Decision(False, f"not a norm for n = {n0}: g(1) = {tex(value)} is not > 0, so ||x|| <= 0 for x != 0",
+                            scope, Strength.PROOF, {"axiom": "definiteness", "n": n0, "q": "1", "value": str(value)})
+        return Decision(None, f"the sign of g(1) = {g1} for every n >= 2", scope, Strength.FINITE)
+    val = _numeric(g1, {})
+    if is_zero(g1) or (val is not None and val < -WITNESS_TOL):
+        return Decision(False, f"not a norm: g(1) = {g1} is not > 0, so ||x|| <= 0 for x != 0", scope,
+                        Strength.PROOF, {"axiom": "definiteness", "q": "1", "value": float(val or 0)})
+    if val is None or val <= WITNESS_TOL:
+        return Decision(None, f"the sign of g(1) = {g1} (numerically 0)", scope, Strength.PROOF)
+    return None
 
 
 def decide_norm(cfg: RunConfig, g: sp.Expr, weight: str) -> Decision:
     """Is ||x||_W := g(<W x, x>) a norm for every SPD weight W (the masses, or A_sh)?
 
     Homogeneity g(c^2 q) = |c| g(q) for symbolic c, q forces g(q) = g(1) q^{1/2} (q > 0) and g(0) = 0;
-    then definiteness is g(1) > 0, and the triangle inequality is Cauchy-Schwarz for <W., .>,
-    verified for every dimension of the n-range (:func:`cauchy_schwarz_spd`).
+    then definiteness is g(1) > 0 (for every n when g uses n), and the triangle inequality is Cauchy-Schwarz
+    for <W., .>, proved for W of symbolic size (:func:`general_n_cauchy_schwarz`) and verified for every
+    dimension of the n-range as a cross-check (:func:`cauchy_schwarz_spd`).
 
     Paper: stmt:norm-M (W = M), hyp:A5 (W = A_sh).
     """
@@ -118,27 +185,36 @@ def decide_norm(cfg: RunConfig, g: sp.Expr, weight: str) -> Decision:
     Wn = sp.diag(*masses(2)) if weight == "mass" else symmetric_symbols(2)
     scope_hom = "homogeneity for symbolic c, q (every dimension)"
     hom = g.subs(q, c ** 2 * q) - sp.Abs(c) * g
-    ok, wit = zero_or_witness(hom, _axiom_points())
+    ok, wit = zero_or_witness(hom, _axiom_points(SYMBOLS["n"] in g.free_symbols))
     if ok is False:
-        shown = norm_axioms_counterexample(norm_from_form(g), weight=Wn)
+        shown = "" if SYMBOLS["n"] in g.free_symbols else norm_axioms_counterexample(norm_from_form(g), weight=Wn)
+        if "n" in wit:
+            wit = {**wit, "n": int(wit["n"])}
         return Decision(False, f"not a norm: {shown or 'homogeneity fails'} (W = {Wn.tolist()})", scope_hom,
                         Strength.PROOF, {"axiom": "homogeneity", **wit})
     if ok is None:
         return Decision(None, f"sympy cannot simplify g(c^2 q) - |c| g(q) = {hom}, numerically 0", scope_hom,
                         Strength.PROOF)
     g1 = g.subs(q, 1)
-    val = _numeric(g1, {})
-    if is_zero(g1) or (val is not None and val < -WITNESS_TOL):
-        return Decision(False, f"not a norm: g(1) = {g1} is not > 0, so ||x|| <= 0 for x != 0", scope_hom,
-                        Strength.PROOF, {"axiom": "definiteness", "q": "1", "value": float(val or 0)})
-    if val is None or val <= WITNESS_TOL:
-        return Decision(None, f"the sign of g(1) = {g1} (numerically 0)", scope_hom, Strength.PROOF)
+    bad = _definiteness(g1, scope_hom)
+    if bad is not None:
+        return bad
     cs, cs_scope = cauchy_schwarz_spd(cfg, weight)
-    scope = f"{scope_hom}; triangle inequality: {cs_scope}"
+    general = general_n_cauchy_schwarz(weight)
     if not cs:
+        scope = f"{scope_hom}; triangle inequality: {cs_scope}"
+        if general is not None:
+            return Decision(None, f"the general-n Cauchy-Schwarz argument ({general}) and the exact identity for "
+                            f"{n_scope(cfg)} disagree: one of them is wrong", scope, Strength.FINITE)
         return Decision(False, "Cauchy-Schwarz identity failed", scope, Strength.FINITE)
-    return Decision(True, f"g(c^2 q) = |c| g(q) exactly, so ||x|| = g(1) <W x, x>^(1/2) with g(1) = {g1} > 0; "
-                    "the triangle inequality is Cauchy-Schwarz for <W., .>", scope, Strength.FINITE)
+    evidence = (f"g(c^2 q) = |c| g(q) exactly, so ||x|| = g(1) <W x, x>^(1/2) with g(1) = {g1} > 0; "
+                "the triangle inequality is Cauchy-Schwarz for <W., .>")
+    if general is None:
+        return Decision(True, f"{evidence} (no general-n argument: the symbolic-size expansion did not close)",
+                        f"{scope_hom}; triangle inequality: {cs_scope}", Strength.FINITE)
+    return Decision(True, f"{evidence}: {general}", f"{scope_hom}; triangle inequality for symbolic n: the "
+                    f"expansion of <W(x + t y), x + t y> with W^T = W (matrix of symbolic size) and the discriminant; "
+                    f"{cs_scope} as a cross-check", Strength.PROOF)
 
 
 def energy_reading(g: sp.Expr) -> bool:
