@@ -19,10 +19,16 @@ from proofs_check.checks.symbolic.s2_model import (
     general_n_cauchy_schwarz,
 )
 from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
-from proofs_check.checks.symbolic.s4_massera import check_dotE, general_n_dotE, group_judged
+from proofs_check.checks.symbolic.s4_massera import (
+    check_dotE,
+    check_psi_bound,
+    general_n_dotE,
+    general_n_kinetic_rate,
+    group_judged,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
-from proofs_check.paper.statement import Judged
+from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.results import Status, Strength
 
 CFG = RunConfig()
@@ -42,7 +48,8 @@ def judged(fn, claim: str, texts: dict[str, str] | None = None):
 
 
 CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system, "eq:defE": check_dotE, "eq:dotE": check_dotE,
-          "eq:deriv1": check_dotE, "eq:dotEb": check_dotE, "stmt:norm-M": check_norm_M, "hyp:A5": check_norm_Ash}
+          "eq:deriv1": check_dotE, "eq:dotEb": check_dotE, "stmt:norm-M": check_norm_M, "hyp:A5": check_norm_Ash,
+          "stmt:psi-bound": check_psi_bound}
 
 PROVED = [
     ("eq:2n_system", None),
@@ -55,6 +62,7 @@ PROVED = [
     ("eq:deriv1", {"kinetic": "-(ip_F + ip_PA)"}),
     ("stmt:norm-M", {"norm": "sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)"}),
     ("stmt:norm-M", {"norm": "n*sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)/(n - 1)"}),
+    ("stmt:psi-bound", None), ("stmt:psi-bound", {"majorant": "-2*C_M*mu_hat*ip_PA + n*nv"}),
 ]
 
 #: (claim, texts, the n where the mutant first differs from the truth)
@@ -74,6 +82,9 @@ LATE_MUTANTS = [
     ("hyp:A5", {"norm": f"sqrt(q)*(1 - {product(12)})"}, 13),
     ("hyp:A5", {"norm": f"sqrt(q)*(1 - n*{product(12)})"}, 13),
     ("hyp:A5", {"norm": f"sqrt(q)*(1 - {product(50)})"}, 51),
+    ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA*(1 + {product(12)})"}, 13),
+    ("stmt:psi-bound", {"psi": f"mu_hat*C_M*nv_M*(1 + {product(12)})"}, 13),
+    ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA - {product(12)}*nv"}, 13),
 ]
 
 #: true for every n, or not: the symbolic argument cannot tell (sympy does not see that ONE is 1)
@@ -84,6 +95,8 @@ UNSETTLED = [
     # a norm for every n (the product is >= 0 for integers n >= 2), but g(1) > 0 is not shown for symbolic n
     ("stmt:norm-M", {"norm": f"sqrt(q)*(1 + {product(12)})"}),
     ("hyp:A5", {"norm": f"sqrt(q)*({ONE} - 1)"}),        # g(1) = 0, which sympy does not see: not a norm
+    # true (the added term is >= 0 for every integer n >= 2) but not signed for symbolic n
+    ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA + ({product(12)})**2*nv*(n - 14)**2"}),
 ]
 
 
@@ -182,3 +195,16 @@ def test_cauchy_schwarz_for_symbolic_size_needs_the_symmetry(weight: str, monkey
     # without W^T = W the expansion <W(x + ty), x + ty> = a + 2bt + ct^2 is not shown: no argument
     monkeypatch.setattr(norms, "Facts", lambda *_: Facts())
     assert general_n_cauchy_schwarz(weight) is None
+
+
+# ---------------------------------------------------------------------- stmt:psi-bound
+def test_the_kinetic_rate_is_proved_for_symbolic_n_and_needs_the_printed_deriv1(monkeypatch) -> None:
+    from proofs_check.checks.symbolic import s4_massera
+
+    assert general_n_kinetic_rate()
+    general_n_kinetic_rate.cache_clear()
+    monkeypatch.setattr(s4_massera, "_deriv1_kinetic", lambda: -SYMBOLS["ip_F"] + SYMBOLS["ip_PA"])
+    try:
+        assert not general_n_kinetic_rate()
+    finally:
+        general_n_kinetic_rate.cache_clear()

@@ -84,8 +84,8 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"C_{\mathbb{M}}\langle P^\top\Ash(z-\zeta), v- w\rangle,\qquad \dot\psi\leq B"),
         uses=("eq:deriv1", "hyp:A4", "eq:dotEb"),
         # psi, and the claim psi' <= majorant along two solutions under (A4) (psi' <= B is not a formula)
-        parts=(Part("psi", "mu_hat*C_M*nv_M", ("mu_hat", "C_M", "nv_M"), line=426),
-               Part("majorant", "-2*mu_hat*C_M*ip_PA", ("mu_hat", "C_M", "ip_PA", "nv_M", "nv"), line=431)),
+        parts=(Part("psi", "mu_hat*C_M*nv_M", ("mu_hat", "C_M", "nv_M", "n"), line=426),
+               Part("majorant", "-2*mu_hat*C_M*ip_PA", ("mu_hat", "C_M", "ip_PA", "nv_M", "nv", "n"), line=431)),
     ),
     Statement(
         id="eq:doublereduced", kind=Kind.EQUATION, section=SECTION, title="Two copies of the reduced system",

@@ -31,7 +31,7 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.checks.symbolic.general_n import cross_check
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
-from proofs_check.checks.symbolic.matrix_n import Facts, ddt, decide_for_every_n, linear_in
+from proofs_check.checks.symbolic.matrix_n import Facts, ddt, decide_for_every_n, is_zero_given, linear_in
 from proofs_check.checks.symbolic.matrix_n import N as MATRIX_N
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
@@ -409,36 +409,67 @@ def _kinetic_rate_identity(n: int, seed: int) -> bool:
     return ok is True
 
 
+@functools.lru_cache(maxsize=1)
+def general_n_kinetic_rate() -> bool:
+    """d||v-w||_M^2/dt = 2 x eq:deriv1's printed right-hand side along two solutions of eq:reduced, for matrices
+    of symbolic size n (Leibniz rule, M^T = M, A_sh^T = A_sh, M M^-1 = I): what stmt:psi-bound's proof uses.
+
+    Paper: stmt:psi-bound, eq:deriv1.
+    """
+    tm = two_state_matrices()
+    kinetic = linear_in(2 * _deriv1_kinetic(), tm["inner"])
+    if kinetic is None:
+        return False
+    return is_zero_given(ddt(tm["inner"][SYMBOLS["nv_M"]], tm["along"]) - kinetic, tm["facts"])
+
+
+#: values of n at which a judged psi or majorant that uses n is sampled (a negative slack there is exact)
+PSI_N_SAMPLES = (2, 3, 13, 51)
+
+
 def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
-    """psi' <= majorant along two solutions under (A4)?  psi' is computed by the chain rule for every n of
-    the range and must be 2 psi_a (-<F(v)-F(w), v-w> - <P^T A_sh(z-zeta), v-w>), psi_a = d psi/d||v-w||_M^2;
-    then majorant - psi' >= 0 is decided for every admissible value ((A4) sharp for F = mu_hat v; the
-    coupling <P^T A_sh(z-zeta), v-w> takes any value when v != w, z - zeta being free).
+    """psi' <= majorant along two solutions under (A4)?  psi' = psi_a d||v-w||_M^2/dt (chain rule, psi_a =
+    d psi/d||v-w||_M^2), and d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side is proved for symbolic n
+    (:func:`general_n_kinetic_rate`) and exactly for every n of the range as a cross-check; then
+    majorant - psi' >= 0 is decided for every admissible value ((A4) sharp for F = mu_hat v; the
+    coupling <P^T A_sh(z-zeta), v-w> takes any value when v != w, z - zeta being free; n >= 2 when the
+    judged parts use it).
 
     Paper: stmt:psi-bound.
     """
-    scope = f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M"
-    if psi.free_symbols - {SYMBOLS["nv_M"], SYMBOLS["mu_hat"], SYMBOLS["C_M"]}:
-        return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", scope,
+    finite_scope = f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M"
+    n = SYMBOLS["n"]
+    if psi.free_symbols - {SYMBOLS["nv_M"], SYMBOLS["mu_hat"], SYMBOLS["C_M"], n}:
+        return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", finite_scope,
                         Strength.FINITE)
     psi_a = sp.diff(psi, SYMBOLS["nv_M"])
     abstract = 2 * psi_a * _deriv1_kinetic()
     # psi is a function of ||v-w||_M^2 only, so psi' = psi_a d||v-w||_M^2/dt by the chain rule: what the
     # n-loop must show is d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side, which does not depend on psi
-    for n in n_range(cfg):
-        if not _kinetic_rate_identity(n, cfg.seed):
-            return Decision(None, f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {n}",
-                            scope, Strength.FINITE)
+    failing = [k for k in n_range(cfg) if not _kinetic_rate_identity(k, cfg.seed)]
+    general = general_n_kinetic_rate()
+    if failing:
+        why = (f"the general-n identity holds but the exact one fails for n = {failing}: one of them is wrong"
+               if general else f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {failing}")
+        return Decision(None, why, finite_scope, Strength.FINITE, {"disagree_at_n": failing} if general else {})
     s, pts = _a4_points((SYMBOLS["ip_PA"],))
     slack = (majorant - abstract).xreplace({SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s})
+    if n in slack.free_symbols:
+        pts = [{**pt, n: k} for k in PSI_N_SAMPLES for pt in pts]
     ok, w = nonnegative_or_witness(slack, pts)
     if ok is False:
-        return Decision(False, f"psi' = {abstract} exceeds the majorant for F = mu_hat v (sharp (A4)) at {w}", scope,
-                        Strength.FINITE, {"F": "mu_hat v", **w})
+        return Decision(False, f"psi' = {abstract} exceeds the majorant for F = mu_hat v (sharp (A4)) at {w}",
+                        finite_scope, Strength.FINITE, {"F": "mu_hat v", **{k: (int(x) if k == "n" else x)
+                                                                            for k, x in w.items()}})
     if ok is None:
-        return Decision(None, f"sympy cannot sign majorant - psi' = {slack}", scope, Strength.FINITE)
-    return Decision(True, f"psi' = {abstract} exactly; majorant - psi' = {sp.factor(slack)} >= 0 by (A4) "
-                    "(<F(v)-F(w), v-w> = mu ||v-w||^2 + s, s >= 0)", scope, Strength.FINITE)
+        return Decision(None, f"sympy cannot sign majorant - psi' = {slack}", finite_scope, Strength.FINITE)
+    evidence = (f"psi' = {abstract} exactly; majorant - psi' = {sp.factor(slack)} >= 0 by (A4) "
+                "(<F(v)-F(w), v-w> = mu ||v-w||^2 + s, s >= 0)")
+    if not general:
+        return Decision(True, f"{evidence} (no general-n argument: the symbolic-size identity did not close)",
+                        finite_scope, Strength.FINITE)
+    return Decision(True, evidence, f"symbolic n: d||v-w||_M^2/dt = 2<M(v'-w'), v-w> by {DOTE_ARGUMENT}, the sign "
+                    f"for every admissible value; exact for {n_scope(cfg)} as a cross-check", Strength.PROOF)
 
 
 def check_psi_bound(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
