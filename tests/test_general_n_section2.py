@@ -20,6 +20,7 @@ from proofs_check.checks.symbolic.s2_model import (
 )
 from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
 from proofs_check.checks.symbolic.s4_massera import (
+    check_conv_integral,
     check_dotE,
     check_psi_bound,
     general_n_dotE,
@@ -49,7 +50,8 @@ def judged(fn, claim: str, texts: dict[str, str] | None = None):
 
 CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system, "eq:defE": check_dotE, "eq:dotE": check_dotE,
           "eq:deriv1": check_dotE, "eq:dotEb": check_dotE, "stmt:norm-M": check_norm_M, "hyp:A5": check_norm_Ash,
-          "stmt:psi-bound": check_psi_bound}
+          "stmt:psi-bound": check_psi_bound, "eq:conv_integral": check_conv_integral, "eq:F_estimate": check_conv_integral,
+          "eq:doublereduced": check_conv_integral, "eq:shape_comp_conv": check_conv_integral}
 
 PROVED = [
     ("eq:2n_system", None),
@@ -63,6 +65,8 @@ PROVED = [
     ("stmt:norm-M", {"norm": "sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)"}),
     ("stmt:norm-M", {"norm": "n*sqrt(q)"}), ("hyp:A5", {"norm": "sqrt(q)/(n - 1)"}),
     ("stmt:psi-bound", None), ("stmt:psi-bound", {"majorant": "-2*C_M*mu_hat*ip_PA + n*nv"}),
+    ("eq:conv_integral", None), ("eq:F_estimate", None), ("eq:doublereduced", None), ("eq:shape_comp_conv", None),
+    ("eq:conv_integral", {"integrand": "cpl_i + dF_i + m_i*dvdot_i*n/n"}),
 ]
 
 #: (claim, texts, the n where the mutant first differs from the truth)
@@ -85,6 +89,9 @@ LATE_MUTANTS = [
     ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA*(1 + {product(12)})"}, 13),
     ("stmt:psi-bound", {"psi": f"mu_hat*C_M*nv_M*(1 + {product(12)})"}, 13),
     ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA - {product(12)}*nv"}, 13),
+    ("eq:conv_integral", {"integrand": f"m_i*dvdot_i + dF_i + cpl_i*(1 + {product(12)})"}, 13),
+    ("eq:conv_integral", {"integrand": f"m_i*dvdot_i + dF_i + cpl_i + {product(12)}*dF_i/n"}, 13),
+    ("eq:conv_integral", {"integrand": f"m_i*dvdot_i*(1 - {product(13)}) + dF_i + cpl_i"}, 14),
 ]
 
 #: true for every n, or not: the symbolic argument cannot tell (sympy does not see that ONE is 1)
@@ -97,6 +104,7 @@ UNSETTLED = [
     ("hyp:A5", {"norm": f"sqrt(q)*({ONE} - 1)"}),        # g(1) = 0, which sympy does not see: not a norm
     # true (the added term is >= 0 for every integer n >= 2) but not signed for symbolic n
     ("stmt:psi-bound", {"majorant": f"-2*mu_hat*C_M*ip_PA + ({product(12)})**2*nv*(n - 14)**2"}),
+    ("eq:conv_integral", {"integrand": f"m_i*dvdot_i + dF_i + {ONE}*cpl_i"}),
 ]
 
 
@@ -208,3 +216,16 @@ def test_the_kinetic_rate_is_proved_for_symbolic_n_and_needs_the_printed_deriv1(
         assert not general_n_kinetic_rate()
     finally:
         general_n_kinetic_rate.cache_clear()
+
+
+# ---------------------------------------------------------------------- eq:conv_integral .. eq:shape_comp_conv
+def test_the_argument_uses_the_models_P_and_its_injectivity(monkeypatch) -> None:
+    from proofs_check.checks.symbolic import s4_massera
+
+    assert s4_massera.general_n_PT_injective() and s4_massera.general_n_component_row() is not None
+    i, j = sp.symbols("i j", integer=True, positive=True)
+    # an argument about another matrix (here the sum matrix, also injective) is not one about the model's P
+    monkeypatch.setattr(s4_massera, "projection_entry",
+                        lambda: sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) + sp.KroneckerDelta(j, i)))
+    v = judged(check_conv_integral, "eq:conv_integral")
+    assert v.status is Status.HOLDS and v.strength is Strength.FINITE and "differs from the model's" in v.evidence

@@ -14,12 +14,14 @@ from proofs_check.checks.symbolic.matrix_n import (
     N,
     ddt,
     diagonal_product_row,
+    injective_by_induction,
     is_diagonal_inverse,
     is_zero_given,
     normal_form,
     positive_square_coefficient,
     quadratic_form_summand,
     term_bound,
+    transpose_rows,
 )
 
 n = N
@@ -114,3 +116,26 @@ def test_a_diagonal_quadratic_form_is_a_sum_of_positive_squares_for_every_n() ->
     assert positive_square_coefficient(s + x[k], x[k]) is None
     # a dense matrix is not summed (no delta factor): not a diagonal form
     assert quadratic_form_summand(sp.Lambda((k, j), sp.KroneckerDelta(k, j) * m[k] + product(12)), x, k) is None
+
+
+def test_the_transpose_of_the_difference_matrix_is_injective_for_every_n() -> None:
+    i, j = sp.symbols("i j", integer=True, positive=True)
+    y = sp.IndexedBase("y")
+    rows = transpose_rows(sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) - sp.KroneckerDelta(j, i)), y)
+    assert rows is not None
+    k = rows["k"]
+    assert rows["first"] == -y[1] and sp.expand(rows["interior"] - (y[k - 1] - y[k])) == 0
+    assert injective_by_induction(rows, y)
+
+
+@pytest.mark.parametrize("entry", [
+    lambda i, j: sp.KroneckerDelta(j, i + 1),                                    # row 1 of W^T y is 0
+    lambda i, j: sp.KroneckerDelta(j, i + 1) - product(12) * sp.KroneckerDelta(j, i),   # singular for n <= 12
+    lambda i, j: sp.KroneckerDelta(j, i + 1) * (1 - product(12)) - product(12) * sp.KroneckerDelta(j, i),
+    lambda i, j: (sp.KroneckerDelta(j, i + 1) - sp.KroneckerDelta(j, i)) * (1 - sp.KroneckerDelta(i, 1)),
+], ids=["shift", "diag*(n-2)..(n-12)", "both", "first row dropped"])
+def test_a_transpose_not_injective_for_some_n_is_not_shown_injective(entry) -> None:
+    i, j = sp.symbols("i j", integer=True, positive=True)
+    y = sp.IndexedBase("y")
+    rows = transpose_rows(sp.Lambda((i, j), entry(i, j)), y)
+    assert rows is None or not injective_by_induction(rows, y)

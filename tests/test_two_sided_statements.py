@@ -205,10 +205,16 @@ def test_conv_integral_verdict_depends_on_the_injectivity_it_computes(monkeypatc
 
 @pytest.mark.slow
 def test_finite_loops_say_so():
-    for check in (check_1card, check_aenergy, check_conv_integral):
+    for check in (check_1card, check_aenergy):
         v = check(CFG)
         assert v.status is Status.HOLDS
         assert v.strength is Strength.FINITE and "general n (" not in v.scope, (check.__name__, v.scope)
+
+
+def test_conv_integral_has_a_general_n_argument():
+    # the component identity with matrices of symbolic size n, P^T injective by induction on its rows
+    v = check_conv_integral(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and "symbolic n" in v.scope, v.scope
 
 
 def test_symmetryaction_has_a_general_n_argument():

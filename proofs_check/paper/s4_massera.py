@@ -105,7 +105,7 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"P^\top\Ash \bigl(z(s)-\zeta(s)\bigr)\right] \dd s"),
         uses=("eq:doublereduced",),
         # the i-th component of (second - fourth line of eq:doublereduced), the integrand
-        parts=(Part("integrand", "m_i*dvdot_i + dF_i + cpl_i", ("m_i", "dvdot_i", "dF_i", "cpl_i"), line=463),),
+        parts=(Part("integrand", "m_i*dvdot_i + dF_i + cpl_i", ("m_i", "dvdot_i", "dF_i", "cpl_i", "n"), line=463),),
     ),
     Statement(
         id="eq:F_estimate", kind=Kind.EQUATION, section=SECTION, title="The friction estimate",

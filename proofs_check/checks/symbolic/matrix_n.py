@@ -333,3 +333,45 @@ def decide_for_every_n(residual: MatrixExpr, facts: Facts, *, argument: str, exa
         return Decision(None, f"no general-n argument: the coefficients {undecided} of the normal form are not shown "
                         "to be 0", finite_scope, Strength.FINITE)
     return Decision(True, f"the normal form is 0 ({argument})", f"symbolic n: {argument}", Strength.PROOF)
+
+
+def transpose_rows(entry: sp.Lambda, y: sp.IndexedBase, n: sp.Expr = N) -> dict[str, sp.Expr] | None:
+    """Row k of W^T y for W of size (n-1) x n with W_ij = entry(i, j): sum over i = 1..n-1 of W_ik y_i, for the
+    boundary rows k = 1 and k = n and a generic interior row 2 <= k <= n - 1 (Kronecker-delta summation).
+
+    Returns {"first": row 1, "interior": row k, "last": row n, "k": the generic k} with k = 2 + r and
+    n - 1 = k + p (r, p >= 0 symbols), so every row is the one for every n >= 2 (the interior rows for n >= 3);
+    None when a sum does not collapse.
+
+    Paper: eq:shape_comp_conv (P^T is injective), eq:conv_integral.
+    """
+    i = sp.Dummy("i", integer=True, positive=True)
+    r = sp.Symbol("r", integer=True, nonnegative=True)
+    p = sp.Symbol("p", integer=True, nonnegative=True)
+    k = 2 + r
+    try:
+        rows = {"first": sp.Sum(entry(i, 1) * y[i], (i, 1, 1 + p)).doit(),          # n - 1 = 1 + p
+                "interior": sp.Sum(entry(i, k) * y[i], (i, 1, k + p)).doit(),        # n - 1 = k + p >= k
+                "last": sp.Sum(entry(i, 2 + p) * y[i], (i, 1, 1 + p)).doit()}        # k = n = 2 + p
+    except RecursionError:       # sympy's delta summation recurses without end on some products of deltas
+        return None
+    if any(row.has(sp.Sum, sp.Piecewise) for row in rows.values()):
+        return None
+    return {**rows, "k": k}
+
+
+def injective_by_induction(rows: Mapping[str, sp.Expr], y: sp.IndexedBase) -> bool:
+    """W^T y = 0 forces y = 0 (y of size n - 1), by induction on the rows of :func:`transpose_rows`: row 1 = 0
+    gives y_1 = 0 (row 1 is c y_1 with c != 0), and the generic row k (2 <= k <= n - 1) = 0 with y_{k-1} = 0 is
+    c y_k with c != 0, so y_k = 0. False when a step does not force it.
+
+    Paper: eq:shape_comp_conv.
+    """
+    k = rows["k"]
+
+    def forces_zero(row: sp.Expr, unknown: sp.Expr) -> bool:
+        c = sp.cancel(sp.expand(row) / unknown)
+        return not c.has(sp.Indexed) and c.is_zero is False
+
+    step = rows["interior"].xreplace({y[k - 1]: 0})
+    return forces_zero(rows["first"], y[1]) and forces_zero(step, y[k])

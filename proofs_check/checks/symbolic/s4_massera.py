@@ -29,9 +29,18 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
-from proofs_check.checks.symbolic.general_n import cross_check
+from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
-from proofs_check.checks.symbolic.matrix_n import Facts, ddt, decide_for_every_n, is_zero_given, linear_in
+from proofs_check.checks.symbolic.matrix_n import (
+    Facts,
+    ddt,
+    decide_for_every_n,
+    diagonal_product_row,
+    injective_by_induction,
+    is_zero_given,
+    linear_in,
+    transpose_rows,
+)
 from proofs_check.checks.symbolic.matrix_n import N as MATRIX_N
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.config import RunConfig
@@ -537,14 +546,83 @@ def f_estimate_derived(friction_bound: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(friction), sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
 
 
+def projection_entry() -> sp.Lambda:
+    """P_ij = delta_{j,i+1} - delta_{j,i} (z_i = x_{i+1} - x_i), the model's P as a function of symbolic indices."""
+    i, j = sp.symbols("i j", integer=True, positive=True)
+    return sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) - sp.KroneckerDelta(j, i))
+
+
+@functools.lru_cache(maxsize=1)
+def general_n_component_row() -> sp.Expr | None:
+    """Row i of the difference of the two copies of eq:reduced for every n, in the statement symbols (m_i
+    dvdot_i + dF_i + cpl_i), or None when a step does not close: the difference is M(v' - w') + (F(v) - F(w))
+    + P^T A_sh (z - zeta) (l cancels; matrices of symbolic size n), and row i of M y is m_i y_i (Kronecker-delta
+    sum, generic i); dF_i and cpl_i are by definition the rows of F(v) - F(w) and P^T A_sh (z - zeta).
+
+    Paper: eq:doublereduced, eq:conv_integral.
+    """
+    tm = two_state_matrices()
+    n = MATRIX_N
+    M, A, P = sp.MatrixSymbol("M", n, n), sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("P", n - 1, n)
+    v, w, vd, wd, Fv, Fw, l = (sp.MatrixSymbol(x, n, 1) for x in ("v", "w", "vd", "wd", "F(v)", "F(w)", "l"))
+    z, zeta = sp.MatrixSymbol("z", n - 1, 1), sp.MatrixSymbol("zeta", n - 1, 1)
+    difference = (M * vd + Fv + P.T * A * z - l) - (M * wd + Fw + P.T * A * zeta - l)
+    if not is_zero_given(difference - (M * (vd - wd) + (Fv - Fw) + P.T * A * (z - zeta)), tm["facts"]):
+        return None
+    i = sp.Symbol("i", integer=True, positive=True)
+    m, y = sp.IndexedBase("m", positive=True), sp.IndexedBase("y")
+    if diagonal_product_row(m, y, i) != m[i] * y[i]:
+        return None
+    S = SYMBOLS
+    return S["m_i"] * S["dvdot_i"] + S["dF_i"] + S["cpl_i"]
+
+
+@functools.lru_cache(maxsize=1)
+def general_n_PT_injective() -> bool:
+    """P^T y = 0 forces y = 0 for every n (:func:`matrix_n.injective_by_induction` on the rows of P^T y with the
+    entries :func:`projection_entry`: row 1 is -y_1, the generic row k is y_{k-1} - y_k).
+
+    Paper: eq:shape_comp_conv (P^T A_sh Theta -> 0 forces Theta -> 0, A_sh being invertible).
+    """
+    y = sp.IndexedBase("y")
+    rows = transpose_rows(projection_entry(), y)
+    return rows is not None and injective_by_induction(rows, y)
+
+
+def _entries_match(cfg: RunConfig) -> list[int]:
+    """The n of the range where :func:`projection_entry` is not the model's P (a cross-check of the argument's P)."""
+    e = projection_entry()
+    return [n for n in n_range(cfg)
+            if sp.Matrix(n - 1, n, lambda i, j: e(i + 1, j + 1)) != sp.Matrix(projection_matrix(n))]
+
+
+#: what the general-n arguments of check_conv_integral run, for the scope
+CONV_ARGUMENT = ("the difference of the two copies as matrices of symbolic size n and (M y)_i = m_i y_i (Kronecker-delta "
+                 "sum, generic i); P^T injective by induction on its rows (row 1: -y_1, generic row k: y_{k-1} - y_k)")
+
+
+def _conv_exact_at(integrand: sp.Expr, seed: int) -> Callable[[int], bool | None]:
+    """The exact component test at one n (every component i)."""
+    def at(n: int) -> bool | None:
+        diff, meaning = component_difference(n, seed)
+        judged = integrand.xreplace({SYMBOLS["n"]: sp.Integer(n)})
+        oks = [zero_or_term(diff[i] - judged.xreplace({SYMBOLS[k]: x for k, x in row.items()}))[0]
+               for i, row in enumerate(meaning["rows"])]
+        return False if False in oks else (None if None in oks else True)
+    return at
+
+
 def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
-    """eq:conv_integral's integrand (every component, every n of the range), the rank of P^T A_sh, and
-    eq:F_estimate's two bounds (each at least what the estimates give, which they attain).
+    """eq:conv_integral's integrand, the injectivity of P^T (so the rank of P^T A_sh), and eq:F_estimate's two
+    bounds (each at least what the estimates give, which they attain). The first two for symbolic n
+    (:func:`general_n_component_row`, :func:`general_n_PT_injective`) and exactly for every n of the range as a
+    cross-check; the bounds are scalar.
 
     Paper: eq:conv_integral, eq:F_estimate.
     """
-    scope = (f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity of "
-             "P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain")
+    finite_scope = (f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity "
+                    "of P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain")
+    scope = finite_scope
     friction, coupling = f_estimate_derived(v["friction_bound"])
     for name, judged, derived in (("friction_bound", v["friction_bound"], friction),
                                   ("coupling_bound", v["coupling_bound"], coupling)):
@@ -556,10 +634,12 @@ def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
         if ok is None:
             return Decision(None, f"sympy cannot compare {name} with {derived}", scope, Strength.FINITE)
     rng = random.Random(cfg.seed)
+    exact_at = _conv_exact_at(v["integrand"], cfg.seed)
     for n in n_range(cfg):
         diff, meaning = component_difference(n, cfg.seed)
+        judged = v["integrand"].xreplace({SYMBOLS["n"]: sp.Integer(n)})
         for i, row in enumerate(meaning["rows"]):
-            ok, w = zero_or_term(diff[i] - v["integrand"].xreplace({SYMBOLS[k]: x for k, x in row.items()}))
+            ok, w = zero_or_term(diff[i] - judged.xreplace({SYMBOLS[k]: x for k, x in row.items()}))
             if ok is not True:
                 return Decision(False if ok is False else None, f"component {i + 1} of the difference of the two copies "
                                 f"is not the judged integrand for n = {n} ({w})", scope, Strength.FINITE,
@@ -570,10 +650,25 @@ def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
     if injective:
         return Decision(False, f"P^T is not injective for n = {injective}: P^T A_sh Theta -> 0 does not force Theta -> 0",
                         scope, Strength.FINITE, {"PT_not_injective": injective})
-    return Decision(True, "component i of the difference of the two copies of eq:reduced is the judged integrand (l "
-                    "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
-                    f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant",
-                    scope, Strength.FINITE)
+    finite = ("component i of the difference of the two copies of eq:reduced is the judged integrand (l "
+              "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
+              f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant")
+    reference = general_n_component_row()
+    mismatch = _entries_match(cfg)
+    if reference is None or not general_n_PT_injective() or mismatch:
+        why = (f"the argument's P differs from the model's for n = {mismatch}" if mismatch else
+               "the symbolic-size derivation did not close")
+        return Decision(True, f"{finite}; no general-n argument: {why}", finite_scope, Strength.FINITE)
+    general = decide_against_reference(v["integrand"], reference, SYMBOLS["n"], reference_argument=CONV_ARGUMENT,
+                                       exact_at=exact_at, finite_scope=finite_scope)
+    if general.holds is None:
+        return Decision(True, f"{finite}; {general.evidence}", finite_scope, Strength.FINITE)
+    if general.holds is False:
+        return cross_check(general, [], True, tested=list(n_range(cfg)))
+    proved = Decision(True, f"{finite}; for every n: {CONV_ARGUMENT}, so P^T A_sh (A_sh invertible) is injective",
+                      f"symbolic n: {CONV_ARGUMENT}; the bounds for symbolic constants; exact for {n_scope(cfg)} as a "
+                      "cross-check", Strength.PROOF)
+    return cross_check(proved, [], True, tested=list(n_range(cfg)))
 
 
 def check_conv_integral(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
