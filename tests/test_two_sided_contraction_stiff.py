@@ -25,15 +25,21 @@ from proofs_check.results import Status
 #: the concrete-n loops run n = 2..12 whatever n_max (see algebra.n_range); run() uses n_max = 6
 CFG = RunConfig(n_max=4)
 
+#: (n-2)(n-3)...(n-12): a term times it agrees with the truth for n <= 12 only (issue 23: refused at n = 13)
+LATE = "*".join(f"(n - {k})" for k in range(2, 13))
+
 CASES = (
     Case("eq:defE", check_dotE, Status.HOLDS,
-         ({"E": "nv_M/2 + nz_A"}, {"E": "nv_M/2 - nz_A/2"}, {"E": "nv_M**2/2 + nz_A/2"}),
+         ({"E": "nv_M/2 + nz_A"}, {"E": "nv_M/2 - nz_A/2"}, {"E": "nv_M**2/2 + nz_A/2"},
+          {"E": f"nv_M/2 + nz_A/2*(1 + {LATE})"}),
          ({"E": "(nv_M + nz_A)/2"},), ({"E": f"{OPAQUE_ONE}*nv_M/2 + nz_A/2"},)),
     Case("eq:dotE", check_dotE, Status.HOLDS,
-         ({"dotE": "ip_Mdv - ip_Adz"}, {"dotE": "2*ip_Mdv + ip_Adz"}, {"dotE": "ip_Mdv + ip_Adz/2"}),
+         ({"dotE": "ip_Mdv - ip_Adz"}, {"dotE": "2*ip_Mdv + ip_Adz"}, {"dotE": "ip_Mdv + ip_Adz/2"},
+          {"dotE": f"ip_Mdv + ip_Adz + ip_Adz*{LATE}"}),
          ({"dotE": "ip_Adz + ip_Mdv"},), ({"dotE": f"ip_Mdv + {OPAQUE_ONE}*ip_Adz"},)),
     Case("eq:deriv1", check_dotE, Status.HOLDS,
-         ({"kinetic": "ip_F - ip_PA"}, {"kinetic": "-2*ip_F - ip_PA"}, {"kinetic": "-ip_F + ip_PA"}),
+         ({"kinetic": "ip_F - ip_PA"}, {"kinetic": "-2*ip_F - ip_PA"}, {"kinetic": "-ip_F + ip_PA"},
+          {"kinetic": f"-ip_F - ip_PA*(1 + {LATE})"}),
          ({"kinetic": "-(ip_F + ip_PA)"},), ({"kinetic": f"-{OPAQUE_ONE}*ip_F - ip_PA"},)),
     Case("eq:dotEb", check_dotE, Status.HOLDS,
          ({"value": "ip_F"}, {"value": "-2*ip_F"}, {"value": "-ip_F - ip_PA"},
@@ -43,12 +49,13 @@ CASES = (
          ({"first_bound": f"-{OPAQUE_ONE}*mu_hat*nv"},)),
     Case("stmt:psi-bound", check_psi_bound, Status.HOLDS,
          ({"psi": "-mu_hat*C_M*nv_M"}, {"psi": "2*mu_hat*C_M*nv_M"}, {"psi": "mu_hat*C_M*nv_M**2"},
-          {"majorant": "-mu_hat*C_M*ip_PA"}, {"majorant": "2*mu_hat*C_M*ip_PA"}, {"majorant": "-4*mu_hat*C_M*ip_PA"}),
+          {"majorant": "-mu_hat*C_M*ip_PA"}, {"majorant": "2*mu_hat*C_M*ip_PA"}, {"majorant": "-4*mu_hat*C_M*ip_PA"},
+          {"majorant": f"-2*mu_hat*C_M*ip_PA*(1 + {LATE})"}),
          ({"majorant": "-2*C_M*mu_hat*ip_PA + nv"},),
          ({"majorant": f"-2*{OPAQUE_ONE}*mu_hat*C_M*ip_PA"},)),
     Case("eq:conv_integral", check_conv_integral, Status.HOLDS,
          ({"integrand": "m_i*dvdot_i - dF_i + cpl_i"}, {"integrand": "2*m_i*dvdot_i + dF_i + cpl_i"},
-          {"integrand": "m_i*dvdot_i + dF_i - cpl_i"}),
+          {"integrand": "m_i*dvdot_i + dF_i - cpl_i"}, {"integrand": f"m_i*dvdot_i + dF_i + cpl_i*(1 + {LATE})"}),
          ({"integrand": "cpl_i + dF_i + m_i*dvdot_i"},), ({"integrand": f"m_i*dvdot_i + dF_i + {OPAQUE_ONE}*cpl_i"},)),
     Case("eq:F_estimate", check_conv_integral, Status.HOLDS,
          ({"friction_bound": "Lambda_K*epsilon"}, {"friction_bound": "alpha*Lambda_K*epsilon/2"},

@@ -48,6 +48,8 @@ CFG = RunConfig(n_max=4)
 ONE = "(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7) + 1/2)"
 OM = "sqrt(2*k)"
 COS = f"k*A*cos({OM}*t)"
+#: (n-2)(n-3)...(n-12): a term times it agrees with the truth for n <= 12 only (issue 23: refused at n = 13)
+LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 
 
 def holds_case(claim: str, check: Callable[..., Verdict], strength: Strength, mutants: tuple[dict[str, str], ...],
@@ -115,7 +117,8 @@ CASES = (
     holds_case("eq:2n_system", check_2n_system, Strength.PROOF,
                ({"velocity": "-v_i"}, {"velocity": "2*v_i"}, {"velocity": "v_i + 1"},
                 {"acceleration": "F_i/m_i - Ax_i/m_i + ell_i/m_i"}, {"acceleration": "-F_i/m_i - 2*Ax_i/m_i + ell_i/m_i"},
-                {"acceleration": "-F_i/m_i - Ax_i/m_i - ell_i/m_i"}, {"acceleration": "-F_i - Ax_i + ell_i"}),
+                {"acceleration": "-F_i/m_i - Ax_i/m_i - ell_i/m_i"}, {"acceleration": "-F_i - Ax_i + ell_i"},
+                {"acceleration": f"-F_i/m_i - Ax_i/m_i + ell_i/m_i + F_i*{LATE}"}, {"velocity": f"v_i*(1 + {LATE})"}),
                ({"acceleration": "(ell_i - F_i - Ax_i)/m_i"},),
                ({"acceleration": f"-F_i/m_i - Ax_i/m_i + {ONE}*ell_i/m_i"},)),
     holds_case("eq:symmetryaction", check_symmetryaction, Strength.PROOF,

@@ -34,6 +34,8 @@ CFG = RunConfig(n_max=6)
 #: a constant equal to 1 (cos(pi/7) - cos(2 pi/7) + cos(3 pi/7) = 1/2) that sympy cannot simplify
 OPAQUE_ONE = "(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7) + 1/2)"
 OM = "sqrt(2*k)"
+#: (n-2)(n-3)...(n-12): a factor 1 - it agrees with 1 for n <= 12 only (issue 23: refused at n = 13)
+LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 SN = f"sin({OM}*t)"
 LOW_C, UP_C = f"(-alpha + k*A*{SN})*t/{OM}", f"(alpha + k*A*{SN})*t/{OM}"
 
@@ -53,11 +55,12 @@ class Case:
 
 CASES = (
     Case("stmt:norm-M", check_norm_M, Status.MISPRINT,
-         ({"norm": "q/2"}, {"norm": "-sqrt(q)"}, {"norm": "q**(1/3)"}, {"norm": "sqrt(q) + 1"}),
+         ({"norm": "q/2"}, {"norm": "-sqrt(q)"}, {"norm": "q**(1/3)"}, {"norm": "sqrt(q) + 1"},
+          {"norm": f"sqrt(q)*(1 - {LATE})"}),
          ({"norm": "2*sqrt(q)"}, {"norm": "q**(1/2)"}),
          ({"norm": f"(1 - {OPAQUE_ONE})*sqrt(q)"},)),
     Case("hyp:A5", check_norm_Ash, Status.MISPRINT,
-         ({"norm": "2*q"}, {"norm": "-sqrt(q)"}, {"norm": "q**(3/4)"}, {"norm": "0*q"}),
+         ({"norm": "2*q"}, {"norm": "-sqrt(q)"}, {"norm": "q**(3/4)"}, {"norm": "0*q"}, {"norm": f"sqrt(q)*(1 - {LATE})"}),
          ({"norm": "sqrt(q)/3"}, {"norm": "sqrt(abs(q))"}),
          ({"norm": f"(1 - {OPAQUE_ONE})*sqrt(q)"},)),
     Case("stmt:res-green", check_res_green, Status.MISPRINT,

@@ -15,11 +15,21 @@ they are proved once with sympy ``MatrixSymbol``s whose dimension is the symbol 
   claimed: a nonzero coefficient means "not shown" (the caller's exact finite test decides).
 - :func:`ddt` is the time derivative by the Leibniz rule on non-commutative products, with the rates
   of the time-dependent symbols given (M, A_sh, P are constant; scalar coefficients are constants).
-- :func:`diagonal_product_row` is an index-level identity with a generic index i: row i of D y for
-  D = diag(d_1, ..., d_n) is sum_k delta_ik d_k y_k = d_i y_i (sympy ``Sum`` over k = 1..n with
-  ``KroneckerDelta``), for every n >= i; so M^{-1} = diag(1/m_i) acts row by row.
+- :func:`decide_for_every_n` turns a normal form into a decision: ``proof`` when every coefficient is
+  identically 0 in n; a coefficient that is not (a judged formula true for small n only) is handed to
+  :func:`general_n.decide_against_reference`, which runs the caller's exact test at an n0 past the roots
+  of its polynomial factors in n; a refutation is that exact test's. :func:`linear_in` reads a judged scalar
+  formula in the statement's inner-product symbols as the matrix expression it stands for.
+- Index-level identities with a generic index (sympy ``Sum`` over a symbolic range with ``KroneckerDelta``;
+  the range's end is written index + p, p >= 0, so that sympy sees the index inside it):
+  :func:`diagonal_product_row` (row i of diag(d) y is d_i y_i), :func:`is_diagonal_inverse` (M^{-1} =
+  diag(1/m_i)), :func:`quadratic_form_summand` with :func:`positive_square_coefficient` (<M x, x> =
+  sum_k m_k x_k^2 > 0), :func:`transpose_rows` with :func:`injective_by_induction` (the first, a generic
+  interior and the last row of W^T y; W^T y = 0 forces y = 0 when row 1 fixes y_1 and the generic row k
+  fixes y_k from y_{k-1}: an induction whose step is one decided identity).
 
-Paper: eq:massmatrix, eqcrawl, eq:2n_system, eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
+Paper: eq:massmatrix, eqcrawl, eq:2n_system, stmt:norm-M, hyp:A5, eq:defE, eq:dotE, eq:deriv1, eq:dotEb,
+stmt:psi-bound, eq:doublereduced, eq:shape_comp_conv, eq:conv_integral.
 """
 
 from __future__ import annotations
