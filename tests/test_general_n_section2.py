@@ -19,14 +19,8 @@ from proofs_check.checks.symbolic.s2_model import (
     general_n_cauchy_schwarz,
 )
 from proofs_check.checks.symbolic.s2_model.assumptions import MASSES, general_n_mass_form
-from proofs_check.checks.symbolic.s4_massera import (
-    check_conv_integral,
-    check_dotE,
-    check_psi_bound,
-    general_n_dotE,
-    general_n_kinetic_rate,
-    group_judged,
-)
+from proofs_check.checks.symbolic.s4_general_n import general_n_dotE, general_n_kinetic_rate
+from proofs_check.checks.symbolic.s4_massera import check_conv_integral, check_dotE, check_psi_bound, group_judged
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -206,26 +200,21 @@ def test_cauchy_schwarz_for_symbolic_size_needs_the_symmetry(weight: str, monkey
 
 
 # ---------------------------------------------------------------------- stmt:psi-bound
-def test_the_kinetic_rate_is_proved_for_symbolic_n_and_needs_the_printed_deriv1(monkeypatch) -> None:
-    from proofs_check.checks.symbolic import s4_massera
-
-    assert general_n_kinetic_rate()
-    general_n_kinetic_rate.cache_clear()
-    monkeypatch.setattr(s4_massera, "_deriv1_kinetic", lambda: -SYMBOLS["ip_F"] + SYMBOLS["ip_PA"])
-    try:
-        assert not general_n_kinetic_rate()
-    finally:
-        general_n_kinetic_rate.cache_clear()
+def test_the_kinetic_rate_is_proved_for_symbolic_n_and_refuses_a_wrong_deriv1() -> None:
+    ip_F, ip_PA = SYMBOLS["ip_F"], SYMBOLS["ip_PA"]
+    assert general_n_kinetic_rate(-ip_F - ip_PA)
+    for wrong in (-ip_F + ip_PA, ip_F - ip_PA, -ip_F - 2 * ip_PA, -ip_F - ip_PA * (1 + PRODUCT_12)):
+        assert not general_n_kinetic_rate(wrong), wrong
 
 
 # ---------------------------------------------------------------------- eq:conv_integral .. eq:shape_comp_conv
 def test_the_argument_uses_the_models_P_and_its_injectivity(monkeypatch) -> None:
-    from proofs_check.checks.symbolic import s4_massera
+    from proofs_check.checks.symbolic import s4_general_n
 
-    assert s4_massera.general_n_PT_injective() and s4_massera.general_n_component_row() is not None
+    assert s4_general_n.general_n_PT_injective() and s4_general_n.general_n_component_row() is not None
     i, j = sp.symbols("i j", integer=True, positive=True)
     # an argument about another matrix (here the sum matrix, also injective) is not one about the model's P
-    monkeypatch.setattr(s4_massera, "projection_entry",
+    monkeypatch.setattr(s4_general_n, "projection_entry",
                         lambda: sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) + sp.KroneckerDelta(j, i)))
     v = judged(check_conv_integral, "eq:conv_integral")
     assert v.status is Status.HOLDS and v.strength is Strength.FINITE and "differs from the model's" in v.evidence

@@ -31,18 +31,18 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
-from proofs_check.checks.symbolic.matrix_n import (
-    Facts,
-    ddt,
-    decide_for_every_n,
-    diagonal_product_row,
-    injective_by_induction,
-    is_zero_given,
-    linear_in,
-    transpose_rows,
-)
-from proofs_check.checks.symbolic.matrix_n import N as MATRIX_N
+from proofs_check.checks.symbolic.matrix_n import decide_for_every_n
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
+from proofs_check.checks.symbolic.s4_general_n import (
+    CONV_ARGUMENT,
+    DOTE_ARGUMENT,
+    entries_match,
+    general_n_component_row,
+    general_n_dotE,
+    general_n_kinetic_rate,
+    general_n_PT_injective,
+    two_state_matrices,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -247,64 +247,6 @@ def _nonzero_at_a_point(residual: sp.Expr) -> bool | None:
     return False if row_witness(residual) else None
 
 
-@functools.lru_cache(maxsize=1)
-def two_state_matrices() -> dict:
-    """Two states (z, v), (zeta, w) of eq:reduced as matrices of symbolic size n, the squared norms and inner
-    products of SYMBOLS as 1 x 1 matrix expressions in them, and the rates: generic (v', w', z', zeta') and
-    along eq:reduced (v' = M^-1(-F(v) - P^T A_sh z + l), z' = P v; w, zeta alike).
-
-    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
-    """
-    n = MATRIX_N
-    M, A, P = sp.MatrixSymbol("M", n, n), sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("P", n - 1, n)
-    v, w, vd, wd, Fv, Fw, l = (sp.MatrixSymbol(s, n, 1) for s in ("v", "w", "vd", "wd", "F(v)", "F(w)", "l"))
-    z, zeta, zd, zetad = (sp.MatrixSymbol(s, n - 1, 1) for s in ("z", "zeta", "zd", "zetad"))
-    dv, dz = v - w, z - zeta
-    inner = {"nv_M": dv.T * M * dv, "nz_A": dz.T * A * dz, "nv": dv.T * dv, "ip_Mdv": (M * (vd - wd)).T * dv,
-             "ip_Adz": (A * dz).T * (zd - zetad), "ip_F": (Fv - Fw).T * dv, "ip_PA": (P.T * A * dz).T * dv}
-    flow = {vd: M.I * (-Fv - P.T * A * z + l), wd: M.I * (-Fw - P.T * A * zeta + l), zd: P * v, zetad: P * w}
-    return {"inner": {SYMBOLS[k]: e for k, e in inner.items()}, "generic": {v: vd, w: wd, z: zd, zeta: zetad},
-            "flow": flow, "along": {v: flow[vd], w: flow[wd], z: P * v, zeta: P * w},
-            "facts": Facts((M, A), (), "M diagonal so M^T = M, A_sh^T = A_sh")}
-
-
-#: what general_n_dotE runs, for the scope
-DOTE_ARGUMENT = ("MatrixSymbol calculus of size n (Leibniz rule, M^T = M, A_sh^T = A_sh, M M^-1 = I, a scalar "
-                 "equals its transpose)")
-
-
-def general_n_dotE(v: dict) -> list[tuple[str, sp.MatrixExpr | None]]:
-    """The three identities of check_dotE as matrix expressions of symbolic size n that must be 0 (None when a
-    judged part is not of the shape the argument handles: dotE, kinetic and value linear in the inner products,
-    E a function of ||v-w||_M^2 and ||z-zeta||_A^2).
-
-    - eq:deriv1: <M(v'-w'), v-w> along eq:reduced minus the judged kinetic part;
-    - eq:dotE: the chain rule dE/dt = E_a d||v-w||_M^2/dt + E_b d||z-zeta||_A^2/dt with the Leibniz rule on
-      generic rates, minus the judged dotE;
-    - eq:defE/eq:dotEb: the same along eq:reduced, minus the judged value.
-
-    Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
-    """
-    tm = two_state_matrices()
-    inner = tm["inner"]
-    a, b = SYMBOLS["nv_M"], SYMBOLS["nz_A"]
-    E = v["E"]
-    chain_ok = not (E.free_symbols - {a, b, SYMBOLS["n"]})
-
-    def along(rates: dict) -> sp.MatrixExpr | None:
-        if not chain_ok:
-            return None
-        return sp.MatAdd(sp.diff(E, a) * ddt(inner[a], rates), sp.diff(E, b) * ddt(inner[b], rates))
-
-    def minus(lhs: sp.MatrixExpr | None, judged: sp.Expr) -> sp.MatrixExpr | None:
-        rhs = linear_in(judged, inner)
-        return None if lhs is None or rhs is None else lhs - rhs
-
-    return [("eq:deriv1: <M(v'-w'), v-w> - kinetic", minus(inner[SYMBOLS["ip_Mdv"]].xreplace(tm["flow"]), v["kinetic"])),
-            ("eq:dotE: d/dt E - dotE", minus(along(tm["generic"]), v["dotE"])),
-            ("eq:defE/eq:dotEb: E' along two solutions - value", minus(along(tm["along"]), v["value"]))]
-
-
 def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
     """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity for symbolic n (:func:`general_n_dotE`,
     matrices of symbolic size n) and exactly for every n of the range as a cross-check (eq:dotE's chain rule on
@@ -418,20 +360,6 @@ def _kinetic_rate_identity(n: int, seed: int) -> bool:
     return ok is True
 
 
-@functools.lru_cache(maxsize=1)
-def general_n_kinetic_rate() -> bool:
-    """d||v-w||_M^2/dt = 2 x eq:deriv1's printed right-hand side along two solutions of eq:reduced, for matrices
-    of symbolic size n (Leibniz rule, M^T = M, A_sh^T = A_sh, M M^-1 = I): what stmt:psi-bound's proof uses.
-
-    Paper: stmt:psi-bound, eq:deriv1.
-    """
-    tm = two_state_matrices()
-    kinetic = linear_in(2 * _deriv1_kinetic(), tm["inner"])
-    if kinetic is None:
-        return False
-    return is_zero_given(ddt(tm["inner"][SYMBOLS["nv_M"]], tm["along"]) - kinetic, tm["facts"])
-
-
 #: values of n at which a judged psi or majorant that uses n is sampled (a negative slack there is exact)
 PSI_N_SAMPLES = (2, 3, 13, 51)
 
@@ -456,7 +384,7 @@ def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
     # psi is a function of ||v-w||_M^2 only, so psi' = psi_a d||v-w||_M^2/dt by the chain rule: what the
     # n-loop must show is d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side, which does not depend on psi
     failing = [k for k in n_range(cfg) if not _kinetic_rate_identity(k, cfg.seed)]
-    general = general_n_kinetic_rate()
+    general = general_n_kinetic_rate(_deriv1_kinetic())
     if failing:
         why = (f"the general-n identity holds but the exact one fails for n = {failing}: one of them is wrong"
                if general else f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {failing}")
@@ -546,61 +474,6 @@ def f_estimate_derived(friction_bound: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(friction), sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
 
 
-def projection_entry() -> sp.Lambda:
-    """P_ij = delta_{j,i+1} - delta_{j,i} (z_i = x_{i+1} - x_i), the model's P as a function of symbolic indices."""
-    i, j = sp.symbols("i j", integer=True, positive=True)
-    return sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) - sp.KroneckerDelta(j, i))
-
-
-@functools.lru_cache(maxsize=1)
-def general_n_component_row() -> sp.Expr | None:
-    """Row i of the difference of the two copies of eq:reduced for every n, in the statement symbols (m_i
-    dvdot_i + dF_i + cpl_i), or None when a step does not close: the difference is M(v' - w') + (F(v) - F(w))
-    + P^T A_sh (z - zeta) (l cancels; matrices of symbolic size n), and row i of M y is m_i y_i (Kronecker-delta
-    sum, generic i); dF_i and cpl_i are by definition the rows of F(v) - F(w) and P^T A_sh (z - zeta).
-
-    Paper: eq:doublereduced, eq:conv_integral.
-    """
-    tm = two_state_matrices()
-    n = MATRIX_N
-    M, A, P = sp.MatrixSymbol("M", n, n), sp.MatrixSymbol("A_sh", n - 1, n - 1), sp.MatrixSymbol("P", n - 1, n)
-    v, w, vd, wd, Fv, Fw, l = (sp.MatrixSymbol(x, n, 1) for x in ("v", "w", "vd", "wd", "F(v)", "F(w)", "l"))
-    z, zeta = sp.MatrixSymbol("z", n - 1, 1), sp.MatrixSymbol("zeta", n - 1, 1)
-    difference = (M * vd + Fv + P.T * A * z - l) - (M * wd + Fw + P.T * A * zeta - l)
-    if not is_zero_given(difference - (M * (vd - wd) + (Fv - Fw) + P.T * A * (z - zeta)), tm["facts"]):
-        return None
-    i = sp.Symbol("i", integer=True, positive=True)
-    m, y = sp.IndexedBase("m", positive=True), sp.IndexedBase("y")
-    if diagonal_product_row(m, y, i) != m[i] * y[i]:
-        return None
-    S = SYMBOLS
-    return S["m_i"] * S["dvdot_i"] + S["dF_i"] + S["cpl_i"]
-
-
-@functools.lru_cache(maxsize=1)
-def general_n_PT_injective() -> bool:
-    """P^T y = 0 forces y = 0 for every n (:func:`matrix_n.injective_by_induction` on the rows of P^T y with the
-    entries :func:`projection_entry`: row 1 is -y_1, the generic row k is y_{k-1} - y_k).
-
-    Paper: eq:shape_comp_conv (P^T A_sh Theta -> 0 forces Theta -> 0, A_sh being invertible).
-    """
-    y = sp.IndexedBase("y")
-    rows = transpose_rows(projection_entry(), y)
-    return rows is not None and injective_by_induction(rows, y)
-
-
-def _entries_match(cfg: RunConfig) -> list[int]:
-    """The n of the range where :func:`projection_entry` is not the model's P (a cross-check of the argument's P)."""
-    e = projection_entry()
-    return [n for n in n_range(cfg)
-            if sp.Matrix(n - 1, n, lambda i, j: e(i + 1, j + 1)) != sp.Matrix(projection_matrix(n))]
-
-
-#: what the general-n arguments of check_conv_integral run, for the scope
-CONV_ARGUMENT = ("the difference of the two copies as matrices of symbolic size n and (M y)_i = m_i y_i (Kronecker-delta "
-                 "sum, generic i); P^T injective by induction on its rows (row 1: -y_1, generic row k: y_{k-1} - y_k)")
-
-
 def _conv_exact_at(integrand: sp.Expr, seed: int) -> Callable[[int], bool | None]:
     """The exact component test at one n (every component i)."""
     def at(n: int) -> bool | None:
@@ -654,7 +527,7 @@ def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
               "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
               f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant")
     reference = general_n_component_row()
-    mismatch = _entries_match(cfg)
+    mismatch = entries_match(cfg)
     if reference is None or not general_n_PT_injective() or mismatch:
         why = (f"the argument's P differs from the model's for n = {mismatch}" if mismatch else
                "the symbolic-size derivation did not close")
