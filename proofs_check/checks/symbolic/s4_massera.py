@@ -10,6 +10,7 @@ import functools
 import itertools
 import random
 import re
+from collections.abc import Callable
 
 import sympy as sp
 
@@ -23,12 +24,25 @@ from proofs_check.checks.symbolic.algebra import (
     n_range,
     n_scope,
     paper_l,
+    row_witness,
     spd_integer_matrix,
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
+from proofs_check.checks.symbolic.matrix_n import decide_for_every_n
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
+from proofs_check.checks.symbolic.s4_general_n import (
+    CONV_ARGUMENT,
+    DOTE_ARGUMENT,
+    entries_match,
+    general_n_component_row,
+    general_n_dotE,
+    general_n_kinetic_rate,
+    general_n_PT_injective,
+    two_state_matrices,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -149,10 +163,14 @@ def derivative_along(expr: sp.Expr, sc: dict) -> sp.Expr:
     return _explicit(sp.diff(expr, a), sc) * sc["d_nv_M"] + _explicit(sp.diff(expr, b), sc) * sc["d_nz_A"]
 
 
-def dotE_chain_rule_part(n: int, E: sp.Expr, dotE: sp.Expr) -> sp.Expr:
-    """d/dt E(t) minus the judged eq:dotE, on generic functions of t (E in nv_M, nz_A; dotE in ip_Mdv, ip_Adz)."""
-    Mm = sp.diag(*masses(n))
-    Ash = symmetric_symbols(n - 1)
+def dotE_chain_rule_part(n: int, E: sp.Expr, dotE: sp.Expr, *, seed: int | None = None) -> sp.Expr:
+    """d/dt E(t) minus the judged eq:dotE, on generic functions of t (E in nv_M, nz_A; dotE in ip_Mdv, ip_Adz);
+    symbolic masses and A_sh, or with ``seed`` masses 1..n and a seeded SPD integer A_sh (an exact test at a
+    large n: a nonzero residual there is a counterexample all the same)."""
+    if seed is None:
+        Mm, Ash = sp.diag(*masses(n)), symmetric_symbols(n - 1)
+    else:
+        Mm, Ash = sp.diag(*range(1, n + 1)), spd_integer_matrix(n - 1, random.Random(seed * 1000 + n))
     dv = functions_of_t("v", n) - functions_of_t("w", n)
     dz = functions_of_t("z", n - 1) - functions_of_t("zeta", n - 1)
     val = {"nv_M": (dv.T * Mm * dv)[0, 0], "nz_A": (dz.T * Ash * dz)[0, 0],
@@ -188,17 +206,60 @@ def _a4_points(extra: tuple[sp.Symbol, ...] = ()) -> tuple[sp.Symbol, list[dict]
     return s, pts
 
 
+#: the parts of DOTE_CLAIMS that are identities decided for symbolic n (the two bounds are scalar inequalities)
+DOTE_IDENTITIES = ("E", "dotE", "kinetic", "value")
+
+
+def _dotE_identities(n: int, v: dict, seed: int, *, every: bool = False) -> list[tuple[str, Callable[[], sp.Expr]]]:
+    """The identities of eq:deriv1, eq:defE/eq:dotEb and eq:dotE at one n (the judged parts with n put in),
+    each as (name, a thunk giving the residual that must be 0); eq:dotE's chain rule only for n <=
+    CHAIN_RULE_MAX_N unless ``every`` (then past it with concrete masses and A_sh)."""
+    at_n = {SYMBOLS["n"]: sp.Integer(n)}
+    E, dotE, kinetic, value = (v[k].xreplace(at_n) for k in DOTE_IDENTITIES)
+    sc = two_solution_scalars(n, seed)
+    checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", lambda: sc["ip_Mdv"] - _explicit(kinetic, sc)),
+              ("eq:defE/eq:dotEb: E' along two solutions - value",
+               lambda: derivative_along(E, sc) - _explicit(value, sc))]
+    if n <= CHAIN_RULE_MAX_N:
+        checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, E, dotE)))
+    elif every:
+        checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, E, dotE, seed=seed)))
+    return checks
+
+
+def _dotE_exact_at(v: dict, seed: int) -> Callable[[int], bool | None]:
+    """The exact test of the identities at one n (False at the first that fails, None if one is undecided).
+
+    A residual zero_or_term cannot split into monomials (a state both alone and inside F_i(t, v_i)) is tried
+    at points (algebra.row_witness: integers for the states and the function values, so the value is exact)."""
+    def at(n: int) -> bool | None:
+        oks = []
+        for _, res in _dotE_identities(n, v, seed, every=True):
+            r = res()
+            ok = zero_or_term(r)[0]
+            oks.append(_nonzero_at_a_point(r) if ok is None else ok)
+        return False if False in oks else (None if None in oks else True)
+    return at
+
+
+def _nonzero_at_a_point(residual: sp.Expr) -> bool | None:
+    """False when the residual is nonzero at an integer point (a counterexample), else None (undecided)."""
+    return False if row_witness(residual) else None
+
+
 def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
-    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity exactly for every n of the range
-    (eq:dotE's chain rule on generic functions of t for n <= CHAIN_RULE_MAX_N), each inequality of the
-    chain for every admissible value ((A4) is sharp for F = mu_hat v; C_M = 1/max m_i).
+    """eq:defE, eq:dotE, eq:deriv1, eq:dotEb as judged: each identity for symbolic n (:func:`general_n_dotE`,
+    matrices of symbolic size n) and exactly for every n of the range as a cross-check (eq:dotE's chain rule on
+    generic functions of t for n <= CHAIN_RULE_MAX_N), each inequality of the chain for every admissible value
+    ((A4) is sharp for F = mu_hat v; C_M = 1/max m_i).
 
     Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb.
     """
-    scope = (f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); generic "
-             "states, generic F_i(t, v_i), L_i(t), symbolic masses; "
-             f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
-             "C_M = 1/max m_i (norm equivalence, coefficientwise)")
+    finite_scope = (f"{n_scope(cfg)} (eq:dotE's chain rule on generic functions of t for n <= {CHAIN_RULE_MAX_N}); "
+                    "generic states, generic F_i(t, v_i), L_i(t), symbolic masses; "
+                    f"general symmetric A_sh for n <= {SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above; "
+                    "C_M = 1/max m_i (norm equivalence, coefficientwise)")
+    scope = finite_scope
     s, pts = _a4_points((SYMBOLS["ip_PA"],))
     a4 = {SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s}
     ok1, w1 = nonnegative_or_witness((v["first_bound"] - v["value"]).xreplace(a4), pts)
@@ -212,13 +273,7 @@ def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
             return Decision(False, f"the link {name} is false at {w}", scope, Strength.PROOF, {"link": name, **w})
     stuck: set[str] = set()  # an identity sympy could not decide at some n is not tried again at larger n
     for n in n_range(cfg):
-        sc = two_solution_scalars(n, cfg.seed)
-        checks = [("eq:deriv1: <M(v'-w'), v-w> - kinetic", lambda: sc["ip_Mdv"] - _explicit(v["kinetic"], sc)),
-                  ("eq:defE/eq:dotEb: E' along two solutions - value",
-                   lambda: derivative_along(v["E"], sc) - _explicit(v["value"], sc))]
-        if n <= CHAIN_RULE_MAX_N:
-            checks.append(("eq:dotE: d/dt E - dotE", lambda: dotE_chain_rule_part(n, v["E"], v["dotE"])))
-        for name, res in checks:
+        for name, res in _dotE_identities(n, v, cfg.seed):
             if name in stuck:
                 continue
             ok, w = zero_or_term(res())
@@ -230,9 +285,29 @@ def decide_dotE(cfg: RunConfig, v: dict) -> Decision:
                 stuck.add(name)
     if undecided:
         return Decision(None, f"sympy cannot decide {undecided}", scope, Strength.FINITE)
-    return Decision(True, "eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
-                    "coupling terms cancel (<P^T y, u> = <y, P u>), so E' is the judged value exactly; (A4) and "
-                    "||x||^2 >= <Mx,x>/max m_i give the two inequalities", scope, Strength.FINITE)
+    finite = ("eq:dotE is the chain rule for symmetric M, A_sh; eq:deriv1 follows from eq:reduced; the "
+              "coupling terms cancel (<P^T y, u> = <y, P u>), so E' is the judged value exactly; (A4) and "
+              "||x||^2 >= <Mx,x>/max m_i give the two inequalities")
+    exact_at = _dotE_exact_at(v, cfg.seed)
+    general: list[Decision] = []
+    for name, residual in general_n_dotE(v):
+        if residual is None:
+            general.append(Decision(None, f"no general-n argument for {name}: the judged part is not linear in the "
+                                    "inner products (or E not a function of the two squared norms)", finite_scope,
+                                    Strength.FINITE))
+            continue
+        d = decide_for_every_n(residual, two_state_matrices()["facts"], argument=DOTE_ARGUMENT, exact_at=exact_at,
+                               finite_scope=finite_scope)
+        if d.holds is False:
+            return cross_check(d, [], True, tested=list(n_range(cfg)))
+        general.append(d if d.holds else Decision(None, f"{name}: {d.evidence}", finite_scope, Strength.FINITE))
+    open_ = [d.evidence for d in general if d.holds is not True]
+    if open_:
+        return Decision(True, f"{finite}; {'; '.join(open_)}", finite_scope, Strength.FINITE)
+    proved = Decision(True, f"{finite}; the three identities hold for symbolic n ({DOTE_ARGUMENT}); the two "
+                      "inequalities are scalar", f"symbolic n: {DOTE_ARGUMENT}, the inequalities for every admissible "
+                      f"value; exact for {n_scope(cfg)} as a cross-check", Strength.PROOF)
+    return cross_check(proved, [], True, tested=list(n_range(cfg)))
 
 
 def check_dotE(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
@@ -285,36 +360,53 @@ def _kinetic_rate_identity(n: int, seed: int) -> bool:
     return ok is True
 
 
+#: values of n at which a judged psi or majorant that uses n is sampled (a negative slack there is exact)
+PSI_N_SAMPLES = (2, 3, 13, 51)
+
+
 def decide_psi(cfg: RunConfig, psi: sp.Expr, majorant: sp.Expr) -> Decision:
-    """psi' <= majorant along two solutions under (A4)?  psi' is computed by the chain rule for every n of
-    the range and must be 2 psi_a (-<F(v)-F(w), v-w> - <P^T A_sh(z-zeta), v-w>), psi_a = d psi/d||v-w||_M^2;
-    then majorant - psi' >= 0 is decided for every admissible value ((A4) sharp for F = mu_hat v; the
-    coupling <P^T A_sh(z-zeta), v-w> takes any value when v != w, z - zeta being free).
+    """psi' <= majorant along two solutions under (A4)?  psi' = psi_a d||v-w||_M^2/dt (chain rule, psi_a =
+    d psi/d||v-w||_M^2), and d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side is proved for symbolic n
+    (:func:`general_n_kinetic_rate`) and exactly for every n of the range as a cross-check; then
+    majorant - psi' >= 0 is decided for every admissible value ((A4) sharp for F = mu_hat v; the
+    coupling <P^T A_sh(z-zeta), v-w> takes any value when v != w, z - zeta being free; n >= 2 when the
+    judged parts use it).
 
     Paper: stmt:psi-bound.
     """
-    scope = f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M"
-    if psi.free_symbols - {SYMBOLS["nv_M"], SYMBOLS["mu_hat"], SYMBOLS["C_M"]}:
-        return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", scope,
+    finite_scope = f"{n_scope(cfg)}, generic F_i(t, v_i), symbolic masses and mu, C_M"
+    n = SYMBOLS["n"]
+    if psi.free_symbols - {SYMBOLS["nv_M"], SYMBOLS["mu_hat"], SYMBOLS["C_M"], n}:
+        return Decision(None, "psi must be a function of ||v-w||_M^2 (and constants) for its derivative", finite_scope,
                         Strength.FINITE)
     psi_a = sp.diff(psi, SYMBOLS["nv_M"])
     abstract = 2 * psi_a * _deriv1_kinetic()
     # psi is a function of ||v-w||_M^2 only, so psi' = psi_a d||v-w||_M^2/dt by the chain rule: what the
     # n-loop must show is d||v-w||_M^2/dt = 2 x eq:deriv1's right-hand side, which does not depend on psi
-    for n in n_range(cfg):
-        if not _kinetic_rate_identity(n, cfg.seed):
-            return Decision(None, f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {n}",
-                            scope, Strength.FINITE)
+    failing = [k for k in n_range(cfg) if not _kinetic_rate_identity(k, cfg.seed)]
+    general = general_n_kinetic_rate(_deriv1_kinetic())
+    if failing:
+        why = (f"the general-n identity holds but the exact one fails for n = {failing}: one of them is wrong"
+               if general else f"d||v-w||_M^2/dt does not reduce to 2(-<dF, dv> - <P^T A dz, dv>) for n = {failing}")
+        return Decision(None, why, finite_scope, Strength.FINITE, {"disagree_at_n": failing} if general else {})
     s, pts = _a4_points((SYMBOLS["ip_PA"],))
     slack = (majorant - abstract).xreplace({SYMBOLS["ip_F"]: SYMBOLS["mu_hat"] * SYMBOLS["nv"] + s})
+    if n in slack.free_symbols:
+        pts = [{**pt, n: k} for k in PSI_N_SAMPLES for pt in pts]
     ok, w = nonnegative_or_witness(slack, pts)
     if ok is False:
-        return Decision(False, f"psi' = {abstract} exceeds the majorant for F = mu_hat v (sharp (A4)) at {w}", scope,
-                        Strength.FINITE, {"F": "mu_hat v", **w})
+        return Decision(False, f"psi' = {abstract} exceeds the majorant for F = mu_hat v (sharp (A4)) at {w}",
+                        finite_scope, Strength.FINITE, {"F": "mu_hat v", **{k: (int(x) if k == "n" else x)
+                                                                            for k, x in w.items()}})
     if ok is None:
-        return Decision(None, f"sympy cannot sign majorant - psi' = {slack}", scope, Strength.FINITE)
-    return Decision(True, f"psi' = {abstract} exactly; majorant - psi' = {sp.factor(slack)} >= 0 by (A4) "
-                    "(<F(v)-F(w), v-w> = mu ||v-w||^2 + s, s >= 0)", scope, Strength.FINITE)
+        return Decision(None, f"sympy cannot sign majorant - psi' = {slack}", finite_scope, Strength.FINITE)
+    evidence = (f"psi' = {abstract} exactly; majorant - psi' = {sp.factor(slack)} >= 0 by (A4) "
+                "(<F(v)-F(w), v-w> = mu ||v-w||^2 + s, s >= 0)")
+    if not general:
+        return Decision(True, f"{evidence} (no general-n argument: the symbolic-size identity did not close)",
+                        finite_scope, Strength.FINITE)
+    return Decision(True, evidence, f"symbolic n: d||v-w||_M^2/dt = 2<M(v'-w'), v-w> by {DOTE_ARGUMENT}, the sign "
+                    f"for every admissible value; exact for {n_scope(cfg)} as a cross-check", Strength.PROOF)
 
 
 def check_psi_bound(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
@@ -382,14 +474,28 @@ def f_estimate_derived(friction_bound: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
     return sp.expand(friction), sp.expand(sum(sp.Abs(c) * bounds[atom] for atom, c in coeffs.items()))
 
 
+def _conv_exact_at(integrand: sp.Expr, seed: int) -> Callable[[int], bool | None]:
+    """The exact component test at one n (every component i)."""
+    def at(n: int) -> bool | None:
+        diff, meaning = component_difference(n, seed)
+        judged = integrand.xreplace({SYMBOLS["n"]: sp.Integer(n)})
+        oks = [zero_or_term(diff[i] - judged.xreplace({SYMBOLS[k]: x for k, x in row.items()}))[0]
+               for i, row in enumerate(meaning["rows"])]
+        return False if False in oks else (None if None in oks else True)
+    return at
+
+
 def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
-    """eq:conv_integral's integrand (every component, every n of the range), the rank of P^T A_sh, and
-    eq:F_estimate's two bounds (each at least what the estimates give, which they attain).
+    """eq:conv_integral's integrand, the injectivity of P^T (so the rank of P^T A_sh), and eq:F_estimate's two
+    bounds (each at least what the estimates give, which they attain). The first two for symbolic n
+    (:func:`general_n_component_row`, :func:`general_n_PT_injective`) and exactly for every n of the range as a
+    cross-check; the bounds are scalar.
 
     Paper: eq:conv_integral, eq:F_estimate.
     """
-    scope = (f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity of "
-             "P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain")
+    finite_scope = (f"{n_scope(cfg)} for the component identity, the rank (seeded SPD integer A_sh) and the injectivity "
+                    "of P^T (nullspace of the model's P^T); symbolic constants for eq:F_estimate's chain")
+    scope = finite_scope
     friction, coupling = f_estimate_derived(v["friction_bound"])
     for name, judged, derived in (("friction_bound", v["friction_bound"], friction),
                                   ("coupling_bound", v["coupling_bound"], coupling)):
@@ -401,10 +507,12 @@ def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
         if ok is None:
             return Decision(None, f"sympy cannot compare {name} with {derived}", scope, Strength.FINITE)
     rng = random.Random(cfg.seed)
+    exact_at = _conv_exact_at(v["integrand"], cfg.seed)
     for n in n_range(cfg):
         diff, meaning = component_difference(n, cfg.seed)
+        judged = v["integrand"].xreplace({SYMBOLS["n"]: sp.Integer(n)})
         for i, row in enumerate(meaning["rows"]):
-            ok, w = zero_or_term(diff[i] - v["integrand"].xreplace({SYMBOLS[k]: x for k, x in row.items()}))
+            ok, w = zero_or_term(diff[i] - judged.xreplace({SYMBOLS[k]: x for k, x in row.items()}))
             if ok is not True:
                 return Decision(False if ok is False else None, f"component {i + 1} of the difference of the two copies "
                                 f"is not the judged integrand for n = {n} ({w})", scope, Strength.FINITE,
@@ -415,10 +523,25 @@ def decide_conv_integral(cfg: RunConfig, v: dict) -> Decision:
     if injective:
         return Decision(False, f"P^T is not injective for n = {injective}: P^T A_sh Theta -> 0 does not force Theta -> 0",
                         scope, Strength.FINITE, {"PT_not_injective": injective})
-    return Decision(True, "component i of the difference of the two copies of eq:reduced is the judged integrand (l "
-                    "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
-                    f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant",
-                    scope, Strength.FINITE)
+    finite = ("component i of the difference of the two copies of eq:reduced is the judged integrand (l "
+              "cancels); int m_i (v_i - w_i)' = m_i [v_i - w_i]_t^{t+alpha}; P^T A_sh has rank n-1 (so "
+              f"P^T A_sh Theta -> 0 forces Theta -> 0); the bounds add to {coupling} <= the judged majorant")
+    reference = general_n_component_row()
+    mismatch = entries_match(cfg)
+    if reference is None or not general_n_PT_injective() or mismatch:
+        why = (f"the argument's P differs from the model's for n = {mismatch}" if mismatch else
+               "the symbolic-size derivation did not close")
+        return Decision(True, f"{finite}; no general-n argument: {why}", finite_scope, Strength.FINITE)
+    general = decide_against_reference(v["integrand"], reference, SYMBOLS["n"], reference_argument=CONV_ARGUMENT,
+                                       exact_at=exact_at, finite_scope=finite_scope)
+    if general.holds is None:
+        return Decision(True, f"{finite}; {general.evidence}", finite_scope, Strength.FINITE)
+    if general.holds is False:
+        return cross_check(general, [], True, tested=list(n_range(cfg)))
+    proved = Decision(True, f"{finite}; for every n: {CONV_ARGUMENT}, so P^T A_sh (A_sh invertible) is injective",
+                      f"symbolic n: {CONV_ARGUMENT}; the bounds for symbolic constants; exact for {n_scope(cfg)} as a "
+                      "cross-check", Strength.PROOF)
+    return cross_check(proved, [], True, tested=list(n_range(cfg)))
 
 
 def check_conv_integral(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
