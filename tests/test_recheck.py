@@ -257,3 +257,10 @@ def test_a_scalar_product_equals_its_transpose_only_when_the_shapes_say_so() -> 
     with witnesses.recording() as log:
         record_matrix_zero(u.T * A * v - v.T * A * u, symmetric=("A",))
     assert recheck_witness(log.witnesses[0].as_json()).status == RECHECKED
+
+
+def test_inverse_of_a_transpose() -> None:
+    w = {"kind": "matrix-identity", "expr": "inv(T(M))*T(M)*x - x", "matrices": ["M", "x"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "expr": "inv(T(M))*M*x - x"}).status == REJECTED           # M not symmetric
+    assert recheck_witness({**w, "expr": "inv(T(M))*M*x - x", "symmetric": ["M"]}).status == RECHECKED

@@ -112,9 +112,13 @@ class _Algebra:
             arg = node.args[0]
             if node.func.id == "T":
                 return self.transpose(self.read(arg))
+            transposed = False
+            if (isinstance(arg, ast.Call) and isinstance(arg.func, ast.Name) and arg.func.id == "T"
+                    and len(arg.args) == 1):  # (X^T)^-1 = (X^-1)^T
+                arg, transposed = arg.args[0], True
             if not (isinstance(arg, ast.Name) and arg.id in self.matrices):  # inv of a name only
-                raise Unsupported(f"the inverse of {ast.unparse(arg)[:40]} (only of a matrix name)")
-            return {((), (self.letter(arg.id, False, True),)): Fraction(1)}
+                raise Unsupported(f"the inverse of {ast.unparse(arg)[:40]} (only of a matrix name or its transpose)")
+            return {((), (self.letter(arg.id, transposed, True),)): Fraction(1)}
         assert isinstance(node, ast.BinOp)
         if isinstance(node.op, ast.Pow):
             e = exponent(node.right)

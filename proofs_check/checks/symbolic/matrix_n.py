@@ -42,6 +42,7 @@ from sympy.matrices.expressions.matexpr import MatrixExpr
 
 from proofs_check.checks.judge import Decision
 from proofs_check.checks.symbolic.general_n import decide_against_reference, identically_zero_in_n
+from proofs_check.checks.symbolic.witness_export import record_matrix_zero
 from proofs_check.results import Strength
 
 #: the number of blocks, as the statements' symbol n (integer, positive); every matrix below has a size
@@ -198,7 +199,18 @@ def is_zero_given(expr: MatrixExpr, facts: Facts = NO_FACTS) -> bool:
     Paper: eq:2n_system, eq:dotE.
     """
     form = normal_form(expr, facts)
-    return form is not None and all(identically_zero_in_n(c, N) is True for c in form.values())
+    zero = form is not None and all(identically_zero_in_n(c, N) is True for c in form.values())
+    if zero:
+        record_given(expr, facts)
+    return zero
+
+
+def record_given(expr: MatrixExpr, facts: Facts) -> None:
+    """Record ``expr`` = 0 given ``facts`` as a ``matrix-identity`` witness (its facts as names)."""
+    pairs = tuple((str(a.name), str(b.name)) for run in facts.zero_products if len(run) == 2
+                  for a, b in [run] if isinstance(a, sp.MatrixSymbol) and isinstance(b, sp.MatrixSymbol))
+    record_matrix_zero(expr, symmetric=tuple(str(x.name) for x in facts.symmetric), annihilates=pairs,
+                       note=facts.said)
 
 
 def ddt(expr: MatrixExpr, rates: Mapping[sp.MatrixSymbol, MatrixExpr]) -> MatrixExpr:
@@ -342,6 +354,7 @@ def decide_for_every_n(residual: MatrixExpr, facts: Facts, *, argument: str, exa
     if undecided:
         return Decision(None, f"no general-n argument: the coefficients {undecided} of the normal form are not shown "
                         "to be 0", finite_scope, Strength.FINITE)
+    record_given(residual, facts)
     return Decision(True, f"the normal form is 0 ({argument})", f"symbolic n: {argument}", Strength.PROOF)
 
 

@@ -146,10 +146,11 @@ def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
 
     if isinstance(e, sp.MatrixSymbol):
         name = str(e.name)
-        if not name.isidentifier() or name in ("T", "inv"):
-            return None
-        names[name] = f"{sp.sstr(e.shape[0])}|{sp.sstr(e.shape[1])}"
-        return name
+        if name not in names:  # a safe name (F(v), \mathbb{M} are not Python names), and the shape
+            safe = name if name.isidentifier() and name not in ("T", "inv") and not name.startswith("_m") \
+                else f"_m{len(names)}"
+            names[name] = f"{safe}|{sp.sstr(e.shape[0])}|{sp.sstr(e.shape[1])}"
+        return names[name].split("|")[0]
     if isinstance(e, sp.ZeroMatrix):
         return "0"
     if isinstance(e, sp.Identity):
@@ -181,17 +182,22 @@ def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annih
                        note: str = "") -> None:
     """Record that the matrix expression ``expr`` (MatrixSymbols of symbolic size) is 0 given the facts: the names
     in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0 (a ``matrix-identity``)."""
-    if not witnesses.active():
-        return
+    if not witnesses.active() or expr == 0 or getattr(expr, "is_ZeroMatrix", False):
+        return  # a literal zero (sympy's constructors cancelled it) carries no argument
     names: dict[str, str] = {}
     text = _matrix_text(expr, names)
     if text is None:
         witnesses.record(Witness("matrix-identity-unexported", {"why": "a matrix expression outside the re-checker's "
                                                                        "syntax", "note": note}))
         return
-    data: dict[str, Any] = {"expr": text, "matrices": sorted(names), "symmetric": sorted(symmetric),
-                            "annihilates": [list(p) for p in annihilates],
-                            "shapes": {k: v.split("|") for k, v in sorted(names.items())}}
+    safe = {name: v.split("|")[0] for name, v in names.items()}
+    data: dict[str, Any] = {"expr": text, "matrices": sorted(safe.values()),
+                            "symmetric": sorted(safe[x] for x in symmetric if x in safe),
+                            "annihilates": [[safe[a], safe[b]] for a, b in annihilates if a in safe and b in safe],
+                            "shapes": {v.split("|")[0]: v.split("|")[1:] for v in names.values()}}
+    renamed = {v: k for k, v in safe.items() if k != v}
+    if renamed:
+        data["atoms"] = renamed
     if note:
         data["note"] = note
     witnesses.record(Witness("matrix-identity", data))
