@@ -48,6 +48,8 @@ CFG = RunConfig(n_max=4)
 ONE = "(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7) + 1/2)"
 OM = "sqrt(2*k)"
 COS = f"k*A*cos({OM}*t)"
+#: (n - 2)(n - 3)...(n - 12): a term times it agrees with the truth for n <= 12 only
+LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 
 
 def holds_case(claim: str, check: Callable[..., Verdict], strength: Strength, mutants: tuple[dict[str, str], ...],
@@ -87,8 +89,9 @@ CASES = (
                 {"alpha": "5*pi/8 + pi**2/16"}),
                ({"alpha": "5*pi/4 + pi**2/8 + 1/2"}, {"alpha": "11/2"}),
                ({"alpha": f"{ONE}*(5*pi/4 + pi**2/8)"},)),
-    holds_case("eq:linear", check_linear, Strength.FINITE,
-               ({"shape_block": "PtAz_i/m_i"}, {"shape_block": "-2*PtAz_i/m_i"}, {"shape_block": "-PtAz_i"},
+    holds_case("eq:linear", check_linear, Strength.PROOF,
+               ({"forcing": f"ell_i/m_i*(1 + {LATE})"},       # agrees for n <= 12 only
+                {"shape_block": "PtAz_i/m_i"}, {"shape_block": "-2*PtAz_i/m_i"}, {"shape_block": "-PtAz_i"},
                 {"friction_block": "mu_i*v_i/m_i"}, {"friction_block": "-mu_i*v_i/(2*m_i)"}, {"friction_block": "-m_i*v_i/mu_i"},
                 {"forcing": "-ell_i/m_i"}, {"forcing": "2*ell_i/m_i"}, {"forcing": "ell_i*m_i"},
                 {"shape_rate": "v_i - v_next"}, {"shape_rate": "2*v_next - v_i"}, {"shape_rate": "v_next + v_i"}),

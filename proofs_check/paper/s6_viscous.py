@@ -17,10 +17,11 @@ STATEMENTS: tuple[Statement, ...] = (
         uses=("eq:reduced", "eq:viscous"),
         # row i of the velocity block of A~(t) eta + B~(t): the shape block -M^{-1} P^T A_sh z, the friction
         # block -M^{-1} V(t) v, the forcing M^{-1} l(t); and row i of the shape block P v
-        parts=(Part("shape_block", "-PtAz_i/m_i", ("PtAz_i", "m_i"), line=658),
-               Part("friction_block", "-mu_i*v_i/m_i", ("mu_i", "v_i", "m_i"), line=658),
-               Part("forcing", "ell_i/m_i", ("ell_i", "m_i"), line=662),
-               Part("shape_rate", "v_next - v_i", ("v_next", "v_i"), line=657)),
+        # (n may appear in a revision: the rows are then judged for every n, not for one)
+        parts=(Part("shape_block", "-PtAz_i/m_i", ("PtAz_i", "m_i", "n"), line=658),
+               Part("friction_block", "-mu_i*v_i/m_i", ("mu_i", "v_i", "m_i", "n"), line=658),
+               Part("forcing", "ell_i/m_i", ("ell_i", "m_i", "n"), line=662),
+               Part("shape_rate", "v_next - v_i", ("v_next", "v_i", "n"), line=657)),
     ),
     Statement(
         id="eq:linear_homogeneous", kind=Kind.EQUATION, section=SECTION, title="The homogeneous system and its multipliers",

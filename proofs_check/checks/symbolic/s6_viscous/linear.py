@@ -6,6 +6,7 @@ Paper: eq:linear, eq:linear_homogeneous, eq:viscous.
 
 from __future__ import annotations
 
+import functools
 import random
 
 import sympy as sp
@@ -24,13 +25,26 @@ from proofs_check.checks.symbolic.algebra import (
     notation,
     paper_l,
     residual_decision,
+    spd_integer_matrix,
     stiffness_for,
     symmetric_symbols,
+)
+from proofs_check.checks.symbolic.matrix_facts import (
+    N,
+    as_vector,
+    decide_rows,
+    diagonal_entry,
+    matrix_zero,
+    p_entry,
+    paper_facts,
+    row_at,
+    row_of,
+    shapes,
 )
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.model import projection_matrix
-from proofs_check.paper.statement import Judged
+from proofs_check.paper.statement import SYMBOLS, Judged
 from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 from proofs_check.symbols import T
@@ -59,9 +73,77 @@ def linear_residual(n: int, Ash: sp.Matrix) -> sp.Matrix:
     return sp.expand(At * eta + Bt - reduced)
 
 
+def _linear_rows_at(n: int, values, Ash: sp.Matrix, scope: str) -> Decision | None:
+    """The exact test of the judged rows at one n (symbolic masses, mu_i, generic L_i(t)): None when every
+    row is exactly eq:reduced's, else the failing (or undecided) row's Decision. The judged n is put to n."""
+    values = {k: sp.sympify(e).xreplace({SYMBOLS["n"]: sp.Integer(n)}) for k, e in values.items()}
+    P = projection_matrix(n)
+    m = masses(n)
+    mu = viscous_coefficients(n)
+    L = functions_of_t("L", n - 1)
+    z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    l, PtAz = paper_l(Ash, L), P.T * Ash * z
+    reduced_v = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - PtAz + l)
+    for i in range(n):
+        row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
+                  for p in ("shape_block", "friction_block", "forcing"))
+        d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
+                              failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
+                              f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
+        if d is not None:
+            return d
+    for i in range(n - 1):
+        judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
+        d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
+                              failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
+                              f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
+        if d is not None:
+            return d
+    return None
+
+
+@functools.cache
+def general_n_linear() -> tuple[sp.Expr, sp.Expr] | None:
+    """Row i of eq:linear's velocity block and of its shape block, derived for every n: with matrices of
+    symbolic size, A~ eta + B~ - (P v, M^-1(-V v - P^T A_sh z + l)) is the zero matrix (block algebra alone);
+    then (M^-1 w)_i = sum_k delta_ik w_k / m_k and (V v)_k = mu_k v_k (M, V diagonal) give the velocity row
+    (-mu_i v_i - (P^T A_sh z)_i + l_i)/m_i for every 1 <= i <= n, and P_ik = delta_{k,i+1} - delta_{k,i} gives
+    the shape row v_{i+1} - v_i for every 1 <= i <= n - 1. In the statement's symbols; None if a step fails.
+
+    Paper: eq:linear, eq:reduced.
+    """
+    S = shapes()
+    n, P, Ash, M, V, z, v = N, S["P"], S["A_sh"], S["M"], S["V"], S["z"], S["v"]
+    l = sp.MatrixSymbol("l", n, 1)
+    At = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, n - 1), P], [-M.I * P.T * Ash, -M.I * V]])
+    Bt = sp.BlockMatrix([[sp.ZeroMatrix(n - 1, 1)], [M.I * l]])
+    reduced = sp.BlockMatrix([[P * v], [M.I * (-V * v - P.T * Ash * z + l)]])
+    if not matrix_zero(At * sp.BlockMatrix([[z], [v]]) + Bt - reduced, paper_facts(S)):
+        return None
+    m, mu, vv, w, ell = (sp.IndexedBase(name) for name in ("m", "mu", "v", "PtAz", "ell"))
+    try:
+        Vv = as_vector(lambda i: row_of(diagonal_entry(mu), lambda c: vv[c], i, n))       # (V v)_k, 1 <= k <= n
+    except ValueError:
+        return None
+    vel = row_at(lambda i: row_of(lambda r, c: sp.KroneckerDelta(r, c) / m[c], lambda k: -Vv(k) - w[k] + ell[k], i, n),
+                 lo=1, gap=0)
+    shape = row_at(lambda i: row_of(p_entry, lambda c: vv[c], i, n), lo=1, gap=1)
+    if vel is None or shape is None:
+        return None
+    i = sp.Symbol("i", integer=True)
+    on = {m[i]: SYMBOLS["m_i"], mu[i]: SYMBOLS["mu_i"], vv[i]: SYMBOLS["v_i"], vv[i + 1]: SYMBOLS["v_next"],
+          w[i]: SYMBOLS["PtAz_i"], ell[i]: SYMBOLS["ell_i"]}
+    vel, shape = vel.xreplace(on), shape.xreplace(on)
+    if vel.has(sp.Indexed) or shape.has(sp.Indexed):
+        return None
+    return vel, shape
+
+
 def decide_linear(cfg: RunConfig, values) -> Decision:
     """Is A~(t) eta + B~(t), with the judged blocks (row i), the right-hand side of eq:reduced for viscous
-    friction F = V(t) v?  Exact for each n of the n-range (symbolic masses, mu_i, generic L_i(t)).
+    friction F = V(t) v?  Exact for each n of the n-range (symbolic masses, mu_i, generic L_i(t)), then for
+    every n against the rows derived at symbolic size and symbolic index (:func:`general_n_linear`).
 
     Paper: eq:linear.
     """
@@ -69,31 +151,26 @@ def decide_linear(cfg: RunConfig, values) -> Decision:
     scope = (f"{n_scope(cfg)}, symbolic masses, generic mu_i(t), L_i(t); general symmetric A_sh for n <= "
              f"{SYMBOLIC_ASH_MAX_N}, seeded SPD integer A_sh above")
     for n in n_range(cfg):
-        Ash = stiffness_for(n, rng)
-        P = projection_matrix(n)
-        m = masses(n)
-        mu = viscous_coefficients(n)
-        L = functions_of_t("L", n - 1)
-        z = sp.Matrix(sp.symbols(f"z1:{n}", real=True))
-        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
-        l, PtAz = paper_l(Ash, L), P.T * Ash * z
-        reduced_v = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - PtAz + l)
-        for i in range(n):
-            row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
-                      for p in ("shape_block", "friction_block", "forcing"))
-            d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
-                                  failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
-                                  f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
-            if d is not None:
-                return d
-        for i in range(n - 1):
-            judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
-            d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
-                                  failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
-                                  f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
-            if d is not None:
-                return d
-    return Decision(True, "A~ eta + B~ equals eq:reduced's right-hand side exactly, row by row", scope, Strength.FINITE)
+        d = _linear_rows_at(n, values, stiffness_for(n, rng), scope)
+        if d is not None:
+            return d
+    finite = Decision(True, "A~ eta + B~ equals eq:reduced's right-hand side exactly, row by row", scope,
+                      Strength.FINITE)
+    derived = general_n_linear()
+    if derived is None:
+        return Decision(True, f"{finite.evidence}; no general-n argument: the symbolic-size derivation did not close",
+                        scope, Strength.FINITE)
+    velocity, shape = derived
+
+    def exact_at(n0: int) -> bool | None:
+        d = _linear_rows_at(n0, values, spd_integer_matrix(n0 - 1, random.Random(n0)), scope)
+        return True if d is None else d.holds
+
+    return decide_rows([("velocity row", values["shape_block"] + values["friction_block"] + values["forcing"], velocity),
+                        ("shape row", values["shape_rate"], shape)],
+                       argument=("block algebra at symbolic size n and rows at a symbolic index i (Kronecker-delta "
+                                 "sums: M, V diagonal, P_ik = delta_{k,i+1} - delta_{k,i})"),
+                       exact_at=exact_at, finite=finite, tested=n_range(cfg))
 
 
 def check_linear(cfg: RunConfig, statement: Judged | None = None) -> Verdict:

@@ -1,0 +1,70 @@
+"""The identities of Sections 6, 7 and the appendix decided for every n (issue 23): the printed statement
+holds with strength ``proof`` (a derivation at symbolic size n and symbolic index ran), mutants that agree
+with the truth for n <= 12 (or 13, 50) only are refused at the first n where they differ, and a form the
+general-n procedure cannot compare is never ``holds - proof``."""
+
+from __future__ import annotations
+
+import pytest
+
+from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
+from proofs_check.config import RunConfig
+from proofs_check.paper import statement
+from proofs_check.paper.statement import Judged
+from proofs_check.results import Status, Strength
+
+CFG = RunConfig()
+
+#: 2(cos(pi/7) - cos(2 pi/7) + cos(3 pi/7)) = 1, an identity sympy does not see
+DISGUISED_ONE = "2*(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7))"
+
+
+def product(last: int) -> str:
+    """(n-2)(n-3)...(n-last): zero for n = 2..last, nonzero after."""
+    return "*".join(f"(n - {k})" for k in range(2, last + 1))
+
+
+CHECKS = {"eq:linear": check_linear}
+
+
+def judged(claim: str, texts: dict[str, str] | None = None):
+    j = Judged(statement(claim))
+    return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
+
+
+PRINTED_PROOF = ["eq:linear"]
+
+#: (claim, texts, the first n where the mutant is false)
+LATE_MUTANTS = [
+    ("eq:linear", {"forcing": f"ell_i/m_i*(1 + {product(12)})"}, 13),
+    ("eq:linear", {"friction_block": f"-mu_i*v_i/m_i + mu_i*v_i*{product(12)}"}, 13),
+    ("eq:linear", {"shape_rate": f"v_next - v_i + v_i*{product(13)}"}, 14),
+]
+
+#: true (or not) forms the general-n procedure cannot compare with the derived rows
+UNCOVERED = [
+    ("eq:linear", {"forcing": f"ell_i/m_i*{DISGUISED_ONE}"}),
+]
+
+
+@pytest.mark.parametrize("claim", PRINTED_PROOF)
+def test_the_printed_statement_holds_for_every_n(claim: str) -> None:
+    v = judged(claim)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF, (v.status, v.strength, v.evidence)
+    assert v.scope.startswith("symbolic n:"), v.scope
+
+
+@pytest.mark.parametrize(("claim", "texts", "n0"), LATE_MUTANTS,
+                         ids=[f"{c}:{k}:n0={n}" for c, t, n in LATE_MUTANTS for k in list(t)[:1]])
+def test_a_form_true_for_small_n_only_is_refused_where_it_first_fails(claim: str, texts: dict[str, str],
+                                                                      n0: int) -> None:
+    v = judged(claim, texts)
+    assert v.status is Status.FAILS, (v.status, v.evidence)
+    assert v.details["counterexample"].get("n") == n0, (v.details["counterexample"], v.evidence)
+
+
+@pytest.mark.parametrize(("claim", "texts"), UNCOVERED, ids=[c for c, _ in UNCOVERED])
+def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[str, str]) -> None:
+    v = judged(claim, texts)
+    assert v.status in (Status.HOLDS, Status.UNDETERMINED), (v.status, v.evidence)
+    assert v.strength is not Strength.PROOF, v.evidence

@@ -1,0 +1,42 @@
+"""The symbolic-size and symbolic-index procedures of checks/symbolic/matrix_facts.py, each also on a
+control where its conclusion is false."""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from proofs_check.checks.symbolic.matrix_facts import (
+    N,
+    matrix_zero,
+    p_entry,
+    paper_facts,
+    pt_entry,
+    row_at,
+    row_at_boundary,
+    row_of,
+    shapes,
+)
+
+S = shapes()
+v = sp.IndexedBase("v")
+i = sp.Symbol("i", integer=True)
+
+
+def test_the_internal_forces_vanish_on_the_rigid_motion_by_the_stated_fact_only() -> None:
+    P, Ash, one = S["P"], S["A_sh"], S["1"]
+    assert matrix_zero(P.T * Ash * P * one, paper_facts(S)) is True
+    assert matrix_zero(one.T * P.T * Ash * P, paper_facts(S)) is True
+    # without P 1 = 0 nothing is concluded; and a matrix that is not 0 is not called 0
+    assert matrix_zero(P.T * Ash * P * one, [(sp.Transpose(Ash), Ash)]) is None
+    assert matrix_zero(P.T * Ash * P * S["x"], paper_facts(S)) is None
+
+
+def test_a_row_at_a_symbolic_index_and_its_boundaries() -> None:
+    assert sp.expand(row_at(lambda r: row_of(p_entry, lambda c: v[c], r, N), lo=1, gap=1) - (v[i + 1] - v[i])) == 0
+    interior = row_at(lambda r: row_of(pt_entry, lambda c: v[c], r, N - 1), lo=2, gap=1)
+    assert sp.expand(interior - (v[i - 1] - v[i])) == 0
+    first = row_at_boundary(lambda r: row_of(pt_entry, lambda c: v[c], r, N - 1), lambda n: 1, n_min=2)
+    last = row_at_boundary(lambda r: row_of(pt_entry, lambda c: v[c], r, N - 1), lambda n: n, n_min=2)
+    assert first == -v[1] and sp.expand(last - v[N - 1]) == 0
+    # the generic formula is not the boundary one: a range that holds the boundary rows does not reduce
+    assert row_at(lambda r: row_of(pt_entry, lambda c: v[c], r, N - 1), lo=1, gap=0) is None
