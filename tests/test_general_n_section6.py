@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
@@ -24,7 +25,7 @@ def product(last: int) -> str:
     return "*".join(f"(n - {k})" for k in range(2, last + 1))
 
 
-CHECKS = {"eq:linear": check_linear}
+CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card}
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
@@ -32,18 +33,22 @@ def judged(claim: str, texts: dict[str, str] | None = None):
     return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
 
 
-PRINTED_PROOF = ["eq:linear"]
+PRINTED_PROOF = ["eq:linear", "eq:1card"]
 
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
     ("eq:linear", {"forcing": f"ell_i/m_i*(1 + {product(12)})"}, 13),
     ("eq:linear", {"friction_block": f"-mu_i*v_i/m_i + mu_i*v_i*{product(12)}"}, 13),
     ("eq:linear", {"shape_rate": f"v_next - v_i + v_i*{product(13)}"}, 14),
+    ("eq:1card", {"summand": f"-mu_i*v_i/M*(1 + {product(12)})"}, 13),
+    ("eq:1card", {"summand": f"-mu_i*v_i/M + M*{product(12)}"}, 13),
+    ("eq:1card", {"summand": f"-mu_i*v_i/M + mu_i*{product(13)}/n"}, 14),
 ]
 
 #: true (or not) forms the general-n procedure cannot compare with the derived rows
 UNCOVERED = [
     ("eq:linear", {"forcing": f"ell_i/m_i*{DISGUISED_ONE}"}),
+    ("eq:1card", {"summand": f"-mu_i*v_i/M*{DISGUISED_ONE}"}),
 ]
 
 

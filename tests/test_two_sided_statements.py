@@ -205,10 +205,16 @@ def test_conv_integral_verdict_depends_on_the_injectivity_it_computes(monkeypatc
 
 @pytest.mark.slow
 def test_finite_loops_say_so():
-    for check in (check_1card, check_aenergy, check_conv_integral):
+    for check in (check_aenergy, check_conv_integral):
         v = check(CFG)
         assert v.status is Status.HOLDS
         assert v.strength is Strength.FINITE and "general n (" not in v.scope, (check.__name__, v.scope)
+
+
+def test_1card_has_a_general_n_argument():
+    # 1^T M x'' = -1^T V v at symbolic size n by P 1 = 0, and (V v)_i = mu_i v_i at a symbolic index
+    v = check_1card(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and v.scope.startswith("symbolic n:"), v.scope
 
 
 def test_symmetryaction_has_a_general_n_argument():

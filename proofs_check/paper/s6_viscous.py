@@ -34,7 +34,7 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\ddot{\bar x}(t)=-\frac{1}{M}\sum_{i=1}^n \mu_i(t)\dot x_i(t)",
         uses=("eq:2n_system",),
         # xbar'' = sum_i summand, v_i = x_i'
-        parts=(Part("summand", "-mu_i*v_i/M", ("mu_i", "v_i", "M"), line=685),),
+        parts=(Part("summand", "-mu_i*v_i/M", ("mu_i", "v_i", "M", "n"), line=685),),
     ),
     Statement(
         id="eq:baric_decomp", kind=Kind.EQUATION, section=SECTION, title="Positions relative to the barycentre",

@@ -28,6 +28,7 @@ from collections.abc import Callable, Mapping, Sequence
 import sympy as sp
 
 from proofs_check.checks.judge import Decision
+from proofs_check.checks.symbolic.algebra import residual_decision, row_witness
 from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Strength
@@ -155,6 +156,34 @@ def row_at_boundary(row: Callable[[sp.Expr], sp.Expr], index: Callable[[sp.Expr]
     return sp.expand(e).subs(B_SLACK, N - n_min)
 
 
+# ---------------------------------------------------------------------- exact tests at one n
+def polynomial_nonzero(expr: sp.Expr) -> bool:
+    """True when ``expr``, expanded, is a nonzero polynomial with rational coefficients in symbols and
+    generic functions (independent indeterminates): then it is not identically 0, shown without
+    simplify (which is slow on the large residuals of a test at n = 13). False means "not shown"."""
+    e = sp.expand(expr)
+    if e == 0:
+        return False
+    gens = sorted(e.atoms(sp.Symbol) | e.atoms(sp.core.function.AppliedUndef), key=sp.default_sort_key)
+    # a symbol inside a generic function's argument (t in L(t)) is not independent of it
+    inner = set().union(*(f.free_symbols for f in e.atoms(sp.core.function.AppliedUndef)))
+    gens = [g for g in gens if g not in inner or isinstance(g, sp.core.function.AppliedUndef)]
+    if not gens or any(s in inner for s in e.free_symbols - set(gens) - inner):
+        return False
+    try:
+        poly = sp.Poly(e, *gens, domain=sp.QQ)
+    except (sp.PolificationFailed, sp.GeneratorsNeeded, sp.CoercionFailed, sp.polys.polyerrors.PolynomialError):
+        return False
+    return not poly.is_zero
+
+
+def exact_decision(residual: sp.Expr, *, failed: str, scope: str, where: dict) -> Decision | None:
+    """algebra.residual_decision (strength finite), with a nonzero polynomial residual refuted at once."""
+    if polynomial_nonzero(residual):
+        return Decision(False, failed, scope, Strength.FINITE, {**where, **row_witness(residual)})
+    return residual_decision(residual, failed=failed, scope=scope, strength=Strength.FINITE, where=where)
+
+
 # ---------------------------------------------------------------------- deciding judged rows
 def decide_rows(rows: Sequence[tuple[str, sp.Expr, sp.Expr]], *, argument: str,
                 exact_at: Callable[[int], bool | None], finite: Decision, tested: Sequence[int]) -> Decision:
@@ -192,6 +221,8 @@ def decide_rows(rows: Sequence[tuple[str, sp.Expr, sp.Expr]], *, argument: str,
             return Decision(False, f"{label}: {general.evidence}", general.scope, general.strength,
                             general.counterexample)
         evidence.append(label)
-    return Decision(True, f"{finite.evidence}; for every n: {argument}, and the judged {', '.join(evidence)} are "
-                    "identically the derived ones", f"symbolic n: {argument}; and {finite.scope} exactly",
+    what = f"{evidence[0]} is identically the derived one" if len(evidence) == 1 else \
+        f"{', '.join(evidence)} are identically the derived ones"
+    return Decision(True, f"{finite.evidence}; for every n: {argument}, and the judged {what}",
+                    f"symbolic n: {argument}; and {finite.scope} exactly",
                     Strength.PROOF)

@@ -6,6 +6,7 @@ Paper: eq:baric_decomp, eq:1card.
 
 from __future__ import annotations
 
+import functools
 import random
 from collections.abc import Callable
 
@@ -23,9 +24,20 @@ from proofs_check.checks.symbolic.algebra import (
     ones,
     paper_A,
     paper_l,
-    residual_decision,
     residual_or_witness,
+    spd_integer_matrix,
     stiffness_for,
+)
+from proofs_check.checks.symbolic.matrix_facts import (
+    N,
+    decide_rows,
+    diagonal_entry,
+    exact_decision,
+    matrix_zero,
+    paper_facts,
+    row_at,
+    row_of,
+    shapes,
 )
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
 from proofs_check.config import RunConfig
@@ -162,33 +174,72 @@ def one_card_residual(n: int, Ash: sp.Matrix) -> sp.Expr:
     return sp.expand(sum(m[i] * xdd[i] for i in range(n)) + sum(F))
 
 
+def _one_card_at(n: int, summand: sp.Expr, Ash: sp.Matrix, scope: str) -> Decision | None:
+    """The exact test at one n: None when M xbar'' = M sum_i summand exactly (the judged n put to n)."""
+    mu_s, v_s, M = SYMBOLS["mu_i"], SYMBOLS["v_i"], SYMBOLS["M"]
+    summand = summand.xreplace({SYMBOLS["n"]: sp.Integer(n)})
+    m = masses(n)
+    mu = viscous_coefficients(n)
+    x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
+    v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
+    L = functions_of_t("L", n - 1)
+    xdd = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - paper_A(Ash) * x + paper_l(Ash, L))
+    judged = sum(summand.xreplace({mu_s: mu[i], v_s: v[i]}) for i in range(n))
+    res = sp.expand(sum(m[i] * xdd[i] for i in range(n)) - M * judged)   # M (xbar'' - judged)
+    return exact_decision(sp.expand(sp.expand(res * M).subs(M, sum(m))), scope=scope,
+                             failed=f"n = {n}: M xbar'' = -sum_i mu_i v_i, but M sum_i {tex(summand)} differs",
+                             where={"n": n})
+
+
+@functools.cache
+def general_n_1card() -> sp.Expr | None:
+    """The summand of xbar'' = sum_i summand, derived for every n: with matrices of symbolic size,
+    1^T M x'' = 1^T (-V v - P^T A_sh P x + P^T A_sh L) reduces to -1^T V v by P 1 = 0 alone, and
+    (V v)_i = sum_k delta_ik mu_i v_k = mu_i v_i for every 1 <= i <= n (V diagonal); so M xbar'' = 1^T M x''
+    = -sum_i mu_i v_i, the summand -mu_i v_i / M. None if a step does not close.
+
+    Paper: eq:1card.
+    """
+    S = shapes()
+    P, Ash, Mm, V, v, x, L, one = (S[k] for k in ("P", "A_sh", "M", "V", "v", "x", "L", "1"))
+    xdd = Mm.I * (-V * v - P.T * Ash * P * x + P.T * Ash * L)
+    if not matrix_zero(one.T * Mm * xdd + one.T * V * v, paper_facts(S)):
+        return None
+    mu, vv = sp.IndexedBase("mu"), sp.IndexedBase("v")
+    row = row_at(lambda i: row_of(diagonal_entry(mu), lambda c: vv[c], i, N), lo=1, gap=0)
+    if row is None:
+        return None
+    i = sp.Symbol("i", integer=True)
+    summand = (-row / SYMBOLS["M"]).xreplace({mu[i]: SYMBOLS["mu_i"], vv[i]: SYMBOLS["v_i"]})
+    return None if summand.has(sp.Indexed) else summand
+
+
 def decide_1card(cfg: RunConfig, summand: sp.Expr) -> Decision:
     """Is xbar'' = sum_i summand (printed -mu_i v_i/M) along eq:2n_system with viscous friction F_i = mu_i v_i?
-    Exact for each n of the n-range (symbolic masses, mu_i, general A_sh, generic L_i(t)).
+    Exact for each n of the n-range (symbolic masses, mu_i, general A_sh, generic L_i(t)), then for every n
+    against the summand derived at symbolic size (:func:`general_n_1card`).
 
     Paper: eq:1card.
     """
     rng = random.Random(cfg.seed)
     scope = (f"{n_scope(cfg)} with F_i = mu_i(t) v_i (eq:viscous), symbolic masses; the internal forces cancel since "
-             "1^T A = (P 1)^T A_sh P and P 1 = 0, computed for each n (no symbolic-n form of P)")
-    mu_s, v_s, M = SYMBOLS["mu_i"], SYMBOLS["v_i"], SYMBOLS["M"]
+             "1^T A = (P 1)^T A_sh P and P 1 = 0")
     for n in n_range(cfg):
-        Ash = stiffness_for(n, rng)
-        m = masses(n)
-        mu = viscous_coefficients(n)
-        x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
-        v = sp.Matrix(sp.symbols(f"v1:{n + 1}", real=True))
-        L = functions_of_t("L", n - 1)
-        xdd = sp.diag(*[1 / mi for mi in m]) * (-sp.diag(*mu) * v - paper_A(Ash) * x + paper_l(Ash, L))
-        judged = sum(summand.xreplace({mu_s: mu[i], v_s: v[i]}) for i in range(n))
-        res = sp.expand(sum(m[i] * xdd[i] for i in range(n)) - M * judged)   # M (xbar'' - judged)
-        d = residual_decision(sp.expand(sp.expand(res * M).subs(M, sum(m))), scope=scope, strength=Strength.FINITE,
-                              failed=f"n = {n}: M xbar'' = -sum_i mu_i v_i, but M sum_i {tex(summand)} differs",
-                              where={"n": n})
+        d = _one_card_at(n, summand, stiffness_for(n, rng), scope)
         if d is not None:
             return d
-    return Decision(True, f"sum_i m_i x_i'' = -sum_i mu_i x_i' exactly, so xbar'' = sum_i {tex(summand)}", scope,
-                    Strength.FINITE)
+    finite = Decision(True, f"sum_i m_i x_i'' = -sum_i mu_i x_i' exactly, so xbar'' = sum_i {tex(summand)}", scope,
+                      Strength.FINITE)
+    reference = general_n_1card()
+    if reference is None:
+        return Decision(True, f"{finite.evidence}; no general-n argument: the symbolic-size derivation did not close",
+                        scope, Strength.FINITE)
+    return decide_rows([("summand", summand, reference)],
+                       argument=("1^T M x'' = -1^T V v at symbolic size n by P 1 = 0, and (V v)_i = mu_i v_i at a "
+                                 "symbolic index (V diagonal)"),
+                       exact_at=lambda n0: (lambda d: True if d is None else d.holds)(
+                           _one_card_at(n0, summand, spd_integer_matrix(n0 - 1, random.Random(n0)), scope)),
+                       finite=finite, tested=n_range(cfg))
 
 
 def check_1card(cfg: RunConfig, statement: Judged | None = None) -> Verdict:

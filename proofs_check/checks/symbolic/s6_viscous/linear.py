@@ -24,7 +24,6 @@ from proofs_check.checks.symbolic.algebra import (
     n_scope,
     notation,
     paper_l,
-    residual_decision,
     spd_integer_matrix,
     stiffness_for,
     symmetric_symbols,
@@ -34,6 +33,7 @@ from proofs_check.checks.symbolic.matrix_facts import (
     as_vector,
     decide_rows,
     diagonal_entry,
+    exact_decision,
     matrix_zero,
     p_entry,
     paper_facts,
@@ -88,14 +88,14 @@ def _linear_rows_at(n: int, values, Ash: sp.Matrix, scope: str) -> Decision | No
     for i in range(n):
         row = sum(at_component(values[p], i, m_i=m, mu_i=mu, v_i=v, ell_i=l, PtAz_i=PtAz)
                   for p in ("shape_block", "friction_block", "forcing"))
-        d = residual_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope, strength=Strength.FINITE,
+        d = exact_decision(sp.expand((row - reduced_v[i]) * m[i]), scope=scope,
                               failed=f"n = {n}, row {i + 1} of the velocity block: {tex(row)}, but eq:reduced "
                               f"gives {tex(reduced_v[i])}", where={"n": n, "row": i + 1})
         if d is not None:
             return d
     for i in range(n - 1):
         judged = at_component(values["shape_rate"], i, v_i=v, v_next=v)
-        d = residual_decision(sp.expand(judged - (P * v)[i]), scope=scope, strength=Strength.FINITE,
+        d = exact_decision(sp.expand(judged - (P * v)[i]), scope=scope,
                               failed=f"n = {n}, row {i + 1} of the shape block: {tex(judged)}, but P v gives "
                               f"{tex((P * v)[i])}", where={"n": n, "row": i + 1})
         if d is not None:
