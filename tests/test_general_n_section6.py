@@ -9,6 +9,7 @@ import pytest
 
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
+from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
@@ -25,7 +26,7 @@ def product(last: int) -> str:
     return "*".join(f"(n - {k})" for k in range(2, last + 1))
 
 
-CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card}
+CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol}
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
@@ -33,7 +34,7 @@ def judged(claim: str, texts: dict[str, str] | None = None):
     return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
 
 
-PRINTED_PROOF = ["eq:linear", "eq:1card"]
+PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol"]
 
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
@@ -43,12 +44,16 @@ LATE_MUTANTS = [
     ("eq:1card", {"summand": f"-mu_i*v_i/M*(1 + {product(12)})"}, 13),
     ("eq:1card", {"summand": f"-mu_i*v_i/M + M*{product(12)}"}, 13),
     ("eq:1card", {"summand": f"-mu_i*v_i/M + mu_i*{product(13)}/n"}, 14),
+    ("eq:linearsol", {"homogeneous": f"exp(-R_t)*(1 + {product(12)})"}, 13),
+    ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s)) + {product(12)}*exp(R_s)"}, 13),
+    ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*(1 + {product(13)}/n)"}, 14),
 ]
 
 #: true (or not) forms the general-n procedure cannot compare with the derived rows
 UNCOVERED = [
     ("eq:linear", {"forcing": f"ell_i/m_i*{DISGUISED_ONE}"}),
     ("eq:1card", {"summand": f"-mu_i*v_i/M*{DISGUISED_ONE}"}),
+    ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*{DISGUISED_ONE}"}),
 ]
 
 

@@ -57,8 +57,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"u(t)=e^{-\int_{0}^{t}r(s)\dd s}u(0)+\int_{0}^{t}e^{-\int_{s}^{t}r(\tau)\dd \tau}b(s)\dd s",
         uses=("stmt:r-bound",),
         # u(t) = homogeneous u(0) + int_0^t kernel(t, s) b(s) ds, in R_t = int_0^t r, R_s = int_0^s r
-        parts=(Part("homogeneous", "exp(-R_t)", ("R_t",), line=705),
-               Part("kernel", "exp(-(R_t - R_s))", ("R_t", "R_s"), line=705)),
+        parts=(Part("homogeneous", "exp(-R_t)", ("R_t", "n"), line=705),
+               Part("kernel", "exp(-(R_t - R_s))", ("R_t", "R_s", "n"), line=705)),
     ),
     Statement(
         id="prop:incomp", kind=Kind.PROPOSITION, section=SECTION, title="Constant viscous friction is incompetent",

@@ -6,14 +6,17 @@ Paper: eq:linearsol, stmt:r-bound, prop:incomp.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 
 import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import judged_or_printed, latex_eq, masses, n_range, n_scope, ones
+from proofs_check.checks.symbolic.general_n import decide_against_reference
+from proofs_check.checks.symbolic.matrix_facts import N, matrix_zero, paper_facts, shapes
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
-from proofs_check.checks.symbolic.s6_viscous.barycentre import MTOT, Q_matrix, zero_with_total_mass
+from proofs_check.checks.symbolic.s6_viscous.barycentre import MTOT, Q_matrix, general_n_1card, zero_with_total_mass
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
@@ -64,26 +67,44 @@ def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] |
     return sp.simplify(sp.diff(u, T) + r(T) * u - b(T))
 
 
+#: the points of _linearsol_witness, cheapest first: with r = 1 the integrals are elementary (R_t = t), so a
+#: wrong formula is usually shown at once; r = 1 + t/2 separates forms that agree for constant r
+WITNESS_RATES = ((sp.Integer(1), "1"), (1 + T / 2, "1 + t/2"))
+
+
 def _linearsol_witness(residual: sp.Expr) -> dict:
-    """The residual for r(t) = 1 + t/2, b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero ({} if not)."""
-    e = residual.replace(sp.Function("r"), lambda y: 1 + y / 2).replace(sp.Function("b"), lambda y: sp.cos(y))
-    val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
-    if val.is_number and abs(val) > 1e-12:
-        return {"r": "1 + t/2", "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
+    """The residual for r(t) = 1 (then 1 + t/2), b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero
+    ({} if not)."""
+    for rate, text in WITNESS_RATES:
+        e = residual.replace(sp.Function("r"), lambda y, rate=rate: rate.subs(T, y)).replace(
+            sp.Function("b"), lambda y: sp.cos(y))
+        val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
+        if val.is_number and abs(val) > 1e-12:
+            return {"r": text, "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
     return {}
 
 
-def decide_linearsol(cfg: RunConfig, homogeneous: sp.Expr, kernel: sp.Expr) -> Decision:
-    """Is u = homogeneous u(0) + int_0^t kernel b ds the solution of u' = -r u + b for generic r(t), b(t) (u' + r u
-    - b = 0 by the Leibniz rule, and the value u(0) at t = 0)?  And is u' = -r u + b what eq:1card gives with
-    x' = u 1 + Q z' (each n of the n-range)?
+@functools.cache
+def general_n_u_equation() -> bool:
+    """u' = -r u + b for every n, at symbolic size: eq:1card for every n (xbar'' = -(1/M) 1^T V x',
+    barycentre.general_n_1card) with x' = u 1 + Q z' gives -(1/M) 1^T V 1 u - (1/M) 1^T V Q z', which is
+    -r u + b with r = (1/M) 1^T V 1 = (1/M) sum_i mu_i and b = -(1/M) 1^T V Q z' (block algebra alone).
 
-    Paper: eq:linearsol (and the equation before it).
+    Paper: eq:linearsol (the equation before it), eq:1card.
     """
-    scope = f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); generic r(t), b(t) for the formula"
-    bad = [n for n in n_range(cfg) if not zero_with_total_mass(u_equation_residual(n), masses(n))]
-    if bad:
-        return Decision(False, f"the u-equation fails for n = {bad}", scope, Strength.FINITE, {"n": bad[0]})
+    if general_n_1card() != -SYMBOLS["mu_i"] * SYMBOLS["v_i"] / SYMBOLS["M"]:
+        return False
+    S = shapes()
+    V, one = S["V"], S["1"]
+    Q, zd, u = sp.MatrixSymbol("Q", N, N - 1), sp.MatrixSymbol("zdot", N - 1, 1), sp.MatrixSymbol("u", 1, 1)
+    Mt = SYMBOLS["M"]
+    xdot = one * u + Q * zd
+    r, b = one.T * V * one / Mt, -one.T * V * Q * zd / Mt
+    return bool(matrix_zero(-one.T * V * xdot / Mt - (-r * u + b), paper_facts(S)))
+
+
+def _formula_failure(homogeneous: sp.Expr, kernel: sp.Expr, scope: str) -> Decision | None:
+    """The judged u(t) against u' = -r u + b and u(0) = u0 (generic r, b): None when both residuals are 0."""
     formula = linearsol_formula(homogeneous, kernel)
     for what, res in (("u' + r u - b", linearsol_residual(formula)), ("u(0) - u0", linearsol_residual(formula, True))):
         if res == 0:
@@ -92,8 +113,65 @@ def decide_linearsol(cfg: RunConfig, homogeneous: sp.Expr, kernel: sp.Expr) -> D
         if wit:
             return Decision(False, f"{what} = {tex(res)} is not 0", scope, Strength.FINITE, {"residual": what, **wit})
         return Decision(None, f"sympy cannot simplify {what} = {tex(res)} (numerically 0)", scope, Strength.FINITE)
-    return Decision(True, "x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly; the judged u(t) satisfies it "
-                    "(Leibniz rule) and takes the value u(0) at t = 0", scope, Strength.FINITE)
+    return None
+
+
+def _formula_in_n(homogeneous: sp.Expr, kernel: sp.Expr, scope: str) -> Decision | None:
+    """A judged u(t) whose parts use n, for every n: each part against the printed one, which the Leibniz
+    computation (free of n) proves (general_n.decide_against_reference: identically equal, or refuted by the
+    exact test at an n0 past the roots of the difference's polynomial factors in n). None when both match."""
+    n = SYMBOLS["n"]
+    printed = Judged(paper_statement("eq:linearsol"))
+    reference = {p: printed.printed(p) for p in ("homogeneous", "kernel")}
+    if _formula_failure(reference["homogeneous"], reference["kernel"], scope) is not None:
+        return Decision(None, "the printed u(t), the reference, did not verify", scope, Strength.FINITE)
+
+    def exact_at(n0: int) -> bool | None:
+        at = {n: sp.Integer(n0)}
+        d = _formula_failure(homogeneous.xreplace(at), kernel.xreplace(at), scope)
+        return True if d is None else d.holds
+
+    for name, judged in (("homogeneous", homogeneous), ("kernel", kernel)):
+        d = decide_against_reference(judged, reference[name], n, exact_at=exact_at, finite_scope=scope,
+                                     reference_argument="the Leibniz rule with generic r(t), b(t), free of n")
+        if d.holds is not True:
+            if d.holds is False:
+                at = {n: sp.Integer(d.counterexample["n"])}
+                found = _formula_failure(homogeneous.xreplace(at), kernel.xreplace(at), scope)
+                extra = dict(found.counterexample) if found is not None else {}
+                return Decision(False, f"the judged {name}: {d.evidence}", d.scope, d.strength,
+                                {**extra, **d.counterexample})
+            return Decision(None, f"the judged {name} uses n: {d.evidence}", scope, Strength.FINITE)
+    return None
+
+
+def decide_linearsol(cfg: RunConfig, homogeneous: sp.Expr, kernel: sp.Expr) -> Decision:
+    """Is u = homogeneous u(0) + int_0^t kernel b ds the solution of u' = -r u + b for generic r(t), b(t) (u' + r u
+    - b = 0 by the Leibniz rule, and the value u(0) at t = 0)?  And is u' = -r u + b what eq:1card gives with
+    x' = u 1 + Q z'?  The latter for every n at symbolic size (:func:`general_n_u_equation`), and exactly for
+    each n of the n-range as a cross-check.
+
+    Paper: eq:linearsol (and the equation before it).
+    """
+    formula_scope = "generic r(t), b(t) for the formula (a judged n: for every n, against the printed form)"
+    finite_scope = f"{n_scope(cfg)} for u' = -r u + b (symbolic masses, generic mu_i(t)); {formula_scope}"
+    bad = [n for n in n_range(cfg) if not zero_with_total_mass(u_equation_residual(n), masses(n))]
+    general = general_n_u_equation()
+    if general and bad:
+        return Decision(None, f"the symbolic-size derivation of u' = -r u + b and the exact test disagree at n = {bad}",
+                        finite_scope, Strength.FINITE, {"disagree_at_n": bad})
+    if bad:
+        return Decision(False, f"the u-equation fails for n = {bad}", finite_scope, Strength.FINITE, {"n": bad[0]})
+    scope = (f"symbolic n: eq:1card at symbolic size with x' = u 1 + Q z' gives u' = -r u + b; {formula_scope}; "
+             f"and {n_scope(cfg)} exactly" if general else finite_scope)
+    uses_n = SYMBOLS["n"] in (homogeneous.free_symbols | kernel.free_symbols)
+    failure = (_formula_in_n if uses_n else _formula_failure)(homogeneous, kernel, scope)
+    if failure is not None:
+        return failure
+    return Decision(True, "x' = u 1 + Q z' in eq:1card gives u' = -r u + b exactly"
+                    + (" for every n (symbolic size)" if general else f" for {n_scope(cfg)}")
+                    + "; the judged u(t) satisfies it (Leibniz rule) and takes the value u(0) at t = 0", scope,
+                    Strength.PROOF if general else Strength.FINITE)
 
 
 def check_linearsol(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
