@@ -10,6 +10,7 @@ import pytest
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
+from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
@@ -26,7 +27,8 @@ def product(last: int) -> str:
     return "*".join(f"(n - {k})" for k in range(2, last + 1))
 
 
-CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol}
+CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol,
+          "eq:z_second_order": check_z_second_order}
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
@@ -34,7 +36,7 @@ def judged(claim: str, texts: dict[str, str] | None = None):
     return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
 
 
-PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol"]
+PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order"]
 
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
@@ -47,6 +49,9 @@ LATE_MUTANTS = [
     ("eq:linearsol", {"homogeneous": f"exp(-R_t)*(1 + {product(12)})"}, 13),
     ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s)) + {product(12)}*exp(R_s)"}, 13),
     ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*(1 + {product(13)}/n)"}, 14),
+    ("eq:z_second_order", {"B_term": f"PPA_i/m*(1 + {product(12)})"}, 13),
+    ("eq:z_second_order", {"Psi": f"(f_i - f_next)/m + f_i*{product(12)}"}, 13),
+    ("eq:z_second_order", {"Psi": f"(f_i - f_next)/m + {product(13)}/m"}, 14),
 ]
 
 #: true (or not) forms the general-n procedure cannot compare with the derived rows
@@ -54,6 +59,7 @@ UNCOVERED = [
     ("eq:linear", {"forcing": f"ell_i/m_i*{DISGUISED_ONE}"}),
     ("eq:1card", {"summand": f"-mu_i*v_i/M*{DISGUISED_ONE}"}),
     ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*{DISGUISED_ONE}"}),
+    ("eq:z_second_order", {"B_term": f"PPA_i/m*{DISGUISED_ONE}"}),
 ]
 
 

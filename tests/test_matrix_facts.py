@@ -10,6 +10,7 @@ from proofs_check.checks.symbolic.matrix_facts import (
     matrix_zero,
     p_entry,
     paper_facts,
+    polynomial_nonzero,
     pt_entry,
     row_at,
     row_at_boundary,
@@ -40,3 +41,13 @@ def test_a_row_at_a_symbolic_index_and_its_boundaries() -> None:
     assert first == -v[1] and sp.expand(last - v[N - 1]) == 0
     # the generic formula is not the boundary one: a range that holds the boundary rows does not reduce
     assert row_at(lambda r: row_of(pt_entry, lambda c: v[c], r, N - 1), lo=1, gap=0) is None
+
+
+def test_a_nonzero_polynomial_in_generic_functions_is_shown_nonzero_and_nothing_else_is() -> None:
+    t, x, y = sp.symbols("t x y")
+    L = sp.Function("L")(t)
+    assert polynomial_nonzero(x * L + y)
+    assert not polynomial_nonzero(x * L - L * x)                    # 0
+    assert not polynomial_nonzero(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1)  # 0, not a polynomial
+    assert not polynomial_nonzero(t * L)                            # t is inside L(t): not shown
+    assert not polynomial_nonzero(sp.Derivative(L, t) + x)           # not shown (no conclusion, not 0)

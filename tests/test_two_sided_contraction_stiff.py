@@ -67,7 +67,9 @@ CASES = (
          ({"dimension": "2*n"}, {"dimension": "2*n - 2"}, {"dimension": "n - 1"}),
          ({"dimension": "n + (n - 1)"},), ({"dimension": f"{OPAQUE_ONE}*(2*n - 1)"},)),
     Case("eq:z_second_order", check_z_second_order, Status.HOLDS,
-         ({"Psi": "(f_next - f_i)/m"}, {"Psi": "2*(f_i - f_next)/m"}, {"Psi": "(f_i - f_next)/m**2"},
+         ({"Psi": "(f_next - f_i)/m"}, {"Psi": "2*(f_i - f_next)/m"},
+          {"Psi": "(f_i - f_next)/m**2"},
+          {"B_term": "PPA_i/m*(1 + " + "*".join(f"(n - {k})" for k in range(2, 13)) + ")"},   # right for n <= 12 only
           {"B_term": "-PPA_i/m"}, {"B_term": "PPA_i/(2*m)"}, {"B_term": "PPA_i*m"}),
          ({"Psi": "f_i/m - f_next/m"},), ({"B_term": f"{OPAQUE_ONE}*PPA_i/m"},)),
     Case("eq:dotV", check_dotV, Status.HOLDS,

@@ -22,8 +22,8 @@ STATEMENTS: tuple[Statement, ...] = (
                  r"(z-L(t))"),
         uses=("eqcrawl", "hyp:stiffbody"),
         # row i: z_i'' = Psi_i - (B (z - L))_i with B = P P^T A_sh / m; B_term is (B (z - L))_i
-        parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m"), line=770),
-               Part("B_term", "PPA_i/m", ("PPA_i", "m"), line=784)),
+        parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m", "n"), line=770),
+               Part("B_term", "PPA_i/m", ("PPA_i", "m", "n"), line=784)),
     ),
     Statement(
         id="eq:delta_cond", kind=Kind.STATEMENT, section=SECTION, title="The bounds on delta make V positive definite",

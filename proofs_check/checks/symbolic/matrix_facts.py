@@ -164,11 +164,12 @@ def polynomial_nonzero(expr: sp.Expr) -> bool:
     e = sp.expand(expr)
     if e == 0:
         return False
-    gens = sorted(e.atoms(sp.Symbol) | e.atoms(sp.core.function.AppliedUndef), key=sp.default_sort_key)
-    # a symbol inside a generic function's argument (t in L(t)) is not independent of it
-    inner = set().union(*(f.free_symbols for f in e.atoms(sp.core.function.AppliedUndef)))
-    gens = [g for g in gens if g not in inner or isinstance(g, sp.core.function.AppliedUndef)]
-    if not gens or any(s in inner for s in e.free_symbols - set(gens) - inner):
+    functions = e.atoms(sp.core.function.AppliedUndef)
+    # a symbol inside a generic function's argument (t in L(t)) is no generator: if it also appears
+    # outside the functions, the Poly below fails and nothing is concluded
+    inner = set().union(*(f.free_symbols for f in functions))
+    gens = sorted((e.atoms(sp.Symbol) - inner) | functions, key=sp.default_sort_key)
+    if not gens:
         return False
     try:
         poly = sp.Poly(e, *gens, domain=sp.QQ)

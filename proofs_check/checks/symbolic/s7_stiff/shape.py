@@ -8,6 +8,7 @@ Paper: eq:z_second_order, hyp:stiffbody.
 
 from __future__ import annotations
 
+import functools
 import random
 
 import sympy as sp
@@ -24,6 +25,17 @@ from proofs_check.checks.symbolic.algebra import (
     symmetric_symbols,
 )
 from proofs_check.checks.symbolic.inequalities import zero_or_term
+from proofs_check.checks.symbolic.matrix_facts import (
+    N,
+    decide_rows,
+    matrix_zero,
+    p_entry,
+    paper_facts,
+    polynomial_nonzero,
+    row_at,
+    row_of,
+    shapes,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -69,8 +81,47 @@ def z_second_order_residual(n: int, Ash: sp.Matrix, psi: sp.Expr | None = None, 
     return sp.expand(pxdd - sp.Matrix([sub(psi, r) - sub(b_term, r) for r in rows]))
 
 
+def _z_rows_at(n: int, psi: sp.Expr, b_term: sp.Expr, Ash: sp.Matrix, scope: str) -> Decision | None:
+    """The exact test at one n (the judged n put to n): None when every row of P x'' is Psi_i - B_term_i."""
+    at = {SYMBOLS["n"]: sp.Integer(n)}
+    res = z_second_order_residual(n, Ash, psi.xreplace(at), b_term.xreplace(at))
+    for i, r in enumerate(res):
+        if polynomial_nonzero(r):
+            return Decision(False, f"row {i + 1} of P x'' minus (Psi - B(z - L)) is not 0 for n = {n}", scope,
+                            Strength.FINITE, {"n": n, "row": i + 1})
+        ok, w = zero_or_term(r)
+        if ok is not True:
+            return Decision(False if ok is False else None, f"row {i + 1} of P x'' minus (Psi - B(z - L)) is not 0 "
+                            f"for n = {n} ({w})", scope, Strength.FINITE, {"n": n, "row": i + 1, **w})
+    return None
+
+
+@functools.cache
+def general_n_z_row() -> sp.Expr | None:
+    """Row i of z'' for every n, derived at symbolic size and symbolic index: with z = P x and eqcrawl for
+    equal masses (M = m I), P x'' + P F/m + P P^T A_sh (z - L)/m is the zero matrix (block algebra), and
+    (P F)_i = F_{i+1} - F_i for every 1 <= i <= n - 1 (P_ik = delta_{k,i+1} - delta_{k,i}); so
+    z_i'' = (f(t, x_i') - f(t, x_{i+1}'))/m - (P P^T A_sh (z - L))_i/m. None if a step does not close.
+
+    Paper: eq:z_second_order.
+    """
+    S = shapes()
+    P, Ash, x, L, F = S["P"], S["A_sh"], S["x"], S["L"], S["F"]
+    xdd = (-F - P.T * Ash * P * x + P.T * Ash * L) / MBAR
+    if not matrix_zero(P * xdd + P * F / MBAR + P * P.T * Ash * (P * x - L) / MBAR, paper_facts(S)):
+        return None
+    f, w = sp.IndexedBase("f"), sp.IndexedBase("PPA")
+    row = row_at(lambda i: -row_of(p_entry, lambda c: f[c], i, N) / MBAR - w[i] / MBAR, lo=1, gap=1)
+    if row is None:
+        return None
+    i = sp.Symbol("i", integer=True)
+    row = row.xreplace({f[i]: SYMBOLS["f_i"], f[i + 1]: SYMBOLS["f_next"], w[i]: SYMBOLS["PPA_i"], MBAR: SYMBOLS["m"]})
+    return None if row.has(sp.Indexed) else row
+
+
 def decide_z_second_order(cfg: RunConfig, psi: sp.Expr, b_term: sp.Expr) -> Decision:
-    """Is row i of P x'' equal to Psi_i - B_term_i for every n of the range (exact)?
+    """Is row i of P x'' equal to Psi_i - B_term_i?  Exact for every n of the range, then for every n against
+    the row derived at symbolic size and index (:func:`general_n_z_row`).
 
     Paper: eq:z_second_order.
     """
@@ -79,13 +130,20 @@ def decide_z_second_order(cfg: RunConfig, psi: sp.Expr, b_term: sp.Expr) -> Deci
     rng = random.Random(cfg.seed)
     for n in n_range(cfg):
         Ash = symmetric_symbols(n - 1) if n <= SYMBOLIC_ASH_MAX_N else spd_integer_matrix(n - 1, rng)
-        res = z_second_order_residual(n, Ash, psi, b_term)
-        for i, r in enumerate(res):
-            ok, w = zero_or_term(r)
-            if ok is not True:
-                return Decision(False if ok is False else None, f"row {i + 1} of P x'' minus (Psi - B(z - L)) is not 0 "
-                                f"for n = {n} ({w})", scope, Strength.FINITE, {"n": n, "row": i + 1, **w})
-    return Decision(True, "P applied to eqcrawl gives exactly the judged Psi and B", scope, Strength.FINITE)
+        d = _z_rows_at(n, psi, b_term, Ash, scope)
+        if d is not None:
+            return d
+    finite = Decision(True, "P applied to eqcrawl gives exactly the judged Psi and B", scope, Strength.FINITE)
+    reference = general_n_z_row()
+    if reference is None:
+        return Decision(True, f"{finite.evidence}; no general-n argument: the symbolic-size derivation did not close",
+                        scope, Strength.FINITE)
+    return decide_rows([("row Psi_i - B_term_i", psi - b_term, reference)],
+                       argument=("P x'' at symbolic size n (z = P x, M = m I: block algebra) and (P F)_i = F_{i+1} - "
+                                 "F_i at a symbolic index"),
+                       exact_at=lambda n0: (lambda d: True if d is None else d.holds)(
+                           _z_rows_at(n0, psi, b_term, spd_integer_matrix(n0 - 1, random.Random(n0)), scope)),
+                       finite=finite, tested=n_range(cfg))
 
 
 def check_z_second_order(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
