@@ -11,6 +11,7 @@ from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
 from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
+from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
 from proofs_check.paper.statement import Judged
@@ -28,7 +29,7 @@ def product(last: int) -> str:
 
 
 CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol,
-          "eq:z_second_order": check_z_second_order}
+          "eq:z_second_order": check_z_second_order, "stmt:app-energy-identity": check_energy_identity}
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
@@ -36,7 +37,7 @@ def judged(claim: str, texts: dict[str, str] | None = None):
     return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
 
 
-PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order"]
+PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order", "stmt:app-energy-identity"]
 
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
@@ -52,6 +53,9 @@ LATE_MUTANTS = [
     ("eq:z_second_order", {"B_term": f"PPA_i/m*(1 + {product(12)})"}, 13),
     ("eq:z_second_order", {"Psi": f"(f_i - f_next)/m + f_i*{product(12)}"}, 13),
     ("eq:z_second_order", {"Psi": f"(f_i - f_next)/m + {product(13)}/m"}, 14),
+    ("stmt:app-energy-identity", {"energy": f"qM/2 + qA/2*(1 + {product(12)})"}, 13),
+    ("stmt:app-energy-identity", {"supply": f"lv + Fv*{product(12)}"}, 13),
+    ("stmt:app-energy-identity", {"dissipation": f"Fv*(1 + {product(13)}/n)"}, 14),
 ]
 
 #: true (or not) forms the general-n procedure cannot compare with the derived rows
@@ -60,6 +64,7 @@ UNCOVERED = [
     ("eq:1card", {"summand": f"-mu_i*v_i/M*{DISGUISED_ONE}"}),
     ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*{DISGUISED_ONE}"}),
     ("eq:z_second_order", {"B_term": f"PPA_i/m*{DISGUISED_ONE}"}),
+    ("stmt:app-energy-identity", {"energy": f"qM/2*{DISGUISED_ONE} + qA/2"}),
 ]
 
 

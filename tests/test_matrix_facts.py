@@ -51,3 +51,14 @@ def test_a_nonzero_polynomial_in_generic_functions_is_shown_nonzero_and_nothing_
     assert not polynomial_nonzero(sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1)  # 0, not a polynomial
     assert not polynomial_nonzero(t * L)                            # t is inside L(t): not shown
     assert not polynomial_nonzero(sp.Derivative(L, t) + x)           # not shown (no conclusion, not 0)
+
+
+def test_a_scalar_is_its_transpose_and_the_symmetry_facts_are_needed() -> None:
+    P, Ash, x = S["P"], S["A_sh"], S["x"]
+    xd = sp.MatrixSymbol("xdot", N, 1)
+    A = P.T * Ash * P
+    rate = xd.T * A * x + x.T * A * xd - 2 * xd.T * A * x      # d/dt <A x, x> - 2 <A x, x'>
+    assert matrix_zero(rate, paper_facts(S), scalar_transposes=True) is True
+    assert matrix_zero(rate, paper_facts(S)) is None                        # x^T A x' is not x'^T A x as matrices
+    no_symmetry = [f for f in paper_facts(S) if f[0] != sp.Transpose(Ash)]
+    assert matrix_zero(rate, no_symmetry, scalar_transposes=True) is None   # A_sh^T = A_sh is used

@@ -16,9 +16,9 @@ STATEMENTS: tuple[Statement, ...] = (
         uses=("eqcrawl", "eq:Aenergy"),
         # energy(t) + int_t0^t dissipation ds = C_0 + int_t0^t supply ds, with ||x'||_M^2 = <M x', x'> (the
         # square-root norm of stmt:norm-M) and C_0 the energy at t_0
-        parts=(Part("energy", "qM/2 + qA/2", ("qM", "qA"), line=879),
-               Part("dissipation", "Fv", ("Fv", "lv"), line=879),
-               Part("supply", "lv", ("Fv", "lv"), line=879)),
+        parts=(Part("energy", "qM/2 + qA/2", ("qM", "qA", "n"), line=879),
+               Part("dissipation", "Fv", ("Fv", "lv", "n"), line=879),
+               Part("supply", "lv", ("Fv", "lv", "n"), line=879)),
     ),
     Statement(
         id="stmt:app-gronwall", kind=Kind.STATEMENT, section=SECTION, title="The Young and Gronwall steps",

@@ -89,15 +89,33 @@ def rewrite(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]]) -> 
     return e
 
 
-def matrix_zero(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]]) -> bool | None:
+def scalar_canonical(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]]) -> sp.MatrixExpr:
+    """A 1 x 1 expression with each term replaced by the first (in sympy's order) of it and its transpose:
+    a 1 x 1 matrix is its own transpose (x'^T A x = x^T A^T x'), the one fact about scalars used."""
+    if tuple(expr.shape) != (1, 1):
+        return expr
+    terms = expr.args if isinstance(expr, sp.MatAdd) else (expr,)
+    chosen = [min(t, rewrite(sp.Transpose(t).doit(), facts), key=sp.default_sort_key) for t in terms]
+    return sp.expand(sp.MatAdd(*chosen).doit())
+
+
+def matrix_zero(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]], *,
+                scalar_transposes: bool = False) -> bool | None:
     """Is the matrix expression (of symbolic size) the zero matrix, by the facts alone?
 
-    True: every block reduces to the zero matrix by expansion and the rewrite rules. None: not shown
-    (a nonzero symbolic residue is no proof of a nonzero matrix: the facts given may be too few).
+    True: every block reduces to the zero matrix by expansion and the rewrite rules (and, with
+    ``scalar_transposes``, by :func:`scalar_canonical` on a 1 x 1 result). None: not shown (a nonzero
+    symbolic residue is no proof of a nonzero matrix: the facts given may be too few).
     """
     if sp.count_ops(expr) > MAX_MATRIX_OPS:
         return None
-    return True if all(_is_zero_matrix(rewrite(b, facts)) for b in _blocks(expr)) else None
+    for b in _blocks(expr):
+        r = rewrite(b, facts)
+        if scalar_transposes and not _is_zero_matrix(r):
+            r = scalar_canonical(r, facts)
+        if not _is_zero_matrix(r):
+            return None
+    return True
 
 
 # ---------------------------------------------------------------------- entries and rows

@@ -5,6 +5,8 @@ Paper: th:glob_existence, stmt:app-gronwall.
 
 from __future__ import annotations
 
+import functools
+import random
 from collections.abc import Callable
 
 import sympy as sp
@@ -19,7 +21,16 @@ from proofs_check.checks.symbolic.algebra import (
     paper_A,
     paper_l,
     residual_decision,
+    spd_integer_matrix,
     symmetric_symbols,
+)
+from proofs_check.checks.symbolic.matrix_facts import (
+    N,
+    decide_rows,
+    matrix_zero,
+    paper_facts,
+    polynomial_nonzero,
+    shapes,
 )
 from proofs_check.checks.symbolic.s2_model import sign_or_witness
 from proofs_check.config import RunConfig
@@ -83,26 +94,100 @@ def energy_identity_residual(n: int, energy: Energy = energy_root_norm, dissipat
     return sp.expand(dE - (supply - dissipation).xreplace(on))
 
 
+#: <A x, x'>, the third quantity of the derivation for every n (with qM, qA, Fv, lv)
+AXV = sp.Symbol(r"\langle\mathbb{A}x,\dot x\rangle", real=True)
+
+
+@functools.cache
+def general_n_energy_rates() -> tuple[sp.Expr, sp.Expr] | None:
+    """d/dt qM and d/dt qA along eqcrawl for every n, at symbolic size: d/dt <M x', x'> = x''^T M x' + x'^T M x''
+    is 2 (<l, x'> - <F, x'> - <A x, x'>) with M x'' = l - F - A x, and d/dt <A x, x> = 2 <A x, x'>, using only
+    M^T = M, A = P^T A_sh P with A_sh^T = A_sh, and that a 1 x 1 matrix is its transpose. In the statement's
+    symbols (qM, qA, Fv, lv) and <A x, x'>; None if a step does not close.
+
+    Paper: th:glob_existence (proof, first display), eq:Aenergy.
+    """
+    S = shapes()
+    P, Ash, M, x, F = S["P"], S["A_sh"], S["M"], S["x"], S["F"]
+    xd, xdd, l = sp.MatrixSymbol("xdot", N, 1), sp.MatrixSymbol("xddot", N, 1), sp.MatrixSymbol("l", N, 1)
+    A = P.T * Ash * P
+    dqM = (xdd.T * M * xd + xd.T * M * xdd).subs(xdd, M.I * (l - F - A * x))
+    dqA = xd.T * A * x + x.T * A * xd
+    rate_M, rate_A = 2 * (xd.T * l - xd.T * F - xd.T * A * x), 2 * xd.T * A * x
+    if not (matrix_zero(dqM - rate_M, paper_facts(S), scalar_transposes=True)
+            and matrix_zero(dqA - rate_A, paper_facts(S), scalar_transposes=True)):
+        return None
+    return 2 * (SYMBOLS["lv"] - SYMBOLS["Fv"] - AXV), 2 * AXV
+
+
+def energy_identity_at_point(n: int, values, Ash: sp.Matrix) -> sp.Expr:
+    """The exact test at one n without generic functions (fast at any n): at one instant x, x', F, l are
+    symbol vectors, x'' = M^{-1}(l - F - A x), and d/dt energy(qM, qA) is the chain rule with the explicit
+    derivatives of qM = x'^T M x' and qA = x^T A x. Returns d/dt energy - (supply - dissipation)."""
+    at = {SYMBOLS["n"]: sp.Integer(n)}
+    energy, dissipation, supply = (values[k].xreplace(at) for k in ("energy", "dissipation", "supply"))
+    m = masses(n)
+    Mm, A = sp.diag(*m), paper_A(Ash)
+    x, xd, F, l = (sp.Matrix(sp.symbols(f"{name}1:{n + 1}", real=True)) for name in ("x", "xd", "F", "l"))
+    xdd = sp.diag(*[1 / mi for mi in m]) * (l - F - A * x)
+    qM, qA = (xd.T * Mm * xd)[0, 0], (x.T * A * x)[0, 0]
+    dqM, dqA = 2 * (xd.T * Mm * xdd)[0, 0], (xd.T * A * x + x.T * A * xd)[0, 0]
+    on = {SYMBOLS["qM"]: qM, SYMBOLS["qA"]: qA}
+    dE = sp.diff(energy, SYMBOLS["qM"]).xreplace(on) * dqM + sp.diff(energy, SYMBOLS["qA"]).xreplace(on) * dqA
+    flux = {SYMBOLS["Fv"]: (F.T * xd)[0, 0], SYMBOLS["lv"]: (l.T * xd)[0, 0]}
+    return sp.expand(dE - (supply - dissipation).xreplace(flux))
+
+
 def decide_energy_identity(cfg: RunConfig, values) -> Decision:
     """Is energy(t) + int_t0^t dissipation = C_0 + int_t0^t supply along every solution of eqcrawl, i.e.
-    d/dt energy = supply - dissipation (C_0 the energy at t_0)?  Exact for n = 2..ENERGY_MAX_N.
+    d/dt energy = supply - dissipation (C_0 the energy at t_0)?  Exact for n = 2..ENERGY_MAX_N on generic
+    functions, then for every n by the rates of qM and qA derived at symbolic size
+    (:func:`general_n_energy_rates`): the judged identity must hold identically in qM, qA, <A x, x'>, <F, x'>,
+    <l, x'>, which a solution of eqcrawl takes independently (x, x', F, l free at one instant).
 
     Paper: th:glob_existence (proof, first display).
     """
     ns = [n for n in n_range(cfg) if n <= ENERGY_MAX_N]
-    scope = (f"n = 2..{ns[-1]}, generic x_i(t), F_i(t, v_i), L_i(t), general symmetric A_sh, symbolic masses "
-             "(the same product rule for every n); with the square-root norm (stmt:norm-M)")
+    scope = (f"n = 2..{ns[-1]}, generic x_i(t), F_i(t, v_i), L_i(t), general symmetric A_sh, symbolic masses; "
+             "with the square-root norm (stmt:norm-M)")
     for n in ns:
-        res = energy_identity_residual(n, judged_energy(values["energy"]), values["dissipation"], values["supply"])
+        at = {SYMBOLS["n"]: sp.Integer(n)}
+        energy, dissipation, supply = (values[k].xreplace(at) for k in ("energy", "dissipation", "supply"))
+        res = energy_identity_residual(n, judged_energy(energy), dissipation, supply)
         d = residual_decision(res, scope=scope, strength=Strength.FINITE, where={"n": n},
-                              failed=f"n = {n}: d/dt ({tex(values['energy'])}) - ({tex(values['supply'] - values['dissipation'])}) "
+                              failed=f"n = {n}: d/dt ({tex(energy)}) - ({tex(supply - dissipation)}) "
                               "is not 0 along solutions of eqcrawl")
         if d is not None:
             return d
     literal = energy_identity_residual(2, energy_printed_norm) != 0
-    return Decision(True, "taking <eqcrawl, x'> gives d/dt(1/2<Mx',x'> + 1/2<Ax,x>) = <l - F, x'> exactly (A symmetric); "
-                    f"with the printed ||.||_M (no root) the identity fails: {said(literal)}, so it needs the corrected "
-                    "definition", scope, Strength.FINITE)
+    finite = Decision(True, "taking <eqcrawl, x'> gives d/dt(1/2<Mx',x'> + 1/2<Ax,x>) = <l - F, x'> exactly (A "
+                      f"symmetric); with the printed ||.||_M (no root) the identity fails: {said(literal)}, so it needs "
+                      "the corrected definition", scope, Strength.FINITE)
+    rates = general_n_energy_rates()
+    if rates is None:
+        return Decision(True, f"{finite.evidence}; no general-n argument: the symbolic-size derivation did not close",
+                        scope, Strength.FINITE)
+    rate_M, rate_A = rates
+    q = {SYMBOLS["qM"], SYMBOLS["qA"]}
+    if (values["dissipation"].free_symbols | values["supply"].free_symbols) & q:
+        return Decision(True, f"{finite.evidence}; no general-n argument for a flux in qM, qA", scope, Strength.FINITE)
+    energy = values["energy"]
+    judged = (sp.diff(energy, SYMBOLS["qM"]) * rate_M + sp.diff(energy, SYMBOLS["qA"]) * rate_A
+              - (values["supply"] - values["dissipation"]))
+    rng = random.Random(cfg.seed)
+    return decide_rows([("d/dt energy - (supply - dissipation)", judged, sp.Integer(0))],
+                       argument=("d/dt <M x', x'> = 2(<l, x'> - <F, x'> - <A x, x'>) and d/dt <A x, x> = 2 <A x, x'> at "
+                                 "symbolic size n (M^T = M, A_sh^T = A_sh), and the chain rule in qM, qA"),
+                       exact_at=lambda n0: _point_test(n0, values, rng),
+                       finite=finite, tested=ns)
+
+
+def _point_test(n0: int, values, rng: random.Random) -> bool | None:
+    """energy_identity_at_point as the exact test of decide_rows: True (0), False (a nonzero polynomial), None."""
+    res = energy_identity_at_point(n0, values, spd_integer_matrix(n0 - 1, rng))
+    if res == 0:
+        return True
+    return False if polynomial_nonzero(sp.numer(sp.together(res))) else None
 
 
 def check_energy_identity(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
