@@ -11,6 +11,7 @@ from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
 from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
+from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, general_n_commuting_B
 from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
@@ -89,3 +90,18 @@ def test_a_form_no_argument_covers_is_never_holds_proof(claim: str, texts: dict[
     v = judged(claim, texts)
     assert v.status in (Status.HOLDS, Status.UNDETERMINED), (v.status, v.evidence)
     assert v.strength is not Strength.PROOF, v.evidence
+
+
+def test_the_gap_of_B_symmetry_is_certain_and_its_repair_holds_for_every_n() -> None:
+    """lemma:stiff_dissip needs B = P P^T A_sh / m symmetric: an exact SPD counterexample at n = 3 shows the gap;
+    the repair (A_sh commuting with P P^T, e.g. k I) is derived at symbolic size, so the finding is 'proof'."""
+    v = check_B_symmetry(CFG)
+    assert v.status is Status.GAP and v.strength is Strength.PROOF, (v.status, v.strength, v.scope)
+    assert "for every n" in v.scope
+
+
+@pytest.mark.parametrize("control", [{"commuting": False}, {"scalar": False}, {"commuting": False, "scalar": False}])
+def test_the_repair_needs_its_facts(control: dict[str, bool]) -> None:
+    # without the commutation rule B is not shown symmetric; a general K in place of k I does not commute
+    assert general_n_commuting_B() is True
+    assert general_n_commuting_B(**control) is False

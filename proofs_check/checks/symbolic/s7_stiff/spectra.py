@@ -25,6 +25,7 @@ from proofs_check.checks.symbolic.inequalities import (
     proved_nonnegative,
     sample_points,
 )
+from proofs_check.checks.symbolic.matrix_facts import matrix_zero, paper_facts, shapes
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -366,6 +367,28 @@ def check_lambda_min_B(cfg: RunConfig, statement: Judged) -> Verdict:
                                "bound on <Bz,z> also needs B symmetric, which is eq:Vcoerc's gap."))
 
 
+def general_n_commuting_B(*, commuting: bool = True, scalar: bool = True) -> bool:
+    """The repair of lemma:stiff_dissip's gap for every n, at symbolic size (P of shape (n-1, n)): A_sh = k I
+    commutes with P P^T; if A_sh commutes with P P^T (a rewrite rule A_sh P P^T -> P P^T A_sh), then
+    B = P P^T A_sh / m is symmetric (B^T = A_sh P P^T / m, with A_sh^T = A_sh), and d/dt <B z, z>/2 = <B z, z'>
+    (z'^T B z = z^T B z' for symmetric B: a 1 x 1 matrix is its transpose). ``commuting`` and ``scalar``
+    drop the commutation fact or the A_sh = k I step (the controls of the tests).
+
+    Paper: stmt:lambda-min-B, eq:Vcoerc, eq:dotV (lemma:stiff_dissip).
+    """
+    S = shapes()
+    P, Ash = S["P"], S["A_sh"]
+    z, zd = sp.MatrixSymbol("z", P.shape[0], 1), sp.MatrixSymbol("zdot", P.shape[0], 1)
+    k, m = sp.Symbol("k", positive=True), SYMBOLS["m"]
+    q = P.shape[0]
+    kI = (k * sp.Identity(q)) if scalar else sp.MatrixSymbol("K", q, q)
+    facts = paper_facts(S) + ([(Ash * P * P.T, P * P.T * Ash)] if commuting else [])
+    B = P * P.T * Ash / m
+    return bool(matrix_zero(P * P.T * kI - kI * P * P.T, paper_facts(S))
+                and matrix_zero(B.T - B, facts)
+                and matrix_zero((zd.T * B * z + z.T * B * zd) / 2 - z.T * B * zd, facts, scalar_transposes=True))
+
+
 def check_B_symmetry(cfg: RunConfig) -> Verdict:
     """stmt:lambda-min-B, its use: <Bz,z> >= lambda_min ||z||^2 and d/dt <Bz,z>/2 = <Bz,z'> need B symmetric.
 
@@ -382,10 +405,14 @@ def check_B_symmetry(cfg: RunConfig) -> Verdict:
     ddt = sp.diff(sp.Rational(1, 2) * (zt.T * Bm * zt)[0, 0], t)
     chain_rule_gap = sp.expand(ddt - (zt.diff(t).T * Bm * zt)[0, 0])
     commutes_kI = all(is_zero(PPT(n) * sp.eye(n - 1) * 7 - 7 * sp.eye(n - 1) * PPT(n)) for n in n_range(cfg))
+    general = general_n_commuting_B()
     gap = spd and q < 0 and lam_min > 0 and chain_rule_gap != 0 and commutes_kI
+    repair = ("for every n (matrices of symbolic size): A_sh = k I commutes with P P^T, and commuting makes B "
+              f"symmetric and d/dt <Bz,z>/2 = <Bz,z'>; exactly for {n_scope(cfg)}" if general else
+              f"A_sh = k I commutes with P P^T for {n_scope(cfg)}")
     return Verdict(
         status=Status.GAP if gap else Status.HOLDS,
-        scope=f"explicit SPD counterexample, n = 3, exact; A_sh = k I commutes with P P^T for {n_scope(cfg)}",
+        scope=f"explicit SPD counterexample, n = 3, exact; {repair}",
         evidence=(f"for A_sh = {Ash.tolist()} (SPD) and z = e_2, m<Bz,z> = {q} < 0 although m lambda_min(B) = "
                   f"{tex(sp.nsimplify(lam_min))} > 0, and d/dt <Bz,z>/2 - <Bz,z'> = {tex(chain_rule_gap)} != 0; then "
                   "V(z, 0) = <Bz,z>/2 < 0, so eq:Vcoerc fails. The proof needs A_sh P P^T = P P^T A_sh (e.g. "
@@ -396,5 +423,6 @@ def check_B_symmetry(cfg: RunConfig) -> Verdict:
         consequences=("eq:Vcoerc, eq:dotV, lemma:stiff_dissip and th:attractor_stiff are proven only for A_sh commuting "
                       "with P P^T; for a general SPD A_sh the statement is not covered by the proof."),
         details={"counterexample_Ash": Ash.tolist(), "m_Bzz": int(q)},
-        strength=Strength.FINITE,
+        # the gap rests on one exact counterexample (certain); the repair's strength is that of its argument
+        strength=Strength.PROOF if general and gap else Strength.FINITE,
     )
