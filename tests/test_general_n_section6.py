@@ -12,6 +12,7 @@ from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
 from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
 from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, general_n_commuting_B
+from proofs_check.checks.symbolic.s7_stiff_barycentre import check_baric_dissip
 from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement
@@ -30,7 +31,8 @@ def product(last: int) -> str:
 
 
 CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol,
-          "eq:z_second_order": check_z_second_order, "stmt:app-energy-identity": check_energy_identity}
+          "eq:z_second_order": check_z_second_order, "stmt:app-energy-identity": check_energy_identity,
+          "eq:baric_dissip": check_baric_dissip}
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
@@ -38,7 +40,8 @@ def judged(claim: str, texts: dict[str, str] | None = None):
     return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
 
 
-PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order", "stmt:app-energy-identity"]
+PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order", "stmt:app-energy-identity",
+                 "eq:baric_dissip"]
 
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
@@ -57,6 +60,10 @@ LATE_MUTANTS = [
     ("stmt:app-energy-identity", {"energy": f"qM/2 + qA/2*(1 + {product(12)})"}, 13),
     ("stmt:app-energy-identity", {"supply": f"lv + Fv*{product(12)}"}, 13),
     ("stmt:app-energy-identity", {"dissipation": f"Fv*(1 + {product(13)}/n)"}, 14),
+    ("eq:baric_dissip", {"rate": f"-mu_hat/m*(1 + {product(12)})"}, 13),
+    ("eq:baric_dissip", {"threshold": f"c2 + 1 - {product(12)}"}, 13),
+    ("eq:baric_dissip", {"rate": f"-mu_hat/m - mu_hat*{product(13)}**2/m"}, 14),
+    ("eq:baric_dissip", {"threshold": f"c2 + 1 - {product(50)}"}, 51),
 ]
 
 #: true (or not) forms the general-n procedure cannot compare with the derived rows
@@ -66,6 +73,8 @@ UNCOVERED = [
     ("eq:linearsol", {"kernel": f"exp(-(R_t - R_s))*{DISGUISED_ONE}"}),
     ("eq:z_second_order", {"B_term": f"PPA_i/m*{DISGUISED_ONE}"}),
     ("stmt:app-energy-identity", {"energy": f"qM/2*{DISGUISED_ONE} + qA/2"}),
+    # true for every n (a larger rate is a weaker claim), but sympy cannot sign the polynomial in n
+    ("eq:baric_dissip", {"rate": f"-mu_hat/m + {product(13)}**2*mu_hat/m"}),
 ]
 
 

@@ -84,7 +84,8 @@ CASES = (
          ({"rhs": "-sum_f/n/m"},), ({"rhs": f"-{OPAQUE_ONE}*sum_f/(n*m)"},)),
     Case("eq:baric_dissip", check_baric_dissip, Status.HOLDS,
          ({"rate": "-2*mu_hat/m"}, {"rate": "-mu_hat**2/m"}, {"rate": "-mu_hat/m - 1"},
-          {"threshold": "c2"}, {"threshold": "c2 + 1/2"}, {"threshold": "c2 - 1"}),
+          {"threshold": "c2"}, {"threshold": "c2 + 1/2"}, {"threshold": "c2 - 1"},
+          {"threshold": "c2 + 1 - " + "*".join(f"(n - {k})" for k in range(2, 13))}),   # right for n <= 12 only
          ({"rate": "-mu_hat/(2*m)"}, {"threshold": "2*c2 + 1"}),
          ({"rate": f"-{OPAQUE_ONE}*mu_hat/m"},)),
     Case("eq:baric_bound", check_baric_bound, Status.HOLDS,

@@ -90,8 +90,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\frac{\dd \abs{u(t)}}{\dd t}<-\frac{\hat \mu}{\bar{m}}\qquad\text{when $\abs{u(t)}\geq c_2+1$}",
         uses=("eq:1card_bis", "hyp:A3", "hyp:A4"),
         # d|u|/dt < rate when |u| >= threshold (with |alpha_i'| < c2)
-        parts=(Part("rate", "-mu_hat/m", ("mu_hat", "m", "c2"), line=849),
-               Part("threshold", "c2 + 1", ("c2",), line=849)),
+        parts=(Part("rate", "-mu_hat/m", ("mu_hat", "m", "c2", "n"), line=849),
+               Part("threshold", "c2 + 1", ("c2", "n"), line=849)),
     ),
     Statement(
         id="stmt:stiff-beta", kind=Kind.STATEMENT, section=SECTION, title="The time beta and t_0",

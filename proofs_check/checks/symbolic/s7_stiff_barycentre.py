@@ -52,53 +52,100 @@ def one_card_bis_residual(n: int, rhs: sp.Expr | None = None) -> sp.Expr:
     return sp.expand(udot - judged)
 
 
-def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None = None) -> sp.Expr:
-    """The slack of eq:baric_dissip (rate minus the bound the derivation gives); it must be positive.
+def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None = None, n: int = 3) -> sp.Expr:
+    """The slack of eq:baric_dissip at one n (rate minus the bound the derivation gives); it must be positive.
 
     Write sigma = sign(u), |u| = threshold + p (p >= 0) and sigma alpha_i' = -c2 + q_i (q_i > 0, from
     |alpha_i'| < c2). Then sigma (u + alpha_i') = |u| + sigma alpha_i', and f(s) >= mu s for s >= 0,
     f(s) <= mu s for s <= 0 ((A3) + (A4)) give d|u|/dt = sigma u' <= -(mu/(n m)) sum (|u| + sigma alpha_i'),
     with equality for f = mu u. Both signs of u are the same algebra in these variables. ``rate`` and
-    ``threshold`` in the paper's symbols (default: as printed).
+    ``threshold`` in the paper's symbols (default: as printed; a judged n is put to n).
     """
     j = Judged(paper_statement("eq:baric_dissip"))
-    rate = j.printed("rate") if rate is None else rate
-    threshold = j.printed("threshold") if threshold is None else threshold
-    n = 3
+    at = {SYMBOLS["n"]: sp.Integer(n)}
+    rate = (j.printed("rate") if rate is None else rate).xreplace(at)
+    threshold = (j.printed("threshold") if threshold is None else threshold).xreplace(at)
     c2, p = SYMBOLS["c2"], sp.Symbol("p", nonnegative=True)
-    q = sp.symbols("q1:4", positive=True)          # sign alpha_i' = -c2 + q_i, q_i in (0, 2 c2)
+    q = sp.symbols(f"q1:{n + 1}", positive=True)          # sign alpha_i' = -c2 + q_i, q_i in (0, 2 c2)
     absu = threshold + p
     s_terms = [absu + (-c2 + qi) for qi in q]    # |u| + sign alpha_i' = sign (u + alpha_i')
     bound = -MU / (n * MBAR) * sum(s_terms)      # an upper bound of d|u|/dt
-    return sp.factor(sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound))   # must be > 0: bound < rate
+    slack = sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound)    # must be > 0: bound < rate
+    # factored for reading at the paper's n = 3; for a large n (a test at n0) factoring n q_i is slow
+    return sp.factor(slack) if n <= 3 else slack
+
+
+#: the mean of the q_i of baric_dissip_margin, in (0, 2 c2): the symbolic-n sum is n times it
+QBAR = sp.Symbol("qbar", positive=True)
+
+
+def baric_dissip_margin_every_n(rate: sp.Expr, threshold: sp.Expr) -> sp.Expr:
+    """The slack of eq:baric_dissip for symbolic n: the same bound with the sum over i = 1..n a Sum over a
+    symbolic range, sum_i (|u| - c2 + q_i) = n (|u| - c2) + sum_i q_i, and sum_i q_i = n qbar (qbar the mean).
+
+    Paper: eq:baric_dissip.
+    """
+    n, c2, p = SYMBOLS["n"], SYMBOLS["c2"], sp.Symbol("p", nonnegative=True)
+    i, q = sp.Symbol("i", integer=True, positive=True), sp.IndexedBase("q")
+    total = sp.expand(sp.Sum(threshold + p - c2 + q[i], (i, 1, n)).expand().doit())   # linearity, then each sum
+    total = total.subs(sp.Sum(q[i], (i, 1, n)), n * QBAR)
+    assert not total.has(sp.Sum, sp.Indexed), total
+    return sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) + MU / (n * MBAR) * total)
 
 
 def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     """Is d|u|/dt < rate whenever |u| >= threshold (|alpha_i'| < c2)?  The derivation's bound is attained
-    by f = mu u, so a nonpositive slack at an admissible point is a counterexample.
+    by f = mu u, so a nonpositive slack at an admissible point is a counterexample. For symbolic n
+    (:func:`baric_dissip_margin_every_n`), and exactly at n = 3 as a cross-check.
 
     Paper: eq:baric_dissip.
     """
-    margin = baric_dissip_margin(rate, threshold)
-    scope = "symbolic c2, p = |u| - threshold >= 0, q_i = c2 + sign(u) alpha_i' > 0, n = 3 (same for every n); both signs of u"
+    from proofs_check.checks.symbolic.general_n import negative_beyond
+
+    n = SYMBOLS["n"]
+    scope = "symbolic c2, p = |u| - threshold >= 0, q_i = c2 + sign(u) alpha_i' > 0; both signs of u"
     # f(s) >= mu s for s > 0: (A4) with w = 0 and (A3) f(0) = 0 give f(s) s >= mu s^2
     s = sp.Symbol("s", positive=True)
     if sp.simplify((MU * s ** 2) / s - MU * s) != 0:
         return Decision(None, "f(s) >= mu s did not follow from (A3), (A4)", scope, Strength.FINITE)
-    if margin.is_positive:
-        return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum sign(u)(u + alpha_i'), and rate minus it is {margin} > 0",
-                        scope, Strength.FINITE)
-    syms = sorted(margin.free_symbols, key=str)
+    general = baric_dissip_margin_every_n(rate, threshold)
+    at3 = baric_dissip_margin(rate, threshold, 3)
+    if general.is_positive:
+        if not at3.is_positive:
+            return Decision(None, f"the symbolic-n slack {general} is positive but the exact one at n = 3, {at3}, is "
+                            "not shown so", scope, Strength.FINITE, {"disagree_at_n": [3]})
+        return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum_i sign(u)(u + alpha_i'), and rate minus it is {general} > 0 "
+                        "for every n (the sum over i = 1..n at symbolic n, q_i summed to n qbar)",
+                        f"symbolic n: the sum over i = 1..n with a symbolic bound (qbar = mean q_i > 0); {scope}; and n = 3 "
+                        "exactly", Strength.PROOF)
+    # a counterexample: n where the slack can be <= 0 (p = 0, every q_i = qbar small, the constants sampled)
     small = sp.Rational(1, 64)
-    pts = [dict(zip(syms, vals)) for vals in itertools.product(
-        *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
-    for pt in pts:
-        sign = constant_sign(margin.subs(pt))
-        if sign is not None and sign <= 0:
-            w = {str(k): v for k, v in pt.items()}
-            return Decision(False, f"rate - bound = {margin} is {margin.subs(pt)} <= 0 at {w} (f = mu u attains the "
-                            "bound)", scope, Strength.FINITE, {**w, "slack": margin.subs(pt)})
-    return Decision(None, f"sympy cannot sign rate - bound = {margin}", scope, Strength.FINITE)
+    n_candidates = [3]
+    if n in general.free_symbols:
+        corner = general.subs({sp.Symbol("p", nonnegative=True): 0, QBAR: small})
+        n0 = negative_beyond(corner, n, strict=True)
+        if n0 is not None:
+            # negative_beyond looks past each root; the first n where the corner is <= 0 at a grid point of the
+            # other symbols may come earlier (the exact test below decides; this only chooses where)
+            others = sorted(corner.free_symbols - {n}, key=str)
+            grid = list(itertools.product(SAMPLES[1::2], repeat=len(others)))
+            early = [k for k in range(2, n0) if any(
+                corner.xreplace({n: sp.Integer(k), **dict(zip(others, pt))}) <= 0 for pt in grid)]
+            n_candidates = early[:1] + [n0] + n_candidates
+    for n0 in n_candidates:
+        margin = baric_dissip_margin(rate, threshold, n0)
+        syms = sorted(margin.free_symbols, key=str)
+        pts = [dict(zip(syms, vals)) for vals in itertools.product(
+            *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
+        for pt in pts:
+            sign = constant_sign(margin.subs(pt))
+            if sign is not None and sign <= 0:
+                w = {str(k): v for k, v in pt.items() if not str(k).startswith("q")}
+                shown = margin if n0 <= 3 else f"(the slack with {n0} q_i)"
+                return Decision(False, f"at n = {n0}, rate - bound = {shown} is {margin.subs(pt)} <= 0 at {w}, every "
+                                f"q_i = {small} (f = mu u attains the bound)", f"n = {n0} (exact); {scope}",
+                                Strength.FINITE, {"n": n0, **w, "q_i": str(small), "slack": margin.subs(pt)})
+    return Decision(None, f"sympy cannot sign rate - bound = {general} for symbolic n", scope, Strength.FINITE)
 
 
 def general_n_barycentre_rhs() -> sp.Expr | None:
