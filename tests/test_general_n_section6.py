@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from proofs_check.checks.symbolic.s4_resonance import check_displacement, general_n_displacement
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
@@ -114,3 +115,11 @@ def test_the_repair_needs_its_facts(control: dict[str, bool]) -> None:
     # without the commutation rule B is not shown symmetric; a general K in place of k I does not commute
     assert general_n_commuting_B() is True
     assert general_n_commuting_B(**control) is False
+
+
+def test_displacements_for_every_n_and_the_procedure_refuses_a_wrong_embedding() -> None:
+    v = check_displacement(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and v.scope.startswith("symbolic n:"), v.scope
+    assert general_n_displacement(1) is True
+    # L_i + (xi_(i+1) - xi_i), or twice the shift: not the same dynamics, refused for symbolic n
+    assert general_n_displacement(-1) is False and general_n_displacement(2) is False

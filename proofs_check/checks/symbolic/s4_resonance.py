@@ -21,6 +21,7 @@ from proofs_check.checks.symbolic.algebra import (
     paper_A,
     paper_l,
 )
+from proofs_check.checks.symbolic.matrix_facts import N, matrix_zero, p_entry, paper_facts, row_at, row_of, shapes
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
 from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
@@ -51,16 +52,43 @@ def displacement_residual(n: int, sign: int = 1) -> sp.Matrix:
     return sp.expand(force_actual - force_displ)
 
 
+def general_n_displacement(sign: int = 1) -> bool:
+    """rem:displacement for every n, at symbolic size and symbolic index: P^T A_sh (P (xi + x) - L) -
+    P^T A_sh (P x - (L - sign P xi)) is the zero matrix for any A_sh (block algebra alone, sign = 1), and
+    (P xi)_i = xi_{i+1} - xi_i for every 1 <= i <= n - 1 (P_ik = delta_{k,i+1} - delta_{k,i}), the constant
+    embedded in L_i. ``sign = -1`` is the altered statement of the tests.
+
+    Paper: rem:displacement.
+    """
+    S = shapes()
+    P, Ash, x, L = S["P"], S["A_sh"], S["x"], S["L"]
+    xi = sp.MatrixSymbol("xi", N, 1)
+    if not matrix_zero(P.T * Ash * (P * (xi + x) - L) - P.T * Ash * (P * x - (L - sign * P * xi)), paper_facts(S)):
+        return False
+    e = sp.IndexedBase("xi")
+    i = sp.Symbol("i", integer=True)
+    row = row_at(lambda r: row_of(p_entry, lambda c: e[c], r, N), lo=1, gap=1)
+    return row is not None and sp.expand(row - (e[i + 1] - e[i])) == 0
+
+
 def check_displacement(cfg: RunConfig) -> Verdict:
     """rem:displacement: a constant reference configuration xi changes eqcrawl only through L_i -> L_i - (xi_{i+1} - xi_i).
 
     Paper: rem:displacement.
     """
     ok = all(is_zero(displacement_residual(n)) for n in n_range(cfg))
-    return Verdict(Status.HOLDS if ok else Status.FAILS, n_scope(cfg) + ", diagonal A_sh with symbolic k_i",
+    general = general_n_displacement()
+    if general and not ok:
+        return Verdict(Status.UNDETERMINED, n_scope(cfg), "the symbolic-size derivation and the exact test at some n "
+                       "disagree", strength=Strength.FINITE)
+    scope = (f"symbolic n: P^T A_sh (P (xi + x) - L) = P^T A_sh (P x - (L - P xi)) at symbolic size for any A_sh, and "
+             f"(P xi)_i = xi_(i+1) - xi_i at a symbolic index; and {n_scope(cfg)} exactly, diagonal A_sh with "
+             "symbolic k_i" if general else n_scope(cfg) + ", diagonal A_sh with symbolic k_i")
+    return Verdict(Status.HOLDS if ok else Status.FAILS, scope,
                    "the elastic force P^T A_sh (P(xi + x) - L) equals P^T A_sh (P x - (L - P xi)), and the inertia "
                    "and friction terms see only x'' and x', so positions may be read as displacements",
-                   printed=r"\xi_{i+1}+x_{i+1}-\xi_i-x_i=z_i+(\xi_{i+1}-\xi_i)", strength=Strength.FINITE)
+                   printed=r"\xi_{i+1}+x_{i+1}-\xi_i-x_i=z_i+(\xi_{i+1}-\xi_i)",
+                   strength=Strength.PROOF if general and ok else Strength.FINITE)
 
 
 K, AMP = sp.symbols("k A", positive=True)
