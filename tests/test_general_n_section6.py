@@ -10,7 +10,7 @@ import pytest
 from proofs_check.checks.symbolic.s4_resonance import check_displacement, general_n_displacement
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
 from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
-from proofs_check.checks.symbolic.s6_viscous.linearsol import check_linearsol
+from proofs_check.checks.symbolic.s6_viscous.linearsol import check_incomp, check_linearsol, general_n_incomp
 from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
 from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, general_n_commuting_B
 from proofs_check.checks.symbolic.s7_stiff_barycentre import check_baric_dissip
@@ -123,3 +123,12 @@ def test_displacements_for_every_n_and_the_procedure_refuses_a_wrong_embedding()
     assert general_n_displacement(1) is True
     # L_i + (xi_(i+1) - xi_i), or twice the shift: not the same dynamics, refused for symbolic n
     assert general_n_displacement(-1) is False and general_n_displacement(2) is False
+
+
+def test_incompetence_for_every_n_and_the_averaging_needs_its_hypotheses() -> None:
+    v = check_incomp(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and v.scope.startswith("symbolic n:"), v.scope
+    assert general_n_incomp() is True
+    # time-dependent mu_i(t) (ex:linear is competent) or alpha_i not periodic: the mean is not shown 0
+    assert general_n_incomp(constant=False) is False
+    assert general_n_incomp(periodic=False) is False

@@ -306,6 +306,33 @@ def check_r_bound(cfg: RunConfig, statement: Judged) -> Verdict:
                               "which follows from r >= n mu/M > 0.")
 
 
+def general_n_incomp(*, constant: bool = True, periodic: bool = True) -> bool:
+    """prop:incomp's averaging for every n, with sums over a symbolic range i = 1..n: over a period,
+    int_0^T u' = u(T) - u(0) = 0 and int_0^T b = -(1/M) sum_i mu_i (alpha_i(T) - alpha_i(0)) = 0 (constant mu_i,
+    T-periodic alpha_i; the integral of a finite sum is the sum of the integrals), so r int_0^T u = 0 with
+    r = (1/M) sum_i mu_i > 0 (n >= 1 positive terms), hence int_0^T u = 0. ``constant`` = False makes mu_i depend
+    on t and ``periodic`` = False drops the periodicity (the controls of the tests): the argument then fails.
+
+    Paper: prop:incomp.
+    """
+    n, M = SYMBOLS["n"], SYMBOLS["M"]
+    i = sp.Symbol("i", integer=True, positive=True)
+    t, Tp = sp.Symbol("t", real=True), sp.Symbol("T", positive=True)
+    u, alpha = sp.Function("u"), sp.Function("alpha")
+    mu = sp.IndexedBase("mu", positive=True)
+    coefficient = mu[i] if constant else mu[i] * (1 + sp.Function("g")(i, t))
+    udot_mean = sp.integrate(sp.diff(u(t), t), (t, 0, Tp))
+    b_mean = -sp.Sum(sp.integrate(coefficient * sp.diff(alpha(i, t), t), (t, 0, Tp)), (i, 1, n)) / M
+    if periodic:
+        udot_mean, b_mean = (e.subs({u(Tp): u(0), alpha(i, Tp): alpha(i, 0)}) for e in (udot_mean, b_mean))
+    r = sp.Sum(mu[i], (i, 1, n)) / M
+    mean = sp.Symbol("int_u")
+    # u' = -r u + b averaged: udot_mean = -r mean + b_mean, so mean = (b_mean - udot_mean)/r when r != 0
+    solved = sp.simplify((b_mean - udot_mean).doit())
+    r_positive = bool(mu[i].is_positive) and bool((n - 1).is_nonnegative)   # a nonempty sum of positive terms
+    return solved == 0 and r_positive and sp.solve(sp.Eq(udot_mean.doit(), -r * mean + b_mean.doit()), mean) == [0]
+
+
 def check_incomp(cfg: RunConfig) -> Verdict:
     """prop:incomp: for constant V the relative-periodic barycentre velocity has zero mean.
 
@@ -331,12 +358,18 @@ def check_incomp(cfg: RunConfig) -> Verdict:
     mean = sp.solve(eq, sp.Integral(u(T), (T, 0, Tp)))
     # with time-dependent mu_i the term int mu_i(t) alpha_i' does not vanish in general: ex:linear is competent
     ok = mean == [0] and r.is_positive
+    general = general_n_incomp()
+    if general and not ok:
+        return Verdict(Status.UNDETERMINED, "n = 3 and symbolic n", "the averaging for symbolic n and at n = 3 disagree",
+                       strength=Strength.FINITE)
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
-        scope="n = 3, symbolic masses and constant mu_i, generic T-periodic u, alpha_i (same argument for every n)",
+        scope=("symbolic n: the averaged u-equation with sums over i = 1..n (constant mu_i, T-periodic u, alpha_i, "
+               "r = sum mu_i/M > 0); and n = 3 exactly" if general else
+               "n = 3, symbolic masses and constant mu_i, generic T-periodic u, alpha_i"),
         evidence=f"averaged eq:1card: r int_0^T u = 0 with r = sum mu_i/M > 0, so int_0^T u = {tex(mean[0])}" if ok
         else f"averaging gave {eq}",
         printed=latex_eq(sp.Integral(sp.Symbol(r"\dot{\bar x}^*"), (T, 0, Tp)), 0),
         consequences="the asymptotic incompetence for constant V; contrasts with ex:linear (stmt:ex-linear-competent).",
-        strength=Strength.FINITE,
+        strength=Strength.PROOF if general and ok else Strength.FINITE,
     )
