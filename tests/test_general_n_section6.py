@@ -9,7 +9,7 @@ import pytest
 
 from proofs_check.checks.symbolic.s4_resonance import check_displacement, general_n_displacement
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
-from proofs_check.checks.symbolic.s6_viscous.linear import check_linear
+from proofs_check.checks.symbolic.s6_viscous.linear import check_linear, check_liouville, general_n_trace
 from proofs_check.checks.symbolic.s6_viscous.linearsol import check_incomp, check_linearsol, general_n_incomp
 from proofs_check.checks.symbolic.s7_stiff.shape import check_z_second_order
 from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, general_n_commuting_B
@@ -132,3 +132,11 @@ def test_incompetence_for_every_n_and_the_averaging_needs_its_hypotheses() -> No
     # time-dependent mu_i(t) (ex:linear is competent) or alpha_i not periodic: the mean is not shown 0
     assert general_n_incomp(constant=False) is False
     assert general_n_incomp(periodic=False) is False
+
+
+def test_liouville_trace_for_every_n_and_a_wrong_matrix_is_refused() -> None:
+    v = check_liouville(CFG)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and v.scope.startswith("symbolic n:"), v.scope
+    assert general_n_trace() is not None
+    # a friction block -M^-1 V + I has trace -sum mu_i/m_i + n: not reduced to the paper's trace
+    assert general_n_trace(1) is None

@@ -197,6 +197,31 @@ def liouville_trace(n: int) -> sp.Expr:
     return sp.expand(At.as_explicit().trace())
 
 
+@functools.cache
+def general_n_trace(shift: int = 0) -> sp.Expr | None:
+    """tr A~(t) for every n: the trace of the block matrix is the sum of its diagonal blocks' traces (sympy's
+    block trace at symbolic size: tr 0 + tr(-M^-1 V)), and (M^-1 V)_ii = sum_k (delta_ik / m_k)(delta_ki mu_k) =
+    mu_i / m_i at a symbolic index i (M, V diagonal). Returns -sum_{i=1}^n mu_i/m_i as a Sum over a symbolic
+    range, or None if a step does not close. ``shift`` adds shift * I to the friction block (a wrong A~, the
+    control of the tests).
+
+    Paper: eq:linear_homogeneous, eq:linear.
+    """
+    S = shapes()
+    P, Ash, M, V = S["P"], S["A_sh"], S["M"], S["V"]
+    friction = -M.I * V + shift * sp.Identity(N) if shift else -M.I * V
+    At = sp.BlockMatrix([[sp.ZeroMatrix(N - 1, N - 1), P], [-M.I * P.T * Ash, friction]])
+    if sp.expand(sp.trace(At) + sp.Trace(M.I * V)) != 0:
+        return None
+    m, mu = sp.IndexedBase("m"), sp.IndexedBase("mu")
+    diagonal = row_at(lambda i: row_of(lambda r, c: sp.KroneckerDelta(r, c) / m[c],
+                                       lambda k: sp.KroneckerDelta(k, i) * mu[k], i, N), lo=1, gap=0)
+    if diagonal is None:
+        return None
+    i = sp.Symbol("i", integer=True)
+    return -sp.Sum(diagonal, (i, 1, N))
+
+
 def check_liouville(cfg: RunConfig) -> Verdict:
     """Liouville: det Phi(T) = exp(int_0^T tr A~) = exp(-int_0^T sum mu_i/m_i); e^{-4} for ex:linear.
 
@@ -208,19 +233,29 @@ def check_liouville(cfg: RunConfig) -> Verdict:
         m = masses(n)
         if not is_zero(liouville_trace(n) + sum(mu[i] / m[i] for i in range(n))):
             bad.append(n)
+    general = general_n_trace()
+    i = sp.Symbol("i", integer=True)
+    m_i, mu_i = sp.IndexedBase("m"), sp.IndexedBase("mu")
+    general_ok = general is not None and sp.expand((general + sp.Sum(mu_i[i] / m_i[i], (i, 1, N))).doit()) == 0
     model = ex_linear()
     mus = [law.viscous_coefficient() for law in model.friction]
     tr = -sum(mu_i / m_i for mu_i, m_i in zip(mus, model.masses))
     det = sp.exp(sp.integrate(tr, (T, 0, model.period)))
     ok = not bad and det == sp.exp(-4)
+    if general_ok and bad:
+        return Verdict(Status.UNDETERMINED, n_scope(cfg), f"the symbolic-n trace and the exact trace at n = {bad} "
+                       "disagree", strength=Strength.FINITE, details={"disagree_at_n": bad})
+    scope = (f"symbolic n: block trace at symbolic size and (M^-1 V)_ii = mu_i/m_i at a symbolic index; and "
+             f"{n_scope(cfg)} exactly (symbolic masses, generic mu_i(t)); ex:linear exactly" if general_ok else
+             f"{n_scope(cfg)} (trace, symbolic masses, generic mu_i(t)); ex:linear exactly")
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,
-        scope=f"{n_scope(cfg)} (trace, symbolic masses, generic mu_i(t)); ex:linear exactly",
+        scope=scope,
         evidence=f"tr A~ = -sum mu_i/m_i; for ex:linear det Phi(1) = {det}" if ok else f"trace fails for n = {bad}, det {det}",
         printed=latex_eq(sp.Symbol(r"\det\Phi(T)"), sp.exp(sp.Integral(sp.Symbol(r"\operatorname{tr}\widetilde A"), (T, 0, sp.Symbol("T"))))),
         consequences="the numeric monodromy of ex:linear must have determinant e^{-4}.",
         details={"ex_linear_det": str(det)},
-        strength=Strength.FINITE,
+        strength=Strength.PROOF if general_ok and ok else Strength.FINITE,
     )
 
 
