@@ -18,7 +18,8 @@ A judged row formula is then compared with the row derived here by
 different: refuted at an n0 by the check's own exact test, or undetermined). :func:`decide_rows` does
 that for several rows and combines the answers.
 
-Paper: eq:linear, eq:1card, eq:z_second_order, stmt:app-energy-identity, eq:linear_homogeneous.
+Paper: eq:linear, eq:1card, eq:linearsol, eq:z_second_order, stmt:app-energy-identity, eq:linear_homogeneous,
+rem:displacement, lemma:stiff_dissip (B symmetric when A_sh commutes with P P^T).
 """
 
 from __future__ import annotations
