@@ -44,6 +44,16 @@ def judged(claim: str, texts: dict[str, str] | None = None):
 PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order", "stmt:app-energy-identity",
                  "eq:baric_dissip"]
 
+#: true for every n >= 2, written with n (the exact loops put n to each value; the general argument keeps it)
+TRUE_WITH_N = [
+    ("eq:linear", {"forcing": "ell_i/m_i*(n**2 - 1)/((n - 1)*(n + 1))"}),
+    ("eq:1card", {"summand": "-mu_i*v_i*(n**2 - n)/(M*n*(n - 1))"}),
+    ("eq:linearsol", {"homogeneous": "exp(-R_t)*(n**2 - 1)/((n - 1)*(n + 1))"}),
+    ("eq:z_second_order", {"B_term": "PPA_i*(n**2 + 3*n + 2)/(m*(n + 1)*(n + 2))"}),
+    ("stmt:app-energy-identity", {"energy": "qM/2 + qA*(n**2 - 1)/(2*(n - 1)*(n + 1))"}),
+    ("eq:baric_dissip", {"rate": "-mu_hat*(n**2 - 1)/(m*(n - 1)*(n + 1))"}),
+]
+
 #: (claim, texts, the first n where the mutant is false)
 LATE_MUTANTS = [
     ("eq:linear", {"forcing": f"ell_i/m_i*(1 + {product(12)})"}, 13),
@@ -84,6 +94,12 @@ def test_the_printed_statement_holds_for_every_n(claim: str) -> None:
     v = judged(claim)
     assert v.status is Status.HOLDS and v.strength is Strength.PROOF, (v.status, v.strength, v.evidence)
     assert v.scope.startswith("symbolic n:"), v.scope
+
+
+@pytest.mark.parametrize(("claim", "texts"), TRUE_WITH_N, ids=[c for c, _ in TRUE_WITH_N])
+def test_a_true_form_written_with_n_holds_for_every_n(claim: str, texts: dict[str, str]) -> None:
+    v = judged(claim, texts)
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF, (v.status, v.strength, v.evidence)
 
 
 @pytest.mark.parametrize(("claim", "texts", "n0"), LATE_MUTANTS,

@@ -62,3 +62,9 @@ def test_a_scalar_is_its_transpose_and_the_symmetry_facts_are_needed() -> None:
     assert matrix_zero(rate, paper_facts(S)) is None                        # x^T A x' is not x'^T A x as matrices
     no_symmetry = [f for f in paper_facts(S) if f[0] != sp.Transpose(Ash)]
     assert matrix_zero(rate, no_symmetry, scalar_transposes=True) is None   # A_sh^T = A_sh is used
+
+
+def test_a_row_that_depends_on_n_is_returned_in_n() -> None:
+    # row i of (0, ..., 0, 1) v (the last entry) for every 1 <= i <= n: v_n, whatever i
+    row = row_at(lambda r: row_of(lambda a, c: sp.KroneckerDelta(c, N), lambda c: v[c], r, N), lo=1, gap=0)
+    assert row is not None and sp.expand(row - v[N]) == 0 and not row.free_symbols & {sp.Symbol("a"), sp.Symbol("b")}

@@ -145,13 +145,14 @@ def row_of(entry: Callable[[sp.Expr, sp.Expr], sp.Expr], vector: Callable[[sp.Ex
 def row_at(row: Callable[[sp.Expr], sp.Expr], *, lo: int, gap: int) -> sp.Expr | None:
     """The row ``row(i)`` (a Piecewise in i and n from :func:`row_of`) at every i >= lo with i <= n - gap:
     i = lo + a, n = i + gap + b with a, b >= 0 integers, so each condition is decided for all such i, n.
-    Returned with a -> i - lo (so in the generic index i again); None if a condition stays undecided."""
+    Returned with a -> i - lo and b -> n - i - gap (so in the generic index i and n again); None if a
+    condition stays undecided."""
     i = sp.Symbol("i", integer=True)
     e = row(i).subs({N: i + gap + B_SLACK}).subs({i: lo + A_SLACK})
     e = sp.piecewise_fold(e)
     if e.has(sp.Piecewise) or e.has(sp.KroneckerDelta) or e.has(sp.Sum):
         return None
-    return sp.expand(e).subs(A_SLACK, i - lo)
+    return sp.expand(sp.expand(e).xreplace({A_SLACK: i - lo, B_SLACK: N - i - gap}))
 
 
 def as_vector(row: Callable[[sp.Expr], sp.Expr], *, lo: int = 1, gap: int = 0) -> Callable[[sp.Expr], sp.Expr]:
