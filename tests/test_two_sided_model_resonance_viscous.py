@@ -48,7 +48,7 @@ CFG = RunConfig(n_max=4)
 ONE = "(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7) + 1/2)"
 OM = "sqrt(2*k)"
 COS = f"k*A*cos({OM}*t)"
-#: (n-2)(n-3)...(n-12): a term times it agrees with the truth for n <= 12 only (issue 23: refused at n = 13)
+#: (n - 2)(n - 3)...(n - 12): a term times it agrees with the truth for n <= 12 only
 LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 
 
@@ -89,15 +89,16 @@ CASES = (
                 {"alpha": "5*pi/8 + pi**2/16"}),
                ({"alpha": "5*pi/4 + pi**2/8 + 1/2"}, {"alpha": "11/2"}),
                ({"alpha": f"{ONE}*(5*pi/4 + pi**2/8)"},)),
-    holds_case("eq:linear", check_linear, Strength.FINITE,
-               ({"shape_block": "PtAz_i/m_i"}, {"shape_block": "-2*PtAz_i/m_i"}, {"shape_block": "-PtAz_i"},
+    holds_case("eq:linear", check_linear, Strength.PROOF,
+               ({"forcing": f"ell_i/m_i*(1 + {LATE})"},       # agrees for n <= 12 only
+                {"shape_block": "PtAz_i/m_i"}, {"shape_block": "-2*PtAz_i/m_i"}, {"shape_block": "-PtAz_i"},
                 {"friction_block": "mu_i*v_i/m_i"}, {"friction_block": "-mu_i*v_i/(2*m_i)"}, {"friction_block": "-m_i*v_i/mu_i"},
                 {"forcing": "-ell_i/m_i"}, {"forcing": "2*ell_i/m_i"}, {"forcing": "ell_i*m_i"},
                 {"shape_rate": "v_i - v_next"}, {"shape_rate": "2*v_next - v_i"}, {"shape_rate": "v_next + v_i"}),
                ({"friction_block": "-(mu_i/m_i)*v_i", "shape_rate": "-(v_i - v_next)"},),
                ({"forcing": f"{ONE}*ell_i/m_i"},)),
-    holds_case("eq:1card", check_1card, Strength.FINITE,
-               ({"summand": "mu_i*v_i/M"}, {"summand": "-2*mu_i*v_i/M"}, {"summand": "-mu_i*v_i"}),
+    holds_case("eq:1card", check_1card, Strength.PROOF,
+               ({"summand": f"-mu_i*v_i/M + M*{LATE}"}, {"summand": "mu_i*v_i/M"}, {"summand": "-2*mu_i*v_i/M"}, {"summand": "-mu_i*v_i"}),
                ({"summand": "-(mu_i/M)*v_i"},),
                ({"summand": f"-{ONE}*mu_i*v_i/M"},)),
     holds_case("eq:baric_decomp", check_baric_decomp, Strength.PROOF,
@@ -105,8 +106,8 @@ CASES = (
                 {"summand": "m_j*x_i/M"}),
                ({"summand": "m_j*x_i/M - m_j*x_j/M"},),
                ({"summand": f"{ONE}*m_j*(x_i - x_j)/M"},)),
-    holds_case("eq:linearsol", check_linearsol, Strength.FINITE,
-               ({"homogeneous": "exp(R_t)"}, {"homogeneous": "2*exp(-R_t)"}, {"homogeneous": "exp(-2*R_t)"},
+    holds_case("eq:linearsol", check_linearsol, Strength.PROOF,
+               ({"homogeneous": f"exp(-R_t)*(1 + {LATE})"}, {"homogeneous": "exp(R_t)"}, {"homogeneous": "2*exp(-R_t)"}, {"homogeneous": "exp(-2*R_t)"},
                 {"kernel": "exp(-(R_t + R_s))"}, {"kernel": "2*exp(-(R_t - R_s))"}, {"kernel": "exp(-R_t)"}),
                ({"kernel": "exp(R_s - R_t)", "homogeneous": "1/exp(R_t)"},),
                ({"kernel": f"{ONE}*exp(R_s - R_t)"},)),
@@ -132,8 +133,8 @@ CASES = (
                 {"momentum": "vdot_i + F_i + PtAz_i - ell_i"}, {"momentum": "m_i*vdot_i + F_i + PtAz_i + ell_i"}),
                ({"momentum": "2*(m_i*vdot_i + F_i + PtAz_i - ell_i)"},),
                ({"momentum": f"m_i*vdot_i + F_i + PtAz_i - {ONE}*ell_i"},)),
-    holds_case("stmt:app-energy-identity", check_energy_identity, Strength.FINITE,
-               ({"energy": "qM**2/2 + qA/2"}, {"energy": "qM/2 - qA/2"}, {"energy": "qM + qA/2"},
+    holds_case("stmt:app-energy-identity", check_energy_identity, Strength.PROOF,
+               ({"energy": f"qM/2 + qA/2*(1 + {LATE})"}, {"energy": "qM**2/2 + qA/2"}, {"energy": "qM/2 - qA/2"}, {"energy": "qM + qA/2"},
                 {"dissipation": "-Fv"}, {"dissipation": "2*Fv"}, {"dissipation": "lv"},
                 {"supply": "-lv"}, {"supply": "2*lv"}, {"supply": "Fv"}),
                ({"energy": "(qM + qA)/2 + 7"}, {"dissipation": "Fv - lv", "supply": "0"}),

@@ -17,10 +17,11 @@ STATEMENTS: tuple[Statement, ...] = (
         uses=("eq:reduced", "eq:viscous"),
         # row i of the velocity block of A~(t) eta + B~(t): the shape block -M^{-1} P^T A_sh z, the friction
         # block -M^{-1} V(t) v, the forcing M^{-1} l(t); and row i of the shape block P v
-        parts=(Part("shape_block", "-PtAz_i/m_i", ("PtAz_i", "m_i"), line=658),
-               Part("friction_block", "-mu_i*v_i/m_i", ("mu_i", "v_i", "m_i"), line=658),
-               Part("forcing", "ell_i/m_i", ("ell_i", "m_i"), line=662),
-               Part("shape_rate", "v_next - v_i", ("v_next", "v_i"), line=657)),
+        # (n may appear in a revision: the rows are then judged for every n, not for one)
+        parts=(Part("shape_block", "-PtAz_i/m_i", ("PtAz_i", "m_i", "n"), line=658),
+               Part("friction_block", "-mu_i*v_i/m_i", ("mu_i", "v_i", "m_i", "n"), line=658),
+               Part("forcing", "ell_i/m_i", ("ell_i", "m_i", "n"), line=662),
+               Part("shape_rate", "v_next - v_i", ("v_next", "v_i", "n"), line=657)),
     ),
     Statement(
         id="eq:linear_homogeneous", kind=Kind.EQUATION, section=SECTION, title="The homogeneous system and its multipliers",
@@ -33,7 +34,7 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\ddot{\bar x}(t)=-\frac{1}{M}\sum_{i=1}^n \mu_i(t)\dot x_i(t)",
         uses=("eq:2n_system",),
         # xbar'' = sum_i summand, v_i = x_i'
-        parts=(Part("summand", "-mu_i*v_i/M", ("mu_i", "v_i", "M"), line=685),),
+        parts=(Part("summand", "-mu_i*v_i/M", ("mu_i", "v_i", "M", "n"), line=685),),
     ),
     Statement(
         id="eq:baric_decomp", kind=Kind.EQUATION, section=SECTION, title="Positions relative to the barycentre",
@@ -56,8 +57,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"u(t)=e^{-\int_{0}^{t}r(s)\dd s}u(0)+\int_{0}^{t}e^{-\int_{s}^{t}r(\tau)\dd \tau}b(s)\dd s",
         uses=("stmt:r-bound",),
         # u(t) = homogeneous u(0) + int_0^t kernel(t, s) b(s) ds, in R_t = int_0^t r, R_s = int_0^s r
-        parts=(Part("homogeneous", "exp(-R_t)", ("R_t",), line=705),
-               Part("kernel", "exp(-(R_t - R_s))", ("R_t", "R_s"), line=705)),
+        parts=(Part("homogeneous", "exp(-R_t)", ("R_t", "n"), line=705),
+               Part("kernel", "exp(-(R_t - R_s))", ("R_t", "R_s", "n"), line=705)),
     ),
     Statement(
         id="prop:incomp", kind=Kind.PROPOSITION, section=SECTION, title="Constant viscous friction is incompetent",

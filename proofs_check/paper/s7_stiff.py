@@ -25,8 +25,8 @@ STATEMENTS: tuple[Statement, ...] = (
         uses=("eqcrawl", "hyp:stiffbody"),
         uses_only=(("hyp:stiffbody", _EQUAL_BLOCKS),),
         # row i: z_i'' = Psi_i - (B (z - L))_i with B = P P^T A_sh / m; B_term is (B (z - L))_i
-        parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m"), line=770),
-               Part("B_term", "PPA_i/m", ("PPA_i", "m"), line=784)),
+        parts=(Part("Psi", "(f_i - f_next)/m", ("f_i", "f_next", "m", "n"), line=770),
+               Part("B_term", "PPA_i/m", ("PPA_i", "m", "n"), line=784)),
     ),
     Statement(
         id="eq:delta_cond", kind=Kind.STATEMENT, section=SECTION, title="The bounds on delta make V positive definite",
@@ -96,8 +96,8 @@ STATEMENTS: tuple[Statement, ...] = (
         printed=r"\frac{\dd \abs{u(t)}}{\dd t}<-\frac{\hat \mu}{\bar{m}}\qquad\text{when $\abs{u(t)}\geq c_2+1$}",
         uses=("eq:1card_bis", "hyp:A3", "hyp:A4"),
         # d|u|/dt < rate when |u| >= threshold (with |alpha_i'| < c2)
-        parts=(Part("rate", "-mu_hat/m", ("mu_hat", "m", "c2"), line=849),
-               Part("threshold", "c2 + 1", ("c2",), line=849)),
+        parts=(Part("rate", "-mu_hat/m", ("mu_hat", "m", "c2", "n"), line=849),
+               Part("threshold", "c2 + 1", ("c2", "n"), line=849)),
     ),
     Statement(
         id="stmt:stiff-beta", kind=Kind.STATEMENT, section=SECTION, title="The time beta and t_0",
