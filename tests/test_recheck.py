@@ -264,3 +264,46 @@ def test_inverse_of_a_transpose() -> None:
     assert recheck_witness(w).status == RECHECKED
     assert recheck_witness({**w, "expr": "inv(T(M))*M*x - x"}).status == REJECTED           # M not symmetric
     assert recheck_witness({**w, "expr": "inv(T(M))*M*x - x", "symmetric": ["M"]}).status == RECHECKED
+
+
+def test_matrix_identities_with_scalar_monomials() -> None:
+    w = {"kind": "matrix-identity", "expr": "(1/m)*P*x*m - P*x + 2*A/(2*m*k) - A*k**(-1)/m", "matrices": ["P", "x", "A"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "expr": "(1/m)*P*x - P*x"}).status == REJECTED
+    assert recheck_witness({**w, "expr": "P*x/(m + 1)"}).status == NOT_RECHECKED
+
+
+REPORTS = __import__("pathlib").Path(__file__).resolve().parents[1] / "reports"
+
+
+def test_the_committed_run_has_no_rejected_witness() -> None:
+    """Two engines agree on the committed reports: no check's witness was rejected (a rejection would make it
+    undetermined, and means a bug in sympy, in a check's use of it, or in an export)."""
+    data = json.loads((REPORTS / "claims.json").read_text(encoding="utf-8"))
+    rejected = [(c["id"], k["name"], k["recheck"]) for c in data["claims"] for k in c["checks"] if k["rechecked"] is False]
+    assert not rejected, rejected
+    rechecked = [k for c in data["claims"] for k in c["checks"] if k["rechecked"] is True]
+    assert rechecked, "no check of the committed run was rechecked"
+
+
+def test_verify_recheck_on_the_committed_witnesses(tmp_path, capsys) -> None:
+    from verify.cli import main
+
+    assert main(["recheck", str(REPORTS / "witnesses")]) == 0
+    out = capsys.readouterr().out
+    assert "rejected" not in out.splitlines()[-1].split(",")[0]
+    # one changed coefficient in a copy makes it exit 1 and name the claim
+    files = sorted((REPORTS / "witnesses").glob("*.json"))
+    target = next(p for p in files if '"kind": "identity"' in p.read_text(encoding="utf-8"))
+    doc = json.loads(target.read_text(encoding="utf-8"))
+    for entry in doc["checks"].values():
+        for w in entry["witnesses"]:
+            if w["kind"] == "identity":
+                w["expr"] = f"({w['expr']}) + 1/3"
+                break
+        else:
+            continue
+        break
+    (tmp_path / target.name).write_text(json.dumps(doc), encoding="utf-8")
+    assert main(["recheck", str(tmp_path)]) == 1
+    assert doc["claim"] in capsys.readouterr().out

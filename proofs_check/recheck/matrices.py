@@ -29,7 +29,8 @@ from proofs_check.recheck.syntax import Unsupported, exponent, parse
 MAX_WORDS = 100_000
 
 Letter = tuple[str, bool, bool]          # (name, transposed, inverted)
-Key = tuple[tuple[str, ...], tuple[Letter, ...]]  # (sorted scalar names, word)
+Scalars = tuple[tuple[str, int], ...]           # a monomial of commuting scalar names: (name, power), sorted
+Key = tuple[Scalars, tuple[Letter, ...]]          # (scalar monomial, word)
 Poly = dict[Key, Fraction]
 
 
@@ -84,7 +85,7 @@ class _Algebra:
                 w = self.normal(w1 + w2)
                 if w is None:
                     continue
-                k = (tuple(sorted(s1 + s2)), w)
+                k = (_scalar_product(s1, s2), w)
                 r[k] = r.get(k, Fraction(0)) + c1 * c2
                 if r[k] == 0:
                     del r[k]
@@ -103,7 +104,7 @@ class _Algebra:
         if isinstance(node, ast.Name):
             if node.id in self.matrices:
                 return {((), (self.letter(node.id),)): Fraction(1)}
-            return {((node.id,), ()): Fraction(1)}
+            return {(((node.id, 1),), ()): Fraction(1)}
         if isinstance(node, ast.UnaryOp):
             p = self.read(node.operand)
             return {k: -c for k, c in p.items()} if isinstance(node.op, ast.USub) else p
@@ -122,9 +123,14 @@ class _Algebra:
         assert isinstance(node, ast.BinOp)
         if isinstance(node.op, ast.Pow):
             e = exponent(node.right)
-            if e is None or e.denominator != 1 or e < 0:
+            if e is None or e.denominator != 1:
                 raise Unsupported(f"the power {ast.unparse(node)[:40]}")
             base = self.read(node.left)
+            if e < 0:  # a negative power of a scalar monomial c m: c**e m**e
+                if len(base) != 1 or next(iter(base))[1] != ():
+                    raise Unsupported(f"the power {ast.unparse(node)[:40]} (negative powers of scalar monomials only)")
+                ((scalars, _), c), = base.items()
+                return {(tuple((name, p * int(e)) for name, p in scalars), ()): c ** int(e)}
             out: Poly = {((), ()): Fraction(1)}
             for _ in range(int(e)):
                 out = self.mul(out, base)
@@ -136,10 +142,18 @@ class _Algebra:
             return self.add(a, b, -1)
         if isinstance(node.op, ast.Mult):
             return self.mul(a, b)
-        if len(b) == 1 and next(iter(b)) == ((), ()):  # division by a rational number
-            d = next(iter(b.values()))
-            return {k: c / d for k, c in a.items()}
-        raise Unsupported("a division by other than a nonzero rational number")
+        if len(b) == 1 and next(iter(b))[1] == ():  # division by a scalar monomial c m (c != 0)
+            ((scalars, _), d), = b.items()
+            inverse = tuple((name, -e) for name, e in scalars)
+            return {(_scalar_product(s_, inverse), w): c / d for (s_, w), c in a.items()}
+        raise Unsupported("a division by other than a nonzero scalar monomial")
+
+
+def _scalar_product(a: Scalars, b: Scalars) -> Scalars:
+    powers: dict[str, int] = dict(a)
+    for name, e in b:
+        powers[name] = powers.get(name, 0) + e
+    return tuple(sorted((n, e) for n, e in powers.items() if e))
 
 
 def recheck(data: Mapping[str, Any]) -> Any:
@@ -157,5 +171,6 @@ def recheck(data: Mapping[str, Any]) -> Any:
         return Outcome(RECHECKED, "every word cancels with the stated facts")
     (scalars, word), c = next(iter(sorted(rest.items(), key=lambda kv: (len(kv[0][1]), kv[0]))))
     shown = " ".join(("inv" if i else "") + n + ("^T" if t else "") for n, t, i in word) or "1"
-    return Outcome(REJECTED, f"the word {shown} (coefficient {c}{' ' + '*'.join(scalars) if scalars else ''}) "
+    factor = "*".join(f"{n}**{e}" if e != 1 else n for n, e in scalars)
+    return Outcome(REJECTED, f"the word {shown} (coefficient {c}{' ' + factor if factor else ''}) "
                              "does not cancel")

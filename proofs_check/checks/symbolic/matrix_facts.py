@@ -31,6 +31,7 @@ import sympy as sp
 from proofs_check.checks.judge import Decision
 from proofs_check.checks.symbolic.algebra import residual_decision, row_witness
 from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
+from proofs_check.checks.symbolic.witness_export import record_matrix_zero
 from proofs_check.paper.statement import SYMBOLS
 from proofs_check.results import Strength
 
@@ -110,12 +111,25 @@ def matrix_zero(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]],
     """
     if sp.count_ops(expr) > MAX_MATRIX_OPS:
         return None
-    for b in _blocks(expr):
+    blocks = _blocks(expr)
+    for b in blocks:
         r = rewrite(b, facts)
         if scalar_transposes and not _is_zero_matrix(r):
             r = scalar_canonical(r, facts)
         if not _is_zero_matrix(r):
             return None
+    symmetric = tuple(str(new.name) for old, new in facts
+                      if isinstance(old, sp.Transpose) and isinstance(new, sp.MatrixSymbol) and old.arg == new)
+    zero = tuple((str(old.args[0].name), str(old.args[1].name)) for old, new in facts
+                 if isinstance(old, sp.MatMul) and len(old.args) == 2 and _is_zero_matrix(new)
+                 and all(isinstance(a, sp.MatrixSymbol) for a in old.args))
+    expressible = len(symmetric) + len(zero) + sum(
+        1 for old, new in facts if isinstance(old, sp.Transpose) and _is_zero_matrix(new))  # 1^T P^T = 0: implied
+    for b in blocks:  # the witnesses: each block is 0 given the facts (checked again by proofs_check.recheck)
+        if expressible == len(facts):
+            record_matrix_zero(b, symmetric=symmetric, annihilates=zero)
+        else:  # a fact the witness syntax has no form for (e.g. A_sh commuting with P P^T): not exported
+            record_matrix_zero(b, symmetric=symmetric, annihilates=zero, unexpressed_facts=True)
     return True
 
 

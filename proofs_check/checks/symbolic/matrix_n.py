@@ -210,7 +210,7 @@ def record_given(expr: MatrixExpr, facts: Facts) -> None:
     pairs = tuple((str(a.name), str(b.name)) for run in facts.zero_products if len(run) == 2
                   for a, b in [run] if isinstance(a, sp.MatrixSymbol) and isinstance(b, sp.MatrixSymbol))
     record_matrix_zero(expr, symmetric=tuple(str(x.name) for x in facts.symmetric), annihilates=pairs,
-                       note=facts.said)
+                       note=facts.said, unexpressed_facts=len(pairs) < len(facts.zero_products))
 
 
 def ddt(expr: MatrixExpr, rates: Mapping[sp.MatrixSymbol, MatrixExpr]) -> MatrixExpr:

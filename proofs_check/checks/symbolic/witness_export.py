@@ -172,18 +172,22 @@ def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
     if isinstance(e, sp.Expr) and not isinstance(e, sp.MatrixExpr):
         if e.atoms(sp.Float) or any(not str(s).isidentifier() for s in e.free_symbols):
             return None
-        if e.atoms(sp.Function) or e.atoms(sp.Pow) - {p for p in e.atoms(sp.Pow) if p.exp.is_Integer and p.exp > 0}:
-            return None
+        if e.atoms(sp.Function) or any(not (p.exp.is_Integer and p.base.is_Symbol) for p in e.atoms(sp.Pow)):
+            return None  # scalars: polynomials in names, and integer powers of single names (1/m)
         return sp.sstr(e, order="none")
     return None
 
 
 def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annihilates: tuple[tuple[str, str], ...] = (),
-                       note: str = "") -> None:
+                       note: str = "", unexpressed_facts: bool = False) -> None:
     """Record that the matrix expression ``expr`` (MatrixSymbols of symbolic size) is 0 given the facts: the names
     in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0 (a ``matrix-identity``)."""
     if not witnesses.active() or expr == 0 or getattr(expr, "is_ZeroMatrix", False):
         return  # a literal zero (sympy's constructors cancelled it) carries no argument
+    if unexpressed_facts:  # the zero test used a fact the witness cannot state: the witness would be false
+        witnesses.record(Witness("matrix-identity-unexported", {"why": "a fact outside the witness syntax (only "
+                                                                       "X^T = X and X Y = 0 are stated)", "note": note}))
+        return
     names: dict[str, str] = {}
     text = _matrix_text(expr, names)
     if text is None:
