@@ -123,8 +123,17 @@ def matrix_zero(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]],
     zero = tuple((str(old.args[0].name), str(old.args[1].name)) for old, new in facts
                  if isinstance(old, sp.MatMul) and len(old.args) == 2 and _is_zero_matrix(new)
                  and all(isinstance(a, sp.MatrixSymbol) for a in old.args))
+    implied = {(b, a) for a, b in zero}  # Y^T X^T = 0 follows from X Y = 0
+
+    def transposed_pair(old: sp.Basic) -> bool:
+        if isinstance(old, sp.Transpose):
+            old = sp.Transpose(old.arg).doit()
+        return (isinstance(old, sp.MatMul) and len(old.args) == 2
+                and all(isinstance(a, sp.Transpose) and isinstance(a.arg, sp.MatrixSymbol) for a in old.args)
+                and (str(old.args[0].arg.name), str(old.args[1].arg.name)) in implied)
+
     expressible = len(symmetric) + len(zero) + sum(
-        1 for old, new in facts if isinstance(old, sp.Transpose) and _is_zero_matrix(new))  # 1^T P^T = 0: implied
+        1 for old, new in facts if _is_zero_matrix(new) and transposed_pair(old))
     for b in blocks:  # the witnesses: each block is 0 given the facts (checked again by proofs_check.recheck)
         if expressible == len(facts):
             record_matrix_zero(b, symmetric=symmetric, annihilates=zero)
