@@ -307,3 +307,12 @@ def test_verify_recheck_on_the_committed_witnesses(tmp_path, capsys) -> None:
     (tmp_path / target.name).write_text(json.dumps(doc), encoding="utf-8")
     assert main(["recheck", str(tmp_path)]) == 1
     assert doc["claim"] in capsys.readouterr().out
+
+
+def test_abs_in_counterexamples_and_as_an_atom() -> None:
+    ok = {"kind": "counterexample", "expr": "c**2*q - q*Abs(c)", "point": {"c": "-2", "q": "1"},
+          "value": "2.00000000000000000000000000000"}
+    assert recheck_witness(ok).status == RECHECKED
+    assert recheck_witness({**ok, "value": "6.00000000000000000000000000000"}).status == REJECTED  # Abs dropped
+    assert recheck_witness(identity("Abs(x)*(y + 1) - Abs(x)*y - Abs(x)")).status == RECHECKED
+    assert recheck_witness(identity("Abs(x) - x")).status == REJECTED

@@ -41,7 +41,7 @@ def derivative(node: ast.expr, var: str) -> ast.expr:
         outer = {"cos": lambda: ast.UnaryOp(ast.USub(), _call("sin", u)), "sin": lambda: _call("cos", u),
                  "exp": lambda: _call("exp", u), "log": lambda: _bin(_num(1), ast.Div(), u),
                  "sqrt": lambda: _bin(_num(1), ast.Div(), _bin(_num(2), ast.Mult(), _call("sqrt", u)))}
-        if node.func.id not in outer:
+        if node.func.id not in outer:  # Abs: not differentiable everywhere
             raise Unsupported(f"the derivative of {node.func.id}")
         return _bin(outer[node.func.id](), ast.Mult(), du)
     if not isinstance(node, ast.BinOp):

@@ -21,7 +21,7 @@ MAX_NODES = 100_000
 MAX_EXPONENT = 64
 
 #: the functions a witness may call (the rest is refused: the engine names every other function)
-FUNCTIONS = ("cos", "sin", "sqrt", "exp", "log")
+FUNCTIONS = ("cos", "sin", "sqrt", "exp", "log", "Abs")
 
 #: the constants (names that are not unknowns)
 CONSTANTS = ("pi", "E", "I")

@@ -50,6 +50,8 @@ def evaluate(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
     if isinstance(node, ast.Call):
         assert isinstance(node.func, ast.Name)
         x = evaluate(node.args[0], point)
+        if node.func.id == "Abs":
+            return acb(abs(x))
         return {"cos": acb.cos, "sin": acb.sin, "exp": acb.exp, "log": acb.log, "sqrt": acb.sqrt}[node.func.id](x)
     assert isinstance(node, ast.BinOp)
     if isinstance(node.op, ast.Pow):

@@ -22,7 +22,7 @@ from proofs_check import witnesses
 from proofs_check.witnesses import Witness
 
 #: the functions the re-checker evaluates and reduces (the rest become opaque names)
-KNOWN_FUNCTIONS = {sp.cos: "cos", sp.sin: "sin", sp.exp: "exp", sp.log: "log"}
+KNOWN_FUNCTIONS = {sp.cos: "cos", sp.sin: "sin", sp.exp: "exp", sp.log: "log", sp.Abs: "Abs"}
 
 #: an expression larger than this (sympy count_ops) is not exported: printing it costs more than the
 #: check (it is counted as omitted)
@@ -64,7 +64,7 @@ def exportable(expr: sp.Basic) -> Exported | None:
         return None
     if sp.count_ops(expr) > MAX_EXPORT_OPS:
         return None
-    if any(str(s).startswith(("_a", "_s")) for s in expr.free_symbols):
+    if any(str(s).startswith(("_a", "_s", "_i")) for s in expr.free_symbols):
         return None  # a user symbol that collides with the generated names
     atoms: dict[str, str] = {}
     mapping: dict[sp.Basic, sp.Symbol] = {}
@@ -79,7 +79,11 @@ def exportable(expr: sp.Basic) -> Exported | None:
     def walk(e: sp.Basic) -> sp.Basic:
         if _opaque(e):
             if e not in mapping:
-                mapping[e] = sp.Symbol(f"_a{len(mapping)}")
+                # an indexed unknown (m[k]) is a plain unknown with its assumptions; other opaque objects
+                # (generic functions, derivatives) are unknowns the re-checker knows nothing of
+                indexed = isinstance(e, sp.Indexed)
+                mapping[e] = sp.Symbol(f"_i{len(mapping)}" if indexed else f"_a{len(mapping)}",
+                                       **({"positive": True} if indexed and e.is_positive else {}))
                 atoms[str(mapping[e])] = sp.sstr(e)
             return mapping[e]
         if e.is_Atom or not e.args:
@@ -88,8 +92,8 @@ def exportable(expr: sp.Basic) -> Exported | None:
 
     walked = walk(expr)
     text = sp.sstr(walked, full_prec=True, order="none")
-    positive = sorted(str(s) for s in expr.free_symbols if s.is_positive)
-    integer = sorted(str(s) for s in expr.free_symbols if s.is_integer)
+    positive = sorted(str(s) for s in walked.free_symbols if s.is_positive)
+    integer = sorted(str(s) for s in walked.free_symbols if s.is_integer)
     return Exported(text, atoms, positive, integer, {k: str(v) for k, v in mapping.items()},
                     frozenset(str(s) for s in walked.free_symbols))
 

@@ -11,6 +11,7 @@ import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope
 from proofs_check.checks.symbolic.matrix_n import positive_square_coefficient, quadratic_form_summand
+from proofs_check.checks.symbolic.witness_export import record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
@@ -52,6 +53,7 @@ def general_n_mass_form(entry: sp.Lambda | None = None) -> str | None:
     c = positive_square_coefficient(summand, x[MASS_INDEX])
     if c is None:
         return None
+    record_nonnegative(c, strict=True, note="the coefficient of x_k^2 in <M x, x> = sum_k c_k x_k^2")
     return (f"<M x, x> = sum_k {tex(summand)} (Kronecker-delta sum, generic index k), each term {tex(c)} x_k^2 with "
             f"{tex(c)} > 0, so the form is > 0 unless every x_k = 0")
 
