@@ -107,12 +107,16 @@ def compile_ball_multi(expr: sp.Expr, variables: tuple[sp.Symbol, ...], *, where
     return _Compiler(tuple(variables), where, expr, real_analytic=real_analytic).build(expr)
 
 
-def eval_constant(expr: sp.Expr, *, where: str = "constant") -> arb:
-    """A ball enclosing the sympy constant ``expr``."""
+def eval_constant(expr: sp.Expr, *, where: str = "constant", real_analytic: bool = False) -> arb:
+    """A ball enclosing the sympy constant ``expr``.
+
+    ``real_analytic=True`` also accepts :data:`REAL_ANALYTIC` (log, atan, ...): a constant is a point on
+    the real axis, where a value outside a function's domain gives a non-finite ball (signed neither way).
+    """
     expr = sp.sympify(expr)
     if expr.free_symbols:
         raise ExpressionError(f"{where} = {expr}: must be a constant")
-    return _Compiler((sp.Dummy(),), where, expr).build(expr)(arb(0))
+    return _Compiler((sp.Dummy(),), where, expr, real_analytic=real_analytic).build(expr)(arb(0))
 
 
 class _Compiler:

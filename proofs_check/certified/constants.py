@@ -19,6 +19,7 @@ from functools import lru_cache
 
 import sympy as sp
 from flint import arb, fmpz_poly
+from sympy.polys.polyerrors import BasePolynomialError
 
 from proofs_check.certified.arbexpr import CERTIFIED_PREC, eval_constant, working_precision
 from proofs_check.errors import ExpressionError
@@ -275,7 +276,7 @@ def _minimal_polynomial(value: sp.Expr) -> fmpz_poly | None:
     x = sp.Dummy("x")
     try:
         q = sp.Poly(sp.minimal_polynomial(value, x), x)
-    except (NotImplementedError, ValueError, TypeError, sp.PolynomialError):
+    except (NotImplementedError, ValueError, TypeError, BasePolynomialError):
         return None
     coeffs = q.all_coeffs()[::-1]
     if not all(c.is_Integer for c in coeffs):

@@ -358,7 +358,11 @@ def delta_verdict(statement: Judged, instances: tuple[Mapping[str, sp.Expr], ...
     facts: dict = {}
 
     def decide(v: Mapping[str, sp.Expr]) -> Decision:
-        d, f = decide_delta_certified(tuple(v[p] for p in parts), instances, label)
+        try:
+            d, f = decide_delta_certified(tuple(v[p] for p in parts), instances, label)
+        except ExpressionError as exc:  # a judged bound outside the certified whitelist: not decided here
+            return Decision(None, f"the bounds cannot be evaluated in ball arithmetic ({exc})", f"A_sh = k I; {label}",
+                            Strength.INSTANCE)
         facts.setdefault("first_instance", {**{key: val for key, val in instances[0].items()}, **f})
         return d
 

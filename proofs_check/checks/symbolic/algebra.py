@@ -157,9 +157,19 @@ def at_component(expr: sp.Expr, i: int, **vectors) -> sp.Expr:
     return expr.xreplace(on)
 
 
+def _certainly_nonzero(value: sp.Expr) -> bool:
+    """True when the constant ``value`` is signed by a certified ball (inequalities.ball_sign): a residual
+    as small as e^-60 at a point is a witness, which 30 digits cannot show."""
+    from proofs_check.checks.symbolic.inequalities import ball_sign
+
+    value = value.doit() if value.has(sp.Integral) else value   # an integral of a constant (a generic v_i)
+    return bool(value.is_number) and not value.free_symbols and ball_sign(value) in (-1, 1)
+
+
 def row_witness(residual: sp.Expr) -> dict:
-    """A point where ``residual`` (in symbols and generic functions of t) is clearly nonzero: symbols and
-    functions at small distinct integers, t = 1/3. Empty if none of the tried points shows it."""
+    """A point where ``residual`` (in symbols and generic functions of t) is certainly nonzero: symbols and
+    functions at small distinct integers, t = 1/3; nonzero above 1e-20 at 30 digits, or signed by a certified
+    ball. Empty if none of the tried points shows it."""
     residual = sp.sympify(residual)
     atoms = sorted(residual.free_symbols - {T}, key=str)
     for shift in (1, 2, 5):
@@ -172,8 +182,9 @@ def row_witness(residual: sp.Expr) -> dict:
                 e = e.xreplace({f: on_f[f]})
         # signs alternate, except where the symbol's assumptions (a mass, mu_i) ask for a positive value
         point = {a: sp.Integer((i + shift) * (1 if a.is_nonnegative else (-1) ** i)) for i, a in enumerate(atoms)}
-        val = sp.N(e.xreplace(point).subs(T, sp.Rational(1, 3)), 30)
-        if val.is_number and abs(val) > 1e-20:
+        exact = e.xreplace(point).subs(T, sp.Rational(1, 3))
+        val = sp.N(exact, 30)
+        if val.is_number and (abs(val) > 1e-20 or _certainly_nonzero(exact)):
             return {**{str(k): str(v) for k, v in point.items()}, **{str(k): str(v) for k, v in on_f.items()},
                     "value": float(val)}
     return {}

@@ -52,7 +52,7 @@ def ball_sign(expr: sp.Expr) -> int | None:
     while bits <= SIGN_MAX_BITS:
         try:
             with working_precision(bits):
-                ball = eval_constant(expr)
+                ball = eval_constant(expr, real_analytic=True)
                 if ball > 0:
                     return 1
                 if ball < 0:
@@ -91,9 +91,43 @@ def constant_sign(expr: sp.Expr) -> int | None:
     return 0 if is_zero(expr) else None
 
 
+#: work budget of the rewriting in :func:`proved_nonnegative` (sympy count_ops of the input) and the largest
+#: total degree of a function's argument in it: cancel and factor expand exp((n-2)...(n-12)) into a product
+#: over its monomials and factor polynomials in all of them (minutes); the paper's bounds have arguments of
+#: degree <= 1 (cos(pi/n)) and < 60 operations
+FACTOR_MAX_OPS = 400
+FACTOR_MAX_ARG_DEGREE = 4
+
+
+def _arg_degree(expr: sp.Expr) -> int:
+    """An upper bound of the total degree of ``expr`` in its symbols, without expanding it (a function of
+    a symbol counts as 1, a negative power as its base's degree)."""
+    if not expr.free_symbols:
+        return 0
+    if expr.is_Add:
+        return max(_arg_degree(a) for a in expr.args)
+    if expr.is_Mul:
+        return sum(_arg_degree(a) for a in expr.args)
+    if expr.is_Pow and expr.exp.is_Integer:
+        return abs(int(expr.exp)) * _arg_degree(expr.base)
+    return 1
+
+
+def within_factor_budget(expr: sp.Expr) -> bool:
+    """True when :func:`proved_nonnegative` may rewrite ``expr``: at most FACTOR_MAX_OPS operations, and
+    every function in it (cos, exp, ...) of an argument of degree <= FACTOR_MAX_ARG_DEGREE in the symbols."""
+    if sp.count_ops(expr) > FACTOR_MAX_OPS:
+        return False
+    return all(_arg_degree(a) <= FACTOR_MAX_ARG_DEGREE for f in expr.atoms(sp.Function) for a in f.args)
+
+
 def proved_nonnegative(expr: sp.Expr) -> bool | None:
     """True when sympy proves ``expr`` >= 0 for every value of its symbols (after cancel and factor),
-    False when it proves it negative for every value, None otherwise."""
+    False when it proves it negative for every value, None otherwise (also past :func:`within_factor_budget`,
+    a count of the work, so that the answer does not depend on the machine)."""
+    expr = sp.sympify(expr)
+    if not within_factor_budget(expr):
+        return None
     e = sp.factor(sp.cancel(expr))     # no simplify: slow on these expressions, and rarely decisive
     if e.is_nonnegative:
         return True

@@ -1,7 +1,10 @@
 """Judging a formula: is a residual zero (or of one sign) exactly, and if not, where does it fail?
 
-Exact first (sympy); where sympy does not decide, a numeric search at WITNESS_DIGITS digits for a
-point where the residual exceeds WITNESS_TOL, which is then the witness of a failure.
+Exact first (sympy); where sympy does not decide, a search over exact points for one where the
+residual is certainly nonzero (or negative): its value there is signed by a certified ball at doubling
+precision (:func:`~proofs_check.checks.symbolic.inequalities.ball_sign`), so a residual as small as
+e^-60 is a witness; where Arb cannot evaluate the value, a value above WITNESS_TOL at WITNESS_DIGITS
+digits (sympy's evalf tracks its accuracy).
 
 Paper: eqcrawl, eq:Aenergy (the judged formulas of Section 2 and of the sections after it).
 """
@@ -33,6 +36,28 @@ def _numeric(expr: sp.Expr, point: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr | Non
     return re if abs(im) <= WITNESS_TOL else None
 
 
+#: sympy's simplify of a residual only up to this size (count_ops): it tries many rewritings, each of which
+#: can grow the expression; past it the residual is judged as it stands (exact points, then undetermined)
+SIMPLIFY_MAX_OPS = 400
+
+
+def _signed(expr: sp.Expr, point: Mapping[sp.Symbol, sp.Expr]) -> tuple[int | None, sp.Expr | None]:
+    """(the certified sign of ``expr`` at ``point`` or None, a value there for the witness or None)."""
+    from proofs_check.checks.symbolic.inequalities import ball_sign
+
+    try:
+        exact = sp.sympify(expr).subs(point)
+    except (TypeError, ValueError, ZeroDivisionError):  # pragma: no cover - sympy refusing a value
+        return None, None
+    sign = ball_sign(exact) if exact.is_number and not exact.free_symbols else None
+    val = _numeric(expr, point)
+    if sign is not None:
+        return sign, val
+    if val is not None and abs(val) > WITNESS_TOL:
+        return (1 if val > 0 else -1), val
+    return None, val
+
+
 def _witness(point: Mapping[sp.Symbol, sp.Expr], value: sp.Expr) -> dict:
     """A counterexample as JSON values: the point and the value found there."""
     return {**{str(k): str(v) for k, v in point.items()}, "value": float(value)}
@@ -44,9 +69,9 @@ def zero_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
     if is_zero(expr):
         return True, {}
     for p in points:
-        val = _numeric(expr, p)
-        if val is not None and abs(val) > WITNESS_TOL:
-            return False, _witness(p, val)
+        sign, val = _signed(expr, p)
+        if sign in (-1, 1):
+            return False, _witness(p, val if val is not None else sign)
     return None, {}
 
 
@@ -57,13 +82,11 @@ def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
     True when sympy decides it from the assumptions; (False, witness) at the first point where it is
     clearly negative (or exactly 0, when strict); None when neither.
     """
-    e = sp.simplify(expr)
+    e = sp.simplify(expr) if sp.count_ops(expr) <= SIMPLIFY_MAX_OPS else sp.sympify(expr)
     if (e.is_positive if strict else (e.is_nonnegative or is_zero(e))):
         return True, {}
     for p in points:
-        val = _numeric(e, p)
-        if val is None:
-            continue
-        if val < -WITNESS_TOL or (strict and is_zero(e.subs(p))):
-            return False, _witness(p, val)
+        sign, val = _signed(e, p)
+        if sign == -1 or (strict and sign is None and is_zero(e.subs(p))):
+            return False, _witness(p, val if val is not None else 0)
     return None, {}

@@ -184,17 +184,18 @@ def _r_bound_every_n(cfg: RunConfig, rel: str, bound: sp.Expr, finite: str, scop
     differs from inf r is tested, past the roots of the difference's polynomial factors in n, by the
     exact test at that n (general_n.decide_against_reference). Undecided, the finite verdict stays."""
     from proofs_check.checks.symbolic.general_n import decide_against_reference, negative_beyond
-    from proofs_check.checks.symbolic.inequalities import proved_nonnegative
+    from proofs_check.checks.symbolic.inequalities import proved_nonnegative, within_factor_budget
 
     inf_r = r_infimum()
     infimum = f"symbolic n: r = (1/M) sum_(i=1)^n (mu_hat + d_i) >= {tex(inf_r)}, attained at d = 0"
-    argument = f"{infimum}, and inf r - bound = {tex(sp.factor(inf_r - bound))}"
-    gap = sp.factor(sp.cancel(inf_r - bound))
+    rewrite = within_factor_budget(inf_r - bound)  # factor expands exp((n-2)...(n-12)) without end
+    gap = sp.factor(sp.cancel(inf_r - bound)) if rewrite else inf_r - bound
+    argument = f"{infimum}, and inf r - bound = {tex(gap)}"
     if rel in (">=", ">") and (proved_nonnegative(gap) if rel == ">=" else bool(gap.is_positive)):
         return Decision(True, f"r {rel} bound for every n: {argument} is {'>= 0' if rel == '>=' else '> 0'} "
                         f"(and exactly for {n_scope(cfg)})", f"{infimum}; {n_scope(cfg)} exactly",
                         Strength.PROOF)
-    n0 = negative_beyond(gap, SYMBOLS["n"], strict=rel == ">")  # where inf r falls short of the bound
+    n0 = negative_beyond(gap, SYMBOLS["n"], strict=rel == ">") if rewrite else None  # where inf r falls short
     if n0 is not None:
         ok, wit, diff = _r_bound_at(rel, bound, n0)
         if ok is False:

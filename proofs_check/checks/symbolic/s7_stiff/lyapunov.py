@@ -14,7 +14,7 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, symmetric_symbols
-from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign
+from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign, within_factor_budget
 from proofs_check.checks.symbolic.s7_stiff.dotv import first_coefficient
 from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, MU, K
 from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
@@ -67,8 +67,15 @@ def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
 
 
 def _positive(b: sp.Expr) -> bool:
+    """True when the bound b is proved > 0 for every value of its symbols (cos(pi/n) = 1 - e, e > 0);
+    not attempted past :func:`~proofs_check.checks.symbolic.inequalities.within_factor_budget`."""
     e = sp.Symbol("e", positive=True)
-    b = sp.factor(sp.cancel(b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)))
+    b = b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)
+    if not b.free_symbols:
+        return constant_sign(b) == 1
+    if not within_factor_budget(b):
+        return False
+    b = sp.factor(sp.cancel(b))
     return bool(b.is_positive) or (not b.free_symbols and constant_sign(b) == 1)
 
 

@@ -14,6 +14,7 @@ from collections.abc import Callable
 
 import mpmath
 import sympy as sp
+from sympy.polys.polyerrors import BasePolynomialError
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix
@@ -58,20 +59,126 @@ def PPT(n: int) -> sp.Matrix:
     return sp.Matrix(P * P.T)
 
 
-def eig_formula_holds(formula: EigFormula, n: int) -> bool:
-    """True when {formula(j, n): j = 1..n-1} is exactly the spectrum of P P^T (with multiplicity).
+#: precision (bits) of the first ball in which det(v I - P P^T) is evaluated at a judged value v, doubled
+#: up to ROOT_MAX_BITS: a value e^-60 off an eigenvalue gives a determinant ~1e-26, signed at 128 bits; the
+#: largest (~1230 digits) bounds the work of a value that is an eigenvalue (its ball always holds 0)
+ROOT_START_BITS = 128
+ROOT_MAX_BITS = 4096
 
-    Each candidate's minimal polynomial must divide the characteristic polynomial, and the n-1
-    candidates must be distinct; P P^T is symmetric with n-1 eigenvalues, so the multisets agree.
+
+def not_an_eigenvalue(value: sp.Expr, n: int) -> str | None:
+    """A certificate that the exact real constant ``value`` is not an eigenvalue of P P^T (size n - 1), or None.
+
+    det(v I - P P^T) (the integer characteristic polynomial, from the matrix) is evaluated on a ball of v
+    (python-flint/Arb, rounded outward) at doubling precision; a ball that excludes 0 proves v is not a
+    root, however close to one it lies (2 + e^-60 at n = 2). Returns the certificate as text (the ball),
+    None when every ball up to ROOT_MAX_BITS holds 0 (v may be an eigenvalue) or Arb cannot evaluate v.
     """
+    from proofs_check.certified.arbexpr import eval_constant, working_precision
+    from proofs_check.certified.constants import charpoly_PPT
+    from proofs_check.errors import ExpressionError
+
+    poly = charpoly_PPT(n)
+    bits = ROOT_START_BITS
+    while bits <= ROOT_MAX_BITS:
+        try:
+            with working_precision(bits):
+                det = poly(eval_constant(value, real_analytic=True))
+                if det > 0 or det < 0:
+                    return f"det(v I - P P^T) in {det.str(5, radius=True)} != 0 (Arb, {bits} bits)"
+        except (ExpressionError, ValueError, ZeroDivisionError, TypeError):
+            return None
+        bits *= 2
+    return None
+
+
+#: the largest degree bound (see :func:`degree_bound`) of a value whose minimal polynomial sympy is asked
+#: for, when the value is not in a cyclotomic field this module reduces in (a radical): sympy's cost grows
+#: with the degrees it composes (sqrt(2) + sqrt(3) - sqrt(5 + 2 sqrt(6)) at n = 12 is ~2 s with a bound of 64)
+MINPOLY_MAX_DEGREE = 256
+
+
+def degree_bound(value: sp.Expr) -> int | None:
+    """An upper bound of the degree over Q of the algebraic constant ``value``, or None when ``value`` has a
+    node other than rationals, +, *, integer and rational powers, and cos/sin of rational multiples of pi.
+
+    The value lies in Q(zeta_L)(radicals): its degree divides phi(L) times the product of the radicals'
+    indices (each radical q-th root of an element adds a factor <= q, its base's own bound counted in)."""
+    from proofs_check.checks.symbolic.cyclotomic import NotCyclotomic, field_order
+
+    try:
+        bound = int(sp.totient(field_order(value, {})))
+    except NotCyclotomic:
+        return None
+    for node in sp.preorder_traversal(value):
+        if node.is_Rational or isinstance(node, (sp.Add, sp.Mul, sp.cos, sp.sin)):
+            continue
+        if isinstance(node, sp.Pow) and node.exp.is_Rational:
+            bound *= int(node.exp.q)
+            continue
+        if node is sp.pi:  # inside a cos/sin argument (rational, checked above); elsewhere sympy says NotAlgebraic
+            continue
+        return None
+    return bound
+
+
+def spectrum_mismatch(expr: sp.Expr, n: int) -> tuple[bool | None, str]:
+    """Is {expr(j, n): j = 1..n-1} exactly the spectrum of P P^T (with multiplicity)?  (decided, why)
+
+    ``expr`` is in the paper's symbols j, n. False when a value is certified not to be an eigenvalue
+    (:func:`not_an_eigenvalue`: det(v I - P P^T) signed in ball arithmetic) or shown exactly not to be
+    one, or when the values are all eigenvalues but two coincide. True when each value is an exact root
+    of the characteristic polynomial and the n - 1 values are distinct (P P^T is symmetric with n - 1
+    simple eigenvalues, so the multisets agree). A value is an exact root when its reduction in a
+    cyclotomic field (:mod:`~proofs_check.checks.symbolic.cyclotomic`) vanishes, or else when its minimal
+    polynomial (sympy, for a degree bound <= MINPOLY_MAX_DEGREE) divides the characteristic polynomial.
+    None when neither is shown: a value that is not algebraic (exp(-60)) or past those budgets, and is not
+    separated from the spectrum.
+    """
+    from proofs_check.certified.constants import charpoly_PPT
+    from proofs_check.checks.symbolic.cyclotomic import MAX_FIELD_DEGREE, is_root
+
+    j_, n_ = SYMBOLS["j"], SYMBOLS["n"]
     lam = sp.Symbol("lam")
-    p = PPT(n).charpoly(lam).as_expr()
-    vals = [formula(sp.Integer(j), sp.Integer(n)) for j in range(1, n)]
-    for v in vals:
-        if sp.rem(p, sp.minimal_polynomial(v, lam), lam) != 0:
-            return False
+    charpoly = charpoly_PPT(n)
+    vals = [expr.subs({j_: j, n_: n}) for j in range(1, n)]
+    for j, v in enumerate(vals, start=1):
+        certificate = not_an_eigenvalue(v, n)
+        if certificate is not None:
+            return False, f"the value at j = {j} is not an eigenvalue: {certificate}"
+    for j, v in enumerate(vals, start=1):
+        root = is_root(expr, {j_: sp.Integer(j), n_: sp.Integer(n)}, charpoly)
+        if root is False:
+            return False, (f"the value at j = {j} is not an eigenvalue: det(v I - P P^T) reduces to a nonzero element "
+                           "of a cyclotomic field (exact)")
+        if root:
+            continue
+        bound = degree_bound(v)
+        if bound is None:
+            return None, (f"the value at j = {j} is not shown algebraic (no cyclotomic form with phi(L) <= "
+                          f"{MAX_FIELD_DEGREE}, and a node other than rationals, radicals and cos/sin of rational "
+                          "multiples of pi), and its ball is not separated from the spectrum")
+        if bound > MINPOLY_MAX_DEGREE:
+            return None, (f"the value at j = {j} has degree bound {bound} > MINPOLY_MAX_DEGREE = {MINPOLY_MAX_DEGREE}: "
+                          "its minimal polynomial is not computed (work budget)")
+        try:
+            q = sp.minimal_polynomial(v, lam)
+        except (NotImplementedError, ValueError, TypeError, BasePolynomialError) as exc:
+            return None, f"sympy finds no minimal polynomial of the value at j = {j} ({type(exc).__name__})"
+        if sp.rem(PPT(n).charpoly(lam).as_expr(), q, lam) != 0:
+            return False, f"the minimal polynomial of the value at j = {j} does not divide the characteristic polynomial"
+    # every value is an exact eigenvalue and the eigenvalues are > 1e-3 apart (n <= 50), so two values
+    # within 10^-(DIGITS/2) of each other are the same eigenvalue
     nums = sorted(sp.N(v, DIGITS) for v in vals)
-    return all(b - a > sp.Float(10) ** (-DIGITS // 2) for a, b in zip(nums, nums[1:]))
+    if all(b - a > sp.Float(10) ** (-DIGITS // 2) for a, b in zip(nums, nums[1:])):
+        return True, "each value is an exact root of the characteristic polynomial, and they are distinct"
+    return False, "every value is an eigenvalue, but two coincide (an eigenvalue is missed)"
+
+
+def eig_formula_holds(formula: EigFormula, n: int) -> bool | None:
+    """True when {formula(j, n): j = 1..n-1} is exactly the spectrum of P P^T (with multiplicity), False
+    when it is certainly not, None when neither is shown (see :func:`spectrum_mismatch`)."""
+    return spectrum_mismatch(formula(SYMBOLS["j"], SYMBOLS["n"]), n)[0]
 
 
 def eigenvector_rows(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> dict[str, sp.Expr]:
@@ -129,24 +236,22 @@ def decide_eigenvalues(cfg: RunConfig, expr: sp.Expr) -> Decision:
     Paper: stmt:eig-PPT.
     """
     formula = _as_formula(expr)
-    bad, unknown = [], []
+    bad, unknown, why = [], [], {}
     for n in n_range(cfg):
-        try:
-            ok = eig_formula_holds(formula, n)
-        except (NotImplementedError, ValueError, TypeError) as exc:  # no minimal polynomial for this value
-            unknown.append((n, type(exc).__name__))
-            continue
-        if not ok:
+        ok, why[n] = spectrum_mismatch(expr, n)
+        if ok is None:
+            unknown.append(n)
+        elif not ok:
             bad.append(n)
     if bad:
         n0 = bad[0]
         spectrum = sorted(float(x) for x in PPT(n0).eigenvals(multiple=True))
         values = sorted(float(sp.N(formula(sp.Integer(j), sp.Integer(n0)))) for j in range(1, n0))
-        return Decision(False, f"not the spectrum of P P^T for n = {bad} (n = {n0}: spectrum {spectrum}, "
-                        f"formula gives {values})", n_scope(cfg), Strength.FINITE,
-                        {"n": n0, "spectrum": spectrum, "values": values, "fails_for_n": bad})
+        return Decision(False, f"not the spectrum of P P^T for n = {bad} (n = {n0}: {why[n0]}; spectrum {spectrum}, "
+                        f"formula gives {values} to 15 digits)", n_scope(cfg), Strength.FINITE,
+                        {"n": n0, "spectrum": spectrum, "values": values, "fails_for_n": bad, "why": why[n0]})
     if unknown:
-        return Decision(None, f"sympy finds no minimal polynomial of the values for n = {[u[0] for u in unknown]}",
+        return Decision(None, f"not decided for n = {unknown} (n = {unknown[0]}: {why[unknown[0]]})",
                         n_scope(cfg), Strength.FINITE)
     return _for_every_n(cfg, expr)
 
@@ -181,15 +286,12 @@ def reference_spectrum_argument() -> tuple[bool, str]:
 
 
 def _spectrum_at(expr: sp.Expr, n0: int) -> bool | None:
-    """The judged formula at n = n0 against the spectrum: exactly (minimal polynomials) up to
+    """The judged formula at n = n0 against the spectrum: exactly (:func:`spectrum_mismatch`) up to
     EXACT_SPECTRUM_MAX_N; past it False when a judged value's ball is disjoint from every ball of the
     proved spectrum 2 - 2cos(k pi/n0) (a certified counterexample), else None."""
     formula = _as_formula(expr)
     if n0 <= EXACT_SPECTRUM_MAX_N:
-        try:
-            return eig_formula_holds(formula, n0)
-        except (NotImplementedError, ValueError, TypeError):
-            return None
+        return spectrum_mismatch(expr, n0)[0]
     from proofs_check.certified.arbexpr import eval_constant, working_precision
     from proofs_check.errors import ExpressionError
 
@@ -213,7 +315,7 @@ def _for_every_n(cfg: RunConfig, expr: sp.Expr) -> Decision:
 
     j, n = SYMBOLS["j"], SYMBOLS["n"]
     proved, argument = reference_spectrum_argument()
-    finite = Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: minimal polynomials divide the "
+    finite = Decision(True, f"the spectrum of P P^T for {n_scope(cfg)} (exact: each value a root of the "
                       "characteristic polynomial, values distinct)", n_scope(cfg), Strength.FINITE)
     if not proved:
         return Decision(True, f"{finite.evidence}; no general-n argument: {argument}", finite.scope, Strength.FINITE)
@@ -241,7 +343,8 @@ def check_eig_PPT(cfg: RunConfig, statement: Judged) -> Verdict:
     lam = sp.Symbol(r"\lambda_j")
     return judge(statement, ("eigenvalue",), lambda v: decide_eigenvalues(cfg, v["eigenvalue"]),
                  latex=lambda v: sp.latex(sp.Eq(lam, v["eigenvalue"])),
-                 tolerance="none: exact (minimal polynomials, sympy) for the finite n; symbolic for general n",
+                 tolerance=("none: exact for the finite n (ball signs of det(v I - P P^T), cyclotomic reduction or "
+                            "minimal polynomials); symbolic for general n"),
                  consequences=("stmt:lambda-min-B, hyp:stiffbody and eq:dotV depend on lambda_min(P P^T), which is "
                                "2 - 2cos(pi/n) < 2 - 2cos(pi/(n-1)): the printed lambda_min bound and the printed (A6) "
                                "threshold are too large; eq:delta_cond's third bound already uses cos(pi/n)."))
