@@ -48,10 +48,62 @@ def zero_with_total_mass(expr: sp.Basic, m: tuple) -> bool:
     return sp.expand(sp.expand(expr * MTOT ** 2).subs(MTOT, sum(m))) == 0
 
 
-def Q_matrix(m: tuple, M: sp.Expr = MTOT) -> sp.Matrix:
-    """Q with alpha = Q z (eq:baric_decomp): Q_ih = [h < i] - (1/M) sum_{j > h} m_j (1-based i, h)."""
+#: an entry of Q as a function of (i, h, tail, M), 1-based, tail(h) = sum_{r > h} m_r
+QEntry = Callable[[sp.Expr, sp.Expr, Callable[[sp.Expr], sp.Expr], sp.Expr], sp.Expr]
+
+
+def Q_entry(i: sp.Expr, h: sp.Expr, tail: Callable[[sp.Expr], sp.Expr], M: sp.Expr) -> sp.Expr:
+    """Q_ih = [h < i] - tail(h)/M, tail(h) = sum_{r > h} m_r (1-based i, h): the one formula of Q, used
+    for each n (:func:`Q_matrix`) and for symbolic n (:func:`general_n_Q`)."""
+    return sp.Piecewise((1, sp.Lt(h, i)), (0, True)) - tail(h) / M
+
+
+def Q_matrix(m: tuple, M: sp.Expr = MTOT, entry: QEntry = Q_entry) -> sp.Matrix:
+    """Q with alpha = Q z (eq:baric_decomp), n x (n-1), from :func:`Q_entry`."""
     n = len(m)
-    return sp.Matrix(n, n - 1, lambda i, h: (1 if h < i else 0) - sum(m[h + 1:]) / M)
+    return sp.Matrix(n, n - 1, lambda i, h: entry(sp.Integer(i + 1), sp.Integer(h + 1),
+                                                 lambda hh: sum(m[int(hh):]), M))
+
+
+def general_n_Q(entry: QEntry = Q_entry) -> tuple[bool, str]:
+    """Is Q P = I - 1 m^T / M for symbolic n, Q from ``entry``?  (shown, the cases that failed)
+
+    (Q P)_ij = Q_{i,j-1} [j >= 2] - Q_{i,j} [j <= n-1], since (P x)_h = x_{h+1} - x_h. The masses are the
+    increments of an undefined cumulative mass C (m_r = C(r) - C(r-1), C(0) = 0, M = C(n), tail(h) =
+    C(n) - C(h)), and the entry is computed in each case of the indices: column j = 1, a generic column
+    2 <= j <= n-1 (j = 2 + a, n = j + 1 + b), column j = n; row i < j, i = j, i > j (i = j -+ (1 + p)),
+    with a, b, p symbolic nonnegative integers. Every case must reduce to [i = j] - m_j/M exactly. The
+    argument is the entry's: a Q that agrees with this one for n <= 12 only fails here.
+    """
+    C = sp.Function("C")
+    a, b, p = (sp.Symbol(x, integer=True, nonnegative=True) for x in ("a", "b", "p"))
+
+    def qp(i: sp.Expr, j: sp.Expr, n: sp.Expr, first: bool, last: bool) -> sp.Expr:
+        tail = lambda h: C(n) - C(h)
+        left = 0 if first else entry(i, j - 1, tail, C(n))
+        right = 0 if last else entry(i, j, tail, C(n))
+        return left - right
+
+    def target(i: sp.Expr, j: sp.Expr, n: sp.Expr) -> sp.Expr:
+        return (1 if sp.simplify(i - j) == 0 else 0) - (C(j) - C(j - 1)) / C(n)
+
+    cases = []
+    n = 2 + b  # columns 1 and n: n >= 2
+    cases += [("j = 1, i = 1", sp.Integer(1), sp.Integer(1), n, True, False),
+              ("j = 1, i > 1", 2 + p, sp.Integer(1), n, True, False),
+              ("j = n, i = n", n, n, n, False, True),
+              ("j = n, i < n", n - 1 - p, n, n, False, True)]
+    j = 2 + a
+    n = j + 1 + b  # a generic column 2 <= j <= n - 1: n >= 3
+    cases += [("2 <= j <= n-1, i < j", j - 1 - p, j, n, False, False),
+              ("2 <= j <= n-1, i = j", j, j, n, False, False),
+              ("2 <= j <= n-1, i > j", j + 1 + p, j, n, False, False)]
+    failed = []
+    for label, ii, jj, nn, first, last in cases:
+        residual = sp.piecewise_fold(qp(ii, jj, nn, first, last) - target(ii, jj, nn)).xreplace({C(0): 0})
+        if residual.has(sp.Piecewise) or sp.cancel(sp.together(sp.expand(residual))) != 0:
+            failed.append(label)
+    return not failed, ", ".join(failed)
 
 
 def baric_decomp_holds(n: int, Q_fn: Callable[[tuple], sp.Matrix] = Q_matrix, summand: sp.Expr | None = None) -> bool:
@@ -111,16 +163,9 @@ def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
 
     Paper: eq:baric_decomp.
     """
-    # general n: (Q P)_ij = Q_{i,j-1} - Q_{i,j} = ([j-1 < i] - [j < i]) - (S_{j-1} - S_j)/M with the tail
-    # sums S_h = sum_{r > h} m_r = C(n) - C(h), C the cumulative mass (C(h) - C(h-1) = m_h); the
-    # indicator difference is delta_ij for integers; the tail difference telescopes to m_j
-    j = sp.Symbol("j", integer=True, positive=True)
-    nn = sp.Symbol("n", integer=True, positive=True)
-    C = sp.Function("C")
-    tail = lambda h: C(nn) - C(h)
-    general = sp.expand((tail(j - 1) - tail(j)) - (C(j) - C(j - 1))) == 0
-    scope = (f"general n (the judged summand by power sums; Q's entry (Q P)_ij by telescoping tail sums, symbolic n, "
-             f"j) and {n_scope(cfg)} with symbolic masses")
+    general, failed = general_n_Q()
+    scope = (f"general n (the judged summand by power sums; Q P = I - 1 m^T/M from Q's entry, symbolic n and indices, "
+             f"case by case) and {n_scope(cfg)} with symbolic masses")
     for n in n_range(cfg):
         bad = baric_decomp_failure(n, summand=summand)
         if bad.get("undecided"):
@@ -129,7 +174,9 @@ def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
         if bad:
             return Decision(False, f"n = {n}: x_i - xbar is not sum_j {tex(summand)}", scope, Strength.FINITE, bad)
     if not general:
-        return Decision(False, "the telescoping of Q's tail sums failed", scope, Strength.PROOF, {"Q": "general n"})
+        return Decision(True, f"x_i - xbar = sum_j {tex(summand)} and alpha = Q z exactly for each n; for symbolic n, "
+                        f"Q P = I - 1 m^T/M is not shown (cases {failed})", f"{n_scope(cfg)} with symbolic masses",
+                        Strength.FINITE)
     if not general_n_summand(summand):
         return Decision(True, f"x_i - xbar = sum_j {tex(summand)} exactly for each n (no power-sum form for general n); "
                         "Q_ih = [h < i] - (1/M) sum_(j>h) m_j gives alpha = Q z and Q P = I - 1 m^T/M",

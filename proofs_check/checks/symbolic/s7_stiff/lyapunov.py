@@ -25,11 +25,17 @@ from proofs_check.results import Strength, Verdict
 
 
 # ---------------------------------------------------------------------- V and eq:delta_cond
-def V_matrix(B: sp.Matrix, delta: sp.Expr, k: sp.Expr) -> sp.Matrix:
-    """G with V(z, theta) = 1/2 (z, theta)^T G (z, theta): G = [[B_sym, (delta/k) I], [(delta/k) I, I]]."""
-    q = B.shape[0]
+def V_blocks(B: sp.MatrixBase | sp.MatrixExpr, delta: sp.Expr, k: sp.Expr, eye: sp.MatrixBase | sp.MatrixExpr
+             ) -> sp.BlockMatrix:
+    """G with V(z, theta) = 1/2 (z, theta)^T G (z, theta), in blocks: [[B_sym, (delta/k) I], [(delta/k) I, I]].
+    ``eye`` is the identity of B's size: explicit (sp.eye(q)) or symbolic (sp.Identity(q))."""
     Bs = (B + B.T) / 2
-    return sp.BlockMatrix([[Bs, delta / k * sp.eye(q)], [delta / k * sp.eye(q), sp.eye(q)]]).as_explicit()
+    return sp.BlockMatrix([[Bs, delta / k * eye], [delta / k * eye, eye]])
+
+
+def V_matrix(B: sp.Matrix, delta: sp.Expr, k: sp.Expr) -> sp.Matrix:
+    """G of :func:`V_blocks` as an explicit matrix."""
+    return V_blocks(B, delta, k, sp.eye(B.shape[0])).as_explicit()
 
 
 def schur_identity_holds(q: int = 2) -> bool:
@@ -40,6 +46,28 @@ def schur_identity_holds(q: int = 2) -> bool:
     E = sp.BlockMatrix([[sp.eye(q), sp.zeros(q)], [-c * sp.eye(q), sp.eye(q)]]).as_explicit()
     target = sp.diag(B - c ** 2 * sp.eye(q), sp.eye(q))
     return is_zero(E.T * G * E - target)
+
+
+def schur_identity_general(blocks=V_blocks) -> bool:
+    """The Schur identity for every size q (symbolic): E^T G E = diag(B_sym - (delta/k)^2 I, I), with B a
+    q x q MatrixSymbol, I = Identity(q), G from ``blocks`` (:func:`V_blocks`), multiplied blockwise
+    (sympy's block_collapse) and each block reduced to the zero matrix. B_sym = (B + B^T)/2 is what G holds,
+    so the identity needs no symmetry of B; for P P^T A_sh/m, B_sym is B when A_sh commutes with P P^T."""
+    q = sp.Symbol("q", integer=True, positive=True)
+    B, eye, zero = sp.MatrixSymbol("B", q, q), sp.Identity(q), sp.ZeroMatrix(q, q)
+    c = DELTA / K
+    G = blocks(B, DELTA, K, eye)
+    E = sp.BlockMatrix([[eye, zero], [-c * eye, eye]])
+    target = sp.BlockMatrix([[(B + B.T) / 2 - c ** 2 * eye, zero], [zero, eye]])
+    product = sp.block_collapse(E.T * G * E)
+    if not isinstance(product, sp.BlockMatrix) or product.blockshape != (2, 2):
+        return False
+    for r in range(2):
+        for col in range(2):
+            d = sp.simplify(product.blocks[r, col] - target.blocks[r, col])
+            if not (d == 0 or isinstance(d, sp.ZeroMatrix)):
+                return False
+    return True
 
 
 def pair_bounds_positivity(bounds: tuple[sp.Expr, ...], k2lam: sp.Expr) -> tuple[int, int] | None:
@@ -82,10 +110,11 @@ def _positive(b: sp.Expr) -> bool:
 def delta_lemmas() -> tuple[bool, sp.Expr]:
     """The method's two lemmas, and the root of eq:dotV's first coefficient in the paper's symbols.
 
-    Schur: V > 0 iff B - (delta/k)^2 I > 0; the first coefficient is increasing in delta with one root.
+    Schur: V > 0 iff B - (delta/k)^2 I > 0 (for every size q: :func:`schur_identity_general`, and explicitly
+    for q = 2 as a cross-check); the first coefficient is increasing in delta with one root.
     """
     thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
-    ok = schur_identity_holds(2) and schur_identity_holds(3) and len(thr) == 1 \
+    ok = schur_identity_general() and schur_identity_holds(2) and len(thr) == 1 \
         and bool(sp.diff(first_coefficient(), DELTA).is_positive)
     root = thr[0].xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]}) if thr else sp.nan
     return ok, root
@@ -130,7 +159,8 @@ def decide_delta_bounds(cfg: RunConfig, bounds: tuple[sp.Expr, ...]) -> Decision
     Paper: eq:delta_cond, eq:Vcoerc.
     """
     ok, root = delta_lemmas()
-    scope_g = "general n (Schur complement for q = 2, 3 symbolic; bound algebra with c = cos(pi/n)); A_sh = k I"
+    scope_g = ("general n (Schur complement for a symbolic size q, block matrices; bound algebra with c = cos(pi/n)); "
+               "A_sh = k I")
     if not ok:
         return Decision(None, "the Schur-complement or first-coefficient lemma did not verify", scope_g, Strength.PROOF)
     n = SYMBOLS["n"]

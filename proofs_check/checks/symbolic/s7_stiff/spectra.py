@@ -396,6 +396,32 @@ def _lambda_bound_at(bound: sp.Expr, n: int) -> tuple[bool | None, dict]:
     return (None if unknown or ratio.free_symbols else True), {}
 
 
+def reduction_to_kI(square: Callable[[sp.MatrixExpr], sp.MatrixExpr] = lambda S: S * S) -> tuple[bool, str]:
+    """The step from A_sh = k I to every SPD A_sh with min eig k, for every size q (MatrixSymbols): with
+    A_sh = S S, S symmetric and invertible (S = A_sh^(1/2)) and G = P P^T,
+
+    (1) S (G A_sh) S^-1 = S G S, so m B = G A_sh and S G S have the same eigenvalues;
+    (2) x^T (S G S) x = (S x)^T G (S x) >= lambda_min(G) |S x|^2 (G symmetric);
+    (3) |S x|^2 = x^T A_sh x >= k |x|^2.
+
+    The identities (1)-(3) are reduced to 0 by sympy (``square`` writes A_sh in S; a wrong one, such as
+    A_sh = S, fails them); the inequalities are the Rayleigh quotient's definition. So m lambda_min(B) >= k lambda_min(P P^T), with equality for A_sh = k I (S = sqrt(k) I).
+    Returns (the identities reduced to 0, the argument in words).
+
+    Paper: stmt:lambda-min-B.
+    """
+    q = sp.Symbol("q", integer=True, positive=True)
+    S, G, x = sp.MatrixSymbol("S", q, q), sp.MatrixSymbol("G", q, q), sp.MatrixSymbol("x", q, 1)
+    A = square(S)
+    identities = (S * (G * A) * S.I - S * G * S,
+                  ((S * x).T * G * (S * x)).subs(S.T, S) - x.T * S * G * S * x,
+                  ((S * x).T * (S * x)).subs(S.T, S) - x.T * A * x)
+    reduced = [sp.simplify(sp.expand(e)) for e in identities]
+    ok = all(r == 0 or isinstance(r, sp.ZeroMatrix) for r in reduced)
+    return ok, ("for every size q (symbolic): S (P P^T A_sh) S^-1 = S P P^T S with A_sh = S^2, and x^T S P P^T S x "
+                ">= lambda_min(P P^T) x^T A_sh x >= k lambda_min(P P^T) |x|^2, so lambda_min(B) >= (k/m) lambda_min(P P^T)")
+
+
 def decide_lambda_bound(cfg: RunConfig, bound: sp.Expr) -> Decision:
     """Is lambda_min(B) >= bound(k, m, n) > 0 for every n >= 2, m > 0 and SPD A_sh with min eig k?
 
@@ -434,8 +460,13 @@ def decide_lambda_bound(cfg: RunConfig, bound: sp.Expr) -> Decision:
     ratio = sp.cancel(bound / lambda_min_kI(n))
     ratio = sp.simplify(ratio) if sp.count_ops(ratio) <= SIMPLIFY_MAX_OPS else ratio
     general = not ratio.free_symbols - {n} and bool(ratio.is_positive) and proved_nonnegative(1 - ratio) is True
+    reduced, reduction = reduction_to_kI()
     spd = (f"seeded SPD integer A_sh, m = 3 (mpmath {MP_DIGITS} digits) for {n_scope(cfg)}; general A_sh: "
-           "lambda_min(P P^T A_sh) >= lambda_min(P P^T) k since P P^T A_sh is similar to A_sh^(1/2) P P^T A_sh^(1/2)")
+           + (reduction if reduced else "the reduction to A_sh = k I did not reduce to 0 (not shown)"))
+    if general and not reduced:
+        return Decision(True, f"the bound is r (k/m) lambda_min(P P^T) with r = {ratio}, 0 < r <= 1 for every n, "
+                        "for A_sh = k I; the reduction of a general SPD A_sh to it did not verify",
+                        f"general n, A_sh = k I; {scope}; {spd}", Strength.FINITE)
     if general:
         return Decision(True, f"the bound is r (k/m) lambda_min(P P^T) with r = {ratio}, 0 < r <= 1 for every n "
                         f"(lambda_min(B) = (k/m)(2 - 2cos(pi/n)) for A_sh = kI, the extremal case){'' if ratio != 1 else ', with equality for A_sh = kI'}; "
