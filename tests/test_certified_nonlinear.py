@@ -218,3 +218,31 @@ def test_cli_non_analytic_is_undetermined(tmp_path: Path, capsys) -> None:
     assert main(["certify", str(path), "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "undetermined" and "not analytic" in out["reason"]
+
+
+# ------------------------------------------------------------------ the mean value step of g*
+def test_mean_value_box_holds_the_centre_and_the_narrowed_box() -> None:
+    """g* = x_1(T; c) + D x_1(T; xi)(x* - c) needs D x_1 on a box holding the segment [c, x*]: the hull of c and
+    the narrowed box X*, which need not hold c itself."""
+    from proofs_check.certified.nonlinear import mean_value_box
+
+    with working_precision():
+        state = [arb(1, 1e-12), arb(-2, 1e-12)]
+        centre = [arb(1 + 1e-9), arb(-2)]
+        assert not state[0].contains(centre[0])
+        hull = mean_value_box(state, centre)
+        assert all(h.contains(s) and h.contains(c) for h, s, c in zip(hull, state, centre))
+        assert float(hull[0].rad()) <= 1e-9  # the hull, not a wide box
+
+
+def test_an_off_centre_box_encloses_the_phase() -> None:
+    """A box centred half a radius off the periodic state still proves it; the narrowed X* then excludes the
+    centre, and g* (by the mean value step on the hull) still contains the independent phase."""
+    model = ex_nonresonant()
+    off = numerical_periodic_state(model) + 0.5 * KRAWCZYK_RADIUS
+    result = krawczyk_periodic_orbit(model, centre=off)
+    assert result.proved, result.reason
+    with working_precision():
+        assert not all(s.contains(arb(float(c))) for s, c in zip(result.state, off))
+    d = result.to_dict()
+    assert _contains(d["geometric_phase"], NONRESONANT_PHASE, QUOTED), d["geometric_phase"]

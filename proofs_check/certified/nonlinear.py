@@ -21,8 +21,9 @@ Krawczyk's operator for G(x) = Pi(x) - x on a box X with centre c and a matrix C
 K(X) = c - C G(c) + (I - C DG(X)) (X - c), proves a unique zero of G in X, i.e. a unique
 T-periodic solution with initial state in X, when K(X) lies in the interior of X. The zero then lies
 in K(Y) for every box Y in X containing it, which narrows the box without integrating again.
-The geometric phase of the gait is g* = x_1(T; c) + D x_1(T; X) (X* - c) by the mean value theorem,
-and rho(D Pi(x*)) is bounded for every matrix of the enclosure D Pi(X).
+The geometric phase of the gait is g* = x_1(T; c) + D x_1(T; H) (X* - c) by the mean value theorem, H the
+hull of c and X* (which holds the segment from c to x*), and rho(D Pi(x*)) is bounded for every matrix of the
+enclosure D Pi(H).
 
 Paper: th:Massera_red (the periodic solution it asserts), th:contrazione, eq:reduced,
 eq:reconstruction, stmt:nonresonant.
@@ -334,6 +335,16 @@ def _mid_matrix(a: arb_mat) -> arb_mat:
     return arb_mat(a.nrows(), a.ncols(), [a[i, j].mid() for i in range(a.nrows()) for j in range(a.ncols())])
 
 
+def mean_value_box(state: list[arb], centre: list[arb]) -> list[arb]:
+    """The componentwise hull of the box ``state`` (the narrowed enclosure of x*) and the point ``centre`` c:
+    a box holding the whole segment [c, x*], where the mean value theorem puts its intermediate point. The
+    narrowed box alone need not hold c (when c is not the periodic state to the box's width).
+
+    Paper: eq:reconstruction (g* by the mean value theorem).
+    """
+    return [s.union(ci) for s, ci in zip(state, centre)]
+
+
 def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float | None = None, steps: int | None = None,
                             order: int = NL_ORDER, point_steps: int | None = None, point_order: int = POINT_ORDER,
                             centre: np.ndarray | None = None) -> KrawczykResult:
@@ -398,12 +409,14 @@ def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float | None = None,
             state = [x.intersection(k) for x, k in zip(X, image)]
             for _ in range(NARROWING):
                 state = [s.intersection(k) for s, k in zip(state, krawczyk(state))]
-            # the monodromy on the narrowed box: D Pi(x*) in it, far tighter than D Pi(X)
-            _, Jstate = flow(system, state, period, steps=steps, order=order, variational=True)
+            # the derivatives on the hull of the narrowed box and the centre: it holds x* (so D Pi(x*), far
+            # tighter than D Pi(X)) and the segment from c to x* (the mean value step of g* below); it lies
+            # in X (a ball around c), so the enclosure on X may cut it
+            _, Jstate = flow(system, mean_value_box(state, c), period, steps=steps, order=order, variational=True)
             for i in range(d + 1):
                 for j in range(d):
                     Jstate[i, j] = Jstate[i, j].intersection(Jx[i, j])
-        # g* = x_1(T; c) + D x_1(T; xi) (x* - c), the mean value theorem on the box of x*
+        # g* = x_1(T; c) + D x_1(T; xi) (x* - c) with xi on the segment [c, x*], inside the box of Jstate
         g = pc[d]
         for j in range(d):
             g += Jstate[d, j] * (state[j] - c[j])
@@ -417,5 +430,5 @@ def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float | None = None,
     return replace(result, seconds=time.perf_counter() - start)
 
 
-__all__ = ["KRAWCZYK_RADIUS", "KrawczykResult", "ReducedSystem", "flow", "krawczyk_periodic_orbit",
+__all__ = ["KRAWCZYK_RADIUS", "KrawczykResult", "ReducedSystem", "flow", "krawczyk_periodic_orbit", "mean_value_box",
            "non_analytic_reason", "numerical_monodromy", "numerical_periodic_state"]
