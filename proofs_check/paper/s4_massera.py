@@ -69,7 +69,8 @@ STATEMENTS: tuple[Statement, ...] = (
         parts=(Part("kinetic", "-ip_F - ip_PA", ("ip_F", "ip_PA"), line=415),),
     ),
     Statement(
-        id="eq:dotEb", kind=Kind.EQUATION, section=SECTION, title="E decreases",
+        id="eq:dotEb", kind=Kind.EQUATION, section=SECTION,
+        title="E decreases (the paper's \"suitable C_M\" is checked as C_M = 1/max m_i)",
         printed=(r"\dot E=-\langle F(t,v)-F(t, w), v- w\rangle\leq -\hat \mu\norm{v- w}^2\leq -\hat \mu C_{\mathbb{M}}"
                  r"\norm{v- w}_{\mathbb{M}}^2"),
         uses=("eq:dotE", "eq:deriv1", "hyp:A4"),
