@@ -88,3 +88,17 @@ def test_reconstruction_judges_its_phase(phase: str, status: Status) -> None:
     if status is Status.HOLDS:
         assert v.strength is Strength.PROOF, v.evidence
 
+
+def test_Vcoerc_is_refuted_for_an_allowed_A_sh_and_not_for_k_I() -> None:
+    """eq:Vcoerc as stated (every SPD A_sh of hyp:stiffbody) is false: V(t e_2, 0) -> -infinity for the SPD
+    A_sh of the B-symmetry counterexample; for A_sh = k I (B symmetric positive definite) the same ray gives
+    +infinity, so the refutation is the A_sh's, not the procedure's."""
+    from proofs_check.checks.symbolic.s7_stiff.lyapunov import V_along_ray, V_tends_to_minus_infinity, check_Vcoerc
+    from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
+
+    v = check_Vcoerc(CFG)
+    assert v.status is Status.FAILS and v.strength is Strength.FINITE, v.evidence
+    assert v.details["counterexample"]["n"] == 3 and "-infinity" in v.evidence and "'fails'" in v.evidence
+    z = sp.Matrix([0, 1])
+    assert not V_tends_to_minus_infinity(V_along_ray(PPT(3) * 2 * sp.eye(2), z))
+    assert V_tends_to_minus_infinity(V_along_ray(PPT(3) * sp.Matrix([[10, 3], [3, 1]]), z))

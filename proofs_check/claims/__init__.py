@@ -126,9 +126,11 @@ def sharing_groups(selected: Iterable[Claim]) -> list[list[Claim]]:
 
 
 def _undermines(claim_id: str, status: Status | None) -> bool:
-    """A claim that what rests on it is conditional on: a gap, or a misprint whose correction changes what
-    later claims may use (a ``major`` finding: a hypothesis or a conclusion changes, paper.findings)."""
-    return status is Status.GAP or (status is Status.MISPRINT and assessment(claim_id).severity == "major")
+    """A claim that what rests on it is conditional on: a gap, a false step (eq:Vcoerc, refuted for the A_sh
+    its hypothesis allows), or a misprint whose correction changes what later claims may use (a ``major``
+    finding: a hypothesis or a conclusion changes, paper.findings)."""
+    return status in (Status.GAP, Status.FAILS) or (status is Status.MISPRINT
+                                                    and assessment(claim_id).severity == "major")
 
 
 @cache

@@ -15,6 +15,7 @@ from proofs_check.checks.symbolic.s7_stiff import (
     check_dotV,
     check_eig_PPT,
     check_lambda_min_B,
+    check_Vcoerc,
     check_vsteep,
     check_z_second_order,
 )
@@ -31,7 +32,7 @@ CHECKS: dict[str, tuple[Check, ...]] = {
     'eq:delta_cond': (symbolic(check_delta_cond), certified(check_delta_cond_certified),),
     'stmt:eig-PPT': (symbolic(check_eig_PPT), certified(check_eig_PPT_certified),),
     'stmt:lambda-min-B': (symbolic(check_lambda_min_B), certified(check_lambda_min_B_certified),),
-    'eq:Vcoerc': (symbolic(check_delta_cond), symbolic(check_B_symmetry),),
+    'eq:Vcoerc': (symbolic(check_delta_cond), symbolic(check_B_symmetry), symbolic(check_Vcoerc),),
     'eq:dotV': (symbolic(check_dotV), symbolic(check_B_symmetry), prop(check_prop_stiff_dotV),),
     'eq:Vsteep': (symbolic(check_vsteep),),
     'eq:1card_bis': (symbolic(check_1card_bis),),

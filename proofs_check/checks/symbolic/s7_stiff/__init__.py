@@ -37,6 +37,7 @@ from proofs_check.checks.symbolic.s7_stiff.dotv import (
 from proofs_check.checks.symbolic.s7_stiff.lyapunov import (
     V_matrix,
     check_delta_cond,
+    check_Vcoerc,
     decide_delta_bounds,
     delta_lemmas,
     delta_statement,
@@ -86,7 +87,7 @@ __all__ = [
     "K", "CF", "DELTA", "LAM", "C1", "X", "Y", "CHAIN_RULE_MAX_N", "SYMBOLIC_ASH_MAX_N", "f_of", "z_second_order_rows",
     "z_second_order_residual", "decide_z_second_order", "check_z_second_order", "V_matrix", "schur_identity_holds",
     "pair_bounds_positivity", "first_bound", "delta_lemmas", "decide_delta_bounds", "first_coefficient",
-    "second_coefficient", "delta_statement", "check_delta_cond", "V_expr", "vdot_first_line_residual",
+    "second_coefficient", "delta_statement", "check_delta_cond", "check_Vcoerc", "V_expr", "vdot_first_line_residual",
     "vdot_last_lines_residual", "psi_dot_identity_residual", "dotV_majorant", "dotV_coefficients", "printed_dotV",
     "dotV_attained", "dotV_derivation_failures", "decide_dotV", "check_dotV", "check_vsteep",
 ]

@@ -9,6 +9,8 @@ Paper: eq:delta_cond, eq:Vcoerc, lemma:stiff_dissip.
 
 from __future__ import annotations
 
+import dataclasses
+
 import mpmath
 import sympy as sp
 
@@ -21,7 +23,7 @@ from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
-from proofs_check.results import Strength, Verdict
+from proofs_check.results import Status, Strength, Verdict
 
 
 # ---------------------------------------------------------------------- V and eq:delta_cond
@@ -219,3 +221,56 @@ def check_delta_cond(cfg: RunConfig, statement: Judged) -> Verdict:
                                                                                     evaluate=False), evaluate=False)),
                  tolerance="none: exact (sympy) for the sufficient tests; counterexamples are confirmed exactly",
                  consequences="eq:Vcoerc holds for A_sh = k I (and A_sh commuting with P P^T).")
+
+
+#: the parameter of the ray t z along which V is evaluated (eq:Vcoerc)
+RAY = sp.Symbol("t", positive=True)
+
+
+def V_along_ray(B: sp.Matrix, z: sp.Matrix) -> sp.Expr:
+    """V(t z, 0) for V of :func:`V_matrix` with this B (= P P^T A_sh / m), a polynomial in t = RAY."""
+    G = V_matrix(B, DELTA, K)
+    w = sp.Matrix([*(RAY * z), *([0] * z.shape[0])])     # (t z, theta = 0)
+    return sp.expand((w.T * G * w)[0, 0] / 2)
+
+
+def V_tends_to_minus_infinity(v_ray: sp.Expr) -> bool:
+    """True when the polynomial V(t z, 0) in t has degree 2 and a negative leading coefficient."""
+    if not v_ray.is_polynomial(RAY):
+        return False
+    poly = sp.Poly(v_ray, RAY)
+    return poly.degree() == 2 and bool(poly.LC().is_negative)
+
+
+def check_Vcoerc(cfg: RunConfig) -> Verdict:
+    """eq:Vcoerc as a statement: lim V(z, theta) = +infinity, for every SPD A_sh that hyp:stiffbody allows.
+
+    It is false: with the SPD A_sh of :func:`~.spectra.quadratic_form_counterexample` (n = 3, m = 1) and
+    z = e_2, theta = 0, V(t z, 0) = t^2 <Bz,z>/2 with <Bz,z> < 0 (V from :func:`V_matrix`, which holds
+    B's symmetric part), so V -> -infinity along that ray. By the README's definitions the statement is
+    ``fails`` (false, with a counterexample); the lemma whose proof uses it (lemma:stiff_dissip) and
+    eq:dotV, whose derivation assumes B symmetric, are the ``gap`` (check_B_symmetry). The verdict is the
+    computed sign; strength ``finite``: one exact counterexample at n = 3.
+
+    Paper: eq:Vcoerc, hyp:stiffbody, stmt:lambda-min-B.
+    """
+    from proofs_check.checks.symbolic.s7_stiff.spectra import PPT, check_B_symmetry, quadratic_form_counterexample
+
+    gap = check_B_symmetry(cfg)
+    Ash, z, _, lam_min = quadratic_form_counterexample()
+    v_ray = V_along_ray(PPT(3) * Ash, z)                  # m = 1
+    refuted = bool(V_tends_to_minus_infinity(v_ray) and lam_min > 0)
+    ray = str(v_ray).replace("**", "^")
+    why = (f"V(t e_2, 0) = {ray} -> -infinity as t -> infinity, for A_sh = {Ash.tolist()} (SPD, min eig > 0, allowed by "
+           "hyp:stiffbody), n = 3, m = 1: the statement itself is false, hence 'fails' (README: false, with a "
+           "counterexample), while lemma:stiff_dissip, whose proof uses it, and eq:dotV have the gap (B symmetric)")
+    return dataclasses.replace(
+        gap,
+        status=Status.FAILS if refuted else gap.status,
+        scope="explicit SPD counterexample, n = 3, m = 1, exact (V along the ray t e_2)",
+        evidence=why if refuted else gap.evidence,
+        consequences=gap.consequences,
+        details={**gap.details, **({"counterexample": {"n": 3, "A_sh": Ash.tolist(), "z": list(z), "theta": 0,
+                                                        "V_along_t_z": ray}} if refuted else {})},
+        strength=Strength.FINITE,
+    )
