@@ -62,6 +62,12 @@ CASES = [
     ("stmt:lambda-min-B", {"lower_bound": "2*k/m*(1 - cos(pi/n))*(1 + exp(-60))"}, "fails", 2),
     ("stmt:lambda-min-B", {"lower_bound": "2*k/m*(1 - cos(pi/n)) + log(1 + exp(-80))"}, "fails", 2),
     ("eq:1card_bis", {"rhs": "-sum_f/(n*m) + log(1 + exp(-80))"}, "fails", 2),
+    # the residual b(t) e^-60 at the witness point was below the 1e-12 float threshold: undetermined
+    ("eq:linearsol", {"kernel": "exp(-(R_t - R_s))*(1 + exp(-60))"}, "fails", None),
+    ("eq:linearsol", {"homogeneous": "exp(-R_t)*(1 + exp(-60))"}, "fails", None),
+    # too fast by e^-60: refuted only for q_i below it (q_i = 2^-256), where the derivation's bound is attained
+    ("eq:baric_dissip", {"rate": "-mu_hat/m*(1 + exp(-60))"}, "fails", None),
+    ("eq:baric_dissip", {"rate": "-mu_hat/m*(1 - exp(-60))"}, "holds", None),
 ]
 
 

@@ -73,6 +73,11 @@ def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None =
     return sp.factor(sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound))   # must be > 0: bound < rate
 
 
+#: the values of q_i = c2 + sign(u) alpha_i' > 0 tried for a counterexample, ever closer to the boundary q = 0
+#: where the derivation's bound is attained: a rate too large by e^-60 (or 2^-1000) fails only for q below it
+SMALL_Q = (sp.Rational(1, 64), sp.Rational(1, 2 ** 64), sp.Rational(1, 2 ** 256), sp.Rational(1, 2 ** 1024))
+
+
 def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     """Is d|u|/dt < rate whenever |u| >= threshold (|alpha_i'| < c2)?  The derivation's bound is attained
     by f = mu u, so a nonpositive slack at an admissible point is a counterexample.
@@ -89,8 +94,7 @@ def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
         return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum sign(u)(u + alpha_i'), and rate minus it is {margin} > 0",
                         scope, Strength.FINITE)
     syms = sorted(margin.free_symbols, key=str)
-    small = sp.Rational(1, 64)
-    pts = [dict(zip(syms, vals)) for vals in itertools.product(
+    pts = [dict(zip(syms, vals)) for small in SMALL_Q for vals in itertools.product(
         *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
     for pt in pts:
         sign = constant_sign(margin.subs(pt))

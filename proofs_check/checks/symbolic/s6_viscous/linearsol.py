@@ -65,10 +65,15 @@ def linearsol_residual(formula: Callable[[sp.Expr, sp.Expr, sp.Expr], sp.Expr] |
 
 
 def _linearsol_witness(residual: sp.Expr) -> dict:
-    """The residual for r(t) = 1 + t/2, b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero ({} if not)."""
+    """The residual for r(t) = 1 + t/2, b(t) = cos t, u0 = 1 at t = 1/2, where it is certainly nonzero ({} if not):
+    above 1e-12 at 20 digits, or signed by a certified ball (a residual e^-60 b(t) is a witness)."""
+    from proofs_check.checks.symbolic.inequalities import ball_sign
+
     e = residual.replace(sp.Function("r"), lambda y: 1 + y / 2).replace(sp.Function("b"), lambda y: sp.cos(y))
-    val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
-    if val.is_number and abs(val) > 1e-12:
+    exact = e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit()
+    val = sp.N(exact, 20)
+    signed = exact.is_number and not exact.free_symbols and not exact.has(sp.Integral) and ball_sign(exact) in (-1, 1)
+    if val.is_number and (abs(val) > 1e-12 or signed):
         return {"r": "1 + t/2", "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
     return {}
 
