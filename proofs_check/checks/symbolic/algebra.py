@@ -194,10 +194,12 @@ def residual_or_witness(residual: sp.Expr) -> tuple[bool | None, dict]:
     """Is ``residual`` identically 0?  (True, {}) when exactly zero (:func:`is_zero`), (False, witness) at a point
     where it is clearly nonzero (:func:`row_witness`), (None, {}) when sympy cannot simplify it and it vanishes
     at every tried point."""
-    if is_zero(residual):
-        return True, {}
+    # a witness first: it is certain where found, and cheap, while is_zero's simplify of a false revision's
+    # residual (eq:linear with a factor 1 + e^-60) is the slow part
     wit = row_witness(residual)
-    return (False, wit) if wit else (None, {})
+    if wit:
+        return False, wit
+    return (True, {}) if is_zero(residual) else (None, {})
 
 
 def residual_decision(residual: sp.Expr, *, failed: str, scope: str, strength, where: dict):
