@@ -93,6 +93,11 @@ def baric_dissip_margin_every_n(rate: sp.Expr, threshold: sp.Expr) -> sp.Expr:
     return sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) + MU / (n * MBAR) * total)
 
 
+#: the values of q_i = c2 + sign(u) alpha_i' > 0 tried for a counterexample, ever closer to the boundary q = 0
+#: where the derivation's bound is attained: a rate too large by e^-60 (or 2^-1000) fails only for q below it
+SMALL_Q = (sp.Rational(1, 64), sp.Rational(1, 2 ** 64), sp.Rational(1, 2 ** 256), sp.Rational(1, 2 ** 1024))
+
+
 def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     """Is d|u|/dt < rate whenever |u| >= threshold (|alpha_i'| < c2)?  The derivation's bound is attained
     by f = mu u, so a nonpositive slack at an admissible point is a counterexample. For symbolic n
@@ -135,16 +140,18 @@ def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     for n0 in n_candidates:
         margin = baric_dissip_margin(rate, threshold, n0)
         syms = sorted(margin.free_symbols, key=str)
-        pts = [dict(zip(syms, vals)) for vals in itertools.product(
-            *[(0,) if x.name == "p" else (small,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
-        for pt in pts:
-            sign = constant_sign(margin.subs(pt))
-            if sign is not None and sign <= 0:
-                w = {str(k): v for k, v in pt.items() if not str(k).startswith("q")}
-                shown = margin if n0 <= 3 else f"(the slack with {n0} q_i)"
-                return Decision(False, f"at n = {n0}, rate - bound = {shown} is {margin.subs(pt)} <= 0 at {w}, every "
-                                f"q_i = {small} (f = mu u attains the bound)", f"n = {n0} (exact); {scope}",
-                                Strength.FINITE, {"n": n0, **w, "q_i": str(small), "slack": margin.subs(pt)})
+        # q_i ever closer to the boundary q = 0 (SMALL_Q): a rate too large by e^-60 fails only for q below it
+        for q in SMALL_Q:
+            pts = [dict(zip(syms, vals)) for vals in itertools.product(
+                *[(0,) if x.name == "p" else (q,) if x.name.startswith("q") else SAMPLES[1::2] for x in syms])]
+            for pt in pts:
+                sign = constant_sign(margin.subs(pt))
+                if sign is not None and sign <= 0:
+                    w = {str(k): v for k, v in pt.items() if not str(k).startswith("q")}
+                    shown = margin if n0 <= 3 else f"(the slack with {n0} q_i)"
+                    return Decision(False, f"at n = {n0}, rate - bound = {shown} is {margin.subs(pt)} <= 0 at {w}, "
+                                    f"every q_i = {q} (f = mu u attains the bound)", f"n = {n0} (exact); {scope}",
+                                    Strength.FINITE, {"n": n0, **w, "q_i": str(q), "slack": margin.subs(pt)})
     return Decision(None, f"sympy cannot sign rate - bound = {general} for symbolic n", scope, Strength.FINITE)
 
 

@@ -73,13 +73,18 @@ WITNESS_RATES = ((sp.Integer(1), "1"), (1 + T / 2, "1 + t/2"))
 
 
 def _linearsol_witness(residual: sp.Expr) -> dict:
-    """The residual for r(t) = 1 (then 1 + t/2), b(t) = cos t, u0 = 1 at t = 1/2, where it is clearly nonzero
-    ({} if not)."""
+    """The residual for r(t) = 1 (then 1 + t/2), b(t) = cos t, u0 = 1 at t = 1/2, where it is certainly nonzero
+    ({} if not): above 1e-12 at 20 digits, or signed by a certified ball (a residual e^-60 b(t) is a witness)."""
+    from proofs_check.checks.symbolic.inequalities import ball_sign
+
     for rate, text in WITNESS_RATES:
         e = residual.replace(sp.Function("r"), lambda y, rate=rate: rate.subs(T, y)).replace(
             sp.Function("b"), lambda y: sp.cos(y))
-        val = sp.N(e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit(), 20)
-        if val.is_number and abs(val) > 1e-12:
+        exact = e.subs({sp.Symbol("u0", real=True): 1, T: sp.Rational(1, 2)}).doit()
+        val = sp.N(exact, 20)
+        signed = (exact.is_number and not exact.free_symbols and not exact.has(sp.Integral)
+                  and ball_sign(exact) in (-1, 1))
+        if val.is_number and (abs(val) > 1e-12 or signed):
             return {"r": text, "b": "cos(t)", "u0": "1", "t": "1/2", "value": float(val)}
     return {}
 
@@ -262,17 +267,18 @@ def _r_bound_every_n(cfg: RunConfig, rel: str, bound: sp.Expr, finite: str, scop
     differs from inf r is tested, past the roots of the difference's polynomial factors in n, by the
     exact test at that n (general_n.decide_against_reference). Undecided, the finite verdict stays."""
     from proofs_check.checks.symbolic.general_n import decide_against_reference, negative_beyond
-    from proofs_check.checks.symbolic.inequalities import proved_nonnegative
+    from proofs_check.checks.symbolic.inequalities import proved_nonnegative, within_factor_budget
 
     inf_r = r_infimum()
     infimum = f"symbolic n: r = (1/M) sum_(i=1)^n (mu_hat + d_i) >= {tex(inf_r)}, attained at d = 0"
-    argument = f"{infimum}, and inf r - bound = {tex(sp.factor(inf_r - bound))}"
-    gap = sp.factor(sp.cancel(inf_r - bound))
+    rewrite = within_factor_budget(inf_r - bound)  # factor expands exp((n-2)...(n-12)) without end
+    gap = sp.factor(sp.cancel(inf_r - bound)) if rewrite else inf_r - bound
+    argument = f"{infimum}, and inf r - bound = {tex(gap)}"
     if rel in (">=", ">") and (proved_nonnegative(gap) if rel == ">=" else bool(gap.is_positive)):
         return Decision(True, f"r {rel} bound for every n: {argument} is {'>= 0' if rel == '>=' else '> 0'} "
                         f"(and exactly for {n_scope(cfg)})", f"{infimum}; {n_scope(cfg)} exactly",
                         Strength.PROOF)
-    n0 = negative_beyond(gap, SYMBOLS["n"], strict=rel == ">")  # where inf r falls short of the bound
+    n0 = negative_beyond(gap, SYMBOLS["n"], strict=rel == ">") if rewrite else None  # where inf r falls short
     if n0 is not None:
         ok, wit, diff = _r_bound_at(rel, bound, n0)
         if ok is False:

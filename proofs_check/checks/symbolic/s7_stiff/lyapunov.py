@@ -9,27 +9,35 @@ Paper: eq:delta_cond, eq:Vcoerc, lemma:stiff_dissip.
 
 from __future__ import annotations
 
+import dataclasses
+
 import mpmath
 import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, symmetric_symbols
-from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign
+from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, constant_sign, within_factor_budget
 from proofs_check.checks.symbolic.s7_stiff.dotv import first_coefficient
 from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, MU, K
 from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
-from proofs_check.results import Strength, Verdict
+from proofs_check.results import Status, Strength, Verdict
 
 
 # ---------------------------------------------------------------------- V and eq:delta_cond
-def V_matrix(B: sp.Matrix, delta: sp.Expr, k: sp.Expr) -> sp.Matrix:
-    """G with V(z, theta) = 1/2 (z, theta)^T G (z, theta): G = [[B_sym, (delta/k) I], [(delta/k) I, I]]."""
-    q = B.shape[0]
+def V_blocks(B: sp.MatrixBase | sp.MatrixExpr, delta: sp.Expr, k: sp.Expr, eye: sp.MatrixBase | sp.MatrixExpr
+             ) -> sp.BlockMatrix:
+    """G with V(z, theta) = 1/2 (z, theta)^T G (z, theta), in blocks: [[B_sym, (delta/k) I], [(delta/k) I, I]].
+    ``eye`` is the identity of B's size: explicit (sp.eye(q)) or symbolic (sp.Identity(q))."""
     Bs = (B + B.T) / 2
-    return sp.BlockMatrix([[Bs, delta / k * sp.eye(q)], [delta / k * sp.eye(q), sp.eye(q)]]).as_explicit()
+    return sp.BlockMatrix([[Bs, delta / k * eye], [delta / k * eye, eye]])
+
+
+def V_matrix(B: sp.Matrix, delta: sp.Expr, k: sp.Expr) -> sp.Matrix:
+    """G of :func:`V_blocks` as an explicit matrix."""
+    return V_blocks(B, delta, k, sp.eye(B.shape[0])).as_explicit()
 
 
 def schur_identity_holds(q: int = 2) -> bool:
@@ -40,6 +48,28 @@ def schur_identity_holds(q: int = 2) -> bool:
     E = sp.BlockMatrix([[sp.eye(q), sp.zeros(q)], [-c * sp.eye(q), sp.eye(q)]]).as_explicit()
     target = sp.diag(B - c ** 2 * sp.eye(q), sp.eye(q))
     return is_zero(E.T * G * E - target)
+
+
+def schur_identity_general(blocks=V_blocks) -> bool:
+    """The Schur identity for every size q (symbolic): E^T G E = diag(B_sym - (delta/k)^2 I, I), with B a
+    q x q MatrixSymbol, I = Identity(q), G from ``blocks`` (:func:`V_blocks`), multiplied blockwise
+    (sympy's block_collapse) and each block reduced to the zero matrix. B_sym = (B + B^T)/2 is what G holds,
+    so the identity needs no symmetry of B; for P P^T A_sh/m, B_sym is B when A_sh commutes with P P^T."""
+    q = sp.Symbol("q", integer=True, positive=True)
+    B, eye, zero = sp.MatrixSymbol("B", q, q), sp.Identity(q), sp.ZeroMatrix(q, q)
+    c = DELTA / K
+    G = blocks(B, DELTA, K, eye)
+    E = sp.BlockMatrix([[eye, zero], [-c * eye, eye]])
+    target = sp.BlockMatrix([[(B + B.T) / 2 - c ** 2 * eye, zero], [zero, eye]])
+    product = sp.block_collapse(E.T * G * E)
+    if not isinstance(product, sp.BlockMatrix) or product.blockshape != (2, 2):
+        return False
+    for r in range(2):
+        for col in range(2):
+            d = sp.simplify(product.blocks[r, col] - target.blocks[r, col])
+            if not (d == 0 or isinstance(d, sp.ZeroMatrix)):
+                return False
+    return True
 
 
 def pair_bounds_positivity(bounds: tuple[sp.Expr, ...], k2lam: sp.Expr) -> tuple[int, int] | None:
@@ -67,18 +97,26 @@ def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
 
 
 def _positive(b: sp.Expr) -> bool:
+    """True when the bound b is proved > 0 for every value of its symbols (cos(pi/n) = 1 - e, e > 0);
+    not attempted past :func:`~proofs_check.checks.symbolic.inequalities.within_factor_budget`."""
     e = sp.Symbol("e", positive=True)
-    b = sp.factor(sp.cancel(b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)))
+    b = b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)
+    if not b.free_symbols:
+        return constant_sign(b) == 1
+    if not within_factor_budget(b):
+        return False
+    b = sp.factor(sp.cancel(b))
     return bool(b.is_positive) or (not b.free_symbols and constant_sign(b) == 1)
 
 
 def delta_lemmas() -> tuple[bool, sp.Expr]:
     """The method's two lemmas, and the root of eq:dotV's first coefficient in the paper's symbols.
 
-    Schur: V > 0 iff B - (delta/k)^2 I > 0; the first coefficient is increasing in delta with one root.
+    Schur: V > 0 iff B - (delta/k)^2 I > 0 (for every size q: :func:`schur_identity_general`, and explicitly
+    for q = 2 as a cross-check); the first coefficient is increasing in delta with one root.
     """
     thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
-    ok = schur_identity_holds(2) and schur_identity_holds(3) and len(thr) == 1 \
+    ok = schur_identity_general() and schur_identity_holds(2) and len(thr) == 1 \
         and bool(sp.diff(first_coefficient(), DELTA).is_positive)
     root = thr[0].xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]}) if thr else sp.nan
     return ok, root
@@ -123,7 +161,8 @@ def decide_delta_bounds(cfg: RunConfig, bounds: tuple[sp.Expr, ...]) -> Decision
     Paper: eq:delta_cond, eq:Vcoerc.
     """
     ok, root = delta_lemmas()
-    scope_g = "general n (Schur complement for q = 2, 3 symbolic; bound algebra with c = cos(pi/n)); A_sh = k I"
+    scope_g = ("general n (Schur complement for a symbolic size q, block matrices; bound algebra with c = cos(pi/n)); "
+               "A_sh = k I")
     if not ok:
         return Decision(None, "the Schur-complement or first-coefficient lemma did not verify", scope_g, Strength.PROOF)
     n = SYMBOLS["n"]
@@ -182,3 +221,56 @@ def check_delta_cond(cfg: RunConfig, statement: Judged) -> Verdict:
                                                                                     evaluate=False), evaluate=False)),
                  tolerance="none: exact (sympy) for the sufficient tests; counterexamples are confirmed exactly",
                  consequences="eq:Vcoerc holds for A_sh = k I (and A_sh commuting with P P^T).")
+
+
+#: the parameter of the ray t z along which V is evaluated (eq:Vcoerc)
+RAY = sp.Symbol("t", positive=True)
+
+
+def V_along_ray(B: sp.Matrix, z: sp.Matrix) -> sp.Expr:
+    """V(t z, 0) for V of :func:`V_matrix` with this B (= P P^T A_sh / m), a polynomial in t = RAY."""
+    G = V_matrix(B, DELTA, K)
+    w = sp.Matrix([*(RAY * z), *([0] * z.shape[0])])     # (t z, theta = 0)
+    return sp.expand((w.T * G * w)[0, 0] / 2)
+
+
+def V_tends_to_minus_infinity(v_ray: sp.Expr) -> bool:
+    """True when the polynomial V(t z, 0) in t has degree 2 and a negative leading coefficient."""
+    if not v_ray.is_polynomial(RAY):
+        return False
+    poly = sp.Poly(v_ray, RAY)
+    return poly.degree() == 2 and bool(poly.LC().is_negative)
+
+
+def check_Vcoerc(cfg: RunConfig) -> Verdict:
+    """eq:Vcoerc as a statement: lim V(z, theta) = +infinity, for every SPD A_sh that hyp:stiffbody allows.
+
+    It is false: with the SPD A_sh of :func:`~.spectra.quadratic_form_counterexample` (n = 3, m = 1) and
+    z = e_2, theta = 0, V(t z, 0) = t^2 <Bz,z>/2 with <Bz,z> < 0 (V from :func:`V_matrix`, which holds
+    B's symmetric part), so V -> -infinity along that ray. By the README's definitions the statement is
+    ``fails`` (false, with a counterexample); the lemma whose proof uses it (lemma:stiff_dissip) and
+    eq:dotV, whose derivation assumes B symmetric, are the ``gap`` (check_B_symmetry). The verdict is the
+    computed sign; strength ``finite``: one exact counterexample at n = 3.
+
+    Paper: eq:Vcoerc, hyp:stiffbody, stmt:lambda-min-B.
+    """
+    from proofs_check.checks.symbolic.s7_stiff.spectra import PPT, check_B_symmetry, quadratic_form_counterexample
+
+    gap = check_B_symmetry(cfg)
+    Ash, z, _, lam_min = quadratic_form_counterexample()
+    v_ray = V_along_ray(PPT(3) * Ash, z)                  # m = 1
+    refuted = bool(V_tends_to_minus_infinity(v_ray) and lam_min > 0)
+    ray = str(v_ray).replace("**", "^")
+    why = (f"V(t e_2, 0) = {ray} -> -infinity as t -> infinity, for A_sh = {Ash.tolist()} (SPD, min eig > 0, allowed by "
+           "hyp:stiffbody), n = 3, m = 1: the statement itself is false, hence 'fails' (README: false, with a "
+           "counterexample), while lemma:stiff_dissip, whose proof uses it, and eq:dotV have the gap (B symmetric)")
+    return dataclasses.replace(
+        gap,
+        status=Status.FAILS if refuted else gap.status,
+        scope="explicit SPD counterexample, n = 3, m = 1, exact (V along the ray t e_2)",
+        evidence=why if refuted else gap.evidence,
+        consequences=gap.consequences,
+        details={**gap.details, **({"counterexample": {"n": 3, "A_sh": Ash.tolist(), "z": list(z), "theta": 0,
+                                                        "V_along_t_z": ray}} if refuted else {})},
+        strength=Strength.FINITE,
+    )
