@@ -316,3 +316,11 @@ def test_abs_in_counterexamples_and_as_an_atom() -> None:
     assert recheck_witness({**ok, "value": "6.00000000000000000000000000000"}).status == REJECTED  # Abs dropped
     assert recheck_witness(identity("Abs(x)*(y + 1) - Abs(x)*y - Abs(x)")).status == RECHECKED
     assert recheck_witness(identity("Abs(x) - x")).status == REJECTED
+
+
+def test_a_counterexample_at_an_exact_irrational_point() -> None:
+    w = {"kind": "counterexample", "expr": "t*sin(t) - 1", "point": {"t": "pi/4"},
+         "value": "-0.444639632730204219123014876242"}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "point": {"t": "pi/3"}}).status == REJECTED
+    assert recheck_witness({**w, "point": {"t": "pi*s"}}).status == REJECTED

@@ -83,7 +83,15 @@ def recheck_identity(data: Mapping[str, Any]) -> Outcome:
 
 def recheck_counterexample(data: Mapping[str, Any]) -> Outcome:
     tree = syntax.parse(data["expr"])
-    point = {str(k): _fraction(str(v)) for k, v in data["point"].items()}
+    point: dict[str, Any] = {}
+    for k, v in data["point"].items():
+        try:
+            point[str(k)] = _fraction(str(v))
+        except ValueError:  # an exact constant (pi/4): its ball
+            coordinate = syntax.parse(str(v))
+            if syntax.names(coordinate):
+                return Outcome(REJECTED, f"the point's coordinate {k} = {v} is not a constant")
+            point[str(k)] = values.at_precision(coordinate, {})
     missing = syntax.names(tree) - set(point)
     if missing:
         return Outcome(REJECTED, f"the point gives no value to {', '.join(sorted(missing))}")

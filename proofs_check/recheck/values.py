@@ -27,7 +27,7 @@ PRECISION = 256
 VALUE_TOLERANCE = Fraction(1, 10**24)
 
 
-def evaluate(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
+def evaluate(node: ast.expr, point: Mapping[str, Fraction | acb]) -> acb:
     """``node`` at ``point`` (every unknown must be given), in ``acb`` at the current precision."""
     if isinstance(node, ast.Constant):
         if isinstance(node.value, int):
@@ -43,6 +43,8 @@ def evaluate(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
         if node.id not in point:
             raise Unsupported(f"the point gives no value to {node.id}")
         v = point[node.id]
+        if isinstance(v, acb):  # an exact constant given as its ball
+            return v
         return acb(fmpq(v.numerator, v.denominator))
     if isinstance(node, ast.UnaryOp):
         x = evaluate(node.operand, point)
@@ -74,7 +76,7 @@ def evaluate(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
     return a / b
 
 
-def at_precision(node: ast.expr, point: Mapping[str, Fraction]) -> acb:
+def at_precision(node: ast.expr, point: Mapping[str, Fraction | acb]) -> acb:
     """``evaluate`` at PRECISION bits (restoring flint's precision after)."""
     old = flint.ctx.prec
     flint.ctx.prec = PRECISION

@@ -127,8 +127,13 @@ def record_counterexample(expr: sp.Basic, point: Mapping[sp.Basic, sp.Basic], va
     if exported is not None:
         for key, val in point.items():
             name = exported.replaced.get(key, str(key))
-            if sp.sympify(val).is_Rational:
-                at[name] = sp.sstr(val)
+            v = sp.sympify(val)
+            if v.is_Rational:
+                at[name] = sp.sstr(v)
+            elif v.is_number and not v.atoms(sp.Float):  # an exact constant such as pi/4
+                ev = exportable(v)
+                if ev is not None and not ev.atoms:
+                    at[name] = ev.text
     if exported is None or not at or not exported.names <= set(at):
         witnesses.record(Witness("counterexample-unexported", {"why": "floats, size, an inexact point or unknowns "
                                                                       "(a function the re-checker lacks) it does "
