@@ -279,10 +279,8 @@ def test_a_law_periodic_only_on_a_rational_grid_is_refuted() -> None:
     assert not dynamics_scope(two_blocks(law)).cycle
 
 
-def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
-    """A certificate of a unique T-periodic solution needs periodicity shown, not only unrefuted."""
-    from proofs_check.certificate import certify_gait
-    from proofs_check.errors import MasseraCheckError
+def _periodicity_unshown(monkeypatch) -> None:
+    """Make every law's T-periodicity undetermined (a stand-in for a law sympy cannot simplify)."""
     from proofs_check.hypotheses import model as hmodel
     from proofs_check.hypotheses.laws.base import LawFinding
 
@@ -297,9 +295,17 @@ def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
                 return LawFinding(UNDET, "sympy cannot simplify F(t+T, v) - F(t, v) (a stand-in)")
             return getattr(self._facts, name)
 
+    monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
+
+
+def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
+    """A certificate of a unique T-periodic solution needs periodicity shown, not only unrefuted."""
+    from proofs_check.certificate import certify_gait
+    from proofs_check.errors import MasseraCheckError
+
     model = two_blocks("(2 + sin(2*pi*t))*v + v**3")
     assert certify_gait(model).status == "proved"  # control: shown periodic, certified
-    monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
+    _periodicity_unshown(monkeypatch)
     with pytest.raises(MasseraCheckError, match="not shown to be T-periodic"):
         certify_gait(model)
 
@@ -307,24 +313,11 @@ def test_certify_refuses_a_law_not_shown_periodic(monkeypatch) -> None:
 def test_cycle_says_when_the_law_is_not_shown_periodic(monkeypatch) -> None:
     """A cycle of a law whose T-periodicity is undetermined is a fixed point of the map over [0, T] only: the
     cycle summary says it is not shown to be a T-periodic gait; a law shown periodic gets no such warning."""
-    from proofs_check.hypotheses import model as hmodel
-    from proofs_check.hypotheses.laws.base import LawFinding
     from proofs_check.prediction import gated_cycle_summary
-
-    real = hmodel.law_facts
-
-    class Unshown:
-        def __init__(self, facts):
-            self._facts = facts
-
-        def __getattr__(self, name):
-            if name == "periodicity":
-                return LawFinding(UNDET, "sympy cannot simplify F(t+T, v) - F(t, v) (a stand-in)")
-            return getattr(self._facts, name)
 
     model = two_blocks("(2 + sin(2*pi*t))*v + v**3")
     shown = gated_cycle_summary(model)
     assert shown.found and not any("not shown" in w for w in shown.warnings)
-    monkeypatch.setattr(hmodel, "law_facts", lambda expr, period: Unshown(real(expr, period)))
+    _periodicity_unshown(monkeypatch)
     unshown = gated_cycle_summary(model)
     assert unshown.found and any("not shown to be a T-periodic gait" in w for w in unshown.warnings)
