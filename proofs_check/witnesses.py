@@ -27,7 +27,8 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
-from collections.abc import Iterator, Mapping
+import functools
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -119,3 +120,29 @@ def suspended() -> Iterator[None]:
         yield
     finally:
         _CURRENT.reset(token)
+
+
+def cached(maxsize: int | None = None) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """``functools.lru_cache`` for a function whose exact steps are witnesses: the witnesses its first call
+    recorded are recorded again at every call, so that a check's witnesses do not depend on which check
+    (or process) happened to call the cached function first. ``cache_clear`` as lru_cache's."""
+    def decorate(fn: Callable[..., Any]) -> Callable[..., Any]:
+        @functools.lru_cache(maxsize=maxsize)
+        def computed(*args: Any, **kwargs: Any) -> tuple[Any, tuple[Witness, ...], int]:
+            with recording() as log:
+                value = fn(*args, **kwargs)
+            return value, tuple(log.witnesses), log.omitted
+
+        @functools.wraps(fn)
+        def call(*args: Any, **kwargs: Any) -> Any:
+            value, kept, omitted = computed(*args, **kwargs)
+            log = _CURRENT.get()
+            if log is not None:
+                for w in kept:
+                    log.add(w)
+                log.omitted += omitted
+            return value
+
+        call.cache_clear = computed.cache_clear  # type: ignore[attr-defined]
+        return call
+    return decorate

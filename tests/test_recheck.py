@@ -324,3 +324,20 @@ def test_a_counterexample_at_an_exact_irrational_point() -> None:
     assert recheck_witness(w).status == RECHECKED
     assert recheck_witness({**w, "point": {"t": "pi/3"}}).status == REJECTED
     assert recheck_witness({**w, "point": {"t": "pi*s"}}).status == REJECTED
+
+
+def test_a_cached_step_is_witnessed_in_every_check_that_uses_it() -> None:
+    calls = []
+
+    @witnesses.cached()
+    def step(x: int) -> int:
+        calls.append(x)
+        witnesses.record(Witness("identity", {"expr": f"{x} - {x}", "equals": "0"}))
+        return x
+
+    with witnesses.recording() as first:
+        step(3)
+    with witnesses.recording() as second:
+        step(3)
+    assert calls == [3]  # computed once
+    assert [w.data for w in first.witnesses] == [w.data for w in second.witnesses] == [{"expr": "3 - 3", "equals": "0"}]

@@ -34,7 +34,6 @@ Paper: stmt:eig-PPT, eq:1card_bis, stmt:r-bound.
 
 from __future__ import annotations
 
-import functools
 import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -43,6 +42,7 @@ from typing import Any
 import mpmath
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision
 from proofs_check.checks.symbolic.algebra import is_zero
 from proofs_check.results import Strength
@@ -323,7 +323,7 @@ def exactly_nonzero(value: sp.Expr) -> bool:
     return nonzero_witness(value, sp.Dummy("n"))(0)
 
 
-@functools.lru_cache(maxsize=256)
+@witnesses.cached(maxsize=256)
 def nonzero_point(expr: sp.Expr, n: sp.Symbol, *, n_min: int = 2) -> Beyond | None:
     """The smallest integer n0 >= ``n_min`` past every integer root of the factors of ``expr`` that are
     polynomials in n alone, at which the remaining factor is exactly nonzero, with the roots found.

@@ -9,10 +9,9 @@ Paper: eq:defE, eq:dotE, eq:deriv1, eq:dotEb, stmt:psi-bound, eq:doublereduced, 
 
 from __future__ import annotations
 
-import functools
-
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.symbolic.algebra import n_range
 from proofs_check.checks.symbolic.matrix_n import (
     Facts,
@@ -29,7 +28,7 @@ from proofs_check.model import projection_matrix
 from proofs_check.paper.statement import SYMBOLS
 
 
-@functools.lru_cache(maxsize=1)
+@witnesses.cached(maxsize=1)
 def two_state_matrices() -> dict:
     """Two states (z, v), (zeta, w) of eq:reduced as matrices of symbolic size n, the squared norms and inner
     products of SYMBOLS as 1 x 1 matrix expressions in them, and the rates: generic (v', w', z', zeta') and
@@ -87,7 +86,7 @@ def general_n_dotE(v: dict) -> list[tuple[str, sp.MatrixExpr | None]]:
             ("eq:defE/eq:dotEb: E' along two solutions - value", minus(along(tm["along"]), v["value"]))]
 
 
-@functools.lru_cache(maxsize=4)
+@witnesses.cached(maxsize=4)
 def general_n_kinetic_rate(kinetic: sp.Expr) -> bool:
     """d||v-w||_M^2/dt = 2 ``kinetic`` (eq:deriv1's right-hand side, in ip_F and ip_PA) along two solutions of
     eq:reduced, for matrices of symbolic size n (Leibniz rule, M^T = M, A_sh^T = A_sh, M M^-1 = I): what
@@ -108,7 +107,7 @@ def projection_entry() -> sp.Lambda:
     return sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) - sp.KroneckerDelta(j, i))
 
 
-@functools.lru_cache(maxsize=1)
+@witnesses.cached(maxsize=1)
 def general_n_component_row() -> sp.Expr | None:
     """Row i of the difference of the two copies of eq:reduced for every n, in the statement symbols (m_i
     dvdot_i + dF_i + cpl_i), or None when a step does not close: the difference is M(v' - w') + (F(v) - F(w))
@@ -133,7 +132,7 @@ def general_n_component_row() -> sp.Expr | None:
     return S["m_i"] * S["dvdot_i"] + S["dF_i"] + S["cpl_i"]
 
 
-@functools.lru_cache(maxsize=1)
+@witnesses.cached(maxsize=1)
 def general_n_PT_injective() -> bool:
     """P^T y = 0 forces y = 0 for every n (:func:`matrix_n.injective_by_induction` on the rows of P^T y with the
     entries :func:`projection_entry`: row 1 is -y_1, the generic row k is y_{k-1} - y_k).

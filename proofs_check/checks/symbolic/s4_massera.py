@@ -6,7 +6,6 @@ cor:contrazione_lip, cor:Massera_loc.
 
 from __future__ import annotations
 
-import functools
 import itertools
 import random
 import re
@@ -14,6 +13,7 @@ from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
@@ -135,7 +135,7 @@ def group_judged(statement: Judged | None, ids: tuple[str, ...]) -> Judged:
     return Judged(combined, statement.source, dict(statement.texts))
 
 
-@functools.lru_cache(maxsize=64)
+@witnesses.cached(maxsize=64)
 def two_solution_scalars(n: int, seed: int) -> dict:
     """The squared norms and inner products of two solutions of eq:reduced for n blocks, as explicit
     expressions in the states (generic F_i, symbolic masses, A_sh from stiffness_for).
@@ -351,7 +351,7 @@ def _deriv1_kinetic() -> sp.Expr:
     return part.parse(part.printed, where="eq:deriv1.kinetic")
 
 
-@functools.lru_cache(maxsize=64)
+@witnesses.cached(maxsize=64)
 def _kinetic_rate_identity(n: int, seed: int) -> bool:
     """d||v-w||_M^2/dt = 2 <M(v'-w'), v-w> with the latter as eq:deriv1 prints it, along two solutions,
     exactly for n (eq:deriv1 is what stmt:psi-bound uses; a misprint there makes psi' undecided here)."""
@@ -444,7 +444,7 @@ def rank_PT_Ash(n: int, Ash: sp.Matrix) -> int:
 CONV_CLAIMS = ("eq:conv_integral", "eq:F_estimate")
 
 
-@functools.lru_cache(maxsize=32)
+@witnesses.cached(maxsize=32)
 def component_difference(n: int, seed: int) -> tuple[sp.Matrix, dict]:
     """(second - fourth line of eq:doublereduced, the meaning of each component's symbols), v' and w' free."""
     s = two_solutions(n, stiffness_for(n, random.Random(seed * 1000 + n)))

@@ -5,12 +5,12 @@ Paper: th:glob_existence, stmt:app-gronwall.
 
 from __future__ import annotations
 
-import functools
 import random
 from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
@@ -98,7 +98,7 @@ def energy_identity_residual(n: int, energy: Energy = energy_root_norm, dissipat
 AXV = sp.Symbol(r"\langle\mathbb{A}x,\dot x\rangle", real=True)
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_energy_rates() -> tuple[sp.Expr, sp.Expr] | None:
     """d/dt qM and d/dt qA along eqcrawl for every n, at symbolic size: d/dt <M x', x'> = x''^T M x' + x'^T M x''
     is 2 (<l, x'> - <F, x'> - <A x, x'>) with M x'' = l - F - A x, and d/dt <A x, x> = 2 <A x, x'>, using only

@@ -6,12 +6,12 @@ Paper: eq:Aenergy, hyp:A5, eq:2n_system, eqcrawl.
 
 from __future__ import annotations
 
-import functools
 import random
 from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
@@ -309,7 +309,7 @@ def judged_phi(values) -> Callable:
     return phi_fn
 
 
-@functools.lru_cache(maxsize=1)
+@witnesses.cached(maxsize=1)
 def general_n_first_order_rows() -> tuple[sp.Expr, sp.Expr] | None:
     """Row i of Phi = (x', v') for every n, derived with matrices of symbolic size n, or None when a step
     does not close.

@@ -6,12 +6,12 @@ Paper: eq:baric_decomp, eq:1card.
 
 from __future__ import annotations
 
-import functools
 import random
 from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     friction_functions,
@@ -238,7 +238,7 @@ def _one_card_at(n: int, summand: sp.Expr, Ash: sp.Matrix, scope: str) -> Decisi
                              where={"n": n})
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_1card() -> sp.Expr | None:
     """The summand of xbar'' = sum_i summand, derived for every n: with matrices of symbolic size,
     1^T M x'' = 1^T (-V v - P^T A_sh P x + P^T A_sh L) reduces to -1^T V v by P 1 = 0 alone, and

@@ -6,11 +6,11 @@ Paper: eq:linear, eq:linear_homogeneous, eq:viscous.
 
 from __future__ import annotations
 
-import functools
 import random
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     SYMBOLIC_ASH_MAX_N,
@@ -103,7 +103,7 @@ def _linear_rows_at(n: int, values, Ash: sp.Matrix, scope: str) -> Decision | No
     return None
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_linear() -> tuple[sp.Expr, sp.Expr] | None:
     """Row i of eq:linear's velocity block and of its shape block, derived for every n: with matrices of
     symbolic size, A~ eta + B~ - (P v, M^-1(-V v - P^T A_sh z + l)) is the zero matrix (block algebra alone);
@@ -197,7 +197,7 @@ def liouville_trace(n: int) -> sp.Expr:
     return sp.expand(At.as_explicit().trace())
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_trace(shift: int = 0) -> sp.Expr | None:
     """tr A~(t) for every n: the trace of the block matrix is the sum of its diagonal blocks' traces (sympy's
     block trace at symbolic size: tr 0 + tr(-M^-1 V)), and (M^-1 V)_ii = sum_k (delta_ik / m_k)(delta_ki mu_k) =

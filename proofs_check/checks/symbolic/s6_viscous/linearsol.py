@@ -6,11 +6,11 @@ Paper: eq:linearsol, stmt:r-bound, prop:incomp.
 
 from __future__ import annotations
 
-import functools
 from collections.abc import Callable
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import judged_or_printed, latex_eq, masses, n_range, n_scope, ones
 from proofs_check.checks.symbolic.general_n import decide_against_reference
@@ -89,7 +89,7 @@ def _linearsol_witness(residual: sp.Expr) -> dict:
     return {}
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_u_equation() -> bool:
     """u' = -r u + b for every n, at symbolic size: eq:1card for every n (xbar'' = -(1/M) 1^T V x',
     barycentre.general_n_1card) with x' = u 1 + Q z' gives -(1/M) 1^T V 1 u - (1/M) 1^T V Q z', which is

@@ -9,10 +9,9 @@ Paper: eq:dotV, eq:Vsteep, eq:Vcoerc, lemma:stiff_dissip.
 
 from __future__ import annotations
 
-import functools
-
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import functions_of_t, n_range, n_scope, symmetric_symbols
 from proofs_check.checks.symbolic.inequalities import nonnegative_or_witness
@@ -132,7 +131,7 @@ def dotV_derivation_failures(cfg: RunConfig) -> list[str]:
     return list(_dotV_derivation_failures(n_range(cfg).stop - 1))
 
 
-@functools.lru_cache(maxsize=4)
+@witnesses.cached(maxsize=4)
 def _dotV_derivation_failures(n_top: int) -> tuple[str, ...]:
     bad = []
     for n in range(2, n_top + 1):

@@ -8,11 +8,11 @@ Paper: eq:z_second_order, hyp:stiffbody.
 
 from __future__ import annotations
 
-import functools
 import random
 
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import (
     functions_of_t,
@@ -96,7 +96,7 @@ def _z_rows_at(n: int, psi: sp.Expr, b_term: sp.Expr, Ash: sp.Matrix, scope: str
     return None
 
 
-@functools.cache
+@witnesses.cached()
 def general_n_z_row() -> sp.Expr | None:
     """Row i of z'' for every n, derived at symbolic size and symbolic index: with z = P x and eqcrawl for
     equal masses (M = m I), P x'' + P F/m + P P^T A_sh (z - L)/m is the zero matrix (block algebra), and
