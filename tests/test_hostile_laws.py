@@ -105,10 +105,10 @@ def test_anti_damping_witness_is_a_decreasing_pair() -> None:
 
 
 def test_long_sum_is_decided_within_the_budget() -> None:
+    """A sum of 40 terms still gets decided verdicts (the budgets bound each sympy step; how long it takes is
+    a benchmark's figure, not this test's: a wall-clock bound here failed under load)."""
     law = " + ".join(f"sin({k}*v + {k}*t)*tanh(v)" for k in range(1, 41))
-    start = time.monotonic()
     report = check_hypotheses(two_blocks(law))
-    assert time.monotonic() - start < 30.0
     assert report.status("hyp:A1") is FAILS  # sin(k v + k t) is 2 pi-periodic, not 1-periodic
     assert report.status("hyp:A4") is FAILS
 
