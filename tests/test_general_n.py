@@ -349,10 +349,11 @@ def test_cross_check_agreeing_proof_is_kept() -> None:
 
 
 # ---------------------------------------------------------------------- the module's imports
-ALLOWED = {"proofs_check.results", "proofs_check.checks.judge", "proofs_check.checks.symbolic.algebra"}
+ALLOWED = {"proofs_check.results", "proofs_check.checks.judge", "proofs_check.checks.symbolic.algebra",
+           "proofs_check.witnesses"}
 
 
-def test_general_n_imports_only_sympy_mpmath_stdlib_and_three_project_modules() -> None:
+def test_general_n_imports_only_sympy_mpmath_stdlib_and_four_project_modules() -> None:
     tree = ast.parse(pathlib.Path(gn.__file__).read_text(encoding="utf-8"))
     names = {a.name for node in ast.walk(tree) if isinstance(node, ast.Import) for a in node.names}
     names |= {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module}

@@ -42,10 +42,10 @@ from typing import Any
 import mpmath
 import sympy as sp
 
-from proofs_check import witnesses
 from proofs_check.checks.judge import Decision
 from proofs_check.checks.symbolic.algebra import is_zero
 from proofs_check.results import Strength
+from proofs_check.witnesses import cached
 
 #: bound of the total degree (in all generators) of a numerator or denominator that is split: the paper's
 #: small-n mutants have degree ~50; only the univariate content in n is factored (a product of 49 linear
@@ -323,7 +323,7 @@ def exactly_nonzero(value: sp.Expr) -> bool:
     return nonzero_witness(value, sp.Dummy("n"))(0)
 
 
-@witnesses.cached(maxsize=256)
+@cached(maxsize=256)
 def nonzero_point(expr: sp.Expr, n: sp.Symbol, *, n_min: int = 2) -> Beyond | None:
     """The smallest integer n0 >= ``n_min`` past every integer root of the factors of ``expr`` that are
     polynomials in n alone, at which the remaining factor is exactly nonzero, with the roots found.
