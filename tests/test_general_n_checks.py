@@ -7,26 +7,19 @@ n <= 50 only are refused at the first n where they differ, and a form no general
 from __future__ import annotations
 
 import pytest
+from revisions import product, run_revised
 
 from proofs_check.checks.symbolic.s6_viscous import check_r_bound
 from proofs_check.checks.symbolic.s7_stiff import check_eig_PPT
 from proofs_check.checks.symbolic.s7_stiff_barycentre import check_1card_bis
 from proofs_check.config import RunConfig
-from proofs_check.paper import statement
-from proofs_check.paper.statement import Judged
 from proofs_check.results import Status, Strength
 
 CFG = RunConfig()
 
 
-def product(last: int) -> str:
-    """(n-2)(n-3)...(n-last): zero for n = 2..last, nonzero after."""
-    return "*".join(f"(n - {k})" for k in range(2, last + 1))
-
-
 def judged(fn, claim: str, texts: dict[str, str] | None = None):
-    j = Judged(statement(claim))
-    return fn(CFG, j.with_texts("test", texts) if texts else j)
+    return run_revised(fn, claim, texts, CFG)
 
 
 CHECKS = {"stmt:eig-PPT": check_eig_PPT, "eq:1card_bis": check_1card_bis, "stmt:r-bound": check_r_bound}

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pytest
 import sympy as sp
+from revisions import DISGUISED_ONE, product, run_revised
 
 from proofs_check.checks.symbolic.matrix_n import Facts
 from proofs_check.checks.symbolic.s2_model import (
@@ -28,18 +29,12 @@ from proofs_check.results import Status, Strength
 
 CFG = RunConfig()
 
-#: a factor equal to 1 that sympy does not simplify (2(cos(pi/7) - cos(2pi/7) + cos(3pi/7)) = 1)
-ONE = "2*(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7))"
-
-
-def product(last: int) -> str:
-    """(n-2)(n-3)...(n-last): zero for n = 2..last, nonzero after."""
-    return "*".join(f"(n - {k})" for k in range(2, last + 1))
+#: a factor equal to 1 that sympy does not simplify
+ONE = DISGUISED_ONE
 
 
 def judged(fn, claim: str, texts: dict[str, str] | None = None):
-    j = Judged(statement(claim))
-    return fn(CFG, j.with_texts("test", texts) if texts else j)
+    return run_revised(fn, claim, texts, CFG)
 
 
 CHECKS = {"eq:2n_system": check_2n_system, "eqcrawl": check_2n_system, "eq:defE": check_dotE, "eq:dotE": check_dotE,

@@ -6,6 +6,7 @@ general-n procedure cannot compare is never ``holds - proof``."""
 from __future__ import annotations
 
 import pytest
+from revisions import DISGUISED_ONE, product, run_revised
 
 from proofs_check.checks.symbolic.s4_resonance import check_displacement, general_n_displacement
 from proofs_check.checks.symbolic.s6_viscous.barycentre import check_1card
@@ -16,19 +17,10 @@ from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, gene
 from proofs_check.checks.symbolic.s7_stiff_barycentre import check_baric_dissip
 from proofs_check.checks.symbolic.sa_appendix import check_energy_identity
 from proofs_check.config import RunConfig
-from proofs_check.paper import statement
-from proofs_check.paper.statement import Judged
 from proofs_check.results import Status, Strength
 
 CFG = RunConfig()
 
-#: 2(cos(pi/7) - cos(2 pi/7) + cos(3 pi/7)) = 1, an identity sympy does not see
-DISGUISED_ONE = "2*(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7))"
-
-
-def product(last: int) -> str:
-    """(n-2)(n-3)...(n-last): zero for n = 2..last, nonzero after."""
-    return "*".join(f"(n - {k})" for k in range(2, last + 1))
 
 
 CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": check_linearsol,
@@ -37,8 +29,7 @@ CHECKS = {"eq:linear": check_linear, "eq:1card": check_1card, "eq:linearsol": ch
 
 
 def judged(claim: str, texts: dict[str, str] | None = None):
-    j = Judged(statement(claim))
-    return CHECKS[claim](CFG, j.with_texts("test", texts) if texts else j)
+    return run_revised(CHECKS[claim], claim, texts, CFG)
 
 
 PRINTED_PROOF = ["eq:linear", "eq:1card", "eq:linearsol", "eq:z_second_order", "stmt:app-energy-identity",
