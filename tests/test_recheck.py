@@ -341,3 +341,16 @@ def test_a_cached_step_is_witnessed_in_every_check_that_uses_it() -> None:
         step(3)
     assert calls == [3]  # computed once
     assert [w.data for w in first.witnesses] == [w.data for w in second.witnesses] == [{"expr": "3 - 3", "equals": "0"}]
+
+
+@pytest.mark.parametrize("doc", ['{"claim": "eq:x", "checks": [1, 2]}', '{"claim": "eq:x", "checks": {"c": 3}}',
+                                 '{"claim": "eq:x", "checks": {"c": {"witnesses": [7]}}}',
+                                 '{"claim": "eq:x", "checks": {"c": {"witnesses": "x"}}}', "[" * 100_000 + "]" * 100_000,
+                                 '{"claim": "eq:x", "checks": {"c": {"witnesses": [{"kind": "identity", "expr": "'
+                                 + "-" * 5000 + 'x"}]}}}'])
+def test_malformed_witness_files_are_answered_not_crashed_on(tmp_path, capsys, doc: str) -> None:
+    from verify.cli import main
+
+    (tmp_path / "eq.x.json").write_text(doc)
+    assert main(["recheck", str(tmp_path)]) in (0, 1)
+    assert "Traceback" not in capsys.readouterr().err

@@ -182,6 +182,8 @@ _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample
 
 def recheck_witness(data: Mapping[str, Any]) -> Outcome:
     """One witness (a kind and its data) decided again."""
+    if not isinstance(data, Mapping):
+        return Outcome(REJECTED, f"a witness that is not an object ({type(data).__name__})")
     kind = data.get("kind")
     fn = _KINDS.get(kind) if isinstance(kind, str) else None
     if fn is None:
@@ -190,14 +192,18 @@ def recheck_witness(data: Mapping[str, Any]) -> Outcome:
         return fn(data)
     except Unsupported as exc:
         return Outcome(NOT_RECHECKED, f"{kind}: {exc}")
-    except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
+    except RecursionError:
+        return Outcome(NOT_RECHECKED, f"{kind}: nested deeper than the reader goes")
+    except (KeyError, TypeError, ValueError, ZeroDivisionError, AttributeError) as exc:
         return Outcome(REJECTED, f"a malformed {kind} witness ({type(exc).__name__}: {exc})")
 
 
 def recheck_check(entry: Mapping[str, Any]) -> Outcome:
     """A check's witnesses (``{"witnesses": [...], "omitted": k}``): rejected if one is, rechecked if all are
     and there is at least one; else not rechecked, with the kinds not rechecked."""
-    ws = entry.get("witnesses", [])
+    ws = entry.get("witnesses", []) if isinstance(entry, Mapping) else None
+    if not isinstance(ws, list):
+        return Outcome(REJECTED, "a check entry without a list of witnesses")
     if not ws:
         return Outcome(NOT_RECHECKED, "no witness was recorded")
     outcomes = [recheck_witness(w) for w in ws]
@@ -206,7 +212,7 @@ def recheck_check(entry: Mapping[str, Any]) -> Outcome:
         i, o = rejected[0]
         return Outcome(REJECTED, f"witness {i + 1} of {len(ws)}: {o.why}")
     missed = [o.why for o in outcomes if o.status == NOT_RECHECKED]
-    omitted = int(entry.get("omitted", 0))
+    omitted = entry.get("omitted", 0) if isinstance(entry.get("omitted", 0), int) else 0
     tail = f"; {omitted} more were over the size cap and not kept" if omitted else ""
     if missed:
         return Outcome(NOT_RECHECKED, f"{len(missed)} of {len(ws)} witnesses not rechecked (first: {missed[0]}){tail}")
@@ -215,7 +221,10 @@ def recheck_check(entry: Mapping[str, Any]) -> Outcome:
 
 def recheck_document(doc: Mapping[str, Any]) -> dict[str, Outcome]:
     """A claim's witness file: each check's outcome."""
-    return {name: recheck_check(entry) for name, entry in doc.get("checks", {}).items()}
+    checks = doc.get("checks", {})
+    if not isinstance(checks, Mapping):
+        return {"checks": Outcome(REJECTED, "'checks' is not an object")}
+    return {str(name): recheck_check(entry) for name, entry in checks.items()}
 
 
 def combine(outcomes: Iterable[Outcome]) -> Outcome:
@@ -244,7 +253,7 @@ def recheck_tree(directory: pathlib.Path) -> dict[str, Outcome]:
             continue
         try:
             doc = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
             out[path.stem] = Outcome(REJECTED, f"{path.name} is not a witness file ({exc})")
             continue
         claim = str(doc.get("claim", path.stem)) if isinstance(doc, dict) else path.stem
