@@ -202,7 +202,7 @@ def recheck_check(entry: Mapping[str, Any]) -> Outcome:
     """A check's witnesses (``{"witnesses": [...], "omitted": k}``): rejected if one is, rechecked if all are
     and there is at least one; else not rechecked, with the kinds not rechecked."""
     ws = entry.get("witnesses", []) if isinstance(entry, Mapping) else None
-    if not isinstance(ws, list):
+    if not isinstance(ws, (list, tuple)):
         return Outcome(REJECTED, "a check entry without a list of witnesses")
     if not ws:
         return Outcome(NOT_RECHECKED, "no witness was recorded")
