@@ -361,10 +361,7 @@ def test_explicit_1000_link_file_is_the_template_model(tmp_path):
                                                               for i in range(1, n)) + "]\n")
     template = tmp_path / "template.toml"
     template.write_text(common + 'rest_lengths = "0.2*sin(2*pi*t - 2*pi*i/n)"\n')
-    import time
-    t0 = time.perf_counter()
-    a = load_model(explicit)
-    load_time = time.perf_counter() - t0
+    a = load_model(explicit)  # its speed (O(n), one template) is benchmarks/bench_cycle.py --files's
     b = load_model(template)
     assert a.n == b.n and a.masses == b.masses and a.stiffness == b.stiffness and a.friction == b.friction
     for t in (0.0, 0.137, 0.5, 0.91):
@@ -374,7 +371,6 @@ def test_explicit_1000_link_file_is_the_template_model(tmp_path):
     for i in (0, 499, 998):
         assert sp.simplify(a.rest_lengths[i] - b.rest_length_template.subs({I_SYM: i + 1, N_SYM: n})) == 0
     assert all("frequency test" in a.validation[f"rest_lengths[{i}]"] for i in range(n - 1))
-    assert load_time < 5.0  # O(n) with one template: ~0.4 s here, against ~25 s parsing each link with sympy
 
 
 def test_a_family_member_that_is_not_periodic_is_named(tmp_path):

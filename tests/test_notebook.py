@@ -7,7 +7,6 @@ the same environment: the ``test`` extra), with a timeout per cell; every cell m
 from __future__ import annotations
 
 import pathlib
-import time
 
 import pytest
 
@@ -17,9 +16,10 @@ pytest.importorskip("ipykernel", reason="the notebook test needs the test extra 
 pytest.importorskip("ipywidgets", reason="the notebook test needs the test extra (ipywidgets)")
 
 NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "examples" / "gait-explorer.ipynb"
-#: seconds per cell at most, and for the whole notebook (the notebook must run fast headless)
-CELL_TIMEOUT = 120
-TOTAL_SECONDS = 60
+#: a hang guard per cell, not a speed target (the cells take ~2 s each on 2 cores; their speed is
+#: benchmarks/bench_notebook.py's, measured against a baseline in the same process): a cell that passes
+#: it is stopped and the test fails with nbclient's CellTimeoutError
+CELL_TIMEOUT = 600
 
 
 def _python3_kernel() -> str:
@@ -38,21 +38,9 @@ def _python3_kernel() -> str:
 def test_notebook_runs_headless_without_errors(tmp_path, monkeypatch):
     monkeypatch.setenv("MPLBACKEND", "Agg")  # no display, whatever the user's matplotlibrc says
     nb = nbformat.read(NOTEBOOK, as_version=4)
-    durations: dict[int, float] = {}
-    began: dict[int, float] = {}
-
-    def on_start(cell, cell_index):
-        began[cell_index] = time.monotonic()
-
-    def on_done(cell, cell_index, execute_reply):
-        durations[cell_index] = round(time.monotonic() - began[cell_index], 1)
-
     client = nbclient.NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name=_python3_kernel(),
-                                     resources={"metadata": {"path": str(tmp_path)}},
-                                     on_cell_execute=on_start, on_cell_executed=on_done)
-    start = time.monotonic()
+                                     resources={"metadata": {"path": str(tmp_path)}})
     client.execute()  # raises CellExecutionError on the first cell that errors
-    elapsed = time.monotonic() - start
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.output_type == "error"]
     assert not errors, errors
     # every code cell ran, and the figures and the widget's first call produced output
@@ -62,8 +50,3 @@ def test_notebook_runs_headless_without_errors(tmp_path, monkeypatch):
     assert images >= 3
     text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
     assert "one fold-free branch" in text
-    # the cells' time, not the kernel's start (measured: once in ~5 runs on a shared machine the
-    # kernel took ~2 minutes to answer, with every cell as fast as ever); a factor 2 for load
-    cells = sum(durations.values())
-    assert cells < TOTAL_SECONDS * 2, (f"the cells took {cells:.0f} s (target {TOTAL_SECONDS} s; {elapsed:.0f} s "
-                                       f"with the kernel's start); per cell {durations}")
