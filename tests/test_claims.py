@@ -113,11 +113,12 @@ def test_claim_status_comes_from_its_checks():
 
 
 def test_a_result_resting_on_a_gap_or_a_major_misprint_is_conditional_on_it() -> None:
-    """th:attractor_stiff rests on lemma:stiff_dissip (a gap) and on (A6) (a misprint whose correction
-    changes the hypothesis); eq:dotE rests on neither."""
-    results = {r.id: r for r in registry.run_claims([registry.get("th:attractor_stiff"), registry.get("eq:dotE")],
-                                                     RunConfig(n_max=6))}
-    assert {"lemma:stiff_dissip", "hyp:stiffbody"} <= set(results["th:attractor_stiff"].conditional_on)
+    """lemma:stiff_dissip rests on eq:Vsteep (a gap), eq:Vcoerc (false for the A_sh (A6) allows) and on (A6)
+    (a misprint whose correction changes the hypothesis); eq:dotE rests on neither. (th:attractor_stiff
+    rests on the lemma as well, through 42 claims: the lemma's 19 run here.)"""
+    results = {r.id: r for r in registry.run_claims([registry.get("lemma:stiff_dissip"), registry.get("eq:dotE")],
+                                                     RunConfig(n_max=6, examples=4))}
+    assert {"eq:Vsteep", "eq:Vcoerc", "hyp:stiffbody"} <= set(results["lemma:stiff_dissip"].conditional_on)
     assert results["eq:dotE"].conditional_on == ()
 
 

@@ -21,16 +21,18 @@ def render(results) -> tuple[str, str]:
 def test_two_runs_render_identically():
     cfg = RunConfig(examples=4)
     selected = [registry.get(i) for i in SELECTION]
-    first = render(registry.run_claims(selected, cfg))
-    second = render(registry.run_claims(selected, cfg))
+    # resolve=False: the selection's own checks (what the claims they rest on found is the claims' own
+    # business, and conditional_on is a function of those statuses)
+    first = render(registry.run_claims(selected, cfg, resolve=False))
+    second = render(registry.run_claims(selected, cfg, resolve=False))
     assert first[0] == second[0]
     assert first[1] == second[1]
 
 
 def test_a_different_seed_leaves_exact_checks_alone():
     selected = [registry.get("th:attractor_viscous")]
-    a = registry.run_claims(selected, RunConfig(examples=4, seed=1))[0]
-    b = registry.run_claims(selected, RunConfig(examples=4, seed=2))[0]
+    a = registry.run_claims(selected, RunConfig(examples=4, seed=1), resolve=False)[0]
+    b = registry.run_claims(selected, RunConfig(examples=4, seed=2), resolve=False)[0]
     assert a.status is b.status
     # the seed drives the random starts (numeric) and the draws (property); certified results ignore it
     exact = [c for c in a.checks if c.method.value in ("symbolic", "certified")]
