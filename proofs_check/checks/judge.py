@@ -6,7 +6,8 @@ A check that judges formulas of the paper computes the truth with its own method
 
 - ``holds`` when the judged statement is true (with the decision's strength and scope),
 - ``misprint`` when it is the paper's printed text, false, and the paper's recorded correction is true,
-- ``fails`` when it is false otherwise (the counterexample in ``details``),
+- ``fails`` when it is false otherwise (the counterexample in ``details``; strength ``proof`` when the
+  counterexample is exact or certified: one n where the statement fails refutes it for certain),
 - ``undetermined`` when the procedure cannot decide (never ``fails``).
 
 So a corrected statement gets ``holds`` and a false variant does not, from the same computation.
@@ -69,12 +70,19 @@ def judge(statement: Judged, parts: tuple[str, ...], decide: Decide, *, latex: C
                            consequences=consequences, details=failure, strength=misprint_strength(d, dc))
         failure["correction"] = "the recorded correction could not be verified: " + dc.evidence
     return Verdict(Status.FAILS, d.scope, d.evidence, tolerance=tolerance, printed=latex(values), details=failure,
-                   strength=d.strength)
+                   strength=refutation_strength(d))
 
 
 #: the strengths of a refutation by an exact or certified counterexample: the printed form is false for
 #: certain, whatever range of n the check covers (one n where it fails is enough)
 CERTAIN_REFUTATION = (Strength.PROOF, Strength.FINITE, Strength.INSTANCE)
+
+
+def refutation_strength(printed: Decision) -> Strength:
+    """The strength of ``fails``: a statement refuted by an exact or certified counterexample is false for
+    certain (``proof``; the scope says where the counterexample lies, e.g. "n = 13 (exact test)"); a
+    refutation that is only evidence keeps its strength."""
+    return Strength.PROOF if printed.strength in CERTAIN_REFUTATION else printed.strength
 
 
 def misprint_strength(printed: Decision, corrected: Decision) -> Strength:

@@ -29,10 +29,10 @@ from proofs_check.checks.symbolic.algebra import (
     stiffness_for,
     symmetric_symbols,
 )
+from proofs_check.checks.symbolic.dimensions import decide_dimension, unknown_components
 from proofs_check.checks.symbolic.general_n import cross_check, decide_against_reference
 from proofs_check.checks.symbolic.inequalities import SAMPLES, nonnegative_or_witness, zero_or_term
 from proofs_check.checks.symbolic.matrix_n import decide_for_every_n
-from proofs_check.checks.symbolic.s2_model import zero_or_witness
 from proofs_check.checks.symbolic.s4_general_n import (
     CONV_ARGUMENT,
     DOTE_ARGUMENT,
@@ -675,44 +675,14 @@ def check_contrazione_lip_refs(cfg: RunConfig, statement: Judged) -> Verdict:
                               "th:attractor_viscous uses; nothing downstream changes.")
 
 
-def unknown_dimension(n: int) -> int:
-    """The number of components of eqcrawl's unknown x for n blocks, from the model: P x is defined, so x
-    has as many components as P = projection_matrix(n) has columns."""
-    return projection_matrix(n).shape[1]
-
-
-def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
-    """Is R^dim(n) the space of eqcrawl's unknown, for each n of the n-range?  Exact.
-
-    Paper: cor:Massera_loc, eqcrawl.
-    """
-    nn = SYMBOLS["n"]
-    scope = f"{n_scope(cfg)} (the number of columns of the model's P, on which x lives)"
-    unknown = []
-    for n in n_range(cfg):
-        true = unknown_dimension(n)
-        ok, wit = zero_or_witness(dim.subs(nn, n) - true, [{}])
-        if ok is False:
-            phase = "; R^{2n} is the phase space of (x, x')" if is_zero(dim.subs(nn, n) - 2 * true) else ""
-            return Decision(False, f"x° solves eqcrawl, whose unknown has {true} components for n = {n}, not "
-                            f"{dim.subs(nn, n)}{phase}", scope, Strength.FINITE,
-                            {"n": n, "judged": str(dim.subs(nn, n)), "components": true})
-        if ok is None:
-            unknown.append(n)
-    if unknown:
-        return Decision(None, f"sympy cannot simplify the dimension for n = {unknown} (numerically right)", scope,
-                        Strength.FINITE)
-    return Decision(True, "x° takes values in R^n: the unknown of eqcrawl has as many components as P has columns",
-                    scope, Strength.FINITE)
-
-
 def check_massera_loc_space(cfg: RunConfig, statement: Judged) -> Verdict:
     """cor:Massera_loc writes x° in W^{2,1}_loc([0, oo), R^dimension) (printed 2n); a solution of eqcrawl takes
     values in R^n.
 
     Paper: cor:Massera_loc, eqcrawl.
     """
-    return judge(statement, ("dimension",), lambda v: decide_dimension(cfg, v["dimension"]),
+    return judge(statement, ("dimension",),
+                 lambda v: decide_dimension(cfg, v["dimension"], unknown_components, "x° (a solution of eqcrawl)"),
                  latex=lambda v: r"x^\circ \in W^{2,1}_{loc}([0,+\infty), \mathbb{R}^{" + sp.latex(v["dimension"]) + "})",
                  tolerance="none: exact",
                  consequences="notation only; the corollary and its proof are unaffected.")

@@ -11,11 +11,11 @@ import sympy as sp
 
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope
+from proofs_check.checks.symbolic.dimensions import decide_dimension, reduced_components
 from proofs_check.checks.symbolic.inequalities import (
     SAMPLES,
     SIMPLIFY_MAX_OPS,
     at_most,
-    constant_sign,
     proved_nonnegative,
 )
 from proofs_check.checks.symbolic.s7_stiff import (
@@ -37,36 +37,14 @@ from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
 
 
-def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
-    """Is R^dim the space of the reduced state (z, v)?  z = P x has as many components as P has rows, v
-    has n: exact for every n of the range, and for general n (P is (n-1) x n).
-
-    Paper: eq:initialvalue, eq:reduced.
-    """
-    n = SYMBOLS["n"]
-    for nn in n_range(cfg):
-        true = projection_matrix(nn).shape[0] + nn
-        sign = constant_sign(dim.subs(n, nn) - true)
-        if sign is None:  # numerically the right count, but sympy cannot show it: never a refutation
-            return Decision(None, f"sympy cannot simplify the judged dimension {dim.subs(n, nn)} for n = {nn} "
-                            f"(numerically {true})", n_scope(cfg), Strength.FINITE)
-        if sign != 0:
-            return Decision(False, f"(z, v) has {true} components for n = {nn}, not {dim.subs(n, nn)}",
-                            n_scope(cfg), Strength.FINITE, {"n": nn, "components": true, "judged": str(dim.subs(n, nn))})
-    if not is_zero((n - 1) + n - dim):
-        return Decision(True, f"the dimension is right for {n_scope(cfg)} (no general-n identity)", n_scope(cfg),
-                        Strength.FINITE)
-    return Decision(True, "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
-                    "general n and " + n_scope(cfg), Strength.PROOF)
-
-
 def check_initialvalue(cfg: RunConfig, statement: Judged | None = None) -> Verdict:
     """eq:initialvalue: the reduced state (z, v) has (n-1) + n = 2n-1 components, matching R^{2n-1}.
 
     Paper: eq:initialvalue, eq:reduced.
     """
     j = statement if statement is not None else Judged(paper_statement("eq:initialvalue"))
-    return judge(j, ("dimension",), lambda v: decide_dimension(cfg, v["dimension"]),
+    return judge(j, ("dimension",),
+                 lambda v: decide_dimension(cfg, v["dimension"], reduced_components, "the reduced state (z_0, v_0)"),
                  latex=lambda v: r"(z_0, v_0) \in \mathbb{R}^{" + sp.latex(v["dimension"]) + "}",
                  tolerance="none: exact")
 
