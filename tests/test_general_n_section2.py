@@ -213,3 +213,41 @@ def test_the_argument_uses_the_models_P_and_its_injectivity(monkeypatch) -> None
                         lambda: sp.Lambda((i, j), sp.KroneckerDelta(j, i + 1) + sp.KroneckerDelta(j, i)))
     v = judged(check_conv_integral, "eq:conv_integral")
     assert v.status is Status.HOLDS and v.strength is Strength.FINITE and "differs from the model's" in v.evidence
+
+
+# ---------------------------------------------------------------------- hyp:A4, hyp:Dfric
+def test_the_componentwise_split_of_A4_is_proved_by_its_generic_term() -> None:
+    from proofs_check.checks.symbolic.s2_model.assumptions import check_A4_consequences, monotone_sum_summand
+
+    assert sp.expand(monotone_sum_summand()) == 0
+    v = check_A4_consequences(RunConfig())
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF and "symbolic n" in v.scope, v.scope
+
+
+def test_a_friction_that_couples_blocks_does_not_split() -> None:
+    # control: a k-th component that also depends on v_{k+1} (not eqcrawl's block-by-block friction): the
+    # generic term is not 0, so the split is not proved for it
+    from proofs_check.checks.symbolic.algebra import is_zero
+    from proofs_check.checks.symbolic.s2_model.assumptions import monotone_sum_summand
+    from proofs_check.symbols import T
+
+    k, u = sp.Symbol("k", integer=True, positive=True), sp.Symbol("u")
+    v = sp.IndexedBase("v", real=True)
+    coupled = sp.Lambda((k, u), sp.Function("F")(k, T, u) + v[k + 1] ** 2 * u)
+    assert not is_zero(monotone_sum_summand(coupled))
+
+
+def test_A4_split_disagreeing_with_the_explicit_sums_is_undetermined(monkeypatch) -> None:
+    from proofs_check.checks.symbolic.s2_model import assumptions
+
+    monkeypatch.setattr(assumptions, "monotone_sum_residual", lambda n: sp.Integer(n == 5))
+    v = assumptions.check_A4_consequences(RunConfig())
+    assert v.status is Status.UNDETERMINED and v.details["disagree_at_n"] == [5]
+
+
+def test_Dfric_is_decided_exactly_for_its_one_law() -> None:
+    from proofs_check.checks.symbolic.s2_model.assumptions import check_Dfric_weaker
+
+    v = check_Dfric_weaker(RunConfig())
+    assert v.status is Status.HOLDS and v.strength is Strength.PROOF
+    assert "dF/dv -> 0" in v.evidence

@@ -10,6 +10,7 @@ from __future__ import annotations
 import sympy as sp
 
 from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope
+from proofs_check.checks.symbolic.inequalities import constant_sign
 from proofs_check.checks.symbolic.matrix_n import positive_square_coefficient, quadratic_form_summand
 from proofs_check.checks.symbolic.witness_export import record_nonnegative
 from proofs_check.config import RunConfig
@@ -102,26 +103,53 @@ def monotone_sum_residual(n: int) -> sp.Expr:
     return sp.expand((vec.T * dif)[0, 0] - sum((F[i](T, v[i]) - F[i](T, w[i])) * (v[i] - w[i]) for i in range(n)))
 
 
+def monotone_sum_summand(component: sp.Lambda | None = None) -> sp.Expr:
+    """The generic term of <F(t, v) - F(t, w), v - w> - sum_k (F_k(t, v_k) - F_k(t, w_k))(v_k - w_k), for a
+    symbolic n: both sides are sums over k = 1..n, the inner product's k-th term is the product of the k-th
+    components, and the k-th component of F(t, v) is ``component(k, v_k)`` (default F_k(t, v_k): friction
+    acts block by block, eqcrawl). Zero for a generic k proves the identity for every n.
+
+    Paper: hyp:A4, eqcrawl.
+    """
+    k = sp.Symbol("k", integer=True, positive=True)
+    v, w = sp.IndexedBase("v", real=True), sp.IndexedBase("w", real=True)
+    F = sp.Function("F")
+    comp = component if component is not None else sp.Lambda((k, sp.Symbol("u")), F(k, T, sp.Symbol("u")))
+    inner_term = (comp(k, v[k]) - comp(k, w[k])) * (v[k] - w[k])
+    split_term = (F(k, T, v[k]) - F(k, T, w[k])) * (v[k] - w[k])
+    return inner_term - split_term
+
+
 def check_A4_consequences(cfg: RunConfig) -> Verdict:
     """hyp:A4: (A4) is the strong monotonicity of each F_i, and with (A3) it makes friction oppose motion.
 
-    Checks the identity <F(v)-F(w), v-w> = sum_i (F_i(v_i)-F_i(w_i))(v_i-w_i) for generic F_i
-    (so (A4) restricted to v, w differing in one coordinate is each F_i's strong monotonicity, and the
-    sum of those gives (A4)), and the chain (A3)+(A4) => F_i(t,v) v >= mu v^2 >= 0, i.e. (A4*).
+    Checks the identity <F(v)-F(w), v-w> = sum_i (F_i(v_i)-F_i(w_i))(v_i-w_i) for generic F_i, for every n
+    by its generic term (:func:`monotone_sum_summand`; the explicit n = 2..min(n_max, 8) expansion is the
+    cross-check), so (A4) restricted to v, w differing in one coordinate is each F_i's strong monotonicity,
+    and the sum of those gives (A4); and the chain (A3)+(A4) => F_i(t,v) v >= mu v^2 >= 0, i.e. (A4*).
 
     Paper: hyp:A4, hyp:A3, hyp:Dfric.
     """
-    ok_sum = all(is_zero(monotone_sum_residual(n)) for n in range(2, min(cfg.n_max, 8) + 1))
+    tested = list(range(2, min(cfg.n_max, 8) + 1))
+    failing = [n for n in tested if not is_zero(monotone_sum_residual(n))]
+    general = is_zero(monotone_sum_summand())
     # the chain (A3)+(A4) => (A4*): F(v) v = (F(v) - F(0)) (v - 0) >= mu v^2 by (A4) with w = 0
     v, mu = sp.Symbol("v", real=True), sp.Symbol("mu", positive=True)
     F = sp.Function("F")
-    chain = sp.expand((F(T, v) - F(T, 0)) * (v - 0)).subs(F(T, 0), 0) - F(T, v) * v
-    ok_chain = chain == 0
-    status = Status.HOLDS if ok_sum and ok_chain else Status.FAILS
-    return Verdict(status, "generic friction functions F_i(t, v_i), n = 2..8",
-                   "(A4) splits into the strong monotonicity of each F_i (sum identity, verified), and with "
-                   "F_i(t, 0) = 0 (A3) it gives F_i(t, v) v >= mu v^2, so friction opposes motion and (A4*) follows",
-                   printed=sp.latex(sp.GreaterThan(F(T, v) * v, mu * v**2)), strength=Strength.FINITE)
+    ok_chain = is_zero(sp.expand((F(T, v) - F(T, 0)) * (v - 0)).subs(F(T, 0), 0) - F(T, v) * v)
+    printed = sp.latex(sp.GreaterThan(F(T, v) * v, mu * v**2))
+    said = ("(A4) splits into the strong monotonicity of each F_i (sum identity, verified), and with "
+            "F_i(t, 0) = 0 (A3) it gives F_i(t, v) v >= mu v^2, so friction opposes motion and (A4*) follows")
+    if general and not failing and ok_chain:
+        return Verdict(Status.HOLDS, f"symbolic n: the generic term k of the two sums over k = 1..n; exact for "
+                       f"n = {tested[0]}..{tested[-1]} as a cross-check", said, printed=printed, strength=Strength.PROOF)
+    if general and failing:
+        return Verdict(Status.UNDETERMINED, f"n = {tested[0]}..{tested[-1]}", f"could not decide: the generic term "
+                       f"is 0 but the explicit sum is not at n = {failing}: one of them is wrong", printed=printed,
+                       strength=Strength.FINITE, details={"disagree_at_n": failing})
+    status = Status.HOLDS if not failing and ok_chain else Status.FAILS
+    return Verdict(status, f"generic friction functions F_i(t, v_i), n = {tested[0]}..{tested[-1]} (no general-n "
+                   "argument: the generic term did not reduce to 0)", said, printed=printed, strength=Strength.FINITE)
 
 
 def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
@@ -134,13 +162,17 @@ def check_Dfric_weaker(cfg: RunConfig) -> Verdict:
     """
     v = sp.Symbol("v", real=True)
     F = sp.atan(v) * (5 - sp.atan(v)) / 4
-    # F v >= 0: atan(v) v >= 0 and 5 - atan v > 5 - pi/2 > 0
-    factor_ok = bool((5 - sp.pi / 2).is_positive)
+    # F v >= 0: atan(v) v >= 0 and 5 - atan v > 5 - pi/2 > 0 (|atan| < pi/2): the constant signed exactly
+    factor_ok = constant_sign(5 - sp.pi / 2) == 1
     dF = sp.diff(F, v)
+    # dF/dv = (5 - 2 atan v) / (4 (1 + v^2)): its numerator lies in (5 - pi, 5 + pi), so dF/dv -> 0
+    closed = (5 - 2 * sp.atan(v)) / (4 * (1 + v**2))
+    closed_ok = is_zero(dF - closed)
     limit = sp.limit(dF, v, sp.oo)
-    status = Status.HOLDS if factor_ok and limit == 0 else Status.FAILS
-    return Verdict(status, "the friction law of ex:resonance (symbolic)",
+    status = Status.HOLDS if factor_ok and closed_ok and limit == 0 else Status.FAILS
+    strength = Strength.PROOF if status is Status.HOLDS else Strength.FINITE
+    return Verdict(status, "the friction law of ex:resonance (symbolic, exact: one law, no n)",
                    f"(A3)+(A4) imply (A4*) (see hyp:A4); the converse fails: F = atan(v)(5 - atan v)/4 has "
                    f"F v = atan(v) v (5 - atan v)/4 >= 0 since 5 - atan v > 5 - pi/2 > 0, while dF/dv -> {limit} "
                    "as v -> oo, so (A4*) holds and (A4) does not",
-                   printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)), strength=Strength.FINITE)
+                   printed=sp.latex(sp.GreaterThan(sp.Symbol(r"\langle F(t,v), v\rangle"), 0)), strength=strength)
