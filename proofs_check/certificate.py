@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from proofs_check.errors import IntegrationError, MasseraCheckError
-from proofs_check.model import CrawlerModel
+from proofs_check.model import PERIODICITY_NOT_SHOWN, CrawlerModel
 from proofs_check.results import Method, Status, Strength
 
 #: the hypotheses of th:Massera_red
@@ -134,7 +134,7 @@ def _require_shown_periodic(model: CrawlerModel) -> None:
             raise MasseraCheckError(f"no certificate for {model.name}: F = {expr} is not shown to be T-periodic "
                                     f"({found.evidence})", fix="certify needs friction shown T-periodic (hyp:A1)")
     for field_name, how in (model.validation or {}).items():
-        if field_name.startswith("rest_lengths") and "T-periodic: grid" in str(how):
+        if field_name.startswith("rest_lengths") and f"T-periodic: {PERIODICITY_NOT_SHOWN}" in str(how):
             raise MasseraCheckError(f"no certificate for {model.name}: the rest lengths are T-periodic only on a grid "
                                     "of times, not shown by the frequency test or sympy",
                                     fix="write the rest lengths so that every t sits in sin, cos or tan (hyp:A5)")

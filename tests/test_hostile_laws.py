@@ -321,3 +321,28 @@ def test_cycle_says_when_the_law_is_not_shown_periodic(monkeypatch) -> None:
     _periodicity_unshown(monkeypatch)
     unshown = gated_cycle_summary(model)
     assert unshown.found and any("not shown to be a T-periodic gait" in w for w in unshown.warnings)
+
+
+def test_rest_lengths_checked_only_on_a_grid_are_not_shown_periodic(tmp_path) -> None:
+    """A rest length past the symbolic budget (nested four deep) that the frequency test cannot read is
+    only unrefuted on the grid: the model loads, its validation says "not shown", certify refuses it, and
+    the cycle summary says the cycle is not shown to be a T-periodic gait; the same rest length written
+    with a period the frequency test reads is shown (the control)."""
+    from proofs_check.certificate import certify_gait
+    from proofs_check.errors import MasseraCheckError
+    from proofs_check.modelfile import load_model
+    from proofs_check.prediction.scope import periodicity_not_shown
+
+    def model(rest: str):
+        f = tmp_path / "m.toml"
+        f.write_text(f'period = 1\nmasses = [1, 1]\nstiffness = 10\nfriction = "2*v + v**3/3"\n'
+                     f'rest_lengths = ["{rest}"]\n')
+        return load_model(f)
+
+    grid = model("0.2*sin(sin(sin(sin(pi*t)**2)))")
+    assert "not shown" in grid.validation["rest_lengths[0]"]
+    assert "not shown to be a T-periodic gait" in periodicity_not_shown(grid)
+    with pytest.raises(MasseraCheckError, match="only on a grid"):
+        certify_gait(grid)
+    shown = model("0.2*sin(sin(sin(sin(2*pi*t)**2)))")
+    assert "frequency test" in shown.validation["rest_lengths[0]"] and periodicity_not_shown(shown) == ""

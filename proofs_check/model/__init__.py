@@ -31,6 +31,7 @@ from proofs_check.model.rest_lengths import (
     PERIODIC_SYMBOLIC_MAX_NODES,
     PERIODIC_SYMBOLIC_MAX_POWER,
     PERIODICITY_GRID,
+    PERIODICITY_NOT_SHOWN,
     PERIODICITY_RTOL,
     POLE_GRID,
     POLE_RTOL,
@@ -39,7 +40,7 @@ from proofs_check.model.rest_lengths import (
 )
 
 __all__ = [
-    "PD_RTOL", "PERIODICITY_GRID", "PERIODICITY_RTOL", "SYMBOLIC_MAX_N", "PERIODIC_SYMBOLIC_MAX_NODES",
+    "PD_RTOL", "PERIODICITY_GRID", "PERIODICITY_NOT_SHOWN", "PERIODICITY_RTOL", "SYMBOLIC_MAX_N", "PERIODIC_SYMBOLIC_MAX_NODES",
     "PERIODIC_SYMBOLIC_MAX_POWER", "PERIODIC_SYMBOLIC_MAX_NESTING", "POLE_GRID", "POLE_RTOL", "TEMPLATE_CHUNK",
     "projection_matrix", "apply_P", "apply_PT", "InitialState", "CrawlerModel", "reconstruct",
 ]

@@ -18,8 +18,12 @@ from proofs_check.errors import ModelError
 from proofs_check.expressions import ExpressionFamily
 from proofs_check.symbols import I_SYM, T
 
-#: points of the grid on which periodicity is checked when sympy cannot decide it
+#: points of the grid on which periodicity is checked when sympy cannot decide it (a refuter only: a grid
+#: without a counterexample does not show periodicity, t sin(16 pi t) vanishes on every t = j/16)
 PERIODICITY_GRID = 97
+#: how a model's validation says that L(t + T) = L(t) was not shown (certify refuses such a model, cycle
+#: and model say so: proofs_check.certificate, proofs_check.prediction.scope)
+PERIODICITY_NOT_SHOWN = "not shown"
 #: tolerance of that grid check, relative to the size of the function (double rounding of trig
 #: functions of arguments up to ~1e3 is ~1e-13; a real aperiodicity is many orders larger)
 PERIODICITY_RTOL = 1e-9
@@ -81,12 +85,14 @@ def _check_periodic(expr: sp.Expr, period: sp.Expr, per: float, where: str, inde
         # link); otherwise it is evaluated, which finds a division by zero at one link of a template
         _grid_check(expr, per, where, links, periodic_known=how is not None, period=period)
     bounded = _check_bounded(expr, per, where, links, parts)
-    return f"T-periodic: {how or 'grid'}{' (every link)' if index else ''}; bounded: {bounded}"
+    periodic = how or f"{PERIODICITY_NOT_SHOWN} (no counterexample on a grid of {PERIODICITY_GRID} times)"
+    return f"T-periodic: {periodic}{' (every link)' if index else ''}; bounded: {bounded}"
 
 
 def _periodic_by_frequencies(expr: sp.Expr, period: sp.Expr) -> bool:
     """True when every occurrence of t is inside sin/cos/tan(a t + b) with a T / (2 pi) (pi for tan)
-    an integer: then expr(t + T) = expr(t) whatever surrounds those functions (a sufficient test)."""
+    an integer: then expr(t + T) = expr(t) whatever surrounds those functions (a sufficient test). A trig
+    function of an argument that is not linear in t is T-periodic where its argument is (looked at inside)."""
     if T not in expr.free_symbols:
         return True
     stack = [expr]
@@ -98,7 +104,9 @@ def _periodic_by_frequencies(expr: sp.Expr, period: sp.Expr) -> bool:
             arg = node.args[0]
             a = sp.diff(arg, T)
             if T in a.free_symbols:
-                return False
+                # not a t + b: sin(g(t)) is T-periodic where g is, so the test goes on inside g
+                stack.append(arg)
+                continue
             base = sp.pi if isinstance(node, sp.tan) else 2 * sp.pi
             if (a * period / base).is_integer is not True:
                 return False

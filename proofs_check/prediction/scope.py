@@ -17,7 +17,7 @@ import sympy as sp
 from proofs_check.dynamics.gait import CycleSummary, cycle_summary
 from proofs_check.dynamics.periodic import DEFAULT_TOL
 from proofs_check.hypotheses.budget import MAX_DISTINCT_LAWS
-from proofs_check.model import CrawlerModel
+from proofs_check.model import PERIODICITY_NOT_SHOWN, CrawlerModel
 
 # ---------------------------------------------------------------------------------------------------
 # what the dynamics may compute for a model outside the hypotheses
@@ -168,7 +168,7 @@ def periodicity_not_shown(model: CrawlerModel) -> str:
             return (f"F = {expr} is not shown to be T-periodic ({found.evidence}): the cycle is a fixed point of "
                     "the period map from t = 0 only, not shown to be a T-periodic gait (hyp:A1)")
     for field_name, how in (model.validation or {}).items():
-        if field_name.startswith("rest_lengths") and "T-periodic: grid" in str(how):
+        if field_name.startswith("rest_lengths") and f"T-periodic: {PERIODICITY_NOT_SHOWN}" in str(how):
             return ("the rest lengths are not shown to be T-periodic (checked on a grid of times only): the cycle is "
                     "a fixed point of the period map from t = 0 only, not shown to be a T-periodic gait (hyp:A5)")
     return ""
