@@ -12,7 +12,7 @@ import sympy as sp
 from proofs_check.checks.symbolic.algebra import is_zero, latex_eq, n_range, n_scope
 from proofs_check.checks.symbolic.inequalities import constant_sign
 from proofs_check.checks.symbolic.matrix_n import positive_square_coefficient, quadratic_form_summand
-from proofs_check.checks.symbolic.witness_export import record_nonnegative
+from proofs_check.checks.symbolic.witness_export import record_equal, record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.prose import tex
 from proofs_check.results import Status, Strength, Verdict
@@ -103,11 +103,12 @@ def monotone_sum_residual(n: int) -> sp.Expr:
     return sp.expand((vec.T * dif)[0, 0] - sum((F[i](T, v[i]) - F[i](T, w[i])) * (v[i] - w[i]) for i in range(n)))
 
 
-def monotone_sum_summand(component: sp.Lambda | None = None) -> sp.Expr:
+def monotone_sum_sides(component: sp.Lambda | None = None) -> tuple[sp.Expr, sp.Expr]:
     """The generic term of <F(t, v) - F(t, w), v - w> - sum_k (F_k(t, v_k) - F_k(t, w_k))(v_k - w_k), for a
     symbolic n: both sides are sums over k = 1..n, the inner product's k-th term is the product of the k-th
     components, and the k-th component of F(t, v) is ``component(k, v_k)`` (default F_k(t, v_k): friction
-    acts block by block, eqcrawl). Zero for a generic k proves the identity for every n.
+    acts block by block, eqcrawl), as the two sides (the inner product's term, the split's term); equal for
+    a generic k proves the identity for every n.
 
     Paper: hyp:A4, eqcrawl.
     """
@@ -117,6 +118,12 @@ def monotone_sum_summand(component: sp.Lambda | None = None) -> sp.Expr:
     comp = component if component is not None else sp.Lambda((k, sp.Symbol("u")), F(k, T, sp.Symbol("u")))
     inner_term = (comp(k, v[k]) - comp(k, w[k])) * (v[k] - w[k])
     split_term = (F(k, T, v[k]) - F(k, T, w[k])) * (v[k] - w[k])
+    return inner_term, split_term
+
+
+def monotone_sum_summand(component: sp.Lambda | None = None) -> sp.Expr:
+    """The difference of :func:`monotone_sum_sides` (0 for a generic k: the split holds for every n)."""
+    inner_term, split_term = monotone_sum_sides(component)
     return inner_term - split_term
 
 
@@ -133,10 +140,16 @@ def check_A4_consequences(cfg: RunConfig) -> Verdict:
     tested = list(range(2, min(cfg.n_max, 8) + 1))
     failing = [n for n in tested if not is_zero(monotone_sum_residual(n))]
     general = is_zero(monotone_sum_summand())
+    if general:
+        record_equal(*monotone_sum_sides(), note="the generic term k of <F(v) - F(w), v - w> and of the "
+                     "componentwise sum (F_k(t, .) the k-th block's law)")
     # the chain (A3)+(A4) => (A4*): F(v) v = (F(v) - F(0)) (v - 0) >= mu v^2 by (A4) with w = 0
     v, mu = sp.Symbol("v", real=True), sp.Symbol("mu", positive=True)
     F = sp.Function("F")
-    ok_chain = is_zero(sp.expand((F(T, v) - F(T, 0)) * (v - 0)).subs(F(T, 0), 0) - F(T, v) * v)
+    chain = sp.expand((F(T, v) - F(T, 0)) * (v - 0)).subs(F(T, 0), 0)
+    ok_chain = is_zero(chain - F(T, v) * v)
+    if ok_chain:
+        record_equal(chain, F(T, v) * v, note="(F(t, v) - F(t, 0)) (v - 0) with F(t, 0) = 0 (hyp:A3)")
     printed = sp.latex(sp.GreaterThan(F(T, v) * v, mu * v**2))
     said = ("(A4) splits into the strong monotonicity of each F_i (sum identity, verified), and with "
             "F_i(t, 0) = 0 (A3) it gives F_i(t, v) v >= mu v^2, so friction opposes motion and (A4*) follows")
