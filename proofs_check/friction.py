@@ -99,11 +99,7 @@ class FrictionLaw:
     @property
     def is_viscous(self) -> bool:
         """True when F(t, v) = mu(t) v (eq:viscous)."""
-        # exact zeros first: simplify costs milliseconds and is needed only for disguised zeros
-        def is_zero(e: sp.Expr) -> bool:
-            return e == 0 or sp.simplify(e) == 0
-
-        return is_zero(sp.diff(self.expr, V, 2)) and is_zero(self.expr.subs(V, 0))
+        return _vanishes(sp.diff(self.expr, V, 2)) and _vanishes(self.expr.subs(V, 0))
 
     def viscous_coefficient(self) -> sp.Expr:
         """mu(t) for a viscous law (eq:viscous)."""
@@ -112,6 +108,36 @@ class FrictionLaw:
 
     def latex(self) -> str:
         return sp.latex(self.expr)
+
+
+#: (t, v) where a law's expression is evaluated before any simplify: a value shown nonzero there settles
+#: "not identically 0" (simplify of tanh(10^9 v)'' rewrites it in exp(v)^(2 10^9) and fills the memory)
+_PROBE_POINTS = ((sp.Rational(1, 7), sp.Rational(3, 10)), (sp.Rational(5, 11), sp.Rational(-2, 3)),
+                 (sp.Rational(2, 3), sp.Rational(1, 10**6)), (sp.Rational(1, 3), sp.Integer(5)),
+                 (sp.Rational(3, 7), sp.Rational(1, 10**12)))
+
+
+def _vanishes(e: sp.Expr) -> bool:
+    """Is ``e`` (in t, v) identically 0?  Exact zeros first; an expression with a value shown nonzero at a
+    probe point (evalf with its accuracy tracked, ``strict``) is not; only the rest, 0 at every probe, go
+    to simplify (disguised zeros such as sin(t)^2 v + cos(t)^2 v - v). False also means "not shown": a
+    non-polynomial expression that no probe could evaluate is not handed to simplify."""
+    if e == 0:
+        return True
+    evaluated = False
+    for t0, v0 in _PROBE_POINTS:
+        try:
+            value = sp.N(e.subs({T: t0, V: v0}), 15, strict=True)
+        except (sp.core.evalf.PrecisionExhausted, ValueError, TypeError, ZeroDivisionError, OverflowError):
+            continue
+        evaluated = True
+        if value.is_number and value.is_zero is False and value.is_finite:
+            return False
+    if not evaluated and not e.is_polynomial(V):
+        # no probe could be evaluated to its accuracy (tanh(10^9 v)^2 - 1 cancels 10^8 digits): simplify
+        # would rewrite it in exp(v)^(2 10^9); "not shown to vanish"
+        return False
+    return sp.simplify(e) == 0
 
 
 def viscous(mu: sp.Expr | float) -> FrictionLaw:

@@ -111,3 +111,39 @@ def test_stiff_model_is_integrated_implicitly_with_the_same_result():
     np.testing.assert_allclose(period_map(model, np.zeros(3)), explicit, rtol=0, atol=1e-12)
     var = integrate_variational(model, np.zeros(3), 1.0)
     np.testing.assert_allclose(var.final, explicit, rtol=0, atol=1e-12)
+
+
+def test_integrations_inside_a_work_account_share_its_evaluations():
+    """A command's integrations share one count of work: the first may use what is left, the next one
+    that finds nothing left stops at once, naming the command's budget (the same point on any machine)."""
+    from proofs_check.dynamics.simulate import WorkBudgetSpent, work_account
+
+    m = ex_linear()
+    y0 = np.zeros(2 * m.n - 1)
+    with work_account(total=5_000) as account:
+        first = simulate(m, y0, (0.0, 0.5))
+        assert account[0] == first.nfev or account[0] >= first.nfev  # charged what it used
+        with pytest.raises(WorkBudgetSpent, match="this command's"):
+            simulate(m, y0, (0.0, 2000.0))
+        with pytest.raises(WorkBudgetSpent, match="not started"):
+            simulate(m, y0, (0.0, 0.5))
+    # outside the account, the same integration runs (the control)
+    assert simulate(m, y0, (0.0, 0.5)).nfev == first.nfev
+
+
+def test_a_stiff_law_past_the_budget_skips_the_other_starts():
+    """The attraction runs after one start ran out of evaluations: the rest are listed as not run, with
+    the reason, and attraction is undecided (never decided from the starts that did not run)."""
+    from proofs_check.prediction.runs import _attraction
+
+    law = FrictionLaw(2 * V + sp.tanh(V * 10**9))
+    m = CrawlerModel(name="stiff", period=sp.Integer(1), masses=(sp.Integer(1),) * 2, stiffness=sp.Integer(10),
+                     friction=(law,) * 2, rest_lengths=(sp.Rational(1, 5) * sp.sin(2 * sp.pi * T),))
+    from proofs_check.dynamics.simulate import work_account
+
+    starts = [np.full(3, 0.5), np.full(3, -0.5), np.full(3, 0.25)]
+    with work_account(total=20_000):
+        a = _attraction(m, np.zeros(3), 0.5, starts)
+    reasons = [r.reason for r in a.runs]
+    assert a.all_converge is None
+    assert "not run" in reasons[-1] and "work budget" in reasons[-1]

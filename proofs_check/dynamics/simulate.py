@@ -11,8 +11,10 @@ Paper: eq:2n_system, eq:reduced, eq:linear (the variational system of eq:reduced
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Literal
@@ -61,6 +63,28 @@ BLOWUP_NORM = 1e8
 #: paper's runs need far fewer (a period of ex:linear ~1e3); a chattering discontinuous law or a period
 #: 1e6 times the oscillation scale needs billions and is stopped here with this limit in the message
 MAX_RHS_EVALUATIONS = 500_000
+
+
+#: right-hand-side evaluations of all the integrations of one command on one model (``verify model``'s
+#: prediction: cycle search, horizon, attraction and uniqueness runs), at most: two integrations' worth;
+#: the shipped models use 43,000 (ex:linear) to 342,000 (directional-four-block) of it, a stiff or
+#: chattering law used to spend one integration's limit in each of ~10 runs (minutes)
+MAX_COMMAND_EVALUATIONS = 2 * MAX_RHS_EVALUATIONS
+
+_ACCOUNT: contextvars.ContextVar[list[int] | None] = contextvars.ContextVar("work_account", default=None)
+
+
+@contextlib.contextmanager
+def work_account(total: int = MAX_COMMAND_EVALUATIONS) -> Iterator[list[int]]:
+    """Share ``total`` right-hand-side evaluations among the integrations inside (a count of work, so the
+    same model stops at the same point on any machine). Yields ``[used]``; an integration started with
+    nothing left, or that needs more than is left, raises WorkBudgetSpent naming this budget."""
+    account = [0, total]
+    token = _ACCOUNT.set(account)
+    try:
+        yield account
+    finally:
+        _ACCOUNT.reset(token)
 
 
 class BlowUp(IntegrationError):
@@ -138,6 +162,16 @@ class Trajectory:
         return self.y[:, -1]
 
 
+@contextlib.contextmanager
+def _charged(account: list[int] | None, used: Callable[[], int]) -> Iterator[None]:
+    """Charge an integration's evaluations to the open work account, however it ends."""
+    try:
+        yield
+    finally:
+        if account is not None:
+            account[0] += used()
+
+
 def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_span: tuple[float, float], *,
               what: str, method: Method = DEFAULT_METHOD, rtol: float | np.ndarray = DEFAULT_RTOL,
               atol: float | np.ndarray = DEFAULT_ATOL,
@@ -160,6 +194,13 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
         raise IntegrationError(f"{what}: initial state is not finite ({y0[:6]}...)",
                                fix="start from a finite state")
     calls = 0
+    account = _ACCOUNT.get()
+    shared = account is not None and account[1] - account[0] < max_evaluations
+    if account is not None:
+        max_evaluations = min(max_evaluations, account[1] - account[0])
+        if max_evaluations <= 0:
+            raise WorkBudgetSpent(f"{what}: not started, the {account[1]} right-hand-side evaluations of this "
+                                  "command's integrations were spent")
     # growth history (t, |y|_inf) sampled along the way, for the rate of a blow-up
     hist_t: list[float] = []
     hist_n: list[float] = []
@@ -187,7 +228,7 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
         rtol, atol = float(np.min(rtol)), float(np.min(atol))
         if jac is not None:
             extra["jac"] = jac
-    with np.errstate(over="raise", invalid="raise", divide="raise"):
+    with np.errstate(over="raise", invalid="raise", divide="raise"), _charged(account, lambda: calls):
         try:
             res = solve_ivp(counted, t_span, y0, method=method, rtol=rtol, atol=atol, t_eval=t_eval,
                             dense_output=dense_output, max_step=max_step, **extra)
@@ -203,9 +244,10 @@ def integrate(fun: Callable[[float, np.ndarray], np.ndarray], y0: np.ndarray, t_
                 rate = _growth_rate(np.array(hist_t), np.array(hist_n))
                 raise BlowUp(f"{what}: the solution grows without bound, |y| reached {bound:.3g} at t = "
                              f"{blown[0]:.6g}; it grows like e^({rate:.4g} t)", rate=rate, t=blown[0]) from None
-            raise WorkBudgetSpent(f"{what}: more than {max_evaluations} right-hand-side evaluations (the limit of one "
-                                  f"integration) before t = {hist_t[-1] if hist_t else t_span[0]:.6g} of {t_span}") \
-                from None
+            limit = (f"the {account[1]} of this command's integrations" if shared and account is not None else
+                     "the limit of one integration")
+            raise WorkBudgetSpent(f"{what}: more than {max_evaluations} right-hand-side evaluations ({limit}) before "
+                                  f"t = {hist_t[-1] if hist_t else t_span[0]:.6g} of {t_span}") from None
     if not res.success:
         t_fail = res.t[-1] if res.t.size else t_span[0]
         raise IntegrationError(f"{what}: solve_ivp failed at t = {t_fail:.6g} of {t_span}: {res.message} "

@@ -14,7 +14,15 @@ from collections.abc import Mapping
 import sympy as sp
 
 from proofs_check.errors import ExpressionError
-from proofs_check.expressions.limits import MAX_DEGREE, MAX_DEPTH, MAX_EXPONENT, MAX_MAGNITUDE, _short, show
+from proofs_check.expressions.limits import (
+    MAX_CONSTANT_DIGITS,
+    MAX_DEGREE,
+    MAX_DEPTH,
+    MAX_EXPONENT,
+    MAX_MAGNITUDE,
+    _short,
+    show,
+)
 from proofs_check.symbols import I_SYM, N_SYM, T, V
 
 #: operators and constructs of Python that are not part of the expression language, in words
@@ -122,6 +130,15 @@ class _Builder:
                 raise ExpressionError(f"{self.where} = {_short(self.text)}: exponent {right} exceeds {MAX_EXPONENT}")
             if left.is_Number and left.is_zero and right.is_negative:
                 raise ExpressionError(f"{self.where} = {_short(self.text)}: division by zero")
+            if left.is_Rational and right.is_Integer and left not in (0, 1, -1):
+                # measured before it is computed: ((1/7)**100)**100)**100 would be an exact rational of
+                # 10^8 * log10(7) digits (minutes of CPU), refused at the step that would make it
+                bits = max(abs(left.p).bit_length(), abs(left.q).bit_length()) * abs(int(right))
+                if bits > MAX_CONSTANT_DIGITS * 3.33:
+                    raise ExpressionError(f"{self.where} = {_short(self.text)}: the power {_short(str(left), 40)}"
+                                          f"**{right} is an exact constant of about {int(bits * 0.30103)} digits, "
+                                          f"over the limit of {MAX_CONSTANT_DIGITS}",
+                                          fix=f"keep exact constants below {MAX_CONSTANT_DIGITS} digits")
             if left.is_Number and left.is_negative and not right.is_integer:
                 # sympy keeps (-8)**(1/3) as the complex principal root 2 (-1)**(1/3)
                 raise ExpressionError(f"{self.where} = {_short(self.text)}: a negative number to a fractional "

@@ -19,6 +19,7 @@ import numpy as np
 from proofs_check.config import DEFAULT_SEED
 from proofs_check.dynamics.gait import CycleSummary
 from proofs_check.dynamics.periodic import DEFAULT_TOL
+from proofs_check.dynamics.simulate import work_account
 from proofs_check.hypotheses import applicable_theorems, check_hypotheses
 from proofs_check.model import CrawlerModel
 from proofs_check.prediction.records import (
@@ -195,6 +196,12 @@ def predict_and_confirm(model: CrawlerModel, *, tol: float = DEFAULT_TOL, seed: 
     report = check_hypotheses(model)
     applicable = applicable_theorems(model, report)
     scope = dynamics_scope(model)
+    with work_account():  # the integrations below share one count of work (MAX_COMMAND_EVALUATIONS)
+        return _predicted(model, report, applicable, scope, tol=tol, seed=seed)
+
+
+def _predicted(model: CrawlerModel, report, applicable, scope, *, tol: float, seed: int) -> Prediction:
+    """predict_and_confirm's runs, inside its work account."""
     cycle = gated_cycle_summary(model, tol=tol, scope=scope)
     rng = np.random.default_rng(seed)
     horizon = _horizon(scope.forward_model, scope.treatment)

@@ -18,7 +18,7 @@ import numpy as np
 
 from proofs_check.dynamics.gait import fitted_rate
 from proofs_check.dynamics.periodic import DENSE_MAX_N, newton_shooting
-from proofs_check.dynamics.simulate import BLOWUP_NORM, BlowUp, simulate
+from proofs_check.dynamics.simulate import BLOWUP_NORM, BlowUp, WorkBudgetSpent, simulate
 from proofs_check.errors import IntegrationError
 from proofs_check.model import CrawlerModel
 from proofs_check.prediction.records import Attraction, AttractionRun, HorizonRun, Uniqueness, UniquenessRun
@@ -72,6 +72,7 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, st
     expected = -math.log(rho) / model.T if rho is not None and 0.0 < rho < 1.0 else None
     cap = _attraction_periods_cap(model)
     runs = []
+    spent = ""
     for y0 in starts:
         d0 = float(np.max(np.abs(y0 - eta_star)))
         if rho is not None and 0.0 < rho < 1.0:
@@ -81,6 +82,11 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, st
             periods = cap
         times = model.T * np.arange(periods + 1)
         head = {"start": tuple(y0.tolist()), "periods": periods, "initial_distance": d0}
+        if spent:
+            # bounded work: an earlier start ran out of the evaluations of one integration, and the same
+            # system from another start would too
+            runs.append(AttractionRun(**head, completed=False, converged=False, reason=f"not run: {spent}"))
+            continue
         try:
             tr = simulate(model, y0, (0.0, float(times[-1])), coords="reduced", t_eval=times, scale=_scale(model, y0))
         except BlowUp as exc:
@@ -90,6 +96,8 @@ def _attraction(model: CrawlerModel, eta_star: np.ndarray, rho: float | None, st
             continue
         except IntegrationError as exc:
             runs.append(AttractionRun(**head, completed=False, converged=False, reason=exc.one_line()))
+            if isinstance(exc, WorkBudgetSpent):
+                spent = f"an earlier start spent the work budget of one integration ({exc.one_line()})"
             continue
         dist = np.max(np.abs(tr.y - eta_star[:, None]), axis=0)
         try:
@@ -129,13 +137,20 @@ def _uniqueness(model: CrawlerModel, eta_star: np.ndarray, starts: list[np.ndarr
                                  "and time bound of the uniqueness test)")
     runs = []
     unique: bool | None = True
+    spent = ""
     for y0 in starts:
         start = tuple(y0.tolist())
+        if spent:
+            runs.append(UniquenessRun(start, found=False, reason=f"not run: {spent}"))
+            unique = None if unique is not False else False
+            continue
         try:
             orbit = newton_shooting(model, initial=y0, tol=tol)
         except IntegrationError as exc:
             runs.append(UniquenessRun(start, found=False, reason=exc.one_line()))
             unique = None if unique is not False else False
+            if isinstance(exc, WorkBudgetSpent):
+                spent = f"an earlier start spent the work budget of one integration ({exc.one_line()})"
             continue
         diff = float(np.max(np.abs(orbit.state0 - eta_star)))
         same = diff <= UNIQUE_ATOL
