@@ -21,6 +21,7 @@ Kinds (``Witness.kind``):
 - ``sign``: the exact real constant ``expr`` (no unknowns) has the sign ``sign`` (-1, 0 or 1).
 - ``matrix-identity``: ``expr`` is 0 as a non-commutative polynomial in matrix names with the stated facts
   (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0).
+- ``sine-zero``: sin(``angle``) = 0, the angle pi times an integer polynomial in the names ``integer``.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 #: the kinds of witness the engine writes (the re-checker lists any other kind as "not rechecked")
-KINDS = ("identity", "counterexample", "matrix-identity", "sign")
+KINDS = ("identity", "counterexample", "matrix-identity", "sign", "sine-zero")
 
 #: at most this many characters of expression per witness: a larger one is counted as omitted (a zero test
 #: on a 12-block chain with symbolic stiffness can print to megabytes; the smaller n of the same loop and the

@@ -17,6 +17,7 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
 - ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
   with coefficients of one sign in positive unknowns.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
+- ``sine-zero``: sin(angle) = 0, the angle pi times an integer polynomial in integer names (:mod:`.sine_zero`).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
 What it trusts: Python's parser (``ast``, used as a grammar only), python-flint's exact arithmetic and
@@ -33,7 +34,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from proofs_check.recheck import calculus, matrices, polynomials, syntax, values
+from proofs_check.recheck import calculus, matrices, polynomials, sine_zero, syntax, values
 from proofs_check.recheck.syntax import Unsupported
 
 RECHECKED = "rechecked"
@@ -177,7 +178,7 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
           "integral": recheck_integral, "nonnegative": recheck_nonnegative,
-          "matrix-identity": matrices.recheck}
+          "matrix-identity": matrices.recheck, "sine-zero": sine_zero.recheck}
 
 
 def recheck_witness(data: Mapping[str, Any]) -> Outcome:

@@ -16,6 +16,7 @@ import mpmath
 import sympy as sp
 from sympy.polys.polyerrors import BasePolynomialError
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix
 from proofs_check.checks.symbolic.inequalities import (
@@ -27,6 +28,12 @@ from proofs_check.checks.symbolic.inequalities import (
     sample_points,
 )
 from proofs_check.checks.symbolic.matrix_facts import matrix_zero, paper_facts, shapes
+from proofs_check.checks.symbolic.witness_export import (
+    record_counterexample,
+    record_equal,
+    record_nonnegative,
+    record_zero,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -146,6 +153,10 @@ def spectrum_mismatch(expr: sp.Expr, n: int) -> tuple[bool | None, str]:
     for j, v in enumerate(vals, start=1):
         certificate = not_an_eigenvalue(v, n)
         if certificate is not None:
+            x = sp.Symbol("x")
+            det = sum(int(c) * x ** i for i, c in enumerate(charpoly.coeffs()))
+            record_counterexample(det, {x: v}, det.subs(x, v), note=(
+                f"det(x I - P P^T) at n = {n} is nonzero at the judged value x = lambda_{j}: not an eigenvalue"))
             return False, f"the value at j = {j} is not an eigenvalue: {certificate}"
     for j, v in enumerate(vals, start=1):
         root = is_root(expr, {j_: sp.Integer(j), n_: sp.Integer(n)}, charpoly)
@@ -187,7 +198,7 @@ def eigenvector_rows(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> dict[
 
     Rows: 'interior' (generic i, 2 <= i <= n-2), 'first' (i = 1: v_0 = sin 0 = 0 drops), 'last'
     (i = n-1: v_n is absent). The residuals are reduced with expand_trig; the last one is
-    -sin(n theta) (identically), so it vanishes iff sin(n theta) = 0.
+    sin(n theta) (identically), so it vanishes iff sin(n theta) = 0.
     """
     i = sp.Symbol("i", integer=True)
     n = sp.Symbol("n", integer=True, positive=True)
@@ -203,18 +214,43 @@ def eigenvector_rows(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> dict[
     return {k: sp.simplify(sp.expand_trig(r)) for k, r in rows.items()}
 
 
+def eigenvector_identities() -> dict[str, sp.Expr]:
+    """The rows of (P P^T - lambda) v for v_i = sin(i t), lambda = 2 - 2cos(t), as trig identities in a
+    generic angle t, the index i and n: 'interior' (generic i), 'first' (i = 1: v_0 = sin 0 = 0 drops) and
+    'last' (i = n - 1, v_n absent: the row is sin(n t) identically, so the residual minus sin(n t))."""
+    i, t = sp.Symbol("i", integer=True), sp.Symbol("t", real=True)
+    n = sp.Symbol("n", integer=True, positive=True)
+    lam = 2 - 2 * sp.cos(t)
+    v = lambda idx: sp.sin(idx * t)
+    return {"interior": -v(i - 1) + 2 * v(i) - v(i + 1) - lam * v(i),
+            "first": 2 * v(1) - v(2) - lam * v(1),
+            "last": -v(n - 2) + 2 * v(n - 1) - lam * v(n - 1) - v(n)}
+
+
+def _trig_zero(row: sp.Expr) -> bool:
+    """Is ``row`` identically 0, by sympy's expand_trig and :func:`is_zero`?  The row itself (not its
+    expansion) is recorded as the ``identity`` witness: the re-checker has the addition formulas."""
+    with witnesses.suspended():
+        zero = is_zero(sp.expand_trig(sp.expand(row)))
+    if zero:
+        record_zero(row, note="a row of (P P^T - (2 - 2cos t)) v = 0 with v_i = sin(i t), for every t")
+    return zero
+
+
 def general_n_eigen(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> tuple[bool, str]:
-    """The closed-form eigenvector argument for symbolic n: (all rows vanish, text of the last row)."""
-    rows = eigenvector_rows(theta_of_j)
+    """The closed-form eigenvector argument for symbolic n: (all rows vanish, text of the last row).
+
+    The three rows of :func:`eigenvector_identities` are identities in t (zero tests, each recorded as a
+    witness); at t = theta_j the last row is sin(n theta_j), which vanishes when n theta_j is pi times an
+    integer polynomial in the integers j, n (recorded as a ``sine-zero`` witness)."""
+    from proofs_check.checks.symbolic.s7_stiff.witness import sine_vanishes
+
     n = sp.Symbol("n", integer=True, positive=True)
     j = sp.Symbol("j", integer=True, positive=True)
-    last = rows["last"]
-    # the last row equals -sin(n theta): check that identity, then whether sin(n theta) = 0 for integer j
+    rows = [_trig_zero(r) for r in eigenvector_identities().values()]
     th = theta_of_j(j, n)
-    identity = is_zero(sp.expand_trig(last + sp.sin(n * th)))
-    last_vanishes = sp.simplify(sp.sin(n * th)) == 0
-    ok = rows["interior"] == 0 and rows["first"] == 0 and identity and last_vanishes
-    return ok, str(-sp.sin(n * th))
+    last_vanishes = sine_vanishes(n * th, (j, n), note="the row i = n - 1 at t = theta_j: v_n = sin(n theta_j) = 0")
+    return all(rows) and last_vanishes, str(sp.sin(n * th))
 
 
 def _as_formula(expr: sp.Expr) -> EigFormula:
@@ -277,10 +313,17 @@ def reference_spectrum_argument() -> tuple[bool, str]:
     theta = general_n_theta(true_eig(j, n))
     if theta is None:
         return False, "the correction is not of the form 2 - 2 cos(theta_j)"
+    record_equal(true_eig(j, n), 2 - 2 * sp.cos(theta), note="the correction is 2 - 2 cos(theta_j)")
     rows, _ = general_n_eigen(lambda jj, nn: theta.subs({j: jj, n: nn}))
     gaps = [sp.simplify(theta.subs(j, j + 1) - theta), sp.simplify(theta.subs(j, 1)),
             sp.simplify(sp.pi - theta.subs(j, n - 1))]
     distinct = all(g.is_positive for g in gaps)
+    if distinct:
+        for g, what in zip(gaps, ("theta_{j+1} - theta_j", "theta_1", "pi - theta_{n-1}")):
+            record_nonnegative(g, strict=True, note=(
+                f"{what} > 0, so 0 < theta_1 < ... < theta_{{n-1}} < pi; the n - 1 values 2 - 2cos(theta_j) are "
+                "then distinct by the cited fact that cos decreases strictly on (0, pi) (not computed), and "
+                "v_1 = sin(theta_j) > 0 (v != 0)"))
     return bool(rows and distinct), (f"v_i = sin(i theta_j), theta_j = {theta}, satisfies the generic "
                                      "row and the boundary rows i = 1, n - 1; theta_j increases strictly in (0, pi), "
                                      "so the n - 1 eigenvalues are distinct")
