@@ -8,6 +8,8 @@ X X^-1 = X^-1 X = I, and the witness's stated facts:
 
 - ``symmetric``: names X with X^T = X (A_sh; M, diagonal);
 - ``annihilates``: pairs [X, Y] with X Y = 0 (P 1 = 0), and hence Y^T X^T = 0;
+- ``commutes`` (optional): pairs [X, W], X a name and W a word, with X W = W X (A_sh and P P^T, a
+  hypothesis of the identity), used as the rewrite X W -> W X;
 - ``shapes`` (optional): each name's [rows, columns] as text; a word whose shape is 1 x 1 is a scalar and
   equals its transpose, so it is kept as the smaller of the two (u^T X w = w^T X^T u).
 
@@ -28,6 +30,9 @@ from proofs_check.recheck.syntax import Unsupported, exponent, parse
 #: the most words while expanding (bounded work)
 MAX_WORDS = 100_000
 
+#: the most rewrites of one word by the commuting facts
+MAX_REWRITES = 256
+
 Letter = tuple[str, bool, bool]          # (name, transposed, inverted)
 Scalars = tuple[tuple[str, int], ...]           # a monomial of commuting scalar names: (name, power), sorted
 Key = tuple[Scalars, tuple[Letter, ...]]          # (scalar monomial, word)
@@ -41,11 +46,43 @@ class _Algebra:
         self.shapes = dict(shapes or {})
         self.zero_pairs = {((a, False, False), (b, False, False)) for a, b in annihilates}
         self.zero_pairs |= {((b, True, False), (a, True, False)) for a, b in annihilates}
+        self.commutes: list[tuple[Letter, tuple[Letter, ...]]] = []
+
+    def commuting(self, x: str, word: str) -> None:
+        """The fact X W = W X (X a matrix name, W one word with coefficient 1), applied as X W -> W X."""
+        (key, c), = self.read(parse(word, functions=("T", "inv"))).items()
+        if x not in self.matrices or c != 1 or key[0] or not key[1]:
+            raise Unsupported(f"the commuting fact [{x}, {word[:40]}] (a matrix name and one word)")
+        self.commutes.append((self.letter(x), key[1]))
 
     def letter(self, name: str, transposed: bool = False, inverted: bool = False) -> Letter:
         return (name, transposed and name not in self.symmetric, inverted)
 
     def normal(self, word: tuple[Letter, ...]) -> tuple[Letter, ...] | None:
+        """The word reduced (:meth:`reduce`); a 1 x 1 word is kept as the smaller of it and its transpose."""
+        reduced = self.reduce(word)
+        if reduced and self._scalar(reduced):
+            flipped = self.reduce(tuple(self.letter(n, not t, i) for n, t, i in reversed(reduced)))
+            return reduced if flipped is None else min(reduced, flipped)  # None: its transpose is 0, and so is it
+        return reduced
+
+    def reduce(self, word: tuple[Letter, ...]) -> tuple[Letter, ...] | None:
+        """:meth:`cancel` and the ``commutes`` rules X W -> W X, until neither changes the word."""
+        for _ in range(MAX_REWRITES):
+            out = self.cancel(word)
+            if out is None:
+                return None
+            word = out
+            for x, w in self.commutes:
+                at = next((k for k in range(len(out)) if out[k:k + 1 + len(w)] == (x, *w)), None)
+                if at is not None:
+                    word = out[:at] + w + (x,) + out[at + 1 + len(w):]
+                    break
+            if word == out:
+                return word
+        raise Unsupported(f"the commuting facts did not finish in {MAX_REWRITES} rewrites")
+
+    def cancel(self, word: tuple[Letter, ...]) -> tuple[Letter, ...] | None:
         """The word with X X^-1 cancelled, or None when a zero pair occurs in it."""
         out: list[Letter] = []
         for letter in word:
@@ -55,11 +92,7 @@ class _Algebra:
             if out and (out[-1], letter) in self.zero_pairs:
                 return None
             out.append(letter)
-        word = tuple(out)
-        if word and self._scalar(word):
-            flipped = tuple(self.letter(n, not t, i) for n, t, i in reversed(word))
-            word = min(word, flipped)
-        return word
+        return tuple(out)
 
     def _scalar(self, word: tuple[Letter, ...]) -> bool:
         """Is the product 1 x 1 (by the stated shapes)?"""
@@ -164,6 +197,8 @@ def recheck(data: Mapping[str, Any]) -> Any:
     alg = _Algebra(set(data.get("matrices", ())), set(data.get("symmetric", ())),
                    {(str(a), str(b)) for a, b in data.get("annihilates", ())},
                    {str(k): (str(v[0]), str(v[1])) for k, v in data.get("shapes", {}).items()})
+    for x, word in data.get("commutes", ()):
+        alg.commuting(str(x), str(word))
     if not alg.matrices:
         return Outcome(NOT_RECHECKED, "a matrix identity with no matrix names")
     rest = alg.read(tree)

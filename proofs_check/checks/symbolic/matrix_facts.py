@@ -132,11 +132,15 @@ def matrix_zero(expr: sp.MatrixExpr, facts: Sequence[tuple[sp.Basic, sp.Basic]],
                 and all(isinstance(a, sp.Transpose) and isinstance(a.arg, sp.MatrixSymbol) for a in old.args)
                 and (str(old.args[0].arg.name), str(old.args[1].arg.name)) in implied)
 
-    expressible = len(symmetric) + len(zero) + sum(
+    # X W -> W X (X a name): the fact X W = W X, a hypothesis such as A_sh commuting with P P^T
+    commutes = tuple((old.args[0], sp.MatMul(*old.args[1:])) for old, new in facts
+                     if isinstance(old, sp.MatMul) and isinstance(new, sp.MatMul) and len(old.args) > 1
+                     and isinstance(old.args[0], sp.MatrixSymbol) and new.args == (*old.args[1:], old.args[0]))
+    expressible = len(symmetric) + len(zero) + len(commutes) + sum(
         1 for old, new in facts if _is_zero_matrix(new) and transposed_pair(old))
     for b in blocks:  # the witnesses: each block is 0 given the facts (checked again by proofs_check.recheck)
         if expressible == len(facts):
-            record_matrix_zero(b, symmetric=symmetric, annihilates=zero)
+            record_matrix_zero(b, symmetric=symmetric, annihilates=zero, commutes=commutes)
         else:  # a fact the witness syntax has no form for (e.g. A_sh commuting with P P^T): not exported
             record_matrix_zero(b, symmetric=symmetric, annihilates=zero, unexpressed_facts=True)
     return True

@@ -188,18 +188,21 @@ def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
 
 
 def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annihilates: tuple[tuple[str, str], ...] = (),
-                       note: str = "", unexpressed_facts: bool = False) -> None:
+                       note: str = "", unexpressed_facts: bool = False,
+                       commutes: tuple[tuple[sp.MatrixSymbol, sp.MatrixExpr], ...] = ()) -> None:
     """Record that the matrix expression ``expr`` (MatrixSymbols of symbolic size) is 0 given the facts: the names
-    in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0 (a ``matrix-identity``)."""
+    in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0, each pair (X, W) of
+    ``commutes`` (a matrix name and a product) has X W = W X (a ``matrix-identity``)."""
     if not witnesses.active() or expr == 0 or getattr(expr, "is_ZeroMatrix", False):
         return  # a literal zero (sympy's constructors cancelled it) carries no argument
     if unexpressed_facts:  # the zero test used a fact the witness cannot state: the witness would be false
         witnesses.record(Witness("matrix-identity-unexported", {"why": "a fact outside the witness syntax (only "
-                                                                       "X^T = X and X Y = 0 are stated)", "note": note}))
+                                                                       "X^T = X, X Y = 0 and X W = W X are stated)", "note": note}))
         return
     names: dict[str, str] = {}
     text = _matrix_text(expr, names)
-    if text is None:
+    commuting = [(_matrix_text(x, names), _matrix_text(w, names)) for x, w in commutes]
+    if text is None or any(x is None or w is None for x, w in commuting):
         witnesses.record(Witness("matrix-identity-unexported", {"why": "a matrix expression outside the re-checker's "
                                                                        "syntax", "note": note}))
         return
@@ -208,6 +211,8 @@ def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annih
                             "symmetric": sorted(safe[x] for x in symmetric if x in safe),
                             "annihilates": [[safe[a], safe[b]] for a, b in annihilates if a in safe and b in safe],
                             "shapes": {v.split("|")[0]: v.split("|")[1:] for v in names.values()}}
+    if commuting:
+        data["commutes"] = [list(pair) for pair in commuting]
     renamed = {v: k for k, v in safe.items() if k != v}
     if renamed:
         data["atoms"] = renamed

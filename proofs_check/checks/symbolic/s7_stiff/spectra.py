@@ -18,7 +18,7 @@ from sympy.polys.polyerrors import BasePolynomialError
 
 from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix
+from proofs_check.checks.symbolic.algebra import is_zero, n_range, n_scope, spd_integer_matrix, symmetric_symbols
 from proofs_check.checks.symbolic.inequalities import (
     DIGITS,
     SIMPLIFY_MAX_OPS,
@@ -32,6 +32,7 @@ from proofs_check.checks.symbolic.witness_export import (
     record_counterexample,
     record_equal,
     record_nonnegative,
+    record_sign,
     record_zero,
 )
 from proofs_check.config import RunConfig
@@ -528,6 +529,20 @@ def quadratic_form_counterexample() -> tuple[sp.Matrix, sp.Matrix, sp.Expr, sp.E
     return Ash, z, q, lam_min
 
 
+def record_quadratic_form_counterexample(Ash: sp.Matrix, z: sp.Matrix, lam_min: sp.Expr) -> None:
+    """The witnesses of :func:`quadratic_form_counterexample`: m <Bz, z> = z^T P P^T A_sh z (n = 3, A_sh general
+    symmetric) at the point A_sh, z is the recorded negative value (a ``counterexample``); A_sh's eigenvalues and
+    m lambda_min(B) are > 0 (``sign`` witnesses: A_sh is SPD, and lambda_min(B) is no help)."""
+    a = symmetric_symbols(2, "a")
+    zs = sp.Matrix(sp.symbols("z1 z2", real=True))
+    form = (zs.T * PPT(3) * a * zs)[0, 0]
+    point = {a[0, 0]: Ash[0, 0], a[0, 1]: Ash[0, 1], a[1, 1]: Ash[1, 1], zs[0]: z[0], zs[1]: z[1]}
+    record_counterexample(form, point, form.xreplace(point), note="m <B z, z> at n = 3 for an SPD A_sh: negative")
+    for e in Ash.eigenvals():
+        record_sign(e, 1, note="an eigenvalue of A_sh: A_sh is SPD")
+    record_sign(lam_min, 1, note="m lambda_min(B) > 0 at the same A_sh")
+
+
 def check_lambda_min_B(cfg: RunConfig, statement: Judged) -> Verdict:
     """stmt:lambda-min-B, the bound: lambda_min(B) >= the judged lower_bound(k, m, n) > 0.
 
@@ -584,6 +599,11 @@ def check_B_symmetry(cfg: RunConfig) -> Verdict:
     commutes_kI = all(is_zero(PPT(n) * sp.eye(n - 1) * 7 - 7 * sp.eye(n - 1) * PPT(n)) for n in n_range(cfg))
     general = general_n_commuting_B()
     gap = spd and q < 0 and lam_min > 0 and chain_rule_gap != 0 and commutes_kI
+    if gap:
+        record_quadratic_form_counterexample(Ash, z, lam_min)
+        at = {zt[0]: 0, zt[1]: 1, zt[0].diff(t): 1, zt[1].diff(t): 0}
+        record_counterexample(chain_rule_gap, at, chain_rule_gap.xreplace(at),
+                              note="d/dt <Bz,z>/2 - <Bz,z'> (m = 1, n = 3) at z = e_2, z' = e_1: nonzero")
     repair = ("for every n (matrices of symbolic size): A_sh = k I commutes with P P^T, and commuting makes B "
               f"symmetric and d/dt <Bz,z>/2 = <Bz,z'>; exactly for {n_scope(cfg)}" if general else
               f"A_sh = k I commutes with P P^T for {n_scope(cfg)}")
