@@ -13,10 +13,11 @@ import sympy as sp
 
 from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
-from proofs_check.checks.symbolic.algebra import functions_of_t, n_range, n_scope, symmetric_symbols
-from proofs_check.checks.symbolic.inequalities import nonnegative_or_witness
+from proofs_check.checks.symbolic.algebra import functions_of_t, is_zero, n_range, n_scope, symmetric_symbols
+from proofs_check.checks.symbolic.inequalities import ball_sign, nonnegative_or_witness
 from proofs_check.checks.symbolic.s7_stiff.shape import C1, CF, DELTA, LAM, MBAR, MU, K, f_of
 from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
+from proofs_check.checks.symbolic.witness_export import record_counterexample, record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -208,18 +209,31 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
     f = lambda u: u + sp.sin(u) / 2            # strongly monotone (mu = 1/2), Lipschitz (C_f = 3/2)
     psi_a = (f(sp.Integer(0)) - f(sp.Integer(1)))   # x' = (0, 1), m = 1
     psi_b = (f(sp.Integer(1)) - f(sp.Integer(2)))   # x' = (1, 2): same z' = 1
-    depends = sp.simplify(psi_a - psi_b) != 0 and sp.N(psi_a - psi_b, 30) != 0
+    # exact: a certified ball of Psi_a - Psi_b excludes 0 (recorded as a counterexample of the formula
+    # Psi(x_1', x_2') - Psi(y_1', y_2') at the two velocities)
+    depends = ball_sign(psi_a - psi_b) in (-1, 1)
+    if depends:
+        x1, x2, y1, y2 = sp.symbols("x1 x2 y1 y2", real=True)
+        psi_difference = (f(x1) - f(x2)) - (f(y1) - f(y2))
+        record_counterexample(psi_difference, {x1: 0, x2: 1, y1: 1, y2: 2}, psi_a - psi_b,
+                              note="Psi at x' = (0, 1) and (1, 2), f(u) = u + sin(u)/2: the same z' = 1, different Psi")
     # the majorant W(X, Y) of eq:dotV with negative quadratic coefficients a, b -> -infinity; on the circle
     # X^2 + Y^2 = r^2, W <= -gamma r^2 + c_1 sqrt(2) r with gamma = min(-a, -b) > 0
     gamma, r = sp.symbols("gamma r", positive=True)
     W_radial = -gamma * r ** 2 + C1 * sp.sqrt(2) * r
-    to_minus_inf = sp.limit(W_radial, r, sp.oo) == -sp.oo
+    # a polynomial in r of degree 2 whose leading coefficient -gamma is < 0 tends to -infinity
+    radial = sp.Poly(W_radial, r)
+    to_minus_inf = radial.degree() == 2 and bool((-radial.LC()).is_positive)
+    if to_minus_inf:
+        record_nonnegative(-radial.LC(), strict=True, note="minus the r^2 coefficient of W on the circle of radius r")
     R = max(sp.solve(sp.Eq(W_radial, -1), r), key=lambda e: sp.N(e.subs({gamma: 1, C1: 1})))
-    ok_fix = to_minus_inf and sp.simplify(W_radial.subs(r, R) + 1) == 0
+    ok_fix = to_minus_inf and is_zero(W_radial.subs(r, R) + 1)
     status = Status.GAP if depends and ok_fix else (Status.HOLDS if not depends else Status.FAILS)
     return Verdict(
         status=status,
-        scope="n = 2, f(u) = u + sin(u)/2 (satisfies (A1)-(A4) and (A6)'s Lipschitz bound), exact; symbolic majorant",
+        scope=("refuted by an exact counterexample (n = 2): f(u) = u + sin(u)/2 (satisfies (A1)-(A4) and (A6)'s "
+               "Lipschitz bound), a certified nonzero difference; symbolic majorant" if depends else
+               "n = 2, f(u) = u + sin(u)/2: the difference of Psi was not certified nonzero; symbolic majorant"),
         evidence=(f"Psi at x' = (0,1) and (1,2) (same z' = 1) differ by {tex(sp.simplify(psi_a - psi_b))} != 0, so "
                   "V'(z, theta) is not a function of (z, theta) and K_1 = {V' >= -1} is not defined as written; "
                   "replacing V' by the majorant W of eq:dotV (a function of ||z||, ||theta|| only) repairs it: "
@@ -230,5 +244,6 @@ def check_vsteep(cfg: RunConfig) -> Verdict:
             sp.Eq(sp.Symbol("W"), _norms(printed_dotV()))),
         consequences=("this step of lemma:stiff_dissip is repaired by defining K_1 through the majorant of eq:dotV; "
                       "the lemma's other gap (A_sh must commute with P P^T, eq:Vcoerc) remains."),
-        strength=Strength.FINITE,
+        # one certified pair of velocities refutes "V' is a function of (z, theta)" for certain
+        strength=Strength.PROOF if depends else Strength.FINITE,
     )

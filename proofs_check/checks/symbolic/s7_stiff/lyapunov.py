@@ -20,6 +20,7 @@ from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, cons
 from proofs_check.checks.symbolic.s7_stiff.dotv import first_coefficient
 from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, MU, K
 from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
+from proofs_check.checks.symbolic.witness_export import record_equal, record_sign
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -228,10 +229,14 @@ RAY = sp.Symbol("t", positive=True)
 
 
 def V_along_ray(B: sp.Matrix, z: sp.Matrix) -> sp.Expr:
-    """V(t z, 0) for V of :func:`V_matrix` with this B (= P P^T A_sh / m), a polynomial in t = RAY."""
+    """V(t z, 0) for V of :func:`V_matrix` with this B (= P P^T A_sh / m), a polynomial in t = RAY (the
+    expansion recorded as an ``identity`` witness)."""
     G = V_matrix(B, DELTA, K)
     w = sp.Matrix([*(RAY * z), *([0] * z.shape[0])])     # (t z, theta = 0)
-    return sp.expand((w.T * G * w)[0, 0] / 2)
+    form = (w.T * G * w)[0, 0] / 2
+    expanded = sp.expand(form)
+    record_equal(form, expanded, note="V(t z, 0) = (t z, 0)^T G (t z, 0)/2, expanded")
+    return expanded
 
 
 def V_tends_to_minus_infinity(v_ray: sp.Expr) -> bool:
@@ -239,7 +244,10 @@ def V_tends_to_minus_infinity(v_ray: sp.Expr) -> bool:
     if not v_ray.is_polynomial(RAY):
         return False
     poly = sp.Poly(v_ray, RAY)
-    return poly.degree() == 2 and bool(poly.LC().is_negative)
+    if poly.degree() != 2 or not poly.LC().is_negative:
+        return False
+    record_sign(poly.LC(), -1, note="the coefficient of t^2 in V(t z, 0): V -> -infinity along the ray")
+    return True
 
 
 def check_Vcoerc(cfg: RunConfig) -> Verdict:
@@ -250,16 +258,28 @@ def check_Vcoerc(cfg: RunConfig) -> Verdict:
     B's symmetric part), so V -> -infinity along that ray. By the README's definitions the statement is
     ``fails`` (false, with a counterexample); the lemma whose proof uses it (lemma:stiff_dissip) and
     eq:dotV, whose derivation assumes B symmetric, are the ``gap`` (check_B_symmetry). The verdict is the
-    computed sign; strength ``finite``: one exact counterexample at n = 3.
+    computed sign; strength ``proof`` when the counterexample was verified exactly (one n where the
+    statement fails refutes it for certain), ``finite`` otherwise.
 
     Paper: eq:Vcoerc, hyp:stiffbody, stmt:lambda-min-B.
     """
-    from proofs_check.checks.symbolic.s7_stiff.spectra import PPT, check_B_symmetry, quadratic_form_counterexample
+    from proofs_check.checks.symbolic.s7_stiff.spectra import check_B_symmetry, quadratic_form_counterexample
 
     gap = check_B_symmetry(cfg)
-    Ash, z, _, lam_min = quadratic_form_counterexample()
+    return refute_Vcoerc(gap, *quadratic_form_counterexample())
+
+
+def refute_Vcoerc(gap: Verdict, Ash: sp.Matrix, z: sp.Matrix, _q: sp.Expr, lam_min: sp.Expr) -> Verdict:
+    """eq:Vcoerc's verdict from a candidate counterexample (A_sh SPD, z) at n = 3, m = 1: ``fails`` with
+    strength ``proof`` when V(t z, 0) -> -infinity is verified exactly (and lambda_min(B) > 0, so it is
+    no degenerate case); otherwise ``gap``'s verdict (check_B_symmetry), strength ``finite``."""
+    from proofs_check.checks.symbolic.s7_stiff.spectra import PPT, record_quadratic_form_counterexample
+
+    spd = all(e.is_positive for e in Ash.eigenvals())
     v_ray = V_along_ray(PPT(3) * Ash, z)                  # m = 1
-    refuted = bool(V_tends_to_minus_infinity(v_ray) and lam_min > 0)
+    refuted = bool(spd and V_tends_to_minus_infinity(v_ray) and lam_min > 0)
+    if refuted:
+        record_quadratic_form_counterexample(Ash, z, lam_min)
     ray = str(v_ray).replace("**", "^")
     why = (f"V(t e_2, 0) = {ray} -> -infinity as t -> infinity, for A_sh = {Ash.tolist()} (SPD, min eig > 0, allowed by "
            "hyp:stiffbody), n = 3, m = 1: the statement itself is false, hence 'fails' (README: false, with a "
@@ -267,10 +287,11 @@ def check_Vcoerc(cfg: RunConfig) -> Verdict:
     return dataclasses.replace(
         gap,
         status=Status.FAILS if refuted else gap.status,
-        scope="explicit SPD counterexample, n = 3, m = 1, exact (V along the ray t e_2)",
+        scope=("refuted by an exact counterexample (n = 3): explicit SPD A_sh, m = 1, V along the ray t e_2" if refuted
+               else gap.scope),
         evidence=why if refuted else gap.evidence,
         consequences=gap.consequences,
         details={**gap.details, **({"counterexample": {"n": 3, "A_sh": Ash.tolist(), "z": list(z), "theta": 0,
                                                         "V_along_t_z": ray}} if refuted else {})},
-        strength=Strength.FINITE,
+        strength=Strength.PROOF if refuted else Strength.FINITE,
     )
