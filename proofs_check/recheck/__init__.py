@@ -137,7 +137,7 @@ def recheck_nonnegative(data: Mapping[str, Any]) -> Outcome:
     tree = syntax.parse(data["expr"])
     strict = bool(data.get("strict", False))
     positive = set(data.get("positive", ()))
-    if polynomials.positive_coefficients(tree, positive, strict=strict):
+    if polynomials.positive_coefficients(tree, positive, strict=strict, nonnegative=set(data.get("nonnegative", ()))):
         return Outcome(RECHECKED, "numerator and denominator have coefficients of one sign in positive unknowns")
     for point in values.sample_points(syntax.names(tree), syntax.names(tree), data["expr"]):
         try:

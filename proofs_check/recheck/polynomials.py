@@ -339,21 +339,29 @@ def reduces_to_zero(tree: ast.expr) -> bool:
     return ring.reduce(num).is_zero()
 
 
-def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool) -> bool:
+def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool,
+                          nonnegative: frozenset[str] | set[str] = frozenset()) -> bool:
     """Is ``tree`` >= 0 (> 0 when ``strict``) wherever its names are positive, because its numerator and its
     denominator each have coefficients of one sign (their product's sign >= 0) in unknowns that are all
-    positive: names listed in ``positive``, ``pi``, ``E`` and ``exp`` of anything real?  False when that
-    pattern does not show it (which decides nothing about the expression)."""
+    positive: names listed in ``positive``, ``pi``, ``E`` and ``exp`` of anything real?  Names listed in
+    ``nonnegative`` (>= 0) may occur too: then the denominator (and, when ``strict``, the numerator) must have a
+    term free of them (it is > 0, the other terms >= 0). False when that pattern does not show it (which
+    decides nothing about the expression)."""
     ring = Ring(tree)
     if ring.angles:
         return False
     for atom in ring.atoms.values():
         text = atom.text
-        if not (text in positive or text in ("pi", "E") or (text.startswith("exp(") and "I" not in text)):
+        if not (text in positive | set(nonnegative) or text in ("pi", "E")
+                or (text.startswith("exp(") and "I" not in text)):
             return False
     num, den = ring.read(tree)
     if num.is_zero():
         return not strict
+    weak = [ring.index[a] for a in ring.atoms if a in nonnegative and a not in positive]
+    if weak and not all(any(all(exps[i] == 0 for i in weak) for exps, _ in p.terms())
+                        for p in ((num, den) if strict else (den,))):
+        return False
 
     def sign(p: fmpq_mpoly) -> int:
         signs = {1 if c > 0 else -1 for _, c in p.terms()}

@@ -266,7 +266,7 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
 
 def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") -> None:
     """Record that ``expr`` is >= 0 (> 0 when ``strict``) for all values of its names, which are assumed
-    positive (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
+    positive or nonnegative (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
@@ -275,6 +275,9 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
                                                             "note": note}))
         return
     data: dict[str, Any] = {"expr": exported.text, "strict": bool(strict), "positive": exported.positive}
+    nonnegative = sorted(str(x) for x in sp.sympify(expr).free_symbols if x.is_nonnegative and not x.is_positive)
+    if nonnegative and all(x.isidentifier() and not x.startswith("_") for x in nonnegative):
+        data["nonnegative"] = nonnegative  # names >= 0 (C_f): the re-checker needs a term free of them
     if note:
         data["note"] = note
     witnesses.record(Witness("nonnegative", data))

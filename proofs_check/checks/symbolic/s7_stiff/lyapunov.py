@@ -20,7 +20,13 @@ from proofs_check.checks.symbolic.inequalities import SAMPLES, at_most_one, cons
 from proofs_check.checks.symbolic.s7_stiff.dotv import first_coefficient
 from proofs_check.checks.symbolic.s7_stiff.shape import CF, DELTA, MU, K
 from proofs_check.checks.symbolic.s7_stiff.spectra import lambda_min_kI
-from proofs_check.checks.symbolic.witness_export import record_equal, record_sign
+from proofs_check.checks.symbolic.witness_export import (
+    record_equal,
+    record_matrix_zero,
+    record_nonnegative,
+    record_sign,
+    record_zero,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -70,6 +76,15 @@ def schur_identity_general(blocks=V_blocks) -> bool:
             d = sp.simplify(product.blocks[r, col] - target.blocks[r, col])
             if not (d == 0 or isinstance(d, sp.ZeroMatrix)):
                 return False
+    # the witnesses: each block of E^T G E - target as the block-product rule writes it (sum over k, l of
+    # (E^T)_rk G_kl E_lc, unevaluated: sympy's collapsed blocks are literal zeros that say nothing)
+    ET = sp.block_collapse(E.T)
+    if isinstance(ET, sp.BlockMatrix) and isinstance(G, sp.BlockMatrix):
+        for r in range(2):
+            for col in range(2):
+                terms = [sp.MatMul(ET.blocks[r, k], G.blocks[k, m], E.blocks[m, col]) for k in range(2) for m in range(2)]
+                record_matrix_zero(sp.MatAdd(*terms, sp.MatMul(-1, target.blocks[r, col])),
+                                   note=f"block ({r + 1}, {col + 1}) of E^T G E - diag(B_sym - (delta/k)^2 I, I)")
     return True
 
 
@@ -79,20 +94,39 @@ def pair_bounds_positivity(bounds: tuple[sp.Expr, ...], k2lam: sp.Expr) -> tuple
     delta < b_i and delta < b_j give delta^2 < b_i b_j, so such a pair makes V positive definite
     (Schur: G > 0 iff lambda_min(B) > (delta/k)^2). For symbolic n, cos(pi/n) = 1 - e with e > 0.
     """
-    e = sp.Symbol("e", positive=True)
-    cos_n = sp.cos(sp.pi / SYMBOLS["n"])
     for i in range(len(bounds)):
         for j in range(i, len(bounds)):
-            if at_most_one(sp.cancel((bounds[i] * bounds[j] / k2lam).subs(cos_n, 1 - e))):
+            if _at_most_one(bounds[i] * bounds[j] / k2lam, "b_i b_j / (k^2 lambda_min(B))"):
                 return i, j
     return None
+
+
+#: e = 1 - cos(pi/n), positive for n >= 2 (0 < pi/n <= pi/2: a cited fact, named in the witnesses' notes)
+E_COS = sp.Symbol("e", positive=True)
+COS_N = sp.cos(sp.pi / SYMBOLS["n"])
+CITED_E = "with e = 1 - cos(pi/n) > 0 for n >= 2 (cited: 0 < pi/n <= pi/2)"
+
+
+def _at_most_one(ratio: sp.Expr, what: str) -> bool:
+    """at_most_one of ``ratio`` with cos(pi/n) = 1 - e (e > 0), and when it holds its witnesses: the ratio
+    equals its form in e (``identity``), and 1 - that form is >= 0 (``nonnegative`` or ``sign``)."""
+    in_e = sp.cancel(ratio.subs(COS_N, 1 - E_COS))
+    if not at_most_one(in_e):
+        return False
+    record_equal(ratio, in_e.subs(E_COS, 1 - COS_N), note=f"{what}, written in e = 1 - cos(pi/n)")
+    slack = sp.factor(sp.cancel(1 - in_e))
+    if slack.free_symbols:
+        record_nonnegative(slack, note=f"1 - {what} >= 0, {CITED_E}")
+    else:
+        record_sign(slack, int(sp.sign(slack)), note=f"1 - {what}")
+    return True
 
 
 def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
     """The index of a bound proved <= the root of eq:dotV's first coefficient (so delta below it makes
     the coefficient negative), or None."""
     for i, b in enumerate(bounds):
-        if at_most_one(sp.cancel(b / root)):
+        if _at_most_one(b / root, "bound / root"):
             return i
     return None
 
@@ -100,14 +134,17 @@ def first_bound(bounds: tuple[sp.Expr, ...], root: sp.Expr) -> int | None:
 def _positive(b: sp.Expr) -> bool:
     """True when the bound b is proved > 0 for every value of its symbols (cos(pi/n) = 1 - e, e > 0);
     not attempted past :func:`~proofs_check.checks.symbolic.inequalities.within_factor_budget`."""
-    e = sp.Symbol("e", positive=True)
-    b = b.subs(sp.cos(sp.pi / SYMBOLS["n"]), 1 - e)
+    original, b = b, b.subs(COS_N, 1 - E_COS)
     if not b.free_symbols:
         return constant_sign(b) == 1
     if not within_factor_budget(b):
         return False
     b = sp.factor(sp.cancel(b))
-    return bool(b.is_positive) or (not b.free_symbols and constant_sign(b) == 1)
+    if b.is_positive:
+        record_equal(original, b.subs(E_COS, 1 - COS_N), note="a bound, written in e = 1 - cos(pi/n)")
+        record_nonnegative(b, strict=True, note=f"the bound is > 0, {CITED_E}")
+        return True
+    return not b.free_symbols and constant_sign(b) == 1
 
 
 def delta_lemmas() -> tuple[bool, sp.Expr]:
@@ -117,8 +154,14 @@ def delta_lemmas() -> tuple[bool, sp.Expr]:
     for q = 2 as a cross-check); the first coefficient is increasing in delta with one root.
     """
     thr = sp.solve(sp.Eq(first_coefficient(), 0), DELTA)
+    slope = sp.diff(first_coefficient(), DELTA)
     ok = schur_identity_general() and schur_identity_holds(2) and len(thr) == 1 \
-        and bool(sp.diff(first_coefficient(), DELTA).is_positive)
+        and bool(slope.is_positive) and sp.diff(first_coefficient(), DELTA, 2) == 0
+    if ok:  # linear in delta with a positive slope: one root, and negative below it
+        record_zero(first_coefficient().subs(DELTA, thr[0]), note="the root of eq:dotV's first coefficient")
+        record_zero(first_coefficient() - first_coefficient().subs(DELTA, 0) - slope * DELTA,
+                    note="the first coefficient is linear in delta")
+        record_nonnegative(slope, strict=True, note="its slope in delta is > 0")
     root = thr[0].xreplace({MU: SYMBOLS["mu_hat"], CF: SYMBOLS["C_f"]}) if thr else sp.nan
     return ok, root
 
