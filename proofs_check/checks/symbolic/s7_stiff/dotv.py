@@ -17,7 +17,13 @@ from proofs_check.checks.symbolic.algebra import functions_of_t, is_zero, n_rang
 from proofs_check.checks.symbolic.inequalities import ball_sign, nonnegative_or_witness
 from proofs_check.checks.symbolic.s7_stiff.shape import C1, CF, DELTA, LAM, MBAR, MU, K, f_of
 from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
-from proofs_check.checks.symbolic.witness_export import record_counterexample, record_nonnegative
+from proofs_check.checks.symbolic.witness_export import (
+    record_counterexample,
+    record_equal,
+    record_nonnegative,
+    record_sign,
+    record_zero,
+)
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -45,6 +51,25 @@ def second_coefficient(delta: sp.Expr = DELTA, eps: sp.Expr = sp.Integer(1), lam
 
 
 # ---------------------------------------------------------------------- V' and eq:dotV
+def _expanded(residual: sp.Expr, note: str) -> sp.Expr:
+    """``residual`` expanded; when that is 0, the residual itself is recorded as an ``identity`` witness."""
+    e = sp.expand(residual)
+    if e == 0 and residual != 0:
+        record_zero(residual, note=note)
+    return e
+
+
+def _record_nonzero(residual: sp.Expr, note: str) -> None:
+    """A ``counterexample`` of a residual that is not 0: its unknowns (symbols, generic functions and their
+    derivatives) at the points 1, 2, 3, ... in turn, where the exact value is nonzero."""
+    unknowns = sorted(residual.atoms(sp.Derivative) | residual.atoms(sp.core.function.AppliedUndef)
+                      | (residual.free_symbols - {T}), key=sp.default_sort_key)
+    point = {u: sp.Integer(i + 1) for i, u in enumerate(unknowns)}
+    value = sp.nsimplify(residual.xreplace(point))
+    if value.is_Rational and value != 0:
+        record_counterexample(residual, point, value, note=note)
+
+
 def V_expr(z: sp.Matrix, th: sp.Matrix, B: sp.Matrix, delta: sp.Expr = DELTA, k: sp.Expr = K) -> sp.Expr:
     """V(z, theta) = ||theta||^2/2 + <B z, z>/2 + (delta/k) <z, theta>."""
     return (th.T * th)[0, 0] / 2 + (z.T * B * z)[0, 0] / 2 + delta / k * (z.T * th)[0, 0]
@@ -55,7 +80,7 @@ def vdot_first_line_residual(n: int, B: sp.Matrix) -> sp.Expr:
     z = functions_of_t("z", n - 1)
     zd, zdd = z.diff(T), z.diff(T, 2)
     printed = (zdd.T * zd)[0, 0] + ((B * z).T * zd)[0, 0] + DELTA / K * (zd.T * zd)[0, 0] + DELTA / K * (z.T * zdd)[0, 0]
-    return sp.expand(sp.diff(V_expr(z, zd, B), T) - printed)
+    return _expanded(sp.diff(V_expr(z, zd, B), T) - printed, f"eq:dotV's first line, n = {n}")
 
 
 def vdot_last_lines_residual(n: int, B: sp.Matrix) -> sp.Expr:
@@ -71,7 +96,7 @@ def vdot_last_lines_residual(n: int, B: sp.Matrix) -> sp.Expr:
     last = (ip(Psi, zd) + ip(B * L, zd) + DELTA / K * ip(B * L, z) + DELTA / K * ip(zd, zd)
             + DELTA / K * ip(z, Psi) - DELTA / K * ip(B * z, z))
     assert q == len(z)
-    return sp.expand(line1 - last)
+    return _expanded(line1 - last, f"eq:dotV's last lines (z'' = Psi - B(z - L)), n = {n}")
 
 
 def psi_dot_identity_residual(n: int) -> sp.Expr:
@@ -80,7 +105,7 @@ def psi_dot_identity_residual(n: int) -> sp.Expr:
     zd = projection_matrix(n) * xd
     Psi = sp.Matrix([(f_of(xd[i]) - f_of(xd[i + 1])) / MBAR for i in range(n - 1)])
     rhs = -sum((f_of(xd[i + 1]) - f_of(xd[i])) * (xd[i + 1] - xd[i]) for i in range(n - 1)) / MBAR
-    return sp.expand((Psi.T * zd)[0, 0] - rhs)
+    return _expanded((Psi.T * zd)[0, 0] - rhs, f"<Psi, z'> with z' = P x', n = {n}")
 
 
 def dotV_majorant(eps: sp.Expr = sp.Integer(1)) -> sp.Expr:
@@ -145,14 +170,34 @@ def _dotV_derivation_failures(n_top: int) -> tuple[str, ...]:
             bad.append(f"first line n={n}")
     # (A4) restricted to one coordinate: <F(v) - F(w), v - w> with v = w + h e_i is (f(w_i + h) - f(w_i)) h
     w, h = sp.symbols("w h", real=True)
-    scalar_A4 = sp.expand((f_of(w + h) - f_of(w)) * h - (f_of(w + h) - f_of(w)) * ((w + h) - w)) == 0
+    scalar_A4 = _expanded((f_of(w + h) - f_of(w)) * h - (f_of(w + h) - f_of(w)) * ((w + h) - w), "(A4) in one "
+                          "coordinate") == 0
     # Young: (C_f/m) X Y <= (C_f/(2m))(X^2 + Y^2) since the difference is (C_f/(2m))(X - Y)^2
-    young = sp.factor(CF / (2 * MBAR) * (X ** 2 + Y ** 2) - CF / MBAR * X * Y) == CF * (X - Y) ** 2 / (2 * MBAR)
+    young_gap = CF / (2 * MBAR) * (X ** 2 + Y ** 2) - CF / MBAR * X * Y
+    young = sp.factor(young_gap) == CF * (X - Y) ** 2 / (2 * MBAR)
+    if young:
+        record_equal(young_gap, CF * (X - Y) ** 2 / (2 * MBAR), note="Young: the difference is (C_f/(2m))(X - Y)^2")
     # the first line needs B symmetric: with the non-commuting SPD A_sh of stmt:lambda-min-B it fails
     Bns = PPT(3) * sp.Matrix([[10, 3], [3, 1]]) / MBAR
-    nonsym = vdot_first_line_residual(3, Bns) != 0
+    with witnesses.suspended():  # a control, not a step: its residual is nonzero (recorded below)
+        nonsym_residual = vdot_first_line_residual(3, Bns)
+    nonsym = nonsym_residual != 0
+    if nonsym:
+        _record_nonzero(nonsym_residual, "eq:dotV's first line for a non-symmetric B (n = 3): nonzero")
     return tuple(bad + [name for name, ok in (("scalar (A4)", scalar_A4), ("Young", young),
                                               ("non-symmetric B detected", nonsym)) if not ok])
+
+
+def _record_at_least(judged: sp.Expr, derived: sp.Expr, name: str) -> None:
+    """The witnesses of judged >= derived (shown by :func:`nonnegative_or_witness`): judged - derived equals its
+    factored form (``identity``), which is >= 0 (``nonnegative``; ``sign`` for a constant)."""
+    slack = sp.factor(sp.cancel(sp.sympify(judged - derived)))
+    record_equal(sp.Add(judged, sp.Mul(-1, derived, evaluate=False), evaluate=False), slack,
+                 note=f"{name} minus what the term estimates give")
+    if slack.free_symbols:
+        record_nonnegative(slack, note=f"{name} is at least what the term estimates give")
+    elif slack.is_Rational:
+        record_sign(slack, int(sp.sign(slack)), note=f"{name} minus what the term estimates give")
 
 
 def decide_dotV(cfg: RunConfig, coef_dz: sp.Expr, coef_z: sp.Expr) -> Decision:
@@ -177,6 +222,7 @@ def decide_dotV(cfg: RunConfig, coef_dz: sp.Expr, coef_z: sp.Expr) -> Decision:
         ok, w = nonnegative_or_witness(judged - d)
         if ok is not True:
             return Decision(None, f"{name} is not shown >= {d}, what the term estimates give", scope, Strength.FINITE)
+        _record_at_least(judged, d, name)
     return Decision(True, "the three printed lines agree exactly; <Psi,z'> = -(1/m) sum (f(x'_{i+1})-f(x'_i))(x'_{i+1}-x'_i) "
                     "<= -(mu/m)||z'||^2 by (A4) in one coordinate; Cauchy-Schwarz with |f(a)-f(b)| <= C_f|a-b| and "
                     "Young (difference (C_f/2m)(X-Y)^2) give <Psi,z> <= (C_f/2m)(X^2+Y^2); collecting gives "
