@@ -250,6 +250,7 @@ def general_n_eigen(theta_of_j: Callable[[sp.Expr, sp.Expr], sp.Expr]) -> tuple[
     j = sp.Symbol("j", integer=True, positive=True)
     rows = [_trig_zero(r) for r in eigenvector_identities().values()]
     th = theta_of_j(j, n)
+    record_equal(sp.Mul(n, th, evaluate=False), n * th, note="n theta_j")
     last_vanishes = sine_vanishes(n * th, (j, n), note="the row i = n - 1 at t = theta_j: v_n = sin(n theta_j) = 0")
     return all(rows) and last_vanishes, str(sp.sin(n * th))
 
@@ -320,7 +321,10 @@ def reference_spectrum_argument() -> tuple[bool, str]:
             sp.simplify(sp.pi - theta.subs(j, n - 1))]
     distinct = all(g.is_positive for g in gaps)
     if distinct:
-        for g, what in zip(gaps, ("theta_{j+1} - theta_j", "theta_1", "pi - theta_{n-1}")):
+        raw = (theta.subs(j, j + 1) - theta, theta.subs(j, 1), sp.pi - theta.subs(j, n - 1))
+        for r, g, what in zip(raw, gaps, ("theta_{j+1} - theta_j", "theta_1", "pi - theta_{n-1}")):
+            if r != g:
+                record_equal(r, g, note=f"{what}, simplified")
             record_nonnegative(g, strict=True, note=(
                 f"{what} > 0, so 0 < theta_1 < ... < theta_{{n-1}} < pi; the n - 1 values 2 - 2cos(theta_j) are "
                 "then distinct by the cited fact that cos decreases strictly on (0, pi) (not computed), and "
