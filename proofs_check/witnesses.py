@@ -20,7 +20,8 @@ Kinds (``Witness.kind``):
   not 0: a refuted printed formula.
 - ``sign``: the exact real constant ``expr`` (no unknowns) has the sign ``sign`` (-1, 0 or 1).
 - ``matrix-identity``: ``expr`` is 0 as a non-commutative polynomial in matrix names with the stated facts
-  (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0).
+  (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0; ``commutes`` pairs (X, W)
+  with X W = W X, W a product: a hypothesis, such as A_sh commuting with P P^T).
 - ``sine-zero``: sin(``angle``) = 0, the angle pi times an integer polynomial in the names ``integer``.
 """
 

@@ -11,11 +11,12 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
 - ``counterexample``: the expression at the recorded exact point, in ``acb`` at 256 bits: the ball must
   exclude 0 and agree with the recorded value (:mod:`.values`); otherwise **rejected**.
 - ``matrix-identity``: a non-commutative polynomial in matrix names, normalised with the stated facts
-  (:mod:`.matrices`).
+  (symmetric names, annihilating pairs, commuting pairs: :mod:`.matrices`).
 - ``integral``: a definite integral from its antiderivative G (G' = integrand, G(b) - G(a) = value), by
   the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
-- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
-  with coefficients of one sign in positive unknowns.
+- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive (or, listed ``nonnegative``,
+  >= 0): numerator and denominator with coefficients of one sign in those unknowns, and a term free of
+  the nonnegative ones in the denominator (and, for > 0, in the numerator).
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - ``sine-zero``: sin(angle) = 0, the angle pi times an integer polynomial in integer names (:mod:`.sine_zero`).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
