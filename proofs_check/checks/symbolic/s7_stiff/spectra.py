@@ -154,10 +154,11 @@ def spectrum_mismatch(expr: sp.Expr, n: int) -> tuple[bool | None, str]:
     for j, v in enumerate(vals, start=1):
         certificate = not_an_eigenvalue(v, n)
         if certificate is not None:
-            x = sp.Symbol("x")
-            det = sum(int(c) * x ** i for i, c in enumerate(charpoly.coeffs()))
-            record_counterexample(det, {x: v}, det.subs(x, v), note=(
-                f"det(x I - P P^T) at n = {n} is nonzero at the judged value x = lambda_{j}: not an eigenvalue"))
+            if witnesses.active():  # the same integer polynomial, at the exact judged value
+                x = sp.Symbol("x")
+                det = sp.Add(*(int(c) * x ** i for i, c in enumerate(charpoly.coeffs())))
+                record_counterexample(det, {x: v}, det.subs(x, v), note=(
+                    f"det(x I - P P^T) at n = {n} is nonzero at the judged value x = lambda_{j}: not an eigenvalue"))
             return False, f"the value at j = {j} is not an eigenvalue: {certificate}"
     for j, v in enumerate(vals, start=1):
         root = is_root(expr, {j_: sp.Integer(j), n_: sp.Integer(n)}, charpoly)
