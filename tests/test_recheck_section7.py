@@ -91,6 +91,7 @@ def sine(angle: str, integer: list[str]) -> dict:
     ("pi*j", [], REJECTED),                           # j not declared an integer
     ("pi*sqrt(j)", ["j"], REJECTED),                  # sin(pi sqrt(6)) != 0
     ("pi*j*(j + 1)/2", ["j"], NOT_RECHECKED),         # true (j(j+1) is even), but not by the pattern
+    ("pi*sqrt(j)", ["j", "sqrt(j)"], REJECTED),       # a call declared an integer is no integer name
 ])
 def test_sine_zero_witnesses(angle: str, integer: list[str], status: str) -> None:
     out = recheck_witness(sine(angle, integer))
@@ -155,9 +156,11 @@ def test_a_tampered_schur_block_is_rejected() -> None:
     ("C*k/(2*m)", True, NOT_RECHECKED),       # C = 0 gives 0: not strictly positive by the pattern
     ("2*k*mu/C", False, NOT_RECHECKED),        # the denominator may vanish
     ("(C - 2*m)/m", False, REJECTED),          # a sign changed
+    ("Abs(k - m)*m", False, NOT_RECHECKED),    # a call listed as >= 0 is not a name: undecided
 ])
 def test_nonnegative_names(expr: str, strict: bool, status: str) -> None:
-    w = {"kind": "nonnegative", "expr": expr, "strict": strict, "positive": ["k", "m", "mu"], "nonnegative": ["C"]}
+    w = {"kind": "nonnegative", "expr": expr, "strict": strict, "positive": ["k", "m", "mu"],
+         "nonnegative": ["C", "Abs(k - m)"]}
     assert recheck_witness(w).status == status
 
 

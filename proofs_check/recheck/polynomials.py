@@ -350,9 +350,10 @@ def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool,
     ring = Ring(tree)
     if ring.angles:
         return False
+    nonnegative = {x for x in nonnegative if x.isidentifier()}  # names only, not calls
     for atom in ring.atoms.values():
         text = atom.text
-        if not (text in positive | set(nonnegative) or text in ("pi", "E")
+        if not (text in positive | nonnegative or text in ("pi", "E")
                 or (text.startswith("exp(") and "I" not in text)):
             return False
     num, den = ring.read(tree)

@@ -22,7 +22,7 @@ def recheck(data: Mapping[str, Any]) -> Any:
     angle, integer = syntax.parse(data["angle"]), {str(x) for x in data.get("integer", ())}
     terms = polynomials._laurent(angle)
     if terms is not None and all(c.denominator == 1 and dict(m).get("pi") == 1
-                                 and all(e > 0 and (x in integer or x == "pi") for x, e in m) for m, c in terms.items()):
+                                 and all(e > 0 and (x == "pi" or x in integer and x.isidentifier()) for x, e in m) for m, c in terms.items()):
         return Outcome(RECHECKED, "the angle is pi times a polynomial with integer coefficients in integer names")
     sine = ast.Call(ast.Name("sin", ast.Load()), [angle], [])
     for point in values.sample_points(syntax.names(angle), syntax.names(angle), data["angle"], 3, integer=integer):
