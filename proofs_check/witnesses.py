@@ -20,7 +20,9 @@ Kinds (``Witness.kind``):
   not 0: a refuted printed formula.
 - ``sign``: the exact real constant ``expr`` (no unknowns) has the sign ``sign`` (-1, 0 or 1).
 - ``matrix-identity``: ``expr`` is 0 as a non-commutative polynomial in matrix names with the stated facts
-  (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0).
+  (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0; ``commutes`` pairs (X, W)
+  with X W = W X, W a product: a hypothesis, such as A_sh commuting with P P^T).
+- ``sine-zero``: sin(``angle``) = 0, the angle pi times an integer polynomial in the names ``integer``.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 #: the kinds of witness the engine writes (the re-checker lists any other kind as "not rechecked")
-KINDS = ("identity", "counterexample", "matrix-identity", "sign")
+KINDS = ("identity", "counterexample", "matrix-identity", "sign", "sine-zero")
 
 #: at most this many characters of expression per witness: a larger one is counted as omitted (a zero test
 #: on a 12-block chain with symbolic stiffness can print to megabytes; the smaller n of the same loop and the

@@ -11,12 +11,14 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
 - ``counterexample``: the expression at the recorded exact point, in ``acb`` at 256 bits: the ball must
   exclude 0 and agree with the recorded value (:mod:`.values`); otherwise **rejected**.
 - ``matrix-identity``: a non-commutative polynomial in matrix names, normalised with the stated facts
-  (:mod:`.matrices`).
+  (symmetric names, annihilating pairs, commuting pairs: :mod:`.matrices`).
 - ``integral``: a definite integral from its antiderivative G (G' = integrand, G(b) - G(a) = value), by
   the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
-- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
-  with coefficients of one sign in positive unknowns.
+- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive (or, listed ``nonnegative``,
+  >= 0): numerator and denominator with coefficients of one sign in those unknowns, and a term free of
+  the nonnegative ones in the denominator (and, for > 0, in the numerator).
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
+- ``sine-zero``: sin(angle) = 0, the angle pi times an integer polynomial in integer names (:mod:`.sine_zero`).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
 What it trusts: Python's parser (``ast``, used as a grammar only), python-flint's exact arithmetic and
@@ -33,7 +35,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from proofs_check.recheck import calculus, matrices, polynomials, syntax, values
+from proofs_check.recheck import calculus, matrices, polynomials, sine_zero, syntax, values
 from proofs_check.recheck.syntax import Unsupported
 
 RECHECKED = "rechecked"
@@ -136,7 +138,7 @@ def recheck_nonnegative(data: Mapping[str, Any]) -> Outcome:
     tree = syntax.parse(data["expr"])
     strict = bool(data.get("strict", False))
     positive = set(data.get("positive", ()))
-    if polynomials.positive_coefficients(tree, positive, strict=strict):
+    if polynomials.positive_coefficients(tree, positive, strict=strict, nonnegative=set(data.get("nonnegative", ()))):
         return Outcome(RECHECKED, "numerator and denominator have coefficients of one sign in positive unknowns")
     for point in values.sample_points(syntax.names(tree), syntax.names(tree), data["expr"]):
         try:
@@ -177,7 +179,7 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
           "integral": recheck_integral, "nonnegative": recheck_nonnegative,
-          "matrix-identity": matrices.recheck}
+          "matrix-identity": matrices.recheck, "sine-zero": sine_zero.recheck}
 
 
 def recheck_witness(data: Mapping[str, Any]) -> Outcome:

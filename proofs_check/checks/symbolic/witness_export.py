@@ -12,6 +12,7 @@ Paper: every claim whose check decides by an exact zero test or an exact counter
 
 from __future__ import annotations
 
+import keyword
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -68,9 +69,11 @@ def exportable(expr: sp.Basic) -> Exported | None:
         return None  # a user symbol that collides with the generated names
     atoms: dict[str, str] = {}
     mapping: dict[sp.Basic, sp.Symbol] = {}
-    # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}) get one, with their assumptions
+    # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}, or keywords: lambda) get one, with
+    # their assumptions
     renamed = {s: sp.Symbol(f"_s{i}", **s.assumptions0)
-               for i, s in enumerate(sorted((s for s in expr.free_symbols if not str(s).isidentifier()), key=str))}
+               for i, s in enumerate(sorted((s for s in expr.free_symbols
+                                             if not str(s).isidentifier() or keyword.iskeyword(str(s))), key=str))}
     if renamed:
         atoms.update({str(v): str(k) for k, v in renamed.items()})
         mapping.update(renamed)
@@ -188,18 +191,21 @@ def _matrix_text(e: sp.Basic, names: dict[str, str]) -> str | None:
 
 
 def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annihilates: tuple[tuple[str, str], ...] = (),
-                       note: str = "", unexpressed_facts: bool = False) -> None:
+                       note: str = "", unexpressed_facts: bool = False,
+                       commutes: tuple[tuple[sp.MatrixSymbol, sp.MatrixExpr], ...] = ()) -> None:
     """Record that the matrix expression ``expr`` (MatrixSymbols of symbolic size) is 0 given the facts: the names
-    in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0 (a ``matrix-identity``)."""
+    in ``symmetric`` are symmetric, each pair (X, Y) of ``annihilates`` has X Y = 0, each pair (X, W) of
+    ``commutes`` (a matrix name and a product) has X W = W X (a ``matrix-identity``)."""
     if not witnesses.active() or expr == 0 or getattr(expr, "is_ZeroMatrix", False):
         return  # a literal zero (sympy's constructors cancelled it) carries no argument
     if unexpressed_facts:  # the zero test used a fact the witness cannot state: the witness would be false
         witnesses.record(Witness("matrix-identity-unexported", {"why": "a fact outside the witness syntax (only "
-                                                                       "X^T = X and X Y = 0 are stated)", "note": note}))
+                                                                       "X^T = X, X Y = 0 and X W = W X are stated)", "note": note}))
         return
     names: dict[str, str] = {}
     text = _matrix_text(expr, names)
-    if text is None:
+    commuting = [(_matrix_text(x, names), _matrix_text(w, names)) for x, w in commutes]
+    if text is None or any(x is None or w is None for x, w in commuting):
         witnesses.record(Witness("matrix-identity-unexported", {"why": "a matrix expression outside the re-checker's "
                                                                        "syntax", "note": note}))
         return
@@ -208,6 +214,8 @@ def record_matrix_zero(expr: sp.Basic, *, symmetric: tuple[str, ...] = (), annih
                             "symmetric": sorted(safe[x] for x in symmetric if x in safe),
                             "annihilates": [[safe[a], safe[b]] for a, b in annihilates if a in safe and b in safe],
                             "shapes": {v.split("|")[0]: v.split("|")[1:] for v in names.values()}}
+    if commuting:
+        data["commutes"] = [list(pair) for pair in commuting]
     renamed = {v: k for k, v in safe.items() if k != v}
     if renamed:
         data["atoms"] = renamed
@@ -261,7 +269,7 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
 
 def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") -> None:
     """Record that ``expr`` is >= 0 (> 0 when ``strict``) for all values of its names, which are assumed
-    positive (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
+    positive or nonnegative (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
@@ -270,6 +278,9 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
                                                             "note": note}))
         return
     data: dict[str, Any] = {"expr": exported.text, "strict": bool(strict), "positive": exported.positive}
+    nonnegative = sorted(str(x) for x in sp.sympify(expr).free_symbols if x.is_nonnegative and not x.is_positive)
+    if nonnegative and all(x.isidentifier() and not x.startswith("_") for x in nonnegative):
+        data["nonnegative"] = nonnegative  # names >= 0 (C_f): the re-checker needs a term free of them
     if note:
         data["note"] = note
     witnesses.record(Witness("nonnegative", data))
