@@ -19,6 +19,9 @@ Kinds (``Witness.kind``):
 - ``counterexample``: ``expr`` at the exact ``point`` (name -> rational) has the value ``value``, which is
   not 0: a refuted printed formula.
 - ``sign``: the exact real constant ``expr`` (no unknowns) has the sign ``sign`` (-1, 0 or 1).
+- ``integer-identity``: as ``identity``, for every integer value of the names in ``integer`` (sin(2 pi h +
+  pi/2) = 1): also sin(pi N) = 0, cos(pi N)^2 = 1 (N a product of integer names) and cos, sin at pi, pi/2.
+- ``limit``: ``expr``, rational in ``variable``, tends to ``value`` (oo or -oo) as ``variable`` -> +oo.
 - ``matrix-identity``: ``expr`` is 0 as a non-commutative polynomial in matrix names with the stated facts
   (``symmetric`` names X with X^T = X; ``annihilates`` pairs (X, Y) with X Y = 0).
 """
@@ -33,7 +36,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 #: the kinds of witness the engine writes (the re-checker lists any other kind as "not rechecked")
-KINDS = ("identity", "counterexample", "matrix-identity", "sign")
+KINDS = ("identity", "counterexample", "matrix-identity", "sign", "integer-identity", "limit")
 
 #: at most this many characters of expression per witness: a larger one is counted as omitted (a zero test
 #: on a 12-block chain with symbolic stiffness can print to megabytes; the smaller n of the same loop and the

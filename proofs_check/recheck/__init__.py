@@ -16,6 +16,7 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
   the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
 - ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
   with coefficients of one sign in positive unknowns.
+- ``integer-identity`` (:mod:`.integers`), ``limit`` (:mod:`.limits`): see those modules.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
 
@@ -33,7 +34,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from proofs_check.recheck import calculus, matrices, polynomials, syntax, values
+from proofs_check.recheck import calculus, integers, limits, matrices, polynomials, syntax, values
 from proofs_check.recheck.syntax import Unsupported
 
 RECHECKED = "rechecked"
@@ -177,7 +178,7 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
           "integral": recheck_integral, "nonnegative": recheck_nonnegative,
-          "matrix-identity": matrices.recheck}
+          "matrix-identity": matrices.recheck, "integer-identity": integers.recheck, "limit": limits.recheck}
 
 
 def recheck_witness(data: Mapping[str, Any]) -> Outcome:

@@ -24,7 +24,13 @@ from proofs_check.checks.symbolic.algebra import (
 )
 from proofs_check.checks.symbolic.matrix_facts import N, matrix_zero, p_entry, paper_facts, row_at, row_of, shapes
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
-from proofs_check.checks.symbolic.witness_export import record_equal, record_integral
+from proofs_check.checks.symbolic.witness_export import (
+    record_equal,
+    record_integer_zero,
+    record_integral,
+    record_limit,
+    record_sign,
+)
 from proofs_check.config import RunConfig
 from proofs_check.examples import RESONANCE_A, RESONANCE_K
 from proofs_check.friction import smooth_dry
@@ -378,6 +384,8 @@ def sup_abs_friction() -> tuple[sp.Expr, sp.Expr]:
     assert sp.atan(V) not in g.atoms(sp.atan)
     increasing = sp.solve_univariate_inequality(sp.diff(g, a) > 0, a, relational=False)
     assert sp.Interval(-sp.pi / 2, sp.pi / 2).is_subset(increasing)
+    if isinstance(increasing, sp.Interval) and increasing.sup.is_finite:  # g' > 0 up to sup > pi/2
+        record_sign(increasing.sup - sp.pi / 2, 1, note="g' > 0 on (-pi/2, pi/2): the end of g' > 0 is past pi/2")
     return sp.expand(g.subs(a, -sp.pi / 2)), sp.expand(g.subs(a, sp.pi / 2))
 
 
@@ -398,6 +406,12 @@ def decide_res_alpha(alpha: sp.Expr) -> Decision:
     if law.subs(V, 0) != 0 or not ((a * (5 - a)).subs(a, sp.pi / 2).is_positive
                                    and (a * (5 - a)).subs(a, -sp.pi / 2).is_negative):
         return Decision(False, "the law violates (A3) or (A4*)", scope, Strength.PROOF, {"law": str(law)})
+    # the signs sympy decided in Abs and Max (lo < 0 < hi, |lo| > |hi|), and alpha against the supremum
+    for value, sign, note in ((lo, -1, "inf F < 0"), (hi, 1, "sup F > 0"), (-lo - hi, 1, "|inf F| > |sup F|")):
+        if sp.sign(value) == sign:
+            record_sign(value, sign, note=note)
+    if need == 2 * -lo and alpha - need == 0:
+        record_equal(alpha, 2 * -lo, note="alpha = sup(|F_1| + |F_2|) = 2 |inf F|")
     for what, gap, strict in (("|F_1| + |F_2| <= alpha", alpha - need, False), ("alpha < kA = 6", kA - alpha, True)):
         ok, wit = sign_or_witness(gap, [{}], strict=strict)
         if ok is False:
@@ -454,9 +468,13 @@ def decide_res_th(t_h: sp.Expr, tau_h: sp.Expr) -> Decision:
     for name, seq, peak, sign in (("t_h", t_h, 1, 1), ("tau_h", tau, -1, -1)):
         s = sp.simplify(sp.sin(om * seq))
         if s == peak and _limit_is(seq, h, sp.oo):
-            wh = C1 * sp.simplify(sp.cos(om * seq)) + C2 * s
+            c = sp.simplify(sp.cos(om * seq))
+            wh = C1 * c + C2 * s
             bound = sign * (-(K * AMP - gap) + K * AMP * s * sign) * seq / om + wh
             if _limit_is(bound, h, sign * sp.oo):
+                _record_at_integer_h(om * seq, s, c)
+                record_limit(seq, h, sp.oo, note=f"{name} -> oo")
+                record_limit(bound, h, sign * sp.oo, note=f"the corrected bound at {name}")
                 continue
         # the F = 0 solution w = (kA t/omega) sin(omega t) (w_h = 0) along the judged sequence
         for p in pts:
@@ -476,6 +494,16 @@ def decide_res_th(t_h: sp.Expr, tau_h: sp.Expr) -> Decision:
     return Decision(True, "sin(omega t_h) = 1 and sin(omega tau_h) = -1 for every integer h; the corrected bound of "
                     "stmt:res-integral at t_h tends to +oo and at tau_h to -oo (the printed bound, without 1/omega, has "
                     "the same limits)", scope, Strength.PROOF)
+
+
+def _record_at_integer_h(angle: sp.Expr, sine: sp.Expr, cosine: sp.Expr) -> None:
+    """The witnesses of sin(angle) = sine and cos(angle) = cosine for integer h (sympy evaluates both on
+    construction): the angle expanded (an identity), and the two values at it (integer identities)."""
+    flat = sp.expand(angle)
+    record_equal(angle, flat, note="the angle omega t, expanded")
+    for fn, value in ((sp.sin, sine), (sp.cos, cosine)):
+        record_integer_zero(sp.Add(fn(flat, evaluate=False), sp.Mul(-1, value, evaluate=False), evaluate=False),
+                            note=f"{fn.__name__}(omega t) at integer h")
 
 
 def _numeric_value(expr: sp.Expr, point: dict) -> float | None:

@@ -273,3 +273,36 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
     if note:
         data["note"] = note
     witnesses.record(Witness("nonnegative", data))
+
+
+def record_integer_zero(expr: sp.Basic, note: str = "") -> None:
+    """Record that ``expr`` is 0 for every integer value of its integer symbols (sin(pi (2h + 1/2)) - 1): an
+    ``integer-identity`` witness. Pass it unevaluated (``evaluate=False``): sympy's own evaluation of
+    sin(pi (2h + 1/2)) to 1 would leave a literal 0 that says nothing."""
+    if not witnesses.active():
+        return
+    exported = exportable(expr)
+    if exported is None or exported.opaque:
+        witnesses.record(Witness("integer-identity-unexported", {"why": "floats, size or opaque atoms", "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "equals": "0", "positive": exported.positive,
+                            "integer": exported.integer}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("integer-identity", data))
+
+
+def record_limit(expr: sp.Expr, variable: sp.Symbol, value: sp.Expr, note: str = "") -> None:
+    """Record lim_{variable -> +oo} expr = value (oo or -oo): a ``limit`` witness."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(expr))
+    if exported is None or exported.opaque or value not in (sp.oo, -sp.oo):
+        witnesses.record(Witness("limit-unexported", {"why": "floats, size, opaque atoms or a finite limit",
+                                                      "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "variable": str(variable), "value": str(value),
+                            "positive": exported.positive}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("limit", data))

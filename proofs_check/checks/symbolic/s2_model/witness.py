@@ -17,7 +17,12 @@ import sympy as sp
 
 from proofs_check import witnesses
 from proofs_check.checks.symbolic.algebra import is_zero
-from proofs_check.checks.symbolic.witness_export import record_counterexample, record_equal, record_nonnegative
+from proofs_check.checks.symbolic.witness_export import (
+    record_counterexample,
+    record_equal,
+    record_nonnegative,
+    record_sign,
+)
 
 # ---------------------------------------------------------------------- judging a formula
 #: digits of the numeric search for a witness, and the size a residual must exceed there to count
@@ -97,7 +102,10 @@ def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
     """
     e = sp.simplify(expr) if sp.count_ops(expr) <= SIMPLIFY_MAX_OPS else sp.sympify(expr)
     if e.is_positive if strict else e.is_nonnegative:
-        record_nonnegative(e, strict=strict)
+        if not e.free_symbols and (e.is_positive or e.is_zero):  # a constant: its sign (balls decide it again)
+            record_sign(e, 1 if e.is_positive else 0)
+        else:
+            record_nonnegative(e, strict=strict)
         return True, {}
     if not strict and is_zero(e):
         return True, {}

@@ -1,0 +1,73 @@
+"""Witnesses of the exact checks of Sections 3-6, the barycentre, ex:resonance and the (A6) threshold (issue 25):
+each check below records the exact steps its verdict rests on and the independent re-checker confirms them
+all (``rechecked`` True); the kinds added for them (``integer-identity``, ``limit``) reject tampered data and
+witnesses of false steps."""
+
+from __future__ import annotations
+
+import functools
+
+import pytest
+
+from proofs_check.claims import all_claims, run_claims
+from proofs_check.config import RunConfig
+from proofs_check.recheck import NOT_RECHECKED, RECHECKED, REJECTED, recheck_witness
+
+
+@functools.cache
+def _checks(claim_id: str) -> dict:
+    (result,) = run_claims([c for c in all_claims() if c.id == claim_id], RunConfig())
+    return {k.name: k for k in result.checks}
+
+
+@pytest.mark.parametrize(("claim_id", "check"), [
+    ("stmt:res-th", "check_res_th"),
+    ("stmt:res-alpha", "check_res_alpha"),
+])
+def test_the_check_is_rechecked(claim_id: str, check: str) -> None:
+    k = _checks(claim_id)[check]
+    assert k.rechecked is True, (k.recheck, k.witnesses)
+    assert all(recheck_witness(w).status == RECHECKED for w in k.witnesses)
+
+
+def test_res_th_records_the_values_at_integer_h_and_the_limits() -> None:
+    kinds = [w["kind"] for w in _checks("stmt:res-th")["check_res_th"].witnesses]
+    assert kinds.count("integer-identity") == 4 and kinds.count("limit") == 4, kinds
+
+
+def integer_identity(expr: str, integer: tuple[str, ...] = ("h",)) -> dict:
+    return {"kind": "integer-identity", "expr": expr, "equals": "0", "integer": list(integer), "positive": []}
+
+
+@pytest.mark.parametrize(("true", "tampered"), [
+    ("sin(pi/2 + 2*pi*h) - 1", "sin(pi/2 + pi*h) - 1"),          # a coefficient: false for odd h
+    ("sin(3*pi/2 + 2*pi*h) + 1", "sin(3*pi/2 + 2*pi*h) - 1"),    # the value
+    ("cos(3*pi/2 + 2*pi*h)", "cos(3*pi/2 + 2*pi*h**2*x)"),       # an exponent, and a name not integer
+    ("cos(pi*h)**2 - 1", "cos(pi*h/2)**2 - 1"),                    # the angle moved to pi h/2
+])
+def test_integer_identities_and_their_tampering(true: str, tampered: str) -> None:
+    assert recheck_witness(integer_identity(true)).status == RECHECKED
+    assert recheck_witness(integer_identity(tampered)).status == REJECTED
+
+
+def test_an_integer_identity_needs_its_names_integer() -> None:
+    # sin(2 pi h + pi/2) = 1 only for integer h: the same text with h not declared integer is refuted
+    assert recheck_witness(integer_identity("sin(pi/2 + 2*pi*h) - 1", integer=())).status == REJECTED
+
+
+def limit(expr: str, value: str = "oo", positive: tuple[str, ...] = ("k", "gamma")) -> dict:
+    return {"kind": "limit", "expr": expr, "variable": "h", "value": value, "positive": list(positive)}
+
+
+def test_limits_and_their_tampering() -> None:
+    t_h = "pi*sqrt(2)*(1/2 + 2*h)/(2*sqrt(k))"
+    assert recheck_witness(limit(t_h)).status == RECHECKED
+    assert recheck_witness(limit(f"-C2 - gamma*({t_h})", "-oo")).status == RECHECKED
+    assert recheck_witness(limit(t_h, "-oo")).status == REJECTED                      # the value
+    assert recheck_witness(limit(t_h.replace("+ 2*h", "- 2*h"))).status == REJECTED   # a coefficient's sign
+    assert recheck_witness(limit(t_h.replace("2*h", "2*h**0"))).status == REJECTED    # an exponent: constant
+    assert recheck_witness(limit(f"({t_h})/(h**2 + 1)")).status == REJECTED          # tends to 0
+    # what the sign pattern cannot show is left open, never counted
+    assert recheck_witness(limit(t_h, positive=())).status == NOT_RECHECKED          # k's sign unknown
+    assert recheck_witness(limit("h*(k - gamma)")).status == NOT_RECHECKED
+    assert recheck_witness(limit("h + cos(h)")).status == NOT_RECHECKED
