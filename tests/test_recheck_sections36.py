@@ -71,3 +71,19 @@ def test_limits_and_their_tampering() -> None:
     assert recheck_witness(limit(t_h, positive=())).status == NOT_RECHECKED          # k's sign unknown
     assert recheck_witness(limit("h*(k - gamma)")).status == NOT_RECHECKED
     assert recheck_witness(limit("h + cos(h)")).status == NOT_RECHECKED
+
+
+def test_r_bound_is_rechecked_with_its_nonnegative_d_i() -> None:
+    k = _checks("stmt:r-bound")["check_r_bound"]
+    assert k.rechecked is True, k.recheck
+    assert any(w.get("nonnegative") for w in k.witnesses)
+
+
+def test_nonnegative_names_only_in_a_numerator_and_not_strict() -> None:
+    w = {"kind": "nonnegative", "expr": "(d1 + d2)/(m1 + m2)", "strict": False, "positive": ["m1", "m2"],
+         "nonnegative": ["d1", "d2"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "nonnegative": []}).status != RECHECKED           # d_i of unknown sign
+    assert recheck_witness({**w, "strict": True}).status != RECHECKED              # 0 at d = 0
+    assert recheck_witness({**w, "expr": "(m1 + m2)/(d1 + d2)"}).status != RECHECKED  # may divide by 0
+    assert recheck_witness({**w, "expr": "(d1 - d2)/(m1 + m2)"}).status == REJECTED   # a coefficient's sign

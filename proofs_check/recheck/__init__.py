@@ -14,8 +14,8 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
   (:mod:`.matrices`).
 - ``integral``: a definite integral from its antiderivative G (G' = integrand, G(b) - G(a) = value), by
   the derivative rules on the syntax tree (:mod:`.calculus`) and the identity test above.
-- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive: numerator and denominator
-  with coefficients of one sign in positive unknowns.
+- ``nonnegative``: an expression >= 0 (or > 0) where its names are positive (``nonnegative`` ones >= 0):
+  numerator and denominator with coefficients of one sign in positive unknowns.
 - ``integer-identity`` (:mod:`.integers`), ``limit`` (:mod:`.limits`): see those modules.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
@@ -137,7 +137,7 @@ def recheck_nonnegative(data: Mapping[str, Any]) -> Outcome:
     tree = syntax.parse(data["expr"])
     strict = bool(data.get("strict", False))
     positive = set(data.get("positive", ()))
-    if polynomials.positive_coefficients(tree, positive, strict=strict):
+    if polynomials.positive_coefficients(tree, positive, strict=strict, nonnegative=set(data.get("nonnegative", ()))):
         return Outcome(RECHECKED, "numerator and denominator have coefficients of one sign in positive unknowns")
     for point in values.sample_points(syntax.names(tree), syntax.names(tree), data["expr"]):
         try:

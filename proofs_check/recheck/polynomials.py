@@ -339,19 +339,24 @@ def reduces_to_zero(tree: ast.expr) -> bool:
     return ring.reduce(num).is_zero()
 
 
-def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool) -> bool:
+def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool,
+                          nonnegative: frozenset[str] | set[str] = frozenset()) -> bool:
     """Is ``tree`` >= 0 (> 0 when ``strict``) wherever its names are positive, because its numerator and its
     denominator each have coefficients of one sign (their product's sign >= 0) in unknowns that are all
     positive: names listed in ``positive``, ``pi``, ``E`` and ``exp`` of anything real?  False when that
-    pattern does not show it (which decides nothing about the expression)."""
+    pattern does not show it (which decides nothing about the expression). Names in ``nonnegative`` may be 0
+    too, in the numerator only, when not ``strict`` (a polynomial >= 0 where they are > 0 is >= 0 at 0)."""
     ring = Ring(tree)
     if ring.angles:
         return False
     for atom in ring.atoms.values():
         text = atom.text
-        if not (text in positive or text in ("pi", "E") or (text.startswith("exp(") and "I" not in text)):
+        if not (text in positive or text in ("pi", "E") or (text.startswith("exp(") and "I" not in text)
+                or (text in nonnegative and not strict)):
             return False
     num, den = ring.read(tree)
+    if any(e[ring.index[x]] for x in set(nonnegative) & set(ring.index) for e, _ in den.terms()):
+        return False  # a denominator that may vanish
     if num.is_zero():
         return not strict
 

@@ -261,7 +261,8 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
 
 def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") -> None:
     """Record that ``expr`` is >= 0 (> 0 when ``strict``) for all values of its names, which are assumed
-    positive (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
+    positive or, those listed in ``nonnegative``, >= 0 (a ``nonnegative`` witness: sympy decided it from the
+    assumptions)."""
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
@@ -270,6 +271,10 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
                                                             "note": note}))
         return
     data: dict[str, Any] = {"expr": exported.text, "strict": bool(strict), "positive": exported.positive}
+    zero_too = sorted(exported.replaced.get(s, str(s)) for s in sp.sympify(expr).free_symbols
+                      if s.is_nonnegative and not s.is_positive)
+    if zero_too:
+        data["nonnegative"] = zero_too
     if note:
         data["note"] = note
     witnesses.record(Witness("nonnegative", data))

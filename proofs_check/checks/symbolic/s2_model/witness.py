@@ -22,6 +22,7 @@ from proofs_check.checks.symbolic.witness_export import (
     record_equal,
     record_nonnegative,
     record_sign,
+    record_zero,
 )
 
 # ---------------------------------------------------------------------- judging a formula
@@ -114,5 +115,8 @@ def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
         if sign == -1 or (strict and sign is None and is_zero(e.subs(p))):
             if sign == -1 and val is not None:
                 record_counterexample(e, p, val)
+            elif sign is None:  # 0 at the point, where > 0 was claimed: e at p, substituted but not evaluated
+                with sp.evaluate(False):
+                    record_zero(e.xreplace(p), note="the strict inequality's expression is 0 at the point")
             return False, _witness(p, val if val is not None else 0)
     return None, {}

@@ -18,6 +18,7 @@ from proofs_check.checks.symbolic.matrix_facts import N, matrix_zero, paper_fact
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
 from proofs_check.checks.symbolic.s6_viscous.barycentre import MTOT, Q_matrix, general_n_1card, zero_with_total_mass
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
+from proofs_check.checks.symbolic.witness_export import record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -275,6 +276,7 @@ def _r_bound_every_n(cfg: RunConfig, rel: str, bound: sp.Expr, finite: str, scop
     gap = sp.factor(sp.cancel(inf_r - bound)) if rewrite else inf_r - bound
     argument = f"{infimum}, and inf r - bound = {tex(gap)}"
     if rel in (">=", ">") and (proved_nonnegative(gap) if rel == ">=" else bool(gap.is_positive)):
+        record_nonnegative(gap, strict=rel == ">", note="inf r - bound, symbolic n")
         return Decision(True, f"r {rel} bound for every n: {argument} is {'>= 0' if rel == '>=' else '> 0'} "
                         f"(and exactly for {n_scope(cfg)})", f"{infimum}; {n_scope(cfg)} exactly",
                         Strength.PROOF)
