@@ -87,3 +87,33 @@ def test_nonnegative_names_only_in_a_numerator_and_not_strict() -> None:
     assert recheck_witness({**w, "strict": True}).status != RECHECKED              # 0 at d = 0
     assert recheck_witness({**w, "expr": "(m1 + m2)/(d1 + d2)"}).status != RECHECKED  # may divide by 0
     assert recheck_witness({**w, "expr": "(d1 - d2)/(m1 + m2)"}).status == REJECTED   # a coefficient's sign
+
+
+@pytest.mark.parametrize(("claim_id", "check"), [
+    ("eq:integral_est", "check_integral_est"),
+    ("eq:initialvalue", "check_initialvalue"),
+    ("hyp:stiffbody", "check_weakest_stiff"),
+])
+def test_more_checks_are_rechecked(claim_id: str, check: str) -> None:
+    k = _checks(claim_id)[check]
+    assert k.rechecked is True, (k.recheck, k.witnesses)
+
+
+def test_a_keyword_name_is_renamed_for_the_rechecker() -> None:
+    import sympy as sp
+
+    from proofs_check import witnesses
+    from proofs_check.checks.symbolic.witness_export import record_nonnegative
+
+    lam, k = sp.Symbol("lambda", positive=True), sp.Symbol("k", positive=True)
+    with witnesses.recording() as log:
+        record_nonnegative(lam / (2 * k), strict=True)
+    (w,) = [w.as_json() for w in log.witnesses]
+    assert "lambda" not in w["expr"] and recheck_witness(w).status == RECHECKED, w
+    assert recheck_witness({**w, "expr": w["expr"].replace("/", "/-")}).status == REJECTED
+
+
+def test_liouville_is_rechecked_with_the_ex_linear_integral() -> None:
+    k = _checks("eq:linear_homogeneous")["check_liouville"]
+    assert k.rechecked is True, k.recheck
+    assert any(w["kind"] == "integral" for w in k.witnesses)

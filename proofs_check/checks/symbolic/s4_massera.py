@@ -43,6 +43,7 @@ from proofs_check.checks.symbolic.s4_general_n import (
     general_n_PT_injective,
     two_state_matrices,
 )
+from proofs_check.checks.symbolic.witness_export import record_equal, record_integral, record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -585,6 +586,14 @@ def decide_integral_est(alpha_max: sp.Expr, lower: sp.Expr) -> Decision:
                         scope, Strength.PROOF, {"part": "alpha_max", **w2})
     if ok1 is None or ok2 is None:
         return Decision(None, f"sympy cannot sign {integral - lower if ok1 is None else margin}", scope, Strength.PROOF)
+    integrand = d0 - c * (s - th)
+    record_integral(integrand, s, th, th + a, sp.integrate(integrand, s), integral, note="int of |d(t_h)| - c(s - t_h)")
+    if sp.expand(integral - lower) == 0:
+        record_equal(integral, lower, note="the integral is the lower bound")
+    else:
+        record_nonnegative(sp.expand(integral - lower), note="integral - lower")
+    record_equal(((lower - a * delta / 2) / a).xreplace(at), margin, note="(lower - alpha delta/2)/alpha, cancelled")
+    record_nonnegative(margin, note="(lower - alpha delta/2)/alpha at alpha = alpha_max/(1 + r)")
     return Decision(True, f"|z_i - zeta_i|(s) >= |d(t_h)| - c(s - t_h) integrates to {tex(integral)} >= the lower bound; "
                     f"(lower - alpha delta/2)/alpha = {sp.factor(margin)} > 0 for every 0 < alpha < alpha_max",
                     scope, Strength.PROOF)

@@ -29,6 +29,7 @@ from proofs_check.checks.symbolic.s7_stiff import (
     second_coefficient,
     true_eig,
 )
+from proofs_check.checks.symbolic.witness_export import record_equal, record_nonnegative, record_zero
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -53,9 +54,13 @@ def decide_dimension(cfg: RunConfig, dim: sp.Expr) -> Decision:
         if sign != 0:
             return Decision(False, f"(z, v) has {true} components for n = {nn}, not {dim.subs(n, nn)}",
                             n_scope(cfg), Strength.FINITE, {"n": nn, "components": true, "judged": str(dim.subs(n, nn))})
+        with sp.evaluate(False):  # the judged dimension at this n against the model's count, as substituted
+            judged = dim.xreplace({n: sp.Integer(nn)})
+        record_equal(judged, sp.Integer(true), note=f"the dimension at n = {nn}")
     if not is_zero((n - 1) + n - dim):
         return Decision(True, f"the dimension is right for {n_scope(cfg)} (no general-n identity)", n_scope(cfg),
                         Strength.FINITE)
+    record_equal(sp.Add(n - 1, n, evaluate=False), dim, note="(n - 1) + n components, symbolic n")
     return Decision(True, "z = P x has n-1 components (P is (n-1) x n) and v has n, so (z_0, v_0) lies in R^{2n-1}",
                     "general n and " + n_scope(cfg), Strength.PROOF)
 
@@ -177,7 +182,10 @@ def delta_window() -> sp.Expr:
     det = sp.factor(Q.det())
     roots = [r for r in sp.solve(sp.Eq(det, 0), DELTA) if r != 0]
     assert len(roots) == 1, roots
-    return sp.simplify(roots[0])
+    record_zero(det.subs(DELTA, roots[0]), note="det of the quadratic part vanishes at the window's end")
+    window = sp.simplify(roots[0])
+    record_equal(roots[0], window, note="the window's end, simplified")
+    return window
 
 
 def negative_definite_at(delta: sp.Expr) -> bool:
@@ -186,7 +194,12 @@ def negative_definite_at(delta: sp.Expr) -> bool:
     a = sp.simplify(-Q[0, 0])
     d = sp.simplify(Q.det())
     c = sp.simplify(-Q[1, 1])
-    return bool(a.is_positive and c.is_positive and d.is_positive)
+    ok = bool(a.is_positive and c.is_positive and d.is_positive)
+    if ok:
+        for name, entry, e in (("-Q[0, 0]", -Q[0, 0], a), ("det Q", Q.det(), d), ("-Q[1, 1]", -Q[1, 1], c)):
+            record_equal(entry, e, note=f"{name}, simplified")
+            record_nonnegative(e, strict=True, note=f"{name} > 0")
+    return ok
 
 
 def check_weakest_stiff(cfg: RunConfig) -> Verdict:
@@ -206,6 +219,11 @@ def check_weakest_stiff(cfg: RunConfig) -> Verdict:
     root = sp.solve(sp.Eq(first_coefficient(eps=eps), 0), DELTA)[0]
     first = sp.simplify(first_coefficient(delta=root / 2, eps=eps))
     young_ok = bool(sp.simplify(second / DELTA).is_negative) and bool(first.is_negative)
+    if young_ok:
+        record_nonnegative(-sp.simplify(second / DELTA), strict=True, note="the second coefficient / delta < 0")
+        record_nonnegative(-first, strict=True, note="the first coefficient at half its root < 0")
+    if window_ok:
+        record_equal(window, expected, note="the window's end")
     # V positive definite also needs delta < k sqrt(lambda): compatible, both are positive upper bounds
     # and the printed Young weight eps = 1 is what creates the condition C_f < 2 m lambda
     printed_cond = sp.solve(sp.Eq(second_coefficient(eps=sp.Integer(1)), 0), CF)[0]

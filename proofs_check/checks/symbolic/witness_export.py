@@ -12,6 +12,7 @@ Paper: every claim whose check decides by an exact zero test or an exact counter
 
 from __future__ import annotations
 
+import keyword
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -69,8 +70,10 @@ def exportable(expr: sp.Basic) -> Exported | None:
     atoms: dict[str, str] = {}
     mapping: dict[sp.Basic, sp.Symbol] = {}
     # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}) get one, with their assumptions
+    # (and Python's keywords, such as lambda, which the re-checker's parser refuses as names)
     renamed = {s: sp.Symbol(f"_s{i}", **s.assumptions0)
-               for i, s in enumerate(sorted((s for s in expr.free_symbols if not str(s).isidentifier()), key=str))}
+               for i, s in enumerate(sorted((s for s in expr.free_symbols
+                                             if not str(s).isidentifier() or keyword.iskeyword(str(s))), key=str))}
     if renamed:
         atoms.update({str(v): str(k) for k, v in renamed.items()})
         mapping.update(renamed)

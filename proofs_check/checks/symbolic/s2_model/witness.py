@@ -117,6 +117,7 @@ def sign_or_witness(expr: sp.Expr, points: Iterable[Mapping[sp.Symbol, sp.Expr]]
                 record_counterexample(e, p, val)
             elif sign is None:  # 0 at the point, where > 0 was claimed: e at p, substituted but not evaluated
                 with sp.evaluate(False):
-                    record_zero(e.xreplace(p), note="the strict inequality's expression is 0 at the point")
+                    at = e.xreplace(p)
+                record_zero(at, note="the strict inequality's expression is 0 at the point")
             return False, _witness(p, val if val is not None else 0)
     return None, {}

@@ -41,6 +41,7 @@ from proofs_check.checks.symbolic.matrix_facts import (
     row_of,
     shapes,
 )
+from proofs_check.checks.symbolic.witness_export import record_equal, record_integral
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.model import projection_matrix
@@ -231,8 +232,11 @@ def check_liouville(cfg: RunConfig) -> Verdict:
     for n in n_range(cfg):
         mu = viscous_coefficients(n)
         m = masses(n)
-        if not is_zero(liouville_trace(n) + sum(mu[i] / m[i] for i in range(n))):
+        trace, expected = liouville_trace(n), -sum(mu[i] / m[i] for i in range(n))
+        if not is_zero(trace - expected):
             bad.append(n)
+        else:  # the sum cancels on construction: the witness is the two sides as they are
+            record_equal(trace, expected, note=f"tr A~ = -sum mu_i/m_i at n = {n}")
     general = general_n_trace()
     i = sp.Symbol("i", integer=True)
     m_i, mu_i = sp.IndexedBase("m"), sp.IndexedBase("mu")
@@ -240,8 +244,12 @@ def check_liouville(cfg: RunConfig) -> Verdict:
     model = ex_linear()
     mus = [law.viscous_coefficient() for law in model.friction]
     tr = -sum(mu_i / m_i for mu_i, m_i in zip(mus, model.masses))
-    det = sp.exp(sp.integrate(tr, (T, 0, model.period)))
+    integral = sp.integrate(tr, (T, 0, model.period))
+    det = sp.exp(integral)
     ok = not bad and det == sp.exp(-4)
+    if det == sp.exp(-4):
+        record_integral(tr, T, sp.Integer(0), model.period, sp.integrate(tr, T), integral, note="int_0^T tr A~ (ex:linear)")
+        record_equal(integral, sp.Integer(-4), note="so det Phi(T) = e^-4")
     if general_ok and bad:
         return Verdict(Status.UNDETERMINED, n_scope(cfg), f"the symbolic-n trace and the exact trace at n = {bad} "
                        "disagree", strength=Strength.FINITE, details={"disagree_at_n": bad})
