@@ -12,12 +12,14 @@ import pytest
 from proofs_check.claims import all_claims, run_claims
 from proofs_check.config import RunConfig
 from proofs_check.recheck import NOT_RECHECKED, RECHECKED, REJECTED, recheck_witness
+from proofs_check.results import Method
 
 
 @functools.cache
 def _checks(claim_id: str) -> dict:
+    """The exact (symbolic) checks of a claim by name (a numeric check may share a name)."""
     (result,) = run_claims([c for c in all_claims() if c.id == claim_id], RunConfig())
-    return {k.name: k for k in result.checks}
+    return {k.name: k for k in result.checks if k.method is Method.SYMBOLIC}
 
 
 @pytest.mark.parametrize(("claim_id", "check"), [
@@ -117,3 +119,41 @@ def test_liouville_is_rechecked_with_the_ex_linear_integral() -> None:
     k = _checks("eq:linear_homogeneous")["check_liouville"]
     assert k.rechecked is True, k.recheck
     assert any(w["kind"] == "integral" for w in k.witnesses)
+
+
+@pytest.mark.parametrize(("claim_id", "check"), [
+    ("prop:incomp", "check_incomp"),
+    ("stmt:ex-linear-half-period", "check_ex_linear_half_period"),
+    ("eq:baric_decomp", "check_baric_decomp"),
+    ("eq:1card_bis", "check_1card_bis"),
+    ("eq:baric_dissip", "check_baric_dissip"),
+    ("eq:baric_bound", "check_baric_bound"),
+    ("stmt:stiff-beta", "check_stiff_beta"),
+])
+def test_section6_and_barycentre_checks_are_rechecked(claim_id: str, check: str) -> None:
+    k = _checks(claim_id)[check]
+    assert k.rechecked is True, (k.recheck, k.witnesses)
+
+
+def test_the_half_period_shift_is_witnessed_unevaluated_and_the_unshifted_swap_refuted() -> None:
+    ws = _checks("stmt:ex-linear-half-period")["check_ex_linear_half_period"].witnesses
+    shifted = [w for w in ws if w["kind"] == "integer-identity"]
+    assert shifted and all("t + 1/2" in w["expr"] for w in shifted)
+    assert any(w["kind"] == "counterexample" for w in ws)       # no shift: not a symmetry
+    w = shifted[0]
+    assert recheck_witness({**w, "expr": w["expr"].replace("t + 1/2", "t + 1/3")}).status == REJECTED
+
+
+def test_a_strict_sign_with_names_that_may_be_0_needs_a_term_free_of_them() -> None:
+    w = {"kind": "nonnegative", "expr": "(p*mu + mu*qbar)/m", "strict": True, "positive": ["m", "mu", "qbar"],
+         "nonnegative": ["p"]}
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "expr": "p*mu/m"}).status != RECHECKED           # 0 at p = 0
+    assert recheck_witness({**w, "expr": "(p*mu - 2*mu*qbar)/m - qbar"}).status != RECHECKED
+    assert recheck_witness({**w, "expr": "-(p*mu + mu*qbar)/m"}).status == REJECTED
+
+
+def test_stiff_beta_refutes_the_printed_times_at_a_point() -> None:
+    ws = _checks("stmt:stiff-beta")["check_stiff_beta"].witnesses
+    (cex, *_) = [w for w in ws if w["kind"] == "counterexample"]
+    assert recheck_witness({**cex, "point": {**cex["point"], "p": "4"}}).status == REJECTED   # the point moved

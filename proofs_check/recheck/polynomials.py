@@ -345,18 +345,21 @@ def positive_coefficients(tree: ast.expr, positive: set[str], *, strict: bool,
     denominator each have coefficients of one sign (their product's sign >= 0) in unknowns that are all
     positive: names listed in ``positive``, ``pi``, ``E`` and ``exp`` of anything real?  False when that
     pattern does not show it (which decides nothing about the expression). Names in ``nonnegative`` may be 0
-    too, in the numerator only, when not ``strict`` (a polynomial >= 0 where they are > 0 is >= 0 at 0)."""
+    too, in the numerator only (a polynomial >= 0 where they are > 0 is >= 0 at 0); when ``strict``, one of its
+    terms must be free of them (that term is > 0, the others >= 0)."""
     ring = Ring(tree)
     if ring.angles:
         return False
     for atom in ring.atoms.values():
         text = atom.text
         if not (text in positive or text in ("pi", "E") or (text.startswith("exp(") and "I" not in text)
-                or (text in nonnegative and not strict)):
+                or text in nonnegative):
             return False
     num, den = ring.read(tree)
-    if any(e[ring.index[x]] for x in set(nonnegative) & set(ring.index) for e, _ in den.terms()):
-        return False  # a denominator that may vanish
+    zero_too = [ring.index[x] for x in set(nonnegative) & set(ring.index)]
+    if any(e[i] for i in zero_too for e, _ in den.terms()) or (
+            strict and not any(all(e[i] == 0 for i in zero_too) for e, _ in num.terms())):
+        return False  # a denominator that may vanish, or a numerator that is 0 where they are
     if num.is_zero():
         return not strict
 

@@ -29,6 +29,13 @@ from proofs_check.checks.symbolic.inequalities import (
     zero_or_term,
 )
 from proofs_check.checks.symbolic.s7_stiff import MBAR, MU, f_of
+from proofs_check.checks.symbolic.witness_export import (
+    record_counterexample,
+    record_equal,
+    record_nonnegative,
+    record_sign,
+    record_zero,
+)
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -36,9 +43,10 @@ from proofs_check.prose import tex
 from proofs_check.results import Strength, Verdict
 
 
-def one_card_bis_residual(n: int, rhs: sp.Expr | None = None) -> sp.Expr:
+def one_card_bis_residual(n: int, rhs: sp.Expr | None = None, *, expand: bool = True) -> sp.Expr:
     """u' - rhs with u' = (1/M) sum m x_i'' (eq:1card), x' = u 1 + alpha', equal masses; rhs eq:1card_bis's
-    judged right-hand side in sum_f = sum f(t, u + alpha_i'), n, m (default: as printed)."""
+    judged right-hand side in sum_f = sum f(t, u + alpha_i'), n, m (default: as printed). ``expand`` = False:
+    the difference as computed (the witness of a zero test on the expanded one)."""
     x = sp.Matrix(sp.symbols(f"x1:{n + 1}", real=True))
     a = sp.Matrix(sp.symbols(f"ad1:{n + 1}", real=True))
     u = sp.Symbol("u", real=True)
@@ -49,7 +57,7 @@ def one_card_bis_residual(n: int, rhs: sp.Expr | None = None) -> sp.Expr:
     udot = sum(MBAR * xdd[i] for i in range(n)) / (n * MBAR)
     rhs = Judged(paper_statement("eq:1card_bis")).printed("rhs") if rhs is None else rhs
     judged = rhs.xreplace({SYMBOLS["sum_f"]: sum(f_of(u + a[i]) for i in range(n)), SYMBOLS["n"]: n, SYMBOLS["m"]: MBAR})
-    return sp.expand(udot - judged)
+    return sp.expand(udot - judged) if expand else udot - judged
 
 
 def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None = None, n: int = 3) -> sp.Expr:
@@ -72,7 +80,9 @@ def baric_dissip_margin(rate: sp.Expr | None = None, threshold: sp.Expr | None =
     bound = -MU / (n * MBAR) * sum(s_terms)      # an upper bound of d|u|/dt
     slack = sp.cancel(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound)    # must be > 0: bound < rate
     # factored for reading at the paper's n = 3; for a large n (a test at n0) factoring n q_i is slow
-    return sp.factor(slack) if n <= 3 else slack
+    out = sp.factor(slack) if n <= 3 else slack
+    record_equal(rate.xreplace({SYMBOLS["mu_hat"]: MU}) - bound, out, note=f"rate - bound at n = {n}, cancelled")
+    return out
 
 
 #: the mean of the q_i of baric_dissip_margin, in (0, 2 c2): the symbolic-n sum is n times it
@@ -116,9 +126,11 @@ def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
     general = baric_dissip_margin_every_n(rate, threshold)
     at3 = baric_dissip_margin(rate, threshold, 3)
     if general.is_positive:
+        record_nonnegative(general, strict=True, note="the slack for symbolic n")
         if not at3.is_positive:
             return Decision(None, f"the symbolic-n slack {general} is positive but the exact one at n = 3, {at3}, is "
                             "not shown so", scope, Strength.FINITE, {"disagree_at_n": [3]})
+        record_nonnegative(at3, strict=True, note="the slack at n = 3")
         return Decision(True, f"d|u|/dt <= -(mu/(n m)) sum_i sign(u)(u + alpha_i'), and rate minus it is {general} > 0 "
                         "for every n (the sum over i = 1..n at symbolic n, q_i summed to n qbar)",
                         f"symbolic n: the sum over i = 1..n with a symbolic bound (qbar = mean q_i > 0); {scope}; and n = 3 "
@@ -147,6 +159,7 @@ def decide_baric_dissip(rate: sp.Expr, threshold: sp.Expr) -> Decision:
             for pt in pts:
                 sign = constant_sign(margin.subs(pt))
                 if sign is not None and sign <= 0:
+                    _record_at_point(margin, pt, note=f"the slack at n = {n0}, every q_i = {q}")
                     w = {str(k): v for k, v in pt.items() if not str(k).startswith("q")}
                     shown = margin if n0 <= 3 else f"(the slack with {n0} q_i)"
                     return Decision(False, f"at n = {n0}, rate - bound = {shown} is {margin.subs(pt)} <= 0 at {w}, "
@@ -186,6 +199,8 @@ def decide_1card_bis(cfg: RunConfig, rhs: sp.Expr) -> Decision:
     scope = f"{n_scope(cfg)}, generic f(t, u), seeded SPD integer A_sh, symbolic m"
     for n in n_range(cfg):
         ok, w = zero_or_term(one_card_bis_residual(n, rhs))
+        if ok is True:
+            record_zero(one_card_bis_residual(n, rhs, expand=False), note=f"u' - rhs at n = {n}")
         if ok is not True:
             return Decision(False if ok is False else None,
                             f"u' - rhs is not 0 for n = {n} ({w})" if ok is False else
@@ -235,6 +250,9 @@ def needed_time() -> sp.Expr:
     s = sp.Symbol("s", real=True)
     u, m, mu, c2 = (SYMBOLS[x] for x in ("u", "m", "mu_hat", "c2"))
     (sol,) = sp.solve(sp.Eq(u - mu / m * s, c2 + 1), s)
+    with sp.evaluate(False):  # the solution put in, not evaluated (sympy cancels it to c2 + 1 on construction)
+        at = (u - mu / m * s).xreplace({s: sol})
+    record_equal(at, c2 + 1, note="u - (mu_hat/m) s = c2 + 1 at the needed time")
     return sol
 
 
@@ -242,6 +260,8 @@ def _time_gap(name: str, gap: sp.Expr) -> tuple[bool | None, dict]:
     """Is ``gap`` (the judged time minus the needed one, with u = c2 + 1 + p) >= 0 for all constants?"""
     ok = proved_nonnegative(gap)
     if ok:
+        if gap != 0:  # (a gap that cancelled to 0 is recorded as the equality of the two times)
+            record_nonnegative(gap, note=f"{name} - the needed time")
         return True, {}
     syms = sorted(gap.free_symbols, key=str)
     first = {s: (3 if s.name == "p" else 1) for s in syms}     # m = mu_hat = c2 = 1, |u| = 5 (t~0 = 1)
@@ -250,6 +270,7 @@ def _time_gap(name: str, gap: sp.Expr) -> tuple[bool | None, dict]:
     for pt in points:
         s = constant_sign(gap.subs(pt))
         if s is not None and s < 0:
+            _record_at_point(gap, pt, note=f"{name} - the needed time")
             return False, {"part": name, **{str(k): v for k, v in pt.items()}, "gap": gap.subs(pt)}
     return (False, {"part": name}) if ok is False else (None, {})
 
@@ -269,6 +290,9 @@ def decide_stiff_times(beta: sp.Expr, t0: sp.Expr) -> Decision:
     need = needed_time().subs(at)
     gaps = {"beta": sp.expand(beta.subs(at) - need), "t0": sp.expand((t0 - SYMBOLS["t0_tilde"]).subs(at) - need)}
     results = {name: _time_gap(name, g) for name, g in gaps.items()}
+    for name, side in (("beta", beta.subs(at)), ("t0", (t0 - SYMBOLS["t0_tilde"]).subs(at))):
+        if gaps[name] == 0:
+            record_equal(side, need, note=f"{name} is the needed time")
     scope = "symbolic m, mu_hat, c2 > 0, |u| = c2 + 1 + p (p > 0), t~0 >= 0"
     failed = [cex for ok, cex in results.values() if ok is False]
     if failed:
@@ -300,6 +324,36 @@ def check_stiff_beta(cfg: RunConfig, statement: Judged) -> Verdict:
                                "repaired (the lemma's gap, A_sh commuting with P P^T, is separate)."))
 
 
+def _record_at_point(expr: sp.Expr, point: dict, note: str) -> None:
+    """The value of ``expr`` at ``point`` that refuted it: a counterexample (nonzero) or, for 0, the expression
+    with the point substituted but not evaluated (an identity)."""
+    value = expr.subs(point)
+    if value != 0:
+        record_counterexample(expr, point, value, note=note)
+        return
+    with sp.evaluate(False):
+        at = expr.xreplace(point)
+    record_zero(at, note=f"{note}: 0 at the point")
+
+
+def _nonnegative(lhs: sp.Expr, rhs: sp.Expr = sp.Integer(0)) -> tuple[bool | None, dict]:
+    """:func:`nonnegative_or_witness` of lhs - rhs, with the witness of its answer: a nonnegative witness (the
+    sides' equality when they cancel, a rational's sign) when it holds, the point where it is negative when not."""
+    expr = lhs - rhs
+    ok, w = nonnegative_or_witness(expr)
+    if ok is True and expr == 0:
+        record_equal(lhs, rhs, note="the two sides are equal")
+    elif ok is True and expr.free_symbols:
+        record_nonnegative(expr)
+    elif ok is True and expr.is_Rational:
+        record_sign(expr, int(sp.sign(expr)))
+    elif ok is False and "value" in w and expr.free_symbols:
+        point = {s: w[str(s)] for s in expr.free_symbols if str(s) in w}
+        if len(point) == len(expr.free_symbols):
+            _record_at_point(expr, point, note="negative at the point")
+    return ok, w
+
+
 def decide_baric_bound(bound: sp.Expr) -> Decision:
     """Is |u(t)| <= bound for t >= t0?  By the comparison argument (eq:baric_dissip, stmt:stiff-beta's
     corrected t0) |u| <= c2 + 1 from t0 on, so a bound >= c2 + 1 holds; a bound < 0 somewhere is false
@@ -312,10 +366,11 @@ def decide_baric_bound(bound: sp.Expr) -> Decision:
     if decide_stiff_times(times.corrected("beta"), times.corrected("t0")).holds is not True \
             or not baric_dissip_margin().is_positive:
         return Decision(None, "stmt:stiff-beta's corrected t0 or eq:baric_dissip did not verify", scope, Strength.PROOF)
-    ok, w = nonnegative_or_witness(bound)
+    record_nonnegative(baric_dissip_margin(), strict=True, note="eq:baric_dissip's slack at n = 3")
+    ok, w = _nonnegative(bound)
     if ok is False:
         return Decision(False, f"the bound is negative at {w}, but |u| >= 0", scope, Strength.PROOF, w)
-    ok, w = nonnegative_or_witness(bound - (SYMBOLS["c2"] + 1))
+    ok, w = _nonnegative(bound, SYMBOLS["c2"] + 1)
     if ok is True:
         return Decision(True, "by eq:baric_dissip |u| decreases at rate > mu/m while above c2 + 1 and cannot cross "
                         "c2 + 1 upwards; so |u| <= c2 + 1 <= bound from t~0 + m(|u(t~0)| - c2 - 1)/mu on "

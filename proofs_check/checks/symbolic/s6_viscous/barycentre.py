@@ -40,6 +40,7 @@ from proofs_check.checks.symbolic.matrix_facts import (
     shapes,
 )
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
+from proofs_check.checks.symbolic.witness_export import record_equal, record_zero
 from proofs_check.config import RunConfig
 from proofs_check.model import projection_matrix
 from proofs_check.paper import statement as paper_statement
@@ -57,7 +58,11 @@ def zero_with_total_mass(expr: sp.Basic, m: tuple) -> bool:
     """Exact zero test of an expression whose denominators are powers of M (the symbol MTOT)."""
     if isinstance(expr, sp.MatrixBase):
         return all(zero_with_total_mass(e, m) for e in expr)
-    return sp.expand(sp.expand(expr * MTOT ** 2).subs(MTOT, sum(m))) == 0
+    substituted = sp.expand(expr * MTOT ** 2).subs(MTOT, sum(m))
+    zero = sp.expand(substituted) == 0
+    if zero and substituted != 0:  # the witness: M^2 expr with M = sum m_i put in, before the last expansion
+        record_zero(substituted, note="M^2 times the expression, M = sum m_i")
+    return zero
 
 
 #: an entry of Q as a function of (i, h, tail, M), 1-based, tail(h) = sum_{r > h} m_r
@@ -115,6 +120,8 @@ def general_n_Q(entry: QEntry = Q_entry) -> tuple[bool, str]:
         residual = sp.piecewise_fold(qp(ii, jj, nn, first, last) - target(ii, jj, nn)).xreplace({C(0): 0})
         if residual.has(sp.Piecewise) or sp.cancel(sp.together(sp.expand(residual))) != 0:
             failed.append(label)
+        elif residual != 0:
+            record_zero(residual, note=f"(Q P)_ij - [i = j] + m_j/M in the case {label}, the cumulative mass C generic")
     return not failed, ", ".join(failed)
 
 
@@ -166,7 +173,10 @@ def general_n_summand(summand: sp.Expr) -> bool:
     def power_sum(a: int, c: int) -> sp.Expr:
         return {(1, 0): MTOT, (0, 0): nn}.get((a, c), sp.Symbol(f"S_{a}_{c}"))
     total = sum(coef * xi ** b * power_sum(a, c) for (a, b, c), coef in poly.terms())
-    return sp.expand(total - (xi - power_sum(1, 1) / MTOT)) == 0
+    ok = sp.expand(total - (xi - power_sum(1, 1) / MTOT)) == 0
+    if ok:
+        record_equal(total, xi - power_sum(1, 1) / MTOT, note="sum_j summand by power sums = x_i - S_(1,1)/M")
+    return ok
 
 
 def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:

@@ -6,11 +6,15 @@ Paper: ex:linear, eq:example, stmt:ex-linear-half-period.
 
 from __future__ import annotations
 
+import contextlib
+
 import sympy as sp
 
+from proofs_check import witnesses
 from proofs_check.checks.judge import Decision, judge
 from proofs_check.checks.symbolic.algebra import is_zero, judged_or_printed, latex_eq
 from proofs_check.checks.symbolic.s2_model import zero_or_witness
+from proofs_check.checks.symbolic.witness_export import record_integer_zero
 from proofs_check.config import RunConfig
 from proofs_check.examples import ex_linear
 from proofs_check.paper import statement as paper_statement
@@ -77,7 +81,7 @@ def example_printed() -> tuple[sp.Expr, sp.Expr]:
 
 
 def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Expr],
-                   S: sp.Matrix, shift: sp.Expr) -> bool:
+                   S: sp.Matrix, shift: sp.Expr, *, witness: bool = False) -> bool:
     """True when y(t) = S x(t + shift) solves ``target`` whenever x solves ``system``.
 
     With X, D the state of x at tau = t + shift: y = S X, y' = S D and y'' = S x''(tau) = S system(tau);
@@ -89,7 +93,29 @@ def maps_solutions(system: tuple[sp.Expr, sp.Expr], target: tuple[sp.Expr, sp.Ex
     ydd = S * sp.Matrix([e.subs(T, T + shift) for e in system])
     on_y = dict(zip(STATE, list(y) + list(yd)))
     tgt = sp.Matrix([e.xreplace(on_y) for e in target])
-    return is_zero(sp.expand_trig(sp.expand(ydd - tgt)))
+    with witnesses.suspended() if witness else contextlib.nullcontext():  # its rows, unevaluated, are the witness
+        ok = is_zero(sp.expand_trig(sp.expand(ydd - tgt)))
+    if witness:
+        _record_mapping(system, tgt, S, shift, ok)
+    return ok
+
+
+def _record_mapping(system: tuple[sp.Expr, sp.Expr], tgt: sp.Matrix, S: sp.Matrix, shift: sp.Expr, ok: bool) -> None:
+    """The witnesses of :func:`maps_solutions`: each row of S x''(t + shift) - target(t, S X, S D) with the shift
+    substituted but not evaluated (sympy turns sin(2 pi (t + 1/2)) into -sin(2 pi t) on construction), 0 by
+    the values of cos and sin at pi; or, when it is not 0, a point where a row is nonzero."""
+    with sp.evaluate(False):
+        shifted = [e.xreplace({T: T + shift}) for e in system]
+    rows = [sp.Add(*(sp.Mul(S[i, j], shifted[j], evaluate=False) for j in range(S.cols) if S[i, j] != 0),
+                   sp.Mul(-1, tgt[i], evaluate=False), evaluate=False) for i in range(S.rows)]
+    if ok:
+        for row in rows:
+            record_integer_zero(row, note=f"row of S x''(t + {shift}) - target, the shift unevaluated")
+        return
+    points = [{T: tv, **dict(zip(STATE, (1, 2, 3, -1)))} for tv in (sp.Rational(1, 8), sp.Rational(1, 3))]
+    for row in rows:
+        if zero_or_witness(sp.expand(row), points)[0] is False:
+            return
 
 
 def decide_example(values) -> Decision:
@@ -156,10 +182,10 @@ def check_ex_linear_half_period(cfg: RunConfig) -> Verdict:
     der = example_derived()
     half = sp.Rational(1, 2)
     swap = sp.Matrix([[0, 1], [1, 0]])
-    holds = maps_solutions(der, der, swap, half)
-    holds_printed = maps_solutions(example_printed(), example_printed(), swap, half)
+    holds = maps_solutions(der, der, swap, half, witness=True)
+    holds_printed = maps_solutions(example_printed(), example_printed(), swap, half, witness=True)
     # the swap without the time shift is not a symmetry (it would also need mu1 <-> mu2 and L -> -L)
-    no_shift = maps_solutions(der, der, swap, sp.Integer(0))
+    no_shift = maps_solutions(der, der, swap, sp.Integer(0), witness=True)
     ok = holds and holds_printed and not no_shift
     return Verdict(
         status=Status.HOLDS if ok else Status.FAILS,

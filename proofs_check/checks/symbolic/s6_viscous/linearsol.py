@@ -18,7 +18,7 @@ from proofs_check.checks.symbolic.matrix_facts import N, matrix_zero, paper_fact
 from proofs_check.checks.symbolic.s2_model import sign_or_witness, zero_or_witness
 from proofs_check.checks.symbolic.s6_viscous.barycentre import MTOT, Q_matrix, general_n_1card, zero_with_total_mass
 from proofs_check.checks.symbolic.s6_viscous.linear import viscous_coefficients
-from proofs_check.checks.symbolic.witness_export import record_nonnegative
+from proofs_check.checks.symbolic.witness_export import record_equal, record_nonnegative
 from proofs_check.config import RunConfig
 from proofs_check.paper import statement as paper_statement
 from proofs_check.paper.statement import SYMBOLS, Judged
@@ -366,6 +366,10 @@ def check_incomp(cfg: RunConfig) -> Verdict:
     mean = sp.solve(eq, sp.Integral(u(T), (T, 0, Tp)))
     # with time-dependent mu_i the term int mu_i(t) alpha_i' does not vanish in general: ex:linear is competent
     ok = mean == [0] and r.is_positive
+    if ok:  # the averaged equation is r int_0^T u = 0 (after the periodicity), and r > 0, so int_0^T u = 0
+        mean_u = sp.Integral(u(T), (T, 0, Tp))
+        record_equal((lhs - rhs).subs(periodic), r * mean_u, note="the averaged u-equation at n = 3: r int_0^T u")
+        record_nonnegative(r, strict=True, note="r = sum mu_i / M > 0")
     general = general_n_incomp()
     if general and not ok:
         return Verdict(Status.UNDETERMINED, "n = 3 and symbolic n", "the averaging for symbolic n and at n = 3 disagree",
