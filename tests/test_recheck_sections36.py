@@ -157,3 +157,11 @@ def test_stiff_beta_refutes_the_printed_times_at_a_point() -> None:
     ws = _checks("stmt:stiff-beta")["check_stiff_beta"].witnesses
     (cex, *_) = [w for w in ws if w["kind"] == "counterexample"]
     assert recheck_witness({**cex, "point": {**cex["point"], "p": "4"}}).status == REJECTED   # the point moved
+
+
+def test_1card_bis_witnesses_its_symbolic_size_derivation_with_p_1_0_only() -> None:
+    ws = _checks("eq:1card_bis")["check_1card_bis"].witnesses
+    (w,) = [w for w in ws if w["kind"] == "matrix-identity"]
+    assert recheck_witness(w).status == RECHECKED
+    assert recheck_witness({**w, "annihilates": []}).status == REJECTED             # without P 1 = 0
+    assert recheck_witness({**w, "expr": w["expr"] + " + (T(_m0))*(F)"}).status == REJECTED  # a term added

@@ -1,10 +1,10 @@
 """``integer-identity``: an expression that is 0 for every integer value of its ``integer`` names (such as
 sin(2 pi h + pi/2) - 1): the identity test of :mod:`.polynomials` with two more relations, sin(pi N) = 0 and
-cos(pi N)^2 = 1 for N a product of integer names, and the values of cos and sin at pi and pi/2."""
+cos(pi N)^2 = 1 for N a product of integer names, and the values of cos and sin at pi and pi/2. Not reduced,
+it is rejected at one point (integer where the names are) where a ball excludes 0."""
 
 from __future__ import annotations
 
-import ast
 import contextlib
 import re
 from typing import Any
@@ -18,29 +18,27 @@ _VALUES = {"pi": (-1, 0), "(pi)/2": (0, 1)}
 
 
 class IntegerRing(polynomials.Ring):
-    def __init__(self, tree: ast.expr, integer: set[str]) -> None:
-        self.integer = integer
-        super().__init__(tree)
+    """The ring of :mod:`.polynomials` with the relations of integer names (set ``integer`` before reducing)."""
+
+    integer: frozenset[str] = frozenset()
 
     def relations(self) -> list[tuple[int, int, fmpq_mpoly]]:
         out = []
         for text, i in self.index.items():
             m = re.fullmatch(r"(cos|sin)\((.*)\)", text)
-            if m is None:
-                continue
-            sine, angle = m.group(1) == "sin", m.group(2)
-            if angle in _VALUES:
-                out.append((i, 1, self.const(_VALUES[angle][sine])))
-            elif set(angle.split("*")) - self.integer == {"pi"}:  # pi times a product of integer names
-                out.append((i, 1, self.const(0)) if sine else (i, 2, self.const(1)))
+            if m and m[2] in _VALUES:
+                out.append((i, 1, self.const(_VALUES[m[2]][m[1] == "sin"])))
+            elif m and set(m[2].split("*")) - self.integer == {"pi"}:  # pi times a product of integer names
+                out.append((i, 1, self.const(0)) if m[1] == "sin" else (i, 2, self.const(1)))
         return out + super().relations()
 
 
 def recheck(data: Any) -> Any:
     from proofs_check import recheck as rc  # the package imports this module
 
-    tree, integer = syntax.parse(data["expr"]), set(data.get("integer", ()))
-    ring = IntegerRing(tree, integer)
+    tree, integer = syntax.parse(data["expr"]), frozenset(data.get("integer", ()))
+    ring = IntegerRing(tree)
+    ring.integer = integer
     if ring.reduce(ring.read(tree)[0]).is_zero():
         return rc.Outcome(rc.RECHECKED, "its numerator reduces to 0, also by sin(pi N) = 0 for integer N")
     for point in values.sample_points(syntax.names(tree), set(data.get("positive", ())), data["expr"], 8,

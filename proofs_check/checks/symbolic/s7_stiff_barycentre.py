@@ -32,6 +32,7 @@ from proofs_check.checks.symbolic.s7_stiff import MBAR, MU, f_of
 from proofs_check.checks.symbolic.witness_export import (
     record_counterexample,
     record_equal,
+    record_matrix_zero,
     record_nonnegative,
     record_sign,
     record_zero,
@@ -185,7 +186,12 @@ def general_n_barycentre_rhs() -> sp.Expr | None:
     reduced = udot.subs((P * one).T, sp.ZeroMatrix(1, n - 1)).doit()   # the one fact used: P 1 = 0
     total = sp.MatrixSymbol("sum_f", 1, 1)
     scalar = sp.Matrix(reduced.subs(one.T * F, total).as_explicit())[0, 0].subs(total[0, 0], SYMBOLS["sum_f"])
-    return scalar if scalar.free_symbols <= {n, m, SYMBOLS["sum_f"]} else None
+    if not scalar.free_symbols <= {n, m, SYMBOLS["sum_f"]}:
+        return None
+    if sp.expand(scalar + SYMBOLS["sum_f"] / (n * m)) == 0:  # the derivation, as one identity with P 1 = 0
+        record_matrix_zero(one.T * (m * sp.Identity(n)) * xdd / (n * m) + one.T * F / (n * m),
+                           annihilates=(("P", "1"),), note="1^T M x''/(n m) = -1^T F/(n m) by P 1 = 0")
+    return scalar
 
 
 def decide_1card_bis(cfg: RunConfig, rhs: sp.Expr) -> Decision:
