@@ -17,6 +17,8 @@ plain data (``proofs_check.witnesses``' kinds) and decides each witness again, i
 - ``nonnegative``: an expression >= 0 (or > 0) where its names are positive (or, listed ``nonnegative``,
   >= 0): numerator and denominator with coefficients of one sign in those unknowns, and a term free of
   the nonnegative ones in the denominator (and, for > 0, in the numerator).
+- ``integer-identity`` (:mod:`.integers`), ``limit`` (:mod:`.limits`), ``sine-zero`` (:mod:`.sine_zero`): see
+  those modules.
 - ``sign``: an exact constant's sign, from balls at 128, 512 and 2048 bits (0: it reduces to 0).
 - ``sine-zero``: sin(angle) = 0, the angle pi times an integer polynomial in integer names (:mod:`.sine_zero`).
 - any other kind: **not rechecked**, with its kind (never counted as rechecked).
@@ -35,7 +37,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from proofs_check.recheck import calculus, matrices, polynomials, sine_zero, syntax, values
+from proofs_check.recheck import calculus, integers, limits, matrices, polynomials, sine_zero, syntax, values
 from proofs_check.recheck.syntax import Unsupported
 
 RECHECKED = "rechecked"
@@ -179,7 +181,8 @@ def recheck_sign(data: Mapping[str, Any]) -> Outcome:
 
 _KINDS = {"identity": recheck_identity, "counterexample": recheck_counterexample, "sign": recheck_sign,
           "integral": recheck_integral, "nonnegative": recheck_nonnegative,
-          "matrix-identity": matrices.recheck, "sine-zero": sine_zero.recheck}
+          "matrix-identity": matrices.recheck, "sine-zero": sine_zero.recheck, "integer-identity": integers.recheck,
+          "limit": limits.recheck}
 
 
 def recheck_witness(data: Mapping[str, Any]) -> Outcome:

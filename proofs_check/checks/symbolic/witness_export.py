@@ -69,8 +69,8 @@ def exportable(expr: sp.Basic) -> Exported | None:
         return None  # a user symbol that collides with the generated names
     atoms: dict[str, str] = {}
     mapping: dict[sp.Basic, sp.Symbol] = {}
-    # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}, or keywords: lambda) get one, with
-    # their assumptions
+    # symbols whose names are not Python names (LaTeX ones such as \hat{\mu}) get one, with their assumptions
+    # (and Python's keywords, such as lambda, which the re-checker's parser refuses as names)
     renamed = {s: sp.Symbol(f"_s{i}", **s.assumptions0)
                for i, s in enumerate(sorted((s for s in expr.free_symbols
                                              if not str(s).isidentifier() or keyword.iskeyword(str(s))), key=str))}
@@ -269,7 +269,8 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
 
 def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") -> None:
     """Record that ``expr`` is >= 0 (> 0 when ``strict``) for all values of its names, which are assumed
-    positive or nonnegative (a ``nonnegative`` witness: sympy decided it from the assumptions)."""
+    positive or, those listed in ``nonnegative``, >= 0 (a ``nonnegative`` witness: sympy decided it from the
+    assumptions)."""
     if not witnesses.active():
         return
     exported = exportable(sp.sympify(expr))
@@ -278,9 +279,43 @@ def record_nonnegative(expr: sp.Basic, *, strict: bool = False, note: str = "") 
                                                             "note": note}))
         return
     data: dict[str, Any] = {"expr": exported.text, "strict": bool(strict), "positive": exported.positive}
-    nonnegative = sorted(str(x) for x in sp.sympify(expr).free_symbols if x.is_nonnegative and not x.is_positive)
-    if nonnegative and all(x.isidentifier() and not x.startswith("_") for x in nonnegative):
-        data["nonnegative"] = nonnegative  # names >= 0 (C_f): the re-checker needs a term free of them
+    zero_too = sorted(exported.replaced.get(s, str(s)) for s in sp.sympify(expr).free_symbols
+                      if s.is_nonnegative and not s.is_positive)
+    if zero_too:
+        data["nonnegative"] = zero_too
     if note:
         data["note"] = note
     witnesses.record(Witness("nonnegative", data))
+
+
+def record_integer_zero(expr: sp.Basic, note: str = "") -> None:
+    """Record that ``expr`` is 0 for every integer value of its integer symbols (sin(pi (2h + 1/2)) - 1): an
+    ``integer-identity`` witness. Pass it unevaluated (``evaluate=False``): sympy's own evaluation of
+    sin(pi (2h + 1/2)) to 1 would leave a literal 0 that says nothing."""
+    if not witnesses.active():
+        return
+    exported = exportable(expr)
+    if exported is None or exported.opaque:
+        witnesses.record(Witness("integer-identity-unexported", {"why": "floats, size or opaque atoms", "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "equals": "0", "positive": exported.positive,
+                            "integer": exported.integer}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("integer-identity", data))
+
+
+def record_limit(expr: sp.Expr, variable: sp.Symbol, value: sp.Expr, note: str = "") -> None:
+    """Record lim_{variable -> +oo} expr = value (oo or -oo): a ``limit`` witness."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(expr))
+    if exported is None or exported.opaque or value not in (sp.oo, -sp.oo):
+        witnesses.record(Witness("limit-unexported", {"why": "floats, size, opaque atoms or a finite limit",
+                                                      "note": note}))
+        return
+    data: dict[str, Any] = {"expr": exported.text, "variable": str(variable), "value": str(value),
+                            "positive": exported.positive}
+    if note:
+        data["note"] = note
+    witnesses.record(Witness("limit", data))
