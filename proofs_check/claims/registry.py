@@ -80,6 +80,10 @@ def rechecked(result: CheckResult, log: witnesses.Log) -> CheckResult:
     """``result`` with the witnesses it recorded and the independent re-checker's answer on them. A rejected
     witness makes the check undetermined: the two engines disagree, and neither verdict is taken."""
     if not exact(result):
+        if result.method is Method.CERTIFIED and result.strength in (Strength.PROOF, Strength.FINITE) \
+                and result.status is not Status.UNDETERMINED:
+            return dataclasses.replace(result, recheck="not rechecked: the kind 'enclosure' (its Arb balls and "
+                                       "exact root tests) has no re-checker yet")
         return result
     kept = tuple(w.as_json() for w in log.witnesses)
     outcome = recheck.recheck_check({"witnesses": kept, "omitted": log.omitted})
