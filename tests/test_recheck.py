@@ -354,3 +354,25 @@ def test_malformed_witness_files_are_answered_not_crashed_on(tmp_path, capsys, d
     (tmp_path / "eq.x.json").write_text(doc)
     assert main(["recheck", str(tmp_path)]) in (0, 1)
     assert "Traceback" not in capsys.readouterr().err
+
+
+def test_an_integral_witness_names_two_latex_symbols_apart() -> None:
+    """The parts of an integral witness are exported one by one: two LaTeX-named symbols get one name each
+    for all the parts (exported alone, each would be _s0, and the re-checker would take them for one)."""
+    import sympy as sp
+
+    from proofs_check.checks.symbolic.witness_export import record_integral
+    from proofs_check.witnesses import recording
+
+    x = sp.Symbol("x", real=True)
+    mu, om = sp.Symbol(r"\hat{\mu}", positive=True), sp.Symbol(r"\omega", positive=True)
+    with recording() as log:
+        # int_0^omega mu dx = mu omega, the integrand holding only mu and the bound only omega
+        record_integral(mu, x, sp.Integer(0), om, mu * x, mu * om)
+    (w,) = log.witnesses
+    assert w.kind == "integral" and w.data["integrand"] != w.data["upper"]
+    assert recheck.recheck_witness(w.as_json()).status == recheck.RECHECKED
+    # the control: a value that swaps the roles is rejected
+    with recording() as log:
+        record_integral(mu, x, sp.Integer(0), om, mu * x, mu * mu)
+    assert recheck.recheck_witness(log.witnesses[0].as_json()).status == recheck.REJECTED

@@ -252,14 +252,26 @@ def record_integral(integrand: sp.Expr, variable: sp.Symbol, lower: sp.Expr, upp
     """Record int_lower^upper integrand d(variable) = value with its antiderivative (an ``integral`` witness)."""
     if not witnesses.active():
         return
-    parts = {name: exportable(sp.sympify(e)) for name, e in (("integrand", integrand), ("antiderivative", antiderivative),
-                                                            ("value", value), ("lower", lower), ("upper", upper))}
+    given = {"integrand": integrand, "antiderivative": antiderivative, "value": value, "lower": lower, "upper": upper}
+    # the parts are exported one by one, so names that are not Python names get one name for all of them
+    # first (exporting each alone would call two different LaTeX symbols both _s0)
+    symbols = set().union(*(sp.sympify(e).free_symbols for e in given.values())) | {variable}
+    if any(str(x).startswith("_q") for x in symbols):
+        witnesses.record(Witness("integral-unexported", {"why": "a name that collides with the export's", "note": note}))
+        return
+    shared = {x: sp.Symbol(f"_q{i}", **x.assumptions0) for i, x in enumerate(sorted(
+        (x for x in symbols if not str(x).isidentifier() or keyword.iskeyword(str(x))), key=str))}
+    given = {name: sp.sympify(e).xreplace(shared) for name, e in given.items()}
+    variable = shared.get(variable, variable)
+    parts = {name: exportable(e) for name, e in given.items()}
     if any(p is None or p.opaque for p in parts.values()):
         witnesses.record(Witness("integral-unexported", {"why": "floats, size or atoms outside the syntax",
                                                          "note": note}))
         return
-    symbols = set().union(*(sp.sympify(e).free_symbols for e in (integrand, antiderivative, value, lower, upper)))
+    symbols = set().union(*(e.free_symbols for e in given.values()))
     data: dict[str, Any] = {name: p.text for name, p in parts.items() if p is not None}
+    if shared:
+        data["atoms"] = {str(v): str(k) for k, v in shared.items()}
     data.update(variable=str(variable), positive=sorted(str(s) for s in symbols if s.is_positive),
                 integer=sorted(str(s) for s in symbols if s.is_integer))
     if note:
