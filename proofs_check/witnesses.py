@@ -38,7 +38,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 #: the kinds of witness the engine writes (the re-checker lists any other kind as "not rechecked")
-KINDS = ("identity", "counterexample", "matrix-identity", "sign", "sine-zero", "integer-identity", "limit")
+KINDS = ("identity", "counterexample", "matrix-identity", "sign", "sine-zero", "integer-identity", "limit",
+         "text-reading")
 
 #: at most this many characters of expression per witness: a larger one is counted as omitted (a zero test
 #: on a 12-block chain with symbolic stiffness can print to megabytes; the smaller n of the same loop and the

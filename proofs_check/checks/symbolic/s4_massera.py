@@ -655,6 +655,10 @@ def decide_concluded_names(printed: str, names: tuple[str, ...]) -> Decision:
         return Decision(None, "the statement introduces no solutions in the form 'Let $(..)$ and $(..)$ be two "
                         "solutions'", scope, Strength.PROOF)
     foreign = sorted(set(names) - set(introduced))
+    # what was read, as data: a text reading has no algebra for the re-checker (it lists the kind as not
+    # rechecked), but the names it compared are kept
+    witnesses.record(witnesses.Witness("text-reading", {"introduced": list(introduced), "concluded": list(names),
+                                                        "note": "the solutions the statement's LaTeX introduces"}))
     if foreign:
         return Decision(False, f"the conclusion speaks of {foreign}, which the corollary does not introduce; the two "
                         f"solutions it introduces are {', '.join(introduced)}", scope, Strength.PROOF,
