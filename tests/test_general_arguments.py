@@ -97,7 +97,7 @@ def test_Vcoerc_is_refuted_for_an_allowed_A_sh_and_not_for_k_I() -> None:
     from proofs_check.checks.symbolic.s7_stiff.spectra import PPT
 
     v = check_Vcoerc(CFG)
-    # one exact counterexample refutes the statement for certain (issue 23): strength proof
+    # one exact counterexample refutes the statement for certain: strength proof
     assert v.status is Status.FAILS and v.strength is Strength.PROOF, v.evidence
     assert "refuted by an exact counterexample (n = 3)" in v.scope
     assert v.details["counterexample"]["n"] == 3 and "-infinity" in v.evidence and "'fails'" in v.evidence

@@ -1,4 +1,4 @@
-"""The dimension-free matrix identities of Sections 2-4 decided for every n (issue 23): eqcrawl / eq:2n_system,
+"""The dimension-free matrix identities of Sections 2-4 decided for every n: eqcrawl / eq:2n_system,
 eq:massmatrix, eq:defE / eq:dotE / eq:deriv1 / eq:dotEb, ... Two-sided through the judged statement: the
 printed (or corrected) form holds with strength ``proof`` and a scope naming the symbolic-n argument; mutants
 that agree with the truth for n <= 12 (or 13) only are refused at the first n where they differ; a form the

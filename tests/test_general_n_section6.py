@@ -1,4 +1,4 @@
-"""The identities of Sections 6, 7 and the appendix decided for every n (issue 23): the printed statement
+"""The identities of Sections 6, 7 and the appendix decided for every n: the printed statement
 holds with strength ``proof`` (a derivation at symbolic size n and symbolic index ran), mutants that agree
 with the truth for n <= 12 (or 13, 50) only are refused at the first n where they differ, and a form the
 general-n procedure cannot compare is never ``holds - proof``."""

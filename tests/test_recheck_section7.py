@@ -1,5 +1,5 @@
-"""Section 7's exact checks leave witnesses the independent re-checker confirms (issue 25), tampered ones are
-rejected, and a printed formula refuted by an exact counterexample is refuted with strength proof (issue 23)."""
+"""Section 7's exact checks leave witnesses the independent re-checker confirms, tampered ones are
+rejected, and a printed formula refuted by an exact counterexample is refuted with strength proof."""
 
 from __future__ import annotations
 
@@ -164,7 +164,7 @@ def test_nonnegative_names(expr: str, strict: bool, status: str) -> None:
     assert recheck_witness(w).status == status
 
 
-# ---------------------------------------------------------------------- issue 23: strengths of refutations
+# ---------------------------------------------------------------------- strengths of refutations
 def test_Vcoerc_refuted_with_strength_proof_and_not_for_k_I() -> None:
     v = run("check_Vcoerc")
     assert v.status is Status.FAILS and v.strength is Strength.PROOF

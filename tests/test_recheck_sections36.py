@@ -1,4 +1,4 @@
-"""Witnesses of the exact checks of Sections 3-6, the barycentre, ex:resonance and the (A6) threshold (issue 25):
+"""Witnesses of the exact checks of Sections 3-6, the barycentre, ex:resonance and the (A6) threshold:
 each check below records the exact steps its verdict rests on and the independent re-checker confirms them
 all (``rechecked`` True); the kinds added for them (``integer-identity``, ``limit``) reject tampered data and
 witnesses of false steps."""

@@ -1,4 +1,4 @@
-"""The revisions issue 24 found getting ``holds`` (a judged formula off by a constant within 1e-26 of the
+"""Revisions that once got ``holds`` (a judged formula off by a constant within 1e-26 of the
 truth, whose judging checks used to be undecided), two per claim: each is refuted now, exactly (Arb balls
 at doubling precision, then an exact zero test), by the checks that judge the revision. The revisions of
 hyp:stiffbody, stmt:eig-PPT, stmt:r-bound, stmt:lambda-min-B, eq:1card_bis, eq:linearsol and

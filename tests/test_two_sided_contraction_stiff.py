@@ -25,7 +25,7 @@ from proofs_check.results import Status
 #: the concrete-n loops run n = 2..12 whatever n_max (see algebra.n_range); run() uses n_max = 6
 CFG = RunConfig(n_max=4)
 
-#: (n-2)(n-3)...(n-12): a term times it agrees with the truth for n <= 12 only (issue 23: refused at n = 13)
+#: (n-2)(n-3)...(n-12): a term times it agrees with the truth for n <= 12 only (refused at n = 13: a general-n argument is needed)
 LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 
 CASES = (

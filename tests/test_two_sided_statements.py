@@ -34,7 +34,7 @@ CFG = RunConfig(n_max=6)
 #: a constant equal to 1 (cos(pi/7) - cos(2 pi/7) + cos(3 pi/7) = 1/2) that sympy cannot simplify
 OPAQUE_ONE = "(cos(pi/7) - cos(2*pi/7) + cos(3*pi/7) + 1/2)"
 OM = "sqrt(2*k)"
-#: (n-2)(n-3)...(n-12): a factor 1 - it agrees with 1 for n <= 12 only (issue 23: refused at n = 13)
+#: (n-2)(n-3)...(n-12): a factor 1 - it agrees with 1 for n <= 12 only (refused at n = 13: a general-n argument is needed)
 LATE = "*".join(f"(n - {k})" for k in range(2, 13))
 SN = f"sin({OM}*t)"
 LOW_C, UP_C = f"(-alpha + k*A*{SN})*t/{OM}", f"(alpha + k*A*{SN})*t/{OM}"
