@@ -18,7 +18,7 @@ from proofs_check.results import Method
 @functools.cache
 def _checks(claim_id: str) -> dict:
     """The exact (symbolic) checks of a claim by name (a numeric check may share a name)."""
-    (result,) = run_claims([c for c in all_claims() if c.id == claim_id], RunConfig())
+    (result,) = run_claims([c for c in all_claims() if c.id == claim_id], RunConfig(), resolve=False)
     return {k.name: k for k in result.checks if k.method is Method.SYMBOLIC}
 
 

@@ -42,6 +42,20 @@ def run_revision(tmp_path: Path, claim: str, texts: dict[str, str]) -> dict:
     return result
 
 
+def judge_revision(claim: str, texts: dict[str, str]) -> dict:
+    """The claim's result for the revision ``texts``, in this process and without the claims it rests on
+    (their verdicts are about the printed statements): the same dict as the CLI's JSON for what is read."""
+    from proofs_check import claims as registry
+    from proofs_check.config import RunConfig
+    from proofs_check.paper import statement
+    from proofs_check.paper.statement import Judged
+
+    r = registry.get(claim).run(RunConfig(), judged=Judged(statement(claim)).with_texts("test", texts))
+    return {"status": r.status.value, "reason": r.reason,
+            "checks": [{"name": c.name, "status": c.status.value, "details": dict(c.details),
+                        "strength": c.strength.value if c.strength is not None else None} for c in r.checks]}
+
+
 #: (claim, texts, the verdict, the n of the counterexample of the check that judged it, or None)
 CASES = [
     # exp(-60) is not algebraic: sympy's minimal_polynomial raised NotAlgebraic out of decide_eigenvalues (exit 3);
@@ -71,12 +85,15 @@ CASES = [
 ]
 
 
+#: the cases also run through the CLI (exit 0, never 3): one per way a revision used to crash or hang
+THROUGH_THE_CLI = (0, 2, 5)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(("claim", "texts", "status", "n0"), CASES,
                          ids=[f"{c}:{list(t.values())[-1][:40]}" for c, t, _, _ in CASES])
-def test_a_revision_ends_in_its_verdict(tmp_path: Path, claim: str, texts: dict[str, str], status: str,
-                                       n0: int | None) -> None:
-    result = run_revision(tmp_path, claim, texts)
+def test_a_revision_ends_in_its_verdict(claim: str, texts: dict[str, str], status: str, n0: int | None) -> None:
+    result = judge_revision(claim, texts)
     assert result["status"] == status, (result["status"], result.get("reason"))
     if n0 is not None:
         found = [c["details"].get("counterexample", {}).get("n") for c in result["checks"]
@@ -85,10 +102,17 @@ def test_a_revision_ends_in_its_verdict(tmp_path: Path, claim: str, texts: dict[
 
 
 @pytest.mark.slow
-def test_a_bound_past_the_rewriting_budget_is_not_proved(tmp_path: Path) -> None:
+@pytest.mark.parametrize("case", THROUGH_THE_CLI)
+def test_a_revision_through_the_cli_exits_with_its_verdict(tmp_path: Path, case: int) -> None:
+    claim, texts, status, _ = CASES[case]
+    assert run_revision(tmp_path, claim, texts)["status"] == status
+
+
+@pytest.mark.slow
+def test_a_bound_past_the_rewriting_budget_is_not_proved() -> None:
     """eq:delta_cond's bound1 times exp((n-2)...(n-12)) equals the printed bound for n <= 12: the symbolic check's
     factor (minutes) is past the budget, so it proves nothing for every n; the certified check refutes it at n = 50."""
-    result = run_revision(tmp_path, "eq:delta_cond", {"bound1": f"2*mu_hat*k/(2*m + C_f)*exp({product(12)})"})
+    result = judge_revision("eq:delta_cond", {"bound1": f"2*mu_hat*k/(2*m + C_f)*exp({product(12)})"})
     symbolic = [c for c in result["checks"] if c["name"] == "check_delta_cond"]
     assert symbolic and symbolic[0]["strength"] != "proof", symbolic
     assert result["status"] == "fails", result.get("reason")
