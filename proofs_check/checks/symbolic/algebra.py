@@ -212,6 +212,6 @@ def residual_decision(residual: sp.Expr, *, failed: str, scope: str, strength, w
     if ok:
         return None
     if ok is None:
-        return Decision(None, f"{failed.split(':')[0]}: sympy cannot simplify the residual (numerically 0)", scope,
+        return Decision(None, f"{failed.split(':')[0]}: sympy cannot simplify the residual (only its floating-point samples are 0)", scope,
                         strength)
     return Decision(False, failed, scope, strength, {**where, **wit})

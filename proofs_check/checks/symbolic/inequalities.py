@@ -220,7 +220,7 @@ def zero_or_term(expr: sp.Expr) -> tuple[bool | None, dict]:
     their derivatives; rational in the symbols)?
 
     (True, {}) when exactly zero; (False, {"term", "coefficient"}) naming a monomial of the numerator
-    whose exact coefficient is nonzero; (None, {}) when every coefficient is numerically 0 but sympy
+    whose exact coefficient is nonzero; (None, {}) when every coefficient is 0 in floating point but sympy
     cannot show it. The coefficients (constants) are decided one by one, so an undecidable constant
     costs a small simplification, not one of the whole expression.
     """

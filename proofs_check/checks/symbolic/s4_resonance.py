@@ -153,7 +153,7 @@ def decide_equations(judged: tuple[sp.Expr, ...], derived: tuple[sp.Expr, ...], 
             return Decision(False, f"equation {i}: {tex(f)}, but {what} gives {tex(f0)}", scope, Strength.PROOF,
                             {"equation": i, **wit})
         if ok is None:
-            return Decision(None, f"sympy cannot simplify equation {i}: {tex(f - f0)} (numerically 0)", scope,
+            return Decision(None, f"sympy cannot simplify equation {i}: {tex(f - f0)} (only its floating-point samples are 0)", scope,
                             Strength.PROOF)
     return Decision(True, f"every equation equals {what} term by term", scope, Strength.PROOF)
 
@@ -246,7 +246,7 @@ def decide_green(kernel: sp.Expr) -> Decision:
             return Decision(False, f"{name} fails: residual {tex(sp.simplify(res))}", scope, Strength.PROOF,
                             {"condition": name, **wit})
         if ok is None:
-            return Decision(None, f"sympy cannot simplify the residual of {name}, {tex(res)} (numerically 0)", scope,
+            return Decision(None, f"sympy cannot simplify the residual of {name}, {tex(res)} (only its floating-point samples are 0)", scope,
                             Strength.PROOF)
     return Decision(True, "K_tt + 2k K = 0, K(t, t) = 0 and K_t(t, t) = 1 exactly, so w'' + 2k w = g for every g",
                     scope, Strength.PROOF)
@@ -283,7 +283,7 @@ def decide_integral(factor: sp.Expr, value: sp.Expr) -> Decision:
         return Decision(None, f"sympy cannot integrate sin(omega(t-s)) {factor}", scope, Strength.PROOF)
     ok, wit = zero_or_witness(sp.expand_trig(integral - value), _points("k", "t"))
     if ok is None:
-        return Decision(None, f"sympy cannot simplify {integral} - ({value}) (numerically 0)", scope, Strength.PROOF)
+        return Decision(None, f"sympy cannot simplify {integral} - ({value}) (only its floating-point samples are 0)", scope, Strength.PROOF)
     return Decision(ok, f"the integral is {tex(integral)}" + ("" if ok else f", not {tex(value)}"), scope, Strength.PROOF, wit)
 
 

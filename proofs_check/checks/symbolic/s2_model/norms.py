@@ -167,7 +167,7 @@ def _definiteness(g1: sp.Expr, scope: str) -> Decision | None:
         return Decision(False, f"not a norm: g(1) = {g1} is not > 0, so ||x|| <= 0 for x != 0", scope,
                         Strength.PROOF, {"axiom": "definiteness", "q": "1", "value": float(val or 0)})
     if val is None or val <= WITNESS_TOL:
-        return Decision(None, f"the sign of g(1) = {g1} (numerically 0)", scope, Strength.PROOF)
+        return Decision(None, f"the sign of g(1) = {g1} (its floating-point value is within {WITNESS_TOL:g} of 0: not signed)", scope, Strength.PROOF)
     return None
 
 
@@ -193,7 +193,7 @@ def decide_norm(cfg: RunConfig, g: sp.Expr, weight: str) -> Decision:
         return Decision(False, f"not a norm: {shown or 'homogeneity fails'} (W = {Wn.tolist()})", scope_hom,
                         Strength.PROOF, {"axiom": "homogeneity", **wit})
     if ok is None:
-        return Decision(None, f"sympy cannot simplify g(c^2 q) - |c| g(q) = {hom}, numerically 0", scope_hom,
+        return Decision(None, f"sympy cannot simplify g(c^2 q) - |c| g(q) = {hom}, only its floating-point samples are 0", scope_hom,
                         Strength.PROOF)
     g1 = g.subs(q, 1)
     bad = _definiteness(g1, scope_hom)

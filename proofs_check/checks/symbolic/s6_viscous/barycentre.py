@@ -191,7 +191,7 @@ def decide_baric_decomp(cfg: RunConfig, summand: sp.Expr) -> Decision:
     for n in n_range(cfg):
         bad = baric_decomp_failure(n, summand=summand)
         if bad.get("undecided"):
-            return Decision(None, f"n = {n}: sympy cannot simplify x_i - xbar - sum_j {tex(summand)} (numerically 0)",
+            return Decision(None, f"n = {n}: sympy cannot simplify x_i - xbar - sum_j {tex(summand)} (only its floating-point samples are 0)",
                             scope, Strength.FINITE)
         if bad:
             return Decision(False, f"n = {n}: x_i - xbar is not sum_j {tex(summand)}", scope, Strength.FINITE, bad)

@@ -148,7 +148,7 @@ def decide_example(values) -> Decision:
                                 f"{maps}", scope, Strength.PROOF, {"equation": i, "term": kind, **wit})
             if ok is None:
                 return Decision(None, f"sympy cannot simplify the {kind} term of equation {i}, {f} - ({f0}) "
-                                "(numerically 0)", scope, Strength.PROOF)
+                                "(only its floating-point samples are 0)", scope, Strength.PROOF)
     kinds = sorted({name.split("_")[0] for name in values})
     return Decision(True, f"the judged {', '.join(kinds)} terms are eqcrawl's with ex:linear's data (forcing "
                     f"{tex(target[0][2])}, {tex(target[1][2])})", scope, Strength.PROOF)

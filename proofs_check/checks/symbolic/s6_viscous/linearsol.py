@@ -118,7 +118,7 @@ def _formula_failure(homogeneous: sp.Expr, kernel: sp.Expr, scope: str) -> Decis
         wit = _linearsol_witness(res)
         if wit:
             return Decision(False, f"{what} = {tex(res)} is not 0", scope, Strength.FINITE, {"residual": what, **wit})
-        return Decision(None, f"sympy cannot simplify {what} = {tex(res)} (numerically 0)", scope, Strength.FINITE)
+        return Decision(None, f"sympy cannot simplify {what} = {tex(res)} (only its floating-point samples are 0)", scope, Strength.FINITE)
     return None
 
 
