@@ -346,3 +346,20 @@ def test_rest_lengths_checked_only_on_a_grid_are_not_shown_periodic(tmp_path) ->
         certify_gait(grid)
     shown = model("0.2*sin(sin(sin(sin(2*pi*t)**2)))")
     assert "frequency test" in shown.validation["rest_lengths[0]"] and periodicity_not_shown(shown) == ""
+
+
+def test_certify_on_a_steep_tanh_law_ends_undetermined_not_in_a_crash(tmp_path) -> None:
+    """tanh(v/eps) on a wide box: exp's ball is too wide for flint to divide by; the series is nan there
+    (nothing enclosed), so certify answers undetermined with its reason, exit 0, instead of exit 3 (it grew
+    to tens of GB before the enclosure had a bound)."""
+    from flint import arb, arb_series
+
+    from proofs_check.certified.arbexpr import _hyperbolic_series
+
+    wide = arb_series([arb(0, 1e6), arb(1)])
+    assert not _hyperbolic_series("tanh", wide).coeffs()[0].is_finite()
+    assert _hyperbolic_series("tanh", arb_series([arb(0), arb(1)])).coeffs()[1].contains(1)  # the control
+    path = model_file(tmp_path, "2*v + tanh(v/1e-3)", stiffness="10", rest_lengths='["0.2*sin(2*pi*t)"]')
+    proc, _ = run_cli("certify", str(path))
+    assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr[-500:]
+    assert "undetermined" in proc.stdout

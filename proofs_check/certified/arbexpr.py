@@ -206,11 +206,17 @@ def _apply(name: str, value: Ball) -> Ball:
 
 
 def _hyperbolic_series(name: str, s: arb_series) -> arb_series:
-    if name == "tanh":
-        return 1 - 2 / ((s * 2).exp() + 1)
-    e = s.exp()
-    inv = 1 / e
-    return (e - inv) / 2 if name == "sinh" else (e + inv) / 2
+    """sinh, cosh, tanh of a series from exp; nan (nothing enclosed, as a pole's) where exp's ball is too
+    wide to divide by (a steep tanh(v/eps) on a wide box: flint refuses a denominator whose leading ball
+    holds 0 or is not finite)."""
+    try:
+        if name == "tanh":
+            return 1 - 2 / ((s * 2).exp() + 1)
+        e = s.exp()
+        inv = 1 / e
+        return (e - inv) / 2 if name == "sinh" else (e + inv) / 2
+    except ValueError:
+        return s * arb("nan")
 
 
 def _positive_power(value: Ball, exponent: arb) -> Ball:
