@@ -363,3 +363,18 @@ def test_certify_on_a_steep_tanh_law_ends_undetermined_not_in_a_crash(tmp_path) 
     proc, _ = run_cli("certify", str(path))
     assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr[-500:]
     assert "undetermined" in proc.stdout
+
+
+def test_certify_estimates_its_work_before_it_starts(tmp_path) -> None:
+    """Masses 1e-12 and stiffness 1e9 over a period of 1: about 1e22 Taylor steps a period. certify refuses
+    from the estimate at rest, before any integration (it ran past 120 s), and says why; ex:linear's
+    40 steps are far inside the budget (the control)."""
+    from proofs_check.certificate import certify_gait
+    from proofs_check.certified.nonlinear import MAX_CERTIFIED_STEPS
+    from proofs_check.examples import ex_linear
+
+    path = model_file(tmp_path, "2*v + v**3", masses="[1e-12, 1e-12]", stiffness="1e9")
+    proc, _ = run_cli("certify", str(path))
+    assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr[-500:]
+    assert "Taylor steps a period" in proc.stdout and f"budget of {MAX_CERTIFIED_STEPS}" in proc.stdout
+    assert certify_gait(ex_linear()).status == "proved"

@@ -68,6 +68,9 @@ POINT_TARGET = 1e-13
 POINT_DOUBLINGS = 4
 #: fewest steps per period
 MIN_STEPS = 8
+#: most Taylor steps a period the certified flow may take (its work estimate, before it starts): the
+#: shipped models need 40-415 (the estimate at rest), so the budget leaves them a factor ~50
+MAX_CERTIFIED_STEPS = 20_000
 #: inflation of the Picard candidate box (relative, plus absolute)
 PICARD_INFLATE = 0.5
 PICARD_ABS = 1e-12
@@ -219,6 +222,24 @@ def _steps(period: float, lipschitz: float, target: float) -> int:
     return max(MIN_STEPS, math.ceil(period * lipschitz / target))
 
 
+def _within_work_budget(model: CrawlerModel, dim: int, steps: int | None) -> None:
+    """Refuse, before any integration, a model whose certified flow would need more than MAX_CERTIFIED_STEPS
+    Taylor steps a period: estimated from ||D_y f||_inf at the rest state at 8 times (the linear part's
+    time scales, sqrt(k/m) and mu/m, which a stiff model makes huge). Raises IntegrationError with the
+    estimate (certify then proves nothing and says why)."""
+    if steps is None:
+        rest = np.zeros(dim)
+        lip = max(float(np.abs(model.reduced_jacobian(float(t), rest)).sum(axis=1).max())
+                  for t in np.linspace(0.0, float(model.T), 8))
+        steps = _steps(model.T, lip, STEP_LIPSCHITZ_BOX) if math.isfinite(lip) else MAX_CERTIFIED_STEPS + 1
+    if steps > MAX_CERTIFIED_STEPS:
+        raise IntegrationError(f"the certified flow of {model.name} would need about {steps:.3g} Taylor steps a period "
+                               f"(||Df|| at rest times T over {STEP_LIPSCHITZ_BOX}), over the budget of "
+                               f"{MAX_CERTIFIED_STEPS}: the model's time scales (sqrt(k/m), mu/m) are too far from "
+                               "its period", fix="certify a model whose period is within a few thousand of its "
+                               "fastest time scale (masses, stiffness and friction against the period)")
+
+
 @dataclass(frozen=True)
 class KrawczykResult:
     """The box X, its image K(X), whether K(X) is inside X (a unique periodic orbit in X), and the gait.
@@ -363,11 +384,13 @@ def krawczyk_periodic_orbit(model: CrawlerModel, *, radius: float | None = None,
     start = time.perf_counter()
     system = ReducedSystem.from_model(model)
     d = system.dim
+    _within_work_budget(model, d, steps)
     radius = KRAWCZYK_RADIUS if radius is None else radius
     given = centre is not None
     c_float = np.asarray(centre, dtype=float) if given else numerical_periodic_state(model)
     lip = orbit_lipschitz(model, c_float)
     steps = steps or _steps(model.T, lip, STEP_LIPSCHITZ_BOX)
+    _within_work_budget(model, d, steps)  # along the orbit the field may be steeper than at rest
     point_steps = point_steps or _steps(model.T, lip, STEP_LIPSCHITZ_POINT)
     with working_precision():
         period = eval_constant(model.period)
