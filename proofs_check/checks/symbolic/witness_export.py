@@ -13,7 +13,7 @@ Paper: every claim whose check decides by an exact zero test or an exact counter
 from __future__ import annotations
 
 import keyword
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -331,3 +331,17 @@ def record_limit(expr: sp.Expr, variable: sp.Symbol, value: sp.Expr, note: str =
     if note:
         data["note"] = note
     witnesses.record(Witness("limit", data))
+
+
+def record_sine_zero(angle: sp.Expr, integer: Iterable[sp.Symbol], note: str = "") -> None:
+    """Record that sin(``angle``) = 0, the angle pi times an integer polynomial in the names ``integer`` (a
+    ``sine-zero`` witness), if a recording is open."""
+    if not witnesses.active():
+        return
+    exported = exportable(sp.sympify(angle))
+    if exported is None or exported.opaque:
+        witnesses.record(Witness("sine-zero-unexported", {"why": "floats, size or atoms outside the syntax",
+                                                          "note": note}))
+        return
+    witnesses.record(Witness("sine-zero", {"angle": exported.text, "integer": sorted(map(str, integer)),
+                                           **({"note": note} if note else {})}))

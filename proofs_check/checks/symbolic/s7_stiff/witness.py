@@ -1,5 +1,5 @@
-"""Section 7's witnesses beyond the shared kinds: sin(angle) = 0 for an angle pi times an integer
-(``sine-zero``, which :mod:`proofs_check.recheck.sine_zero` decides again).
+"""sin(angle) = 0 for an angle pi times an integer, decided here and recorded as a ``sine-zero`` witness
+(:func:`witness_export.record_sine_zero`; :mod:`proofs_check.recheck.sine_zero` decides it again).
 
 Paper: stmt:eig-PPT (the boundary row i = n - 1 of the eigenvector argument, sin(n theta_j) = sin(j pi) = 0).
 """
@@ -10,9 +10,7 @@ from collections.abc import Iterable
 
 import sympy as sp
 
-from proofs_check import witnesses
-from proofs_check.checks.symbolic.witness_export import exportable
-from proofs_check.witnesses import Witness
+from proofs_check.checks.symbolic.witness_export import record_sine_zero
 
 
 def pi_times_integer(angle: sp.Expr, integer: Iterable[sp.Symbol]) -> bool:
@@ -36,12 +34,5 @@ def sine_vanishes(angle: sp.Expr, integer: Iterable[sp.Symbol], note: str = "") 
     names = tuple(integer)
     if not pi_times_integer(angle, names):
         return False
-    if witnesses.active():
-        exported = exportable(sp.sympify(angle))
-        if exported is None or exported.opaque:
-            witnesses.record(Witness("sine-zero-unexported", {"why": "floats, size or atoms outside the syntax",
-                                                              "note": note}))
-        else:
-            witnesses.record(Witness("sine-zero", {"angle": exported.text, "integer": sorted(map(str, names)),
-                                                   **({"note": note} if note else {})}))
+    record_sine_zero(angle, names, note)
     return True
